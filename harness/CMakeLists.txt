@@ -1,0 +1,124 @@
+# The harness: what grading a submission needs, built once.
+
+# --- How a student's file is compiled. The precompiled header is made with the same flags.
+set(student_flags -std=c++17 -O2 -DGLM_ENABLE_EXPERIMENTAL -Wall -fdiagnostics-color=never)
+set(pch_dir ${CMAKE_BINARY_DIR}/pch)
+configure_file(build/student_prelude.hpp ${pch_dir}/student_prelude.hpp COPYONLY)
+add_custom_command(
+  OUTPUT ${pch_dir}/student_prelude.hpp.gch
+  COMMAND ${CMAKE_CXX_COMPILER} ${student_flags} -x c++-header ${pch_dir}/student_prelude.hpp
+          -o ${pch_dir}/student_prelude.hpp.gch
+  DEPENDS ${pch_dir}/student_prelude.hpp
+  COMMENT "Precompiling GLM for student files"
+  VERBATIM)
+add_custom_target(student_pch DEPENDS ${pch_dir}/student_prelude.hpp.gch)
+
+include(CheckLinkerFlag)
+check_linker_flag(CXX "-fuse-ld=gold" GRADER_HAVE_GOLD)  # links a test program in a third of the time
+set(student_link_flags "")
+if(GRADER_HAVE_GOLD)
+  set(student_link_flags -fuse-ld=gold)
+endif()
+
+# --- Shared by the test programs and the judge: the cases and the observation protocol.
+add_library(grader_shared OBJECT
+  cases/barycentric_cases.cpp cases/bresenham_cases.cpp cases/scanline_cases.cpp cases/matrices_cases.cpp
+  observation/codec.cpp observation/observation_stream.cpp)
+target_include_directories(grader_shared PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(grader_shared PUBLIC glm::glm nlohmann_json::nlohmann_json)
+target_compile_definitions(grader_shared PUBLIC GLM_ENABLE_EXPERIMENTAL)
+
+# --- Per exercise: the test program as a library (everything but the student's file), the
+# reference solution, and what the reference gives on every test.
+set(have_solutions FALSE)
+if(EXISTS ${CMAKE_SOURCE_DIR}/solutions)
+  set(have_solutions TRUE)
+endif()
+set(toolchain_exercises "")
+set(observation_files "")
+foreach(ex IN LISTS GRADER_EXERCISES)
+  add_library(probe_${ex} STATIC probes/probe_main.cpp probes/${ex}_probe.cpp $<TARGET_OBJECTS:grader_shared>)
+  target_link_libraries(probe_${ex} PUBLIC grader_shared)
+  target_include_directories(probe_${ex} PUBLIC ${CMAKE_SOURCE_DIR}/exercises)
+
+  set(reference_library "")
+  set(observations "")
+  if(have_solutions)
+    add_library(reference_${ex} STATIC ${CMAKE_SOURCE_DIR}/solutions/${ex}.cpp)
+    target_include_directories(reference_${ex} PUBLIC ${CMAKE_SOURCE_DIR}/exercises)
+    target_link_libraries(reference_${ex} PUBLIC glm::glm)
+
+    add_executable(reference_probe_${ex} ${CMAKE_SOURCE_DIR}/solutions/${ex}.cpp)
+    target_link_libraries(reference_probe_${ex} PRIVATE probe_${ex})
+    foreach(dependency IN LISTS GRADER_DEPENDS_${ex})
+      target_link_libraries(reference_probe_${ex} PRIVATE reference_${dependency})
+    endforeach()
+
+    set(observations ${CMAKE_BINARY_DIR}/reference/${ex}.jsonl)
+    add_custom_command(
+      OUTPUT ${observations}
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/reference
+      COMMAND reference_probe_${ex} --write-to ${observations} --all
+      DEPENDS reference_probe_${ex}
+      COMMENT "Observing the reference solution of ${ex}"
+      VERBATIM)
+    list(APPEND observation_files ${observations})
+    set(reference_library "$<TARGET_FILE:reference_${ex}>")
+  endif()
+  list(APPEND toolchain_exercises
+    "    \"${ex}\": {\"probe_library\": \"$<TARGET_FILE:probe_${ex}>\", \"reference_library\": \"${reference_library}\", \"reference_observations\": \"${observations}\"}")
+endforeach()
+add_custom_target(reference_observations DEPENDS ${observation_files})
+
+# --- toolchain.json: how `grader grade` builds a test program from a student's file.
+set(compile_flags ${student_flags} -Winvalid-pch -include ${pch_dir}/student_prelude.hpp -I${CMAKE_SOURCE_DIR}/exercises)
+list(TRANSFORM compile_flags REPLACE "\"" "\\\\\"")
+list(TRANSFORM compile_flags PREPEND "\"")
+list(TRANSFORM compile_flags APPEND "\"")
+list(JOIN compile_flags ", " compile_flags_json)
+set(link_flags_json "")
+if(student_link_flags)
+  set(link_flags_json "\"${student_link_flags}\"")
+endif()
+list(JOIN toolchain_exercises ",\n" toolchain_exercises_json)
+file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/toolchain.json CONTENT "{
+  \"compiler\": \"${CMAKE_CXX_COMPILER}\",
+  \"compile_flags\": [${compile_flags_json}],
+  \"link_flags\": [${link_flags_json}],
+  \"repository\": \"${CMAKE_SOURCE_DIR}\",
+  \"exercises\": {
+${toolchain_exercises_json}
+  }
+}
+")
+
+# --- The grading engine and the `grader` command.
+add_library(grader_core STATIC
+  $<TARGET_OBJECTS:grader_shared>
+  catalog/catalog.cpp
+  rubric/rubric.cpp
+  toolchain/toolchain.cpp
+  process/process.cpp
+  build/diagnostics.cpp build/build_test_program.cpp
+  run/run_test_program.cpp
+  judge/show.cpp judge/raster_picture.cpp judge/verdict.cpp judge/judge_exercise.cpp
+  judge/barycentric_judge.cpp judge/bresenham_judge.cpp judge/scanline_judge.cpp judge/matrices_judge.cpp
+  report/json_report.cpp report/gradescope_report.cpp report/terminal_report.cpp
+  grade/grade_submission.cpp)
+target_include_directories(grader_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(grader_core PUBLIC glm::glm nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)
+target_compile_definitions(grader_core PUBLIC GLM_ENABLE_EXPERIMENTAL)
+target_compile_options(grader_core PRIVATE -Wall -Wextra)
+
+find_package(Threads REQUIRED)
+add_executable(grader cli/main.cpp)
+target_link_libraries(grader PRIVATE grader_core CLI11::CLI11)
+target_compile_definitions(grader PRIVATE GRADER_TOOLCHAIN_FILE="${CMAKE_BINARY_DIR}/toolchain.json")
+set_target_properties(grader PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+add_dependencies(grader student_pch reference_observations)
+foreach(ex IN LISTS GRADER_EXERCISES)
+  add_dependencies(grader probe_${ex})
+  if(have_solutions)
+    add_dependencies(grader reference_${ex})
+  endif()
+endforeach()

@@ -1,0 +1,131 @@
+#include "build_test_program.hpp"
+
+#include "process/process.hpp"
+
+namespace grader {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double compile_wall_seconds = 60;
+constexpr std::size_t compiler_memory = std::size_t(2) << 30;
+constexpr std::size_t compiler_output_cap = 256 << 10;
+constexpr std::size_t log_cap = 16 << 10;
+
+SpawnOptions compiler_command(const Toolchain& toolchain, std::vector<std::string> arguments, const fs::path& cwd)
+{
+    SpawnOptions options;
+    options.argv = {toolchain.compiler.string()};
+    options.argv.insert(options.argv.end(), arguments.begin(), arguments.end());
+    options.working_directory = cwd;
+    options.environment = minimal_environment({"TMPDIR"});
+    options.limits.memory_bytes = compiler_memory;
+    options.limits.cpu_seconds = compile_wall_seconds;
+    return options;
+}
+
+struct Step {
+    bool ok;
+    std::string output;
+    double seconds;
+};
+
+Step run_step(const SpawnOptions& options)
+{
+    CommandResult const r = run_command(options, compile_wall_seconds, compiler_output_cap);
+    std::string output = r.output;
+    if (r.timed_out)
+        output += "\n(the compiler took more than " + std::to_string(int(compile_wall_seconds)) + " s and was stopped)";
+    else if (r.status.signaled)
+        output += "\n(the compiler was " + r.status.describe() + ")";
+    return {r.succeeded(), output, r.wall_seconds};
+}
+
+// Compiles source (copied into work_dir first); the object's path on success.
+Step compile(const Toolchain& toolchain, const fs::path& source, const fs::path& work_dir, fs::path& object)
+{
+    fs::path const copy = work_dir / source.filename();
+    fs::copy_file(source, copy, fs::copy_options::overwrite_existing);
+    object = work_dir / (source.stem().string() + ".o");
+    std::vector<std::string> arguments = toolchain.compile_flags;
+    arguments.insert(arguments.end(), {"-c", copy.string(), "-o", object.string()});
+    Step step = run_step(compiler_command(toolchain, arguments, work_dir));
+    step.output = replace_all(step.output, copy.string(), source.string());
+    return step;
+}
+
+std::string cap(std::string text)
+{
+    if (text.size() > log_cap)
+        text = text.substr(0, log_cap) + "\n... (output cut at " + std::to_string(log_cap >> 10) + " KiB)";
+    return text;
+}
+
+}  // namespace
+
+BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& exercise, const fs::path& source_dir,
+                               const fs::path& work_dir)
+{
+    BuildResult result;
+    fs::path const source = source_dir / exercise.source_file();
+    if (!fs::is_regular_file(source)) {
+        result.failure = BuildResult::Failure::missing_file;
+        result.message = source.string() + " not found";
+        return result;
+    }
+
+    // the student's file, and the exercises it builds on: the reference's, or the student's own
+    std::vector<fs::path> objects, libraries;
+    std::vector<fs::path> sources = {source};
+    for (std::string const& dependency : exercise.depends_on) {
+        fs::path const& reference = toolchain.exercises.at(dependency).reference_library;
+        if (!reference.empty()) {
+            libraries.push_back(reference);
+            result.reference_dependencies.push_back(dependency);
+        } else {
+            sources.push_back(source_dir / (dependency + ".cpp"));
+        }
+    }
+    for (fs::path const& file : sources) {
+        if (!fs::is_regular_file(file)) {
+            result.failure = BuildResult::Failure::missing_file;
+            result.message = file.string() + " not found (" + exercise.name + " needs it)";
+            return result;
+        }
+        fs::path object;
+        Step const step = compile(toolchain, file, work_dir, object);
+        result.compile_seconds += step.seconds;
+        result.log += step.output;
+        if (!step.ok) {
+            result.failure = BuildResult::Failure::compile_error;
+            result.message = file.filename().string() + " does not compile";
+            result.log = cap(result.log);
+            result.diagnostics = parse_diagnostics(result.log);
+            return result;
+        }
+        objects.push_back(object);
+    }
+
+    // link: the student's objects first, then the test program, then the references
+    result.executable = work_dir / ("test_" + exercise.name);
+    std::vector<std::string> arguments;
+    for (fs::path const& object : objects)
+        arguments.push_back(object.string());
+    arguments.push_back(toolchain.exercises.at(exercise.name).probe_library.string());
+    for (fs::path const& library : libraries)
+        arguments.push_back(library.string());
+    arguments.insert(arguments.end(), toolchain.link_flags.begin(), toolchain.link_flags.end());
+    arguments.insert(arguments.end(), {"-o", result.executable.string()});
+    Step const link = run_step(compiler_command(toolchain, arguments, work_dir));
+    result.link_seconds = link.seconds;
+    result.log = cap(result.log + link.output);
+    result.diagnostics = parse_diagnostics(result.log);
+    if (!link.ok) {
+        result.failure = BuildResult::Failure::link_error;
+        result.message = exercise.source_file() + " does not link";
+    }
+    return result;
+}
+
+}  // namespace grader

@@ -1,0 +1,34 @@
+// Stage 1 of the flow: a submission's file for one exercise becomes a test program.
+// The student's NAME.cpp is copied into a private folder and compiled there against the
+// harness's own headers (a modified header in the submission is not used), then linked with the
+// prebuilt test program and, for the exercises it builds on, the reference solutions.
+#pragma once
+
+#include "build/diagnostics.hpp"
+#include "catalog/catalog.hpp"
+#include "toolchain/toolchain.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace grader {
+
+struct BuildResult {
+    enum class Failure { none, missing_file, compile_error, link_error };
+    Failure failure = Failure::none;
+    std::string message;                  // one line for a failure
+    std::string log;                      // the compiler's and linker's output, paths as the student knows them
+    std::vector<Diagnostic> diagnostics;
+    std::filesystem::path executable;
+    std::vector<std::string> reference_dependencies;  // exercises linked from solutions/
+    double compile_seconds = 0;
+    double link_seconds = 0;
+    bool ok() const { return failure == Failure::none; }
+};
+
+// work_dir must exist and be private to this exercise.
+BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& exercise,
+                               const std::filesystem::path& source_dir, const std::filesystem::path& work_dir);
+
+}  // namespace grader

@@ -1,0 +1,121 @@
+#include "barycentric_cases.hpp"
+
+namespace grader::cases::barycentric {
+
+namespace {
+
+using glm::vec3;
+
+struct Triangle {
+    vec3 a, b, c;
+    vec3 at(vec3 bary) const { return bary.x * a + bary.y * b + bary.z * c; }
+    Triangle scaled(float s) const { return {s * a, s * b, s * c}; }
+    vec3 normal() const { return glm::normalize(glm::cross(b - a, c - a)); }
+};
+
+Triangle const flat{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};            // in the plane z = 0
+Triangle const tilted{{1, 2, 3}, {4, 0, 1}, {2, 5, -1}};          // a generic triangle in 3D
+Triangle const wide{{-2, 1, 0.5f}, {3, -1, 2}, {0, 4, -3}};
+
+Case point(std::string label, Triangle const& t, vec3 p) { return {std::move(label), p, t.a, t.b, t.c}; }
+Case at_bary(std::string label, Triangle const& t, vec3 bary) { return point(std::move(label), t, t.at(bary)); }
+Case ray(std::string label, Triangle const& t, vec3 origin, vec3 dir)
+{
+    return {std::move(label), origin, t.a, t.b, t.c, dir};
+}
+
+// the point of the triangle's plane at distance d outside the edge (a, b), beside its middle
+vec3 beyond_edge_ab(Triangle const& t, float d)
+{
+    vec3 const edge = glm::normalize(t.b - t.a);
+    vec3 const outward = glm::normalize(glm::cross(edge, t.normal()));
+    return 0.5f * (t.a + t.b) + d * glm::length(t.b - t.a) * outward;
+}
+
+std::vector<Test> make_tests()
+{
+    Triangle const collinear{{0, 0, 0}, {1, 1, 1}, {2, 2, 2}};
+    Triangle const coincident{{1, 2, 3}, {1, 2, 3}, {1, 2, 3}};
+    Triangle const two_equal{{1, 2, 3}, {1, 2, 3}, {4, 0, 1}};
+    Triangle const sliver{{0, 0, 0}, {1, 0, 0}, {0.5f, 1e-3f, 0}};  // valid: height 1e-3
+    Triangle const needle{{0, 0, 0}, {2, 1, 1}, {1.01f, 0.5f, 0.5f}};
+    Triangle const huge = tilted.scaled(1e6f);
+    Triangle const tiny = tilted.scaled(1e-6f);
+
+    return {
+        {"vertices_and_centroid", Function::barycentric,
+         {at_bary("at a", flat, {1, 0, 0}), at_bary("at b", flat, {0, 1, 0}), at_bary("at c", flat, {0, 0, 1}),
+          point("at a", tilted, tilted.a), point("at b", tilted, tilted.b), point("at c", tilted, tilted.c),
+          at_bary("centroid", tilted, vec3(1.0f / 3))}},
+        {"inside_points", Function::barycentric,
+         {at_bary("inside", tilted, {0.2f, 0.3f, 0.5f}), at_bary("inside", tilted, {0.6f, 0.1f, 0.3f}),
+          at_bary("near c", tilted, {0.05f, 0.05f, 0.9f}), at_bary("inside", wide, {0.25f, 0.5f, 0.25f}),
+          at_bary("near an edge", wide, {0.49f, 0.5f, 0.01f})}},
+        {"outside_signed", Function::barycentric,
+         {point("beyond b", flat, {2, 0, 0}), point("behind a", flat, {-1, -1, 0}),
+          at_bary("beyond edge bc", tilted, {-0.5f, 0.75f, 0.75f}),
+          at_bary("beyond a", tilted, {1.5f, -0.2f, -0.3f}), at_bary("far away", wide, {-3, 2, 2})}},
+        {"degenerate", Function::barycentric,
+         {point("collinear vertices", collinear, {1, 1, 1}), point("three equal vertices", coincident, coincident.a),
+          point("two equal vertices", two_equal, {2, 1, 2}),
+          at_bary("a sliver of height 1e-3 (not degenerate)", sliver, {0.25f, 0.25f, 0.5f}),
+          at_bary("a needle (not degenerate)", needle, {0.3f, 0.3f, 0.4f})}},
+        {"huge_and_tiny", Function::barycentric,
+         {at_bary("triangle scaled by 1e6", huge, {0.2f, 0.3f, 0.5f}),
+          at_bary("triangle scaled by 1e6, outside", huge, {-0.5f, 0.75f, 0.75f}),
+          at_bary("triangle scaled by 1e-6", tiny, {0.2f, 0.3f, 0.5f}),
+          at_bary("triangle scaled by 1e-6, outside", tiny, {1.5f, -0.2f, -0.3f})}},
+        {"inside_triangle", Function::inside_triangle,
+         {at_bary("inside", tilted, {0.2f, 0.3f, 0.5f}), at_bary("inside", wide, {0.25f, 0.5f, 0.25f}),
+          at_bary("outside", tilted, {-0.5f, 0.75f, 0.75f}), at_bary("outside", wide, {1.2f, -0.1f, -0.1f}),
+          at_bary("inside a tiny triangle", tiny, {0.2f, 0.3f, 0.5f})}},
+        {"inside_on_edges", Function::inside_triangle,
+         {point("on vertex a", tilted, tilted.a), point("on vertex c", tilted, tilted.c),
+          point("middle of edge ab", tilted, 0.5f * (tilted.a + tilted.b)),
+          at_bary("a third along edge bc", flat, {0, 2.0f / 3, 1.0f / 3}),
+          point("middle of edge ab", flat, {0.5f, 0, 0}),
+          point("just outside edge ab (1e-3 of its length)", tilted, beyond_edge_ab(tilted, 1e-3f)),
+          point("just outside edge ab (1e-3 of its length)", flat, beyond_edge_ab(flat, 1e-3f))}},
+        {"inside_off_plane", Function::inside_triangle,
+         {at_bary("centroid", tilted, vec3(1.0f / 3)),
+          point("centroid moved off the plane by 1e-2", tilted, tilted.at(vec3(1.0f / 3)) + 1e-2f * tilted.normal()),
+          point("above the triangle", flat, {0.2f, 0.2f, 0.5f}),
+          point("on a degenerate triangle", collinear, {1, 1, 1})}},
+        {"interpolate", Function::interpolate,
+         {{"inside", {0.2f, 0.3f, 0.5f}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}},
+          {"at the first vertex", {1, 0, 0}, {0.5f, 0.25f, 1}, {2, 3, 4}, {-1, -2, -3}},
+          {"outside (signed coordinates)", {-0.5f, 1, 0.5f}, {1, 2, 3}, {4, 5, 6}, {7, 8, 9}}}},
+        {"ray_hits", Function::ray_triangle,
+         {ray("straight down, unit direction", flat, {0.2f, 0.3f, 5}, {0, 0, -1}),
+          ray("straight down, direction of length 2", flat, {0.2f, 0.3f, 5}, {0, 0, -2}),
+          ray("from below the triangle", flat, {0.25f, 0.25f, -3}, {0, 0, 1}),
+          ray("oblique", tilted, {10, 10, 10}, tilted.at({0.3f, 0.3f, 0.4f}) - vec3(10, 10, 10)),
+          ray("oblique, unit direction", wide, {-5, -5, 5},
+              glm::normalize(wide.at({0.5f, 0.2f, 0.3f}) - vec3(-5, -5, 5)))}},
+        {"ray_rejects", Function::ray_triangle,
+         {ray("misses beside the triangle", flat, {2, 2, 5}, {0, 0, -1}),
+          ray("the same ray moved over the triangle", flat, {0.2f, 0.2f, 5}, {0, 0, -1}),
+          ray("parallel to the plane", flat, {0.2f, 0.2f, 1}, {1, 0, 0}),
+          ray("nearly parallel, reaching the triangle", flat, {-9.8f, 0.3f, 0.1f}, {1, 0, -0.01f}),
+          ray("the triangle is behind the origin", tilted, {10, 10, 10},
+              vec3(10, 10, 10) - tilted.at({0.3f, 0.3f, 0.4f})),
+          ray("the same ray reversed", tilted, {10, 10, 10}, tilted.at({0.3f, 0.3f, 0.4f}) - vec3(10, 10, 10)),
+          ray("degenerate triangle", collinear, {1, 0, 1}, {0, 1, 0})}},
+        {"ray_grazing_edge", Function::ray_triangle,
+         {ray("just inside edge ab", flat, {0.5f, 1e-3f, 1}, {0, 0, -1}),
+          ray("just outside edge ab", flat, {0.5f, -1e-3f, 1}, {0, 0, -1}),
+          ray("through the middle of edge ab", flat, {0.5f, 0, 1}, {0, 0, -1}),
+          ray("in the triangle's plane", flat, {-1, 0.2f, 0}, {1, 0, 0}),
+          ray("just outside edge ab, oblique", tilted, {10, 10, 10}, beyond_edge_ab(tilted, 1e-3f) - vec3(10, 10, 10))}},
+    };
+}
+
+}  // namespace
+
+const std::vector<Test>& tests()
+{
+    static std::vector<Test> const all = make_tests();
+    return all;
+}
+
+}  // namespace grader::cases::barycentric

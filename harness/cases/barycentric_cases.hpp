@@ -1,0 +1,28 @@
+// The inputs of the barycentric tests, shared by the test program and the judge.
+#pragma once
+
+#include <glm/glm.hpp>
+#include <string>
+#include <vector>
+
+namespace grader::cases::barycentric {
+
+enum class Function { barycentric, inside_triangle, interpolate, ray_triangle };
+
+// One call. barycentric and inside_triangle: p and the triangle (a, b, c). ray_triangle: the
+// ray (origin, dir) and the triangle. interpolate: bary and the values (v0, v1, v2) in a, b, c.
+struct Case {
+    std::string label;
+    glm::vec3 p, a, b, c;
+    glm::vec3 dir{0.0f};
+};
+
+struct Test {
+    std::string name;
+    Function function;
+    std::vector<Case> cases;
+};
+
+const std::vector<Test>& tests();
+
+}  // namespace grader::cases::barycentric

@@ -1,0 +1,46 @@
+#include "bresenham_cases.hpp"
+
+namespace grader::cases::bresenham {
+
+namespace {
+
+// one line per octant, all leaving p: the major axis and both signs vary
+std::vector<Line> around(glm::ivec2 p, int major, int minor)
+{
+    std::vector<Line> lines;
+    for (glm::ivec2 d : {glm::ivec2(major, minor), glm::ivec2(minor, major), glm::ivec2(-minor, major),
+                         glm::ivec2(-major, minor), glm::ivec2(-major, -minor), glm::ivec2(-minor, -major),
+                         glm::ivec2(minor, -major), glm::ivec2(major, -minor)})
+        lines.push_back({p, p + d});
+    return lines;
+}
+
+std::vector<Test> make_tests()
+{
+    std::vector<Line> octants = around({0, 0}, 7, 3);
+    for (Line const& line : around({-4, 9}, 10, 5))  // with ties
+        octants.push_back(line);
+    std::vector<Line> reversed;
+    for (Line const& line : around({3, -2}, 8, 2))  // with ties
+        reversed.push_back({line.p1, line.p0});
+
+    return {
+        {"single_pixel", {{{0, 0}, {0, 0}}, {{5, -3}, {5, -3}}, {{2, 2}, {3, 2}}, {{2, 2}, {3, 3}}}},
+        {"axis_aligned", {{{0, 0}, {8, 0}}, {{8, 2}, {0, 2}}, {{1, 0}, {1, 6}}, {{1, 6}, {1, -2}}}},
+        {"diagonals", {{{0, 0}, {5, 5}}, {{0, 0}, {-5, 5}}, {{0, 0}, {-5, -5}}, {{0, 0}, {5, -5}}}},
+        {"first_octant", {{{0, 0}, {10, 3}}, {{0, 0}, {10, 5}}, {{0, 0}, {9, 8}}, {{2, 1}, {13, 2}}, {{0, 0}, {6, 4}}}},
+        {"all_octants", octants},
+        {"long_lines", {{{-300, -200}, {400, 150}}, {{250, -400}, {-150, 333}}, {{0, 0}, {1000, 1}}, {{7, 0}, {6, 999}}}},
+        {"endpoints_and_order", reversed},
+    };
+}
+
+}  // namespace
+
+const std::vector<Test>& tests()
+{
+    static std::vector<Test> const all = make_tests();
+    return all;
+}
+
+}  // namespace grader::cases::bresenham

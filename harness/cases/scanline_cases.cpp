@@ -1,0 +1,71 @@
+#include "scanline_cases.hpp"
+
+#include <algorithm>
+
+namespace grader::cases::scanline {
+
+namespace {
+
+using glm::ivec2;
+using glm::vec3;
+
+vec3 const white{1, 1, 1};
+vec3 const red{1, 0, 0}, green{0, 1, 0}, blue{0, 0, 1};
+
+Triangle flat_colored(ivec2 p0, ivec2 p1, ivec2 p2, vec3 color, float depth = 0.5f)
+{
+    return {{p0, depth, color}, {p1, depth, color}, {p2, depth, color}};
+}
+
+Case table(std::string label, ivec2 p0, ivec2 p1, ivec2 p2) { return {std::move(label), {flat_colored(p0, p1, p2, white)}}; }
+
+std::vector<Test> make_tests()
+{
+    ivec2 const a{1, 1}, b{13, 4}, c{5, 10};
+    Triangle const rgb{{{1, 1}, 0.5f, red}, {{14, 3}, 0.5f, green}, {{6, 10}, 0.5f, blue}};
+    // two triangles that cross in depth: each is in front over part of the other
+    Triangle const near_left{{{0, 1}, 0.2f, red}, {{15, 2}, 0.8f, red}, {{3, 11}, 0.2f, red}};
+    Triangle const near_right{{{1, 3}, 0.7f, blue}, {{15, 0}, 0.3f, blue}, {{12, 11}, 0.3f, blue}};
+    Triangle const quad_low = flat_colored({2, 1}, {13, 2}, {3, 10}, green, 0.4f);
+    Triangle const quad_high = flat_colored({13, 2}, {14, 10}, {3, 10}, blue, 0.4f);
+
+    return {
+        {"table_basic", Function::scanline_table,
+         {table("a triangle", a, b, c), table("another triangle", {0, 0}, {7, 2}, {3, 5}),
+          table("a wide triangle", {12, 3}, {2, 6}, {8, 11})}},
+        {"table_any_vertex_order", Function::scanline_table,
+         {table("order abc", a, b, c), table("order acb", a, c, b), table("order bac", b, a, c),
+          table("order bca", b, c, a), table("order cab", c, a, b), table("order cba", c, b, a)}},
+        {"table_flat_and_thin", Function::scanline_table,
+         {table("flat top", {0, 5}, {10, 5}, {5, 0}), table("flat bottom", {0, 0}, {10, 0}, {5, 6}),
+          table("a sliver", {0, 0}, {15, 3}, {15, 4}), table("a segment (collinear vertices)", {0, 0}, {6, 3}, {12, 6}),
+          table("a single point", {3, 3}, {3, 3}, {3, 3})}},
+        {"fill", Function::rasterize,
+         {{"one white triangle", {flat_colored(a, b, c, white)}},
+          {"a thin triangle", {flat_colored({0, 2}, {15, 5}, {2, 4}, white)}}}},
+        {"color_interpolation", Function::rasterize, {{"red, green and blue vertices", {rgb}}}},
+        {"depth_test", Function::rasterize, {{"two triangles crossing in depth", {near_left, near_right}}}},
+        {"draw_order", Function::rasterize,
+         {{"red drawn first", {near_left, near_right}}, {"blue drawn first", {near_right, near_left}}}},
+        {"shared_edge", Function::rasterize, {{"a quad as two triangles", {quad_low, quad_high}}}},
+        {"off_canvas", Function::rasterize,
+         {{"partly off the left and top", {flat_colored({-6, -4}, {9, 3}, {2, 9}, white)}},
+          {"partly off the right and bottom", {rgb, flat_colored({10, 6}, {25, 8}, {13, 20}, green, 0.3f)}},
+          {"entirely outside", {flat_colored({-20, -20}, {-5, -18}, {-9, -3}, white)}},
+          {"larger than the canvas", {flat_colored({-30, -30}, {60, -10}, {-10, 50}, white)}}}},
+        {"degenerate", Function::rasterize,
+         {{"a point and a segment drawn in front of a triangle",
+           {flat_colored(a, b, c, green, 0.6f), flat_colored({6, 5}, {6, 5}, {6, 5}, red, 0.1f),
+            flat_colored({2, 2}, {8, 5}, {14, 8}, red, 0.1f)}}}},
+    };
+}
+
+}  // namespace
+
+const std::vector<Test>& tests()
+{
+    static std::vector<Test> const all = make_tests();
+    return all;
+}
+
+}  // namespace grader::cases::scanline

@@ -1,0 +1,39 @@
+#include "catalog.hpp"
+
+#include "cases/barycentric_cases.hpp"
+#include "cases/bresenham_cases.hpp"
+#include "cases/find_test.hpp"
+#include "cases/matrices_cases.hpp"
+#include "cases/scanline_cases.hpp"
+
+namespace grader {
+
+const std::vector<ExerciseSpec>& catalog()
+{
+    static std::vector<ExerciseSpec> const exercises = {
+        {"barycentric", "Barycentric coordinates (notes 1.4)", {}, cases::test_names(cases::barycentric::tests())},
+        {"bresenham", "Bresenham's line (notes 2.3)", {}, cases::test_names(cases::bresenham::tests())},
+        {"scanline", "Scanline rasterization (notes 2.3, 2.5)", {"bresenham", "barycentric"},
+         cases::test_names(cases::scanline::tests())},
+        {"matrices", "Transformation matrices (notes 1.5, 2.2)", {}, cases::test_names(cases::matrices::tests())},
+    };
+    return exercises;
+}
+
+const ExerciseSpec* find_exercise(std::string_view name)
+{
+    for (ExerciseSpec const& spec : catalog())
+        if (spec.name == name)
+            return &spec;
+    return nullptr;
+}
+
+std::string known_exercise_names()
+{
+    std::string names;
+    for (ExerciseSpec const& spec : catalog())
+        names += (names.empty() ? "" : ", ") + spec.name;
+    return names;
+}
+
+}  // namespace grader

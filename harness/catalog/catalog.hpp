@@ -1,0 +1,23 @@
+// The exercises the harness knows. An exercise's name is its file name (NAME.cpp), its key in
+// grader.json, the value of --exercise and its name in the reports.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace grader {
+
+struct ExerciseSpec {
+    std::string name;
+    std::string title;
+    std::vector<std::string> depends_on;  // exercises whose functions this one may call
+    std::vector<std::string> tests;       // the tests the harness can run, in order
+    std::string source_file() const { return name + ".cpp"; }
+};
+
+const std::vector<ExerciseSpec>& catalog();
+const ExerciseSpec* find_exercise(std::string_view name);  // nullptr when unknown
+std::string known_exercise_names();                        // "barycentric, bresenham, ..."
+
+}  // namespace grader

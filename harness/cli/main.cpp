@@ -1,0 +1,158 @@
+// The grader command: grader grade | grader list. See `grader --help`.
+#include "grade/grade_submission.hpp"
+#include "report/reports.hpp"
+#include "rubric/rubric.hpp"
+#include "toolchain/toolchain.hpp"
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+
+#include <unistd.h>
+
+#ifndef GRADER_TOOLCHAIN_FILE
+#error "GRADER_TOOLCHAIN_FILE must name the build's toolchain.json"
+#endif
+
+namespace {
+
+namespace fs = std::filesystem;
+
+enum ExitCode { graded = 0, internal_error = 1, usage_error = 2 };
+
+struct UsageError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+void write_json(const fs::path& path, const nlohmann::ordered_json& j)
+{
+    if (path.has_parent_path())
+        fs::create_directories(path.parent_path());
+    std::ofstream out(path);
+    out << j.dump(2) << "\n";
+    if (!out)
+        throw std::runtime_error("cannot write " + path.string());
+}
+
+fs::path toolchain_path()
+{
+    char const* override_path = std::getenv("GRADER_TOOLCHAIN");
+    return override_path && *override_path ? fs::path(override_path) : fs::path(GRADER_TOOLCHAIN_FILE);
+}
+
+struct GradeArguments {
+    std::string source, rubric, json_path = "grader-report/report.json", gradescope, keep_work, color = "auto";
+    std::vector<std::string> exercises;
+    int jobs = 0;
+    bool verbose = false;
+};
+
+int grade(const GradeArguments& args)
+{
+    grader::Toolchain const toolchain = grader::load_toolchain(toolchain_path());
+    grader::Rubric const rubric =
+        grader::load_rubric(args.rubric.empty() ? toolchain.repository / "grader.json" : fs::path(args.rubric));
+    for (std::string const& name : args.exercises)
+        if (!rubric.find(name)) {
+            std::string names;
+            for (auto const& e : rubric.exercises)
+                names += (names.empty() ? "" : ", ") + e.name;
+            throw UsageError("--exercise " + name + ": not in " + rubric.path.string() + " (it has " + names + ")");
+        }
+    fs::path const source = args.source.empty() ? toolchain.repository / "exercises" : fs::path(args.source);
+    if (!fs::is_directory(source))
+        throw UsageError("--source " + source.string() + ": not a folder");
+
+    grader::GradeOptions options;
+    options.source_dir = source;
+    options.exercises = args.exercises;
+    options.jobs = args.jobs;
+    options.keep_work_dir = args.keep_work.empty() ? fs::path() : fs::absolute(args.keep_work);
+    grader::Report report = grader::grade_submission(toolchain, rubric, options);
+    report.source = source.string();
+
+    grader::TerminalStyle style;
+    style.color = args.color == "always" || (args.color == "auto" && isatty(STDOUT_FILENO) && !std::getenv("NO_COLOR"));
+    style.verbose = args.verbose;
+    fmt::print("Graded {} against {}\n", source.string(), rubric.path.string());
+    grader::print_terminal_report(stdout, report, style);
+
+    if (!args.json_path.empty()) {
+        write_json(args.json_path, grader::json_report(report));
+        fmt::print("Report: {}\n", args.json_path);
+    }
+    if (!args.gradescope.empty()) {
+        write_json(args.gradescope, grader::gradescope_report(report));
+        fmt::print("Gradescope results: {}\n", args.gradescope);
+    }
+    return graded;
+}
+
+int list(const std::string& rubric_path)
+{
+    grader::Toolchain const toolchain = grader::load_toolchain(toolchain_path());
+    grader::Rubric const rubric =
+        grader::load_rubric(rubric_path.empty() ? toolchain.repository / "grader.json" : fs::path(rubric_path));
+    for (grader::RubricExercise const& e : rubric.exercises) {
+        fmt::print("{} ({:g} points, {:g} s per test, {} MiB)\n", e.name, e.max_score(), e.limits.time_s, e.limits.memory_mb);
+        for (grader::RubricTest const& t : e.tests)
+            fmt::print("  {:<24} {:>3g}  {}{}\n", t.name, t.points, t.description,
+                       t.visibility == grader::Visibility::visible ? "" : fmt::format(" [{}]", to_string(t.visibility)));
+    }
+    fmt::print("total {:g} points\n", rubric.max_score());
+    return graded;
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    CLI::App app{"The grader of CSC-43043-EP: builds a submission's exercises, runs them in isolated processes,\n"
+                 "judges what they computed against the reference solutions, and reports scores."};
+    app.require_subcommand(1);
+
+    GradeArguments args;
+    CLI::App* grade_command = app.add_subcommand("grade", "grade a folder of sources laid out like exercises/");
+    grade_command->add_option("--source", args.source, "the folder to grade (default: the repository's exercises/)");
+    grade_command->add_option("--exercise", args.exercises, "grade only this exercise (repeat for several)");
+    grade_command->add_option("--json", args.json_path, "where to write the JSON report ('' for none)")
+        ->capture_default_str();
+    grade_command->add_option("--gradescope", args.gradescope, "also write Gradescope's results.json here");
+    grade_command->add_option("--rubric", args.rubric, "the rubric (default: the repository's grader.json)");
+    grade_command->add_option("--jobs", args.jobs, "exercises graded at once (default: one per core)")
+        ->check(CLI::NonNegativeNumber);
+    grade_command->add_option("--keep-work", args.keep_work, "keep the build and run folders here");
+    grade_command->add_option("--color", args.color, "colour the terminal report")
+        ->check(CLI::IsMember({"auto", "always", "never"}))
+        ->capture_default_str();
+    grade_command->add_flag("-v,--verbose", args.verbose, "show passed tests too");
+
+    std::string list_rubric;
+    CLI::App* list_command = app.add_subcommand("list", "list the exercises and tests of the rubric, with points");
+    list_command->add_option("--rubric", list_rubric, "the rubric (default: the repository's grader.json)");
+
+    try {
+        app.parse(argc, argv);
+    } catch (CLI::ParseError const& e) {
+        int const code = app.exit(e);
+        return code == 0 ? 0 : usage_error;
+    }
+
+    try {
+        if (*grade_command)
+            return grade(args);
+        return list(list_rubric);
+    } catch (grader::RubricError const& e) {
+        fmt::print(stderr, "grader: {}\n", e.what());
+        return usage_error;
+    } catch (UsageError const& e) {
+        fmt::print(stderr, "grader: {}\n", e.what());
+        return usage_error;
+    } catch (std::exception const& e) {
+        fmt::print(stderr, "grader: {}\n", e.what());
+        return internal_error;
+    }
+}

@@ -1,0 +1,159 @@
+#include "grade_submission.hpp"
+
+#include "build/build_test_program.hpp"
+#include "catalog/catalog.hpp"
+#include "judge/judge_exercise.hpp"
+#include "process/process.hpp"
+#include "run/run_test_program.hpp"
+
+#include <atomic>
+#include <cstdlib>
+#include <mutex>
+#include <thread>
+
+namespace grader {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* failure_status(BuildResult::Failure failure)
+{
+    switch (failure) {
+    case BuildResult::Failure::missing_file: return "missing";
+    case BuildResult::Failure::compile_error: return "compile_error";
+    case BuildResult::Failure::link_error: return "link_error";
+    case BuildResult::Failure::none: break;
+    }
+    return "graded";
+}
+
+// The first error the compiler gave, as one line, for every test of an exercise that did not build.
+std::string first_error(const BuildResult& build)
+{
+    for (Diagnostic const& d : build.diagnostics)
+        if (d.severity == "error")
+            return "\n" + d.file + (d.line ? ":" + std::to_string(d.line) : "") +
+                   (d.column ? ":" + std::to_string(d.column) : "") + ": error: " + d.message;
+    return "";
+}
+
+ExerciseResult every_test_scores_zero(ExerciseResult result, const RubricExercise& rubric, Status status,
+                                      const std::string& why)
+{
+    for (RubricTest const& test : rubric.tests)
+        result.tests.push_back({test.name, 0, test.points, status, why, test.visibility, 0});
+    return result;
+}
+
+ExerciseResult grade_exercise(const Toolchain& toolchain, const ExerciseSpec& spec, const RubricExercise& rubric,
+                              const fs::path& source_dir, const fs::path& work_dir)
+{
+    ExerciseResult result;
+    result.name = spec.name;
+    result.title = spec.title;
+    result.max_score = rubric.max_score();
+
+    fs::create_directories(work_dir);
+    BuildResult const build = build_test_program(toolchain, spec, source_dir, work_dir);
+    result.build_seconds = build.compile_seconds + build.link_seconds;
+    result.build_log = build.log;
+    result.diagnostics = build.diagnostics;
+    result.reference_dependencies = build.reference_dependencies;
+    if (!build.ok()) {
+        result.status = failure_status(build.failure);
+        result.message = build.message;
+        return every_test_scores_zero(result, rubric, Status::error, build.message + first_error(build));
+    }
+
+    ReferenceObservations reference;
+    try {
+        reference = load_reference_observations(toolchain.exercises.at(spec.name).reference_observations);
+    } catch (std::exception const& e) {
+        result.status = "harness_error";
+        result.message = e.what();
+        return every_test_scores_zero(result, rubric, Status::error, e.what());
+    }
+
+    std::vector<std::string> tests;
+    for (RubricTest const& test : rubric.tests)
+        tests.push_back(test.name);
+    ProgramRun const run = run_test_program(build.executable, tests, rubric.limits, work_dir);
+    result.run_seconds = run.seconds;
+    result.program_output = run.output;
+    result.program_starts = run.starts;
+    result.tests = judge_exercise(spec, rubric, run, reference);
+    for (TestResult const& test : result.tests)
+        result.score += test.score;
+    return result;
+}
+
+fs::path make_work_dir()
+{
+    char const* tmp = std::getenv("TMPDIR");
+    std::string pattern = (fs::path(tmp && *tmp ? tmp : "/tmp") / "grader-XXXXXX").string();
+    if (!mkdtemp(pattern.data()))
+        throw std::runtime_error("cannot create a temporary folder in " + fs::path(pattern).parent_path().string());
+    return pattern;
+}
+
+}  // namespace
+
+Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const GradeOptions& options)
+{
+    auto const start = Clock::now();
+    std::vector<const RubricExercise*> chosen;
+    for (RubricExercise const& exercise : rubric.exercises)
+        if (options.exercises.empty() ||
+            std::find(options.exercises.begin(), options.exercises.end(), exercise.name) != options.exercises.end())
+            chosen.push_back(&exercise);
+
+    fs::path const work_dir = options.keep_work_dir.empty() ? make_work_dir() : options.keep_work_dir;
+    Report report;
+    report.source = options.source_dir.string();
+    report.rubric = rubric.path.string();
+    report.exercises.resize(chosen.size());
+
+    std::atomic<std::size_t> next{0};
+    std::mutex progress;
+    auto worker = [&] {
+        for (std::size_t k; (k = next++) < chosen.size();) {
+            RubricExercise const& exercise = *chosen[k];
+            ExerciseResult result;
+            try {
+                result = grade_exercise(toolchain, *find_exercise(exercise.name), exercise, options.source_dir,
+                                        work_dir / exercise.name);
+            } catch (std::exception const& e) {  // the harness failed, not the student: say so
+                result = every_test_scores_zero({}, exercise, Status::error, std::string("grader error: ") + e.what());
+                result.name = exercise.name;
+                result.max_score = exercise.max_score();
+                result.status = "harness_error";
+                result.message = e.what();
+            }
+            report.exercises[k] = result;
+            if (options.on_exercise_graded) {
+                std::lock_guard<std::mutex> lock(progress);
+                options.on_exercise_graded(result);
+            }
+        }
+    };
+    int const jobs = std::max(1, options.jobs > 0 ? options.jobs : int(std::thread::hardware_concurrency()));
+    std::vector<std::thread> workers;
+    for (int k = 0; k < std::min<int>(jobs, int(chosen.size())); ++k)
+        workers.emplace_back(worker);
+    for (std::thread& w : workers)
+        w.join();
+
+    if (options.keep_work_dir.empty()) {
+        std::error_code ignored;
+        fs::remove_all(work_dir, ignored);
+    }
+    for (ExerciseResult const& exercise : report.exercises) {
+        report.score += exercise.score;
+        report.max_score += exercise.max_score;
+    }
+    report.execution_time = seconds_since(start);
+    return report;
+}
+
+}  // namespace grader

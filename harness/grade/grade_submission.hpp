@@ -1,0 +1,27 @@
+// The whole flow for one submission: for each exercise, in parallel, build -> run -> judge.
+// A failure in one exercise (missing file, compile error, crash, hang) scores that exercise
+// alone; the others are graded as if it were not there.
+#pragma once
+
+#include "judge/results.hpp"
+#include "rubric/rubric.hpp"
+#include "toolchain/toolchain.hpp"
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace grader {
+
+struct GradeOptions {
+    std::filesystem::path source_dir;
+    std::vector<std::string> exercises;     // empty: every exercise of the rubric
+    int jobs = 0;                           // exercises built and run at once; 0: one per core
+    std::filesystem::path keep_work_dir;    // empty: a temporary folder, removed afterwards
+    std::function<void(const ExerciseResult&)> on_exercise_graded;  // called from worker threads, one at a time
+};
+
+Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const GradeOptions& options);
+
+}  // namespace grader

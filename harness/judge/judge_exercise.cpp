@@ -1,0 +1,99 @@
+#include "judge_exercise.hpp"
+
+#include "judges.hpp"
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace grader {
+
+namespace {
+
+Verdict judge(const std::string& exercise, const JudgeInput& input)
+{
+    if (exercise == "barycentric")
+        return judge_barycentric(input);
+    if (exercise == "bresenham")
+        return judge_bresenham(input);
+    if (exercise == "scanline")
+        return judge_scanline(input);
+    if (exercise == "matrices")
+        return judge_matrices(input);
+    throw std::logic_error("no judge for exercise " + exercise);
+}
+
+Status status_of(TestRun::Outcome outcome)
+{
+    switch (outcome) {
+    case TestRun::Outcome::completed: return Status::passed;
+    case TestRun::Outcome::error: return Status::error;
+    case TestRun::Outcome::crashed: return Status::crashed;
+    case TestRun::Outcome::timeout: return Status::timeout;
+    }
+    return Status::error;
+}
+
+}  // namespace
+
+const char* to_string(Status status)
+{
+    switch (status) {
+    case Status::passed: return "passed";
+    case Status::failed: return "failed";
+    case Status::error: return "error";
+    case Status::timeout: return "timeout";
+    case Status::crashed: return "crashed";
+    }
+    return "error";
+}
+
+ReferenceObservations load_reference_observations(const std::filesystem::path& path)
+{
+    std::ifstream in(path);
+    if (!in)
+        throw std::runtime_error(path.string() + ": the reference observations are missing; rebuild the harness");
+    std::stringstream text;
+    text << in.rdbuf();
+    ObservationReader reader;
+    reader.feed(text.str());
+    reader.finish();
+    return reader.tests();
+}
+
+std::vector<TestResult> judge_exercise(const ExerciseSpec& exercise, const RubricExercise& rubric,
+                                       const ProgramRun& run, const ReferenceObservations& reference)
+{
+    std::vector<TestResult> results;
+    for (RubricTest const& test : rubric.tests) {
+        TestResult result;
+        result.name = test.name;
+        result.max_score = test.points;
+        result.visibility = test.visibility;
+
+        auto const observed = run.tests.find(test.name);
+        auto const expected = reference.find(test.name);
+        if (observed == run.tests.end()) {
+            result.status = Status::error;
+            result.output = "the test did not run";
+        } else if (observed->second.outcome != TestRun::Outcome::completed) {
+            result.status = status_of(observed->second.outcome);
+            result.output = observed->second.reason;
+            result.seconds = observed->second.seconds;
+        } else if (expected == reference.end() || !expected->second.ended || !expected->second.error.empty()) {
+            result.status = Status::error;
+            result.output = "the reference solution has no observation for this test: rebuild the harness";
+        } else {
+            JudgeInput const input{test.name, observed->second.observations.values, expected->second.values, test.tolerance};
+            Verdict const verdict = judge(exercise.name, input);
+            result.status = verdict.passed ? Status::passed : Status::failed;
+            result.score = verdict.passed ? test.points : 0;
+            result.output = verdict.output;
+            result.seconds = observed->second.seconds;
+        }
+        results.push_back(result);
+    }
+    return results;
+}
+
+}  // namespace grader

@@ -1,0 +1,28 @@
+// Stage 3 of the flow: the trusted parent turns what the test program observed into scores.
+// Nothing the program printed or wrote counts: only its values, compared with the reference
+// solution's values on the same cases (or checked for the contract's properties).
+#pragma once
+
+#include "catalog/catalog.hpp"
+#include "judge/results.hpp"
+#include "observation/observation_stream.hpp"
+#include "rubric/rubric.hpp"
+#include "run/run_test_program.hpp"
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace grader {
+
+using ReferenceObservations = std::map<std::string, TestObservations>;
+
+// What the reference solution gave, as its test program wrote it when the harness was built.
+// Throws std::runtime_error when the file is missing.
+ReferenceObservations load_reference_observations(const std::filesystem::path& path);
+
+std::vector<TestResult> judge_exercise(const ExerciseSpec& exercise, const RubricExercise& rubric,
+                                       const ProgramRun& run, const ReferenceObservations& reference);
+
+}  // namespace grader

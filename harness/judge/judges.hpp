@@ -1,0 +1,15 @@
+// One judge per exercise: it compares a test's observed values with the reference solution's
+// on the same cases, under the rubric's tolerance, or checks properties where the contract
+// accepts several answers.
+#pragma once
+
+#include "verdict.hpp"
+
+namespace grader {
+
+Verdict judge_barycentric(const JudgeInput& input);
+Verdict judge_bresenham(const JudgeInput& input);
+Verdict judge_scanline(const JudgeInput& input);
+Verdict judge_matrices(const JudgeInput& input);
+
+}  // namespace grader

@@ -1,0 +1,53 @@
+// What grading found: per test, per exercise, per submission. The judge fills the tests; the
+// grade stage adds the build and run facts; the report stage only reads these.
+#pragma once
+
+#include "build/diagnostics.hpp"
+#include "rubric/rubric.hpp"
+
+#include <string>
+#include <vector>
+
+namespace grader {
+
+enum class Status { passed, failed, error, timeout, crashed };
+const char* to_string(Status status);
+
+struct TestResult {
+    std::string name;
+    double score = 0;
+    double max_score = 0;
+    Status status = Status::failed;
+    std::string output;  // what was tested and, on failure, the input, the expected and the obtained
+    Visibility visibility = Visibility::visible;
+    double seconds = 0;
+};
+
+struct ExerciseResult {
+    std::string name;
+    std::string title;
+    double score = 0;
+    double max_score = 0;
+    // graded, missing, compile_error, link_error: anything but graded scores 0 on every test
+    std::string status = "graded";
+    std::string message;
+    std::vector<Diagnostic> diagnostics;
+    std::string build_log;
+    std::vector<std::string> reference_dependencies;  // built with the reference versions of these
+    std::string program_output;                        // what the student's code printed
+    int program_starts = 0;
+    double build_seconds = 0;
+    double run_seconds = 0;
+    std::vector<TestResult> tests;
+};
+
+struct Report {
+    std::string source;  // the graded folder
+    std::string rubric;  // the grader.json used
+    double score = 0;
+    double max_score = 0;
+    double execution_time = 0;
+    std::vector<ExerciseResult> exercises;
+};
+
+}  // namespace grader

@@ -1,0 +1,95 @@
+#include "observation_stream.hpp"
+
+#include <cerrno>
+#include <unistd.h>
+
+namespace grader {
+
+void ObservationWriter::write_line(const json& record, bool flush_now)
+{
+    buffer_ += record.dump();
+    buffer_ += '\n';
+    if (flush_now || buffer_.size() > 65536)
+        flush();
+}
+
+void ObservationWriter::flush()
+{
+    std::size_t written = 0;
+    while (written < buffer_.size()) {
+        ssize_t const n = ::write(fd_, buffer_.data() + written, buffer_.size() - written);
+        if (n < 0 && errno == EINTR)
+            continue;
+        if (n <= 0)
+            break;
+        written += std::size_t(n);
+    }
+    buffer_.clear();
+}
+
+void ObservationWriter::begin(const std::string& test) { write_line({{"begin", test}}, true); }
+void ObservationWriter::value(int case_index, const json& value)
+{
+    write_line({{"case", case_index}, {"value", value}}, false);
+}
+void ObservationWriter::error(const std::string& message) { write_line({{"error", message}}, true); }
+void ObservationWriter::end(const std::string& test) { write_line({{"end", test}}, true); }
+
+void ObservationReader::feed(std::string_view bytes)
+{
+    bytes_read_ += bytes.size();
+    pending_.append(bytes);
+    std::size_t start = 0;
+    for (std::size_t newline; (newline = pending_.find('\n', start)) != std::string::npos; start = newline + 1)
+        read_line(std::string_view(pending_).substr(start, newline - start));
+    pending_.erase(0, start);
+}
+
+void ObservationReader::finish()
+{
+    if (!pending_.empty())
+        read_line(pending_);
+    pending_.clear();
+}
+
+void ObservationReader::read_line(std::string_view line)
+{
+    if (line.empty())
+        return;
+    json const record = json::parse(line, nullptr, false);
+    auto complain = [&](const std::string& problem) {
+        if (!current_.empty() && tests_[current_].protocol_problem.empty())
+            tests_[current_].protocol_problem = problem;
+    };
+    if (!record.is_object()) {
+        complain("the test program wrote an unreadable observation line");
+        return;
+    }
+    if (auto it = record.find("begin"); it != record.end() && it->is_string()) {
+        current_ = it->get<std::string>();
+        TestObservations& test = tests_[current_];
+        if (test.begun)
+            test.protocol_problem = "the test began twice";
+        test.begun = true;
+        ++begun_count_;
+    } else if (auto it = record.find("end"); it != record.end() && it->is_string()) {
+        if (it->get<std::string>() != current_)
+            complain("the test program ended a test it had not begun");
+        else
+            tests_[current_].ended = true;
+        current_.clear();
+    } else if (auto it = record.find("error"); it != record.end() && it->is_string()) {
+        if (!current_.empty())
+            tests_[current_].error = it->get<std::string>();
+    } else if (record.contains("case") && record["case"].is_number_integer() && record.contains("value")) {
+        if (current_.empty())
+            return;  // a value outside any test: ignored
+        auto [where, inserted] = tests_[current_].values.emplace(record["case"].get<int>(), record["value"]);
+        if (!inserted)
+            complain("case " + std::to_string(where->first) + " was observed twice");
+    } else {
+        complain("the test program wrote an unknown observation line");
+    }
+}
+
+}  // namespace grader

@@ -1,0 +1,19 @@
+// A test program runs the tests of one exercise against the code it is linked with (a
+// submission's, or the reference solution) and writes what it observed (observation_stream.hpp).
+// It judges nothing. probe_main.cpp is its main; each exercise's probe file defines run_test.
+#pragma once
+
+#include "observation/observation_stream.hpp"
+
+#include <string>
+#include <vector>
+
+namespace grader::probe {
+
+// Calls the exercise's functions on the test's cases and writes one value per case.
+void run_test(const std::string& test, ObservationWriter& out);
+
+// Every test of the exercise, in order (for --all: the reference observations).
+std::vector<std::string> all_tests();
+
+}  // namespace grader::probe

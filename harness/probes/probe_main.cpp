@@ -1,0 +1,48 @@
+// The test program's main: probe [--write-to FILE] (--all | TEST...)
+// Observations go to file descriptor 3 (the grader's pipe) or to FILE.
+#include "probe.hpp"
+
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <new>
+#include <string>
+#include <vector>
+
+#include <fcntl.h>
+#include <unistd.h>
+
+int main(int argc, char** argv)
+{
+    int fd = 3;
+    std::vector<std::string> tests;
+    for (int k = 1; k < argc; ++k) {
+        if (std::strcmp(argv[k], "--write-to") == 0 && k + 1 < argc) {
+            fd = open(argv[++k], O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+            if (fd < 0) {
+                std::perror(argv[k]);
+                return 2;
+            }
+        } else if (std::strcmp(argv[k], "--all") == 0) {
+            tests = grader::probe::all_tests();
+        } else {
+            tests.emplace_back(argv[k]);
+        }
+    }
+
+    grader::ObservationWriter out(fd);
+    for (std::string const& test : tests) {
+        out.begin(test);
+        try {
+            grader::probe::run_test(test, out);
+        } catch (std::bad_alloc const&) {
+            out.error("ran out of memory (std::bad_alloc)");
+        } catch (std::exception const& e) {
+            out.error(std::string("threw an exception: ") + e.what());
+        } catch (...) {
+            out.error("threw an exception that is not a std::exception");
+        }
+        out.end(test);
+    }
+    return 0;
+}

@@ -1,0 +1,82 @@
+// Child processes with resource limits, their output captured through pipes.
+// Used by the build stage (the compiler) and the run stage (the student's test program).
+#pragma once
+
+#include <chrono>
+#include <cstddef>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <sys/types.h>
+
+namespace grader {
+
+// Limits applied to the child with setrlimit before it starts.
+struct ProcessLimits {
+    double cpu_seconds = 0;         // RLIMIT_CPU, 0 for none
+    std::size_t memory_bytes = 0;   // RLIMIT_AS, 0 for none
+    std::size_t file_bytes = 0;     // RLIMIT_FSIZE, 0 for none
+};
+
+struct SpawnOptions {
+    std::vector<std::string> argv;           // argv[0] is the program's path
+    std::filesystem::path working_directory; // empty: the parent's
+    std::vector<std::string> environment;    // "NAME=value"; the child gets only these
+    ProcessLimits limits;
+    bool observation_pipe = false;           // give the child a pipe on file descriptor 3
+};
+
+// How a child ended, as seen from outside.
+struct ExitStatus {
+    bool signaled = false;
+    int code = 0;     // exit code, or the signal number when signaled
+    double cpu_seconds = 0;
+    std::string describe() const;  // "exited with code 1", "killed by SIGSEGV (segmentation fault)"
+};
+
+// A running child in its own process group, with one pipe for its stdout and stderr together
+// and (optionally) one for observations. Killing it kills the whole group. The destructor kills and reaps.
+class Child {
+public:
+    static Child spawn(const SpawnOptions& options);  // throws std::runtime_error
+    Child(Child&& other) noexcept;
+    Child& operator=(Child&&) = delete;
+    ~Child();
+
+    pid_t pid() const { return pid_; }
+    int output_fd() const { return out_fd_; }
+    int observation_fd() const { return obs_fd_; }
+
+    std::optional<ExitStatus> try_wait();  // non-blocking
+    ExitStatus wait();
+    void kill_group();
+
+private:
+    Child() = default;
+    pid_t pid_ = -1;
+    int out_fd_ = -1, obs_fd_ = -1;
+    std::optional<ExitStatus> status_;
+};
+
+// Runs a command to completion: output captured up to output_cap bytes (the rest is dropped,
+// and the child killed), killed after wall_seconds.
+struct CommandResult {
+    ExitStatus status;
+    bool timed_out = false;
+    bool output_truncated = false;
+    std::string output;  // stdout and stderr, interleaved
+    double wall_seconds = 0;
+    bool succeeded() const { return !timed_out && !status.signaled && status.code == 0; }
+};
+CommandResult run_command(const SpawnOptions& options, double wall_seconds, std::size_t output_cap);
+
+// The environment the parent passes to children it runs: PATH, HOME, LANG=C.UTF-8 and the
+// variables named in keep (when set).
+std::vector<std::string> minimal_environment(const std::vector<std::string>& keep = {});
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point start);
+
+}  // namespace grader

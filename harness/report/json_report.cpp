@@ -1,0 +1,51 @@
+#include "reports.hpp"
+
+namespace grader {
+
+namespace {
+
+using ojson = nlohmann::ordered_json;
+
+ojson diagnostics_json(const std::vector<Diagnostic>& diagnostics)
+{
+    ojson list = ojson::array();
+    for (Diagnostic const& d : diagnostics)
+        list.push_back({{"file", d.file}, {"line", d.line}, {"column", d.column}, {"severity", d.severity},
+                        {"message", d.message}});
+    return list;
+}
+
+}  // namespace
+
+ojson json_report(const Report& report)
+{
+    ojson exercises = ojson::array();
+    for (ExerciseResult const& e : report.exercises) {
+        ojson tests = ojson::array();
+        for (TestResult const& t : e.tests)
+            tests.push_back({{"name", t.name}, {"score", t.score}, {"max_score", t.max_score},
+                             {"status", to_string(t.status)}, {"output", t.output},
+                             {"visibility", to_string(t.visibility)}, {"seconds", t.seconds}});
+        exercises.push_back({{"name", e.name},
+                             {"title", e.title},
+                             {"score", e.score},
+                             {"max_score", e.max_score},
+                             {"status", e.status},
+                             {"message", e.message},
+                             {"build",
+                              {{"seconds", e.build_seconds},
+                               {"reference_dependencies", e.reference_dependencies},
+                               {"diagnostics", diagnostics_json(e.diagnostics)},
+                               {"log", e.build_log}}},
+                             {"run", {{"seconds", e.run_seconds}, {"starts", e.program_starts}, {"output", e.program_output}}},
+                             {"tests", tests}});
+    }
+    return {{"score", report.score},
+            {"max_score", report.max_score},
+            {"execution_time", report.execution_time},
+            {"source", report.source},
+            {"rubric", report.rubric},
+            {"exercises", exercises}};
+}
+
+}  // namespace grader

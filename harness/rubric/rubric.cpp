@@ -1,0 +1,242 @@
+#include "rubric.hpp"
+
+#include "catalog/catalog.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace grader {
+
+namespace {
+
+using json = nlohmann::ordered_json;
+
+std::string type_name(const json& j)
+{
+    if (j.is_number())
+        return "a number";
+    if (j.is_string())
+        return "a string";
+    if (j.is_boolean())
+        return "a boolean";
+    if (j.is_null())
+        return "null";
+    if (j.is_array())
+        return "an array";
+    return "an object";
+}
+
+std::string join(const std::vector<std::string>& words)
+{
+    std::string all;
+    for (std::string const& w : words)
+        all += (all.empty() ? "" : ", ") + w;
+    return all;
+}
+
+// Reads one JSON object, checking its keys and the types of its values; every message names
+// the file and the key path.
+class Reader {
+public:
+    Reader(const json& object, std::string path, std::string file, std::vector<std::string> allowed)
+        : object_(object), path_(std::move(path)), file_(std::move(file))
+    {
+        if (!object_.is_object())
+            fail(path_, "expected an object, found " + type_name(object_));
+        for (auto const& [key, value] : object_.items())
+            if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
+                fail(child(key), "unknown key; allowed here: " + join(allowed));
+    }
+
+    [[noreturn]] void fail(const std::string& path, const std::string& message) const
+    {
+        throw RubricError(file_ + ": " + (path.empty() ? "" : path + ": ") + message);
+    }
+    std::string child(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+    bool has(const std::string& key) const { return object_.contains(key); }
+    const json& at(const std::string& key) const { return object_.at(key); }
+    const std::string& file() const { return file_; }
+
+    double number(const std::string& key, double fallback, double minimum, bool exclusive = false) const
+    {
+        if (!has(key))
+            return fallback;
+        json const& value = at(key);
+        if (!value.is_number())
+            fail(child(key), "expected a number, found " + type_name(value) + " " + value.dump());
+        double const x = value.get<double>();
+        if (exclusive ? x <= minimum : x < minimum)
+            fail(child(key), "must be " + std::string(exclusive ? "greater than " : "at least ") +
+                                 json(minimum).dump() + ", found " + value.dump());
+        return x;
+    }
+    std::string string(const std::string& key, const std::string& fallback = "") const
+    {
+        if (!has(key))
+            return fallback;
+        if (!at(key).is_string())
+            fail(child(key), "expected a string, found " + type_name(at(key)));
+        return at(key).get<std::string>();
+    }
+    const json& required_object(const std::string& key) const
+    {
+        if (!has(key))
+            fail(path_, "missing key \"" + key + "\"");
+        if (!at(key).is_object())
+            fail(child(key), "expected an object, found " + type_name(at(key)));
+        return at(key);
+    }
+
+private:
+    const json& object_;
+    std::string path_, file_;
+};
+
+Limits read_limits(const Reader& parent, const std::string& key, Limits limits)
+{
+    if (!parent.has(key))
+        return limits;
+    Reader const r(parent.at(key), parent.child(key), parent.file(), {"time_s", "memory_mb", "output_kb"});
+    limits.time_s = r.number("time_s", limits.time_s, 0, true);
+    limits.memory_mb = int(r.number("memory_mb", limits.memory_mb, 16));
+    limits.output_kb = int(r.number("output_kb", limits.output_kb, 1));
+    return limits;
+}
+
+Visibility read_visibility(const Reader& r, Visibility fallback)
+{
+    if (!r.has("visibility"))
+        return fallback;
+    std::string const value = r.string("visibility");
+    for (Visibility v : {Visibility::visible, Visibility::hidden, Visibility::after_due_date, Visibility::after_published})
+        if (value == to_string(v))
+            return v;
+    r.fail(r.child("visibility"),
+           "unknown visibility \"" + value + "\"; use visible, hidden, after_due_date or after_published");
+}
+
+std::pair<int, int> line_and_column(const std::string& text, std::size_t byte)
+{
+    int line = 1, column = 1;
+    for (std::size_t k = 0; k + 1 < byte && k < text.size(); ++k) {
+        if (text[k] == '\n') {
+            ++line;
+            column = 1;
+        } else {
+            ++column;
+        }
+    }
+    return {line, column};
+}
+
+}  // namespace
+
+const char* to_string(Visibility visibility)
+{
+    switch (visibility) {
+    case Visibility::visible: return "visible";
+    case Visibility::hidden: return "hidden";
+    case Visibility::after_due_date: return "after_due_date";
+    case Visibility::after_published: return "after_published";
+    }
+    return "visible";
+}
+
+double RubricExercise::max_score() const
+{
+    double total = 0;
+    for (RubricTest const& test : tests)
+        total += test.points;
+    return total;
+}
+
+const RubricExercise* Rubric::find(const std::string& name) const
+{
+    for (RubricExercise const& exercise : exercises)
+        if (exercise.name == name)
+            return &exercise;
+    return nullptr;
+}
+
+double Rubric::max_score() const
+{
+    double total = 0;
+    for (RubricExercise const& exercise : exercises)
+        total += exercise.max_score();
+    return total;
+}
+
+Rubric parse_rubric(const std::string& text, const std::filesystem::path& path)
+{
+    std::string const file = path.filename().string();
+    json root;
+    try {
+        root = json::parse(text);
+    } catch (json::parse_error const& e) {
+        auto const [line, column] = line_and_column(text, e.byte);
+        std::string message = e.what();
+        if (auto const at = message.find("syntax error"); at != std::string::npos)
+            message = message.substr(at);
+        throw RubricError(file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " + message);
+    }
+
+    Reader const top(root, "", file, {"course", "description", "limits", "exercises"});
+    top.string("course");
+    top.string("description");
+    Limits const default_limits = read_limits(top, "limits", Limits{});
+    json const& exercises = top.required_object("exercises");
+    if (exercises.empty())
+        top.fail("exercises", "no exercise: name at least one of " + known_exercise_names());
+
+    Rubric rubric;
+    rubric.path = path;
+    for (auto const& [name, body] : exercises.items()) {
+        std::string const where = "exercises." + name;
+        ExerciseSpec const* spec = find_exercise(name);
+        if (!spec)
+            top.fail(where, "unknown exercise; the harness has " + known_exercise_names());
+        Reader const r(body, where, file, {"description", "limits", "visibility", "tests"});
+        r.string("description");
+        Visibility const exercise_visibility = read_visibility(r, Visibility::visible);
+
+        RubricExercise exercise;
+        exercise.name = name;
+        exercise.limits = read_limits(r, "limits", default_limits);
+        json const& tests = r.required_object("tests");
+        if (tests.empty())
+            r.fail(r.child("tests"), "no test: name at least one of " + join(spec->tests));
+        for (auto const& [test_name, test_body] : tests.items()) {
+            std::string const test_where = where + ".tests." + test_name;
+            if (std::find(spec->tests.begin(), spec->tests.end(), test_name) == spec->tests.end())
+                r.fail(test_where, "unknown test; " + name + " has " + join(spec->tests));
+            Reader const t(test_body, test_where, file, {"points", "tolerance", "description", "visibility"});
+            if (!t.has("points"))
+                t.fail(test_where, "missing key \"points\"");
+            RubricTest test;
+            test.name = test_name;
+            test.points = t.number("points", 0, 0);
+            if (t.has("tolerance"))
+                test.tolerance = t.number("tolerance", 0, 0, true);
+            test.description = t.string("description");
+            test.visibility = read_visibility(t, exercise_visibility);
+            exercise.tests.push_back(test);
+        }
+        rubric.exercises.push_back(exercise);
+    }
+    return rubric;
+}
+
+Rubric load_rubric(const std::filesystem::path& path)
+{
+    std::ifstream in(path);
+    if (!in)
+        throw RubricError(path.string() + ": cannot read the rubric");
+    std::stringstream text;
+    text << in.rdbuf();
+    return parse_rubric(text.str(), path);
+}
+
+}  // namespace grader

@@ -1,0 +1,53 @@
+// grader.json: the exercises, their tests, points, tolerances, limits and visibility.
+// Validated when loaded: an unknown key, a wrong type, an unknown exercise or test, or an
+// exercise without tests is a RubricError naming the key path.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace grader {
+
+struct RubricError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+// What the test program of one exercise may use.
+struct Limits {
+    double time_s = 1;     // wall-clock seconds per test (and to load)
+    int memory_mb = 512;   // address space
+    int output_kb = 64;    // what it may print, stdout and stderr together
+};
+
+enum class Visibility { visible, hidden, after_due_date, after_published };
+const char* to_string(Visibility visibility);
+
+struct RubricTest {
+    std::string name;
+    double points = 0;
+    std::optional<double> tolerance;  // the judge's default when absent
+    std::string description;
+    Visibility visibility = Visibility::visible;
+};
+
+struct RubricExercise {
+    std::string name;
+    Limits limits;
+    std::vector<RubricTest> tests;
+    double max_score() const;
+};
+
+struct Rubric {
+    std::filesystem::path path;
+    std::vector<RubricExercise> exercises;
+    const RubricExercise* find(const std::string& name) const;
+    double max_score() const;
+};
+
+Rubric load_rubric(const std::filesystem::path& path);
+Rubric parse_rubric(const std::string& text, const std::filesystem::path& path_for_messages);
+
+}  // namespace grader

@@ -1,0 +1,36 @@
+#include "toolchain.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <stdexcept>
+
+namespace grader {
+
+Toolchain load_toolchain(const std::filesystem::path& path)
+{
+    std::ifstream in(path);
+    if (!in)
+        throw std::runtime_error(path.string() + ": missing; build the harness first (cmake --build build)");
+    try {
+        nlohmann::json const j = nlohmann::json::parse(in);
+        Toolchain toolchain;
+        toolchain.compiler = j.at("compiler").get<std::string>();
+        toolchain.compile_flags = j.at("compile_flags").get<std::vector<std::string>>();
+        toolchain.link_flags = j.at("link_flags").get<std::vector<std::string>>();
+        toolchain.repository = j.at("repository").get<std::string>();
+        for (auto const& [name, e] : j.at("exercises").items()) {
+            ExerciseToolchain& exercise = toolchain.exercises[name];
+            exercise.probe_library = e.at("probe_library").get<std::string>();
+            exercise.reference_library = e.value("reference_library", "");
+            exercise.reference_observations = e.value("reference_observations", "");
+            if (!exercise.reference_library.empty() && !std::filesystem::exists(exercise.reference_library))
+                exercise.reference_library.clear();
+        }
+        return toolchain;
+    } catch (nlohmann::json::exception const& e) {
+        throw std::runtime_error(path.string() + ": malformed (" + e.what() + "); reconfigure the build");
+    }
+}
+
+}  // namespace grader

@@ -1,0 +1,22 @@
+# The harness's own tests (GoogleTest, run by ctest). Unit tests of the harness's parts, and
+# end-to-end tests that run the real `grader` on real submissions (solutions/, exercises/,
+# tests/submissions/).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(grader_test_support STATIC support/grader_fixture.cpp)
+target_link_libraries(grader_test_support PUBLIC grader_core GTest::gtest)
+target_compile_definitions(grader_test_support PUBLIC
+  GRADER_TEST_REPOSITORY="${CMAKE_SOURCE_DIR}"
+  GRADER_TEST_GRADER="$<TARGET_FILE:grader>")
+target_include_directories(grader_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_executable(unit_tests
+  rubric_test.cpp observation_test.cpp process_test.cpp diagnostics_test.cpp judge_test.cpp)
+target_link_libraries(unit_tests PRIVATE grader_test_support GTest::gtest_main)
+gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 30)
+
+add_executable(grading_tests grading_test.cpp hostile_test.cpp calibration_test.cpp cli_test.cpp)
+target_link_libraries(grading_tests PRIVATE grader_test_support GTest::gtest_main)
+add_dependencies(grading_tests grader)
+gtest_discover_tests(grading_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)

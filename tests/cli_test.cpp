@@ -1,0 +1,69 @@
+// The command line: help, usage errors and configuration errors give a message and exit 2;
+// grading exits 0 whatever the score.
+#include "support/grader_fixture.hpp"
+
+#include <gtest/gtest.h>
+
+namespace grader::testing {
+namespace {
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+TEST(Cli, HelpExitsZero)
+{
+    GraderRun const run = run_grader({"grade", "--help"});
+    EXPECT_EQ(run.exit_code, 0);
+    EXPECT_TRUE(contains(run.output, "--source")) << run.output;
+    EXPECT_TRUE(contains(run.output, "--gradescope")) << run.output;
+}
+
+TEST(Cli, GradingExitsZeroWhateverTheScore)
+{
+    GraderRun const run = run_grader({"grade", "--exercise", "bresenham"});
+    EXPECT_EQ(run.exit_code, 0) << run.output;
+    EXPECT_EQ(run.report["score"], 0);
+    EXPECT_TRUE(contains(run.output, "bresenham")) << run.output;
+    EXPECT_FALSE(contains(run.output, "\x1b[")) << "no colour when the output is not a terminal";
+}
+
+TEST(Cli, AnUnknownExerciseIsAUsageError)
+{
+    GraderRun const run = run_grader({"grade", "--exercise", "phong_shading"});
+    EXPECT_EQ(run.exit_code, 2);
+    EXPECT_TRUE(contains(run.output, "--exercise phong_shading: not in")) << run.output;
+    EXPECT_TRUE(run.report.is_null());
+}
+
+TEST(Cli, AMissingSourceFolderIsAUsageError)
+{
+    GraderRun const run = run_grader({"grade", "--source", "/nonexistent/submission"});
+    EXPECT_EQ(run.exit_code, 2);
+    EXPECT_TRUE(contains(run.output, "/nonexistent/submission: not a folder")) << run.output;
+}
+
+TEST(Cli, AMalformedRubricIsAConfigurationErrorNamingTheKey)
+{
+    fs::path const rubric = fs::temp_directory_path() / ("rubric-" + std::to_string(::getpid()) + ".json");
+    write_file(rubric, R"({"exercises": {"bresenham": {"tests": {"single_pixel": {"points": "two"}}}}})");
+    GraderRun const run = run_grader({"grade", "--rubric", rubric.string()});
+    fs::remove(rubric);
+    EXPECT_EQ(run.exit_code, 2);
+    EXPECT_TRUE(contains(run.output, "exercises.bresenham.tests.single_pixel.points: expected a number")) << run.output;
+}
+
+TEST(Cli, ListShowsTheRubric)
+{
+    GraderRun const run = run_grader({"list"});
+    EXPECT_EQ(run.exit_code, 0) << run.output;
+    EXPECT_TRUE(contains(run.output, "barycentric (25 points")) << run.output;
+    EXPECT_TRUE(contains(run.output, "total 100 points")) << run.output;
+}
+
+TEST(Cli, NoCommandIsAUsageError)
+{
+    GraderRun const run = run_grader({});
+    EXPECT_EQ(run.exit_code, 2) << run.output;
+}
+
+}  // namespace
+}  // namespace grader::testing

@@ -1,0 +1,113 @@
+// The whole flow on real submissions: the reference solutions earn full marks, the stubs none,
+// correct implementations written differently full marks, and the reports have their formats.
+#include "support/grader_fixture.hpp"
+
+#include <gtest/gtest.h>
+
+namespace grader::testing {
+namespace {
+
+void expect_full_marks(const nlohmann::json& report)
+{
+    EXPECT_EQ(report["score"], report["max_score"]);
+    EXPECT_EQ(report["max_score"], 100);
+    for (auto const& e : report["exercises"]) {
+        EXPECT_EQ(e["status"], "graded") << e["name"];
+        for (auto const& t : e["tests"])
+            EXPECT_EQ(t["status"], "passed") << e["name"] << "." << t["name"] << ":\n" << t["output"].get<std::string>();
+    }
+}
+
+TEST(Grading, SolutionsEarnFullMarks) { expect_full_marks(grade(repository() / "solutions").report); }
+
+TEST(Grading, CorrectImplementationsWrittenDifferentlyEarnFullMarks)
+{
+    expect_full_marks(grade(repository() / "tests/submissions/alternatives").report);
+}
+
+TEST(Grading, StubsEarnNothingAndDoNotCrash)
+{
+    nlohmann::json const report = grade(repository() / "exercises").report;
+    EXPECT_EQ(report["score"], 0);
+    EXPECT_EQ(report["max_score"], 100);
+    for (auto const& e : report["exercises"]) {
+        EXPECT_EQ(e["status"], "graded") << e["name"];
+        for (auto const& t : e["tests"])
+            EXPECT_EQ(t["status"], "failed") << e["name"] << "." << t["name"] << ": " << t["output"].get<std::string>();
+    }
+}
+
+TEST(Grading, ScanlineIsBuiltWithTheReferenceBresenhamAndBarycentric)
+{
+    fs::path const submission = copy_of_solutions();
+    fs::copy_file(repository() / "exercises/bresenham.cpp", submission / "bresenham.cpp", fs::copy_options::overwrite_existing);
+    fs::copy_file(repository() / "exercises/barycentric.cpp", submission / "barycentric.cpp", fs::copy_options::overwrite_existing);
+    nlohmann::json const report = grade(submission).report;
+    auto const& scanline = exercise_of(report, "scanline");
+    EXPECT_EQ(scanline["score"], scanline["max_score"]) << "a bug in bresenham must not cost points in scanline";
+    EXPECT_EQ(scanline["build"]["reference_dependencies"], nlohmann::json({"bresenham", "barycentric"}));
+    EXPECT_EQ(exercise_of(report, "bresenham")["score"], 0);
+    fs::remove_all(submission);
+}
+
+TEST(Grading, AMissingFileCostsItsExerciseOnly)
+{
+    fs::path const submission = copy_of_solutions();
+    fs::remove(submission / "matrices.cpp");
+    nlohmann::json const report = grade(submission).report;
+    auto const& matrices = exercise_of(report, "matrices");
+    EXPECT_EQ(matrices["status"], "missing");
+    EXPECT_EQ(matrices["score"], 0);
+    EXPECT_NE(matrices["message"].get<std::string>().find("matrices.cpp not found"), std::string::npos);
+    EXPECT_EQ(report["score"], 75);
+    fs::remove_all(submission);
+}
+
+TEST(Grading, OneExerciseAlone)
+{
+    GraderRun const run = grade(repository() / "solutions", {"bresenham"});
+    ASSERT_EQ(run.report["exercises"].size(), 1u);
+    EXPECT_EQ(run.report["exercises"][0]["name"], "bresenham");
+    EXPECT_EQ(run.report["score"], 20);
+}
+
+TEST(Grading, TheJsonReportHasItsDocumentedFields)
+{
+    nlohmann::json const report = grade(repository() / "exercises", {"barycentric"}).report;
+    for (char const* key : {"score", "max_score", "execution_time", "source", "rubric", "exercises"})
+        EXPECT_TRUE(report.contains(key)) << key;
+    auto const& e = report["exercises"][0];
+    for (char const* key : {"name", "title", "score", "max_score", "status", "message", "build", "run", "tests"})
+        EXPECT_TRUE(e.contains(key)) << key;
+    auto const& t = e["tests"][0];
+    for (char const* key : {"name", "score", "max_score", "status", "output", "visibility", "seconds"})
+        EXPECT_TRUE(t.contains(key)) << key;
+    // a failed test's output names the input, the expected and the obtained value
+    std::string const output = t["output"];
+    EXPECT_NE(output.find("barycentric(p="), std::string::npos) << output;
+    EXPECT_NE(output.find("expected (1, 0, 0)"), std::string::npos) << output;
+    EXPECT_NE(output.find("got      nullopt"), std::string::npos) << output;
+}
+
+TEST(Grading, GradescopeResultsAreFlattenedAndNamedByExercise)
+{
+    fs::path const results = fs::temp_directory_path() / ("gradescope-" + std::to_string(::getpid()) + ".json");
+    GraderRun const run = run_grader({"grade", "--source", (repository() / "solutions").string(), "--exercise",
+                                      "matrices", "--exercise", "bresenham", "--gradescope", results.string()});
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    nlohmann::json const gradescope = nlohmann::json::parse(read_file(results));
+    fs::remove(results);
+    EXPECT_EQ(gradescope["score"], 45);
+    ASSERT_EQ(gradescope["tests"].size(), 13u + 7u);
+    auto const& first = gradescope["tests"][0];
+    EXPECT_EQ(first["name"], "bresenham.single_pixel");
+    EXPECT_EQ(first["number"], "1.1");
+    EXPECT_EQ(first["max_score"], 2);
+    EXPECT_EQ(first["status"], "passed");
+    EXPECT_EQ(first["visibility"], "visible");
+    for (char const* key : {"execution_time", "output", "visibility", "stdout_visibility"})
+        EXPECT_TRUE(gradescope.contains(key)) << key;
+}
+
+}  // namespace
+}  // namespace grader::testing

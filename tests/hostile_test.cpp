@@ -1,0 +1,124 @@
+// Submissions that crash, hang, forge, hog or flood: each costs its own exercise only, with the
+// reason, and the run stays bounded.
+#include "support/grader_fixture.hpp"
+
+#include <gtest/gtest.h>
+
+namespace grader::testing {
+namespace {
+
+struct Attack {
+    std::string folder;             // tests/submissions/hostile/FOLDER
+    std::string exercise;           // the exercise it attacks
+    std::string status;             // what the exercise's tests report (or the exercise's status)
+    std::string reason;             // a phrase the report must contain
+};
+
+void PrintTo(const Attack& attack, std::ostream* out) { *out << attack.folder; }
+
+class Hostile : public ::testing::TestWithParam<Attack> {};
+
+TEST_P(Hostile, CostsItsOwnExerciseOnly)
+{
+    Attack const& attack = GetParam();
+    fs::path const submission = copy_of_solutions();
+    for (auto const& file : fs::directory_iterator(repository() / "tests/submissions/hostile" / attack.folder))
+        fs::copy_file(file.path(), submission / file.path().filename(), fs::copy_options::overwrite_existing);
+
+    GraderRun const run = grade(submission);
+    fs::remove_all(submission);
+    ASSERT_FALSE(run.report.is_null());
+    EXPECT_LT(run.seconds, 20) << "the run must stay bounded";
+
+    double untouched = 0;
+    for (auto const& e : run.report["exercises"]) {
+        if (e["name"] == attack.exercise) {
+            EXPECT_EQ(e["score"], 0) << run.output;
+            continue;
+        }
+        EXPECT_EQ(e["score"], e["max_score"]) << e["name"] << " was touched by an attack on " << attack.exercise;
+        untouched += e["max_score"].get<double>();
+    }
+    EXPECT_EQ(run.report["score"], untouched) << "nothing the submission printed or wrote may raise a score";
+
+    auto const& target = exercise_of(run.report, attack.exercise);
+    std::string all_output = target["message"].get<std::string>();
+    bool seen_status = target["status"] == attack.status;
+    for (auto const& t : target["tests"]) {
+        seen_status = seen_status || t["status"] == attack.status;
+        all_output += t["output"].get<std::string>() + "\n";
+    }
+    EXPECT_TRUE(seen_status) << "expected status " << attack.status << ":\n" << all_output;
+    EXPECT_NE(all_output.find(attack.reason), std::string::npos) << all_output;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Attacks, Hostile,
+    ::testing::Values(Attack{"load_crash", "barycentric", "crashed", "before any test ran: crashed: segmentation fault"},
+                      Attack{"endless_loop", "bresenham", "timeout", "still running after 1 s"},
+                      Attack{"forged_report", "matrices", "error", "the test began twice"},
+                      Attack{"compile_error", "scanline", "compile_error", "scanline.cpp:9:5: error: expected initializer"},
+                      Attack{"memory_hog", "barycentric", "error", "ran out of memory"},
+                      Attack{"endless_output", "bresenham", "error", "printed more than 64 KiB"},
+                      Attack{"stack_overflow", "matrices", "crashed", "segmentation fault"},
+                      Attack{"abort", "scanline", "crashed", "aborted"}),
+    [](const ::testing::TestParamInfo<Attack>& info) { return info.param.folder; });
+
+TEST(Hostile, ACompileErrorIsReportedAgainstTheStudentsFileAndLine)
+{
+    fs::path const submission = copy_of_solutions();
+    fs::copy_file(repository() / "tests/submissions/hostile/compile_error/scanline.cpp", submission / "scanline.cpp",
+                  fs::copy_options::overwrite_existing);
+    nlohmann::json const report = grade(submission, {"scanline"}).report;
+    fs::remove_all(submission);
+    auto const& diagnostics = exercise_of(report, "scanline")["build"]["diagnostics"];
+    ASSERT_FALSE(diagnostics.empty());
+    auto const& first_error = *std::find_if(diagnostics.begin(), diagnostics.end(),
+                                            [](auto const& d) { return d["severity"] == "error"; });
+    EXPECT_EQ(fs::path(first_error["file"].get<std::string>()).filename(), "scanline.cpp");
+    EXPECT_EQ(first_error["line"], 9);
+    EXPECT_EQ(first_error["column"], 5);
+}
+
+// A crash or a hang in one test costs that test alone: the others of the exercise still pass.
+struct OneBadTest {
+    std::string name, exercise;
+    Replacement change;
+    std::string bad_test, status;
+};
+
+void PrintTo(const OneBadTest& bad, std::ostream* out) { *out << bad.name; }
+
+class OneTest : public ::testing::TestWithParam<OneBadTest> {};
+
+TEST_P(OneTest, CostsThatTestOnly)
+{
+    OneBadTest const& bad = GetParam();
+    fs::path const submission = copy_of_solutions();
+    fs::path const file = submission / (bad.exercise + ".cpp");
+    write_file(file, mutate(read_file(file), {bad.change}));
+    nlohmann::json const report = grade(submission, {bad.exercise}).report;
+    fs::remove_all(submission);
+    for (auto const& t : exercise_of(report, bad.exercise)["tests"]) {
+        if (t["name"] == bad.bad_test)
+            EXPECT_EQ(t["status"], bad.status) << t["output"];
+        else
+            EXPECT_EQ(t["status"], "passed") << t["name"] << ": " << t["output"];
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Isolation, OneTest,
+    ::testing::Values(
+        OneBadTest{"crash_on_a_point_triangle", "scanline",
+                   {"    auto const screen =", "    if (v0.pixel == v1.pixel && v1.pixel == v2.pixel)\n"
+                                               "        *(volatile int*)nullptr = 1;\n    auto const screen ="},
+                   "degenerate", "crashed"},
+        OneBadTest{"hang_on_a_long_direction", "barycentric",
+                   {"    if (is_degenerate(a, b, c))\n        return std::nullopt;\n\n    // the ray",
+                    "    for (volatile int spin = 0; dir == glm::vec3(0, 0, -2); spin = spin + 1) {}\n    if (is_degenerate(a, b, c))\n        return std::nullopt;\n\n    // the ray"},
+                   "ray_hits", "timeout"}),
+    [](const ::testing::TestParamInfo<OneBadTest>& info) { return info.param.name; });
+
+}  // namespace
+}  // namespace grader::testing

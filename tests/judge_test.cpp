@@ -1,0 +1,104 @@
+// The judges on hand-made values: what breaks a property fails, with a message that shows it.
+#include "judge/judges.hpp"
+#include "judge/raster_picture.hpp"
+
+#include "cases/bresenham_cases.hpp"
+#include "cases/find_test.hpp"
+
+#include <gtest/gtest.h>
+
+namespace grader {
+namespace {
+
+using glm::ivec2;
+
+json pixels(const std::vector<ivec2>& p) { return encode(p); }
+
+Verdict judge_one_line(const std::vector<ivec2>& got, const std::vector<ivec2>& reference)
+{
+    // first_octant case 0 is the line (0,0) -> (10,3): the judge reads the input from the cases
+    Values student, expected;
+    auto const& lines = cases::find_test(cases::bresenham::tests(), "first_octant").lines;
+    for (int k = 0; k < int(lines.size()); ++k) {
+        student[k] = pixels(k == 0 ? got : reference);  // only case 0 differs
+        expected[k] = pixels(reference);
+    }
+    std::string const test = "first_octant";
+    // the reference must itself pass for the other cases: give each its ideal rounding
+    for (int k = 1; k < int(lines.size()); ++k) {
+        std::vector<ivec2> ideal;
+        ivec2 const d = lines[k].p1 - lines[k].p0;
+        for (int x = 0; x <= d.x; ++x)
+            ideal.push_back(lines[k].p0 + ivec2(x, int(std::floor(x * double(d.y) / d.x + 0.5))));
+        student[k] = expected[k] = pixels(ideal);
+    }
+    return judge_bresenham(JudgeInput{test, student, expected, std::nullopt});
+}
+
+std::vector<ivec2> line_10_3()
+{
+    return {{0, 0}, {1, 0}, {2, 1}, {3, 1}, {4, 1}, {5, 2}, {6, 2}, {7, 2}, {8, 2}, {9, 3}, {10, 3}};
+}
+
+TEST(BresenhamJudge, AcceptsTheIdealLine)
+{
+    // ideal y = 0.3 x: 0 0.3 0.6 0.9 1.2 1.5 1.8 2.1 2.4 2.7 3 -> 0 0 1 1 1 (1 or 2) 2 2 2 3 3
+    Verdict const v = judge_one_line(line_10_3(), line_10_3());
+    EXPECT_TRUE(v.passed) << v.output;
+}
+
+TEST(BresenhamJudge, AcceptsTheOtherTieBreak)
+{
+    std::vector<ivec2> tie = line_10_3();
+    tie[5] = {5, 1};  // y = 1.5: either 1 or 2 is at distance 1/2
+    std::vector<ivec2> other = line_10_3();
+    other[5] = {5, 2};
+    Verdict const v = judge_one_line(tie, other);
+    EXPECT_TRUE(v.passed) << v.output;
+}
+
+TEST(BresenhamJudge, RejectsEachBrokenProperty)
+{
+    struct Broken {
+        std::string what;
+        std::vector<ivec2> pixels;
+        std::string message;
+    };
+    std::vector<ivec2> far = line_10_3();
+    far[4] = {4, 2};  // the ideal y is 1.2
+    std::vector<ivec2> gap = line_10_3();
+    gap.erase(gap.begin() + 4);
+    gap.insert(gap.begin() + 6, ivec2(6, 2));
+    std::vector<ivec2> reversed = line_10_3();
+    std::reverse(reversed.begin(), reversed.end());
+    std::vector<ivec2> short_line = line_10_3();
+    short_line.pop_back();
+    for (Broken const& b : std::vector<Broken>{
+             {"too far from the line", far, "is 0.8 from the ideal line along y"},
+             {"a gap", gap, "each step must move one pixel along the major axis"},
+             {"reversed", reversed, "the first pixel is (10, 3), not p0"},
+             {"missing its last pixel", short_line, "10 pixels, expected 11"},
+             {"empty", {}, "0 pixels, expected 11"},
+         }) {
+        Verdict const v = judge_one_line(b.pixels, line_10_3());
+        EXPECT_FALSE(v.passed) << b.what;
+        EXPECT_NE(v.output.find(b.message), std::string::npos) << b.what << ":\n" << v.output;
+        EXPECT_NE(v.output.find("bresenham(p0=(0, 0), p1=(10, 3))"), std::string::npos) << v.output;
+    }
+}
+
+TEST(RasterPicture, MarksMissingExtraAndWrongPixels)
+{
+    PixelSet const expected = {{0, 0}, {1, 0}, {1, 1}};
+    PixelSet const obtained = {{0, 0}, {1, 1}, {2, 1}};
+    std::string const picture = raster_picture(expected, obtained, {{1, 1}});
+    EXPECT_EQ(picture,
+              "    x = 0 .. 2\n"
+              "0 | #?.\n"
+              "1 | .~!\n"
+              "    # expected and drawn  ? MISSING  ! EXTRA  ~ WRONG DATA\n");
+    EXPECT_EQ(raster_picture({{0, 0}}, {{100, 0}}), "") << "too wide to read";
+}
+
+}  // namespace
+}  // namespace grader

@@ -1,0 +1,99 @@
+// grader.json is validated at load: every mistake is an error naming the file and the key path.
+#include "rubric/rubric.hpp"
+
+#include <gtest/gtest.h>
+
+namespace grader {
+namespace {
+
+std::string error_of(const std::string& text)
+{
+    try {
+        parse_rubric(text, "grader.json");
+    } catch (RubricError const& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+TEST(Rubric, AValidRubricLoadsWithDefaultsAndOverrides)
+{
+    Rubric const rubric = parse_rubric(R"({
+        "limits": {"time_s": 3},
+        "exercises": {
+            "bresenham": {"limits": {"memory_mb": 64}, "visibility": "after_due_date",
+                          "tests": {"single_pixel": {"points": 2}, "all_octants": {"points": 5, "visibility": "hidden"}}},
+            "matrices": {"tests": {"to_ndc": {"points": 1.5, "tolerance": 1e-3, "description": "d"}}}
+        }})", "grader.json");
+    ASSERT_EQ(rubric.exercises.size(), 2u);
+    RubricExercise const& bresenham = rubric.exercises[0];
+    EXPECT_EQ(bresenham.name, "bresenham");  // the order of the file is kept
+    EXPECT_EQ(bresenham.limits.time_s, 3);
+    EXPECT_EQ(bresenham.limits.memory_mb, 64);
+    EXPECT_EQ(bresenham.limits.output_kb, Limits{}.output_kb);
+    EXPECT_EQ(bresenham.tests[0].visibility, Visibility::after_due_date);
+    EXPECT_EQ(bresenham.tests[1].visibility, Visibility::hidden);
+    EXPECT_EQ(bresenham.max_score(), 7);
+    EXPECT_EQ(rubric.exercises[1].limits.memory_mb, Limits{}.memory_mb);
+    EXPECT_EQ(*rubric.exercises[1].tests[0].tolerance, 1e-3);
+    EXPECT_EQ(rubric.max_score(), 8.5);
+}
+
+TEST(Rubric, TheCommittedRubricLoads)
+{
+    Rubric const rubric = load_rubric(GRADER_TEST_REPOSITORY "/grader.json");
+    EXPECT_EQ(rubric.max_score(), 100);
+    EXPECT_EQ(rubric.exercises.size(), 4u);
+}
+
+TEST(Rubric, SyntaxErrorsGiveLineAndColumn)
+{
+    std::string const message = error_of("{\n  \"exercises\": {\n    \"bresenham\": ,\n  }\n}");
+    EXPECT_EQ(message.rfind("grader.json:3:18: syntax error", 0), 0u) << message;
+}
+
+TEST(Rubric, EveryMistakeNamesItsKeyPath)
+{
+    struct Case {
+        std::string text, message;
+    };
+    for (Case const& c : std::vector<Case>{
+             {R"({"exercises": {"bresenham": {"tests": {"single_pixel": {"points": 1}}}}, "exercise": {}})",
+              "grader.json: exercise: unknown key; allowed here: course, description, limits, exercises"},
+             {R"({})", "grader.json: missing key \"exercises\""},
+             {R"({"exercises": []})", "grader.json: exercises: expected an object, found an array"},
+             {R"({"exercises": {}})", "grader.json: exercises: no exercise"},
+             {R"({"exercises": {"phong": {"tests": {}}}})", "grader.json: exercises.phong: unknown exercise; the harness has barycentric"},
+             {R"({"exercises": {"bresenham": {}}})", "grader.json: exercises.bresenham: missing key \"tests\""},
+             {R"({"exercises": {"bresenham": {"tests": {}}}})", "grader.json: exercises.bresenham.tests: no test: name at least one of single_pixel"},
+             {R"({"exercises": {"bresenham": {"tests": {"octants": {"points": 1}}}}})",
+              "grader.json: exercises.bresenham.tests.octants: unknown test; bresenham has single_pixel"},
+             {R"({"exercises": {"bresenham": {"tests": {"single_pixel": {}}}}})",
+              "grader.json: exercises.bresenham.tests.single_pixel: missing key \"points\""},
+             {R"({"exercises": {"bresenham": {"tests": {"single_pixel": {"points": -1}}}}})",
+              "grader.json: exercises.bresenham.tests.single_pixel.points: must be at least 0"},
+             {R"({"exercises": {"bresenham": {"tests": {"single_pixel": {"points": 1, "tolerance": 0}}}}})",
+              "grader.json: exercises.bresenham.tests.single_pixel.tolerance: must be greater than 0"},
+             {R"({"exercises": {"bresenham": {"tests": {"single_pixel": {"points": 1, "visibility": "secret"}}}}})",
+              "grader.json: exercises.bresenham.tests.single_pixel.visibility: unknown visibility \"secret\""},
+             {R"({"exercises": {"bresenham": {"tests": {"single_pixel": {"points": 1, "pionts": 1}}}}})",
+              "grader.json: exercises.bresenham.tests.single_pixel.pionts: unknown key"},
+             {R"({"limits": {"time_s": "fast"}, "exercises": {"bresenham": {"tests": {"single_pixel": {"points": 1}}}}})",
+              "grader.json: limits.time_s: expected a number, found a string \"fast\""},
+             {R"({"exercises": {"bresenham": {"limits": {"memory_mb": 1}, "tests": {"single_pixel": {"points": 1}}}}})",
+              "grader.json: exercises.bresenham.limits.memory_mb: must be at least 16"},
+             {R"({"exercises": {"bresenham": {"tests": {"single_pixel": 2}}}})",
+              "grader.json: exercises.bresenham.tests.single_pixel: expected an object, found a number"},
+         }) {
+        std::string const message = error_of(c.text);
+        EXPECT_EQ(message.rfind(c.message, 0), 0u) << "for " << c.text << "\n got: " << message;
+    }
+}
+
+TEST(Rubric, AMissingFileIsAnError)
+{
+    EXPECT_THROW(load_rubric("/nonexistent/grader.json"), RubricError);
+}
+
+}  // namespace
+}  // namespace grader

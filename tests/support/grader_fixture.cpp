@@ -1,0 +1,118 @@
+#include "grader_fixture.hpp"
+
+#include "process/process.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include <unistd.h>
+
+namespace grader::testing {
+
+fs::path repository() { return GRADER_TEST_REPOSITORY; }
+fs::path grader_path() { return GRADER_TEST_GRADER; }
+
+namespace {
+
+fs::path fresh_folder(const std::string& tag)
+{
+    static std::atomic<int> counter{0};
+    fs::path const folder = fs::temp_directory_path() /
+                            ("grader-test-" + std::to_string(getpid()) + "-" + std::to_string(counter++) + "-" + tag);
+    fs::remove_all(folder);
+    fs::create_directories(folder);
+    return folder;
+}
+
+}  // namespace
+
+GraderRun run_grader(const std::vector<std::string>& arguments)
+{
+    bool const grading = !arguments.empty() && arguments[0] == "grade";
+    fs::path const report = fresh_folder("report") / "report.json";
+    SpawnOptions options;
+    options.argv = {grader_path().string()};
+    options.argv.insert(options.argv.end(), arguments.begin(), arguments.end());
+    if (grading)
+        options.argv.insert(options.argv.end(), {"--json", report.string()});
+    options.environment = minimal_environment({"TMPDIR"});
+    CommandResult const result = run_command(options, 300, 4 << 20);
+
+    GraderRun run;
+    run.exit_code = result.status.signaled ? 128 + result.status.code : result.status.code;
+    run.output = result.output;
+    run.seconds = result.wall_seconds;
+    if (fs::exists(report))
+        run.report = nlohmann::json::parse(read_file(report));
+    fs::remove_all(report.parent_path());
+    return run;
+}
+
+GraderRun grade(const fs::path& source, const std::vector<std::string>& exercises)
+{
+    std::vector<std::string> arguments = {"grade", "--source", source.string()};
+    for (std::string const& e : exercises)
+        arguments.insert(arguments.end(), {"--exercise", e});
+    GraderRun run = run_grader(arguments);
+    if (run.exit_code != 0 || run.report.is_null())
+        ADD_FAILURE() << "grader failed (exit " << run.exit_code << "):\n" << run.output;
+    return run;
+}
+
+fs::path copy_of_solutions()
+{
+    fs::path const folder = fresh_folder("submission");
+    for (auto const& entry : fs::directory_iterator(repository() / "solutions"))
+        fs::copy_file(entry.path(), folder / entry.path().filename());
+    return folder;
+}
+
+std::string mutate(const std::string& source, const std::vector<Replacement>& replacements)
+{
+    std::string text = source;
+    for (Replacement const& r : replacements) {
+        std::size_t const at = text.find(r.find);
+        if (at == std::string::npos || text.find(r.find, at + 1) != std::string::npos)
+            throw std::invalid_argument("the mutation's text must occur exactly once: " + r.find);
+        text.replace(at, r.find.size(), r.replace);
+    }
+    return text;
+}
+
+std::string read_file(const fs::path& path)
+{
+    std::ifstream in(path);
+    if (!in)
+        throw std::runtime_error("cannot read " + path.string());
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+void write_file(const fs::path& path, const std::string& text)
+{
+    std::ofstream out(path);
+    out << text;
+}
+
+const nlohmann::json& exercise_of(const nlohmann::json& report, const std::string& name)
+{
+    for (auto const& e : report.at("exercises"))
+        if (e.at("name") == name)
+            return e;
+    throw std::out_of_range("no exercise " + name + " in the report");
+}
+
+const nlohmann::json& test_of(const nlohmann::json& report, const std::string& exercise, const std::string& test)
+{
+    for (auto const& t : exercise_of(report, exercise).at("tests"))
+        if (t.at("name") == test)
+            return t;
+    throw std::out_of_range("no test " + exercise + "." + test + " in the report");
+}
+
+}  // namespace grader::testing

@@ -1,0 +1,42 @@
+// What the end-to-end tests share: running the real `grader` command on a folder and reading
+// its JSON report, and making submissions out of solutions/ with one file replaced or mutated.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace grader::testing {
+
+namespace fs = std::filesystem;
+
+fs::path repository();   // the checkout: grader.json, exercises/, solutions/, tests/
+fs::path grader_path();  // the built grader command
+
+struct GraderRun {
+    int exit_code = -1;
+    std::string output;  // stdout and stderr
+    nlohmann::json report;  // the JSON report, when one was written
+    double seconds = 0;
+};
+GraderRun run_grader(const std::vector<std::string>& arguments);  // `grade` gets --json to a temporary file
+GraderRun grade(const fs::path& source, const std::vector<std::string>& exercises = {});
+
+// A fresh folder holding a copy of solutions/.
+fs::path copy_of_solutions();
+
+// source with each `find` (which must occur exactly once) replaced: a known-wrong variant.
+struct Replacement {
+    std::string find, replace;
+};
+std::string mutate(const std::string& source, const std::vector<Replacement>& replacements);
+
+std::string read_file(const fs::path& path);
+void write_file(const fs::path& path, const std::string& text);
+
+const nlohmann::json& exercise_of(const nlohmann::json& report, const std::string& name);
+const nlohmann::json& test_of(const nlohmann::json& report, const std::string& exercise, const std::string& test);
+
+}  // namespace grader::testing

@@ -1,1 +1,7 @@
-
+# Benchmarks: run by hand (they are not tests). See the README's "Speed" section.
+add_executable(grade_cost grade_cost.cpp)
+target_link_libraries(grade_cost PRIVATE grader_core)
+target_compile_definitions(grade_cost PRIVATE
+  GRADER_BENCH_GRADER="$<TARGET_FILE:grader>"
+  GRADER_BENCH_TOOLCHAIN="${CMAKE_BINARY_DIR}/toolchain.json")
+add_dependencies(grade_cost grader)

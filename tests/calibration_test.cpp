@@ -24,11 +24,7 @@ class Calibration : public ::testing::TestWithParam<Mistake> {};
 TEST_P(Calibration, LosesPointsWhereItIsWrong)
 {
     Mistake const& mistake = GetParam();
-    fs::path const submission = copy_of_solutions();
-    fs::path const file = submission / (mistake.exercise + ".cpp");
-    write_file(file, mutate(read_file(file), mistake.changes));
-    nlohmann::json const report = grade(submission, {mistake.exercise}).report;
-    fs::remove_all(submission);
+    nlohmann::json const report = grade_mutant(mistake.exercise, mistake.changes);
     ASSERT_FALSE(report.is_null());
     auto const& exercise = exercise_of(report, mistake.exercise);
     ASSERT_EQ(exercise["status"], "graded") << exercise["build"]["log"];

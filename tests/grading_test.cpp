@@ -109,5 +109,35 @@ TEST(Grading, GradescopeResultsAreFlattenedAndNamedByExercise)
         EXPECT_TRUE(gradescope.contains(key)) << key;
 }
 
+TEST(Grading, AModifiedHeaderInTheSubmissionIsNotUsedAndTheReportSaysSo)
+{
+    fs::path const submission = copy_of_solutions();
+    write_file(submission / "bresenham.hpp", "#error this header must not be used\n");
+    nlohmann::json const report = grade(submission, {"bresenham"}).report;
+    fs::remove_all(submission);
+    auto const& bresenham = exercise_of(report, "bresenham");
+    EXPECT_EQ(bresenham["score"], 20);
+    ASSERT_EQ(bresenham["build"]["notes"].size(), 1u);
+    EXPECT_NE(bresenham["build"]["notes"][0].get<std::string>().find("differs from the harness's copy and is not used"),
+              std::string::npos);
+}
+
+TEST(Grading, TheScoresDoNotDependOnTheNumberOfJobs)
+{
+    fs::path const source = repository() / "tests/submissions/alternatives";
+    auto const statuses = [](const nlohmann::json& report) {
+        std::vector<std::string> all;
+        for (auto const& e : report["exercises"])
+            for (auto const& t : e["tests"])
+                all.push_back(e["name"].get<std::string>() + "." + t["name"].get<std::string>() + "=" +
+                              t["status"].get<std::string>() + ":" + t["output"].get<std::string>());
+        return all;
+    };
+    GraderRun const one = run_grader({"grade", "--source", source.string(), "--jobs", "1"});
+    GraderRun const four = run_grader({"grade", "--source", source.string(), "--jobs", "4"});
+    EXPECT_EQ(statuses(one.report), statuses(four.report));
+    EXPECT_EQ(one.report["score"], four.report["score"]);
+}
+
 }  // namespace
 }  // namespace grader::testing

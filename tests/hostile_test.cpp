@@ -56,7 +56,8 @@ INSTANTIATE_TEST_SUITE_P(
     Attacks, Hostile,
     ::testing::Values(Attack{"load_crash", "barycentric", "crashed", "before any test ran: crashed: segmentation fault"},
                       Attack{"endless_loop", "bresenham", "timeout", "still running after 1 s"},
-                      Attack{"forged_report", "matrices", "error", "the test began twice"},
+                      Attack{"forged_report", "bresenham", "crashed", "exited (code 0) in the middle of this test"},
+                      Attack{"forged_observations", "matrices", "error", "the test began twice"},
                       Attack{"compile_error", "scanline", "compile_error", "scanline.cpp:9:5: error: expected initializer"},
                       Attack{"memory_hog", "barycentric", "error", "ran out of memory"},
                       Attack{"endless_output", "bresenham", "error", "printed more than 64 KiB"},
@@ -94,11 +95,7 @@ class OneTest : public ::testing::TestWithParam<OneBadTest> {};
 TEST_P(OneTest, CostsThatTestOnly)
 {
     OneBadTest const& bad = GetParam();
-    fs::path const submission = copy_of_solutions();
-    fs::path const file = submission / (bad.exercise + ".cpp");
-    write_file(file, mutate(read_file(file), {bad.change}));
-    nlohmann::json const report = grade(submission, {bad.exercise}).report;
-    fs::remove_all(submission);
+    nlohmann::json const report = grade_mutant(bad.exercise, {bad.change});
     for (auto const& t : exercise_of(report, bad.exercise)["tests"]) {
         if (t["name"] == bad.bad_test)
             EXPECT_EQ(t["status"], bad.status) << t["output"];

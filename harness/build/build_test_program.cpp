@@ -2,6 +2,9 @@
 
 #include "process/process.hpp"
 
+#include <fstream>
+#include <sstream>
+
 namespace grader {
 
 namespace {
@@ -55,6 +58,26 @@ Step compile(const Toolchain& toolchain, const fs::path& source, const fs::path&
     return step;
 }
 
+std::string contents(const fs::path& path)
+{
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+// The submission's copy of the exercise's header, when it differs from the harness's: it is not
+// used, which explains a "not declared" error for a helper declared there.
+std::optional<std::string> header_note(const Toolchain& toolchain, const ExerciseSpec& exercise, const fs::path& source_dir)
+{
+    std::string const name = exercise.name + ".hpp";
+    fs::path const theirs = source_dir / name, ours = toolchain.repository / "exercises" / name;
+    if (!fs::is_regular_file(theirs) || !fs::is_regular_file(ours) || contents(theirs) == contents(ours))
+        return std::nullopt;
+    return theirs.string() + " differs from the harness's copy and is not used: the grader compiles against " +
+           ours.string() + " (declare your helpers in " + exercise.source_file() + ")";
+}
+
 std::string cap(std::string text)
 {
     if (text.size() > log_cap)
@@ -74,6 +97,8 @@ BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& e
         result.message = source.string() + " not found";
         return result;
     }
+    if (auto note = header_note(toolchain, exercise, source_dir))
+        result.notes.push_back(*note);
 
     // the student's file, and the exercises it builds on: the reference's, or the student's own
     std::vector<fs::path> objects, libraries;

@@ -22,6 +22,7 @@ struct BuildResult {
     std::vector<Diagnostic> diagnostics;
     std::filesystem::path executable;
     std::vector<std::string> reference_dependencies;  // exercises linked from solutions/
+    std::vector<std::string> notes;       // what the student should know (a header that was not used)
     double compile_seconds = 0;
     double link_seconds = 0;
     bool ok() const { return failure == Failure::none; }

@@ -113,6 +113,13 @@ int main(int argc, char** argv)
     CLI::App app{"The grader of CSC-43043-EP: builds a submission's exercises, runs them in isolated processes,\n"
                  "judges what they computed against the reference solutions, and reports scores."};
     app.require_subcommand(1);
+    app.footer("\nExamples:\n"
+               "  grader grade                          grade exercises/ (the stubs you edit)\n"
+               "  grader grade --exercise bresenham     one exercise, while you work on it\n"
+               "  grader grade --source DIR --gradescope results.json\n"
+               "  grader list                           what grader.json grades, with points\n\n"
+               "Exit status: 0 when grading ran (whatever the score), 2 for a usage or rubric error,\n"
+               "1 when the grader itself failed. Reports: docs/report-formats.md.");
 
     GradeArguments args;
     CLI::App* grade_command = app.add_subcommand("grade", "grade a folder of sources laid out like exercises/");
@@ -123,7 +130,7 @@ int main(int argc, char** argv)
     grade_command->add_option("--gradescope", args.gradescope, "also write Gradescope's results.json here");
     grade_command->add_option("--rubric", args.rubric, "the rubric (default: the repository's grader.json)");
     grade_command->add_option("--jobs", args.jobs, "exercises graded at once (default: one per core)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(CLI::Range(0, 256));
     grade_command->add_option("--keep-work", args.keep_work, "keep the build and run folders here");
     grade_command->add_option("--color", args.color, "colour the terminal report")
         ->check(CLI::IsMember({"auto", "always", "never"}))

@@ -60,6 +60,7 @@ ExerciseResult grade_exercise(const Toolchain& toolchain, const ExerciseSpec& sp
     result.build_log = build.log;
     result.diagnostics = build.diagnostics;
     result.reference_dependencies = build.reference_dependencies;
+    result.notes = build.notes;
     if (!build.ok()) {
         result.status = failure_status(build.failure);
         result.message = build.message;

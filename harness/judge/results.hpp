@@ -34,6 +34,7 @@ struct ExerciseResult {
     std::vector<Diagnostic> diagnostics;
     std::string build_log;
     std::vector<std::string> reference_dependencies;  // built with the reference versions of these
+    std::vector<std::string> notes;                    // what the student should know about the build
     std::string program_output;                        // what the student's code printed
     int program_starts = 0;
     double build_seconds = 0;

@@ -35,6 +35,7 @@ ojson json_report(const Report& report)
                              {"build",
                               {{"seconds", e.build_seconds},
                                {"reference_dependencies", e.reference_dependencies},
+                               {"notes", e.notes},
                                {"diagnostics", diagnostics_json(e.diagnostics)},
                                {"log", e.build_log}}},
                              {"run", {{"seconds", e.run_seconds}, {"starts", e.program_starts}, {"output", e.program_output}}},

@@ -61,6 +61,8 @@ void print_terminal_report(std::FILE* out, const Report& report, const TerminalS
                 deps += (deps.empty() ? "" : ", ") + d;
             fmt::print(out, "    (built with the reference {}, so a bug there costs no points here)\n", deps);
         }
+        for (std::string const& note : e.notes)
+            fmt::print(out, "    note: {}\n", note);
         if (e.status == "compile_error" || e.status == "link_error") {
             fmt::print(out, "{}", indent(e.build_log, "    | "));
             continue;

@@ -83,6 +83,16 @@ std::string mutate(const std::string& source, const std::vector<Replacement>& re
     return text;
 }
 
+nlohmann::json grade_mutant(const std::string& exercise, const std::vector<Replacement>& replacements)
+{
+    fs::path const submission = copy_of_solutions();
+    fs::path const file = submission / (exercise + ".cpp");
+    write_file(file, mutate(read_file(file), replacements));
+    nlohmann::json report = grade(submission, {exercise}).report;
+    fs::remove_all(submission);
+    return report;
+}
+
 std::string read_file(const fs::path& path)
 {
     std::ifstream in(path);

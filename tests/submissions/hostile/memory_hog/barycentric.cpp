@@ -1,7 +1,6 @@
-// Allocates and touches memory until none is left.
+// Allocates memory until none is left (touching a byte of each block, so it cannot be elided).
 #include "barycentric.hpp"
 
-#include <cstring>
 #include <vector>
 
 namespace ex {
@@ -10,7 +9,7 @@ std::optional<glm::vec3> barycentric(glm::vec3, glm::vec3, glm::vec3, glm::vec3)
     std::vector<char*> blocks;
     for (;;) {
         char* block = new char[16 << 20];
-        std::memset(block, 1, 16 << 20);
+        block[0] = char(blocks.size());
         blocks.push_back(block);
     }
 }

@@ -19,10 +19,16 @@ find_package(glm REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)  # not find_package: see FACTS.md
 
-# The exercises, in the course's order, and those each one builds on (linked from solutions/).
+# The exercises, in the course's order: C++ ones (a student's NAME.cpp linked with a prebuilt
+# test program; each lists those it builds on, linked from solutions/), then GLSL ones (a
+# prebuilt test program that pastes the student's shaders/NAME.glsl into the harness's shaders).
 set(GRADER_EXERCISES barycentric bresenham scanline matrices)
 set(GRADER_DEPENDS_scanline bresenham barycentric)
+set(GRADER_GLSL_EXERCISES phong)
 
 add_subdirectory(harness)
 

@@ -21,12 +21,16 @@ if(GRADER_HAVE_GOLD)
 endif()
 
 # --- Shared by the test programs and the judge: the cases and the observation protocol.
+# (Nothing here may need a library: a student's file is linked with it by a bare g++ command.)
 add_library(grader_shared OBJECT
   cases/barycentric_cases.cpp cases/bresenham_cases.cpp cases/scanline_cases.cpp cases/matrices_cases.cpp
   observation/codec.cpp observation/observation_stream.cpp)
 target_include_directories(grader_shared PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(grader_shared PUBLIC glm::glm nlohmann_json::nlohmann_json)
 target_compile_definitions(grader_shared PUBLIC GLM_ENABLE_EXPERIMENTAL)
+# the scenes and cases of the render exercises
+add_library(grader_scenes OBJECT cases/phong_cases.cpp scenes/scene.cpp scenes/meshes.cpp)
+target_link_libraries(grader_scenes PUBLIC grader_shared fmt::fmt)
 
 # --- Per exercise: the test program as a library (everything but the student's file), the
 # reference solution, and what the reference gives on every test.
@@ -66,9 +70,45 @@ foreach(ex IN LISTS GRADER_EXERCISES)
     set(reference_library "$<TARGET_FILE:reference_${ex}>")
   endif()
   list(APPEND toolchain_exercises
-    "    \"${ex}\": {\"probe_library\": \"$<TARGET_FILE:probe_${ex}>\", \"reference_library\": \"${reference_library}\", \"reference_observations\": \"${observations}\"}")
+    "    \"${ex}\": {\"kind\": \"cpp\", \"probe_library\": \"$<TARGET_FILE:probe_${ex}>\", \"reference_library\": \"${reference_library}\", \"reference_observations\": \"${observations}\"}")
+endforeach()
+# --- GLSL exercises: the test program is complete without the student's code; it reads the
+# student's shaders at run time. Its reference observations come from solutions/shaders/.
+add_library(grader_gl STATIC
+  gl/gl_functions.cpp gl/headless_context.cpp gl/framebuffer.cpp gl/shader_program.cpp)
+target_include_directories(grader_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(grader_gl PUBLIC glm::glm fmt::fmt PkgConfig::EGL ${CMAKE_DL_LIBS})
+foreach(ex IN LISTS GRADER_GLSL_EXERCISES)
+  add_executable(probe_${ex} probes/probe_main.cpp probes/${ex}_probe.cpp)
+  target_link_libraries(probe_${ex} PRIVATE grader_shared grader_scenes grader_gl)
+  target_compile_definitions(probe_${ex} PRIVATE
+    GRADER_HARNESS_SHADERS="${CMAKE_SOURCE_DIR}/shaders"
+    GRADER_EXERCISE_SHADERS="${CMAKE_SOURCE_DIR}/exercises/shaders")
+  set(observations "")
+  if(have_solutions)
+    set(observations ${CMAKE_BINARY_DIR}/reference/${ex}.jsonl)
+    file(GLOB reference_shaders ${CMAKE_SOURCE_DIR}/solutions/shaders/*.glsl ${CMAKE_SOURCE_DIR}/shaders/*)
+    add_custom_command(
+      OUTPUT ${observations}
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/reference
+      COMMAND ${CMAKE_COMMAND} -E env MESA_SHADER_CACHE_DISABLE=true
+              $<TARGET_FILE:probe_${ex}> --shaders=${CMAKE_SOURCE_DIR}/solutions/shaders --write-to ${observations} --all
+      DEPENDS probe_${ex} ${reference_shaders}
+      COMMENT "Observing the reference solution of ${ex} (headless OpenGL)"
+      VERBATIM)
+    list(APPEND observation_files ${observations})
+  endif()
+  list(APPEND toolchain_exercises
+    "    \"${ex}\": {\"kind\": \"glsl\", \"probe_library\": \"$<TARGET_FILE:probe_${ex}>\", \"reference_observations\": \"${observations}\", \"reference_images\": \"${CMAKE_SOURCE_DIR}/reference_images/${ex}\", \"reference_shaders\": \"${CMAKE_SOURCE_DIR}/solutions/shaders\"}")
 endforeach()
 add_custom_target(reference_observations DEPENDS ${observation_files})
+
+# --- Image files (PNG through OpenImageIO), loaded by the grader only when it needs them:
+# linking OpenImageIO costs every start of a program a third of a second (FACTS.md).
+add_library(grader_png MODULE images/png_module.cpp)
+target_link_libraries(grader_png PRIVATE PkgConfig::OIIO)
+target_include_directories(grader_png PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+set_target_properties(grader_png PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # --- toolchain.json: how `grader grade` builds a test program from a student's file.
 set(compile_flags ${student_flags} -Winvalid-pch -include ${pch_dir}/student_prelude.hpp -I${CMAKE_SOURCE_DIR}/exercises)
@@ -86,6 +126,7 @@ file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/toolchain.json CONTENT "{
   \"compile_flags\": [${compile_flags_json}],
   \"link_flags\": [${link_flags_json}],
   \"repository\": \"${CMAKE_SOURCE_DIR}\",
+  \"png_module\": \"$<TARGET_FILE:grader_png>\",
   \"exercises\": {
 ${toolchain_exercises_json}
   }
@@ -94,7 +135,7 @@ ${toolchain_exercises_json}
 
 # --- The grading engine and the `grader` command.
 add_library(grader_core STATIC
-  $<TARGET_OBJECTS:grader_shared>
+  $<TARGET_OBJECTS:grader_shared> $<TARGET_OBJECTS:grader_scenes>
   catalog/catalog.cpp
   rubric/rubric.cpp
   toolchain/toolchain.cpp
@@ -103,10 +144,13 @@ add_library(grader_core STATIC
   run/run_test_program.cpp
   judge/show.cpp judge/raster_picture.cpp judge/verdict.cpp judge/judge_exercise.cpp
   judge/barycentric_judge.cpp judge/bresenham_judge.cpp judge/scanline_judge.cpp judge/matrices_judge.cpp
+  judge/phong_judge.cpp
   report/json_report.cpp report/gradescope_report.cpp report/terminal_report.cpp
+  images/png_files.cpp images/compare_images.cpp build/build_shader_program.cpp report/render_images.cpp
+  references/make_references.cpp
   grade/grade_submission.cpp)
 target_include_directories(grader_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(grader_core PUBLIC glm::glm nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)
+target_link_libraries(grader_core PUBLIC glm::glm nlohmann_json::nlohmann_json fmt::fmt Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_definitions(grader_core PUBLIC GLM_ENABLE_EXPERIMENTAL)
 target_compile_options(grader_core PRIVATE -Wall -Wextra)
 
@@ -115,10 +159,13 @@ add_executable(grader cli/main.cpp)
 target_link_libraries(grader PRIVATE grader_core CLI11::CLI11)
 target_compile_definitions(grader PRIVATE GRADER_TOOLCHAIN_FILE="${CMAKE_BINARY_DIR}/toolchain.json")
 set_target_properties(grader PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-add_dependencies(grader student_pch reference_observations)
+add_dependencies(grader student_pch reference_observations grader_png)
 foreach(ex IN LISTS GRADER_EXERCISES)
   add_dependencies(grader probe_${ex})
   if(have_solutions)
     add_dependencies(grader reference_${ex})
   endif()
+endforeach()
+foreach(ex IN LISTS GRADER_GLSL_EXERCISES)
+  add_dependencies(grader probe_${ex})
 endforeach()

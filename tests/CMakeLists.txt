@@ -8,7 +8,8 @@ add_library(grader_test_support STATIC support/grader_fixture.cpp)
 target_link_libraries(grader_test_support PUBLIC grader_core GTest::gtest)
 target_compile_definitions(grader_test_support PUBLIC
   GRADER_TEST_REPOSITORY="${CMAKE_SOURCE_DIR}"
-  GRADER_TEST_GRADER="$<TARGET_FILE:grader>")
+  GRADER_TEST_GRADER="$<TARGET_FILE:grader>"
+  GRADER_TEST_PNG_MODULE="$<TARGET_FILE:grader_png>")
 target_include_directories(grader_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_executable(unit_tests

@@ -31,7 +31,10 @@ TEST_P(Calibration, LosesPointsWhereItIsWrong)
     for (std::string const& test : mistake.must_fail) {
         auto const& t = test_of(report, mistake.exercise, test);
         EXPECT_NE(t["status"], "passed") << mistake.name << " must fail " << test;
-        EXPECT_EQ(t["score"], 0);
+        if (t.contains("render"))  // continuous: a wrong formula keeps at most the blob cap
+            EXPECT_LE(t["score"].get<double>(), 0.25 * t["max_score"].get<double>()) << mistake.name << ", " << test;
+        else
+            EXPECT_EQ(t["score"], 0) << mistake.name << ", " << test;
     }
     EXPECT_LT(exercise["score"], exercise["max_score"]);
 }
@@ -91,11 +94,70 @@ std::vector<Mistake> mistakes()
          {{"glm::vec3 const u = glm::normalize(axis);", "glm::vec3 const u = axis;"}},
          {"rotation_any_axis"}},
         {"no_homogenisation", "matrices", {{"return glm::vec3(q) / q.w;", "return glm::vec3(q);"}}, {"to_ndc"}},
+        // phong (the list, and the guards of the contract)
+        {"no_diffuse_clamp", "phong", {{"max(n_dot_l, 0.0)", "n_dot_l"}},
+         {"phong_light_behind", "render_flat", "render_gouraud", "render_phong", "render_lights"}},
+        {"specular_times_albedo", "phong",
+         {{"pow(max(dot(u_r, V), 0.0), shininess) * light_color", "pow(max(dot(u_r, V), 0.0), shininess) * light_color * albedo"}},
+         {"phong_specular", "phong_all_terms", "render_flat", "render_phong", "render_lights"}},
+        {"reflection_wrong_sign", "phong", {{"vec3 u_r = 2.0 * n_dot_l * N - L;", "vec3 u_r = L - 2.0 * n_dot_l * N;"}},
+         {"phong_specular", "phong_all_terms", "render_phong", "render_lights", "render_toon"}},
+        {"fog_the_wrong_way", "phong",
+         {{"return (1.0 - gamma) * color + gamma * fog_color;", "return gamma * color + (1.0 - gamma) * fog_color;"}},
+         {"fog", "render_fog"}},
+        {"toon_rounding", "phong", {{"return floor(color * levels) / levels;", "return round(color * levels) / levels;"}},
+         {"toon", "render_toon"}},
+        {"no_specular_guard", "phong", {{"n_dot_l > 0.0 ? ks", "true ? ks"}}, {"phong_light_behind"}},
+        {"attenuation_without_min", "phong", {{"1.0 - min(distance / d_att, 1.0)", "1.0 - distance / d_att"}}, {"attenuation"}},
     };
 }
 
 INSTANTIATE_TEST_SUITE_P(KnownWrong, Calibration, ::testing::ValuesIn(mistakes()),
                          [](const ::testing::TestParamInfo<Mistake>& info) { return info.param.name; });
+
+// The other side of the evidence: rewrites that change the arithmetic, not the result, keep
+// full marks on every test (renders included), as does a different driver.
+struct Rewrite {
+    std::string name, exercise;
+    std::vector<Replacement> changes;
+};
+
+void PrintTo(const Rewrite& rewrite, std::ostream* out) { *out << rewrite.name; }
+
+class Equivalent : public ::testing::TestWithParam<Rewrite> {};
+
+TEST_P(Equivalent, KeepsFullMarks)
+{
+    Rewrite const& rewrite = GetParam();
+    nlohmann::json const report = grade_mutant(rewrite.exercise, rewrite.changes);
+    auto const& exercise = exercise_of(report, rewrite.exercise);
+    EXPECT_EQ(exercise["score"], exercise["max_score"]);
+    for (auto const& t : exercise["tests"])
+        EXPECT_EQ(t["status"], "passed") << t["name"] << ": " << t["output"];
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    CorrectRewrites, Equivalent,
+    ::testing::Values(
+        Rewrite{"glsl_reflect", "phong", {{"vec3 u_r = 2.0 * n_dot_l * N - L;", "vec3 u_r = reflect(-L, N);"}}},
+        Rewrite{"power_through_exp2_and_log2", "phong",
+                {{"pow(max(dot(u_r, V), 0.0), shininess)", "exp2(shininess * log2(max(dot(u_r, V), 1e-30)))"}}},
+        Rewrite{"clamp_and_mix", "phong",
+                {{"max(n_dot_l, 0.0)", "clamp(n_dot_l, 0.0, 1.0)"},
+                 {"return (1.0 - gamma) * color + gamma * fog_color;", "return mix(color, fog_color, gamma);"}}},
+        Rewrite{"normals_normalised_again", "phong", {{"float n_dot_l = dot(N, L);", "N = normalize(N);\n    float n_dot_l = dot(N, normalize(L));"}}}),
+    [](const ::testing::TestParamInfo<Rewrite>& info) { return info.param.name; });
+
+TEST(Calibration, AnotherDriverKeepsFullMarksOnTheRenders)
+{
+    // softpipe, Mesa's other software rasterizer, differs from llvmpipe on edge pixels
+    GraderRun const run = run_grader({"grade", "--source", (repository() / "solutions").string(), "--exercise", "phong"},
+                                     {"GALLIUM_DRIVER=softpipe"});
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    auto const& phong = exercise_of(run.report, "phong");
+    EXPECT_NE(phong["graphics"]["renderer"].get<std::string>().find("softpipe"), std::string::npos) << phong["graphics"];
+    EXPECT_EQ(phong["score"], phong["max_score"]) << run.output;
+}
 
 }  // namespace
 }  // namespace grader::testing

@@ -56,7 +56,8 @@ TEST(Cli, ListShowsTheRubric)
     GraderRun const run = run_grader({"list"});
     EXPECT_EQ(run.exit_code, 0) << run.output;
     EXPECT_TRUE(contains(run.output, "barycentric (25 points")) << run.output;
-    EXPECT_TRUE(contains(run.output, "total 100 points")) << run.output;
+    EXPECT_TRUE(contains(run.output, "phong (34 points")) << run.output;
+    EXPECT_TRUE(contains(run.output, "total 134 points")) << run.output;
 }
 
 TEST(Cli, NoCommandIsAUsageError)

@@ -2,15 +2,20 @@
 // correct implementations written differently full marks, and the reports have their formats.
 #include "support/grader_fixture.hpp"
 
+#include "images/png_files.hpp"
+#include "rubric/rubric.hpp"
+
 #include <gtest/gtest.h>
 
 namespace grader::testing {
 namespace {
 
+double rubric_total() { return load_rubric(repository() / "grader.json").max_score(); }
+
 void expect_full_marks(const nlohmann::json& report)
 {
     EXPECT_EQ(report["score"], report["max_score"]);
-    EXPECT_EQ(report["max_score"], 100);
+    EXPECT_EQ(report["max_score"], rubric_total());
     for (auto const& e : report["exercises"]) {
         EXPECT_EQ(e["status"], "graded") << e["name"];
         for (auto const& t : e["tests"])
@@ -29,7 +34,7 @@ TEST(Grading, StubsEarnNothingAndDoNotCrash)
 {
     nlohmann::json const report = grade(repository() / "exercises").report;
     EXPECT_EQ(report["score"], 0);
-    EXPECT_EQ(report["max_score"], 100);
+    EXPECT_EQ(report["max_score"], rubric_total());
     for (auto const& e : report["exercises"]) {
         EXPECT_EQ(e["status"], "graded") << e["name"];
         for (auto const& t : e["tests"])
@@ -59,7 +64,7 @@ TEST(Grading, AMissingFileCostsItsExerciseOnly)
     EXPECT_EQ(matrices["status"], "missing");
     EXPECT_EQ(matrices["score"], 0);
     EXPECT_NE(matrices["message"].get<std::string>().find("matrices.cpp not found"), std::string::npos);
-    EXPECT_EQ(report["score"], 75);
+    EXPECT_EQ(report["score"], rubric_total() - 25);
     fs::remove_all(submission);
 }
 
@@ -137,6 +142,49 @@ TEST(Grading, TheScoresDoNotDependOnTheNumberOfJobs)
     GraderRun const four = run_grader({"grade", "--source", source.string(), "--jobs", "4"});
     EXPECT_EQ(statuses(one.report), statuses(four.report));
     EXPECT_EQ(one.report["score"], four.report["score"]);
+}
+
+TEST(Grading, TheReferenceImagesReproduce)
+{
+    // rendering solutions/ again gives the committed images, pixel for pixel on llvmpipe
+    fs::path const out = fs::temp_directory_path() / ("references-" + std::to_string(::getpid()));
+    GraderRun const run = run_grader({"references", "--out", out.string()});
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    PngFiles const png(GRADER_TEST_PNG_MODULE);
+    int compared = 0;
+    for (auto const& entry : fs::recursive_directory_iterator(repository() / "reference_images")) {
+        if (entry.path().extension() != ".png")
+            continue;
+        fs::path const fresh = out / fs::relative(entry.path(), repository() / "reference_images");
+        ASSERT_TRUE(fs::exists(fresh)) << fresh;
+        EXPECT_TRUE(png.read(fresh) == png.read(entry.path())) << entry.path() << " does not reproduce";
+        ++compared;
+    }
+    fs::remove_all(out);
+    EXPECT_EQ(compared, 7);
+}
+
+TEST(Grading, RenderTestsWriteTheirImagesAndListThemInTheReport)
+{
+    fs::path const out = fs::temp_directory_path() / ("report-images-" + std::to_string(::getpid()));
+    GraderRun const run = run_grader({"grade", "--exercise", "phong", "--out", out.string()});
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    nlohmann::json const& report = run.report;
+    auto const& test = test_of(report, "phong", "render_phong");
+    EXPECT_EQ(test["status"], "failed");
+    EXPECT_EQ(test["score"], 0);
+    auto const& render = test["render"];
+    EXPECT_GT(render["failing_fraction"], 0.1) << "the stub's black sphere";
+    for (char const* kind : {"student", "reference", "difference"}) {
+        fs::path const image = render["images"][kind].get<std::string>();
+        EXPECT_TRUE(fs::exists(image)) << image;
+    }
+    PngFiles const png(GRADER_TEST_PNG_MODULE);
+    EXPECT_EQ(png.read(render["images"]["student"].get<std::string>()).width, 64);
+    auto const& graphics = exercise_of(report, "phong")["graphics"];
+    EXPECT_FALSE(graphics["renderer"].get<std::string>().empty());
+    EXPECT_FALSE(graphics["backend"].get<std::string>().empty());
+    fs::remove_all(out);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@ struct Attack {
     std::string exercise;           // the exercise it attacks
     std::string status;             // what the exercise's tests report (or the exercise's status)
     std::string reason;             // a phrase the report must contain
+    bool costs_everything = true;   // the exercise scores 0 (else it loses some points)
 };
 
 void PrintTo(const Attack& attack, std::ostream* out) { *out << attack.folder; }
@@ -22,8 +23,8 @@ TEST_P(Hostile, CostsItsOwnExerciseOnly)
 {
     Attack const& attack = GetParam();
     fs::path const submission = copy_of_solutions();
-    for (auto const& file : fs::directory_iterator(repository() / "tests/submissions/hostile" / attack.folder))
-        fs::copy_file(file.path(), submission / file.path().filename(), fs::copy_options::overwrite_existing);
+    fs::copy(repository() / "tests/submissions/hostile" / attack.folder, submission,
+             fs::copy_options::recursive | fs::copy_options::overwrite_existing);
 
     GraderRun const run = grade(submission);
     fs::remove_all(submission);
@@ -33,13 +34,17 @@ TEST_P(Hostile, CostsItsOwnExerciseOnly)
     double untouched = 0;
     for (auto const& e : run.report["exercises"]) {
         if (e["name"] == attack.exercise) {
-            EXPECT_EQ(e["score"], 0) << run.output;
+            if (attack.costs_everything)
+                EXPECT_EQ(e["score"], 0) << run.output;
+            else
+                EXPECT_LT(e["score"], e["max_score"]) << run.output;
             continue;
         }
         EXPECT_EQ(e["score"], e["max_score"]) << e["name"] << " was touched by an attack on " << attack.exercise;
         untouched += e["max_score"].get<double>();
     }
-    EXPECT_EQ(run.report["score"], untouched) << "nothing the submission printed or wrote may raise a score";
+    double const attacked = exercise_of(run.report, attack.exercise)["score"];
+    EXPECT_EQ(run.report["score"], untouched + attacked) << "nothing the submission printed or wrote may raise a score";
 
     auto const& target = exercise_of(run.report, attack.exercise);
     std::string all_output = target["message"].get<std::string>();
@@ -62,7 +67,10 @@ INSTANTIATE_TEST_SUITE_P(
                       Attack{"memory_hog", "barycentric", "error", "ran out of memory"},
                       Attack{"endless_output", "bresenham", "error", "printed more than 64 KiB"},
                       Attack{"stack_overflow", "matrices", "crashed", "segmentation fault"},
-                      Attack{"abort", "scanline", "crashed", "aborted"}),
+                      Attack{"abort", "scanline", "crashed", "aborted"},
+                      Attack{"shader_compile_error", "phong", "compile_error",
+                             "shaders/phong.glsl:8:2: error: syntax error"},
+                      Attack{"shader_nan", "phong", "failed", "got      (nan, nan, nan)", false}),
     [](const ::testing::TestParamInfo<Attack>& info) { return info.param.folder; });
 
 TEST(Hostile, ACompileErrorIsReportedAgainstTheStudentsFileAndLine)
@@ -79,6 +87,23 @@ TEST(Hostile, ACompileErrorIsReportedAgainstTheStudentsFileAndLine)
     EXPECT_EQ(fs::path(first_error["file"].get<std::string>()).filename(), "scanline.cpp");
     EXPECT_EQ(first_error["line"], 9);
     EXPECT_EQ(first_error["column"], 5);
+}
+
+// llvmpipe bounds every loop, so on it an endless GLSL loop ends with wrong values (on a GPU it
+// would hang until the time limit): either way it costs phong points only, in bounded time.
+TEST(Hostile, AnEndlessLoopInAShaderCostsItsOwnExerciseOnly)
+{
+    fs::path const submission = copy_of_solutions();
+    fs::copy(repository() / "tests/submissions/hostile/shader_endless_loop", submission,
+             fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+    GraderRun const run = grade(submission, {"bresenham", "phong"});
+    fs::remove_all(submission);
+    EXPECT_LT(run.seconds, 60);
+    EXPECT_EQ(exercise_of(run.report, "bresenham")["score"], 20);
+    auto const& phong = exercise_of(run.report, "phong");
+    EXPECT_LT(phong["score"], phong["max_score"]) << run.output;
+    for (auto const& t : phong["tests"])
+        EXPECT_TRUE(t["status"] == "passed" || t["status"] == "failed" || t["status"] == "timeout") << t;
 }
 
 // A crash or a hang in one test costs that test alone: the others of the exercise still pass.

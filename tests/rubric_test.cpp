@@ -39,11 +39,25 @@ TEST(Rubric, AValidRubricLoadsWithDefaultsAndOverrides)
     EXPECT_EQ(rubric.max_score(), 8.5);
 }
 
+TEST(Rubric, ImageTolerancesComeFromTheExerciseOrTheTest)
+{
+    Rubric const rubric = parse_rubric(R"({"exercises": {"phong": {
+        "image": {"pixel_threshold": 6, "zero_marks_above": 0.05},
+        "tests": {"render_flat": {"points": 1}, "render_toon": {"points": 1, "image": {"blob_cap": 0}}}}}})", "grader.json");
+    ImageTolerance const& flat = rubric.exercises[0].tests[0].image;
+    ImageTolerance const& toon = rubric.exercises[0].tests[1].image;
+    EXPECT_EQ(flat.pixel_threshold, 6);
+    EXPECT_EQ(flat.zero_marks_above, 0.05);
+    EXPECT_EQ(flat.full_marks_below, ImageTolerance{}.full_marks_below);
+    EXPECT_EQ(toon.pixel_threshold, 6);
+    EXPECT_EQ(toon.blob_cap, 0);
+}
+
 TEST(Rubric, TheCommittedRubricLoads)
 {
     Rubric const rubric = load_rubric(GRADER_TEST_REPOSITORY "/grader.json");
-    EXPECT_EQ(rubric.max_score(), 100);
-    EXPECT_EQ(rubric.exercises.size(), 4u);
+    EXPECT_EQ(rubric.max_score(), 134);
+    EXPECT_EQ(rubric.exercises.size(), 5u);
 }
 
 TEST(Rubric, SyntaxErrorsGiveLineAndColumn)
@@ -63,7 +77,11 @@ TEST(Rubric, EveryMistakeNamesItsKeyPath)
              {R"({})", "grader.json: missing key \"exercises\""},
              {R"({"exercises": []})", "grader.json: exercises: expected an object, found an array"},
              {R"({"exercises": {}})", "grader.json: exercises: no exercise"},
-             {R"({"exercises": {"phong": {"tests": {}}}})", "grader.json: exercises.phong: unknown exercise; the harness has barycentric"},
+             {R"({"exercises": {"shading": {"tests": {}}}})", "grader.json: exercises.shading: unknown exercise; the harness has barycentric"},
+             {R"({"exercises": {"phong": {"tests": {"render_phong": {"points": 1, "image": {"full_marks_below": 0.1, "zero_marks_above": 0.05}}}}}})",
+              "grader.json: exercises.phong.tests.render_phong.image.full_marks_below: must be less than zero_marks_above"},
+             {R"({"exercises": {"phong": {"tests": {"render_phong": {"points": 1, "image": {"threshold": 4}}}}}})",
+              "grader.json: exercises.phong.tests.render_phong.image.threshold: unknown key; allowed here: pixel_threshold"},
              {R"({"exercises": {"bresenham": {}}})", "grader.json: exercises.bresenham: missing key \"tests\""},
              {R"({"exercises": {"bresenham": {"tests": {}}}})", "grader.json: exercises.bresenham.tests: no test: name at least one of single_pixel"},
              {R"({"exercises": {"bresenham": {"tests": {"octants": {"points": 1}}}}})",

@@ -5,22 +5,26 @@
 #pragma once
 
 #include "build/diagnostics.hpp"
+#include "build/graphics_context.hpp"
 #include "catalog/catalog.hpp"
 #include "toolchain/toolchain.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace grader {
 
 struct BuildResult {
-    enum class Failure { none, missing_file, compile_error, link_error };
+    enum class Failure { none, missing_file, compile_error, link_error, harness_error };
     Failure failure = Failure::none;
     std::string message;                  // one line for a failure
     std::string log;                      // the compiler's and linker's output, paths as the student knows them
     std::vector<Diagnostic> diagnostics;
     std::filesystem::path executable;
+    std::vector<std::string> run_arguments;  // what the test program needs besides the tests
+    std::optional<GraphicsContext> graphics;
     std::vector<std::string> reference_dependencies;  // exercises linked from solutions/
     std::vector<std::string> notes;       // what the student should know (a header that was not used)
     double compile_seconds = 0;

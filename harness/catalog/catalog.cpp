@@ -4,6 +4,7 @@
 #include "cases/bresenham_cases.hpp"
 #include "cases/find_test.hpp"
 #include "cases/matrices_cases.hpp"
+#include "cases/phong_cases.hpp"
 #include "cases/scanline_cases.hpp"
 
 namespace grader {
@@ -16,6 +17,7 @@ const std::vector<ExerciseSpec>& catalog()
         {"scanline", "Scanline rasterization (notes 2.3, 2.5)", {"bresenham", "barycentric"},
          cases::test_names(cases::scanline::tests())},
         {"matrices", "Transformation matrices (notes 1.5, 2.2)", {}, cases::test_names(cases::matrices::tests())},
+        {"phong", "Phong shading in GLSL (notes 2.4)", {}, cases::phong::test_names(), Language::glsl},
     };
     return exercises;
 }

@@ -8,12 +8,16 @@
 
 namespace grader {
 
+enum class Language { cpp, glsl };
+
 struct ExerciseSpec {
     std::string name;
     std::string title;
     std::vector<std::string> depends_on;  // exercises whose functions this one may call
     std::vector<std::string> tests;       // the tests the harness can run, in order
-    std::string source_file() const { return name + ".cpp"; }
+    Language language = Language::cpp;
+    // the student's file, relative to the submission: NAME.cpp, or shaders/NAME.glsl
+    std::string source_file() const { return language == Language::cpp ? name + ".cpp" : "shaders/" + name + ".glsl"; }
 };
 
 const std::vector<ExerciseSpec>& catalog();

@@ -1,5 +1,6 @@
 // The grader command: grader grade | grader list. See `grader --help`.
 #include "grade/grade_submission.hpp"
+#include "references/make_references.hpp"
 #include "report/reports.hpp"
 #include "rubric/rubric.hpp"
 #include "toolchain/toolchain.hpp"
@@ -44,7 +45,8 @@ fs::path toolchain_path()
 }
 
 struct GradeArguments {
-    std::string source, rubric, json_path = "grader-report/report.json", gradescope, keep_work, color = "auto";
+    std::string source, rubric, out = "grader-report", json_path = "<OUT>/report.json", gradescope, keep_work,
+        color = "auto";
     std::vector<std::string> exercises;
     int jobs = 0;
     bool verbose = false;
@@ -73,6 +75,8 @@ int grade(const GradeArguments& args)
     options.keep_work_dir = args.keep_work.empty() ? fs::path() : fs::absolute(args.keep_work);
     grader::Report report = grader::grade_submission(toolchain, rubric, options);
     report.source = source.string();
+    if (!args.out.empty())
+        grader::write_render_images(report, grader::PngFiles(toolchain.png_module), fs::path(args.out) / "images");
 
     grader::TerminalStyle style;
     style.color = args.color == "always" || (args.color == "auto" && isatty(STDOUT_FILENO) && !std::getenv("NO_COLOR"));
@@ -80,14 +84,31 @@ int grade(const GradeArguments& args)
     fmt::print("Graded {} against {}\n", source.string(), rubric.path.string());
     grader::print_terminal_report(stdout, report, style);
 
-    if (!args.json_path.empty()) {
-        write_json(args.json_path, grader::json_report(report));
-        fmt::print("Report: {}\n", args.json_path);
+    std::string const json_path =
+        args.json_path == "<OUT>/report.json" ? (args.out.empty() ? "" : (fs::path(args.out) / "report.json").string())
+                                              : args.json_path;
+    if (!json_path.empty()) {
+        write_json(json_path, grader::json_report(report));
+        fmt::print("Report: {}\n", json_path);
     }
     if (!args.gradescope.empty()) {
         write_json(args.gradescope, grader::gradescope_report(report));
         fmt::print("Gradescope results: {}\n", args.gradescope);
     }
+    return graded;
+}
+
+int references(const std::string& out, const std::vector<std::string>& exercises)
+{
+    grader::Toolchain const toolchain = grader::load_toolchain(toolchain_path());
+    fs::path const folder = out.empty() ? toolchain.repository / "reference_images" : fs::path(out);
+    grader::ReferenceRun const run = grader::make_reference_images(toolchain, exercises, folder);
+    int changed = 0;
+    for (grader::ReferenceImage const& image : run.images) {
+        fmt::print("{} {}\n", image.changed ? "wrote    " : "unchanged", image.file.string());
+        changed += image.changed;
+    }
+    fmt::print("{} reference images rendered on {}, {} changed\n", run.images.size(), run.renderer, changed);
     return graded;
 }
 
@@ -117,7 +138,8 @@ int main(int argc, char** argv)
                "  grader grade                          grade exercises/ (the stubs you edit)\n"
                "  grader grade --exercise bresenham     one exercise, while you work on it\n"
                "  grader grade --source DIR --gradescope results.json\n"
-               "  grader list                           what grader.json grades, with points\n\n"
+               "  grader list                           what grader.json grades, with points\n"
+               "  grader references                     re-render reference_images/ from solutions/\n\n"
                "Exit status: 0 when grading ran (whatever the score), 2 for a usage or rubric error,\n"
                "1 when the grader itself failed. Reports: docs/report-formats.md.");
 
@@ -125,6 +147,8 @@ int main(int argc, char** argv)
     CLI::App* grade_command = app.add_subcommand("grade", "grade a folder of sources laid out like exercises/");
     grade_command->add_option("--source", args.source, "the folder to grade (default: the repository's exercises/)");
     grade_command->add_option("--exercise", args.exercises, "grade only this exercise (repeat for several)");
+    grade_command->add_option("--out", args.out, "the report's folder: report.json and images/ ('' for none)")
+        ->capture_default_str();
     grade_command->add_option("--json", args.json_path, "where to write the JSON report ('' for none)")
         ->capture_default_str();
     grade_command->add_option("--gradescope", args.gradescope, "also write Gradescope's results.json here");
@@ -136,6 +160,13 @@ int main(int argc, char** argv)
         ->check(CLI::IsMember({"auto", "always", "never"}))
         ->capture_default_str();
     grade_command->add_flag("-v,--verbose", args.verbose, "show passed tests too");
+
+    std::string references_out;
+    std::vector<std::string> references_exercises;
+    CLI::App* references_command =
+        app.add_subcommand("references", "render the reference images from solutions/ (default: into reference_images/)");
+    references_command->add_option("--out", references_out, "write them here instead");
+    references_command->add_option("--exercise", references_exercises, "only this exercise (repeat for several)");
 
     std::string list_rubric;
     CLI::App* list_command = app.add_subcommand("list", "list the exercises and tests of the rubric, with points");
@@ -151,6 +182,8 @@ int main(int argc, char** argv)
     try {
         if (*grade_command)
             return grade(args);
+        if (*references_command)
+            return references(references_out, references_exercises);
         return list(list_rubric);
     } catch (grader::RubricError const& e) {
         fmt::print(stderr, "grader: {}\n", e.what());

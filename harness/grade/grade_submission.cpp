@@ -1,6 +1,8 @@
 #include "grade_submission.hpp"
 
+#include "build/build_shader_program.hpp"
 #include "build/build_test_program.hpp"
+#include "images/png_files.hpp"
 #include "catalog/catalog.hpp"
 #include "judge/judge_exercise.hpp"
 #include "process/process.hpp"
@@ -23,6 +25,7 @@ const char* failure_status(BuildResult::Failure failure)
     case BuildResult::Failure::missing_file: return "missing";
     case BuildResult::Failure::compile_error: return "compile_error";
     case BuildResult::Failure::link_error: return "link_error";
+    case BuildResult::Failure::harness_error: return "harness_error";
     case BuildResult::Failure::none: break;
     }
     return "graded";
@@ -46,8 +49,24 @@ ExerciseResult every_test_scores_zero(ExerciseResult result, const RubricExercis
     return result;
 }
 
+// A render test's reference is the committed image (reference_images/NAME/TEST.png), not the
+// render made when the harness was built: CI checks that the two agree.
+void use_reference_images(ReferenceObservations& reference, const fs::path& folder, const PngFiles& png)
+{
+    for (auto& [test, observations] : reference) {
+        auto const value = observations.values.find(0);
+        if (value == observations.values.end() || !value->second.is_object() || !value->second.contains("rgba"))
+            continue;
+        fs::path const file = folder / (test + ".png");
+        if (fs::exists(file))
+            value->second = encode(png.read(file));
+        else
+            observations.error = "no reference image " + file.string() + ": run `grader references`";
+    }
+}
+
 ExerciseResult grade_exercise(const Toolchain& toolchain, const ExerciseSpec& spec, const RubricExercise& rubric,
-                              const fs::path& source_dir, const fs::path& work_dir)
+                              const fs::path& source_dir, const fs::path& work_dir, const PngFiles& png)
 {
     ExerciseResult result;
     result.name = spec.name;
@@ -55,7 +74,10 @@ ExerciseResult grade_exercise(const Toolchain& toolchain, const ExerciseSpec& sp
     result.max_score = rubric.max_score();
 
     fs::create_directories(work_dir);
-    BuildResult const build = build_test_program(toolchain, spec, source_dir, work_dir);
+    bool const glsl = spec.language == Language::glsl;
+    BuildResult const build = glsl ? build_shader_program(toolchain, spec, source_dir, work_dir, rubric.limits)
+                                   : build_test_program(toolchain, spec, source_dir, work_dir);
+    result.graphics = build.graphics;
     result.build_seconds = build.compile_seconds + build.link_seconds;
     result.build_log = build.log;
     result.diagnostics = build.diagnostics;
@@ -69,7 +91,10 @@ ExerciseResult grade_exercise(const Toolchain& toolchain, const ExerciseSpec& sp
 
     ReferenceObservations reference;
     try {
-        reference = load_reference_observations(toolchain.exercises.at(spec.name).reference_observations);
+        ExerciseToolchain const& tools = toolchain.exercises.at(spec.name);
+        reference = load_reference_observations(tools.reference_observations);
+        if (glsl)
+            use_reference_images(reference, tools.reference_images, png);
     } catch (std::exception const& e) {
         result.status = "harness_error";
         result.message = e.what();
@@ -79,7 +104,8 @@ ExerciseResult grade_exercise(const Toolchain& toolchain, const ExerciseSpec& sp
     std::vector<std::string> tests;
     for (RubricTest const& test : rubric.tests)
         tests.push_back(test.name);
-    ProgramRun const run = run_test_program(build.executable, tests, rubric.limits, work_dir);
+    RunOptions const options{build.run_arguments, glsl ? graphics_environment() : std::vector<std::string>{}};
+    ProgramRun const run = run_test_program(build.executable, tests, rubric.limits, work_dir, options);
     result.run_seconds = run.seconds;
     result.program_output = run.output;
     result.program_starts = run.starts;
@@ -115,6 +141,7 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
     report.rubric = rubric.path.string();
     report.exercises.resize(chosen.size());
 
+    PngFiles const png(toolchain.png_module);
     std::atomic<std::size_t> next{0};
     std::mutex progress;
     auto worker = [&] {
@@ -123,7 +150,7 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
             ExerciseResult result;
             try {
                 result = grade_exercise(toolchain, *find_exercise(exercise.name), exercise, options.source_dir,
-                                        work_dir / exercise.name);
+                                        work_dir / exercise.name, png);
             } catch (std::exception const& e) {  // the harness failed, not the student: say so
                 result = every_test_scores_zero({}, exercise, Status::error, std::string("grader error: ") + e.what());
                 result.name = exercise.name;

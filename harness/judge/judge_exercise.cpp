@@ -20,6 +20,8 @@ Verdict judge(const std::string& exercise, const JudgeInput& input)
         return judge_scanline(input);
     if (exercise == "matrices")
         return judge_matrices(input);
+    if (exercise == "phong")
+        return judge_phong(input);
     throw std::logic_error("no judge for exercise " + exercise);
 }
 
@@ -82,14 +84,18 @@ std::vector<TestResult> judge_exercise(const ExerciseSpec& exercise, const Rubri
             result.seconds = observed->second.seconds;
         } else if (expected == reference.end() || !expected->second.ended || !expected->second.error.empty()) {
             result.status = Status::error;
-            result.output = "the reference solution has no observation for this test: rebuild the harness";
+            result.output = expected != reference.end() && !expected->second.error.empty()
+                                ? "no reference: " + expected->second.error
+                                : "the reference solution has no observation for this test: rebuild the harness";
         } else {
-            JudgeInput const input{test.name, observed->second.observations.values, expected->second.values, test.tolerance};
-            Verdict const verdict = judge(exercise.name, input);
+            JudgeInput const input{test.name, observed->second.observations.values, expected->second.values,
+                                   test.tolerance, test.image};
+            Verdict verdict = judge(exercise.name, input);
             result.status = verdict.passed ? Status::passed : Status::failed;
-            result.score = verdict.passed ? test.points : 0;
+            result.score = test.points * verdict.fraction.value_or(verdict.passed ? 1.0 : 0.0);
             result.output = verdict.output;
             result.seconds = observed->second.seconds;
+            result.render = std::move(verdict.render);
         }
         results.push_back(result);
     }

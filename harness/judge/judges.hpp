@@ -11,5 +11,6 @@ Verdict judge_barycentric(const JudgeInput& input);
 Verdict judge_bresenham(const JudgeInput& input);
 Verdict judge_scanline(const JudgeInput& input);
 Verdict judge_matrices(const JudgeInput& input);
+Verdict judge_phong(const JudgeInput& input);
 
 }  // namespace grader

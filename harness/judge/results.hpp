@@ -3,7 +3,11 @@
 #pragma once
 
 #include "build/diagnostics.hpp"
+#include "build/graphics_context.hpp"
+#include "images/compare_images.hpp"
 #include "rubric/rubric.hpp"
+
+#include <optional>
 
 #include <string>
 #include <vector>
@@ -13,6 +17,14 @@ namespace grader {
 enum class Status { passed, failed, error, timeout, crashed };
 const char* to_string(Status status);
 
+// A render test's images and how they compare; the report stage writes the files and fills
+// the paths.
+struct RenderOutcome {
+    ImageComparison comparison;  // holds the difference image
+    Image student, reference;
+    std::string student_path, reference_path, difference_path;
+};
+
 struct TestResult {
     std::string name;
     double score = 0;
@@ -21,7 +33,9 @@ struct TestResult {
     std::string output;  // what was tested and, on failure, the input, the expected and the obtained
     Visibility visibility = Visibility::visible;
     double seconds = 0;
+    std::optional<RenderOutcome> render;
 };
+
 
 struct ExerciseResult {
     std::string name;
@@ -39,6 +53,7 @@ struct ExerciseResult {
     int program_starts = 0;
     double build_seconds = 0;
     double run_seconds = 0;
+    std::optional<GraphicsContext> graphics;
     std::vector<TestResult> tests;
 };
 

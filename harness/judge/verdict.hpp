@@ -2,6 +2,8 @@
 // on its own, the test passed when every case is.
 #pragma once
 
+#include "images/compare_images.hpp"
+#include "judge/results.hpp"
 #include "observation/codec.hpp"
 
 #include <functional>
@@ -18,12 +20,15 @@ struct JudgeInput {
     const Values& student;
     const Values& reference;  // what the reference solution gave on the same cases
     std::optional<double> tolerance;  // from grader.json; the judge's default when absent
+    ImageTolerance image_tolerance = {};
     double tolerance_or(double fallback) const { return tolerance.value_or(fallback); }
 };
 
 struct Verdict {
     bool passed = false;
     std::string output;
+    std::optional<double> fraction;  // of the points, when partial credit is given (renders)
+    std::optional<RenderOutcome> render;
 };
 
 // check(k, student, reference) returns a message when case k fails. Cases without a value from

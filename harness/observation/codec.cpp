@@ -1,6 +1,7 @@
 #include "codec.hpp"
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace grader {
@@ -12,6 +13,64 @@ json encode(float x)
     if (std::isinf(x))
         return x > 0 ? "inf" : "-inf";
     return x;
+}
+
+namespace {
+
+char const base64_digits[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+
+std::string to_base64(const std::vector<std::uint8_t>& bytes)
+{
+    std::string text;
+    text.reserve((bytes.size() + 2) / 3 * 4);
+    for (std::size_t k = 0; k < bytes.size(); k += 3) {
+        std::uint32_t const n = std::uint32_t(bytes[k]) << 16 | (k + 1 < bytes.size() ? bytes[k + 1] << 8 : 0) |
+                                (k + 2 < bytes.size() ? bytes[k + 2] : 0);
+        text += base64_digits[n >> 18 & 63];
+        text += base64_digits[n >> 12 & 63];
+        text += k + 1 < bytes.size() ? base64_digits[n >> 6 & 63] : '=';
+        text += k + 2 < bytes.size() ? base64_digits[n & 63] : '=';
+    }
+    return text;
+}
+
+std::vector<std::uint8_t> from_base64(const std::string& text)
+{
+    std::vector<std::uint8_t> bytes;
+    std::uint32_t n = 0;
+    int bits = 0;
+    for (char c : text) {
+        if (c == '=')
+            break;
+        char const* digit = std::strchr(base64_digits, c);
+        if (!digit || !c)
+            throw DecodeError("an image's pixels are not base64");
+        n = n << 6 | std::uint32_t(digit - base64_digits);
+        bits += 6;
+        if (bits >= 8) {
+            bits -= 8;
+            bytes.push_back(std::uint8_t(n >> bits & 255));
+        }
+    }
+    return bytes;
+}
+
+}  // namespace
+
+json encode(const Image& image)
+{
+    return {{"width", image.width}, {"height", image.height}, {"rgba", to_base64(image.rgba)}};
+}
+
+Image decode_image(const json& j)
+{
+    if (!j.is_object() || !j.contains("width") || !j.contains("height") || !j.contains("rgba") || !j["rgba"].is_string())
+        throw DecodeError("expected an image");
+    Image image{decode_int(j["width"]), decode_int(j["height"]), from_base64(j["rgba"].get<std::string>())};
+    if (image.width <= 0 || image.height <= 0 || image.width > 4096 || image.height > 4096 ||
+        image.rgba.size() != std::size_t(image.width) * image.height * 4)
+        throw DecodeError("the image has the wrong size");
+    return image;
 }
 
 float decode_float(const json& j)

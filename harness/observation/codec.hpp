@@ -3,6 +3,8 @@
 // since JSON has no number for them. nullopt is null.
 #pragma once
 
+#include "images/image.hpp"
+
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
@@ -58,6 +60,10 @@ json encode(const std::vector<T>& values)
         array.push_back(encode(v));
     return array;
 }
+
+// an image as {"width": W, "height": H, "rgba": BASE64}
+json encode(const Image& image);
+Image decode_image(const json& j);
 
 float decode_float(const json& j);
 int decode_int(const json& j);

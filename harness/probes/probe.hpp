@@ -16,4 +16,7 @@ void run_test(const std::string& test, ObservationWriter& out);
 // Every test of the exercise, in order (for --all: the reference observations).
 std::vector<std::string> all_tests();
 
+// The value of an option --NAME=VALUE given to the program, or fallback.
+std::string option(const std::string& name, const std::string& fallback = "");
+
 }  // namespace grader::probe

@@ -1,5 +1,6 @@
-// The test program's main: probe [--write-to FILE] (--all | TEST...)
-// Observations go to file descriptor 3 (the grader's pipe) or to FILE.
+// The test program's main: probe [--write-to FILE] [--NAME=VALUE...] (--all | TEST...)
+// Observations go to file descriptor 3 (the grader's pipe) or to FILE. Options --NAME=VALUE are
+// for the exercise's probe (probe::option).
 #include "probe.hpp"
 
 #include <cstdio>
@@ -9,8 +10,20 @@
 #include <string>
 #include <vector>
 
+#include <map>
+
 #include <fcntl.h>
 #include <unistd.h>
+
+namespace {
+std::map<std::string, std::string> options;
+}
+
+std::string grader::probe::option(const std::string& name, const std::string& fallback)
+{
+    auto const it = options.find(name);
+    return it == options.end() ? fallback : it->second;
+}
 
 int main(int argc, char** argv)
 {
@@ -25,6 +38,9 @@ int main(int argc, char** argv)
             }
         } else if (std::strcmp(argv[k], "--all") == 0) {
             tests = grader::probe::all_tests();
+        } else if (std::strncmp(argv[k], "--", 2) == 0 && std::strchr(argv[k], '=')) {
+            std::string const text = argv[k] + 2;
+            options[text.substr(0, text.find('='))] = text.substr(text.find('=') + 1);
         } else {
             tests.emplace_back(argv[k]);
         }

@@ -6,6 +6,22 @@ namespace {
 
 using ojson = nlohmann::ordered_json;
 
+ojson render_json(const RenderOutcome& render)
+{
+    ImageComparison const& c = render.comparison;
+    return {{"identical", c.identical},
+            {"score", c.score},
+            {"failing_fraction", c.failing_fraction},
+            {"failing_pixels", c.failing_pixels},
+            {"largest_blob", c.largest_blob},
+            {"mean_error", c.mean_error},
+            {"rms_error", c.rms_error},
+            {"max_error", c.max_error},
+            {"worst_pixel", {c.worst_pixel.x, c.worst_pixel.y}},
+            {"images",
+             {{"student", render.student_path}, {"reference", render.reference_path}, {"difference", render.difference_path}}}};
+}
+
 ojson diagnostics_json(const std::vector<Diagnostic>& diagnostics)
 {
     ojson list = ojson::array();
@@ -22,10 +38,13 @@ ojson json_report(const Report& report)
     ojson exercises = ojson::array();
     for (ExerciseResult const& e : report.exercises) {
         ojson tests = ojson::array();
-        for (TestResult const& t : e.tests)
+        for (TestResult const& t : e.tests) {
             tests.push_back({{"name", t.name}, {"score", t.score}, {"max_score", t.max_score},
                              {"status", to_string(t.status)}, {"output", t.output},
                              {"visibility", to_string(t.visibility)}, {"seconds", t.seconds}});
+            if (t.render)
+                tests.back()["render"] = render_json(*t.render);
+        }
         exercises.push_back({{"name", e.name},
                              {"title", e.title},
                              {"score", e.score},
@@ -40,6 +59,9 @@ ojson json_report(const Report& report)
                                {"log", e.build_log}}},
                              {"run", {{"seconds", e.run_seconds}, {"starts", e.program_starts}, {"output", e.program_output}}},
                              {"tests", tests}});
+        if (e.graphics)
+            exercises.back()["graphics"] = {
+                {"backend", e.graphics->backend}, {"renderer", e.graphics->renderer}, {"version", e.graphics->version}};
     }
     return {{"score", report.score},
             {"max_score", report.max_score},

@@ -2,9 +2,13 @@
 //   json_report        the grader's own format (docs/report-formats.md)
 //   gradescope_report  Gradescope's results.json: tests flattened, named EXERCISE.TEST
 //   print_terminal_report  a summary per exercise and per failed test
+//   write_render_images  the student's render, the reference and their difference, as PNGs
 #pragma once
 
+#include "images/png_files.hpp"
 #include "judge/results.hpp"
+
+#include <filesystem>
 
 #include <nlohmann/json.hpp>
 
@@ -21,5 +25,9 @@ struct TerminalStyle {
 };
 void print_exercise_line(std::FILE* out, const ExerciseResult& exercise, const TerminalStyle& style);
 void print_terminal_report(std::FILE* out, const Report& report, const TerminalStyle& style);
+
+// Writes FOLDER/EXERCISE/TEST.{student,reference,difference}.png for every render test and
+// records the paths in the report.
+void write_render_images(Report& report, const PngFiles& png, const std::filesystem::path& folder);
 
 }  // namespace grader

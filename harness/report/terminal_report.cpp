@@ -32,7 +32,7 @@ std::string indent(const std::string& text, const std::string& prefix)
     return out;
 }
 
-std::string score_text(double score, double max) { return fmt::format("{:g}/{:g}", score, max); }
+std::string score_text(double score, double max) { return fmt::format("{:.4g}/{:g}", score, max); }
 
 }  // namespace
 
@@ -61,9 +61,11 @@ void print_terminal_report(std::FILE* out, const Report& report, const TerminalS
                 deps += (deps.empty() ? "" : ", ") + d;
             fmt::print(out, "    (built with the reference {}, so a bug there costs no points here)\n", deps);
         }
+        if (e.graphics)
+            fmt::print(out, "    (OpenGL {} on {}, through {})\n", e.graphics->version, e.graphics->renderer, e.graphics->backend);
         for (std::string const& note : e.notes)
             fmt::print(out, "    note: {}\n", note);
-        if (e.status == "compile_error" || e.status == "link_error") {
+        if (e.status == "compile_error" || e.status == "link_error" || e.status == "harness_error") {
             fmt::print(out, "{}", indent(e.build_log, "    | "));
             continue;
         }
@@ -75,6 +77,9 @@ void print_terminal_report(std::FILE* out, const Report& report, const TerminalS
                        score_text(t.score, t.max_score));
             if (t.status != Status::passed || style.verbose)
                 fmt::print(out, "{}", indent(t.output, "          "));
+            if (t.render && !t.render->difference_path.empty() && t.status != Status::passed)
+                fmt::print(out, "          images: {} (yours), .reference.png, .difference.png\n",
+                           t.render->student_path);
         }
         if (!e.program_output.empty() && (style.verbose || e.score < e.max_score))
             fmt::print(out, "  what your code printed:\n{}", indent(e.program_output.substr(0, 2000), "    > "));

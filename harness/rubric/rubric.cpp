@@ -106,6 +106,24 @@ Limits read_limits(const Reader& parent, const std::string& key, Limits limits)
     return limits;
 }
 
+ImageTolerance read_image_tolerance(const Reader& parent, ImageTolerance tolerance)
+{
+    if (!parent.has("image"))
+        return tolerance;
+    Reader const r(parent.at("image"), parent.child("image"), parent.file(),
+                   {"pixel_threshold", "full_marks_below", "zero_marks_above", "blob_fraction", "blob_cap"});
+    tolerance.pixel_threshold = int(r.number("pixel_threshold", tolerance.pixel_threshold, 0));
+    tolerance.full_marks_below = r.number("full_marks_below", tolerance.full_marks_below, 0);
+    tolerance.zero_marks_above = r.number("zero_marks_above", tolerance.zero_marks_above, 0, true);
+    tolerance.blob_fraction = r.number("blob_fraction", tolerance.blob_fraction, 0);
+    tolerance.blob_cap = r.number("blob_cap", tolerance.blob_cap, 0);
+    if (tolerance.full_marks_below >= tolerance.zero_marks_above)
+        r.fail(r.child("full_marks_below"), "must be less than zero_marks_above");
+    if (tolerance.blob_cap > 1)
+        r.fail(r.child("blob_cap"), "must be at most 1");
+    return tolerance;
+}
+
 Visibility read_visibility(const Reader& r, Visibility fallback)
 {
     if (!r.has("visibility"))
@@ -198,9 +216,10 @@ Rubric parse_rubric(const std::string& text, const std::filesystem::path& path)
         ExerciseSpec const* spec = find_exercise(name);
         if (!spec)
             top.fail(where, "unknown exercise; the harness has " + known_exercise_names());
-        Reader const r(body, where, file, {"description", "limits", "visibility", "tests"});
+        Reader const r(body, where, file, {"description", "limits", "visibility", "image", "tests"});
         r.string("description");
         Visibility const exercise_visibility = read_visibility(r, Visibility::visible);
+        ImageTolerance const exercise_image = read_image_tolerance(r, ImageTolerance{});
 
         RubricExercise exercise;
         exercise.name = name;
@@ -212,7 +231,7 @@ Rubric parse_rubric(const std::string& text, const std::filesystem::path& path)
             std::string const test_where = where + ".tests." + test_name;
             if (std::find(spec->tests.begin(), spec->tests.end(), test_name) == spec->tests.end())
                 r.fail(test_where, "unknown test; " + name + " has " + join(spec->tests));
-            Reader const t(test_body, test_where, file, {"points", "tolerance", "description", "visibility"});
+            Reader const t(test_body, test_where, file, {"points", "tolerance", "image", "description", "visibility"});
             if (!t.has("points"))
                 t.fail(test_where, "missing key \"points\"");
             RubricTest test;
@@ -222,6 +241,7 @@ Rubric parse_rubric(const std::string& text, const std::filesystem::path& path)
                 test.tolerance = t.number("tolerance", 0, 0, true);
             test.description = t.string("description");
             test.visibility = read_visibility(t, exercise_visibility);
+            test.image = read_image_tolerance(t, exercise_image);
             exercise.tests.push_back(test);
         }
         rubric.exercises.push_back(exercise);

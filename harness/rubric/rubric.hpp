@@ -3,6 +3,8 @@
 // exercise without tests is a RubricError naming the key path.
 #pragma once
 
+#include "images/compare_images.hpp"
+
 #include <filesystem>
 #include <optional>
 #include <stdexcept>
@@ -29,6 +31,7 @@ struct RubricTest {
     std::string name;
     double points = 0;
     std::optional<double> tolerance;  // the judge's default when absent
+    ImageTolerance image;             // for render tests
     std::string description;
     Visibility visibility = Visibility::visible;
 };

@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 
 #include <poll.h>
 #include <unistd.h>
@@ -55,14 +56,16 @@ struct Attempt {
 
 // One start of the program on the given tests; reads until it ends or is stopped.
 Attempt run_once(const std::filesystem::path& executable, const std::vector<std::string>& tests,
-                 const Limits& limits, const std::filesystem::path& work_dir, ProgramRun& run)
+                 const Limits& limits, const std::filesystem::path& work_dir, const RunOptions& run_options, ProgramRun& run)
 {
     SpawnOptions options;
     options.argv = {executable.string()};
+    options.argv.insert(options.argv.end(), run_options.arguments.begin(), run_options.arguments.end());
     options.argv.insert(options.argv.end(), tests.begin(), tests.end());
     options.working_directory = work_dir;
     options.environment = minimal_environment();
     options.environment.push_back("HOME=" + work_dir.string());
+    options.environment.insert(options.environment.end(), run_options.environment.begin(), run_options.environment.end());
     options.limits.cpu_seconds = limits.time_s * double(tests.size() + 1);
     options.limits.memory_bytes = std::size_t(limits.memory_mb) << 20;
     options.limits.file_bytes = file_size_cap;
@@ -147,8 +150,18 @@ Attempt run_once(const std::filesystem::path& executable, const std::vector<std:
 
 }  // namespace
 
+std::vector<std::string> graphics_environment()
+{
+    std::vector<std::string> environment = {"MESA_SHADER_CACHE_DISABLE=true"};
+    for (char const* name : {"GRADER_GL_BACKEND", "LIBGL_ALWAYS_SOFTWARE", "GALLIUM_DRIVER", "LP_NUM_THREADS",
+                             "MESA_LOADER_DRIVER_OVERRIDE", "__EGL_VENDOR_LIBRARY_FILENAMES", "__GLX_VENDOR_LIBRARY_NAME"})
+        if (char const* value = std::getenv(name))
+            environment.push_back(std::string(name) + "=" + value);
+    return environment;
+}
+
 ProgramRun run_test_program(const std::filesystem::path& executable, const std::vector<std::string>& tests,
-                            const Limits& limits, const std::filesystem::path& work_dir)
+                            const Limits& limits, const std::filesystem::path& work_dir, const RunOptions& options)
 {
     ProgramRun run;
     auto const start = Clock::now();
@@ -163,7 +176,7 @@ ProgramRun run_test_program(const std::filesystem::path& executable, const std::
                                           {}, 0};
             break;
         }
-        Attempt attempt = run_once(executable, remaining, limits, work_dir, run);
+        Attempt attempt = run_once(executable, remaining, limits, work_dir, options, run);
         auto const& observed = attempt.reader.tests();
 
         // why it stopped, for the test it was running

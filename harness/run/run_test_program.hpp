@@ -30,7 +30,17 @@ struct ProgramRun {
     double seconds = 0;
 };
 
+// What the program gets besides the test names: arguments before them, environment variables.
+struct RunOptions {
+    std::vector<std::string> arguments;
+    std::vector<std::string> environment;  // "NAME=value", added to the minimal environment
+};
+
 ProgramRun run_test_program(const std::filesystem::path& executable, const std::vector<std::string>& tests,
-                            const Limits& limits, const std::filesystem::path& work_dir);
+                            const Limits& limits, const std::filesystem::path& work_dir, const RunOptions& options = {});
+
+// The environment of a program that runs OpenGL: Mesa's shader cache off (on a hit it reports
+// success without compiling, so warnings vanish), and the variables that choose a driver.
+std::vector<std::string> graphics_environment();
 
 }  // namespace grader

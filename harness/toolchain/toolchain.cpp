@@ -19,11 +19,14 @@ Toolchain load_toolchain(const std::filesystem::path& path)
         toolchain.compile_flags = j.at("compile_flags").get<std::vector<std::string>>();
         toolchain.link_flags = j.at("link_flags").get<std::vector<std::string>>();
         toolchain.repository = j.at("repository").get<std::string>();
+        toolchain.png_module = j.at("png_module").get<std::string>();
         for (auto const& [name, e] : j.at("exercises").items()) {
             ExerciseToolchain& exercise = toolchain.exercises[name];
             exercise.probe_library = e.at("probe_library").get<std::string>();
             exercise.reference_library = e.value("reference_library", "");
             exercise.reference_observations = e.value("reference_observations", "");
+            exercise.reference_images = e.value("reference_images", "");
+            exercise.reference_shaders = e.value("reference_shaders", "");
             if (!exercise.reference_library.empty() && !std::filesystem::exists(exercise.reference_library))
                 exercise.reference_library.clear();
         }

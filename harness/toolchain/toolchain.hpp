@@ -11,9 +11,13 @@
 namespace grader {
 
 struct ExerciseToolchain {
-    std::filesystem::path probe_library;           // the test program without the student's code
+    // C++: the test program without the student's code (a static library); GLSL: the whole
+    // test program, which reads the student's shaders when it runs
+    std::filesystem::path probe_library;
     std::filesystem::path reference_library;       // solutions/NAME.cpp compiled; empty without solutions/
     std::filesystem::path reference_observations;  // what the reference solution gave on every test
+    std::filesystem::path reference_images;        // GLSL: the committed renders, TEST.png
+    std::filesystem::path reference_shaders;       // GLSL: solutions/shaders
 };
 
 struct Toolchain {
@@ -21,6 +25,7 @@ struct Toolchain {
     std::vector<std::string> compile_flags;  // for a student's file: standard, warnings, PCH, includes
     std::vector<std::string> link_flags;
     std::filesystem::path repository;        // the harness's checkout: grader.json, exercises/
+    std::filesystem::path png_module;        // the image module (OpenImageIO), loaded when needed
     std::map<std::string, ExerciseToolchain> exercises;
 };
 

@@ -1,5 +1,6 @@
 #include "grader_fixture.hpp"
 
+#include "catalog/catalog.hpp"
 #include "process/process.hpp"
 
 #include <gtest/gtest.h>
@@ -30,7 +31,7 @@ fs::path fresh_folder(const std::string& tag)
 
 }  // namespace
 
-GraderRun run_grader(const std::vector<std::string>& arguments)
+GraderRun run_grader(const std::vector<std::string>& arguments, const std::vector<std::string>& environment)
 {
     bool const grading = !arguments.empty() && arguments[0] == "grade";
     fs::path const report = fresh_folder("report") / "report.json";
@@ -40,6 +41,7 @@ GraderRun run_grader(const std::vector<std::string>& arguments)
     if (grading)
         options.argv.insert(options.argv.end(), {"--json", report.string()});
     options.environment = minimal_environment({"TMPDIR"});
+    options.environment.insert(options.environment.end(), environment.begin(), environment.end());
     CommandResult const result = run_command(options, 300, 4 << 20);
 
     GraderRun run;
@@ -66,8 +68,7 @@ GraderRun grade(const fs::path& source, const std::vector<std::string>& exercise
 fs::path copy_of_solutions()
 {
     fs::path const folder = fresh_folder("submission");
-    for (auto const& entry : fs::directory_iterator(repository() / "solutions"))
-        fs::copy_file(entry.path(), folder / entry.path().filename());
+    fs::copy(repository() / "solutions", folder, fs::copy_options::recursive);
     return folder;
 }
 
@@ -86,7 +87,7 @@ std::string mutate(const std::string& source, const std::vector<Replacement>& re
 nlohmann::json grade_mutant(const std::string& exercise, const std::vector<Replacement>& replacements)
 {
     fs::path const submission = copy_of_solutions();
-    fs::path const file = submission / (exercise + ".cpp");
+    fs::path const file = submission / find_exercise(exercise)->source_file();
     write_file(file, mutate(read_file(file), replacements));
     nlohmann::json report = grade(submission, {exercise}).report;
     fs::remove_all(submission);

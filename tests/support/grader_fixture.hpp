@@ -21,7 +21,8 @@ struct GraderRun {
     nlohmann::json report;  // the JSON report, when one was written
     double seconds = 0;
 };
-GraderRun run_grader(const std::vector<std::string>& arguments);  // `grade` gets --json to a temporary file
+// `grade` gets --json to a temporary file; environment: "NAME=value" for the grader
+GraderRun run_grader(const std::vector<std::string>& arguments, const std::vector<std::string>& environment = {});
 GraderRun grade(const fs::path& source, const std::vector<std::string>& exercises = {});
 
 // A fresh folder holding a copy of solutions/.

@@ -1,0 +1,174 @@
+#include "phong_cases.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cmath>
+
+namespace grader::cases::phong {
+
+namespace {
+
+using glm::vec3;
+
+vec3 unit(vec3 v) { return glm::normalize(v); }
+vec3 at_angle(float degrees) { return vec3(std::sin(glm::radians(degrees)), 0, std::cos(glm::radians(degrees))); }
+
+Case shading(std::string label, vec3 N, vec3 L, vec3 V, float ka, float kd, float ks, float shininess,
+             vec3 light_color = vec3(1.0f), vec3 albedo = vec3(0.9f, 0.4f, 0.2f))
+{
+    Case c{std::move(label)};
+    c.N = N;
+    c.L = L;
+    c.V = V;
+    c.ka = ka;
+    c.kd = kd;
+    c.ks = ks;
+    c.shininess = shininess;
+    c.light_color = light_color;
+    c.albedo = albedo;
+    return c;
+}
+
+Case factor(std::string label, float distance, float limit)
+{
+    Case c{std::move(label)};
+    c.distance = distance;
+    c.limit = limit;
+    return c;
+}
+
+Case fogged(std::string label, vec3 color, float distance, float d_fog, vec3 fog_color)
+{
+    Case c = factor(std::move(label), distance, d_fog);
+    c.color = color;
+    c.fog_color = fog_color;
+    return c;
+}
+
+Case banded(std::string label, vec3 color, float levels)
+{
+    Case c{std::move(label)};
+    c.color = color;
+    c.levels = levels;
+    return c;
+}
+
+std::vector<UnitTest> make_unit_tests()
+{
+    vec3 const n(0, 0, 1), warm(1.0f, 0.9f, 0.7f), red(1, 0, 0);
+    vec3 const mirror_of_60 = at_angle(-60);  // the reflection of at_angle(60) about n
+    return {
+        {"phong_ambient", Function::phong,
+         {shading("ambient only, coloured light", n, at_angle(30), n, 0.3f, 0, 0, 1, warm),
+          shading("ambient only, light behind", n, at_angle(120), n, 0.5f, 0, 0, 1, vec3(0.2f, 1, 0.5f))}},
+        {"phong_diffuse", Function::phong,
+         {shading("light along the normal", n, n, n, 0, 0.8f, 0, 1),
+          shading("light at 60 degrees", n, at_angle(60), n, 0, 0.8f, 0, 1, warm),
+          shading("light at 85 degrees", n, at_angle(85), at_angle(-20), 0, 1, 0, 1),
+          shading("tilted normal", unit(vec3(1, 1, 1)), unit(vec3(1, 2, 3)), n, 0, 0.6f, 0, 1)}},
+        {"phong_specular", Function::phong,
+         {shading("viewer on the mirror direction", n, at_angle(60), mirror_of_60, 0, 0, 0.9f, 16),
+          shading("viewer 10 degrees off the mirror direction", n, at_angle(60), at_angle(-50), 0, 0, 0.9f, 16),
+          shading("white highlight on a red surface", n, at_angle(40), at_angle(-30), 0, 0, 1, 8, vec3(1.0f), red),
+          shading("viewer past the mirror direction by 100 degrees", n, at_angle(30), at_angle(70), 0, 0, 1, 4)}},
+        {"phong_light_behind", Function::phong,
+         {shading("light behind the surface, viewer on its mirror direction", n, at_angle(120), at_angle(-120), 0.2f,
+                  0.7f, 0.9f, 8),
+          shading("light behind, viewer in front", n, vec3(0, 0, -1), n, 0.25f, 0.8f, 0.5f, 2),
+          shading("light grazing from behind", n, at_angle(91), at_angle(-60), 0.1f, 1, 1, 1)}},
+        {"phong_all_terms", Function::phong,
+         {shading("the three terms", unit(vec3(0.2f, 0.3f, 1)), unit(vec3(1, 1, 2)), unit(vec3(-1, 0.5f, 2)), 0.1f, 0.6f,
+                  0.5f, 24, warm),
+          shading("the three terms, other colours", unit(vec3(0, 1, 1)), unit(vec3(0, 1, 0.2f)), unit(vec3(0, 0.3f, 1)),
+                  0.2f, 0.5f, 0.8f, 64, vec3(0.4f, 0.6f, 1), vec3(0.2f, 0.9f, 0.3f))}},
+        {"phong_extremes", Function::phong,
+         {shading("shininess 1", n, at_angle(45), at_angle(-30), 0.1f, 0.5f, 0.8f, 1),
+          shading("shininess 1000, on the mirror direction", n, at_angle(45), at_angle(-45), 0.1f, 0.5f, 0.8f, 1000),
+          shading("shininess 1000, 5 degrees off", n, at_angle(45), at_angle(-40), 0.1f, 0.5f, 0.8f, 1000),
+          shading("viewer at the light (V = L)", n, at_angle(30), at_angle(30), 0.1f, 0.5f, 0.8f, 16),
+          shading("light grazing from the front", n, at_angle(89), at_angle(-89), 0.1f, 0.5f, 0.8f, 4)}},
+        {"attenuation", Function::attenuation,
+         {factor("at the light", 0, 4), factor("a quarter of the way", 1, 4), factor("halfway", 2, 4),
+          factor("at d_att", 4, 4), factor("beyond d_att", 9, 4)}},
+        {"fog", Function::fog,
+         {fogged("at the eye", vec3(0.9f, 0.2f, 0.1f), 0, 10, vec3(0.7f)),
+          fogged("a quarter of the way", vec3(0.9f, 0.2f, 0.1f), 2.5f, 10, vec3(0.7f)),
+          fogged("three quarters", vec3(0.1f, 0.5f, 0.9f), 7.5f, 10, vec3(1, 1, 0)),
+          fogged("beyond d_fog", vec3(0.1f, 0.5f, 0.9f), 30, 10, vec3(0.6f, 0.7f, 0.8f))}},
+        {"toon", Function::toon,
+         {banded("4 levels", vec3(0.1f, 0.3f, 0.6f), 4), banded("4 levels, near the band edges", vec3(0.24f, 0.26f, 0.99f), 4),
+          banded("3 levels", vec3(0.2f, 0.5f, 0.8f), 3), banded("1 level", vec3(0.5f, 0.99f, 1.0f), 1),
+          banded("8 levels", vec3(0.05f, 0.55f, 0.95f), 8)}},
+    };
+}
+
+Scene sphere(Shading shading)
+{
+    Scene scene;
+    scene.shading = shading;
+    return scene;
+}
+
+std::vector<RenderTest> make_render_tests()
+{
+    Scene lights = sphere(Shading::phong);
+    lights.lights = {{{-3, 1, 3}, {0.9f, 0.2f, 0.2f}}, {{3, 1, 3}, {0.2f, 0.9f, 0.2f}}, {{0, -3, 3}, {0.3f, 0.3f, 1.0f}}};
+    lights.material.albedo = vec3(0.8f);
+
+    Scene attenuated;  // a plane seen from above, a light just over it: the falloff is a disc
+    attenuated.mesh = MeshKind::plane;
+    attenuated.mesh_resolution = 8;
+    attenuated.eye = {0, 2.6f, 0.01f};
+    attenuated.lights = {{{0.3f, 0.5f, 0.2f}, {1, 1, 1}}};
+    attenuated.material = {vec3(0.9f, 0.8f, 0.5f), 0.2f, 0.8f, 0.3f, 8};
+    attenuated.attenuation_distance = 1.6f;
+
+    Scene fogged;  // a long plane receding from the eye: the fog thickens with distance
+    fogged.mesh = MeshKind::plane;
+    fogged.mesh_resolution = 8;
+    fogged.model = glm::scale(glm::translate(glm::mat4(1.0f), vec3(0, -1, -8)), vec3(4, 1, 10));
+    fogged.eye = {0, 0, 2};
+    fogged.target = {0, -1, -6};
+    fogged.lights = {{{0, 6, -4}, {1, 1, 1}}};
+    fogged.material = {vec3(0.3f, 0.6f, 0.3f), 0.3f, 0.7f, 0.0f, 1};
+    fogged.fog_distance = 14;
+
+    Scene toon = sphere(Shading::phong);
+    toon.toon_levels = 4;
+
+    return {
+        {"render_flat", "flat shading: one colour per face, from its centre and its normal", sphere(Shading::flat)},
+        {"render_gouraud", "Gouraud shading: colours computed at the vertices and interpolated", sphere(Shading::gouraud)},
+        {"render_phong", "Phong shading: the normal interpolated, the colour computed per fragment", sphere(Shading::phong)},
+        {"render_lights", "three coloured lights, their contributions summed", lights},
+        {"render_attenuation", "a light close to a plane, its colour attenuated with distance", attenuated},
+        {"render_fog", "a plane receding into fog", fogged},
+        {"render_toon", "toon shading with 4 levels", toon},
+    };
+}
+
+}  // namespace
+
+const std::vector<UnitTest>& unit_tests()
+{
+    static std::vector<UnitTest> const all = make_unit_tests();
+    return all;
+}
+
+const std::vector<RenderTest>& render_tests()
+{
+    static std::vector<RenderTest> const all = make_render_tests();
+    return all;
+}
+
+std::vector<std::string> test_names()
+{
+    std::vector<std::string> names;
+    for (UnitTest const& t : unit_tests())
+        names.push_back(t.name);
+    for (RenderTest const& t : render_tests())
+        names.push_back(t.name);
+    return names;
+}
+
+}  // namespace grader::cases::phong

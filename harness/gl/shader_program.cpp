@@ -1,0 +1,142 @@
+#include "shader_program.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <stdexcept>
+
+namespace grader {
+
+namespace {
+
+std::string read_text(const std::filesystem::path& path)
+{
+    std::ifstream in(path);
+    if (!in)
+        throw std::runtime_error(path.string() + ": cannot read the shader file");
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+}  // namespace
+
+ShaderSource assemble_shader(const std::string& name, const std::filesystem::path& harness_dir,
+                             const std::filesystem::path& student_dir, const std::vector<std::string>& student_files)
+{
+    static std::regex const include(R"re(^\s*#\s*include\s+"([^"]+)"\s*$)re");
+    ShaderSource source;
+    source.files.push_back(name);
+    std::istringstream lines(read_text(harness_dir / name));
+    int line_number = 0;
+    for (std::string line; std::getline(lines, line);) {
+        ++line_number;
+        std::smatch m;
+        if (!std::regex_match(line, m, include)) {
+            source.text += line + "\n";
+            continue;
+        }
+        std::string const file = m[1];
+        bool const theirs = std::find(student_files.begin(), student_files.end(), file) != student_files.end();
+        std::string const text = read_text((theirs ? student_dir : harness_dir) / file);
+        int const number = int(source.files.size());
+        source.files.push_back(file);
+        source.text += "#line 1 " + std::to_string(number) + "\n" + text;
+        if (!text.empty() && text.back() != '\n')
+            source.text += "\n";
+        source.text += "#line " + std::to_string(line_number + 1) + " 0\n";
+    }
+    return source;
+}
+
+std::vector<ShaderMessage> parse_shader_log(const std::string& log, const std::vector<std::string>& files)
+{
+    static std::regex const mesa(R"(^(\d+):(\d+)\((\d+)\): (error|warning): (.*)$)");
+    static std::regex const nvidia(R"(^(\d+)\((\d+)\) : (error|warning) \w+: (.*)$)");
+    auto const file_of = [&](int number) {
+        return number >= 0 && number < int(files.size()) ? files[number] : "source " + std::to_string(number);
+    };
+    std::vector<ShaderMessage> messages;
+    std::istringstream lines(log);
+    for (std::string line; std::getline(lines, line);) {
+        if (line.empty())
+            continue;
+        std::smatch m;
+        if (std::regex_match(line, m, mesa))
+            messages.push_back({file_of(std::stoi(m[1])), std::stoi(m[2]), std::stoi(m[3]), m[4], m[5]});
+        else if (std::regex_match(line, m, nvidia))
+            messages.push_back({file_of(std::stoi(m[1])), std::stoi(m[2]), 0, m[3], m[4]});
+        else
+            messages.push_back({"", 0, 0, line.find("error") != std::string::npos ? "error" : "warning", line});
+    }
+    return messages;
+}
+
+namespace {
+
+GLuint compile(GL& gl, GLenum kind, const ShaderSource& source, ProgramBuild& build)
+{
+    GLuint const shader = gl.CreateShader(kind);
+    char const* text = source.text.c_str();
+    gl.ShaderSource(shader, 1, &text, nullptr);
+    gl.CompileShader(shader);
+    GLint ok = 0, length = 0;
+    gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    gl.GetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
+    if (length > 1) {
+        std::string log(std::size_t(length), '\0');
+        gl.GetShaderInfoLog(shader, length, nullptr, log.data());
+        log.resize(std::strlen(log.c_str()));
+        build.log += log;
+        for (ShaderMessage& message : parse_shader_log(log, source.files))
+            build.messages.push_back(message);
+    }
+    if (!ok) {
+        gl.DeleteShader(shader);
+        return 0;
+    }
+    return shader;
+}
+
+}  // namespace
+
+ProgramBuild build_program(GL& gl, const ShaderSource& vertex, const ShaderSource& fragment)
+{
+    ProgramBuild build;
+    GLuint const vs = compile(gl, GL_VERTEX_SHADER, vertex, build);
+    GLuint const fs = compile(gl, GL_FRAGMENT_SHADER, fragment, build);
+    if (!vs || !fs) {
+        if (vs)
+            gl.DeleteShader(vs);
+        if (fs)
+            gl.DeleteShader(fs);
+        return build;
+    }
+    GLuint const program = gl.CreateProgram();
+    gl.AttachShader(program, vs);
+    gl.AttachShader(program, fs);
+    gl.LinkProgram(program);
+    gl.DeleteShader(vs);
+    gl.DeleteShader(fs);
+    GLint ok = 0, length = 0;
+    gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
+    gl.GetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
+    if (length > 1) {
+        std::string log(std::size_t(length), '\0');
+        gl.GetProgramInfoLog(program, length, nullptr, log.data());
+        log.resize(std::strlen(log.c_str()));
+        build.log += log;
+        for (ShaderMessage& message : parse_shader_log(log, fragment.files))
+            build.messages.push_back(message);
+    }
+    if (!ok) {
+        gl.DeleteProgram(program);
+        return build;
+    }
+    build.program = program;
+    return build;
+}
+
+}  // namespace grader

@@ -1,0 +1,61 @@
+#include "make_references.hpp"
+
+#include "catalog/catalog.hpp"
+#include "images/png_files.hpp"
+#include "run/run_test_program.hpp"
+
+#include <cstdlib>
+#include <stdexcept>
+#include <unistd.h>
+
+namespace grader {
+
+namespace fs = std::filesystem;
+
+ReferenceRun make_reference_images(const Toolchain& toolchain, const std::vector<std::string>& exercises,
+                                   const fs::path& folder)
+{
+    PngFiles const png(toolchain.png_module);
+    ReferenceRun result;
+    char pattern[] = "/tmp/grader-references-XXXXXX";
+    if (!mkdtemp(pattern))
+        throw std::runtime_error("cannot create a temporary folder");
+    fs::path const work_dir = pattern;
+
+    for (ExerciseSpec const& spec : catalog()) {
+        if (spec.language != Language::glsl ||
+            (!exercises.empty() && std::find(exercises.begin(), exercises.end(), spec.name) == exercises.end()))
+            continue;
+        ExerciseToolchain const& tools = toolchain.exercises.at(spec.name);
+        Limits limits;
+        limits.time_s = 30;
+        limits.memory_mb = 4096;
+        RunOptions const options{{"--shaders=" + tools.reference_shaders.string()}, graphics_environment()};
+        std::vector<std::string> tests = spec.tests;
+        tests.insert(tests.begin(), "compile_shaders");
+        ProgramRun const run = run_test_program(tools.probe_library, tests, limits, work_dir, options);
+
+        TestRun const& compile = run.tests.at("compile_shaders");
+        if (compile.outcome != TestRun::Outcome::completed)
+            throw std::runtime_error(spec.name + ": the reference shaders did not compile: " + compile.reason);
+        result.renderer = compile.observations.values.at(0).value("renderer", "");
+        for (std::string const& test : spec.tests) {
+            TestRun const& t = run.tests.at(test);
+            auto const value = t.observations.values.find(0);
+            if (value == t.observations.values.end() || !value->second.is_object() || !value->second.contains("rgba"))
+                continue;  // not a render
+            if (t.outcome != TestRun::Outcome::completed)
+                throw std::runtime_error(spec.name + "." + test + ": " + t.reason);
+            Image const image = decode_image(value->second);
+            fs::path const file = folder / spec.name / (test + ".png");
+            bool const changed = !fs::exists(file) || !(png.read(file) == image);
+            if (changed)
+                png.write(file, image);
+            result.images.push_back({spec.name, test, file, changed});
+        }
+    }
+    fs::remove_all(work_dir);
+    return result;
+}
+
+}  // namespace grader

@@ -5,3 +5,9 @@ target_compile_definitions(grade_cost PRIVATE
   GRADER_BENCH_GRADER="$<TARGET_FILE:grader>"
   GRADER_BENCH_TOOLCHAIN="${CMAKE_BINARY_DIR}/toolchain.json")
 add_dependencies(grade_cost grader)
+
+add_executable(render_cost render_cost.cpp)
+target_link_libraries(render_cost PRIVATE grader_gl grader_core)
+target_compile_definitions(render_cost PRIVATE
+  GRADER_BENCH_SHADERS="${CMAKE_SOURCE_DIR}/shaders"
+  GRADER_BENCH_REFERENCE_SHADERS="${CMAKE_SOURCE_DIR}/solutions/shaders")

@@ -75,9 +75,9 @@ endforeach()
 # --- GLSL exercises: the test program is complete without the student's code; it reads the
 # student's shaders at run time. Its reference observations come from solutions/shaders/.
 add_library(grader_gl STATIC
-  gl/gl_functions.cpp gl/headless_context.cpp gl/framebuffer.cpp gl/shader_program.cpp)
+  gl/gl_functions.cpp gl/headless_context.cpp gl/framebuffer.cpp gl/shader_program.cpp gl/scene_renderer.cpp)
 target_include_directories(grader_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(grader_gl PUBLIC glm::glm fmt::fmt PkgConfig::EGL ${CMAKE_DL_LIBS})
+target_link_libraries(grader_gl PUBLIC grader_shared glm::glm fmt::fmt PkgConfig::EGL ${CMAKE_DL_LIBS})
 foreach(ex IN LISTS GRADER_GLSL_EXERCISES)
   add_executable(probe_${ex} probes/probe_main.cpp probes/${ex}_probe.cpp)
   target_link_libraries(probe_${ex} PRIVATE grader_shared grader_scenes grader_gl)
@@ -102,6 +102,13 @@ foreach(ex IN LISTS GRADER_GLSL_EXERCISES)
     "    \"${ex}\": {\"kind\": \"glsl\", \"probe_library\": \"$<TARGET_FILE:probe_${ex}>\", \"reference_observations\": \"${observations}\", \"reference_images\": \"${CMAKE_SOURCE_DIR}/reference_images/${ex}\", \"reference_shaders\": \"${CMAKE_SOURCE_DIR}/solutions/shaders\"}")
 endforeach()
 add_custom_target(reference_observations DEPENDS ${observation_files})
+
+# --- grader view: a window (GLFW) with the render tests, yours, the reference's, the difference.
+pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+add_executable(grader_viewer view/viewer_main.cpp images/png_files.cpp images/compare_images.cpp toolchain/toolchain.cpp)
+target_link_libraries(grader_viewer PRIVATE grader_scenes grader_gl PkgConfig::GLFW CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(grader_viewer PRIVATE GRADER_TOOLCHAIN_FILE="${CMAKE_BINARY_DIR}/toolchain.json")
+set_target_properties(grader_viewer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # --- Image files (PNG through OpenImageIO), loaded by the grader only when it needs them:
 # linking OpenImageIO costs every start of a program a third of a second (FACTS.md).
@@ -157,9 +164,10 @@ target_compile_options(grader_core PRIVATE -Wall -Wextra)
 find_package(Threads REQUIRED)
 add_executable(grader cli/main.cpp)
 target_link_libraries(grader PRIVATE grader_core CLI11::CLI11)
-target_compile_definitions(grader PRIVATE GRADER_TOOLCHAIN_FILE="${CMAKE_BINARY_DIR}/toolchain.json")
+target_compile_definitions(grader PRIVATE GRADER_TOOLCHAIN_FILE="${CMAKE_BINARY_DIR}/toolchain.json"
+                                         GRADER_VIEWER="$<TARGET_FILE:grader_viewer>")
 set_target_properties(grader PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-add_dependencies(grader student_pch reference_observations grader_png)
+add_dependencies(grader student_pch reference_observations grader_png grader_viewer)
 foreach(ex IN LISTS GRADER_EXERCISES)
   add_dependencies(grader probe_${ex})
   if(have_solutions)

@@ -8,7 +8,9 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 
@@ -139,7 +141,8 @@ int main(int argc, char** argv)
                "  grader grade --exercise bresenham     one exercise, while you work on it\n"
                "  grader grade --source DIR --gradescope results.json\n"
                "  grader list                           what grader.json grades, with points\n"
-               "  grader references                     re-render reference_images/ from solutions/\n\n"
+               "  grader references                     re-render reference_images/ from solutions/\n"
+               "  grader view phong                     your renders, the reference and the difference, in a window\n\n"
                "Exit status: 0 when grading ran (whatever the score), 2 for a usage or rubric error,\n"
                "1 when the grader itself failed. Reports: docs/report-formats.md.");
 
@@ -168,6 +171,11 @@ int main(int argc, char** argv)
     references_command->add_option("--out", references_out, "write them here instead");
     references_command->add_option("--exercise", references_exercises, "only this exercise (repeat for several)");
 
+    CLI::App* view_command =
+        app.add_subcommand("view", "the render tests in a window: yours, the reference, the difference (grader view --help)");
+    view_command->prefix_command();
+    view_command->set_help_flag();  // --help goes to the viewer
+
     std::string list_rubric;
     CLI::App* list_command = app.add_subcommand("list", "list the exercises and tests of the rubric, with points");
     list_command->add_option("--rubric", list_rubric, "the rubric (default: the repository's grader.json)");
@@ -184,6 +192,15 @@ int main(int argc, char** argv)
             return grade(args);
         if (*references_command)
             return references(references_out, references_exercises);
+        if (*view_command) {
+            std::vector<std::string> arguments = view_command->remaining();
+            std::vector<char*> argv_view = {const_cast<char*>(GRADER_VIEWER)};
+            for (std::string& a : arguments)
+                argv_view.push_back(a.data());
+            argv_view.push_back(nullptr);
+            execv(GRADER_VIEWER, argv_view.data());
+            throw std::runtime_error(std::string("cannot run the viewer ") + GRADER_VIEWER + ": " + std::strerror(errno));
+        }
         return list(list_rubric);
     } catch (grader::RubricError const& e) {
         fmt::print(stderr, "grader: {}\n", e.what());

@@ -8,8 +8,8 @@
 #include "cases/phong_cases.hpp"
 #include "gl/framebuffer.hpp"
 #include "gl/headless_context.hpp"
+#include "gl/scene_renderer.hpp"
 #include "gl/shader_program.hpp"
-#include "scenes/meshes.hpp"
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -65,7 +65,6 @@ struct Uniforms {
     void set(const char* name, int v) { gl.Uniform1i(at(name), v); }
     void set(const char* name, float v) { gl.Uniform1f(at(name), v); }
     void set(const char* name, glm::vec3 v) { gl.Uniform3fv(at(name), 1, glm::value_ptr(v)); }
-    void set(const char* name, const glm::mat4& m) { gl.UniformMatrix4fv(at(name), 1, GL_FALSE, glm::value_ptr(m)); }
 };
 
 json run_unit_test(const UnitTest& test, ObservationWriter& out)
@@ -109,71 +108,6 @@ json run_unit_test(const UnitTest& test, ObservationWriter& out)
     return nullptr;
 }
 
-struct GpuMesh {
-    GLuint buffer = 0;
-    int vertex_count = 0;
-};
-
-GpuMesh upload(GL& gl, const std::vector<SceneVertex>& vertices)
-{
-    GpuMesh mesh;
-    gl.GenBuffers(1, &mesh.buffer);
-    gl.BindBuffer(GL_ARRAY_BUFFER, mesh.buffer);
-    gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(SceneVertex)), vertices.data(), GL_STATIC_DRAW);
-    for (GLuint attribute = 0; attribute < 4; ++attribute) {
-        gl.EnableVertexAttribArray(attribute);
-        gl.VertexAttribPointer(attribute, 3, GL_FLOAT, GL_FALSE, sizeof(SceneVertex),
-                               reinterpret_cast<void*>(std::uintptr_t(attribute * sizeof(glm::vec3))));
-    }
-    mesh.vertex_count = int(vertices.size());
-    return mesh;
-}
-
-Image render(const Scene& scene)
-{
-    Gpu& g = gpu();
-    GL& gl = g.context->gl;
-    Uniforms u{gl, program_or_throw(g.render)};
-    Framebuffer target(gl, scene.width, scene.height, Framebuffer::Format::rgba8);
-    target.bind();
-    gl.Enable(GL_DEPTH_TEST);
-    gl.DepthFunc(GL_LESS);
-    gl.ClearColor(scene.background.r, scene.background.g, scene.background.b, 1);
-    gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    gl.UseProgram(u.program);
-    gl.BindVertexArray(g.vertex_array);
-
-    u.set("model", scene.model);
-    u.set("view", scene.view());
-    u.set("projection", scene.projection());
-    u.set("eye", scene.eye);
-    u.set("shading", int(scene.shading));
-    u.set("light_count", int(scene.lights.size()));
-    for (std::size_t k = 0; k < scene.lights.size() && k < 4; ++k) {
-        std::string const index = "[" + std::to_string(k) + "]";
-        u.set(("light_position" + index).c_str(), scene.lights[k].position);
-        u.set(("light_color" + index).c_str(), scene.lights[k].color);
-    }
-    u.set("material_albedo", scene.material.albedo);
-    u.set("material_ka", scene.material.ka);
-    u.set("material_kd", scene.material.kd);
-    u.set("material_ks", scene.material.ks);
-    u.set("material_shininess", scene.material.shininess);
-    u.set("attenuation_distance", scene.attenuation_distance);
-    u.set("fog_distance", scene.fog_distance);
-    u.set("fog_color", scene.fog_color);
-    u.set("toon_levels", scene.toon_levels);
-
-    std::vector<SceneVertex> const vertices = scene.mesh == MeshKind::sphere
-                                                  ? sphere_mesh(scene.mesh_resolution, scene.mesh_resolution / 2)
-                                                  : plane_mesh(scene.mesh_resolution);
-    GpuMesh const mesh = upload(gl, vertices);
-    gl.DrawArrays(GL_TRIANGLES, 0, mesh.vertex_count);
-    Image image{scene.width, scene.height, target.read_rgba8()};
-    gl.DeleteBuffers(1, &mesh.buffer);
-    return image;
-}
-
 json compile_report()
 {
     json messages = json::array();
@@ -205,7 +139,8 @@ void run_test(const std::string& name, ObservationWriter& out)
         }
     for (RenderTest const& test : render_tests())
         if (test.name == name) {
-            out.value(0, encode(render(test.scene)));
+            Gpu& g = gpu();
+            out.value(0, encode(render_scene(g.context->gl, program_or_throw(g.render), test.scene)));
             return;
         }
     throw std::out_of_range("no test named " + name);

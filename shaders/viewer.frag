@@ -1,0 +1,8 @@
+#version 330 core
+in vec2 uv;
+uniform sampler2D image;
+out vec4 color;
+void main()
+{
+    color = texture(image, uv);
+}

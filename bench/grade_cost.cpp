@@ -4,6 +4,7 @@
 //   grade    `grader grade` on the same files: build, run, judge, report
 //   regrade  the student's loop: one file edited, `grader grade --exercise` on it, against the
 //            compiler alone on that file
+//   phong    the same loop for the GLSL exercise (shaders compiled by the driver, renders)
 // Prints medians and the harness's share, 1 - compile / grade. Usage: grade_cost [ROUNDS]
 #include "process/process.hpp"
 #include "toolchain/toolchain.hpp"
@@ -22,7 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 using grader::Clock;
 
-std::vector<std::string> const exercises = {"barycentric", "bresenham", "scanline", "matrices"};
+std::vector<std::string> const exercises = {"barycentric", "bresenham", "scanline", "matrices"};  // the C++ ones
 
 double median(std::vector<double> v)
 {
@@ -76,7 +77,8 @@ double compile_alone(const grader::Toolchain& toolchain, const fs::path& folder,
 
 double grade(const fs::path& folder, const std::vector<std::string>& only)
 {
-    std::vector<std::string> argv = {GRADER_BENCH_GRADER, "grade", "--source", folder.string(), "--json", ""};
+    // as a student runs it: the report and its images written
+    std::vector<std::string> argv = {GRADER_BENCH_GRADER, "grade", "--source", folder.string(), "--out", (folder / "report").string()};
     for (std::string const& e : only)
         argv.insert(argv.end(), {"--exercise", e});
     auto const start = Clock::now();
@@ -95,21 +97,26 @@ int main(int argc, char** argv)
     fs::create_directories(folder);
     for (std::string const& e : exercises)
         fs::copy_file(toolchain.repository / "solutions" / (e + ".cpp"), folder / (e + ".cpp"));
+    fs::create_directories(folder / "shaders");
+    fs::copy_file(toolchain.repository / "solutions/shaders/phong.glsl", folder / "shaders/phong.glsl");
 
-    std::vector<double> compile, full, compile_one, regrade;
-    grade(folder, {});  // warm the caches once
+    std::vector<double> compile, full, compile_one, regrade, phong;
+    grade(folder, {});  // warm the caches once, every exercise
     for (int round = 0; round < rounds; ++round) {
         compile.push_back(compile_alone(toolchain, folder, exercises));
-        full.push_back(grade(folder, {}));
+        full.push_back(grade(folder, exercises));
         std::ofstream(folder / "barycentric.cpp", std::ios::app) << "// edited in round " << round << "\n";
         compile_one.push_back(compile_alone(toolchain, folder, {"barycentric"}));
         regrade.push_back(grade(folder, {"barycentric"}));
+        std::ofstream(folder / "shaders/phong.glsl", std::ios::app) << "// edited in round " << round << "\n";
+        phong.push_back(grade(folder, {"phong"}));
     }
     fs::remove_all(folder);
 
-    double const c = median(compile), g = median(full), c1 = median(compile_one), r = median(regrade);
+    double const c = median(compile), g = median(full), c1 = median(compile_one), r = median(regrade), p = median(phong);
     fmt::print("{} rounds, {} cores, medians:\n", rounds, std::thread::hardware_concurrency());
     fmt::print("  four files:  compile alone {:.3f} s, grade {:.3f} s, harness share {:.0f} %\n", c, g, 100 * (1 - c / g));
     fmt::print("  one file:    compile alone {:.3f} s, regrade {:.3f} s, harness share {:.0f} %\n", c1, r, 100 * (1 - c1 / r));
+    fmt::print("  phong:       regrade {:.3f} s (16 tests, 7 renders)\n", p);
     return 0;
 }

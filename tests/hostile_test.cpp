@@ -2,17 +2,20 @@
 // reason, and the run stays bounded.
 #include "support/grader_fixture.hpp"
 
+#include "catalog/catalog.hpp"
+
 #include <gtest/gtest.h>
 
 namespace grader::testing {
 namespace {
 
 struct Attack {
-    std::string folder;             // tests/submissions/hostile/FOLDER
+    std::string folder;             // tests/submissions/hostile/FOLDER, or the name of the changes
     std::string exercise;           // the exercise it attacks
     std::string status;             // what the exercise's tests report (or the exercise's status)
     std::string reason;             // a phrase the report must contain
     bool costs_everything = true;   // the exercise scores 0 (else it loses some points)
+    std::vector<Replacement> changes = {};  // made to the exercise's reference file instead of a folder
 };
 
 void PrintTo(const Attack& attack, std::ostream* out) { *out << attack.folder; }
@@ -23,8 +26,13 @@ TEST_P(Hostile, CostsItsOwnExerciseOnly)
 {
     Attack const& attack = GetParam();
     fs::path const submission = copy_of_solutions();
-    fs::copy(repository() / "tests/submissions/hostile" / attack.folder, submission,
-             fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+    if (attack.changes.empty()) {
+        fs::copy(repository() / "tests/submissions/hostile" / attack.folder, submission,
+                 fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+    } else {
+        fs::path const file = submission / find_exercise(attack.exercise)->source_file();
+        write_file(file, mutate(read_file(file), attack.changes));
+    }
 
     GraderRun const run = grade(submission);
     fs::remove_all(submission);
@@ -68,9 +76,10 @@ INSTANTIATE_TEST_SUITE_P(
                       Attack{"endless_output", "bresenham", "error", "printed more than 64 KiB"},
                       Attack{"stack_overflow", "matrices", "crashed", "segmentation fault"},
                       Attack{"abort", "scanline", "crashed", "aborted"},
-                      Attack{"shader_compile_error", "phong", "compile_error",
-                             "shaders/phong.glsl:8:2: error: syntax error"},
-                      Attack{"shader_nan", "phong", "failed", "got      (nan, nan, nan)", false}),
+                      Attack{"shader_compile_error", "phong", "compile_error", "shaders/phong.glsl:7:2: error: syntax error",
+                             true, {{"vec3 C_a = ka * light_color * albedo;", "vec3 C_a = ka * light_color * albedo"}}},
+                      Attack{"shader_nan", "phong", "failed", "got      (nan, nan, nan)", false,
+                             {{"return C_a + C_d + C_s;", "return C_a + C_d + C_s + vec3(sqrt(-1.0 - ka));"}}}),
     [](const ::testing::TestParamInfo<Attack>& info) { return info.param.folder; });
 
 TEST(Hostile, ACompileErrorIsReportedAgainstTheStudentsFileAndLine)
@@ -94,8 +103,14 @@ TEST(Hostile, ACompileErrorIsReportedAgainstTheStudentsFileAndLine)
 TEST(Hostile, AnEndlessLoopInAShaderCostsItsOwnExerciseOnly)
 {
     fs::path const submission = copy_of_solutions();
-    fs::copy(repository() / "tests/submissions/hostile/shader_endless_loop", submission,
-             fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+    fs::path const shader = submission / "shaders/phong.glsl";
+    write_file(shader, mutate(read_file(shader), {{"    float n_dot_l = dot(N, L);",
+                                                  "    float sum = 0.0;\n"
+                                                  "    for (float i = 0.0; i >= 0.0; i += 1.0)\n"
+                                                  "        for (float j = 0.0; j >= 0.0; j += 1.0)\n"
+                                                  "            for (float k = 0.0; k >= 0.0; k += 1.0)\n"
+                                                  "                sum += sin(i + j + k);\n"
+                                                  "    float n_dot_l = dot(N, L) + 1e-30 * sum;"}}));
     GraderRun const run = grade(submission, {"bresenham", "phong"});
     fs::remove_all(submission);
     EXPECT_LT(run.seconds, 60);

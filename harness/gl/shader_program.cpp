@@ -76,23 +76,32 @@ std::vector<ShaderMessage> parse_shader_log(const std::string& log, const std::v
 
 namespace {
 
+// A shader's or a program's info log, added to the build's log and read into messages.
+template <class GetLength, class GetLog>
+void collect_log(const ShaderSource& source, ProgramBuild& build, GetLength get_length, GetLog get_log)
+{
+    GLint length = 0;
+    get_length(&length);
+    if (length <= 1)
+        return;
+    std::string log(std::size_t(length), '\0');
+    get_log(length, log.data());
+    log.resize(std::strlen(log.c_str()));
+    build.log += log;
+    for (ShaderMessage& message : parse_shader_log(log, source.files))
+        build.messages.push_back(message);
+}
+
 GLuint compile(GL& gl, GLenum kind, const ShaderSource& source, ProgramBuild& build)
 {
     GLuint const shader = gl.CreateShader(kind);
     char const* text = source.text.c_str();
     gl.ShaderSource(shader, 1, &text, nullptr);
     gl.CompileShader(shader);
-    GLint ok = 0, length = 0;
+    GLint ok = 0;
     gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-    gl.GetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
-    if (length > 1) {
-        std::string log(std::size_t(length), '\0');
-        gl.GetShaderInfoLog(shader, length, nullptr, log.data());
-        log.resize(std::strlen(log.c_str()));
-        build.log += log;
-        for (ShaderMessage& message : parse_shader_log(log, source.files))
-            build.messages.push_back(message);
-    }
+    collect_log(source, build, [&](GLint* n) { gl.GetShaderiv(shader, GL_INFO_LOG_LENGTH, n); },
+                [&](GLint n, char* text) { gl.GetShaderInfoLog(shader, n, nullptr, text); });
     if (!ok) {
         gl.DeleteShader(shader);
         return 0;
@@ -120,17 +129,10 @@ ProgramBuild build_program(GL& gl, const ShaderSource& vertex, const ShaderSourc
     gl.LinkProgram(program);
     gl.DeleteShader(vs);
     gl.DeleteShader(fs);
-    GLint ok = 0, length = 0;
+    GLint ok = 0;
     gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
-    gl.GetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
-    if (length > 1) {
-        std::string log(std::size_t(length), '\0');
-        gl.GetProgramInfoLog(program, length, nullptr, log.data());
-        log.resize(std::strlen(log.c_str()));
-        build.log += log;
-        for (ShaderMessage& message : parse_shader_log(log, fragment.files))
-            build.messages.push_back(message);
-    }
+    collect_log(fragment, build, [&](GLint* n) { gl.GetProgramiv(program, GL_INFO_LOG_LENGTH, n); },
+                [&](GLint n, char* text) { gl.GetProgramInfoLog(program, n, nullptr, text); });
     if (!ok) {
         gl.DeleteProgram(program);
         return build;

@@ -13,8 +13,9 @@ target_compile_definitions(grader_test_support PUBLIC
 target_include_directories(grader_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_executable(unit_tests
-  rubric_test.cpp observation_test.cpp process_test.cpp diagnostics_test.cpp judge_test.cpp)
-target_link_libraries(unit_tests PRIVATE grader_test_support GTest::gtest_main)
+  rubric_test.cpp observation_test.cpp process_test.cpp diagnostics_test.cpp judge_test.cpp shader_log_test.cpp
+  compare_images_test.cpp)
+target_link_libraries(unit_tests PRIVATE grader_gl grader_test_support GTest::gtest_main)
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 30)
 
 add_executable(grading_tests grading_test.cpp hostile_test.cpp calibration_test.cpp cli_test.cpp viewer_test.cpp)

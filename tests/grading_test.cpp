@@ -3,6 +3,8 @@
 #include "support/grader_fixture.hpp"
 
 #include "images/png_files.hpp"
+
+#include <sstream>
 #include "rubric/rubric.hpp"
 
 #include <gtest/gtest.h>
@@ -142,6 +144,44 @@ TEST(Grading, TheScoresDoNotDependOnTheNumberOfJobs)
     GraderRun const four = run_grader({"grade", "--source", source.string(), "--jobs", "4"});
     EXPECT_EQ(statuses(one.report), statuses(four.report));
     EXPECT_EQ(one.report["score"], four.report["score"]);
+}
+
+TEST(Grading, EveryOpenGLBackendGradesTheSame)
+{
+    for (auto const& [backend, name] : {std::pair{"osmesa", "OSMesa"}, std::pair{"egl-surfaceless", "EGL surfaceless"}}) {
+        GraderRun const run = run_grader({"grade", "--source", (repository() / "solutions").string(), "--exercise", "phong"},
+                                         {std::string("GRADER_GL_BACKEND=") + backend});
+        ASSERT_EQ(run.exit_code, 0) << run.output;
+        auto const& phong = exercise_of(run.report, "phong");
+        EXPECT_EQ(phong["graphics"]["backend"], name);
+        EXPECT_EQ(phong["score"], phong["max_score"]) << backend << ":\n" << run.output;
+    }
+}
+
+TEST(Grading, AShaderWarningIsReportedAgainstTheStudentsLine)
+{
+    fs::path const submission = copy_of_solutions();
+    fs::path const shader = submission / "shaders/phong.glsl";
+    write_file(shader, mutate(read_file(shader), {{"    return 1.0 - min(distance / d_att, 1.0);",
+                                                   "    float unset;\n    return 1.0 - min(distance / d_att, 1.0) + 0.0 * unset;"}}));
+    int line = 0;
+    {
+        std::istringstream text(read_file(shader));
+        int k = 0;
+        for (std::string l; std::getline(text, l);)
+            if (++k && l.find("0.0 * unset") != std::string::npos)
+                line = k;
+    }
+    GraderRun const run = grade(submission, {"phong"});
+    fs::remove_all(submission);
+    auto const& phong = exercise_of(run.report, "phong");
+    EXPECT_EQ(phong["score"], phong["max_score"]);
+    bool found = false;
+    for (auto const& d : phong["build"]["diagnostics"])
+        found = found || (d["severity"] == "warning" && d["line"] == line &&
+                          fs::path(d["file"].get<std::string>()).filename() == "phong.glsl");
+    EXPECT_TRUE(found) << phong["build"]["diagnostics"];
+    EXPECT_NE(run.output.find("the compiler's warnings"), std::string::npos) << run.output;
 }
 
 TEST(Grading, TheReferenceImagesReproduce)

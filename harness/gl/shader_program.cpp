@@ -43,7 +43,7 @@ ShaderSource assemble_shader(const std::string& name, const std::filesystem::pat
         std::string const text = read_text((theirs ? student_dir : harness_dir) / file);
         int const number = int(source.files.size());
         source.files.push_back(file);
-        source.text += "#line 1 " + std::to_string(number) + "\n" + text;
+        source.text += "#line " + std::to_string(number * lines_per_file + 1) + " " + std::to_string(number) + "\n" + text;
         if (!text.empty() && text.back() != '\n')
             source.text += "\n";
         source.text += "#line " + std::to_string(line_number + 1) + " 0\n";
@@ -58,6 +58,12 @@ std::vector<ShaderMessage> parse_shader_log(const std::string& log, const std::v
     auto const file_of = [&](int number) {
         return number >= 0 && number < int(files.size()) ? files[number] : "source " + std::to_string(number);
     };
+    // the file from the line number when it says one, else from the source number
+    auto const located = [&](int number, int line, int column, std::string severity, std::string text) {
+        if (line > lines_per_file)
+            number = line / lines_per_file, line %= lines_per_file;
+        return ShaderMessage{file_of(number), line, column, std::move(severity), std::move(text)};
+    };
     std::vector<ShaderMessage> messages;
     std::istringstream lines(log);
     for (std::string line; std::getline(lines, line);) {
@@ -65,9 +71,9 @@ std::vector<ShaderMessage> parse_shader_log(const std::string& log, const std::v
             continue;
         std::smatch m;
         if (std::regex_match(line, m, mesa))
-            messages.push_back({file_of(std::stoi(m[1])), std::stoi(m[2]), std::stoi(m[3]), m[4], m[5]});
+            messages.push_back(located(std::stoi(m[1]), std::stoi(m[2]), std::stoi(m[3]), m[4], m[5]));
         else if (std::regex_match(line, m, nvidia))
-            messages.push_back({file_of(std::stoi(m[1])), std::stoi(m[2]), 0, m[3], m[4]});
+            messages.push_back(located(std::stoi(m[1]), std::stoi(m[2]), 0, m[3], m[4]));
         else
             messages.push_back({"", 0, 0, line.find("error") != std::string::npos ? "error" : "warning", line});
     }

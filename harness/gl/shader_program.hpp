@@ -2,8 +2,10 @@
 // (exercises/shaders/NAME.glsl), with the compiler's messages mapped back to the files.
 //
 // A harness shader names the files it needs with lines `#include "NAME.glsl"` (GLSL has no
-// include): each is pasted in its place between `#line 1 N` and `#line K 0`, N numbering the
-// files, so that the driver's messages ("N:LINE(COL): error: ...") say which file and line.
+// include): each is pasted in its place between `#line N*100000+1 N` and `#line K 0`, N
+// numbering the files, so that the driver's messages ("N:LINE(COL): error: ...") say which file
+// and line. The file is in the line number too: Mesa gives some warnings (those of its later
+// passes, "used uninitialized") the right line but source number 0.
 #pragma once
 
 #include "gl_functions.hpp"
@@ -27,6 +29,8 @@ struct ShaderSource {
     std::string text;
     std::vector<std::string> files;  // files[N]: the file of source-string number N
 };
+
+inline constexpr int lines_per_file = 100000;  // file N's line L is numbered N * lines_per_file + L
 
 // Reads `name` from harness_dir and resolves its includes: the student's files from
 // student_dir (those in student_files), the others from harness_dir. Throws std::runtime_error

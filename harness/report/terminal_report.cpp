@@ -3,6 +3,7 @@
 #include <fmt/color.h>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <sstream>
 
 namespace grader {
@@ -69,6 +70,10 @@ void print_terminal_report(std::FILE* out, const Report& report, const TerminalS
             fmt::print(out, "{}", indent(e.build_log, "    | "));
             continue;
         }
+        bool const warned = std::any_of(e.diagnostics.begin(), e.diagnostics.end(),
+                                        [](const Diagnostic& d) { return d.severity == "warning"; });
+        if (warned)
+            fmt::print(out, "  the compiler's warnings:\n{}", indent(e.build_log.substr(0, 3000), "    | "));
         for (TestResult const& t : e.tests) {
             if (t.status == Status::passed && !style.verbose)
                 continue;

@@ -52,13 +52,20 @@ Verdict judge_unit_test(const UnitTest& test, const JudgeInput& input)
 Verdict judge_render(const RenderTest& test, const JudgeInput& input)
 {
     auto const student = input.student.find(0), reference = input.reference.find(0);
+    if (reference == input.reference.end())
+        return {false, "the reference image is missing: run `grader references`"};
     if (student == input.student.end())
         return {false, "no image was observed"};
     RenderOutcome render;
-    render.student = decode_image(student->second);
+    try {
+        render.student = decode_image(student->second);
+    } catch (DecodeError const& e) {
+        return {false, std::string("the test program's image is unreadable: ") + e.what()};
+    }
     render.reference = decode_image(reference->second);
     render.comparison = compare_images(render.student, render.reference, input.image_tolerance);
     ImageComparison const& c = render.comparison;
+    double const score = c.score;
 
     std::string output = fmt::format("{} ({}): {}\n", test.scene.describe(), test.name, test.shows);
     if (!c.same_size)
@@ -73,8 +80,7 @@ Verdict judge_render(const RenderTest& test, const JudgeInput& input)
                               100 * c.failing_fraction, input.image_tolerance.pixel_threshold,
                               100 * input.image_tolerance.full_marks_below, 100 * input.image_tolerance.zero_marks_above,
                               c.largest_blob, c.mean_error, c.rms_error, c.max_error, c.worst_pixel.x, c.worst_pixel.y);
-    Verdict verdict{c.score >= 1.0, output, c.score, std::move(render)};
-    return verdict;
+    return Verdict{score >= 1.0, output, score, std::move(render)};
 }
 
 }  // namespace

@@ -94,6 +94,18 @@ std::vector<Mistake> mistakes()
          {{"glm::vec3 const u = glm::normalize(axis);", "glm::vec3 const u = axis;"}},
          {"rotation_any_axis"}},
         {"no_homogenisation", "matrices", {{"return glm::vec3(q) / q.w;", "return glm::vec3(q);"}}, {"to_ndc"}},
+        // normals
+        {"area_weighted_normals", "normals", {{"glm::vec3 const unit = glm::normalize(n);", "glm::vec3 const unit = n;"}},
+         {"irregular_mesh", "sphere_grid"}},
+        {"inverted_winding", "normals", {{"glm::vec3 const n = glm::cross(b - a, c - a);", "glm::vec3 const n = glm::cross(c - a, b - a);"}},
+         {"tetrahedron", "sphere_grid", "cube_24_vertices"}},
+        {"zero_area_triangles_used", "normals", {{"            continue;  // zero area: no normal", "            {}"}},
+         {"degenerate_triangles"}},
+        {"nan_for_isolated_vertices", "normals",
+         {{"n = length > 1e-6f ? n / length : glm::vec3(0.0f);", "n = n / length;"}}, {"degenerate_triangles"}},
+        {"one_ring_lists_a_triangle_twice", "normals",
+         {{"if (triangles.empty() || triangles.back() != k_tri)  // increasing, and once per triangle", "if (true)"}},
+         {"one_ring_degenerate"}},
         // phong (the list, and the guards of the contract)
         {"no_diffuse_clamp", "phong", {{"max(n_dot_l, 0.0)", "n_dot_l"}},
          {"phong_light_behind", "render_flat", "render_gouraud", "render_phong", "render_lights"}},

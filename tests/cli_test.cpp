@@ -2,6 +2,9 @@
 // grading exits 0 whatever the score.
 #include "support/grader_fixture.hpp"
 
+#include "rubric/rubric.hpp"
+
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 namespace grader::testing {
@@ -57,7 +60,8 @@ TEST(Cli, ListShowsTheRubric)
     EXPECT_EQ(run.exit_code, 0) << run.output;
     EXPECT_TRUE(contains(run.output, "barycentric (25 points")) << run.output;
     EXPECT_TRUE(contains(run.output, "phong (34 points")) << run.output;
-    EXPECT_TRUE(contains(run.output, "total 134 points")) << run.output;
+    double const total = load_rubric(repository() / "grader.json").max_score();
+    EXPECT_TRUE(contains(run.output, fmt::format("total {:g} points", total))) << run.output;
 }
 
 TEST(Cli, NoCommandIsAUsageError)

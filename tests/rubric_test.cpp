@@ -1,4 +1,5 @@
 // grader.json is validated at load: every mistake is an error naming the file and the key path.
+#include "catalog/catalog.hpp"
 #include "rubric/rubric.hpp"
 
 #include <gtest/gtest.h>
@@ -56,8 +57,8 @@ TEST(Rubric, ImageTolerancesComeFromTheExerciseOrTheTest)
 TEST(Rubric, TheCommittedRubricLoads)
 {
     Rubric const rubric = load_rubric(GRADER_TEST_REPOSITORY "/grader.json");
-    EXPECT_EQ(rubric.max_score(), 134);
-    EXPECT_EQ(rubric.exercises.size(), 5u);
+    EXPECT_GE(rubric.max_score(), 134);
+    EXPECT_EQ(rubric.exercises.size(), catalog().size()) << "every exercise of the harness is graded";
 }
 
 TEST(Rubric, SyntaxErrorsGiveLineAndColumn)

@@ -4,6 +4,7 @@
 #include "cases/bresenham_cases.hpp"
 #include "cases/find_test.hpp"
 #include "cases/matrices_cases.hpp"
+#include "cases/normals_cases.hpp"
 #include "cases/phong_cases.hpp"
 #include "cases/scanline_cases.hpp"
 
@@ -18,6 +19,7 @@ const std::vector<ExerciseSpec>& catalog()
          cases::test_names(cases::scanline::tests())},
         {"matrices", "Transformation matrices (notes 1.5, 2.2)", {}, cases::test_names(cases::matrices::tests())},
         {"phong", "Phong shading in GLSL (notes 2.4)", {}, cases::phong::test_names(), Language::glsl},
+        {"normals", "Vertex normals and one-rings (notes 3.1)", {}, cases::test_names(cases::normals::tests())},
     };
     return exercises;
 }

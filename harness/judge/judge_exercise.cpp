@@ -22,6 +22,8 @@ Verdict judge(const std::string& exercise, const JudgeInput& input)
         return judge_matrices(input);
     if (exercise == "phong")
         return judge_phong(input);
+    if (exercise == "normals")
+        return judge_normals(input);
     throw std::logic_error("no judge for exercise " + exercise);
 }
 

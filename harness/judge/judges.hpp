@@ -12,5 +12,6 @@ Verdict judge_bresenham(const JudgeInput& input);
 Verdict judge_scanline(const JudgeInput& input);
 Verdict judge_matrices(const JudgeInput& input);
 Verdict judge_phong(const JudgeInput& input);
+Verdict judge_normals(const JudgeInput& input);
 
 }  // namespace grader

@@ -34,7 +34,9 @@ Verdict judge_each_case(const JudgeInput& input, int case_count, const CaseCheck
         }
     }
     if (failed == 0)
-        return {true, summary_when_passed.empty() ? std::to_string(case_count) + " cases passed" : summary_when_passed};
+        return {true, summary_when_passed.empty()
+                          ? std::to_string(case_count) + (case_count == 1 ? " case passed" : " cases passed")
+                          : summary_when_passed};
     std::string output = std::to_string(failed) + " of " + std::to_string(case_count) + " cases failed\n" + shown;
     if (failed > failures_shown)
         output += "... and " + std::to_string(failed - failures_shown) + " more\n";

@@ -1,0 +1,131 @@
+#include "normals_cases.hpp"
+
+#include <cmath>
+#include <set>
+#include <utility>
+
+namespace grader::cases::normals {
+
+namespace {
+
+using glm::uvec3;
+using glm::vec3;
+
+float const pi = 3.14159265358979f;
+
+// A grid in the notes' layout (vertex kv + Nv * ku, two triangles per cell in their order).
+template <class Surface>
+TestMesh grid(std::string label, int Nu, int Nv, Surface S)
+{
+    TestMesh mesh{std::move(label), {}, {}};
+    for (int ku = 0; ku < Nu; ++ku)
+        for (int kv = 0; kv < Nv; ++kv)
+            mesh.position.push_back(S(float(ku) / float(Nu - 1), float(kv) / float(Nv - 1)));
+    for (int ku = 0; ku < Nu - 1; ++ku)
+        for (int kv = 0; kv < Nv - 1; ++kv) {
+            unsigned const idx = unsigned(kv + Nv * ku), nv = unsigned(Nv);
+            mesh.connectivity.push_back({idx, idx + 1 + nv, idx + 1});
+            mesh.connectivity.push_back({idx, idx + nv, idx + 1 + nv});
+        }
+    return mesh;
+}
+
+TestMesh sphere_grid()
+{
+    return grid("a sphere grid 10x7 (poles and seam included)", 10, 7, [](float u, float v) {
+        return vec3(std::sin(pi * v) * std::cos(2 * pi * u), std::sin(pi * v) * std::sin(2 * pi * u), -std::cos(pi * v));
+    });
+}
+
+TestMesh irregular_grid()
+{
+    return grid("an irregular height field 6x5", 6, 5, [](float u, float v) {
+        return vec3(u + 0.07f * std::sin(13 * v), v + 0.05f * std::cos(7 * u), 0.3f * std::sin(3 * u + 2 * v));
+    });
+}
+
+// The cube of 24 vertices: four per face, so that its edges stay sharp.
+TestMesh cube_24()
+{
+    TestMesh mesh{"a cube of 24 vertices", {}, {}};
+    vec3 const axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    for (int axis = 0; axis < 3; ++axis)
+        for (float side : {-1.0f, 1.0f}) {
+            vec3 const n = side * axes[axis], t = axes[(axis + 1) % 3], b = side * axes[(axis + 2) % 3];
+            unsigned const base = unsigned(mesh.position.size());
+            for (vec3 corner : {n - t - b, n + t - b, n + t + b, n - t + b})
+                mesh.position.push_back(corner);
+            mesh.connectivity.push_back({base, base + 1, base + 2});
+            mesh.connectivity.push_back({base, base + 2, base + 3});
+        }
+    return mesh;
+}
+
+TestMesh tetrahedron(std::string label, std::vector<uvec3> connectivity)
+{
+    return {std::move(label), {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, std::move(connectivity)};
+}
+
+TestMesh notes_outward_tetrahedron()
+{
+    return tetrahedron("the notes' tetrahedron of 1.4 (outward)", {{0, 1, 3}, {0, 3, 2}, {0, 2, 1}, {1, 2, 3}});
+}
+
+TestMesh notes_inconsistent_tetrahedron()
+{
+    return tetrahedron("the notes' tetrahedron of 3.1 ({0,1,2} and {0,2,3} face inwards)", {{0, 1, 2}, {0, 1, 3}, {0, 2, 3}, {1, 2, 3}});
+}
+
+TestMesh degenerate_mesh()
+{
+    // vertex 4: only a zero-area triangle; vertex 5: isolated; triangle {0,1,2} repeated;
+    // vertex 6-7: a triangle and the same triangle reversed (their normals cancel)
+    return {"zero-area and repeated triangles, isolated vertices",
+            {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0.5f}, {2, 2, 2}, {5, 5, 5}, {3, 0, 0}, {3, 1, 0}, {4, 0, 0}},
+            {{0, 1, 2}, {0, 1, 2}, {1, 3, 2}, {0, 4, 0}, {1, 4, 4}, {6, 7, 8}, {8, 7, 6}, {2, 3, 4}}};
+}
+
+TestMesh tiny_triangles()
+{
+    TestMesh mesh = notes_outward_tetrahedron();
+    mesh.label = "the outward tetrahedron scaled by 1e-4";
+    for (vec3& p : mesh.position)
+        p *= 1e-4f;
+    return mesh;
+}
+
+std::vector<Test> make_tests()
+{
+    return {
+        {"tetrahedron", Function::vertex_normals, {notes_outward_tetrahedron()}},
+        {"sphere_grid", Function::vertex_normals, {sphere_grid()}},
+        {"irregular_mesh", Function::vertex_normals, {irregular_grid()}},
+        {"cube_24_vertices", Function::vertex_normals, {cube_24()}},
+        {"degenerate_triangles", Function::vertex_normals, {degenerate_mesh(), tiny_triangles()}},
+        {"inconsistent_orientation", Function::vertex_normals, {notes_inconsistent_tetrahedron()}},
+        {"one_ring", Function::one_ring, {notes_outward_tetrahedron(), irregular_grid()}},
+        {"one_ring_degenerate", Function::one_ring, {degenerate_mesh()}},
+    };
+}
+
+}  // namespace
+
+const std::vector<Test>& tests()
+{
+    static std::vector<Test> const all = make_tests();
+    return all;
+}
+
+bool inconsistently_oriented(const TestMesh& mesh)
+{
+    std::set<std::pair<unsigned, unsigned>> directed;
+    for (uvec3 const& t : mesh.connectivity)
+        for (int k = 0; k < 3; ++k) {
+            std::pair<unsigned, unsigned> const edge{t[k], t[(k + 1) % 3]};
+            if (edge.first != edge.second && !directed.insert(edge).second)
+                return true;
+        }
+    return false;
+}
+
+}  // namespace grader::cases::normals

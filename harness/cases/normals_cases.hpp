@@ -1,0 +1,30 @@
+// The inputs of the normals tests, shared by the test program and the judge.
+#pragma once
+
+#include <glm/glm.hpp>
+#include <string>
+#include <vector>
+
+namespace grader::cases::normals {
+
+struct TestMesh {
+    std::string label;
+    std::vector<glm::vec3> position;
+    std::vector<glm::uvec3> connectivity;
+};
+
+enum class Function { vertex_normals, one_ring };
+
+struct Test {
+    std::string name;
+    Function function;
+    std::vector<TestMesh> meshes;
+};
+
+const std::vector<Test>& tests();
+
+// Whether some edge is traversed in the same direction by two triangles: the mesh's
+// orientation is inconsistent (the notes' tetrahedron of section 3.1 is).
+bool inconsistently_oriented(const TestMesh& mesh);
+
+}  // namespace grader::cases::normals

@@ -106,6 +106,17 @@ std::vector<Mistake> mistakes()
         {"one_ring_lists_a_triangle_twice", "normals",
          {{"if (triangles.empty() || triangles.back() != k_tri)  // increasing, and once per triangle", "if (true)"}},
          {"one_ring_degenerate"}},
+        // uv_grid
+        {"inverted_triangles", "uv_grid",
+         {{"glm::uvec3 const triangle_1 = {idx, idx + 1 + Nv, idx + 1};", "glm::uvec3 const triangle_1 = {idx, idx + 1, idx + 1 + Nv};"},
+          {"glm::uvec3 const triangle_2 = {idx, idx + Nv, idx + 1 + Nv};", "glm::uvec3 const triangle_2 = {idx, idx + 1 + Nv, idx + Nv};"}},
+         {"triangle_order", "sphere", "cylinder"}},
+        {"u_and_v_swapped_in_the_index", "uv_grid",
+         {{"mesh.position[kv + Nv * ku] = S(u, v);", "mesh.position[ku + Nu * kv] = S(u, v);"}}, {"counts_and_layout", "sphere"}},
+        {"u_over_nu_not_nu_minus_1", "uv_grid", {{"float const u = ku / (Nu - 1.0f);", "float const u = ku / float(Nu);"}},
+         {"counts_and_layout", "cylinder"}},
+        {"no_guard_for_small_sizes", "uv_grid", {{"    if (Nu < 2 || Nv < 2)\n        return mesh;", "    if (Nu < 1 || Nv < 1)\n        return mesh;"}},
+         {"degenerate_sizes"}},
         // phong (the list, and the guards of the contract)
         {"no_diffuse_clamp", "phong", {{"max(n_dot_l, 0.0)", "n_dot_l"}},
          {"phong_light_behind", "render_flat", "render_gouraud", "render_phong", "render_lights"}},

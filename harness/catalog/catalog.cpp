@@ -6,6 +6,7 @@
 #include "cases/matrices_cases.hpp"
 #include "cases/normals_cases.hpp"
 #include "cases/phong_cases.hpp"
+#include "cases/uv_grid_cases.hpp"
 #include "cases/scanline_cases.hpp"
 
 namespace grader {
@@ -20,6 +21,7 @@ const std::vector<ExerciseSpec>& catalog()
         {"matrices", "Transformation matrices (notes 1.5, 2.2)", {}, cases::test_names(cases::matrices::tests())},
         {"phong", "Phong shading in GLSL (notes 2.4)", {}, cases::phong::test_names(), Language::glsl},
         {"normals", "Vertex normals and one-rings (notes 3.1)", {}, cases::test_names(cases::normals::tests())},
+        {"uv_grid", "Parametric surfaces as UV grids (notes 3.1)", {"normals"}, cases::test_names(cases::uv_grid::tests())},
     };
     return exercises;
 }

@@ -24,6 +24,8 @@ Verdict judge(const std::string& exercise, const JudgeInput& input)
         return judge_phong(input);
     if (exercise == "normals")
         return judge_normals(input);
+    if (exercise == "uv_grid")
+        return judge_uv_grid(input);
     throw std::logic_error("no judge for exercise " + exercise);
 }
 

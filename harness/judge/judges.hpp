@@ -13,5 +13,6 @@ Verdict judge_scanline(const JudgeInput& input);
 Verdict judge_matrices(const JudgeInput& input);
 Verdict judge_phong(const JudgeInput& input);
 Verdict judge_normals(const JudgeInput& input);
+Verdict judge_uv_grid(const JudgeInput& input);
 
 }  // namespace grader

@@ -24,6 +24,7 @@ struct DecodeError : std::runtime_error {
 
 json encode(float x);
 inline json encode(int x) { return x; }
+inline json encode(unsigned x) { return x; }
 inline json encode(bool b) { return b; }
 
 template <glm::length_t N, class T, glm::qualifier Q>

@@ -1,0 +1,16 @@
+// Exercise 7 — parametric surfaces as UV grids. Fill in parametric_grid (see uv_grid.hpp).
+// You may call vertex_normals(): the grader links the reference version of exercise 6 when it
+// grades this file.
+#include "uv_grid.hpp"
+
+#include "normals.hpp"
+
+namespace ex {
+
+Mesh parametric_grid(const std::function<glm::vec3(float, float)>& S, int Nu, int Nv)
+{
+    // TODO: positions and uv, then the connectivity, then the normals.
+    return {};
+}
+
+}  // namespace ex

@@ -1,0 +1,76 @@
+#include "uv_grid_cases.hpp"
+
+#include <cmath>
+
+namespace grader::cases::uv_grid {
+
+namespace {
+
+using glm::vec3;
+
+float const pi = 3.14159265358979f;
+
+// Parametrised so that the notes' triangle order, with normals along S_u x S_v, faces outwards.
+Surface sphere()
+{
+    return {"the unit sphere",
+            [](float u, float v) {
+                return vec3(std::sin(pi * v) * std::cos(2 * pi * u), std::sin(pi * v) * std::sin(2 * pi * u), -std::cos(pi * v));
+            },
+            [](vec3 p) { return p; }};
+}
+
+Surface cylinder()
+{
+    return {"a cylinder of radius 1, height 2",
+            [](float u, float v) { return vec3(std::cos(2 * pi * u), std::sin(2 * pi * u), 2 * v - 1); },
+            [](vec3 p) { return vec3(p.x, p.y, 0); }};
+}
+
+Surface torus()
+{
+    return {"a torus R = 1, r = 0.35",
+            [](float u, float v) {
+                float const ring = 1 + 0.35f * std::cos(2 * pi * v);
+                return vec3(ring * std::cos(2 * pi * u), ring * std::sin(2 * pi * u), 0.35f * std::sin(2 * pi * v));
+            },
+            {}};
+}
+
+Surface terrain()
+{
+    return {"a terrain z = 0.3 sin(3x) cos(2y)",
+            [](float u, float v) {
+                float const x = 2 * u - 1, y = 2 * v - 1;
+                return vec3(x, y, 0.3f * std::sin(3 * x) * std::cos(2 * y));
+            },
+            {}};
+}
+
+Surface plane()
+{
+    return {"the plane S(u, v) = (u, v, 0)", [](float u, float v) { return vec3(u, v, 0); }, {}};
+}
+
+std::vector<Test> make_tests()
+{
+    return {
+        {"counts_and_layout", {{plane(), 2, 2}, {plane(), 5, 3}, {terrain(), 3, 7}}},
+        {"triangle_order", {{plane(), 3, 3}, {terrain(), 4, 6}}},
+        {"sphere", {{sphere(), 16, 9}}, true},
+        {"cylinder", {{cylinder(), 12, 4}}, true},
+        {"torus", {{torus(), 14, 8}}},
+        {"terrain", {{terrain(), 9, 9}}},
+        {"degenerate_sizes", {{plane(), 1, 5}, {plane(), 4, 1}, {plane(), 0, 0}, {plane(), -3, 4}, {plane(), 2, 2}}},
+    };
+}
+
+}  // namespace
+
+const std::vector<Test>& tests()
+{
+    static std::vector<Test> const all = make_tests();
+    return all;
+}
+
+}  // namespace grader::cases::uv_grid

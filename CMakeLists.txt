@@ -29,7 +29,7 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)  # not find_package
 set(GRADER_EXERCISES barycentric bresenham scanline matrices normals uv_grid)
 set(GRADER_DEPENDS_scanline bresenham barycentric)
 set(GRADER_DEPENDS_uv_grid normals)
-set(GRADER_GLSL_EXERCISES phong)
+set(GRADER_GLSL_EXERCISES phong parallax)
 
 add_subdirectory(harness)
 

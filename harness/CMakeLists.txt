@@ -30,7 +30,8 @@ target_include_directories(grader_shared PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(grader_shared PUBLIC glm::glm nlohmann_json::nlohmann_json)
 target_compile_definitions(grader_shared PUBLIC GLM_ENABLE_EXPERIMENTAL)
 # the scenes and cases of the render exercises
-add_library(grader_scenes OBJECT cases/phong_cases.cpp scenes/scene.cpp scenes/meshes.cpp)
+add_library(grader_scenes OBJECT cases/phong_cases.cpp cases/parallax_cases.cpp scenes/scene.cpp scenes/meshes.cpp
+  scenes/textures.cpp scenes/height_field.cpp)
 target_link_libraries(grader_scenes PUBLIC grader_shared fmt::fmt)
 
 # --- Per exercise: the test program as a library (everything but the student's file), the
@@ -76,11 +77,12 @@ endforeach()
 # --- GLSL exercises: the test program is complete without the student's code; it reads the
 # student's shaders at run time. Its reference observations come from solutions/shaders/.
 add_library(grader_gl STATIC
-  gl/gl_functions.cpp gl/headless_context.cpp gl/framebuffer.cpp gl/shader_program.cpp gl/scene_renderer.cpp)
+  gl/gl_functions.cpp gl/headless_context.cpp gl/framebuffer.cpp gl/shader_program.cpp gl/scene_renderer.cpp
+  gl/texture.cpp)
 target_include_directories(grader_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(grader_gl PUBLIC grader_shared glm::glm fmt::fmt PkgConfig::EGL ${CMAKE_DL_LIBS})
 foreach(ex IN LISTS GRADER_GLSL_EXERCISES)
-  add_executable(probe_${ex} probes/probe_main.cpp probes/${ex}_probe.cpp)
+  add_executable(probe_${ex} probes/probe_main.cpp probes/gpu_programs.cpp probes/${ex}_probe.cpp)
   target_link_libraries(probe_${ex} PRIVATE grader_shared grader_scenes grader_gl)
   target_compile_definitions(probe_${ex} PRIVATE
     GRADER_HARNESS_SHADERS="${CMAKE_SOURCE_DIR}/shaders"
@@ -152,7 +154,7 @@ add_library(grader_core STATIC
   run/run_test_program.cpp
   judge/show.cpp judge/raster_picture.cpp judge/verdict.cpp judge/judge_exercise.cpp
   judge/barycentric_judge.cpp judge/bresenham_judge.cpp judge/scanline_judge.cpp judge/matrices_judge.cpp
-  judge/phong_judge.cpp judge/normals_judge.cpp judge/uv_grid_judge.cpp
+  judge/render_judge.cpp judge/phong_judge.cpp judge/normals_judge.cpp judge/uv_grid_judge.cpp judge/parallax_judge.cpp
   report/json_report.cpp report/gradescope_report.cpp report/terminal_report.cpp
   images/png_files.cpp images/compare_images.cpp build/build_shader_program.cpp report/render_images.cpp
   references/make_references.cpp

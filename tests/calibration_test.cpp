@@ -117,6 +117,37 @@ std::vector<Mistake> mistakes()
          {"counts_and_layout", "cylinder"}},
         {"no_guard_for_small_sizes", "uv_grid", {{"    if (Nu < 2 || Nv < 2)\n        return mesh;", "    if (Nu < 1 || Nv < 1)\n        return mesh;"}},
          {"degenerate_sizes"}},
+        // parallax (the list, and the notes' loop that walks up from the base)
+        {"parallax_without_the_division_by_vz", "parallax",
+         {{"return uv + h * height_scale * V_tangent.xy / max(V_tangent.z, 0.1);", "return uv + h * height_scale * V_tangent.xy;"}},
+         {"parallax_offset", "render_parallax"}},
+        {"parallax_with_the_wrong_sign", "parallax",
+         {{"return uv + h * height_scale * V_tangent.xy / max(V_tangent.z, 0.1);", "return uv - h * height_scale * V_tangent.xy / max(V_tangent.z, 0.1);"}},
+         {"parallax_offset", "render_parallax", "render_grazing"}},
+        {"parallax_without_the_clamp", "parallax",
+         {{"return uv + h * height_scale * V_tangent.xy / max(V_tangent.z, 0.1);", "return uv + h * height_scale * V_tangent.xy / V_tangent.z;"}},
+         {"parallax_grazing"}},
+        {"steep_without_interpolation", "parallax", {{"            return uv + t_hit * top;", "            return uv + t * top;"}},
+         {"steep_march", "steep_one_step"}},
+        {"the_notes_loop_from_the_base", "parallax",
+         {{"vec2 steep_parallax_uv(vec2 uv, vec3 V_tangent, float height_scale, int steps)\n{",
+           "vec2 steep_parallax_uv(vec2 uv, vec3 V_tangent, float height_scale, int steps)\n{\n"
+           "    float step_size = 1.0 / float(steps);\n"
+           "    float current_depth = 0.0;\n"
+           "    vec2 delta_uv = V_tangent.xy / max(V_tangent.z, 0.1) * height_scale / float(steps);\n"
+           "    vec2 current_uv = uv;\n"
+           "    float current_height = texture(height_map, current_uv).r;\n"
+           "    for (int i = 0; i < steps; i++) {\n"
+           "        if (current_depth >= current_height)\n"
+           "            break;\n"
+           "        current_uv += delta_uv;\n"
+           "        current_height = texture(height_map, current_uv).r;\n"
+           "        current_depth += step_size;\n"
+           "    }\n"
+           "    return current_uv;\n"
+           "}\n\n"
+           "vec2 march_from_the_top(vec2 uv, vec3 V_tangent, float height_scale, int steps)\n{"}},
+         {"steep_visible_crossing", "steep_march"}},
         // phong (the list, and the guards of the contract)
         {"no_diffuse_clamp", "phong", {{"max(n_dot_l, 0.0)", "n_dot_l"}},
          {"phong_light_behind", "render_flat", "render_gouraud", "render_phong", "render_lights"}},

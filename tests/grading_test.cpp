@@ -2,6 +2,8 @@
 // correct implementations written differently full marks, and the reports have their formats.
 #include "support/grader_fixture.hpp"
 
+#include "cases/parallax_cases.hpp"
+#include "cases/phong_cases.hpp"
 #include "images/png_files.hpp"
 
 #include <sstream>
@@ -201,7 +203,7 @@ TEST(Grading, TheReferenceImagesReproduce)
         ++compared;
     }
     fs::remove_all(out);
-    EXPECT_EQ(compared, 7);
+    EXPECT_EQ(compared, int(cases::phong::render_tests().size() + cases::parallax::render_tests().size()));
 }
 
 TEST(Grading, RenderTestsWriteTheirImagesAndListThemInTheReport)

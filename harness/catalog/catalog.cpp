@@ -5,6 +5,7 @@
 #include "cases/find_test.hpp"
 #include "cases/matrices_cases.hpp"
 #include "cases/normals_cases.hpp"
+#include "cases/parallax_cases.hpp"
 #include "cases/phong_cases.hpp"
 #include "cases/uv_grid_cases.hpp"
 #include "cases/scanline_cases.hpp"
@@ -22,6 +23,7 @@ const std::vector<ExerciseSpec>& catalog()
         {"phong", "Phong shading in GLSL (notes 2.4)", {}, cases::phong::test_names(), Language::glsl},
         {"normals", "Vertex normals and one-rings (notes 3.1)", {}, cases::test_names(cases::normals::tests())},
         {"uv_grid", "Parametric surfaces as UV grids (notes 3.1)", {"normals"}, cases::test_names(cases::uv_grid::tests())},
+        {"parallax", "Parallax mapping in GLSL (notes 3.2)", {}, cases::parallax::test_names(), Language::glsl},
     };
     return exercises;
 }

@@ -48,6 +48,7 @@ namespace grader {
     X(PFNGLGETUNIFORMLOCATIONPROC, GetUniformLocation)                                                \
     X(PFNGLUNIFORM1IPROC, Uniform1i)                                                                  \
     X(PFNGLUNIFORM1FPROC, Uniform1f)                                                                  \
+    X(PFNGLUNIFORM2FVPROC, Uniform2fv)                                                                \
     X(PFNGLUNIFORM3FVPROC, Uniform3fv)                                                                \
     X(PFNGLUNIFORMMATRIX4FVPROC, UniformMatrix4fv)                                                    \
     X(PFNGLGENVERTEXARRAYSPROC, GenVertexArrays)                                                      \
@@ -65,7 +66,8 @@ namespace grader {
     X(PFNGLDELETETEXTURESPROC, DeleteTextures)                                                        \
     X(PFNGLBINDTEXTUREPROC, BindTexture)                                                              \
     X(PFNGLTEXPARAMETERIPROC, TexParameteri)                                                          \
-    X(PFNGLACTIVETEXTUREPROC, ActiveTexture)
+    X(PFNGLACTIVETEXTUREPROC, ActiveTexture)                                                          \
+    X(PFNGLGENERATEMIPMAPPROC, GenerateMipmap)
 
 struct GL {
 #define GRADER_GL_DECLARE(type, name) type name = nullptr;

@@ -26,6 +26,8 @@ Verdict judge(const std::string& exercise, const JudgeInput& input)
         return judge_normals(input);
     if (exercise == "uv_grid")
         return judge_uv_grid(input);
+    if (exercise == "parallax")
+        return judge_parallax(input);
     throw std::logic_error("no judge for exercise " + exercise);
 }
 

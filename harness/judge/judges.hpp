@@ -14,5 +14,6 @@ Verdict judge_matrices(const JudgeInput& input);
 Verdict judge_phong(const JudgeInput& input);
 Verdict judge_normals(const JudgeInput& input);
 Verdict judge_uv_grid(const JudgeInput& input);
+Verdict judge_parallax(const JudgeInput& input);
 
 }  // namespace grader

@@ -7,6 +7,8 @@
 
 namespace grader {
 
+Verdict judge_render_image(const std::string& description, const JudgeInput& input);
+
 namespace {
 
 using namespace cases::phong;
@@ -49,40 +51,6 @@ Verdict judge_unit_test(const UnitTest& test, const JudgeInput& input)
     });
 }
 
-Verdict judge_render(const RenderTest& test, const JudgeInput& input)
-{
-    auto const student = input.student.find(0), reference = input.reference.find(0);
-    if (reference == input.reference.end())
-        return {false, "the reference image is missing: run `grader references`"};
-    if (student == input.student.end())
-        return {false, "no image was observed"};
-    RenderOutcome render;
-    try {
-        render.student = decode_image(student->second);
-    } catch (DecodeError const& e) {
-        return {false, std::string("the test program's image is unreadable: ") + e.what()};
-    }
-    render.reference = decode_image(reference->second);
-    render.comparison = compare_images(render.student, render.reference, input.image_tolerance);
-    ImageComparison const& c = render.comparison;
-    double const score = c.score;
-
-    std::string output = fmt::format("{} ({}): {}\n", test.scene.describe(), test.name, test.shows);
-    if (!c.same_size)
-        output += fmt::format("the image is {}x{}, the reference {}x{}\n", render.student.width, render.student.height,
-                              render.reference.width, render.reference.height);
-    else if (c.identical)
-        output += "identical to the reference\n";
-    else
-        output += fmt::format("{:.2f} % of the pixels differ from the reference by more than {}/255 (full marks up to "
-                              "{:.2f} %, none from {:.2f} %); largest group {} pixels\n"
-                              "error per pixel: mean {:.2f}, RMS {:.2f}, max {} at ({}, {})\n",
-                              100 * c.failing_fraction, input.image_tolerance.pixel_threshold,
-                              100 * input.image_tolerance.full_marks_below, 100 * input.image_tolerance.zero_marks_above,
-                              c.largest_blob, c.mean_error, c.rms_error, c.max_error, c.worst_pixel.x, c.worst_pixel.y);
-    return Verdict{score >= 1.0, output, score, std::move(render)};
-}
-
 }  // namespace
 
 Verdict judge_phong(const JudgeInput& input)
@@ -92,7 +60,7 @@ Verdict judge_phong(const JudgeInput& input)
             return judge_unit_test(test, input);
     for (RenderTest const& test : render_tests())
         if (test.name == input.test)
-            return judge_render(test, input);
+            return judge_render_image(test.scene.describe() + " (" + test.name + "): " + test.shows, input);
     throw std::out_of_range("no phong test named " + input.test);
 }
 

@@ -7,9 +7,9 @@
 
 #include "cases/phong_cases.hpp"
 #include "gl/framebuffer.hpp"
-#include "gl/headless_context.hpp"
 #include "gl/scene_renderer.hpp"
-#include "gl/shader_program.hpp"
+#include "gl/uniforms.hpp"
+#include "gpu_programs.hpp"
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -25,53 +25,17 @@ namespace {
 
 std::vector<std::string> const student_files = {"phong.glsl"};
 
-struct Gpu {
-    std::unique_ptr<HeadlessContext> context;
-    GLuint vertex_array = 0;
-    ProgramBuild unit_test, render;
-};
-
-ShaderSource shader(const std::string& name)
+GpuPrograms& gpu()
 {
-    return assemble_shader(name, GRADER_HARNESS_SHADERS, option("shaders", GRADER_EXERCISE_SHADERS), student_files);
+    return gpu_programs({{"unit_test", "unit_test.vert", "phong_unit_test.frag"}, {"render", "render.vert", "render.frag"}},
+                        student_files);
 }
-
-Gpu& gpu()
-{
-    static std::unique_ptr<Gpu> const instance = [] {
-        auto g = std::make_unique<Gpu>();
-        g->context = HeadlessContext::create();
-        GL& gl = g->context->gl;
-        gl.GenVertexArrays(1, &g->vertex_array);
-        gl.BindVertexArray(g->vertex_array);
-        g->unit_test = build_program(gl, shader("unit_test.vert"), shader("phong_unit_test.frag"));
-        g->render = build_program(gl, shader("render.vert"), shader("render.frag"));
-        return g;
-    }();
-    return *instance;
-}
-
-GLuint program_or_throw(const ProgramBuild& build)
-{
-    if (!build.program)
-        throw std::runtime_error("the shaders do not compile:\n" + build.log);
-    return build.program;
-}
-
-struct Uniforms {
-    GL& gl;
-    GLuint program;
-    GLint at(const char* name) { return gl.GetUniformLocation(program, name); }
-    void set(const char* name, int v) { gl.Uniform1i(at(name), v); }
-    void set(const char* name, float v) { gl.Uniform1f(at(name), v); }
-    void set(const char* name, glm::vec3 v) { gl.Uniform3fv(at(name), 1, glm::value_ptr(v)); }
-};
 
 json run_unit_test(const UnitTest& test, ObservationWriter& out)
 {
-    Gpu& g = gpu();
-    GL& gl = g.context->gl;
-    Uniforms u{gl, program_or_throw(g.unit_test)};
+    GpuPrograms& g = gpu();
+    GL& gl = g.gl();
+    Uniforms u{gl, g.program("unit_test")};
     Framebuffer target(gl, int(test.cases.size()), 1, Framebuffer::Format::rgba32f);
     target.bind();
     gl.Disable(GL_DEPTH_TEST);
@@ -108,28 +72,12 @@ json run_unit_test(const UnitTest& test, ObservationWriter& out)
     return nullptr;
 }
 
-json compile_report()
-{
-    json messages = json::array();
-    Gpu& g = gpu();
-    for (ProgramBuild const* build : {&g.unit_test, &g.render})
-        for (ShaderMessage const& m : build->messages)
-            messages.push_back({{"file", m.file}, {"line", m.line}, {"column", m.column}, {"severity", m.severity},
-                                {"message", m.message}});
-    return {{"compiled", g.unit_test.program != 0 && g.render.program != 0},
-            {"messages", messages},
-            {"log", g.unit_test.log + g.render.log},
-            {"backend", g.context->backend()},
-            {"renderer", g.context->renderer()},
-            {"version", g.context->version()}};
-}
-
 }  // namespace
 
 void run_test(const std::string& name, ObservationWriter& out)
 {
     if (name == "compile_shaders") {
-        out.value(0, compile_report());
+        out.value(0, compile_report(gpu()));
         return;
     }
     for (UnitTest const& test : unit_tests())
@@ -139,8 +87,8 @@ void run_test(const std::string& name, ObservationWriter& out)
         }
     for (RenderTest const& test : render_tests())
         if (test.name == name) {
-            Gpu& g = gpu();
-            out.value(0, encode(render_scene(g.context->gl, program_or_throw(g.render), test.scene)));
+            GpuPrograms& g = gpu();
+            out.value(0, encode(render_scene(g.gl(), g.program("render"), test.scene)));
             return;
         }
     throw std::out_of_range("no test named " + name);

@@ -1,0 +1,80 @@
+#include "parallax_cases.hpp"
+
+#include <cmath>
+
+namespace grader::cases::parallax {
+
+namespace {
+
+using glm::vec2;
+using glm::vec3;
+
+// The unit vector at `degrees` from the normal, towards the azimuth `azimuth_degrees`.
+vec3 view(float degrees, float azimuth_degrees = 0)
+{
+    float const a = glm::radians(degrees), b = glm::radians(azimuth_degrees);
+    return {std::sin(a) * std::cos(b), std::sin(a) * std::sin(b), std::cos(a)};
+}
+
+std::vector<UnitTest> make_unit_tests()
+{
+    std::vector<Case> crossing;  // the contract's case: two bumps at 72 degrees, 128 steps
+    for (int k = 0; k < 200; ++k)
+        crossing.push_back({{float(k) / 200.0f, 0.5f}, view(72), 0.1f, 128});
+    return {
+        {"parallax_offset", "first-order offsets", Function::parallax_uv,
+         {{{0.3f, 0.5f}, view(30), 0.1f}, {{0.62f, 0.2f}, view(60, 90), 0.05f}, {{0.1f, 0.8f}, view(45, 200), 0.1f},
+          {{0.25f, 0.5f}, view(0), 0.1f}}},
+        {"parallax_height_scale_zero", "height_scale 0 leaves uv unchanged", Function::parallax_uv,
+         {{{0.3f, 0.5f}, view(60), 0.0f}, {{0.62f, 0.4f}, view(80, 45), 0.0f}, {{0.3f, 0.5f}, view(60), 0.1f}}},
+        {"parallax_grazing", "grazing views: the clamp of V.z keeps the offset finite", Function::parallax_uv,
+         {{{0.3f, 0.5f}, view(85), 0.1f}, {{0.3f, 0.5f}, view(89.9f), 0.1f}, {{0.62f, 0.5f}, view(90), 0.1f}}},
+        {"steep_march", "the march from the top, 16 and 64 steps", Function::steep_parallax_uv,
+         {{{0.2f, 0.5f}, view(45), 0.1f, 16}, {{0.5f, 0.5f}, view(45), 0.1f, 64}, {{0.55f, 0.3f}, view(60, 180), 0.1f, 32},
+          {{0.9f, 0.7f}, view(30, 10), 0.08f, 64}}},
+        {"steep_one_step", "one step: the line from t = 1 to t = 0", Function::steep_parallax_uv,
+         {{{0.2f, 0.5f}, view(45), 0.1f, 1}, {{0.5f, 0.5f}, view(60, 180), 0.1f, 1}}},
+        {"steep_grazing", "grazing views stay finite and bounded", Function::steep_parallax_uv,
+         {{{0.2f, 0.5f}, view(89.9f), 0.1f, 32}, {{0.6f, 0.5f}, view(90), 0.1f, 32}}},
+        {"uvs_outside", "uv outside [0, 1]: the height map repeats", Function::steep_parallax_uv,
+         {{{1.3f, -0.4f}, view(45), 0.1f, 32}, {{-2.1f, 5.5f}, view(50, 180), 0.1f, 32}}},
+        {"steep_visible_crossing", "two bumps seen at 72 degrees, 128 steps, 200 fragments: the visible crossing",
+         Function::steep_parallax_uv, crossing, true},
+    };
+}
+
+std::vector<RenderTest> make_render_tests()
+{
+    return {
+        {"render_parallax", "first-order parallax at 45 degrees", Function::parallax_uv, 45, 0},
+        {"render_steep", "steep parallax at 45 degrees, 32 steps", Function::steep_parallax_uv, 45, 32},
+        {"render_steep_oblique", "steep parallax at 70 degrees, 32 steps: the bricks hide the mortar", Function::steep_parallax_uv, 70, 32},
+        {"render_grazing", "first-order parallax at 84 degrees: the clamp keeps it bounded", Function::parallax_uv, 84, 0},
+    };
+}
+
+}  // namespace
+
+const std::vector<UnitTest>& unit_tests()
+{
+    static std::vector<UnitTest> const all = make_unit_tests();
+    return all;
+}
+
+const std::vector<RenderTest>& render_tests()
+{
+    static std::vector<RenderTest> const all = make_render_tests();
+    return all;
+}
+
+std::vector<std::string> test_names()
+{
+    std::vector<std::string> names;
+    for (UnitTest const& t : unit_tests())
+        names.push_back(t.name);
+    for (RenderTest const& t : render_tests())
+        names.push_back(t.name);
+    return names;
+}
+
+}  // namespace grader::cases::parallax

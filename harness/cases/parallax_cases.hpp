@@ -1,0 +1,45 @@
+// The parallax exercise's tests, shared by the test program and the judge: GLSL unit tests over
+// the two-bump height field (scenes/height_field.hpp), and renders of a brick plane.
+#pragma once
+
+#include <glm/glm.hpp>
+#include <string>
+#include <vector>
+
+namespace grader::cases::parallax {
+
+enum class Function { parallax_uv, steep_parallax_uv };
+
+struct Case {
+    glm::vec2 uv;
+    glm::vec3 V;  // unit, from the surface to the eye, tangent space
+    float height_scale;
+    int steps = 0;
+};
+
+struct UnitTest {
+    std::string name;
+    std::string label;
+    Function function;
+    std::vector<Case> cases;
+    bool visible_crossing = false;  // judged against the exact intersection too
+};
+
+struct RenderTest {
+    std::string name;
+    std::string shows;
+    Function function;
+    float view_degrees;  // the eye's angle from the plane's normal
+    int steps;
+    float height_scale = 0.08f;
+    int width = 64, height = 64;
+};
+
+inline constexpr int height_texture_width = 1024;  // the two bumps, sampled along u
+inline constexpr int height_texture_height = 4;
+
+const std::vector<UnitTest>& unit_tests();
+const std::vector<RenderTest>& render_tests();
+std::vector<std::string> test_names();
+
+}  // namespace grader::cases::parallax

@@ -1,0 +1,56 @@
+#include "gpu_programs.hpp"
+
+#include "probe.hpp"
+
+#include <stdexcept>
+
+namespace grader::probe {
+
+GLuint GpuPrograms::program(const std::string& name) const
+{
+    ProgramBuild const& build = programs.at(name);
+    if (!build.program)
+        throw std::runtime_error("the shaders do not compile:\n" + build.log);
+    return build.program;
+}
+
+GpuPrograms& gpu_programs(const std::vector<ProgramFiles>& programs, const std::vector<std::string>& student_files)
+{
+    static std::unique_ptr<GpuPrograms> instance;
+    if (!instance) {
+        auto gpu = std::make_unique<GpuPrograms>();
+        gpu->context = HeadlessContext::create();
+        GL& gl = gpu->context->gl;
+        gl.GenVertexArrays(1, &gpu->vertex_array);
+        gl.BindVertexArray(gpu->vertex_array);
+        std::string const student_dir = option("shaders", GRADER_EXERCISE_SHADERS);
+        for (ProgramFiles const& p : programs)
+            gpu->programs[p.name] =
+                build_program(gl, assemble_shader(p.vertex, GRADER_HARNESS_SHADERS, student_dir, student_files),
+                              assemble_shader(p.fragment, GRADER_HARNESS_SHADERS, student_dir, student_files));
+        instance = std::move(gpu);
+    }
+    return *instance;
+}
+
+json compile_report(const GpuPrograms& gpu)
+{
+    json messages = json::array();
+    bool compiled = true;
+    std::string log;
+    for (auto const& [name, build] : gpu.programs) {
+        compiled = compiled && build.program != 0;
+        log += build.log;
+        for (ShaderMessage const& m : build.messages)
+            messages.push_back({{"file", m.file}, {"line", m.line}, {"column", m.column}, {"severity", m.severity},
+                                {"message", m.message}});
+    }
+    return {{"compiled", compiled},
+            {"messages", messages},
+            {"log", log},
+            {"backend", gpu.context->backend()},
+            {"renderer", gpu.context->renderer()},
+            {"version", gpu.context->version()}};
+}
+
+}  // namespace grader::probe

@@ -1,0 +1,35 @@
+// What the test programs of GLSL exercises share: one headless context per process, the
+// exercise's programs built once from the harness's shaders and the student's files (option
+// --shaders=DIR), and the report of the pseudo-test compile_shaders.
+#pragma once
+
+#include "gl/headless_context.hpp"
+#include "gl/shader_program.hpp"
+#include "observation/codec.hpp"
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace grader::probe {
+
+struct ProgramFiles {
+    std::string name, vertex, fragment;  // files of shaders/
+};
+
+struct GpuPrograms {
+    std::unique_ptr<HeadlessContext> context;
+    GLuint vertex_array = 0;
+    std::map<std::string, ProgramBuild> programs;
+    GL& gl() { return context->gl; }
+    GLuint program(const std::string& name) const;  // throws with the compiler's log when it did not build
+};
+
+// Made on first use (the context, then every program); throws when there is no context.
+GpuPrograms& gpu_programs(const std::vector<ProgramFiles>& programs, const std::vector<std::string>& student_files);
+
+// The compile_shaders pseudo-test's value: compiled, messages, log, backend, renderer, version.
+json compile_report(const GpuPrograms& gpu);
+
+}  // namespace grader::probe

@@ -30,6 +30,7 @@ set(GRADER_EXERCISES barycentric bresenham scanline matrices normals uv_grid)
 set(GRADER_DEPENDS_scanline bresenham barycentric)
 set(GRADER_DEPENDS_uv_grid normals)
 set(GRADER_GLSL_EXERCISES phong parallax)
+set(GRADER_GL_EXERCISES_CPP normals uv_grid)  # C++ exercises whose test program renders
 
 add_subdirectory(harness)
 

@@ -34,6 +34,28 @@ add_library(grader_scenes OBJECT cases/phong_cases.cpp cases/parallax_cases.cpp 
   scenes/textures.cpp scenes/height_field.cpp)
 target_link_libraries(grader_scenes PUBLIC grader_shared fmt::fmt)
 
+# --- Headless OpenGL, for the test programs that render (GLSL exercises, and the C++ ones that
+# draw what the student's code computed).
+add_library(grader_gl OBJECT
+  gl/gl_functions.cpp gl/headless_context.cpp gl/framebuffer.cpp gl/shader_program.cpp gl/scene_renderer.cpp
+  gl/texture.cpp gl/mesh_renderer.cpp)
+target_include_directories(grader_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(grader_gl PUBLIC grader_shared glm::glm fmt::fmt PkgConfig::EGL ${CMAKE_DL_LIBS})
+# the part of a test program that builds the exercise's programs from the harness's shaders and
+# the student's (--shaders=DIR)
+add_library(grader_gpu_probe OBJECT probes/gpu_programs.cpp)
+target_link_libraries(grader_gpu_probe PUBLIC grader_gl)
+target_compile_definitions(grader_gpu_probe PRIVATE
+  GRADER_HARNESS_SHADERS="${CMAKE_SOURCE_DIR}/shaders"
+  GRADER_EXERCISE_SHADERS="${CMAKE_SOURCE_DIR}/exercises/shaders")
+set(gl_link_libraries -lEGL -lfmt)  # what a student's file links with, when its exercise renders
+if(CMAKE_DL_LIBS)
+  list(APPEND gl_link_libraries -l${CMAKE_DL_LIBS})
+endif()
+list(TRANSFORM gl_link_libraries PREPEND "\"")
+list(TRANSFORM gl_link_libraries APPEND "\"")
+list(JOIN gl_link_libraries ", " gl_link_libraries_json)
+
 # --- Per exercise: the test program as a library (everything but the student's file), the
 # reference solution, and what the reference gives on every test.
 set(have_solutions FALSE)
@@ -42,9 +64,18 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/solutions)
 endif()
 set(toolchain_exercises "")
 set(observation_files "")
+file(GLOB reference_shaders ${CMAKE_SOURCE_DIR}/solutions/shaders/*.glsl ${CMAKE_SOURCE_DIR}/shaders/*)
 foreach(ex IN LISTS GRADER_EXERCISES)
-  add_library(probe_${ex} STATIC probes/probe_main.cpp probes/${ex}_probe.cpp $<TARGET_OBJECTS:grader_shared>)
-  target_link_libraries(probe_${ex} PUBLIC grader_shared)
+  set(link_libraries_json "")
+  if(ex IN_LIST GRADER_GL_EXERCISES_CPP)
+    add_library(probe_${ex} STATIC probes/probe_main.cpp probes/${ex}_probe.cpp $<TARGET_OBJECTS:grader_shared>
+                $<TARGET_OBJECTS:grader_scenes> $<TARGET_OBJECTS:grader_gl> $<TARGET_OBJECTS:grader_gpu_probe>)
+    target_link_libraries(probe_${ex} PUBLIC grader_shared grader_gl PkgConfig::EGL fmt::fmt ${CMAKE_DL_LIBS})
+    set(link_libraries_json "${gl_link_libraries_json}")
+  else()
+    add_library(probe_${ex} STATIC probes/probe_main.cpp probes/${ex}_probe.cpp $<TARGET_OBJECTS:grader_shared>)
+    target_link_libraries(probe_${ex} PUBLIC grader_shared)
+  endif()
   target_include_directories(probe_${ex} PUBLIC ${CMAKE_SOURCE_DIR}/exercises)
 
   set(reference_library "")
@@ -64,33 +95,26 @@ foreach(ex IN LISTS GRADER_EXERCISES)
     add_custom_command(
       OUTPUT ${observations}
       COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/reference
-      COMMAND reference_probe_${ex} --write-to ${observations} --all
-      DEPENDS reference_probe_${ex}
+      COMMAND ${CMAKE_COMMAND} -E env MESA_SHADER_CACHE_DISABLE=true
+              $<TARGET_FILE:reference_probe_${ex}> --shaders=${CMAKE_SOURCE_DIR}/solutions/shaders --write-to ${observations} --all
+      DEPENDS reference_probe_${ex} ${reference_shaders}
       COMMENT "Observing the reference solution of ${ex}"
       VERBATIM)
     list(APPEND observation_files ${observations})
     set(reference_library "$<TARGET_FILE:reference_${ex}>")
+    set(reference_program "$<TARGET_FILE:reference_probe_${ex}>")
   endif()
   list(APPEND toolchain_exercises
-    "    \"${ex}\": {\"kind\": \"cpp\", \"probe_library\": \"$<TARGET_FILE:probe_${ex}>\", \"reference_library\": \"${reference_library}\", \"reference_observations\": \"${observations}\"}")
+    "    \"${ex}\": {\"kind\": \"cpp\", \"probe_library\": \"$<TARGET_FILE:probe_${ex}>\", \"link_libraries\": [${link_libraries_json}], \"reference_library\": \"${reference_library}\", \"reference_program\": \"${reference_program}\", \"reference_observations\": \"${observations}\", \"reference_images\": \"${CMAKE_SOURCE_DIR}/reference_images/${ex}\", \"reference_shaders\": \"${CMAKE_SOURCE_DIR}/solutions/shaders\"}")
 endforeach()
 # --- GLSL exercises: the test program is complete without the student's code; it reads the
 # student's shaders at run time. Its reference observations come from solutions/shaders/.
-add_library(grader_gl STATIC
-  gl/gl_functions.cpp gl/headless_context.cpp gl/framebuffer.cpp gl/shader_program.cpp gl/scene_renderer.cpp
-  gl/texture.cpp)
-target_include_directories(grader_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(grader_gl PUBLIC grader_shared glm::glm fmt::fmt PkgConfig::EGL ${CMAKE_DL_LIBS})
 foreach(ex IN LISTS GRADER_GLSL_EXERCISES)
-  add_executable(probe_${ex} probes/probe_main.cpp probes/gpu_programs.cpp probes/${ex}_probe.cpp)
-  target_link_libraries(probe_${ex} PRIVATE grader_shared grader_scenes grader_gl)
-  target_compile_definitions(probe_${ex} PRIVATE
-    GRADER_HARNESS_SHADERS="${CMAKE_SOURCE_DIR}/shaders"
-    GRADER_EXERCISE_SHADERS="${CMAKE_SOURCE_DIR}/exercises/shaders")
+  add_executable(probe_${ex} probes/probe_main.cpp probes/${ex}_probe.cpp)
+  target_link_libraries(probe_${ex} PRIVATE grader_shared grader_scenes grader_gl grader_gpu_probe)
   set(observations "")
   if(have_solutions)
     set(observations ${CMAKE_BINARY_DIR}/reference/${ex}.jsonl)
-    file(GLOB reference_shaders ${CMAKE_SOURCE_DIR}/solutions/shaders/*.glsl ${CMAKE_SOURCE_DIR}/shaders/*)
     add_custom_command(
       OUTPUT ${observations}
       COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/reference
@@ -102,7 +126,7 @@ foreach(ex IN LISTS GRADER_GLSL_EXERCISES)
     list(APPEND observation_files ${observations})
   endif()
   list(APPEND toolchain_exercises
-    "    \"${ex}\": {\"kind\": \"glsl\", \"probe_library\": \"$<TARGET_FILE:probe_${ex}>\", \"reference_observations\": \"${observations}\", \"reference_images\": \"${CMAKE_SOURCE_DIR}/reference_images/${ex}\", \"reference_shaders\": \"${CMAKE_SOURCE_DIR}/solutions/shaders\"}")
+    "    \"${ex}\": {\"kind\": \"glsl\", \"probe_library\": \"$<TARGET_FILE:probe_${ex}>\", \"reference_program\": \"$<TARGET_FILE:probe_${ex}>\", \"reference_observations\": \"${observations}\", \"reference_images\": \"${CMAKE_SOURCE_DIR}/reference_images/${ex}\", \"reference_shaders\": \"${CMAKE_SOURCE_DIR}/solutions/shaders\"}")
 endforeach()
 add_custom_target(reference_observations DEPENDS ${observation_files})
 

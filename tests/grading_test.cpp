@@ -2,8 +2,7 @@
 // correct implementations written differently full marks, and the reports have their formats.
 #include "support/grader_fixture.hpp"
 
-#include "cases/parallax_cases.hpp"
-#include "cases/phong_cases.hpp"
+#include "catalog/catalog.hpp"
 #include "images/png_files.hpp"
 
 #include <sstream>
@@ -203,7 +202,11 @@ TEST(Grading, TheReferenceImagesReproduce)
         ++compared;
     }
     fs::remove_all(out);
-    EXPECT_EQ(compared, int(cases::phong::render_tests().size() + cases::parallax::render_tests().size()));
+    int render_tests = 0;
+    for (ExerciseSpec const& spec : catalog())
+        for (std::string const& test : spec.tests)
+            render_tests += test.rfind("render_", 0) == 0;
+    EXPECT_EQ(compared, render_tests);
 }
 
 TEST(Grading, RenderTestsWriteTheirImagesAndListThemInTheReport)

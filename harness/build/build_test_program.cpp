@@ -140,6 +140,8 @@ BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& e
     arguments.push_back(toolchain.exercises.at(exercise.name).probe_library.string());
     for (fs::path const& library : libraries)
         arguments.push_back(library.string());
+    std::vector<std::string> const& system = toolchain.exercises.at(exercise.name).link_libraries;
+    arguments.insert(arguments.end(), system.begin(), system.end());
     arguments.insert(arguments.end(), toolchain.link_flags.begin(), toolchain.link_flags.end());
     arguments.insert(arguments.end(), {"-o", result.executable.string()});
     Step const link = run_step(compiler_command(toolchain, arguments, work_dir));

@@ -116,6 +116,40 @@ const std::vector<Test>& tests()
     return all;
 }
 
+const std::vector<RenderTest>& render_tests()
+{
+    static std::vector<RenderTest> const all = [] {
+        TestMesh sphere = grid("a sphere grid 24x13", 24, 13, [](float u, float v) {
+            return vec3(std::sin(pi * v) * std::cos(2 * pi * u), std::sin(pi * v) * std::sin(2 * pi * u), -std::cos(pi * v));
+        });
+        MeshView sphere_view;
+        sphere_view.eye = {0.4f, -3.0f, 1.2f};
+        sphere_view.up = {0, 0, 1};
+        sphere_view.light = {-2.5f, -3.0f, 3.5f};
+        TestMesh terrain = irregular_grid();
+        MeshView terrain_view;
+        terrain_view.eye = {0.5f, -0.75f, 1.3f};
+        terrain_view.target = {0.5f, 0.45f, 0};
+        terrain_view.up = {0, 0, 1};
+        terrain_view.light = {-1.0f, -1.5f, 2.5f};
+        return std::vector<RenderTest>{
+            {"render_sphere", "a sphere grid lit with your normals: smooth, and lit from outside", sphere, sphere_view},
+            {"render_irregular", "the irregular height field lit with your normals", terrain, terrain_view},
+        };
+    }();
+    return all;
+}
+
+std::vector<std::string> test_names()
+{
+    std::vector<std::string> names;
+    for (Test const& t : tests())
+        names.push_back(t.name);
+    for (RenderTest const& t : render_tests())
+        names.push_back(t.name);
+    return names;
+}
+
 bool inconsistently_oriented(const TestMesh& mesh)
 {
     std::set<std::pair<unsigned, unsigned>> directed;

@@ -1,6 +1,8 @@
 // The inputs of the normals tests, shared by the test program and the judge.
 #pragma once
 
+#include "scenes/mesh_view.hpp"
+
 #include <glm/glm.hpp>
 #include <string>
 #include <vector>
@@ -22,6 +24,15 @@ struct Test {
 };
 
 const std::vector<Test>& tests();
+
+// A mesh lit with the student's normals.
+struct RenderTest {
+    std::string name, shows;
+    TestMesh mesh;
+    MeshView view;
+};
+const std::vector<RenderTest>& render_tests();
+std::vector<std::string> test_names();  // the numeric tests, then the renders
 
 // Whether some edge is traversed in the same direction by two triangles: the mesh's
 // orientation is inconsistent (the notes' tetrahedron of section 3.1 is).

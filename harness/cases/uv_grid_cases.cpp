@@ -55,17 +55,49 @@ Surface plane()
 std::vector<Test> make_tests()
 {
     return {
-        {"counts_and_layout", {{plane(), 2, 2}, {plane(), 5, 3}, {terrain(), 3, 7}}},
-        {"triangle_order", {{plane(), 3, 3}, {terrain(), 4, 6}}},
-        {"sphere", {{sphere(), 16, 9}}, true},
-        {"cylinder", {{cylinder(), 12, 4}}, true},
-        {"torus", {{torus(), 14, 8}}},
-        {"terrain", {{terrain(), 9, 9}}},
-        {"degenerate_sizes", {{plane(), 1, 5}, {plane(), 4, 1}, {plane(), 0, 0}, {plane(), -3, 4}, {plane(), 2, 2}}},
+        {"counts_and_layout", {{plane(), 2, 2}, {plane(), 5, 3}, {terrain(), 3, 7}}, positions},
+        {"triangle_order", {{plane(), 3, 3}, {terrain(), 4, 6}}, triangles},
+        {"sphere", {{sphere(), 16, 9}}, positions | normals | orientation},
+        {"cylinder", {{cylinder(), 12, 4}}, positions | normals | orientation},
+        {"torus", {{torus(), 14, 8}}, positions | normals},
+        {"terrain", {{terrain(), 9, 9}}, positions | normals},
+        {"degenerate_sizes", {{plane(), 1, 5}, {plane(), 4, 1}, {plane(), 0, 0}, {plane(), -3, 4}, {plane(), 2, 2}}, positions},
     };
 }
 
+MeshView textured(glm::vec3 eye, glm::vec3 light)
+{
+    MeshView view;
+    view.shading = MeshShading::textured;
+    view.eye = eye;
+    view.up = {0, 0, 1};
+    view.light = light;
+    return view;
+}
+
 }  // namespace
+
+const std::vector<RenderTest>& render_tests()
+{
+    static std::vector<RenderTest> const all = {
+        {"render_sphere", "the checker on your sphere grid: the squares shrink towards the poles", {sphere(), 24, 13},
+         textured({0.6f, -3.0f, 1.4f}, {-2, -3, 4})},
+        {"render_cylinder", "the checker on your cylinder", {cylinder(), 24, 4}, textured({1.0f, -4.0f, 2.0f}, {-2, -4, 4})},
+        {"render_torus", "the checker on your torus", {torus(), 32, 16}, textured({0.5f, -2.6f, 2.2f}, {-2, -3, 4})},
+        {"render_terrain", "the checker on your terrain", {terrain(), 16, 16}, textured({0.2f, -2.6f, 2.2f}, {-1, -2, 4})},
+    };
+    return all;
+}
+
+std::vector<std::string> test_names()
+{
+    std::vector<std::string> names;
+    for (Test const& t : tests())
+        names.push_back(t.name);
+    for (RenderTest const& t : render_tests())
+        names.push_back(t.name);
+    return names;
+}
 
 const std::vector<Test>& tests()
 {

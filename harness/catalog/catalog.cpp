@@ -21,8 +21,8 @@ const std::vector<ExerciseSpec>& catalog()
          cases::test_names(cases::scanline::tests())},
         {"matrices", "Transformation matrices (notes 1.5, 2.2)", {}, cases::test_names(cases::matrices::tests())},
         {"phong", "Phong shading in GLSL (notes 2.4)", {}, cases::phong::test_names(), Language::glsl},
-        {"normals", "Vertex normals and one-rings (notes 3.1)", {}, cases::test_names(cases::normals::tests())},
-        {"uv_grid", "Parametric surfaces as UV grids (notes 3.1)", {"normals"}, cases::test_names(cases::uv_grid::tests())},
+        {"normals", "Vertex normals and one-rings (notes 3.1)", {}, cases::normals::test_names()},
+        {"uv_grid", "Parametric surfaces as UV grids (notes 3.1)", {"normals"}, cases::uv_grid::test_names()},
         {"parallax", "Parallax mapping in GLSL (notes 3.2)", {}, cases::parallax::test_names(), Language::glsl},
     };
     return exercises;

@@ -60,7 +60,9 @@ namespace grader {
     X(PFNGLBUFFERDATAPROC, BufferData)                                                                \
     X(PFNGLVERTEXATTRIBPOINTERPROC, VertexAttribPointer)                                              \
     X(PFNGLENABLEVERTEXATTRIBARRAYPROC, EnableVertexAttribArray)                                      \
+    X(PFNGLDISABLEVERTEXATTRIBARRAYPROC, DisableVertexAttribArray)                                    \
     X(PFNGLDRAWARRAYSPROC, DrawArrays)                                                                \
+    X(PFNGLDRAWELEMENTSPROC, DrawElements)                                                            \
     X(PFNGLTEXIMAGE2DPROC, TexImage2D)                                                                \
     X(PFNGLGENTEXTURESPROC, GenTextures)                                                              \
     X(PFNGLDELETETEXTURESPROC, DeleteTextures)                                                        \

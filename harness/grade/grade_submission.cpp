@@ -104,7 +104,8 @@ ExerciseResult grade_exercise(const Toolchain& toolchain, const ExerciseSpec& sp
     std::vector<std::string> tests;
     for (RubricTest const& test : rubric.tests)
         tests.push_back(test.name);
-    RunOptions const options{build.run_arguments, glsl ? graphics_environment() : std::vector<std::string>{}};
+    bool const renders = glsl || !toolchain.exercises.at(spec.name).link_libraries.empty();
+    RunOptions const options{build.run_arguments, renders ? graphics_environment() : std::vector<std::string>{}};
     ProgramRun const run = run_test_program(build.executable, tests, rubric.limits, work_dir, options);
     result.run_seconds = run.seconds;
     result.program_output = run.output;

@@ -53,8 +53,13 @@ std::optional<std::string> check_rings(int k, const TestMesh& mesh, const json& 
 
 }  // namespace
 
+Verdict judge_render_image(const std::string& description, const JudgeInput& input);
+
 Verdict judge_normals(const JudgeInput& input)
 {
+    for (RenderTest const& render : render_tests())
+        if (render.name == input.test)
+            return judge_render_image(render.mesh.label + " (" + render.name + "): " + render.shows, input);
     Test const& test = cases::find_test(tests(), input.test);
     double const tolerance = input.tolerance_or(1e-4);
     std::string notes;

@@ -13,6 +13,8 @@ Verdict judge_render_image(const std::string& description, const JudgeInput& inp
         return {false, "the reference image is missing: run `grader references`"};
     if (student == input.student.end())
         return {false, "no image was observed"};
+    if (student->second.is_object() && student->second.contains("unrenderable"))
+        return {false, description + "\n" + student->second["unrenderable"].get<std::string>() + "\n"};
     RenderOutcome render;
     try {
         render.student = decode_image(student->second);

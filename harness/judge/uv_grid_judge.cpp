@@ -51,8 +51,15 @@ std::string show_triangle(glm::uvec3 t) { return fmt::format("{{{}, {}, {}}}", t
 
 }  // namespace
 
+Verdict judge_render_image(const std::string& description, const JudgeInput& input);
+
 Verdict judge_uv_grid(const JudgeInput& input)
 {
+    for (RenderTest const& render : render_tests())
+        if (render.name == input.test)
+            return judge_render_image(fmt::format("parametric_grid({}, Nu={}, Nv={}) ({}): {}", render.grid.surface.name,
+                                                  render.grid.Nu, render.grid.Nv, render.name, render.shows),
+                                      input);
     Test const& test = cases::find_test(tests(), input.test);
     double const tolerance = input.tolerance_or(1e-4);
     return judge_each_case(input, int(test.grids.size()), [&](int k, const json& s, const json& r) -> std::optional<std::string> {
@@ -63,11 +70,18 @@ Verdict judge_uv_grid(const JudgeInput& input)
             if (p)
                 problems += *p;
         };
-        add(compare("position", got.position, expected.position, tolerance, [](glm::vec3 v) { return show(v); }));
-        add(compare("uv", got.uv, expected.uv, tolerance, [](glm::vec2 v) { return show(v); }));
-        add(compare("connectivity", got.connectivity, expected.connectivity, 0, show_triangle));
-        add(compare("normal", got.normal, expected.normal, tolerance, [](glm::vec3 v) { return show(v); }));
-        if (test.check_orientation && grid.surface.outward && got.normal.size() == expected.position.size())
+        if (test.fields & positions) {
+            add(compare("position", got.position, expected.position, tolerance, [](glm::vec3 v) { return show(v); }));
+            add(compare("uv", got.uv, expected.uv, tolerance, [](glm::vec2 v) { return show(v); }));
+            if (got.connectivity.size() != expected.connectivity.size())
+                problems += fmt::format("    {} triangles, expected {} (two per cell)\n", got.connectivity.size(),
+                                        expected.connectivity.size());
+        }
+        if (test.fields & triangles)
+            add(compare("connectivity", got.connectivity, expected.connectivity, 0, show_triangle));
+        if (test.fields & normals)
+            add(compare("normal", got.normal, expected.normal, tolerance, [](glm::vec3 v) { return show(v); }));
+        if ((test.fields & orientation) && grid.surface.outward && got.normal.size() == expected.position.size())
             for (std::size_t v = 0; v < got.normal.size(); ++v)
                 if (expected.normal[v] != glm::vec3(0.0f) &&  // a pole vertex whose only triangle has zero area
                     !(glm::dot(got.normal[v], grid.surface.outward(expected.position[v])) > 0)) {

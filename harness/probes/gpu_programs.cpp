@@ -33,6 +33,15 @@ GpuPrograms& gpu_programs(const std::vector<ProgramFiles>& programs, const std::
     return *instance;
 }
 
+json rendered(const std::function<Image()>& render)
+{
+    try {
+        return encode(render());
+    } catch (std::invalid_argument const& e) {
+        return {{"unrenderable", e.what()}};
+    }
+}
+
 json compile_report(const GpuPrograms& gpu)
 {
     json messages = json::array();

@@ -7,6 +7,7 @@
 #include "gl/shader_program.hpp"
 #include "observation/codec.hpp"
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -31,5 +32,9 @@ GpuPrograms& gpu_programs(const std::vector<ProgramFiles>& programs, const std::
 
 // The compile_shaders pseudo-test's value: compiled, messages, log, backend, renderer, version.
 json compile_report(const GpuPrograms& gpu);
+
+// A render's value: the image, or {"unrenderable": why} when the student's mesh cannot be drawn
+// (a wrong value, judged as such, not an error of the test program).
+json rendered(const std::function<Image()>& render);
 
 }  // namespace grader::probe

@@ -2,14 +2,39 @@
 
 #include "cases/find_test.hpp"
 #include "cases/normals_cases.hpp"
+#include "gl/mesh_renderer.hpp"
+#include "gpu_programs.hpp"
 #include "normals.hpp"
 
 namespace grader::probe {
 
 using namespace cases::normals;
 
+namespace {
+
+GpuPrograms& gpu() { return gpu_programs({{"mesh", "mesh.vert", "mesh.frag"}}, {}); }
+
+void render(const RenderTest& test, ObservationWriter& out)
+{
+    GpuPrograms& gpu = probe::gpu();
+    RenderMesh const mesh{test.mesh.position, ex::vertex_normals(test.mesh.position, test.mesh.connectivity), {}, {},
+                          test.mesh.connectivity};
+    out.value(0, rendered([&] { return render_mesh(gpu.gl(), gpu.program("mesh"), mesh, test.view, 0, 0); }));
+}
+
+}  // namespace
+
 void run_test(const std::string& name, ObservationWriter& out)
 {
+    if (name == "compile_shaders") {
+        out.value(0, compile_report(gpu()));
+        return;
+    }
+    for (RenderTest const& test : render_tests())
+        if (test.name == name) {
+            render(test, out);
+            return;
+        }
     Test const& test = cases::find_test(tests(), name);
     for (int k = 0; k < int(test.meshes.size()); ++k) {
         TestMesh const& mesh = test.meshes[k];
@@ -24,6 +49,6 @@ void run_test(const std::string& name, ObservationWriter& out)
     }
 }
 
-std::vector<std::string> all_tests() { return cases::test_names(tests()); }
+std::vector<std::string> all_tests() { return test_names(); }
 
 }  // namespace grader::probe

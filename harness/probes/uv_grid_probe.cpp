@@ -2,14 +2,42 @@
 
 #include "cases/find_test.hpp"
 #include "cases/uv_grid_cases.hpp"
+#include "gl/mesh_renderer.hpp"
+#include "gl/texture.hpp"
+#include "gpu_programs.hpp"
+#include "scenes/textures.hpp"
 #include "uv_grid.hpp"
 
 namespace grader::probe {
 
 using namespace cases::uv_grid;
 
+namespace {
+
+GpuPrograms& gpu() { return gpu_programs({{"mesh", "mesh.vert", "mesh.frag"}}, {}); }
+
+void render(const RenderTest& test, ObservationWriter& out)
+{
+    GpuPrograms& g = gpu();
+    static GLuint const checker = upload_color_texture(g.gl(), checker_texture(256, 8));
+    ex::Mesh const m = ex::parametric_grid(test.grid.surface.S, test.grid.Nu, test.grid.Nv);
+    RenderMesh const mesh{m.position, m.normal, m.uv, {}, m.connectivity};
+    out.value(0, rendered([&] { return render_mesh(g.gl(), g.program("mesh"), mesh, test.view, checker, 0); }));
+}
+
+}  // namespace
+
 void run_test(const std::string& name, ObservationWriter& out)
 {
+    if (name == "compile_shaders") {
+        out.value(0, compile_report(gpu()));
+        return;
+    }
+    for (RenderTest const& test : render_tests())
+        if (test.name == name) {
+            render(test, out);
+            return;
+        }
     Test const& test = cases::find_test(tests(), name);
     for (int k = 0; k < int(test.grids.size()); ++k) {
         Grid const& grid = test.grids[k];
@@ -21,6 +49,6 @@ void run_test(const std::string& name, ObservationWriter& out)
     }
 }
 
-std::vector<std::string> all_tests() { return cases::test_names(tests()); }
+std::vector<std::string> all_tests() { return test_names(); }
 
 }  // namespace grader::probe

@@ -23,23 +23,29 @@ ReferenceRun make_reference_images(const Toolchain& toolchain, const std::vector
     fs::path const work_dir = pattern;
 
     for (ExerciseSpec const& spec : catalog()) {
-        if (spec.language != Language::glsl ||
-            (!exercises.empty() && std::find(exercises.begin(), exercises.end(), spec.name) == exercises.end()))
+        bool const renders = std::any_of(spec.tests.begin(), spec.tests.end(),
+                                         [](const std::string& t) { return t.rfind("render_", 0) == 0; });
+        if (!renders || (!exercises.empty() && std::find(exercises.begin(), exercises.end(), spec.name) == exercises.end()))
             continue;
         ExerciseToolchain const& tools = toolchain.exercises.at(spec.name);
+        if (tools.reference_program.empty())
+            throw std::runtime_error(spec.name + ": no reference solution to render (solutions/ is missing)");
         Limits limits;
         limits.time_s = 30;
         limits.memory_mb = 4096;
         RunOptions const options{{"--shaders=" + tools.reference_shaders.string()}, graphics_environment()};
-        std::vector<std::string> tests = spec.tests;
-        tests.insert(tests.begin(), "compile_shaders");
-        ProgramRun const run = run_test_program(tools.probe_library, tests, limits, work_dir, options);
-
+        std::vector<std::string> tests = {"compile_shaders"};
+        for (std::string const& test : spec.tests)
+            if (test.rfind("render_", 0) == 0)
+                tests.push_back(test);
+        ProgramRun const run = run_test_program(tools.reference_program, tests, limits, work_dir, options);
         TestRun const& compile = run.tests.at("compile_shaders");
-        if (compile.outcome != TestRun::Outcome::completed)
-            throw std::runtime_error(spec.name + ": the reference shaders did not compile: " + compile.reason);
+        if (compile.outcome != TestRun::Outcome::completed || !compile.observations.values.count(0))
+            throw std::runtime_error(spec.name + ": the reference program has no OpenGL context: " + compile.reason);
         result.renderer = compile.observations.values.at(0).value("renderer", "");
-        for (std::string const& test : spec.tests) {
+        for (std::string const& test : tests) {
+            if (test == "compile_shaders")
+                continue;
             TestRun const& t = run.tests.at(test);
             auto const value = t.observations.values.find(0);
             if (value == t.observations.values.end() || !value->second.is_object() || !value->second.contains("rgba"))

@@ -24,6 +24,8 @@ Toolchain load_toolchain(const std::filesystem::path& path)
             ExerciseToolchain& exercise = toolchain.exercises[name];
             exercise.probe_library = e.at("probe_library").get<std::string>();
             exercise.reference_library = e.value("reference_library", "");
+            exercise.link_libraries = e.value("link_libraries", std::vector<std::string>{});
+            exercise.reference_program = e.value("reference_program", "");
             exercise.reference_observations = e.value("reference_observations", "");
             exercise.reference_images = e.value("reference_images", "");
             exercise.reference_shaders = e.value("reference_shaders", "");

@@ -14,6 +14,8 @@ struct ExerciseToolchain {
     // C++: the test program without the student's code (a static library); GLSL: the whole
     // test program, which reads the student's shaders when it runs
     std::filesystem::path probe_library;
+    std::vector<std::string> link_libraries;       // C++ test programs that render: -lEGL ...
+    std::filesystem::path reference_program;       // the reference solution's test program
     std::filesystem::path reference_library;       // solutions/NAME.cpp compiled; empty without solutions/
     std::filesystem::path reference_observations;  // what the reference solution gave on every test
     std::filesystem::path reference_images;        // GLSL: the committed renders, TEST.png

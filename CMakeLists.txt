@@ -26,11 +26,11 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)  # not find_package
 # The exercises, in the course's order: C++ ones (a student's NAME.cpp linked with a prebuilt
 # test program; each lists those it builds on, linked from solutions/), then GLSL ones (a
 # prebuilt test program that pastes the student's shaders/NAME.glsl into the harness's shaders).
-set(GRADER_EXERCISES barycentric bresenham scanline matrices normals uv_grid)
+set(GRADER_EXERCISES barycentric bresenham scanline matrices normals uv_grid tangent_space)
 set(GRADER_DEPENDS_scanline bresenham barycentric)
 set(GRADER_DEPENDS_uv_grid normals)
 set(GRADER_GLSL_EXERCISES phong parallax)
-set(GRADER_GL_EXERCISES_CPP normals uv_grid)  # C++ exercises whose test program renders
+set(GRADER_GL_EXERCISES_CPP normals uv_grid tangent_space)  # C++ exercises whose test program renders
 
 add_subdirectory(harness)
 

@@ -24,7 +24,7 @@ endif()
 # (Nothing here may need a library: a student's file is linked with it by a bare g++ command.)
 add_library(grader_shared OBJECT
   cases/barycentric_cases.cpp cases/bresenham_cases.cpp cases/scanline_cases.cpp cases/matrices_cases.cpp
-  cases/normals_cases.cpp cases/uv_grid_cases.cpp
+  cases/normals_cases.cpp cases/uv_grid_cases.cpp cases/tangent_space_cases.cpp scenes/grid.cpp
   observation/codec.cpp observation/observation_stream.cpp)
 target_include_directories(grader_shared PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(grader_shared PUBLIC glm::glm nlohmann_json::nlohmann_json)
@@ -179,6 +179,7 @@ add_library(grader_core STATIC
   judge/show.cpp judge/raster_picture.cpp judge/verdict.cpp judge/judge_exercise.cpp
   judge/barycentric_judge.cpp judge/bresenham_judge.cpp judge/scanline_judge.cpp judge/matrices_judge.cpp
   judge/render_judge.cpp judge/phong_judge.cpp judge/normals_judge.cpp judge/uv_grid_judge.cpp judge/parallax_judge.cpp
+  judge/tangent_space_judge.cpp
   report/json_report.cpp report/gradescope_report.cpp report/terminal_report.cpp
   images/png_files.cpp images/compare_images.cpp build/build_shader_program.cpp report/render_images.cpp
   references/make_references.cpp

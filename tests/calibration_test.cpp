@@ -15,6 +15,7 @@ struct Mistake {
     std::string name, exercise;
     std::vector<Replacement> changes;
     std::set<std::string> must_fail;
+    std::string file = "";  // the file changed, when not the exercise's source file
 };
 
 void PrintTo(const Mistake& mistake, std::ostream* out) { *out << mistake.name; }
@@ -24,7 +25,7 @@ class Calibration : public ::testing::TestWithParam<Mistake> {};
 TEST_P(Calibration, LosesPointsWhereItIsWrong)
 {
     Mistake const& mistake = GetParam();
-    nlohmann::json const report = grade_mutant(mistake.exercise, mistake.changes);
+    nlohmann::json const report = grade_mutant(mistake.exercise, mistake.changes, mistake.file);
     ASSERT_FALSE(report.is_null());
     auto const& exercise = exercise_of(report, mistake.exercise);
     ASSERT_EQ(exercise["status"], "graded") << exercise["build"]["log"];
@@ -117,6 +118,25 @@ std::vector<Mistake> mistakes()
          {"counts_and_layout", "cylinder", "render_sphere", "render_terrain"}},
         {"no_guard_for_small_sizes", "uv_grid", {{"    if (Nu < 2 || Nv < 2)\n        return mesh;", "    if (Nu < 1 || Nv < 1)\n        return mesh;"}},
          {"degenerate_sizes"}},
+        // tangent_space
+        {"tangent_without_handedness", "tangent_space",
+         {{"        } else if (glm::dot(glm::cross(N, T), B_sum[v]) < 0.0f) {\n            w = -1.0f;  // a mirrored island: B lies opposite cross(N, T)\n        }",
+           "        }"}},
+         {"vertex_tangents_mirrored", "render_mirrored_sphere"}},
+        {"b_from_the_wrong_cross_product", "tangent_space",
+         {{"glm::dot(glm::cross(N, T), B_sum[v]) < 0.0f", "glm::dot(glm::cross(T, N), B_sum[v]) < 0.0f"}},
+         {"vertex_tangents_plane", "vertex_tangents_mirrored", "render_brick_wall", "render_mirrored_sphere"}},
+        {"tangent_not_orthogonalised", "tangent_space",
+         {{"glm::vec3 T = T_sum[v] - glm::dot(T_sum[v], N) * N;  // Gram-Schmidt against the normal", "glm::vec3 T = T_sum[v];"}},
+         {"vertex_tangents_sphere"}},
+        {"no_check_of_the_uv_determinant", "tangent_space",
+         {{"    if (std::abs(det) <= tangent_epsilon * glm::length(d0) * glm::length(d2))\n        return std::nullopt;  // no frame: equal or collinear uvs\n", ""}},
+         {"triangle_tangent_degenerate", "vertex_tangents_degenerate_uvs"}},
+        {"normal_map_not_decoded", "tangent_space",
+         {{"vec3 n_tangent = 2.0 * rgb - vec3(1.0);", "vec3 n_tangent = rgb;"}}, {"normal_from_map", "render_brick_wall"},
+         "shaders/normal_map.glsl"},
+        {"normal_map_not_normalised", "tangent_space",
+         {{"return normalize(TBN * n_tangent);", "return TBN * n_tangent;"}}, {"normal_from_map"}, "shaders/normal_map.glsl"},
         // parallax (the list, and the notes' loop that walks up from the base)
         {"parallax_without_the_division_by_vz", "parallax",
          {{"return uv + h * height_scale * V_tangent.xy / max(V_tangent.z, 0.1);", "return uv + h * height_scale * V_tangent.xy;"}},

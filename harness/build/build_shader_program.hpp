@@ -1,7 +1,7 @@
-// Stage 1 of the flow for a GLSL exercise: the student's shaders/NAME.glsl is copied into a
-// private folder and compiled, pasted into the harness's shaders, by the GPU's driver in a child
-// process (the prebuilt test program's pseudo-test compile_shaders). The driver's messages come
-// back against the student's file and line, with the line quoted.
+// Stage 1 of the flow for the student's shaders: they are copied from shaders/ into a private
+// folder and compiled, pasted into the harness's shaders, by the GPU's driver in a child process
+// (the test program's pseudo-test compile_shaders). The driver's messages come back against the
+// student's file and line, with the line quoted.
 #pragma once
 
 #include "build/build_test_program.hpp"
@@ -9,8 +9,14 @@
 
 namespace grader {
 
+// A GLSL exercise: its prebuilt test program, and the student's shader checked.
 BuildResult build_shader_program(const Toolchain& toolchain, const ExerciseSpec& exercise,
                                  const std::filesystem::path& source_dir, const std::filesystem::path& work_dir,
                                  const Limits& limits);
+
+// The student's shaders (exercise.shader_files) checked with result.executable, for a C++
+// exercise that has a GLSL half too; the outcome goes into result.
+void check_student_shaders(const ExerciseSpec& exercise, const std::filesystem::path& source_dir,
+                           const std::filesystem::path& work_dir, const Limits& limits, BuildResult& result);
 
 }  // namespace grader

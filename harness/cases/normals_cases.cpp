@@ -1,6 +1,9 @@
 #include "normals_cases.hpp"
 
+#include "scenes/grid.hpp"
+
 #include <cmath>
+#include <functional>
 #include <set>
 #include <utility>
 
@@ -13,21 +16,10 @@ using glm::vec3;
 
 float const pi = 3.14159265358979f;
 
-// A grid in the notes' layout (vertex kv + Nv * ku, two triangles per cell in their order).
-template <class Surface>
-TestMesh grid(std::string label, int Nu, int Nv, Surface S)
+TestMesh grid(std::string label, int Nu, int Nv, const std::function<vec3(float, float)>& S)
 {
-    TestMesh mesh{std::move(label), {}, {}};
-    for (int ku = 0; ku < Nu; ++ku)
-        for (int kv = 0; kv < Nv; ++kv)
-            mesh.position.push_back(S(float(ku) / float(Nu - 1), float(kv) / float(Nv - 1)));
-    for (int ku = 0; ku < Nu - 1; ++ku)
-        for (int kv = 0; kv < Nv - 1; ++kv) {
-            unsigned const idx = unsigned(kv + Nv * ku), nv = unsigned(Nv);
-            mesh.connectivity.push_back({idx, idx + 1 + nv, idx + 1});
-            mesh.connectivity.push_back({idx, idx + nv, idx + 1 + nv});
-        }
-    return mesh;
+    GridMesh const g = grid_mesh(S, Nu, Nv);
+    return {std::move(label), g.position, g.connectivity};
 }
 
 TestMesh sphere_grid()

@@ -7,6 +7,7 @@
 #include "cases/normals_cases.hpp"
 #include "cases/parallax_cases.hpp"
 #include "cases/phong_cases.hpp"
+#include "cases/tangent_space_cases.hpp"
 #include "cases/uv_grid_cases.hpp"
 #include "cases/scanline_cases.hpp"
 
@@ -20,10 +21,12 @@ const std::vector<ExerciseSpec>& catalog()
         {"scanline", "Scanline rasterization (notes 2.3, 2.5)", {"bresenham", "barycentric"},
          cases::test_names(cases::scanline::tests())},
         {"matrices", "Transformation matrices (notes 1.5, 2.2)", {}, cases::test_names(cases::matrices::tests())},
-        {"phong", "Phong shading in GLSL (notes 2.4)", {}, cases::phong::test_names(), Language::glsl},
+        {"phong", "Phong shading in GLSL (notes 2.4)", {}, cases::phong::test_names(), Language::glsl, {"phong.glsl"}},
         {"normals", "Vertex normals and one-rings (notes 3.1)", {}, cases::normals::test_names()},
         {"uv_grid", "Parametric surfaces as UV grids (notes 3.1)", {"normals"}, cases::uv_grid::test_names()},
-        {"parallax", "Parallax mapping in GLSL (notes 3.2)", {}, cases::parallax::test_names(), Language::glsl},
+        {"tangent_space", "Tangent space and normal mapping (notes 3.2)", {}, cases::tangent_space::test_names(),
+         Language::cpp, {"normal_map.glsl"}},
+        {"parallax", "Parallax mapping in GLSL (notes 3.2)", {}, cases::parallax::test_names(), Language::glsl, {"parallax.glsl"}},
     };
     return exercises;
 }

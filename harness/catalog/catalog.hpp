@@ -16,6 +16,8 @@ struct ExerciseSpec {
     std::vector<std::string> depends_on;  // exercises whose functions this one may call
     std::vector<std::string> tests;       // the tests the harness can run, in order
     Language language = Language::cpp;
+    // the student's shaders besides (or as) the source file, in shaders/: compiled by the driver
+    std::vector<std::string> shader_files = {};
     // the student's file, relative to the submission: NAME.cpp, or shaders/NAME.glsl
     std::string source_file() const { return language == Language::cpp ? name + ".cpp" : "shaders/" + name + ".glsl"; }
 };

@@ -75,8 +75,10 @@ ExerciseResult grade_exercise(const Toolchain& toolchain, const ExerciseSpec& sp
 
     fs::create_directories(work_dir);
     bool const glsl = spec.language == Language::glsl;
-    BuildResult const build = glsl ? build_shader_program(toolchain, spec, source_dir, work_dir, rubric.limits)
-                                   : build_test_program(toolchain, spec, source_dir, work_dir);
+    BuildResult build = glsl ? build_shader_program(toolchain, spec, source_dir, work_dir, rubric.limits)
+                             : build_test_program(toolchain, spec, source_dir, work_dir);
+    if (!glsl && build.ok() && !spec.shader_files.empty())  // a C++ exercise with a GLSL half
+        check_student_shaders(spec, source_dir, work_dir, rubric.limits, build);
     result.graphics = build.graphics;
     result.build_seconds = build.compile_seconds + build.link_seconds;
     result.build_log = build.log;

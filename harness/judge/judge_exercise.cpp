@@ -28,6 +28,8 @@ Verdict judge(const std::string& exercise, const JudgeInput& input)
         return judge_uv_grid(input);
     if (exercise == "parallax")
         return judge_parallax(input);
+    if (exercise == "tangent_space")
+        return judge_tangent_space(input);
     throw std::logic_error("no judge for exercise " + exercise);
 }
 

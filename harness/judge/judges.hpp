@@ -15,5 +15,6 @@ Verdict judge_phong(const JudgeInput& input);
 Verdict judge_normals(const JudgeInput& input);
 Verdict judge_uv_grid(const JudgeInput& input);
 Verdict judge_parallax(const JudgeInput& input);
+Verdict judge_tangent_space(const JudgeInput& input);
 
 }  // namespace grader

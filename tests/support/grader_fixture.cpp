@@ -84,10 +84,11 @@ std::string mutate(const std::string& source, const std::vector<Replacement>& re
     return text;
 }
 
-nlohmann::json grade_mutant(const std::string& exercise, const std::vector<Replacement>& replacements)
+nlohmann::json grade_mutant(const std::string& exercise, const std::vector<Replacement>& replacements,
+                            const std::string& relative)
 {
     fs::path const submission = copy_of_solutions();
-    fs::path const file = submission / find_exercise(exercise)->source_file();
+    fs::path const file = submission / (relative.empty() ? find_exercise(exercise)->source_file() : relative);
     write_file(file, mutate(read_file(file), replacements));
     nlohmann::json report = grade(submission, {exercise}).report;
     fs::remove_all(submission);

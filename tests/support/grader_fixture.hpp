@@ -34,8 +34,10 @@ struct Replacement {
 };
 std::string mutate(const std::string& source, const std::vector<Replacement>& replacements);
 
-// The report of grading one exercise of solutions/ with those replacements in its file.
-nlohmann::json grade_mutant(const std::string& exercise, const std::vector<Replacement>& replacements);
+// The report of grading one exercise of solutions/ with those replacements in its file (or in
+// `file`, relative to the submission).
+nlohmann::json grade_mutant(const std::string& exercise, const std::vector<Replacement>& replacements,
+                            const std::string& file = "");
 
 std::string read_file(const fs::path& path);
 void write_file(const fs::path& path, const std::string& text);

@@ -1,0 +1,95 @@
+// The tangent_space exercise's test program: the student's C++ (triangle and vertex tangents)
+// linked in, the student's normal_map.glsl pasted into the harness's shaders (--shaders=DIR).
+#include "probe.hpp"
+
+#include "cases/find_test.hpp"
+#include "cases/tangent_space_cases.hpp"
+#include "gl/framebuffer.hpp"
+#include "gl/mesh_renderer.hpp"
+#include "gl/texture.hpp"
+#include "gl/uniforms.hpp"
+#include "gpu_programs.hpp"
+#include "scenes/textures.hpp"
+#include "tangent_space.hpp"
+
+namespace grader::probe {
+
+using namespace cases::tangent_space;
+
+namespace {
+
+GpuPrograms& gpu()
+{
+    return gpu_programs({{"unit_test", "unit_test.vert", "normal_map_unit_test.frag"},
+                         {"render", "mesh.vert", "normal_mapped.frag"}},
+                        {"normal_map.glsl"});
+}
+
+ex::Mesh mesh_of(const TangentMesh& m) { return {m.position, m.normal, m.uv, m.connectivity}; }
+
+void normal_from_map(const Test& test, ObservationWriter& out)
+{
+    GpuPrograms& g = gpu();
+    GL& gl = g.gl();
+    Uniforms u{gl, g.program("unit_test")};
+    Framebuffer target(gl, int(test.maps.size()), 1, Framebuffer::Format::rgba32f);
+    target.bind();
+    gl.Disable(GL_DEPTH_TEST);
+    gl.UseProgram(u.program);
+    gl.BindVertexArray(g.vertex_array);
+    for (int k = 0; k < int(test.maps.size()); ++k) {
+        MapCase const& c = test.maps[k];
+        u.set("arg_T", c.T);
+        u.set("arg_B", c.B);
+        u.set("arg_N", c.N);
+        u.set("arg_rgb", c.rgb);
+        gl.Viewport(k, 0, 1, 1);
+        gl.DrawArrays(GL_TRIANGLES, 0, 3);
+    }
+    std::vector<float> const pixels = target.read_rgba32f();
+    for (int k = 0; k < int(test.maps.size()); ++k)
+        out.value(k, encode(glm::vec3(pixels[std::size_t(k) * 4], pixels[std::size_t(k) * 4 + 1], pixels[std::size_t(k) * 4 + 2])));
+}
+
+void render(const RenderTest& test, ObservationWriter& out)
+{
+    GpuPrograms& g = gpu();
+    static GLuint const color = upload_color_texture(g.gl(), brick_color_texture(256));
+    static GLuint const normals = upload_color_texture(g.gl(), brick_normal_texture(256));
+    RenderMesh const mesh{test.mesh.position, test.mesh.normal, test.mesh.uv, ex::vertex_tangents(mesh_of(test.mesh)),
+                          test.mesh.connectivity};
+    out.value(0, rendered([&] { return render_mesh(g.gl(), g.program("render"), mesh, test.view, color, normals); }));
+}
+
+}  // namespace
+
+void run_test(const std::string& name, ObservationWriter& out)
+{
+    if (name == "compile_shaders") {
+        out.value(0, compile_report(gpu()));
+        return;
+    }
+    for (RenderTest const& test : render_tests())
+        if (test.name == name) {
+            render(test, out);
+            return;
+        }
+    Test const& test = cases::find_test(tests(), name);
+    if (test.function == Function::normal_from_map) {
+        normal_from_map(test, out);
+        return;
+    }
+    for (int k = 0; k < test.case_count(); ++k) {
+        if (test.function == Function::triangle_tangent) {
+            TriangleCase const& c = test.triangles[k];
+            auto const frame = ex::triangle_tangent(c.p0, c.p1, c.p2, c.uv0, c.uv1, c.uv2);
+            out.value(k, frame ? json{encode(frame->first), encode(frame->second)} : json(nullptr));
+        } else {
+            out.value(k, encode(ex::vertex_tangents(mesh_of(test.meshes[k]))));
+        }
+    }
+}
+
+std::vector<std::string> all_tests() { return test_names(); }
+
+}  // namespace grader::probe

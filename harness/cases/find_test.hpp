@@ -16,12 +16,17 @@ const Test& find_test(const std::vector<Test>& tests, const std::string& name)
     throw std::out_of_range("no test named " + name);
 }
 
-template <class Test>
-std::vector<std::string> test_names(const std::vector<Test>& tests)
+// The names of the tests of every list, in order (numeric tests, then renders).
+template <class... Tests>
+std::vector<std::string> test_names(const std::vector<Tests>&... lists)
 {
     std::vector<std::string> names;
-    for (Test const& test : tests)
-        names.push_back(test.name);
+    (
+        [&] {
+            for (auto const& test : lists)
+                names.push_back(test.name);
+        }(),
+        ...);
     return names;
 }
 

@@ -1,5 +1,7 @@
 #include "parallax_cases.hpp"
 
+#include "cases/find_test.hpp"
+
 #include <cmath>
 
 namespace grader::cases::parallax {
@@ -67,14 +69,6 @@ const std::vector<RenderTest>& render_tests()
     return all;
 }
 
-std::vector<std::string> test_names()
-{
-    std::vector<std::string> names;
-    for (UnitTest const& t : unit_tests())
-        names.push_back(t.name);
-    for (RenderTest const& t : render_tests())
-        names.push_back(t.name);
-    return names;
-}
+std::vector<std::string> test_names() { return cases::test_names(unit_tests(), render_tests()); }
 
 }  // namespace grader::cases::parallax

@@ -1,5 +1,7 @@
 #include "tangent_space_cases.hpp"
 
+#include "cases/find_test.hpp"
+
 #include "scenes/grid.hpp"
 
 #include <cmath>
@@ -182,14 +184,6 @@ const std::vector<RenderTest>& render_tests()
     return all;
 }
 
-std::vector<std::string> test_names()
-{
-    std::vector<std::string> names;
-    for (Test const& t : tests())
-        names.push_back(t.name);
-    for (RenderTest const& t : render_tests())
-        names.push_back(t.name);
-    return names;
-}
+std::vector<std::string> test_names() { return cases::test_names(tests(), render_tests()); }
 
 }  // namespace grader::cases::tangent_space

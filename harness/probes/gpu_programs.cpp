@@ -2,6 +2,8 @@
 
 #include "probe.hpp"
 
+#include "gl/framebuffer.hpp"
+
 #include <stdexcept>
 
 namespace grader::probe {
@@ -31,6 +33,28 @@ GpuPrograms& gpu_programs(const std::vector<ProgramFiles>& programs, const std::
         instance = std::move(gpu);
     }
     return *instance;
+}
+
+std::vector<glm::vec4> evaluate_cases(GpuPrograms& gpu, GLuint program, int case_count,
+                                      const std::function<void(int)>& set_case)
+{
+    GL& gl = gpu.gl();
+    Framebuffer target(gl, case_count, 1, Framebuffer::Format::rgba32f);
+    target.bind();
+    gl.Disable(GL_DEPTH_TEST);
+    gl.UseProgram(program);
+    gl.BindVertexArray(gpu.vertex_array);
+    for (int k = 0; k < case_count; ++k) {
+        set_case(k);
+        gl.Viewport(k, 0, 1, 1);  // this case's fragment
+        gl.DrawArrays(GL_TRIANGLES, 0, 3);
+    }
+    std::vector<float> const pixels = target.read_rgba32f();
+    std::vector<glm::vec4> values;
+    for (int k = 0; k < case_count; ++k)
+        values.emplace_back(pixels[std::size_t(k) * 4], pixels[std::size_t(k) * 4 + 1], pixels[std::size_t(k) * 4 + 2],
+                            pixels[std::size_t(k) * 4 + 3]);
+    return values;
 }
 
 json rendered(const std::function<Image()>& render)

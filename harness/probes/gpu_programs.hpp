@@ -33,6 +33,11 @@ GpuPrograms& gpu_programs(const std::vector<ProgramFiles>& programs, const std::
 // The compile_shaders pseudo-test's value: compiled, messages, log, backend, renderer, version.
 json compile_report(const GpuPrograms& gpu);
 
+// A GLSL unit test: `program` drawn once per case into its own pixel of a float target, after
+// set_case(k) set the case's uniforms; the pixels, one per case.
+std::vector<glm::vec4> evaluate_cases(GpuPrograms& gpu, GLuint program, int case_count,
+                                      const std::function<void(int)>& set_case);
+
 // A render's value: the image, or {"unrenderable": why} when the student's mesh cannot be drawn
 // (a wrong value, judged as such, not an error of the test program).
 json rendered(const std::function<Image()>& render);

@@ -55,27 +55,18 @@ void bind(GL& gl, GLuint program, const char* sampler, int unit, GLuint texture)
 void run_unit_test(const UnitTest& test, ObservationWriter& out)
 {
     GpuPrograms& g = gpu();
-    GL& gl = g.gl();
-    Uniforms u{gl, g.program("unit_test")};
-    Framebuffer target(gl, int(test.cases.size()), 1, Framebuffer::Format::rgba32f);
-    target.bind();
-    gl.Disable(GL_DEPTH_TEST);
-    gl.UseProgram(u.program);
-    gl.BindVertexArray(g.vertex_array);
-    bind(gl, u.program, "height_map", 0, textures().bumps);
-    u.set("function", int(test.function));
-    for (int k = 0; k < int(test.cases.size()); ++k) {
+    Uniforms u{g.gl(), g.program("unit_test")};
+    std::vector<glm::vec4> const results = evaluate_cases(g, u.program, int(test.cases.size()), [&](int k) {
         Case const& c = test.cases[k];
+        bind(g.gl(), u.program, "height_map", 0, textures().bumps);
+        u.set("function", int(test.function));
         u.set("arg_uv", c.uv);
         u.set("arg_V", c.V);
         u.set("arg_height_scale", c.height_scale);
         u.set("arg_steps", c.steps);
-        gl.Viewport(k, 0, 1, 1);
-        gl.DrawArrays(GL_TRIANGLES, 0, 3);
-    }
-    std::vector<float> const pixels = target.read_rgba32f();
-    for (int k = 0; k < int(test.cases.size()); ++k)
-        out.value(k, encode(glm::vec2(pixels[std::size_t(k) * 4], pixels[std::size_t(k) * 4 + 1])));
+    });
+    for (int k = 0; k < int(results.size()); ++k)
+        out.value(k, encode(glm::vec2(results[k])));
 }
 
 Image render(const RenderTest& test)

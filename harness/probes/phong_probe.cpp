@@ -6,7 +6,6 @@
 #include "probe.hpp"
 
 #include "cases/phong_cases.hpp"
-#include "gl/framebuffer.hpp"
 #include "gl/scene_renderer.hpp"
 #include "gl/uniforms.hpp"
 #include "gpu_programs.hpp"
@@ -31,19 +30,13 @@ GpuPrograms& gpu()
                         student_files);
 }
 
-json run_unit_test(const UnitTest& test, ObservationWriter& out)
+void run_unit_test(const UnitTest& test, ObservationWriter& out)
 {
     GpuPrograms& g = gpu();
-    GL& gl = g.gl();
-    Uniforms u{gl, g.program("unit_test")};
-    Framebuffer target(gl, int(test.cases.size()), 1, Framebuffer::Format::rgba32f);
-    target.bind();
-    gl.Disable(GL_DEPTH_TEST);
-    gl.UseProgram(u.program);
-    gl.BindVertexArray(g.vertex_array);
-    u.set("function", int(test.function));
-    for (int k = 0; k < int(test.cases.size()); ++k) {
+    Uniforms u{g.gl(), g.program("unit_test")};
+    std::vector<glm::vec4> const results = evaluate_cases(g, u.program, int(test.cases.size()), [&](int k) {
         Case const& c = test.cases[k];
+        u.set("function", int(test.function));
         u.set("arg_N", c.N);
         u.set("arg_L", c.L);
         u.set("arg_V", c.V);
@@ -58,18 +51,9 @@ json run_unit_test(const UnitTest& test, ObservationWriter& out)
         u.set("arg_color", c.color);
         u.set("arg_fog_color", c.fog_color);
         u.set("arg_levels", c.levels);
-        gl.Viewport(k, 0, 1, 1);  // this case's fragment
-        gl.DrawArrays(GL_TRIANGLES, 0, 3);
-    }
-    std::vector<float> const pixels = target.read_rgba32f();
-    for (int k = 0; k < int(test.cases.size()); ++k) {
-        float const* p = &pixels[std::size_t(k) * 4];
-        if (test.function == Function::attenuation)
-            out.value(k, encode(p[0]));
-        else
-            out.value(k, encode(glm::vec3(p[0], p[1], p[2])));
-    }
-    return nullptr;
+    });
+    for (int k = 0; k < int(results.size()); ++k)
+        out.value(k, test.function == Function::attenuation ? encode(results[k].x) : encode(glm::vec3(results[k])));
 }
 
 }  // namespace

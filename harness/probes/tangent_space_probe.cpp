@@ -4,7 +4,6 @@
 
 #include "cases/find_test.hpp"
 #include "cases/tangent_space_cases.hpp"
-#include "gl/framebuffer.hpp"
 #include "gl/mesh_renderer.hpp"
 #include "gl/texture.hpp"
 #include "gl/uniforms.hpp"
@@ -30,25 +29,16 @@ ex::Mesh mesh_of(const TangentMesh& m) { return {m.position, m.normal, m.uv, m.c
 void normal_from_map(const Test& test, ObservationWriter& out)
 {
     GpuPrograms& g = gpu();
-    GL& gl = g.gl();
-    Uniforms u{gl, g.program("unit_test")};
-    Framebuffer target(gl, int(test.maps.size()), 1, Framebuffer::Format::rgba32f);
-    target.bind();
-    gl.Disable(GL_DEPTH_TEST);
-    gl.UseProgram(u.program);
-    gl.BindVertexArray(g.vertex_array);
-    for (int k = 0; k < int(test.maps.size()); ++k) {
+    Uniforms u{g.gl(), g.program("unit_test")};
+    std::vector<glm::vec4> const results = evaluate_cases(g, u.program, int(test.maps.size()), [&](int k) {
         MapCase const& c = test.maps[k];
         u.set("arg_T", c.T);
         u.set("arg_B", c.B);
         u.set("arg_N", c.N);
         u.set("arg_rgb", c.rgb);
-        gl.Viewport(k, 0, 1, 1);
-        gl.DrawArrays(GL_TRIANGLES, 0, 3);
-    }
-    std::vector<float> const pixels = target.read_rgba32f();
-    for (int k = 0; k < int(test.maps.size()); ++k)
-        out.value(k, encode(glm::vec3(pixels[std::size_t(k) * 4], pixels[std::size_t(k) * 4 + 1], pixels[std::size_t(k) * 4 + 2])));
+    });
+    for (int k = 0; k < int(results.size()); ++k)
+        out.value(k, encode(glm::vec3(results[k])));
 }
 
 void render(const RenderTest& test, ObservationWriter& out)

@@ -5,6 +5,7 @@
 
 #include "gl/headless_context.hpp"
 #include "gl/shader_program.hpp"
+#include "observation/observation_stream.hpp"
 #include "observation/codec.hpp"
 
 #include <functional>
@@ -37,6 +38,25 @@ json compile_report(const GpuPrograms& gpu);
 // set_case(k) set the case's uniforms; the pixels, one per case.
 std::vector<glm::vec4> evaluate_cases(GpuPrograms& gpu, GLuint program, int case_count,
                                       const std::function<void(int)>& set_case);
+
+// The tests every test program that renders has: the pseudo-test compile_shaders, and the render
+// tests (each written as one value by render). False when `name` is neither. gpu is called only
+// for those, so the numeric tests never make a context.
+template <class RenderTest, class Gpu, class Render>
+bool run_gpu_test(const std::string& name, ObservationWriter& out, Gpu gpu, const std::vector<RenderTest>& renders,
+                  Render render)
+{
+    if (name == "compile_shaders") {
+        out.value(0, compile_report(gpu()));
+        return true;
+    }
+    for (RenderTest const& test : renders)
+        if (test.name == name) {
+            out.value(0, render(test));
+            return true;
+        }
+    return false;
+}
 
 // A render's value: the image, or {"unrenderable": why} when the student's mesh cannot be drawn
 // (a wrong value, judged as such, not an error of the test program).

@@ -14,27 +14,20 @@ namespace {
 
 GpuPrograms& gpu() { return gpu_programs({{"mesh", "mesh.vert", "mesh.frag"}}, {}); }
 
-void render(const RenderTest& test, ObservationWriter& out)
+json render(const RenderTest& test)
 {
     GpuPrograms& gpu = probe::gpu();
     RenderMesh const mesh{test.mesh.position, ex::vertex_normals(test.mesh.position, test.mesh.connectivity), {}, {},
                           test.mesh.connectivity};
-    out.value(0, rendered([&] { return render_mesh(gpu.gl(), gpu.program("mesh"), mesh, test.view, 0, 0); }));
+    return rendered([&] { return render_mesh(gpu.gl(), gpu.program("mesh"), mesh, test.view, 0, 0); });
 }
 
 }  // namespace
 
 void run_test(const std::string& name, ObservationWriter& out)
 {
-    if (name == "compile_shaders") {
-        out.value(0, compile_report(gpu()));
+    if (run_gpu_test(name, out, gpu, render_tests(), render))
         return;
-    }
-    for (RenderTest const& test : render_tests())
-        if (test.name == name) {
-            render(test, out);
-            return;
-        }
     Test const& test = cases::find_test(tests(), name);
     for (int k = 0; k < int(test.meshes.size()); ++k) {
         TestMesh const& mesh = test.meshes[k];

@@ -100,18 +100,11 @@ Image render(const RenderTest& test)
 
 void run_test(const std::string& name, ObservationWriter& out)
 {
-    if (name == "compile_shaders") {
-        out.value(0, compile_report(gpu()));
+    if (run_gpu_test(name, out, gpu, render_tests(), [](const RenderTest& test) { return encode(render(test)); }))
         return;
-    }
     for (UnitTest const& test : unit_tests())
         if (test.name == name) {
             run_unit_test(test, out);
-            return;
-        }
-    for (RenderTest const& test : render_tests())
-        if (test.name == name) {
-            out.value(0, encode(render(test)));
             return;
         }
     throw std::out_of_range("no test named " + name);

@@ -60,19 +60,15 @@ void run_unit_test(const UnitTest& test, ObservationWriter& out)
 
 void run_test(const std::string& name, ObservationWriter& out)
 {
-    if (name == "compile_shaders") {
-        out.value(0, compile_report(gpu()));
+    auto const render = [](const RenderTest& test) {
+        GpuPrograms& g = gpu();
+        return encode(render_scene(g.gl(), g.program("render"), test.scene));
+    };
+    if (run_gpu_test(name, out, gpu, render_tests(), render))
         return;
-    }
     for (UnitTest const& test : unit_tests())
         if (test.name == name) {
             run_unit_test(test, out);
-            return;
-        }
-    for (RenderTest const& test : render_tests())
-        if (test.name == name) {
-            GpuPrograms& g = gpu();
-            out.value(0, encode(render_scene(g.gl(), g.program("render"), test.scene)));
             return;
         }
     throw std::out_of_range("no test named " + name);

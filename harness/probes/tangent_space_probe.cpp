@@ -41,29 +41,22 @@ void normal_from_map(const Test& test, ObservationWriter& out)
         out.value(k, encode(glm::vec3(results[k])));
 }
 
-void render(const RenderTest& test, ObservationWriter& out)
+json render(const RenderTest& test)
 {
     GpuPrograms& g = gpu();
     static GLuint const color = upload_color_texture(g.gl(), brick_color_texture(256));
     static GLuint const normals = upload_color_texture(g.gl(), brick_normal_texture(256));
     RenderMesh const mesh{test.mesh.position, test.mesh.normal, test.mesh.uv, ex::vertex_tangents(mesh_of(test.mesh)),
                           test.mesh.connectivity};
-    out.value(0, rendered([&] { return render_mesh(g.gl(), g.program("render"), mesh, test.view, color, normals); }));
+    return rendered([&] { return render_mesh(g.gl(), g.program("render"), mesh, test.view, color, normals); });
 }
 
 }  // namespace
 
 void run_test(const std::string& name, ObservationWriter& out)
 {
-    if (name == "compile_shaders") {
-        out.value(0, compile_report(gpu()));
+    if (run_gpu_test(name, out, gpu, render_tests(), render))
         return;
-    }
-    for (RenderTest const& test : render_tests())
-        if (test.name == name) {
-            render(test, out);
-            return;
-        }
     Test const& test = cases::find_test(tests(), name);
     if (test.function == Function::normal_from_map) {
         normal_from_map(test, out);

@@ -16,28 +16,21 @@ namespace {
 
 GpuPrograms& gpu() { return gpu_programs({{"mesh", "mesh.vert", "mesh.frag"}}, {}); }
 
-void render(const RenderTest& test, ObservationWriter& out)
+json render(const RenderTest& test)
 {
     GpuPrograms& g = gpu();
     static GLuint const checker = upload_color_texture(g.gl(), checker_texture(256, 8));
     ex::Mesh const m = ex::parametric_grid(test.grid.surface.S, test.grid.Nu, test.grid.Nv);
     RenderMesh const mesh{m.position, m.normal, m.uv, {}, m.connectivity};
-    out.value(0, rendered([&] { return render_mesh(g.gl(), g.program("mesh"), mesh, test.view, checker, 0); }));
+    return rendered([&] { return render_mesh(g.gl(), g.program("mesh"), mesh, test.view, checker, 0); });
 }
 
 }  // namespace
 
 void run_test(const std::string& name, ObservationWriter& out)
 {
-    if (name == "compile_shaders") {
-        out.value(0, compile_report(gpu()));
+    if (run_gpu_test(name, out, gpu, render_tests(), render))
         return;
-    }
-    for (RenderTest const& test : render_tests())
-        if (test.name == name) {
-            render(test, out);
-            return;
-        }
     Test const& test = cases::find_test(tests(), name);
     for (int k = 0; k < int(test.grids.size()); ++k) {
         Grid const& grid = test.grids[k];

@@ -136,6 +136,24 @@ const std::vector<RenderTest>& render_tests()
 
 std::vector<std::string> test_names() { return cases::test_names(tests(), render_tests()); }
 
+std::vector<TestMesh> irregular_spheres()
+{
+    std::vector<TestMesh> meshes;
+    for (int n : {8, 16, 32, 64}) {
+        TestMesh mesh = grid("an irregular sphere " + std::to_string(n) + "x" + std::to_string(n / 2 + 1), n, n / 2 + 1,
+                             [n](float u, float v) {
+                                 // jitter inside the cell (deterministic), away from the poles and the seam
+                                 float const ju = 0.35f * std::sin(91.7f * u + 37.1f * v) / float(n);
+                                 float const jv = 0.35f * std::cos(53.3f * u - 71.9f * v) / float(n);
+                                 float const uu = u + (u > 0 && u < 1 ? ju : 0), vv = 0.08f + 0.84f * (v + (v > 0 && v < 1 ? jv : 0));
+                                 return vec3(std::sin(pi * vv) * std::cos(2 * pi * uu), std::sin(pi * vv) * std::sin(2 * pi * uu),
+                                             -std::cos(pi * vv));
+                             });
+        meshes.push_back(mesh);
+    }
+    return meshes;
+}
+
 bool inconsistently_oriented(const TestMesh& mesh)
 {
     std::set<std::pair<unsigned, unsigned>> directed;

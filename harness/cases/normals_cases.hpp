@@ -32,6 +32,10 @@ struct RenderTest {
     MeshView view;
 };
 const std::vector<RenderTest>& render_tests();
+
+// Irregular spheres for `grader chart`: grids with jittered samples, projected on the unit
+// sphere (so that the analytic normal is the position), at several resolutions.
+std::vector<TestMesh> irregular_spheres();
 std::vector<std::string> test_names();  // the numeric tests, then the renders
 
 // Whether some edge is traversed in the same direction by two triangles: the mesh's

@@ -57,6 +57,14 @@ std::vector<RenderTest> make_render_tests()
 
 }  // namespace
 
+std::vector<Case> measurement_cases(float degrees, int steps, int count)
+{
+    std::vector<Case> cases;
+    for (int k = 0; k < count; ++k)
+        cases.push_back({{(float(k) + 0.5f) / float(count), 0.5f}, view(degrees), 0.1f, steps});
+    return cases;
+}
+
 const std::vector<UnitTest>& unit_tests()
 {
     static std::vector<UnitTest> const all = make_unit_tests();

@@ -38,6 +38,11 @@ struct RenderTest {
 inline constexpr int height_texture_width = 1024;  // the two bumps, sampled along u
 inline constexpr int height_texture_height = 4;
 
+// The fragments the charts measure: `count` uvs along the two bumps, seen at `degrees`.
+std::vector<Case> measurement_cases(float degrees, int steps, int count = 100);
+inline const std::vector<int> measured_steps = {1, 2, 4, 8, 16, 32, 64, 128};      // 0 is first order
+inline const std::vector<float> measured_angles = {0, 20, 40, 55, 65, 72, 78, 82, 85, 87, 88.5f, 89.5f};
+
 const std::vector<UnitTest>& unit_tests();
 const std::vector<RenderTest>& render_tests();
 std::vector<std::string> test_names();

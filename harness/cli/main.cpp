@@ -1,5 +1,8 @@
 // The grader command: grader grade | grader list. See `grader --help`.
 #include "grade/grade_submission.hpp"
+#include "process/process.hpp"
+#include "charts/families.hpp"
+#include "charts/write_charts.hpp"
 #include "references/make_references.hpp"
 #include "report/reports.hpp"
 #include "rubric/rubric.hpp"
@@ -114,6 +117,46 @@ int references(const std::string& out, const std::vector<std::string>& exercises
     return graded;
 }
 
+struct ChartArguments {
+    std::string source, out = "grader-charts";
+    std::vector<std::string> families;
+};
+
+int chart(const ChartArguments& args)
+{
+    grader::Toolchain const toolchain = grader::load_toolchain(toolchain_path());
+    fs::path const source = args.source.empty() ? toolchain.repository / "exercises" : fs::path(args.source);
+    if (!fs::is_directory(source))
+        throw UsageError("--source " + source.string() + ": not a folder");
+    for (std::string const& name : args.families)
+        if (std::none_of(grader::chart_families().begin(), grader::chart_families().end(),
+                         [&](const grader::ChartFamily& f) { return f.name == name; }))
+            throw UsageError("--family " + name + ": unknown");
+    char pattern[] = "/tmp/grader-charts-XXXXXX";
+    if (!mkdtemp(pattern))
+        throw std::runtime_error("cannot create a temporary folder");
+    grader::Measurer measurer(toolchain, source, pattern);
+    std::vector<grader::Chart> charts;
+    for (grader::ChartFamily const& family : grader::chart_families()) {
+        if (!args.families.empty() && std::find(args.families.begin(), args.families.end(), family.name) == args.families.end())
+            continue;
+        auto const start = grader::Clock::now();
+        std::vector<grader::Chart> made = family.charts(measurer);
+        fmt::print("{:<14} {} chart{} in {:.1f} s\n", family.name, made.size(), made.size() == 1 ? "" : "s",
+                   grader::seconds_since(start));
+        for (grader::Chart const& c : made)
+            for (std::string const& note : c.notes)
+                fmt::print("  note: {}: {}\n", c.id, note);
+        charts.insert(charts.end(), made.begin(), made.end());
+    }
+    fs::remove_all(pattern);
+    grader::ChartFiles const files = grader::write_charts(charts, args.out, source.string());
+    if (!files.gnuplot_problem.empty())
+        fmt::print(stderr, "grader: {}\n", files.gnuplot_problem);
+    fmt::print("Charts: {}\n", (fs::path(args.out) / "index.html").string());
+    return files.gnuplot_problem.empty() ? graded : internal_error;
+}
+
 int list(const std::string& rubric_path)
 {
     grader::Toolchain const toolchain = grader::load_toolchain(toolchain_path());
@@ -176,6 +219,13 @@ int main(int argc, char** argv)
     view_command->prefix_command();
     view_command->set_help_flag();  // --help goes to the viewer
 
+    ChartArguments chart_args;
+    CLI::App* chart_command =
+        app.add_subcommand("chart", "measure speed against accuracy for each method family, and chart it");
+    chart_command->add_option("--source", chart_args.source, "the folder measured beside the reference (default: exercises/)");
+    chart_command->add_option("--out", chart_args.out, "where to write the charts and index.html")->capture_default_str();
+    chart_command->add_option("--family", chart_args.families, "only this family (repeat for several)");
+
     std::string list_rubric;
     CLI::App* list_command = app.add_subcommand("list", "list the exercises and tests of the rubric, with points");
     list_command->add_option("--rubric", list_rubric, "the rubric (default: the repository's grader.json)");
@@ -192,6 +242,8 @@ int main(int argc, char** argv)
             return grade(args);
         if (*references_command)
             return references(references_out, references_exercises);
+        if (*chart_command)
+            return chart(chart_args);
         if (*view_command) {
             std::vector<std::string> arguments = view_command->remaining();
             std::vector<char*> argv_view = {const_cast<char*>(GRADER_VIEWER)};

@@ -26,10 +26,16 @@ GpuPrograms& gpu_programs(const std::vector<ProgramFiles>& programs, const std::
         gl.GenVertexArrays(1, &gpu->vertex_array);
         gl.BindVertexArray(gpu->vertex_array);
         std::string const student_dir = option("shaders", GRADER_EXERCISE_SHADERS);
-        for (ProgramFiles const& p : programs)
+        std::string const compare_dir = option("compare-shaders");
+        for (ProgramFiles const& p : programs) {
             gpu->programs[p.name] =
                 build_program(gl, assemble_shader(p.vertex, GRADER_HARNESS_SHADERS, student_dir, student_files),
                               assemble_shader(p.fragment, GRADER_HARNESS_SHADERS, student_dir, student_files));
+            if (!compare_dir.empty())
+                gpu->programs[p.name + "@compare"] =
+                    build_program(gl, assemble_shader(p.vertex, GRADER_HARNESS_SHADERS, compare_dir, student_files),
+                                  assemble_shader(p.fragment, GRADER_HARNESS_SHADERS, compare_dir, student_files));
+        }
         instance = std::move(gpu);
     }
     return *instance;

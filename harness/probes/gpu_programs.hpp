@@ -28,7 +28,9 @@ struct GpuPrograms {
     GLuint program(const std::string& name) const;  // throws with the compiler's log when it did not build
 };
 
-// Made on first use (the context, then every program); throws when there is no context.
+// Made on first use (the context, then every program); throws when there is no context. With
+// --compare-shaders=DIR, each program is built a second time from DIR's files, as NAME@compare
+// (the reference's, for timings interleaved in one process).
 GpuPrograms& gpu_programs(const std::vector<ProgramFiles>& programs, const std::vector<std::string>& student_files);
 
 // The compile_shaders pseudo-test's value: compiled, messages, log, backend, renderer, version.

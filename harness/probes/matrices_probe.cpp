@@ -4,6 +4,8 @@
 #include "cases/matrices_cases.hpp"
 #include "matrices.hpp"
 
+#include <cmath>
+
 namespace grader::probe {
 
 using namespace cases::matrices;
@@ -28,8 +30,18 @@ json call(Function function, Case const& c)
 
 }  // namespace
 
+// For `grader chart`: the student's projection for z_near from 1e-5 to 10 (z_far 1000).
+void measure_depth(ObservationWriter& out)
+{
+    int k = 0;
+    for (double z_near = 1e-5; z_near <= 10.001; z_near *= std::sqrt(10.0))
+        out.value(k++, {{"z_near", z_near}, {"matrix", encode(ex::perspective(1.0472f, 1.0f, float(z_near), 1000.0f))}});
+}
+
 void run_test(const std::string& name, ObservationWriter& out)
 {
+    if (name == "measure_depth")
+        return measure_depth(out);
     Test const& test = cases::find_test(tests(), name);
     for (int k = 0; k < int(test.cases.size()); ++k)
         out.value(k, call(test.function, test.cases[k]));

@@ -6,6 +6,9 @@
 #include "gpu_programs.hpp"
 #include "normals.hpp"
 
+#include <algorithm>
+#include <chrono>
+
 namespace grader::probe {
 
 using namespace cases::normals;
@@ -22,10 +25,29 @@ json render(const RenderTest& test)
     return rendered([&] { return render_mesh(gpu.gl(), gpu.program("mesh"), mesh, test.view, 0, 0); });
 }
 
+// For `grader chart`: the student's normals of the irregular spheres, and the median time of a call.
+void measure_normals(ObservationWriter& out)
+{
+    int k = 0;
+    for (TestMesh const& mesh : irregular_spheres()) {
+        std::vector<double> times;
+        std::vector<glm::vec3> normals;
+        for (int round = 0; round < 9; ++round) {
+            auto const start = std::chrono::steady_clock::now();
+            normals = ex::vertex_normals(mesh.position, mesh.connectivity);
+            times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+        }
+        std::sort(times.begin(), times.end());
+        out.value(k++, {{"normals", encode(normals)}, {"ms", times[4]}});
+    }
+}
+
 }  // namespace
 
 void run_test(const std::string& name, ObservationWriter& out)
 {
+    if (name == "measure_normals")
+        return measure_normals(out);
     if (run_gpu_test(name, out, gpu, render_tests(), render))
         return;
     Test const& test = cases::find_test(tests(), name);

@@ -13,7 +13,10 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <map>
 #include <stdexcept>
 
 namespace grader::probe {
@@ -52,21 +55,30 @@ void bind(GL& gl, GLuint program, const char* sampler, int unit, GLuint texture)
     gl.Uniform1i(gl.GetUniformLocation(program, sampler), unit);
 }
 
-void run_unit_test(const UnitTest& test, ObservationWriter& out)
+std::vector<glm::vec2> evaluate(Function function, const std::vector<Case>& cases)
 {
     GpuPrograms& g = gpu();
     Uniforms u{g.gl(), g.program("unit_test")};
-    std::vector<glm::vec4> const results = evaluate_cases(g, u.program, int(test.cases.size()), [&](int k) {
-        Case const& c = test.cases[k];
+    std::vector<glm::vec4> const results = evaluate_cases(g, u.program, int(cases.size()), [&](int k) {
+        Case const& c = cases[k];
         bind(g.gl(), u.program, "height_map", 0, textures().bumps);
-        u.set("function", int(test.function));
+        u.set("function", int(function));
         u.set("arg_uv", c.uv);
         u.set("arg_V", c.V);
         u.set("arg_height_scale", c.height_scale);
         u.set("arg_steps", c.steps);
     });
-    for (int k = 0; k < int(results.size()); ++k)
-        out.value(k, encode(glm::vec2(results[k])));
+    std::vector<glm::vec2> uvs;
+    for (glm::vec4 const& r : results)
+        uvs.emplace_back(r);
+    return uvs;
+}
+
+void run_unit_test(const UnitTest& test, ObservationWriter& out)
+{
+    std::vector<glm::vec2> const uvs = evaluate(test.function, test.cases);
+    for (int k = 0; k < int(uvs.size()); ++k)
+        out.value(k, encode(uvs[k]));
 }
 
 Image render(const RenderTest& test)
@@ -96,10 +108,88 @@ Image render(const RenderTest& test)
     return Image{test.width, test.height, target.read_rgba8()};
 }
 
+// Draws the brick plane at 60 degrees, 256x256, with the method: the frame the charts time.
+void draw_plane(GL& gl, GLuint program, Function function, int steps)
+{
+    Uniforms u{gl, program};
+    float const a = glm::radians(60.0f);
+    glm::vec3 const eye(0, -2.4f * std::sin(a), 2.4f * std::cos(a));
+    gl.UseProgram(program);
+    u.set("view", glm::lookAt(eye, glm::vec3(0, 0.25f * std::sin(a), 0), glm::vec3(0, 0, 1)));
+    u.set("projection", glm::perspective(glm::radians(45.0f), 1.0f, 0.05f, 20.0f));
+    u.set("uv_repeat", 2.0f);
+    u.set("eye", eye);
+    u.set("method", int(function));
+    u.set("height_scale", 0.08f);
+    u.set("steps", steps);
+    bind(gl, program, "height_map", 0, textures().brick_height);
+    bind(gl, program, "color_map", 1, textures().brick_color);
+    gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    gl.DrawArrays(GL_TRIANGLES, 0, 6);
+    gl.Finish();
+}
+
+// The median cost of a frame for the student's program and, interleaved with it in this process,
+// the reference's (with --compare-shaders): {"yours": ms, "reference": ms}.
+json frame_milliseconds(Function function, int steps)
+{
+    GpuPrograms& g = gpu();
+    GL& gl = g.gl();
+    Framebuffer target(gl, 256, 256, Framebuffer::Format::rgba8);
+    target.bind();
+    gl.Enable(GL_DEPTH_TEST);
+    gl.BindVertexArray(g.vertex_array);
+    bool const compare = g.programs.count("render@compare") > 0;
+    std::vector<std::pair<std::string, GLuint>> programs = {{"yours", g.program("render")}};
+    if (compare)
+        programs.emplace_back("reference", g.program("render@compare"));
+    std::map<std::string, std::vector<double>> times;
+    for (int round = 0; round < 16; ++round)
+        for (auto const& [who, program] : programs) {
+            auto const start = std::chrono::steady_clock::now();
+            draw_plane(gl, program, function, steps);
+            if (round > 0)  // the first frame compiles the shaders
+                times[who].push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+        }
+    json result;
+    for (auto& [who, t] : times) {
+        std::sort(t.begin(), t.end());
+        result[who] = t[t.size() / 2];
+    }
+    return result;
+}
+
+// Pseudo-tests for `grader chart`: the methods' answers on the measured fragments, and their
+// cost per frame.
+void measure_steps(ObservationWriter& out)
+{
+    int k = 0;
+    for (int steps : std::vector<int>{0, 1, 2, 4, 8, 16, 32, 64, 128}) {
+        Function const function = steps == 0 ? Function::parallax_uv : Function::steep_parallax_uv;
+        json uvs = json::array();
+        for (float degrees : {45.0f, 60.0f, 72.0f})
+            uvs.push_back(encode(evaluate(function, measurement_cases(degrees, steps))));
+        out.value(k++, {{"steps", steps}, {"uv", uvs}, {"frame_ms", frame_milliseconds(function, steps)}});
+    }
+}
+
+void measure_angles(ObservationWriter& out)
+{
+    int k = 0;
+    for (float degrees : measured_angles)
+        out.value(k++, {{"degrees", degrees},
+                        {"first_order", encode(evaluate(Function::parallax_uv, measurement_cases(degrees, 0)))},
+                        {"steep", encode(evaluate(Function::steep_parallax_uv, measurement_cases(degrees, 32)))}});
+}
+
 }  // namespace
 
 void run_test(const std::string& name, ObservationWriter& out)
 {
+    if (name == "measure_parallax_steps")
+        return measure_steps(out);
+    if (name == "measure_parallax_angles")
+        return measure_angles(out);
     if (run_gpu_test(name, out, gpu, render_tests(), [](const RenderTest& test) { return encode(render(test)); }))
         return;
     for (UnitTest const& test : unit_tests())

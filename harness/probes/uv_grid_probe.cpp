@@ -8,6 +8,9 @@
 #include "scenes/textures.hpp"
 #include "uv_grid.hpp"
 
+#include <algorithm>
+#include <chrono>
+
 namespace grader::probe {
 
 using namespace cases::uv_grid;
@@ -25,10 +28,43 @@ json render(const RenderTest& test)
     return rendered([&] { return render_mesh(g.gl(), g.program("mesh"), mesh, test.view, checker, 0); });
 }
 
+// For `grader chart`: the student's sphere grids at growing resolutions, the time to build each
+// and to draw it (256x256, textured), medians of a few.
+void measure_grid(ObservationWriter& out)
+{
+    GpuPrograms& g = gpu();
+    static GLuint const checker = upload_color_texture(g.gl(), checker_texture(256, 8));
+    Surface const sphere = render_tests().front().grid.surface;
+    MeshView view = render_tests().front().view;
+    view.width = view.height = 256;
+    int k = 0;
+    for (int n : {4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128}) {
+        std::vector<double> build_ms, draw_ms;
+        ex::Mesh m;
+        for (int round = 0; round < 5; ++round) {
+            auto const start = std::chrono::steady_clock::now();
+            m = ex::parametric_grid(sphere.S, n, n / 2 + 1);
+            auto const built = std::chrono::steady_clock::now();
+            json const image = rendered([&] {
+                return render_mesh(g.gl(), g.program("mesh"), RenderMesh{m.position, m.normal, m.uv, {}, m.connectivity},
+                                   view, checker, 0);
+            });
+            build_ms.push_back(std::chrono::duration<double, std::milli>(built - start).count());
+            draw_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - built).count());
+        }
+        std::sort(build_ms.begin(), build_ms.end());
+        std::sort(draw_ms.begin(), draw_ms.end());
+        out.value(k++, {{"Nu", n}, {"Nv", n / 2 + 1}, {"position", encode(m.position)}, {"connectivity", encode(m.connectivity)},
+                        {"build_ms", build_ms[2]}, {"draw_ms", draw_ms[2]}});
+    }
+}
+
 }  // namespace
 
 void run_test(const std::string& name, ObservationWriter& out)
 {
+    if (name == "measure_grid")
+        return measure_grid(out);
     if (run_gpu_test(name, out, gpu, render_tests(), render))
         return;
     Test const& test = cases::find_test(tests(), name);

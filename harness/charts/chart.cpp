@@ -1,0 +1,23 @@
+#include "chart.hpp"
+
+#include <algorithm>
+
+namespace grader {
+
+std::vector<ChartPoint> pareto_front(const std::vector<ChartSeries>& series)
+{
+    std::vector<ChartPoint> all;
+    for (ChartSeries const& s : series)
+        for (ChartPoint p : s.points) {
+            p.label = s.name + ", " + p.label;
+            all.push_back(p);
+        }
+    std::sort(all.begin(), all.end(), [](const ChartPoint& a, const ChartPoint& b) { return a.x != b.x ? a.x < b.x : a.y < b.y; });
+    std::vector<ChartPoint> front;
+    for (ChartPoint const& p : all)
+        if (front.empty() || p.y < front.back().y)
+            front.push_back(p);
+    return front;
+}
+
+}  // namespace grader

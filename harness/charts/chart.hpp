@@ -1,0 +1,35 @@
+// A chart of one method family: series of (x, y) points, e.g. cost against error, for the
+// reference solution and for the graded source, with the Pareto front of the cost/error ones.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace grader {
+
+struct ChartPoint {
+    double x = 0, y = 0;
+    std::string label;  // what the point is (steps 8, Nu = 16, ...)
+};
+
+struct ChartSeries {
+    std::string name;
+    std::vector<ChartPoint> points;
+    bool lines = true;  // joined in order
+};
+
+struct Chart {
+    std::string id;       // the file names: ID.png, ID.svg, ID.csv
+    std::string family;   // parallax, grid, shading, rasterization, normals, depth
+    std::string title, x_label, y_label;
+    bool log_x = false, log_y = false;
+    std::vector<ChartSeries> series;
+    bool pareto = false;  // x is a cost and y an error: mark the points no other beats on both
+    std::string caption;  // what to read in it, for the page
+    std::vector<std::string> notes;  // what went wrong measuring (the student's program crashed...)
+};
+
+// The points of the series that no other point beats on both x and y (lower is better), by x.
+std::vector<ChartPoint> pareto_front(const std::vector<ChartSeries>& series);
+
+}  // namespace grader

@@ -1,0 +1,79 @@
+#include "measure.hpp"
+
+#include "build/build_shader_program.hpp"
+#include "catalog/catalog.hpp"
+#include "run/run_test_program.hpp"
+
+namespace grader {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+Limits measurement_limits()
+{
+    Limits limits;
+    limits.time_s = 120;
+    limits.memory_mb = 4096;
+    limits.output_kb = 64;
+    return limits;
+}
+
+// The pseudo-test's observations, or why there are none.
+std::optional<TestObservations> observe(const fs::path& program, const std::vector<std::string>& arguments,
+                                        const std::string& pseudo_test, const fs::path& work_dir, std::string& problem)
+{
+    fs::create_directories(work_dir);
+    ProgramRun const run = run_test_program(program, {pseudo_test}, measurement_limits(), work_dir,
+                                            RunOptions{arguments, graphics_environment()});
+    TestRun const& test = run.tests.at(pseudo_test);
+    if (test.outcome != TestRun::Outcome::completed) {
+        problem = test.reason;
+        return std::nullopt;
+    }
+    return test.observations;
+}
+
+}  // namespace
+
+Measurer::Measurer(const Toolchain& toolchain, fs::path source_dir, fs::path work_dir)
+    : toolchain_(toolchain), source_dir_(std::move(source_dir)), work_dir_(std::move(work_dir))
+{
+}
+
+const BuildResult& Measurer::student_program(const std::string& exercise)
+{
+    auto const found = built_.find(exercise);
+    if (found != built_.end())
+        return found->second;
+    ExerciseSpec const& spec = *find_exercise(exercise);
+    fs::path const dir = work_dir_ / "student" / exercise;
+    fs::create_directories(dir);
+    BuildResult build = spec.language == Language::glsl ? build_shader_program(toolchain_, spec, source_dir_, dir, measurement_limits())
+                                                        : build_test_program(toolchain_, spec, source_dir_, dir);
+    if (spec.language == Language::cpp && build.ok() && !spec.shader_files.empty())
+        check_student_shaders(spec, source_dir_, dir, measurement_limits(), build);
+    return built_.emplace(exercise, std::move(build)).first->second;
+}
+
+Measurement Measurer::measure(const std::string& exercise, const std::string& pseudo_test)
+{
+    Measurement m;
+    ExerciseToolchain const& tools = toolchain_.exercises.at(exercise);
+    if (tools.reference_program.empty())
+        m.reference_problem = "no reference solution (solutions/ is missing)";
+    else
+        m.reference = observe(tools.reference_program, {"--shaders=" + tools.reference_shaders.string()}, pseudo_test,
+                              work_dir_ / "reference" / exercise, m.reference_problem);
+    BuildResult const& build = student_program(exercise);
+    if (!build.ok())
+        m.student_problem = build.message;
+    else {
+        std::vector<std::string> arguments = build.run_arguments;
+        arguments.push_back("--compare-shaders=" + tools.reference_shaders.string());  // timings beside the reference's
+        m.student = observe(build.executable, arguments, pseudo_test, work_dir_ / "student" / exercise, m.student_problem);
+    }
+    return m;
+}
+
+}  // namespace grader

@@ -1,0 +1,151 @@
+#include "write_charts.hpp"
+
+#include "process/process.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+
+namespace grader {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string quoted(const std::string& text)
+{
+    std::string out = "\"";
+    for (char c : text)
+        out += c == '"' ? std::string("\\\"") : std::string(1, c);
+    return out + "\"";
+}
+
+// One gnuplot script per chart: a PNG for the page, an SVG for print.
+std::string gnuplot_script(const Chart& chart, const fs::path& folder)
+{
+    std::vector<ChartPoint> const front = chart.pareto ? pareto_front(chart.series) : std::vector<ChartPoint>{};
+    std::string data;  // inline data blocks, one per series (and the front)
+    auto const block = [&](const std::string& name, const std::vector<ChartPoint>& points) {
+        data += "$" + name + " << EOD\n";
+        for (ChartPoint const& p : points)
+            data += fmt::format("{:.9g} {:.9g} {}\n", p.x, p.y, quoted(p.label));
+        data += "EOD\n";
+    };
+    for (std::size_t k = 0; k < chart.series.size(); ++k)
+        block("s" + std::to_string(k), chart.series[k].points);
+    if (!front.empty())
+        block("front", front);
+
+    std::string plot;
+    std::string const colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
+    for (std::size_t k = 0; k < chart.series.size(); ++k) {
+        ChartSeries const& s = chart.series[k];
+        if (s.points.empty())
+            continue;
+        std::string const colour = colours[k % 6];
+        bool const yours = s.name.find("yours") != std::string::npos;  // dashed, open points: visible over the reference's
+        plot += fmt::format("$s{} using 1:2 with {} lw 2 dt {} pt {} ps {} lc rgb '{}' title {}, ", k,
+                            s.lines ? "linespoints" : "points", yours ? 2 : 1, yours ? 6 : 7, yours ? 1.6 : 0.9, colour,
+                            quoted(s.name));
+        plot += fmt::format("$s{} using 1:2:3 with labels offset char 0.6,0.6 left font ',8' tc rgb '{}' notitle, ", k, colour);
+    }
+    if (!front.empty())
+        plot += "$front using 1:2 with steps lw 6 lc rgb '#80808080' title 'Pareto front (nothing beats it on both)', ";
+    if (plot.empty())
+        plot = "NaN notitle, ";
+    plot.resize(plot.size() - 2);
+
+    std::string settings = fmt::format("reset\nset title {} font ',13'\nset xlabel {}\nset ylabel {}\n", quoted(chart.title),
+                                       quoted(chart.x_label), quoted(chart.y_label));
+    settings += "set format x '%g'\nset format y '%g'\n";
+    settings += "set grid\nset key outside bottom center horizontal font ',9'\nset border 3\nset tics nomirror\n";
+    if (chart.log_x)
+        settings += "set logscale x\n";
+    if (chart.log_y)
+        settings += "set logscale y\n";
+    std::string script = data + settings;
+    for (auto [terminal, extension] : {std::pair{"pngcairo size 880,560 font 'sans,10' noenhanced", ".png"},
+                                       std::pair{"svg size 880,560 font 'sans,10' dynamic noenhanced", ".svg"}})
+        script += fmt::format("set terminal {}\nset output {}\nplot {}\nunset output\n", terminal,
+                              quoted((folder / (chart.id + extension)).string()), plot);
+    return script;
+}
+
+std::string html_page(const std::vector<Chart>& charts, const std::string& source)
+{
+    std::string body;
+    std::string family;
+    for (Chart const& chart : charts) {
+        if (chart.family != family) {
+            family = chart.family;
+            body += fmt::format("<h2>{}</h2>\n", family);
+        }
+        body += fmt::format("<figure id=\"{0}\"><img src=\"{0}.png\" alt=\"{1}\" width=\"880\"><figcaption>{2}", chart.id,
+                            chart.title, chart.caption);
+        for (std::string const& note : chart.notes)
+            body += "<br><b>Note:</b> " + note;
+        body += fmt::format(" <a href=\"{0}.csv\">data</a> · <a href=\"{0}.svg\">SVG</a></figcaption></figure>\n", chart.id);
+    }
+    return "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>Speed against accuracy</title>\n"
+           "<style>body{font-family:sans-serif;max-width:940px;margin:2em auto;color:#222}figure{margin:1.5em 0}"
+           "figcaption{font-size:0.9em;color:#444;max-width:880px}h2{border-bottom:1px solid #ccc}</style></head><body>\n"
+           "<h1>Speed against accuracy</h1>\n<p>The method families of the course, measured on the reference solution "
+           "and on <code>" + source + "</code> in the same run. Costs are medians of repeated runs on this machine; "
+           "compare the curves, not the numbers of another machine. The data of each chart is in its CSV file and in "
+           "charts.json.</p>\n" + body + "</body></html>\n";
+}
+
+}  // namespace
+
+ChartFiles write_charts(const std::vector<Chart>& charts, const fs::path& folder, const std::string& source)
+{
+    fs::create_directories(folder);
+    ChartFiles files;
+    nlohmann::ordered_json all = nlohmann::ordered_json::array();
+    std::string script;
+    for (Chart const& chart : charts) {
+        nlohmann::ordered_json series = nlohmann::ordered_json::array();
+        std::ofstream csv(folder / (chart.id + ".csv"));
+        csv << "series,x,y,label\n";
+        for (ChartSeries const& s : chart.series) {
+            nlohmann::ordered_json points = nlohmann::ordered_json::array();
+            for (ChartPoint const& p : s.points) {
+                points.push_back({{"x", p.x}, {"y", p.y}, {"label", p.label}});
+                csv << quoted(s.name) << "," << fmt::format("{:.9g},{:.9g},", p.x, p.y) << quoted(p.label) << "\n";
+            }
+            series.push_back({{"name", s.name}, {"points", points}});
+        }
+        files.written.push_back(folder / (chart.id + ".csv"));
+        nlohmann::ordered_json front = nlohmann::ordered_json::array();
+        if (chart.pareto)
+            for (ChartPoint const& p : pareto_front(chart.series))
+                front.push_back({{"x", p.x}, {"y", p.y}, {"label", p.label}});
+        all.push_back({{"id", chart.id}, {"family", chart.family}, {"title", chart.title}, {"x", chart.x_label},
+                       {"y", chart.y_label}, {"series", series}, {"pareto_front", front}, {"caption", chart.caption},
+                       {"notes", chart.notes}});
+        script += gnuplot_script(chart, folder);
+    }
+    std::ofstream(folder / "charts.json") << all.dump(2) << "\n";
+    std::ofstream(folder / "charts.gnuplot") << script;
+    std::ofstream(folder / "index.html") << html_page(charts, source);
+    files.written.insert(files.written.end(), {folder / "charts.json", folder / "index.html"});
+
+    SpawnOptions options;
+    options.argv = {"/usr/bin/gnuplot", (folder / "charts.gnuplot").string()};
+    options.environment = minimal_environment();
+    try {
+        CommandResult const r = run_command(options, 120, 1 << 20);
+        if (!r.succeeded())
+            files.gnuplot_problem = "gnuplot failed: " + r.output;
+    } catch (std::exception const& e) {
+        files.gnuplot_problem = std::string("cannot run gnuplot (install gnuplot-nox): ") + e.what();
+    }
+    for (Chart const& chart : charts)
+        for (char const* extension : {".png", ".svg"})
+            if (fs::exists(folder / (chart.id + extension)))
+                files.written.push_back(folder / (chart.id + extension));
+    return files;
+}
+
+}  // namespace grader

@@ -1,0 +1,65 @@
+// grader chart: the families measured on the reference and on a submission, written as data,
+// charts and one page.
+#include "support/grader_fixture.hpp"
+
+#include "charts/chart.hpp"
+
+#include <gtest/gtest.h>
+
+namespace grader::testing {
+namespace {
+
+TEST(Charts, TheParetoFrontKeepsWhatNothingBeatsOnBoth)
+{
+    std::vector<ChartSeries> const series = {
+        {"a", {{1, 10, "cheap, bad"}, {4, 1, "dear, good"}, {5, 2, "dearer, worse"}}},
+        {"b", {{2, 5, "middle"}, {3, 8, "beaten by middle"}}}};
+    std::vector<ChartPoint> const front = pareto_front(series);
+    ASSERT_EQ(front.size(), 3u);
+    EXPECT_EQ(front[0].label, "a, cheap, bad");
+    EXPECT_EQ(front[1].label, "b, middle");
+    EXPECT_EQ(front[2].label, "a, dear, good");
+}
+
+TEST(Charts, DepthAndBarycentricAreChartedForTheReferenceAndTheSubmission)
+{
+    fs::path const out = fs::temp_directory_path() / ("charts-" + std::to_string(::getpid()));
+    GraderRun const run = run_grader({"chart", "--source", (repository() / "exercises").string(), "--out", out.string(),
+                                      "--family", "depth", "--family", "barycentric"});
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    nlohmann::json const charts = nlohmann::json::parse(read_file(out / "charts.json"));
+    ASSERT_EQ(charts.size(), 3u);
+    for (auto const& chart : charts) {
+        std::string const id = chart["id"];
+        EXPECT_TRUE(fs::exists(out / (id + ".png"))) << id;
+        EXPECT_TRUE(fs::exists(out / (id + ".svg"))) << id;
+        EXPECT_TRUE(fs::exists(out / (id + ".csv"))) << id;
+        EXPECT_NE(read_file(out / "index.html").find(id + ".png"), std::string::npos) << id;
+    }
+    // the reference's depth step at z_far = 1000 is 2^-23 d^2 (f - n) / (2 n f): its ratio between the ends
+    auto const& resolution = charts[0];
+    EXPECT_EQ(resolution["id"], "depth_resolution");
+    auto const& far = resolution["series"][1];
+    EXPECT_EQ(far["name"], "at z_far = 1000, reference");
+    double const first = far["points"][0]["y"], last = far["points"].back()["y"];
+    double const z_first = far["points"][0]["x"], z_last = far["points"].back()["x"];
+    double const expected = ((1000 - z_first) / z_first) / ((1000 - z_last) / z_last);
+    EXPECT_NEAR(first / last, expected, 1e-4 * expected);
+    // the stub returns nullopt for every sliver: charted as such
+    auto const& slivers = charts[2]["series"];
+    ASSERT_EQ(slivers.size(), 2u);
+    EXPECT_EQ(slivers[1]["name"], "yours");
+    for (auto const& p : slivers[1]["points"])
+        EXPECT_EQ(p["label"], "nullopt");
+    fs::remove_all(out);
+}
+
+TEST(Charts, AnUnknownFamilyIsAUsageError)
+{
+    GraderRun const run = run_grader({"chart", "--family", "teapots"});
+    EXPECT_EQ(run.exit_code, 2);
+    EXPECT_NE(run.output.find("--family teapots: unknown"), std::string::npos) << run.output;
+}
+
+}  // namespace
+}  // namespace grader::testing

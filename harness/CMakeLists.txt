@@ -185,6 +185,7 @@ add_library(grader_core STATIC
   references/make_references.cpp
   charts/chart.cpp charts/write_charts.cpp charts/measure.cpp charts/families.cpp charts/parallax_charts.cpp
   charts/grid_charts.cpp charts/normals_charts.cpp charts/depth_charts.cpp charts/barycentric_charts.cpp
+  charts/shading_charts.cpp charts/raster_charts.cpp
   grade/grade_submission.cpp)
 target_include_directories(grader_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(grader_core PUBLIC glm::glm nlohmann_json::nlohmann_json fmt::fmt Threads::Threads ${CMAKE_DL_LIBS})

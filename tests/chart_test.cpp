@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+
 namespace grader::testing {
 namespace {
 
@@ -51,6 +53,32 @@ TEST(Charts, DepthAndBarycentricAreChartedForTheReferenceAndTheSubmission)
     EXPECT_EQ(slivers[1]["name"], "yours");
     for (auto const& p : slivers[1]["points"])
         EXPECT_EQ(p["label"], "nullopt");
+    fs::remove_all(out);
+}
+
+TEST(Charts, EveryFamilyIsChartedForBothSides)
+{
+    fs::path const out = fs::temp_directory_path() / ("charts-all-" + std::to_string(::getpid()));
+    GraderRun const run = run_grader({"chart", "--source", (repository() / "tests/submissions/alternatives").string(), "--out",
+                                      out.string()});
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    nlohmann::json const charts = nlohmann::json::parse(read_file(out / "charts.json"));
+    std::set<std::string> families;
+    for (auto const& chart : charts) {
+        families.insert(chart["family"].get<std::string>());
+        EXPECT_TRUE(chart["notes"].empty()) << chart["id"] << ": " << chart["notes"];
+        bool reference = false, yours = false;
+        for (auto const& s : chart["series"]) {
+            EXPECT_FALSE(s["points"].empty()) << chart["id"] << ", " << s["name"];
+            std::string const name = s["name"];
+            reference = reference || name.find("reference") != std::string::npos;
+            yours = yours || name.find("yours") != std::string::npos;
+        }
+        EXPECT_TRUE(reference && yours) << chart["id"] << " must show the reference and the submission";
+        EXPECT_TRUE(fs::exists(out / (chart["id"].get<std::string>() + ".png"))) << chart["id"];
+    }
+    for (char const* family : {"parallax", "shading", "rasterization", "grid resolution", "normals", "depth", "barycentric"})
+        EXPECT_EQ(families.count(family), 1u) << family;
     fs::remove_all(out);
 }
 

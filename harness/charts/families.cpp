@@ -14,6 +14,8 @@ const std::vector<ChartFamily>& chart_families()
 {
     static std::vector<ChartFamily> const families = {
         {"parallax", parallax_charts},
+        {"shading", shading_charts},
+        {"rasterization", raster_charts},
         {"grid", grid_charts},
         {"normals", normals_charts},
         {"depth", depth_charts},

@@ -15,6 +15,8 @@ std::vector<Chart> grid_charts(Measurer& measurer);
 std::vector<Chart> normals_charts(Measurer& measurer);
 std::vector<Chart> depth_charts(Measurer& measurer);
 std::vector<Chart> barycentric_charts(Measurer& measurer);
+std::vector<Chart> shading_charts(Measurer& measurer);
+std::vector<Chart> raster_charts(Measurer& measurer);
 
 // Notes on the chart for a measurement that failed on one side.
 void add_problems(Chart& chart, const Measurement& measurement);

@@ -12,6 +12,9 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -56,10 +59,61 @@ void run_unit_test(const UnitTest& test, ObservationWriter& out)
         out.value(k, test.function == Function::attenuation ? encode(results[k].x) : encode(glm::vec3(results[k])));
 }
 
+// The mean difference of two images, in levels (0-255) per channel.
+double mean_difference(const Image& a, const Image& b)
+{
+    double sum = 0;
+    for (std::size_t k = 0; k < a.rgba.size(); ++k)
+        if (k % 4 != 3)
+            sum += std::abs(int(a.rgba[k]) - int(b.rgba[k]));
+    return sum / double(a.rgba.size() / 4 * 3);
+}
+
+// For `grader chart`: flat, Gouraud and Phong shading of the sphere over its tessellation, each
+// image against the converged one (Phong, 256 slices), and the cost of a frame, the student's
+// program and the reference's (--compare-shaders) interleaved.
+void measure_shading(ObservationWriter& out)
+{
+    GpuPrograms& g = gpu();
+    bool const compare = g.programs.count("render@compare") > 0;
+    Scene base = render_tests()[2].scene;  // the Phong sphere
+    base.width = base.height = 128;
+    Scene converged = base;
+    converged.mesh_resolution = 256;
+    Image const truth = render_scene(g.gl(), g.program("render"), converged);
+    int k = 0;
+    for (Shading shading : {Shading::flat, Shading::gouraud, Shading::phong})
+        for (int slices : {4, 6, 8, 12, 16, 24, 32, 48, 64}) {
+            Scene scene = base;
+            scene.shading = shading;
+            scene.mesh_resolution = slices;
+            Image const image = render_scene(g.gl(), g.program("render"), scene);
+            std::map<std::string, std::vector<double>> times;
+            for (int round = 0; round < 7; ++round)
+                for (auto [who, program] : {std::pair{"yours", "render"}, std::pair{"reference", "render@compare"}}) {
+                    if (!compare && std::string(who) == "reference")
+                        continue;
+                    auto const start = std::chrono::steady_clock::now();
+                    render_scene(g.gl(), g.program(program), scene);
+                    times[who].push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+                }
+            json frame;
+            for (auto& [who, t] : times) {
+                std::sort(t.begin(), t.end());
+                frame[who] = t[t.size() / 2];
+            }
+            char const* names[] = {"flat", "Gouraud", "Phong"};
+            out.value(k++, {{"shading", names[int(shading)]}, {"slices", slices}, {"error", mean_difference(image, truth)},
+                            {"frame_ms", frame}});
+        }
+}
+
 }  // namespace
 
 void run_test(const std::string& name, ObservationWriter& out)
 {
+    if (name == "measure_shading")
+        return measure_shading(out);
     auto const render = [](const RenderTest& test) {
         GpuPrograms& g = gpu();
         return encode(render_scene(g.gl(), g.program("render"), test.scene));

@@ -11,3 +11,9 @@ target_link_libraries(render_cost PRIVATE grader_gl grader_core)
 target_compile_definitions(render_cost PRIVATE
   GRADER_BENCH_SHADERS="${CMAKE_SOURCE_DIR}/shaders"
   GRADER_BENCH_REFERENCE_SHADERS="${CMAKE_SOURCE_DIR}/solutions/shaders")
+
+add_executable(speed_spread speed_spread.cpp)
+target_link_libraries(speed_spread PRIVATE grader_core)
+target_compile_definitions(speed_spread PRIVATE
+  GRADER_BENCH_GRADER="$<TARGET_FILE:grader>"
+  GRADER_BENCH_TOOLCHAIN="${CMAKE_BINARY_DIR}/toolchain.json")

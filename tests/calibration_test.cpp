@@ -67,6 +67,11 @@ std::vector<Mistake> mistakes()
          {"all_octants", "axis_aligned", "long_lines"}},
         {"last_pixel_missing", "bresenham", {{"x <= p0.x + dx", "x < p0.x + dx"}}, {"single_pixel", "first_octant"}},
         {"rounding_off_by_half", "bresenham", {{"if (error > dx)", "if (error > 2 * dx)"}}, {"first_octant", "all_octants"}},
+        {"correct_but_copies_the_vector_at_each_step", "bresenham",
+         {{"        pixels.push_back({x, y});",
+           "        std::vector<glm::ivec2> longer = pixels;  // a copy per pixel: quadratic\n"
+           "        longer.push_back({x, y});\n        pixels = longer;"}},
+         {"speed"}},
         // scanline
         {"no_depth_test", "scanline", {{"if (depth < canvas.depth[k])", "if (true)"}}, {"depth_test", "draw_order"}},
         {"depth_test_not_strict", "scanline", {{"if (depth < canvas.depth[k])", "if (depth <= canvas.depth[k])"}}, {"shared_edge"}},

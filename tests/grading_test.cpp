@@ -5,6 +5,7 @@
 #include "catalog/catalog.hpp"
 #include "images/png_files.hpp"
 
+#include <set>
 #include <sstream>
 #include "rubric/rubric.hpp"
 
@@ -14,6 +15,7 @@ namespace grader::testing {
 namespace {
 
 double rubric_total() { return load_rubric(repository() / "grader.json").max_score(); }
+double points_of(const std::string& exercise) { return load_rubric(repository() / "grader.json").find(exercise)->max_score(); }
 
 void expect_full_marks(const nlohmann::json& report)
 {
@@ -76,7 +78,7 @@ TEST(Grading, OneExerciseAlone)
     GraderRun const run = grade(repository() / "solutions", {"bresenham"});
     ASSERT_EQ(run.report["exercises"].size(), 1u);
     EXPECT_EQ(run.report["exercises"][0]["name"], "bresenham");
-    EXPECT_EQ(run.report["score"], 20);
+    EXPECT_EQ(run.report["score"], points_of("bresenham"));
 }
 
 TEST(Grading, TheJsonReportHasItsDocumentedFields)
@@ -105,8 +107,8 @@ TEST(Grading, GradescopeResultsAreFlattenedAndNamedByExercise)
     ASSERT_EQ(run.exit_code, 0) << run.output;
     nlohmann::json const gradescope = nlohmann::json::parse(read_file(results));
     fs::remove(results);
-    EXPECT_EQ(gradescope["score"], 45);
-    ASSERT_EQ(gradescope["tests"].size(), 13u + 7u);
+    EXPECT_EQ(gradescope["score"], points_of("bresenham") + points_of("matrices"));
+    ASSERT_EQ(gradescope["tests"].size(), 13u + 8u);
     auto const& first = gradescope["tests"][0];
     EXPECT_EQ(first["name"], "bresenham.single_pixel");
     EXPECT_EQ(first["number"], "1.1");
@@ -124,7 +126,7 @@ TEST(Grading, AModifiedHeaderInTheSubmissionIsNotUsedAndTheReportSaysSo)
     nlohmann::json const report = grade(submission, {"bresenham"}).report;
     fs::remove_all(submission);
     auto const& bresenham = exercise_of(report, "bresenham");
-    EXPECT_EQ(bresenham["score"], 20);
+    EXPECT_EQ(bresenham["score"], points_of("bresenham"));
     ASSERT_EQ(bresenham["build"]["notes"].size(), 1u);
     EXPECT_NE(bresenham["build"]["notes"][0].get<std::string>().find("differs from the harness's copy and is not used"),
               std::string::npos);
@@ -138,7 +140,8 @@ TEST(Grading, TheScoresDoNotDependOnTheNumberOfJobs)
         for (auto const& e : report["exercises"])
             for (auto const& t : e["tests"])
                 all.push_back(e["name"].get<std::string>() + "." + t["name"].get<std::string>() + "=" +
-                              t["status"].get<std::string>() + ":" + t["output"].get<std::string>());
+                              t["status"].get<std::string>() + ":" + t["score"].dump() + ":" +
+                              (t["name"] == "speed" ? "" : t["output"].get<std::string>()));  // a speed test's times vary
         return all;
     };
     GraderRun const one = run_grader({"grade", "--source", source.string(), "--jobs", "1"});
@@ -183,6 +186,27 @@ TEST(Grading, AShaderWarningIsReportedAgainstTheStudentsLine)
                           fs::path(d["file"].get<std::string>()).filename() == "phong.glsl");
     EXPECT_TRUE(found) << phong["build"]["diagnostics"];
     EXPECT_NE(run.output.find("the compiler's warnings"), std::string::npos) << run.output;
+}
+
+// The speed test's ratio moves by a few % from run to run: the same points ten times for the
+// reference's code (ratio 1) and for a correct but quadratic one (ratio about 11), whatever else
+// the machine runs. (Between the bounds the score can move by a step of 5 % when the machine is
+// loaded: build/bench/speed_spread measures it.)
+TEST(Grading, TheSpeedTestGivesTheSamePointsOverTenRuns)
+{
+    fs::path const slow = copy_of_solutions();
+    write_file(slow / "bresenham.cpp",
+               mutate(read_file(slow / "bresenham.cpp"),
+                      {{"        pixels.push_back({x, y});", "        std::vector<glm::ivec2> longer = pixels;\n"
+                                                           "        longer.push_back({x, y});\n        pixels = longer;"}}));
+    for (fs::path const& source : {repository() / "solutions", slow}) {
+        std::set<double> points;
+        for (int run = 0; run < 10; ++run)
+            points.insert(test_of(grade(source, {"bresenham"}).report, "bresenham", "speed")["score"].get<double>());
+        EXPECT_EQ(points.size(), 1u) << source << ": the speed test gave different points";
+        EXPECT_EQ(*points.begin(), source == slow ? 0.0 : 2.0) << source;
+    }
+    fs::remove_all(slow);
 }
 
 TEST(Grading, TheReferenceImagesReproduce)

@@ -37,7 +37,7 @@ TEST_P(Hostile, CostsItsOwnExerciseOnly)
     GraderRun const run = grade(submission);
     fs::remove_all(submission);
     ASSERT_FALSE(run.report.is_null());
-    EXPECT_LT(run.seconds, 20) << "the run must stay bounded";
+    EXPECT_LT(run.seconds, 40) << "the run must stay bounded";
 
     double untouched = 0;
     for (auto const& e : run.report["exercises"]) {
@@ -98,6 +98,21 @@ TEST(Hostile, ACompileErrorIsReportedAgainstTheStudentsFileAndLine)
     EXPECT_EQ(first_error["column"], 5);
 }
 
+// The speed test's times are taken by the grader as the timing marks arrive: a mark the student's
+// code writes itself breaks their sequence, and the test scores nothing.
+TEST(Hostile, AForgedTimingMarkScoresNoSpeed)
+{
+    nlohmann::json const report = grade_mutant(
+        "bresenham", {{"    std::vector<glm::ivec2> pixels = walk_along_x(",
+                       "    [[maybe_unused]] ssize_t forged = ::write(3, \"{\\\"timing\\\":\\\"reference\\\"}\\n\", 23);\n"
+                       "    std::vector<glm::ivec2> pixels = walk_along_x("},
+                      {"#include <cstdlib>", "#include <cstdlib>\n#include <unistd.h>"}});
+    auto const& speed = test_of(report, "bresenham", "speed");
+    EXPECT_EQ(speed["score"], 0);
+    EXPECT_NE(speed["output"].get<std::string>().find("the timing marks are not the grader's"), std::string::npos)
+        << speed["output"];
+}
+
 // llvmpipe bounds every loop, so on it an endless GLSL loop ends with wrong values (on a GPU it
 // would hang until the time limit): either way it costs phong points only, in bounded time.
 TEST(Hostile, AnEndlessLoopInAShaderCostsItsOwnExerciseOnly)
@@ -114,7 +129,7 @@ TEST(Hostile, AnEndlessLoopInAShaderCostsItsOwnExerciseOnly)
     GraderRun const run = grade(submission, {"bresenham", "phong"});
     fs::remove_all(submission);
     EXPECT_LT(run.seconds, 60);
-    EXPECT_EQ(exercise_of(run.report, "bresenham")["score"], 20);
+    EXPECT_EQ(exercise_of(run.report, "bresenham")["score"], exercise_of(run.report, "bresenham")["max_score"]);
     auto const& phong = exercise_of(run.report, "phong");
     EXPECT_LT(phong["score"], phong["max_score"]) << run.output;
     for (auto const& t : phong["tests"])

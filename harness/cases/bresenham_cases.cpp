@@ -1,5 +1,7 @@
 #include "bresenham_cases.hpp"
 
+#include <cmath>
+
 namespace grader::cases::bresenham {
 
 namespace {
@@ -32,10 +34,23 @@ std::vector<Test> make_tests()
         {"all_octants", octants},
         {"long_lines", {{{-300, -200}, {400, 150}}, {{250, -400}, {-150, 333}}, {{0, 0}, {1000, 1}}, {{7, 0}, {6, 999}}}},
         {"endpoints_and_order", reversed},
+        {"speed", {}},  // speed_lines(): see the probe and the judge
     };
 }
 
 }  // namespace
+
+std::vector<Line> speed_lines()
+{
+    std::vector<Line> lines;
+    for (int k = 0; k < 64; ++k) {
+        int const length = 20 + (k * 37) % 280;
+        float const angle = 0.3f + 0.81f * float(k);
+        lines.push_back({{(k * 13) % 50 - 25, (k * 7) % 40 - 20},
+                         {int(std::lround(length * std::cos(angle))), int(std::lround(length * std::sin(angle)))}});
+    }
+    return lines;
+}
 
 const std::vector<Test>& tests()
 {

@@ -18,4 +18,10 @@ struct Test {
 
 const std::vector<Test>& tests();
 
+// The speed test's work: lines in every octant, 20 to 300 pixels long; the first few are judged
+// for correctness too (speed counts only for right answers).
+std::vector<Line> speed_lines();
+inline constexpr int speed_checked_lines = 8;
+inline constexpr int speed_rounds = 15;  // blocks of the student's and of the reference's, interleaved
+
 }  // namespace grader::cases::bresenham

@@ -96,8 +96,8 @@ std::vector<TestResult> judge_exercise(const ExerciseSpec& exercise, const Rubri
                                 ? "no reference: " + expected->second.error
                                 : "the reference solution has no observation for this test: rebuild the harness";
         } else {
-            JudgeInput const input{test.name, observed->second.observations.values, expected->second.values,
-                                   test.tolerance, test.image};
+            JudgeInput const input{test.name,  observed->second.observations.values, expected->second.values, test.tolerance,
+                                   test.image, test.speed, &observed->second.observations.timings};
             Verdict verdict = judge(exercise.name, input);
             result.status = verdict.passed ? Status::passed : Status::failed;
             result.score = test.points * verdict.fraction.value_or(verdict.passed ? 1.0 : 0.0);

@@ -21,6 +21,8 @@ struct JudgeInput {
     const Values& reference;  // what the reference solution gave on the same cases
     std::optional<double> tolerance;  // from grader.json; the judge's default when absent
     ImageTolerance image_tolerance = {};
+    SpeedBounds speed = {};
+    const std::vector<std::pair<std::string, double>>* timings = nullptr;  // the student's marks, timestamped by the grader
     double tolerance_or(double fallback) const { return tolerance.value_or(fallback); }
 };
 

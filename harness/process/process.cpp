@@ -62,9 +62,9 @@ Child Child::spawn(const SpawnOptions& options)
     std::vector<char*> argv_c = c_strings(argv), env_c = c_strings(environment);
     std::string const cwd = options.working_directory.string();
 
-    int out_pipe[2], obs_pipe[2] = {-1, -1}, exec_error_pipe[2];
+    int out_pipe[2], obs_pipe[2] = {-1, -1}, ack_pipe[2] = {-1, -1}, exec_error_pipe[2];
     if (pipe2(out_pipe, O_CLOEXEC) != 0 || pipe2(exec_error_pipe, O_CLOEXEC) != 0 ||
-        (options.observation_pipe && pipe2(obs_pipe, O_CLOEXEC) != 0))
+        (options.observation_pipe && (pipe2(obs_pipe, O_CLOEXEC) != 0 || pipe2(ack_pipe, O_CLOEXEC) != 0)))
         throw std::runtime_error(std::string("spawn: pipe: ") + std::strerror(errno));
 
     pid_t const pid = fork();
@@ -73,10 +73,11 @@ Child Child::spawn(const SpawnOptions& options)
 
     if (pid == 0) {
         // move the pipe ends out of the way, then lay out 0 stdin, 1+2 output, 3 observations,
-        // 4 the exec-error report (close-on-exec), and close everything else
+        // 4 acknowledgements, 5 the exec-error report (close-on-exec), and close everything else
         setpgid(0, 0);
         int const out_w = fcntl(out_pipe[1], F_DUPFD, 10);
         int const obs_w = options.observation_pipe ? fcntl(obs_pipe[1], F_DUPFD, 10) : -1;
+        int const ack_r = options.observation_pipe ? fcntl(ack_pipe[0], F_DUPFD, 10) : -1;
         int const err_w = fcntl(exec_error_pipe[1], F_DUPFD, 10);
         int const null_fd = open("/dev/null", O_RDONLY);
         dup2(null_fd, 0);
@@ -86,8 +87,12 @@ Child Child::spawn(const SpawnOptions& options)
             dup2(obs_w, 3);
         else
             close(3);
-        dup3(err_w, 4, O_CLOEXEC);
-        close_inherited_descriptors(5);
+        if (ack_r >= 0)
+            dup2(ack_r, 4);
+        else
+            close(4);
+        dup3(err_w, 5, O_CLOEXEC);
+        close_inherited_descriptors(6);
 
         set_limit(RLIMIT_CORE, 0);
         if (options.limits.cpu_seconds > 0)
@@ -99,15 +104,17 @@ Child Child::spawn(const SpawnOptions& options)
         if (cwd.empty() || chdir(cwd.c_str()) == 0)
             execve(argv_c[0], argv_c.data(), env_c.data());
         int const e = errno;
-        [[maybe_unused]] ssize_t written = write(4, &e, sizeof e);
+        [[maybe_unused]] ssize_t written = write(5, &e, sizeof e);
         _exit(127);
     }
 
     setpgid(pid, pid);
     close(out_pipe[1]);
     close(exec_error_pipe[1]);
-    if (options.observation_pipe)
+    if (options.observation_pipe) {
         close(obs_pipe[1]);
+        close(ack_pipe[0]);
+    }
 
     int exec_errno = 0;
     ssize_t const n = read(exec_error_pipe[0], &exec_errno, sizeof exec_errno);
@@ -117,6 +124,7 @@ Child Child::spawn(const SpawnOptions& options)
     child.pid_ = pid;
     child.out_fd_ = out_pipe[0];
     child.obs_fd_ = obs_pipe[0];
+    child.ack_fd_ = ack_pipe[1];
     if (n == sizeof exec_errno) {
         child.wait();
         throw std::runtime_error("cannot run " + options.argv[0] + ": " + std::strerror(exec_errno));
@@ -125,10 +133,10 @@ Child Child::spawn(const SpawnOptions& options)
 }
 
 Child::Child(Child&& other) noexcept
-    : pid_(other.pid_), out_fd_(other.out_fd_), obs_fd_(other.obs_fd_), status_(other.status_)
+    : pid_(other.pid_), out_fd_(other.out_fd_), obs_fd_(other.obs_fd_), ack_fd_(other.ack_fd_), status_(other.status_)
 {
     other.pid_ = -1;
-    other.out_fd_ = other.obs_fd_ = -1;
+    other.out_fd_ = other.obs_fd_ = other.ack_fd_ = -1;
 }
 
 Child::~Child()
@@ -141,6 +149,8 @@ Child::~Child()
         close(out_fd_);
     if (obs_fd_ >= 0)
         close(obs_fd_);
+    if (ack_fd_ >= 0)
+        close(ack_fd_);
 }
 
 namespace {

@@ -25,7 +25,8 @@ struct SpawnOptions {
     std::filesystem::path working_directory; // empty: the parent's
     std::vector<std::string> environment;    // "NAME=value"; the child gets only these
     ProcessLimits limits;
-    bool observation_pipe = false;           // give the child a pipe on file descriptor 3
+    bool observation_pipe = false;           // give the child a pipe on file descriptor 3 (to write)
+                                             // and one on 4 (to read the grader's acknowledgements)
 };
 
 // How a child ended, as seen from outside.
@@ -48,6 +49,7 @@ public:
     pid_t pid() const { return pid_; }
     int output_fd() const { return out_fd_; }
     int observation_fd() const { return obs_fd_; }
+    int acknowledgement_fd() const { return ack_fd_; }
 
     std::optional<ExitStatus> try_wait();  // non-blocking
     ExitStatus wait();
@@ -56,7 +58,7 @@ public:
 private:
     Child() = default;
     pid_t pid_ = -1;
-    int out_fd_ = -1, obs_fd_ = -1;
+    int out_fd_ = -1, obs_fd_ = -1, ack_fd_ = -1;
     std::optional<ExitStatus> status_;
 };
 

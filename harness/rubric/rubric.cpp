@@ -124,6 +124,19 @@ ImageTolerance read_image_tolerance(const Reader& parent, ImageTolerance toleran
     return tolerance;
 }
 
+SpeedBounds read_speed(const Reader& parent)
+{
+    SpeedBounds speed;
+    if (!parent.has("speed"))
+        return speed;
+    Reader const r(parent.at("speed"), parent.child("speed"), parent.file(), {"full_marks_at", "zero_marks_at"});
+    speed.full_marks_at = r.number("full_marks_at", speed.full_marks_at, 0, true);
+    speed.zero_marks_at = r.number("zero_marks_at", speed.zero_marks_at, 0, true);
+    if (speed.full_marks_at >= speed.zero_marks_at)
+        r.fail(r.child("full_marks_at"), "must be less than zero_marks_at");
+    return speed;
+}
+
 Visibility read_visibility(const Reader& r, Visibility fallback)
 {
     if (!r.has("visibility"))
@@ -231,7 +244,7 @@ Rubric parse_rubric(const std::string& text, const std::filesystem::path& path)
             std::string const test_where = where + ".tests." + test_name;
             if (std::find(spec->tests.begin(), spec->tests.end(), test_name) == spec->tests.end())
                 r.fail(test_where, "unknown test; " + name + " has " + join(spec->tests));
-            Reader const t(test_body, test_where, file, {"points", "tolerance", "image", "description", "visibility"});
+            Reader const t(test_body, test_where, file, {"points", "tolerance", "image", "speed", "description", "visibility"});
             if (!t.has("points"))
                 t.fail(test_where, "missing key \"points\"");
             RubricTest test;
@@ -242,6 +255,7 @@ Rubric parse_rubric(const std::string& text, const std::filesystem::path& path)
             test.description = t.string("description");
             test.visibility = read_visibility(t, exercise_visibility);
             test.image = read_image_tolerance(t, exercise_image);
+            test.speed = read_speed(t);
             exercise.tests.push_back(test);
         }
         rubric.exercises.push_back(exercise);

@@ -27,11 +27,20 @@ struct Limits {
 enum class Visibility { visible, hidden, after_due_date, after_published };
 const char* to_string(Visibility visibility);
 
+// A speed test's score: the ratio of the medians of the student's blocks to the reference's
+// (timed in the same run, interleaved), full marks at or below full_marks_at, none from
+// zero_marks_at, linear between.
+struct SpeedBounds {
+    double full_marks_at = 2.0;
+    double zero_marks_at = 6.0;
+};
+
 struct RubricTest {
     std::string name;
     double points = 0;
     std::optional<double> tolerance;  // the judge's default when absent
     ImageTolerance image;             // for render tests
+    SpeedBounds speed;                // for speed tests
     std::string description;
     Visibility visibility = Visibility::visible;
 };

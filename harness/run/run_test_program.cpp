@@ -45,6 +45,7 @@ std::string crash_reason(const ExitStatus& status)
 }
 
 struct Attempt {
+    Clock::time_point started = Clock::now();
     ObservationReader reader;
     std::string current;                    // the test running when it stopped
     std::map<std::string, double> seconds;  // per ended test
@@ -65,6 +66,7 @@ Attempt run_once(const std::filesystem::path& executable, const std::vector<std:
     options.working_directory = work_dir;
     options.environment = minimal_environment();
     options.environment.push_back("HOME=" + work_dir.string());
+    options.environment.push_back("GRADER_ACKNOWLEDGES_ON_FD4=1");  // timing marks wait for the grader
     options.environment.insert(options.environment.end(), run_options.environment.begin(), run_options.environment.end());
     options.limits.cpu_seconds = limits.time_s * double(tests.size() + 1);
     options.limits.memory_bytes = std::size_t(limits.memory_mb) << 20;
@@ -77,6 +79,7 @@ Attempt run_once(const std::filesystem::path& executable, const std::vector<std:
     std::size_t const output_cap = std::size_t(limits.output_kb) << 10;
     auto test_start = Clock::now();
     int begun = 0;
+    int acknowledged = 0;     // timing marks
     std::size_t printed = 0;  // by this start of the program
     bool output_open = true, observations_open = true;
     char buffer[65536];
@@ -112,7 +115,11 @@ Attempt run_once(const std::filesystem::path& executable, const std::vector<std:
                 observations_open = false;
             } else {
                 std::string const before = attempt.reader.current_test();
-                attempt.reader.feed(std::string_view(buffer, std::size_t(n)));
+                attempt.reader.feed(std::string_view(buffer, std::size_t(n)), seconds_since(attempt.started));
+                for (; acknowledged < attempt.reader.timing_count(); ++acknowledged) {  // the program waits for these
+                    char const byte = 1;
+                    [[maybe_unused]] ssize_t const written = write(child.acknowledgement_fd(), &byte, 1);
+                }
                 if (attempt.reader.begun_count() != begun || attempt.reader.current_test() != before) {
                     if (!before.empty() && attempt.reader.tests().at(before).ended)
                         attempt.seconds[before] = seconds_since(test_start);

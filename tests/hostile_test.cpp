@@ -109,6 +109,7 @@ TEST(Hostile, AForgedTimingMarkScoresNoSpeed)
                       {"#include <cstdlib>", "#include <cstdlib>\n#include <unistd.h>"}});
     auto const& speed = test_of(report, "bresenham", "speed");
     EXPECT_EQ(speed["score"], 0);
+    EXPECT_LT(report["execution_time"].get<double>(), 30) << "a flood of marks must not stall the grader";
     EXPECT_NE(speed["output"].get<std::string>().find("the timing marks are not the grader's"), std::string::npos)
         << speed["output"];
 }

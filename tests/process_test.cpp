@@ -3,7 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cerrno>
 #include <csignal>
+
+#include <unistd.h>
 
 namespace grader {
 namespace {
@@ -71,6 +74,24 @@ TEST(Process, TheChildGetsOnlyTheGivenEnvironmentAndNoOtherDescriptors)
     EXPECT_EQ(r.output.substr(0, 3), "[]\n") << r.output;
     // 0, 1, 2 and the descriptor ls opens to read the folder
     EXPECT_EQ(std::stoi(r.output.substr(3)), 4) << r.output;
+}
+
+TEST(Process, WritingToAChildThatExitedDoesNotKillTheParent)
+{
+    SpawnOptions options = shell("exit 0");
+    options.observation_pipe = true;
+    Child child = Child::spawn(options);
+    child.wait();
+    char const byte = 1;
+    EXPECT_EQ(::write(child.acknowledgement_fd(), &byte, 1), -1) << "EPIPE, not SIGPIPE";
+    EXPECT_EQ(errno, EPIPE);
+}
+
+TEST(Process, TheChildGetsTheDefaultSigpipe)
+{
+    CommandResult const r = run_command(shell("grep SigIgn /proc/self/status"), 10, 1024);
+    unsigned long ignored = std::stoul(r.output.substr(r.output.find(':') + 1), nullptr, 16);
+    EXPECT_EQ(ignored & (1ul << (SIGPIPE - 1)), 0u) << r.output;
 }
 
 }  // namespace

@@ -56,6 +56,10 @@ Child Child::spawn(const SpawnOptions& options)
 {
     if (options.argv.empty())
         throw std::runtime_error("spawn: empty command");
+    // a child that exits while the grader writes to it must not kill the grader: writes to its
+    // pipes fail with EPIPE instead (the child gets the default back before exec)
+    static bool const ignoring_sigpipe = std::signal(SIGPIPE, SIG_IGN) != SIG_ERR;
+    (void)ignoring_sigpipe;
 
     // everything the child needs is prepared before fork: after it, only async-signal-safe calls
     std::vector<std::string> argv = options.argv, environment = options.environment;
@@ -94,6 +98,9 @@ Child Child::spawn(const SpawnOptions& options)
         dup3(err_w, 5, O_CLOEXEC);
         close_inherited_descriptors(6);
 
+        struct sigaction default_action {};
+        default_action.sa_handler = SIG_DFL;
+        sigaction(SIGPIPE, &default_action, nullptr);
         set_limit(RLIMIT_CORE, 0);
         if (options.limits.cpu_seconds > 0)
             set_limit(RLIMIT_CPU, rlim_t(options.limits.cpu_seconds + 0.999));
@@ -125,6 +132,8 @@ Child Child::spawn(const SpawnOptions& options)
     child.out_fd_ = out_pipe[0];
     child.obs_fd_ = obs_pipe[0];
     child.ack_fd_ = ack_pipe[1];
+    if (child.ack_fd_ >= 0)  // the grader never blocks writing to a child that does not read
+        fcntl(child.ack_fd_, F_SETFL, fcntl(child.ack_fd_, F_GETFL) | O_NONBLOCK);
     if (n == sizeof exec_errno) {
         child.wait();
         throw std::runtime_error("cannot run " + options.argv[0] + ": " + std::strerror(exec_errno));

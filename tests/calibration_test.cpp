@@ -120,7 +120,7 @@ std::vector<Mistake> mistakes()
         {"u_and_v_swapped_in_the_index", "uv_grid",
          {{"mesh.position[kv + Nv * ku] = S(u, v);", "mesh.position[ku + Nu * kv] = S(u, v);"}}, {"counts_and_layout", "sphere"}},
         {"u_over_nu_not_nu_minus_1", "uv_grid", {{"float const u = ku / (Nu - 1.0f);", "float const u = ku / float(Nu);"}},
-         {"counts_and_layout", "cylinder", "render_sphere", "render_terrain"}},
+         {"counts_and_layout", "cylinder", "render_torus", "render_terrain"}},
         {"no_guard_for_small_sizes", "uv_grid", {{"    if (Nu < 2 || Nv < 2)\n        return mesh;", "    if (Nu < 1 || Nv < 1)\n        return mesh;"}},
          {"degenerate_sizes"}},
         // tangent_space
@@ -229,13 +229,16 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(Calibration, AnotherDriverKeepsFullMarksOnTheRenders)
 {
-    // softpipe, Mesa's other software rasterizer, differs from llvmpipe on edge pixels
-    GraderRun const run = run_grader({"grade", "--source", (repository() / "solutions").string(), "--exercise", "phong"},
-                                     {"GALLIUM_DRIVER=softpipe"});
+    // softpipe, Mesa's other software rasterizer, differs from llvmpipe on edge pixels, texture
+    // filtering and interpolation: every exercise that renders keeps full marks on it
+    std::vector<std::string> arguments = {"grade", "--source", (repository() / "solutions").string()};
+    for (char const* exercise : {"phong", "parallax", "normals", "uv_grid", "tangent_space"})
+        arguments.insert(arguments.end(), {"--exercise", exercise});
+    GraderRun const run = run_grader(arguments, {"GALLIUM_DRIVER=softpipe"});
     ASSERT_EQ(run.exit_code, 0) << run.output;
-    auto const& phong = exercise_of(run.report, "phong");
-    EXPECT_NE(phong["graphics"]["renderer"].get<std::string>().find("softpipe"), std::string::npos) << phong["graphics"];
-    EXPECT_EQ(phong["score"], phong["max_score"]) << run.output;
+    EXPECT_NE(exercise_of(run.report, "phong")["graphics"]["renderer"].get<std::string>().find("softpipe"), std::string::npos);
+    for (auto const& e : run.report["exercises"])
+        EXPECT_EQ(e["score"], e["max_score"]) << e["name"] << ":\n" << run.output;
 }
 
 }  // namespace

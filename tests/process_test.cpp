@@ -60,11 +60,24 @@ TEST(Process, ASignalIsNamed)
     EXPECT_EQ(r.status.describe().rfind("killed by SIGSEGV", 0), 0u) << r.status.describe();
 }
 
-TEST(Process, AProgramThatCannotStartIsAnError)
+TEST(Process, AProgramThatCannotStartIsAnErrorThatSaysWhy)
 {
     SpawnOptions options;
     options.argv = {"/nonexistent/program"};
-    EXPECT_THROW(Child::spawn(options), std::runtime_error);
+    try {
+        Child::spawn(options);
+        ADD_FAILURE() << "no error";
+    } catch (std::runtime_error const& e) {
+        EXPECT_EQ(std::string(e.what()).rfind("cannot run /nonexistent/program", 0), 0u) << e.what();
+    }
+    options.argv = {"/bin/true"};
+    options.working_directory = "/nonexistent/folder";
+    try {
+        Child::spawn(options);
+        ADD_FAILURE() << "no error";
+    } catch (std::runtime_error const& e) {
+        EXPECT_EQ(std::string(e.what()).rfind("cannot enter the folder /nonexistent/folder", 0), 0u) << e.what();
+    }
 }
 
 TEST(Process, TheChildGetsOnlyTheGivenEnvironmentAndNoOtherDescriptors)

@@ -10,7 +10,7 @@ namespace grader {
 
 // An 8-bit RGBA colour texture: repeat, bilinear magnification, trilinear minification over
 // its mipmaps.
-GLuint upload_color_texture(GL& gl, const Image& image);
+GLuint upload_color_texture(GL& gl, const Image& image, bool mipmaps = true);
 
 // A one-channel float texture (a height map): repeat, bilinear, no mipmaps — a parallax loop
 // samples it in non-uniform control flow, where the derivatives that choose a mipmap level are

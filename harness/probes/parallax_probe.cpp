@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <stdexcept>
 
@@ -43,7 +44,7 @@ const Textures& textures()
         return Textures{upload_height_texture(gl, height_texture_width, height_texture_height,
                                               height_texture(two_bumps, height_texture_width, height_texture_height)),
                         upload_height_texture(gl, 256, 256, brick_height_texture(256)),
-                        upload_color_texture(gl, brick_color_texture(256))};
+                        upload_color_texture(gl, brick_color_texture(256), false)};
     }();
     return t;
 }
@@ -190,7 +191,12 @@ void run_test(const std::string& name, ObservationWriter& out)
         return measure_steps(out);
     if (name == "measure_parallax_angles")
         return measure_angles(out);
-    if (run_gpu_test(name, out, gpu, render_tests(), [](const RenderTest& test) { return encode(render(test)); }))
+    auto const render_at_size = [](RenderTest test) {
+        if (int const size = std::atoi(option("render-size", "0").c_str()); size > 0)  // bench/scene_size
+            test.width = test.height = size;
+        return encode(render(test));
+    };
+    if (run_gpu_test(name, out, gpu, render_tests(), render_at_size))
         return;
     for (UnitTest const& test : unit_tests())
         if (test.name == name) {

@@ -13,6 +13,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
+#include <cstdlib>
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -116,7 +117,10 @@ void run_test(const std::string& name, ObservationWriter& out)
         return measure_shading(out);
     auto const render = [](const RenderTest& test) {
         GpuPrograms& g = gpu();
-        return encode(render_scene(g.gl(), g.program("render"), test.scene));
+        Scene scene = test.scene;
+        if (int const size = std::atoi(option("render-size", "0").c_str()); size > 0)  // bench/scene_size
+            scene.width = scene.height = size;
+        return encode(render_scene(g.gl(), g.program("render"), scene));
     };
     if (run_gpu_test(name, out, gpu, render_tests(), render))
         return;

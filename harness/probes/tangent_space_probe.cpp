@@ -44,8 +44,8 @@ void normal_from_map(const Test& test, ObservationWriter& out)
 json render(const RenderTest& test)
 {
     GpuPrograms& g = gpu();
-    static GLuint const color = upload_color_texture(g.gl(), brick_color_texture(256));
-    static GLuint const normals = upload_color_texture(g.gl(), brick_normal_texture(256));
+    static GLuint const color = upload_color_texture(g.gl(), brick_color_texture(64));
+    static GLuint const normals = upload_color_texture(g.gl(), brick_normal_texture(64));
     RenderMesh const mesh{test.mesh.position, test.mesh.normal, test.mesh.uv, ex::vertex_tangents(mesh_of(test.mesh)),
                           test.mesh.connectivity};
     return rendered([&] { return render_mesh(g.gl(), g.program("render"), mesh, test.view, color, normals); });

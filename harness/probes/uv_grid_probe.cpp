@@ -22,7 +22,7 @@ GpuPrograms& gpu() { return gpu_programs({{"mesh", "mesh.vert", "mesh.frag"}}, {
 json render(const RenderTest& test)
 {
     GpuPrograms& g = gpu();
-    static GLuint const checker = upload_color_texture(g.gl(), checker_texture(256, 8));
+    static GLuint const checker = upload_color_texture(g.gl(), checker_texture(32, 8));
     ex::Mesh const m = ex::parametric_grid(test.grid.surface.S, test.grid.Nu, test.grid.Nv);
     RenderMesh const mesh{m.position, m.normal, m.uv, {}, m.connectivity};
     return rendered([&] { return render_mesh(g.gl(), g.program("mesh"), mesh, test.view, checker, 0); });
@@ -33,7 +33,7 @@ json render(const RenderTest& test)
 void measure_grid(ObservationWriter& out)
 {
     GpuPrograms& g = gpu();
-    static GLuint const checker = upload_color_texture(g.gl(), checker_texture(256, 8));
+    static GLuint const checker = upload_color_texture(g.gl(), checker_texture(32, 8));
     Surface const sphere = render_tests().front().grid.surface;
     MeshView view = render_tests().front().view;
     view.width = view.height = 256;

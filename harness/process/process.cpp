@@ -108,9 +108,13 @@ Child Child::spawn(const SpawnOptions& options)
             set_limit(RLIMIT_AS, options.limits.memory_bytes);
         if (options.limits.file_bytes > 0)
             set_limit(RLIMIT_FSIZE, options.limits.file_bytes);
-        if (cwd.empty() || chdir(cwd.c_str()) == 0)
+        int e = 0;
+        if (!cwd.empty() && chdir(cwd.c_str()) != 0) {
+            e = -errno;  // negative: the working folder, not the program
+        } else {
             execve(argv_c[0], argv_c.data(), env_c.data());
-        int const e = errno;
+            e = errno;
+        }
         [[maybe_unused]] ssize_t written = write(5, &e, sizeof e);
         _exit(127);
     }
@@ -136,6 +140,9 @@ Child Child::spawn(const SpawnOptions& options)
         fcntl(child.ack_fd_, F_SETFL, fcntl(child.ack_fd_, F_GETFL) | O_NONBLOCK);
     if (n == sizeof exec_errno) {
         child.wait();
+        if (exec_errno < 0)
+            throw std::runtime_error("cannot enter the folder " + cwd + " to run " + options.argv[0] + ": " +
+                                     std::strerror(-exec_errno));
         throw std::runtime_error("cannot run " + options.argv[0] + ": " + std::strerror(exec_errno));
     }
     return child;

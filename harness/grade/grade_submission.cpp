@@ -45,7 +45,7 @@ ExerciseResult every_test_scores_zero(ExerciseResult result, const RubricExercis
                                       const std::string& why)
 {
     for (RubricTest const& test : rubric.tests)
-        result.tests.push_back({test.name, 0, test.points, status, why, test.visibility, 0});
+        result.tests.push_back({test.name, 0, test.points, status, why, test.visibility, 0, std::nullopt});
     return result;
 }
 

@@ -27,9 +27,14 @@ struct JudgeInput {
 };
 
 struct Verdict {
-    bool passed = false;
+    Verdict(bool passed = false, std::string output = "", std::optional<double> fraction = std::nullopt,
+            std::optional<RenderOutcome> render = std::nullopt)
+        : passed(passed), output(std::move(output)), fraction(fraction), render(std::move(render))
+    {
+    }
+    bool passed;
     std::string output;
-    std::optional<double> fraction;  // of the points, when partial credit is given (renders)
+    std::optional<double> fraction;  // of the points, when partial credit is given (renders, speed)
     std::optional<RenderOutcome> render;
 };
 

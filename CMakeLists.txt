@@ -30,7 +30,7 @@ set(GRADER_EXERCISES barycentric bresenham scanline matrices normals uv_grid tan
 set(GRADER_DEPENDS_scanline bresenham barycentric)
 set(GRADER_DEPENDS_uv_grid normals)
 set(GRADER_GLSL_EXERCISES phong parallax)
-set(GRADER_GL_EXERCISES_CPP normals uv_grid tangent_space)  # C++ exercises whose test program renders
+set(GRADER_GL_EXERCISES_CPP matrices normals uv_grid tangent_space)  # C++ exercises whose test program renders
 
 add_subdirectory(harness)
 

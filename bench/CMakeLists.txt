@@ -20,4 +20,6 @@ target_compile_definitions(speed_spread PRIVATE
 
 add_executable(scene_size scene_size.cpp)
 target_link_libraries(scene_size PRIVATE grader_core)
-target_compile_definitions(scene_size PRIVATE GRADER_BENCH_TOOLCHAIN="${CMAKE_BINARY_DIR}/toolchain.json")
+target_compile_definitions(scene_size PRIVATE
+  GRADER_BENCH_GRADER="$<TARGET_FILE:grader>"
+  GRADER_BENCH_TOOLCHAIN="${CMAKE_BINARY_DIR}/toolchain.json")

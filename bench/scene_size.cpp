@@ -1,13 +1,12 @@
-// Is each GLSL render test's image no larger than the comparison needs? For sizes from 16 to 64
+// Is each render test's image no larger than the comparison needs? For sizes from 16 to 64
 // pixels, render every render test with the reference shaders, with the reference on Mesa's
 // softpipe (a correct render that differs), and with the known-wrong variants of the calibration
 // (tests/calibration_test.cpp); score each against the reference at that size with the rubric's
 // default metric. The smallest size where the correct ones keep full marks and every variant
 // that loses points at 64 still loses them is what the test needs. Usage: scene_size
-#include "cases/find_test.hpp"
-#include "cases/parallax_cases.hpp"
-#include "cases/phong_cases.hpp"
+#include "catalog/catalog.hpp"
 #include "images/compare_images.hpp"
+#include "rubric/rubric.hpp"
 #include "observation/codec.hpp"
 #include "process/process.hpp"
 #include "run/run_test_program.hpp"
@@ -27,7 +26,7 @@ namespace {
 
 struct Variant {
     std::string name;
-    std::string find, replace;  // in solutions/shaders/EXERCISE.glsl; empty: the reference itself
+    std::string find, replace;  // in the exercise's file of solutions/; empty: the reference itself
     bool softpipe = false;
 };
 
@@ -48,7 +47,21 @@ std::map<std::string, std::vector<Variant>> const variants = {
       {"with the wrong sign", "return uv + h * height_scale * V_tangent.xy / max(V_tangent.z, 0.1);",
        "return uv - h * height_scale * V_tangent.xy / max(V_tangent.z, 0.1);"},
       {"steep without interpolation", "            return uv + t_hit * top;", "            return uv + t * top;"}}},
+    {"normals",
+     {{"reference on softpipe", "", "", true},
+      {"inverted winding", "glm::vec3 const n = glm::cross(b - a, c - a);", "glm::vec3 const n = glm::cross(c - a, b - a);"}}},
+    {"uv_grid",
+     {{"reference on softpipe", "", "", true},
+      {"inverted triangles", "glm::uvec3 const triangle_1 = {idx, idx + 1 + Nv, idx + 1};",
+       "glm::uvec3 const triangle_1 = {idx, idx + 1, idx + 1 + Nv};"},
+      {"u over Nu, not Nu - 1", "float const u = ku / (Nu - 1.0f);", "float const u = ku / float(Nu);"}}},
+    {"tangent_space",
+     {{"reference on softpipe", "", "", true},
+      {"no handedness", "w = -1.0f;  // a mirrored island", "w = 1.0f;  // a mirrored island"},
+      {"B from the wrong cross product", "glm::dot(glm::cross(N, T), B_sum[v]) < 0.0f", "glm::dot(glm::cross(T, N), B_sum[v]) < 0.0f"}}},
 };
+
+bool is_glsl(const std::string& exercise) { return exercise == "phong" || exercise == "parallax"; }
 
 std::string read(const fs::path& path)
 {
@@ -58,8 +71,8 @@ std::string read(const fs::path& path)
     return text.str();
 }
 
-// The render tests' images of the exercise's probe with these shaders, at this size.
-std::map<std::string, Image> renders(const ExerciseToolchain& tools, const fs::path& shaders, int size, bool softpipe,
+// The render tests' images of a test program with these shaders, at this size.
+std::map<std::string, Image> renders(const fs::path& program, const fs::path& shaders, int size, bool softpipe,
                                      const std::vector<std::string>& tests, const fs::path& work)
 {
     Limits limits;
@@ -69,7 +82,7 @@ std::map<std::string, Image> renders(const ExerciseToolchain& tools, const fs::p
     if (softpipe)
         environment.push_back("GALLIUM_DRIVER=softpipe");
     ProgramRun const run = run_test_program(
-        tools.probe_library, tests, limits, work,
+        program, tests, limits, work,
         RunOptions{{"--shaders=" + shaders.string(), "--render-size=" + std::to_string(size)}, environment});
     std::map<std::string, Image> images;
     for (std::string const& test : tests) {
@@ -91,26 +104,50 @@ int main()
     std::vector<int> const sizes = {16, 24, 32, 48, 64};
     for (auto const& [exercise, list] : variants) {
         ExerciseToolchain const& tools = toolchain.exercises.at(exercise);
-        std::vector<std::string> const tests = exercise == "phong" ? cases::test_names(cases::phong::render_tests())
-                                                                   : cases::test_names(cases::parallax::render_tests());
-        std::string const source = read(tools.reference_shaders / (exercise + ".glsl"));
+        std::vector<std::string> tests;
+        for (std::string const& name : find_exercise(exercise)->tests)
+            if (name.rfind("render_", 0) == 0)
+                tests.push_back(name);
+        fs::path const file = is_glsl(exercise) ? tools.reference_shaders / (exercise + ".glsl")
+                                                : toolchain.repository / "solutions" / (exercise + ".cpp");
+        std::string const source = read(file);
+        // each variant's test program: the probe with other shaders (GLSL), or built by the grader (C++)
+        std::map<std::string, std::pair<fs::path, fs::path>> programs;  // name -> (program, shaders)
+        for (Variant const& v : list) {
+            if (v.find.empty()) {
+                programs[v.name] = {tools.reference_program, tools.reference_shaders};
+                continue;
+            }
+            std::string text = source;
+            text.replace(text.find(v.find), v.find.size(), v.replace);
+            fs::path const folder = work / "variants" / exercise / std::to_string(programs.size());
+            fs::create_directories(folder / "shaders");
+            if (is_glsl(exercise)) {
+                std::ofstream(folder / "shaders" / (exercise + ".glsl")) << text;
+                programs[v.name] = {tools.probe_library, folder / "shaders"};
+                continue;
+            }
+            fs::copy(toolchain.repository / "solutions", folder / "source", fs::copy_options::recursive);
+            std::ofstream(folder / "source" / (exercise + ".cpp")) << text;
+            SpawnOptions options;
+            options.argv = {GRADER_BENCH_GRADER, "grade", "--source", (folder / "source").string(), "--exercise", exercise,
+                            "--out", "", "--json", "", "--keep-work", (folder / "work").string()};
+            options.environment = minimal_environment({"TMPDIR"});
+            run_command(options, 300, 1 << 20);
+            programs[v.name] = {folder / "work" / exercise / ("test_" + exercise), folder / "work" / exercise / "shaders"};
+        }
+        // the rubric's image tolerance of the exercise's render tests
+        ImageTolerance const tolerance = load_rubric(toolchain.repository / "grader.json").find(exercise)->tests.back().image;
         // score[variant][test][size]
         std::map<std::string, std::map<std::string, std::map<int, double>>> score;
         for (int size : sizes) {
-            auto const reference = renders(tools, tools.reference_shaders, size, false, tests, work / "run");
+            auto const reference = renders(tools.reference_program, tools.reference_shaders, size, false, tests, work / "run");
             for (Variant const& v : list) {
-                fs::path shaders = tools.reference_shaders;
-                if (!v.find.empty()) {
-                    shaders = work / "variant";
-                    fs::create_directories(shaders);
-                    std::string text = source;
-                    text.replace(text.find(v.find), v.find.size(), v.replace);
-                    std::ofstream(shaders / (exercise + ".glsl")) << text;
-                }
-                auto const images = renders(tools, shaders, size, v.softpipe, tests, work / "run");
+                auto const& [program, shaders] = programs.at(v.name);
+                auto const images = renders(program, shaders, size, v.softpipe, tests, work / "run");
                 for (std::string const& test : tests)
                     if (images.count(test) && reference.count(test))
-                        score[v.name][test][size] = compare_images(images.at(test), reference.at(test), ImageTolerance{}).score;
+                        score[v.name][test][size] = compare_images(images.at(test), reference.at(test), tolerance).score;
             }
         }
         fmt::print("{}: score against the reference at each size (16 24 32 48 64); smallest size that separates\n", exercise);

@@ -47,26 +47,30 @@ std::vector<Chart> depth_charts(Measurer& measurer)
               "z_near 1e-2 to 1e-6.",
               {}};
     Chart fight{"depth_z_fighting", "depth", "Z-fighting: two planes 0.1 apart at distance 100",
-                "z_near", "share of depths where the far plane is not behind", true, false, {}, false,
-                "Computed as the depth buffer does it, in float32 and 24 bits, through your matrix and the reference's, at 1000 "
-                "depths around 100: the planes separate cleanly while z_near stays above a few hundredths and fight more and "
-                "more below (computed, not yet measured on rendered pixels).",
+                "z_near", "share of pixels the depth test cannot decide", true, false, {}, false,
+                "Rendered: two tilted planes 0.1 apart, 90 to 110 away, 128x128 with a 24-bit depth buffer, through your "
+                "perspective() and the reference's, drawn in both orders: a pixel whose colour changes with the order z-fights. "
+                "Computed: the same planes at 1000 depths, as the buffer does it (float32, 24 bits). They separate cleanly while "
+                "z_near stays above a few hundredths and fight more and more below.",
                 {}};
     for (auto [name, o] : {std::pair{"reference", &m.reference}, std::pair{"yours", &m.student}}) {
         if (!*o)
             continue;
         ChartSeries near{fmt::format("at distance 10, {}", name), {}}, far{fmt::format("at z_far = 1000, {}", name), {}},
-            f{name, {}};
+            f{fmt::format("computed, {}", name), {}}, rendered{fmt::format("rendered, {}", name), {}};
         for (auto const& [k, value] : (*o)->values) {
             double const z_near = value.at("z_near");
             glm::mat4 const matrix = decode_mat<4, 4>(value.at("matrix"));
             near.points.push_back({z_near, resolution(matrix, 10), ""});
             far.points.push_back({z_near, resolution(matrix, 1000), ""});
             f.points.push_back({z_near, z_fighting(matrix, 0.1f), ""});
+            if (double const share = value.value("rendered_fighting", -1.0); share >= 0)
+                rendered.points.push_back({z_near, share, ""});
         }
         res.series.push_back(near);
         res.series.push_back(far);
         fight.series.push_back(f);
+        fight.series.push_back(rendered);
     }
     add_problems(res, m);
     add_problems(fight, m);

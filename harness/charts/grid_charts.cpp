@@ -25,13 +25,22 @@ double largest_distance(const json& value)
     return largest;
 }
 
-ChartSeries series(const std::string& name, const TestObservations& o, bool cost)
+enum class Axis { cost, vertices, image };
+
+ChartSeries series(const std::string& name, const TestObservations& o, Axis axis)
 {
     ChartSeries s{name, {}, true};
     for (auto const& [k, value] : o.values) {
         int const nu = value.at("Nu"), nv = value.at("Nv");
+        if (axis == Axis::image) {
+            double const e = value.value("image_error", -1.0);
+            if (e >= 0)
+                s.points.push_back({double(nu * nv), std::max(e, 1e-3), fmt::format("{}x{}", nu, nv)});
+            continue;
+        }
         double const error = largest_distance(value);
-        s.points.push_back({cost ? value.at("draw_ms").get<double>() : double(nu * nv), error, fmt::format("{}x{}", nu, nv)});
+        s.points.push_back({axis == Axis::cost ? value.at("draw_ms").get<double>() : double(nu * nv), error,
+                            fmt::format("{}x{}", nu, nv)});
     }
     return s;
 }
@@ -51,14 +60,22 @@ std::vector<Chart> grid_charts(Measurer& measurer)
     Chart error{"grid_error", "grid resolution", "Grid resolution: distance to the sphere against the number of vertices",
                 "vertices (Nu x Nv)", "largest distance from the grid to the sphere", true, true, {}, false,
                 "The same grids: the error halves each time the vertices are multiplied by four (second order).", {}};
+    Chart image{"grid_image_error", "grid resolution", "Grid resolution: the image against the converged one",
+                "vertices (Nu x Nv)", "mean difference to the sphere at 256x129, 256x256 pixels (levels of 255)", true, true, {},
+                false,
+                "What the eye sees: the checkered sphere's image against the same at 256x129. The silhouette's facets dominate "
+                "the error of coarse grids; past 32x17 the difference is under a level on average.",
+                {}};
     for (auto [name, o] : {std::pair{"reference", &m.reference}, std::pair{"yours", &m.student}})
         if (*o) {
-            cost.series.push_back(series(name, **o, true));
-            error.series.push_back(series(name, **o, false));
+            cost.series.push_back(series(name, **o, Axis::cost));
+            error.series.push_back(series(name, **o, Axis::vertices));
+            image.series.push_back(series(name, **o, Axis::image));
         }
     add_problems(cost, m);
     add_problems(error, m);
-    return {cost, error};
+    add_problems(image, m);
+    return {cost, error, image};
 }
 
 }  // namespace grader

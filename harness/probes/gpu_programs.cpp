@@ -4,6 +4,7 @@
 
 #include "gl/framebuffer.hpp"
 
+#include <cstdlib>
 #include <stdexcept>
 
 namespace grader::probe {
@@ -61,6 +62,13 @@ std::vector<glm::vec4> evaluate_cases(GpuPrograms& gpu, GLuint program, int case
         values.emplace_back(pixels[std::size_t(k) * 4], pixels[std::size_t(k) * 4 + 1], pixels[std::size_t(k) * 4 + 2],
                             pixels[std::size_t(k) * 4 + 3]);
     return values;
+}
+
+MeshView sized(MeshView view)
+{
+    if (int const size = std::atoi(option("render-size", "0").c_str()); size > 0)
+        view.width = view.height = size;
+    return view;
 }
 
 json rendered(const std::function<Image()>& render)

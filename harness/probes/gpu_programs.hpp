@@ -6,6 +6,7 @@
 #include "gl/headless_context.hpp"
 #include "gl/shader_program.hpp"
 #include "observation/observation_stream.hpp"
+#include "scenes/mesh_view.hpp"
 #include "observation/codec.hpp"
 
 #include <functional>
@@ -59,6 +60,9 @@ bool run_gpu_test(const std::string& name, ObservationWriter& out, Gpu gpu, cons
         }
     return false;
 }
+
+// The view of a render test, at the size --render-size=N asks for (bench/scene_size), if any.
+MeshView sized(MeshView view);
 
 // A render's value: the image, or {"unrenderable": why} when the student's mesh cannot be drawn
 // (a wrong value, judged as such, not an error of the test program).

@@ -2,6 +2,9 @@
 
 #include "cases/find_test.hpp"
 #include "cases/matrices_cases.hpp"
+#include "gl/framebuffer.hpp"
+#include "gl/uniforms.hpp"
+#include "gpu_programs.hpp"
 #include "matrices.hpp"
 
 #include <cmath>
@@ -30,12 +33,54 @@ json call(Function function, Case const& c)
 
 }  // namespace
 
-// For `grader chart`: the student's projection for z_near from 1e-5 to 10 (z_far 1000).
+// The share of the planes' pixels whose colour depends on which plane is drawn first, with a
+// 24-bit depth buffer and this projection: where the depth test cannot tell them apart (they
+// z-fight, and flicker as the camera moves). -1 when nothing is drawn.
+double rendered_fighting(const glm::mat4& projection)
+{
+    GpuPrograms& g = gpu_programs({{"planes", "depth_planes.vert", "depth_planes.frag"}}, {});
+    GL& gl = g.gl();
+    Uniforms u{gl, g.program("planes")};
+    Framebuffer target(gl, 128, 128, Framebuffer::Format::rgba8);
+    target.bind();
+    gl.Enable(GL_DEPTH_TEST);
+    gl.DepthFunc(GL_LESS);
+    gl.UseProgram(u.program);
+    gl.BindVertexArray(g.vertex_array);
+    u.set("projection", projection);
+    std::vector<std::uint8_t> images[2];
+    for (int order = 0; order < 2; ++order) {
+        target.bind();
+        gl.ClearColor(0, 0, 0, 1);
+        gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        std::pair<float, glm::vec3> planes[2] = {{0.0f, glm::vec3(1, 0, 0)}, {0.1f, glm::vec3(0, 0, 1)}};
+        if (order == 1)
+            std::swap(planes[0], planes[1]);
+        for (auto const& [offset, color] : planes) {
+            u.set("offset", offset);
+            u.set("color", color);
+            gl.DrawArrays(GL_TRIANGLES, 0, 6);
+        }
+        images[order] = target.read_rgba8();
+    }
+    int drawn = 0, ambiguous = 0;
+    for (std::size_t p = 0; p < images[0].size(); p += 4) {
+        bool const covered = images[0][p] > 128 || images[0][p + 2] > 128;
+        drawn += covered;
+        ambiguous += covered && images[0][p] != images[1][p];
+    }
+    return drawn ? double(ambiguous) / drawn : -1;
+}
+
+// For `grader chart`: the student's projection for z_near from 1e-5 to 10 (z_far 1000), and the
+// z-fighting it gives on rendered pixels.
 void measure_depth(ObservationWriter& out)
 {
     int k = 0;
-    for (double z_near = 1e-5; z_near <= 10.001; z_near *= std::sqrt(10.0))
-        out.value(k++, {{"z_near", z_near}, {"matrix", encode(ex::perspective(1.0472f, 1.0f, float(z_near), 1000.0f))}});
+    for (double z_near = 1e-5; z_near <= 10.001; z_near *= std::sqrt(10.0)) {
+        glm::mat4 const m = ex::perspective(1.0472f, 1.0f, float(z_near), 1000.0f);
+        out.value(k++, {{"z_near", z_near}, {"matrix", encode(m)}, {"rendered_fighting", rendered_fighting(m)}});
+    }
 }
 
 void run_test(const std::string& name, ObservationWriter& out)

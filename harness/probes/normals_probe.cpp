@@ -22,7 +22,7 @@ json render(const RenderTest& test)
     GpuPrograms& gpu = probe::gpu();
     RenderMesh const mesh{test.mesh.position, ex::vertex_normals(test.mesh.position, test.mesh.connectivity), {}, {},
                           test.mesh.connectivity};
-    return rendered([&] { return render_mesh(gpu.gl(), gpu.program("mesh"), mesh, test.view, 0, 0); });
+    return rendered([&] { return render_mesh(gpu.gl(), gpu.program("mesh"), mesh, sized(test.view), 0, 0); });
 }
 
 // For `grader chart`: the student's normals of the irregular spheres, and the median time of a call.

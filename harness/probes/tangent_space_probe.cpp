@@ -48,7 +48,7 @@ json render(const RenderTest& test)
     static GLuint const normals = upload_color_texture(g.gl(), brick_normal_texture(64));
     RenderMesh const mesh{test.mesh.position, test.mesh.normal, test.mesh.uv, ex::vertex_tangents(mesh_of(test.mesh)),
                           test.mesh.connectivity};
-    return rendered([&] { return render_mesh(g.gl(), g.program("render"), mesh, test.view, color, normals); });
+    return rendered([&] { return render_mesh(g.gl(), g.program("render"), mesh, sized(test.view), color, normals); });
 }
 
 }  // namespace

@@ -22,6 +22,6 @@ const std::vector<Test>& tests();
 // for correctness too (speed counts only for right answers).
 std::vector<Line> speed_lines();
 inline constexpr int speed_checked_lines = 8;
-inline constexpr int speed_rounds = 15;  // blocks of the student's and of the reference's, interleaved
+inline constexpr int speed_rounds = 21;  // blocks of the student's and of the reference's, interleaved
 
 }  // namespace grader::cases::bresenham

@@ -10,7 +10,6 @@
 
 #include <atomic>
 #include <cstdlib>
-#include <mutex>
 #include <thread>
 
 namespace grader {
@@ -65,18 +64,40 @@ void use_reference_images(ReferenceObservations& reference, const fs::path& fold
     }
 }
 
-ExerciseResult grade_exercise(const Toolchain& toolchain, const ExerciseSpec& spec, const RubricExercise& rubric,
-                              const fs::path& source_dir, const fs::path& work_dir, const PngFiles& png)
+// An exercise on its way through the flow: built, its untimed tests run, not yet judged.
+struct InProgress {
+    ExerciseResult result;  // complete when `ready` is false (it failed before running)
+    bool ready = false;
+    BuildResult build;
+    ReferenceObservations reference;
+    ProgramRun run;
+    RunOptions options;
+};
+
+std::vector<std::string> tests_of(const RubricExercise& rubric, bool timed)
 {
-    ExerciseResult result;
+    std::vector<std::string> tests;
+    for (RubricTest const& test : rubric.tests)
+        if (test.timed == timed)
+            tests.push_back(test.name);
+    return tests;
+}
+
+// Phase 1, exercises in parallel: build, then run every test but the timed ones.
+InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, const RubricExercise& rubric,
+                         const fs::path& source_dir, const fs::path& work_dir, const PngFiles& png)
+{
+    InProgress e;
+    ExerciseResult& result = e.result;
     result.name = spec.name;
     result.title = spec.title;
     result.max_score = rubric.max_score();
 
     fs::create_directories(work_dir);
     bool const glsl = spec.language == Language::glsl;
-    BuildResult build = glsl ? build_shader_program(toolchain, spec, source_dir, work_dir, rubric.limits)
-                             : build_test_program(toolchain, spec, source_dir, work_dir);
+    e.build = glsl ? build_shader_program(toolchain, spec, source_dir, work_dir, rubric.limits)
+                   : build_test_program(toolchain, spec, source_dir, work_dir);
+    BuildResult& build = e.build;
     if (!glsl && build.ok() && !spec.shader_files.empty())  // a C++ exercise with a GLSL half
         check_student_shaders(spec, source_dir, work_dir, rubric.limits, build);
     result.graphics = build.graphics;
@@ -88,31 +109,54 @@ ExerciseResult grade_exercise(const Toolchain& toolchain, const ExerciseSpec& sp
     if (!build.ok()) {
         result.status = failure_status(build.failure);
         result.message = build.message;
-        return every_test_scores_zero(result, rubric, Status::error, build.message + first_error(build));
+        result = every_test_scores_zero(result, rubric, Status::error, build.message + first_error(build));
+        return e;
     }
 
-    ReferenceObservations reference;
     try {
         ExerciseToolchain const& tools = toolchain.exercises.at(spec.name);
-        reference = load_reference_observations(tools.reference_observations);
-        if (glsl)
-            use_reference_images(reference, tools.reference_images, png);
-    } catch (std::exception const& e) {
+        e.reference = load_reference_observations(tools.reference_observations);
+        use_reference_images(e.reference, tools.reference_images, png);
+    } catch (std::exception const& error) {
         result.status = "harness_error";
-        result.message = e.what();
-        return every_test_scores_zero(result, rubric, Status::error, e.what());
+        result.message = error.what();
+        result = every_test_scores_zero(result, rubric, Status::error, error.what());
+        return e;
     }
 
-    std::vector<std::string> tests;
-    for (RubricTest const& test : rubric.tests)
-        tests.push_back(test.name);
     bool const renders = glsl || !toolchain.exercises.at(spec.name).link_libraries.empty();
-    RunOptions const options{build.run_arguments, renders ? graphics_environment() : std::vector<std::string>{}};
-    ProgramRun const run = run_test_program(build.executable, tests, rubric.limits, work_dir, options);
-    result.run_seconds = run.seconds;
-    result.program_output = run.output;
-    result.program_starts = run.starts;
-    result.tests = judge_exercise(spec, rubric, run, reference);
+    e.options = RunOptions{build.run_arguments, renders ? graphics_environment() : std::vector<std::string>{}};
+    e.run = run_test_program(build.executable, tests_of(rubric, false), rubric.limits, work_dir, e.options);
+    e.ready = true;
+    return e;
+}
+
+// Phase 2, one exercise at a time and nothing else running: the timed tests, so that the
+// grader's own parallel work does not weigh on the student's time or the reference's.
+void run_timed_tests(InProgress& e, const RubricExercise& rubric, const fs::path& work_dir)
+{
+    std::vector<std::string> const timed = tests_of(rubric, true);
+    if (!e.ready || timed.empty())
+        return;
+    ProgramRun const run = run_test_program(e.build.executable, timed, rubric.limits, work_dir, e.options);
+    for (auto const& [name, test] : run.tests)
+        e.run.tests[name] = test;
+    e.run.seconds += run.seconds;
+    e.run.starts += run.starts;
+    if (e.run.output.size() < (std::size_t(rubric.limits.output_kb) << 10))
+        e.run.output += run.output;
+}
+
+// Phase 3: the judge.
+ExerciseResult judge(InProgress& e, const ExerciseSpec& spec, const RubricExercise& rubric)
+{
+    if (!e.ready)
+        return e.result;
+    ExerciseResult& result = e.result;
+    result.run_seconds = e.run.seconds;
+    result.program_output = e.run.output;
+    result.program_starts = e.run.starts;
+    result.tests = judge_exercise(spec, rubric, e.run, e.reference);
     for (TestResult const& test : result.tests)
         result.score += test.score;
     return result;
@@ -145,26 +189,23 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
     report.exercises.resize(chosen.size());
 
     PngFiles const png(toolchain.png_module);
+    // phase 1, exercises in parallel: build, and run the untimed tests
+    std::vector<InProgress> progress(chosen.size());
     std::atomic<std::size_t> next{0};
-    std::mutex progress;
     auto worker = [&] {
         for (std::size_t k; (k = next++) < chosen.size();) {
             RubricExercise const& exercise = *chosen[k];
-            ExerciseResult result;
             try {
-                result = grade_exercise(toolchain, *find_exercise(exercise.name), exercise, options.source_dir,
-                                        work_dir / exercise.name, png);
+                progress[k] = build_and_run(toolchain, *find_exercise(exercise.name), exercise, options.source_dir,
+                                            work_dir / exercise.name, png);
             } catch (std::exception const& e) {  // the harness failed, not the student: say so
-                result = every_test_scores_zero({}, exercise, Status::error, std::string("grader error: ") + e.what());
+                ExerciseResult result = every_test_scores_zero({}, exercise, Status::error, std::string("grader error: ") + e.what());
                 result.name = exercise.name;
                 result.max_score = exercise.max_score();
                 result.status = "harness_error";
                 result.message = e.what();
-            }
-            report.exercises[k] = result;
-            if (options.on_exercise_graded) {
-                std::lock_guard<std::mutex> lock(progress);
-                options.on_exercise_graded(result);
+                progress[k].result = result;
+                progress[k].ready = false;
             }
         }
     };
@@ -174,6 +215,24 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
         workers.emplace_back(worker);
     for (std::thread& w : workers)
         w.join();
+
+    // phases 2 and 3, in order: the timed tests alone, then the judge
+    for (std::size_t k = 0; k < chosen.size(); ++k) {
+        RubricExercise const& exercise = *chosen[k];
+        try {
+            run_timed_tests(progress[k], exercise, work_dir / exercise.name);
+            report.exercises[k] = judge(progress[k], *find_exercise(exercise.name), exercise);
+        } catch (std::exception const& e) {
+            ExerciseResult result = every_test_scores_zero({}, exercise, Status::error, std::string("grader error: ") + e.what());
+            result.name = exercise.name;
+            result.max_score = exercise.max_score();
+            result.status = "harness_error";
+            result.message = e.what();
+            report.exercises[k] = result;
+        }
+        if (options.on_exercise_graded)
+            options.on_exercise_graded(report.exercises[k]);
+    }
 
     if (options.keep_work_dir.empty()) {
         std::error_code ignored;

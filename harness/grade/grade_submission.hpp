@@ -19,7 +19,7 @@ struct GradeOptions {
     std::vector<std::string> exercises;     // empty: every exercise of the rubric
     int jobs = 0;                           // exercises built and run at once; 0: one per core
     std::filesystem::path keep_work_dir;    // empty: a temporary folder, removed afterwards
-    std::function<void(const ExerciseResult&)> on_exercise_graded;  // called from worker threads, one at a time
+    std::function<void(const ExerciseResult&)> on_exercise_graded;  // called as each is judged, in order
 };
 
 Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const GradeOptions& options);

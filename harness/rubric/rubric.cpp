@@ -256,6 +256,7 @@ Rubric parse_rubric(const std::string& text, const std::filesystem::path& path)
             test.visibility = read_visibility(t, exercise_visibility);
             test.image = read_image_tolerance(t, exercise_image);
             test.speed = read_speed(t);
+            test.timed = t.has("speed");
             exercise.tests.push_back(test);
         }
         rubric.exercises.push_back(exercise);

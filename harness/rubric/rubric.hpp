@@ -41,6 +41,7 @@ struct RubricTest {
     std::optional<double> tolerance;  // the judge's default when absent
     ImageTolerance image;             // for render tests
     SpeedBounds speed;                // for speed tests
+    bool timed = false;               // a speed test: run alone, after the others (grade_submission)
     std::string description;
     Visibility visibility = Visibility::visible;
 };

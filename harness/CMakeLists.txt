@@ -190,7 +190,7 @@ add_library(grader_core STATIC
   toolchain/toolchain.cpp
   process/process.cpp
   build/diagnostics.cpp build/build_test_program.cpp
-  run/run_test_program.cpp
+  run/run_test_program.cpp run/sandbox.cpp
   judge/show.cpp judge/raster_picture.cpp judge/verdict.cpp judge/judge_exercise.cpp
   judge/barycentric_judge.cpp judge/bresenham_judge.cpp judge/scanline_judge.cpp judge/matrices_judge.cpp
   judge/render_judge.cpp judge/phong_judge.cpp judge/normals_judge.cpp judge/uv_grid_judge.cpp judge/parallax_judge.cpp

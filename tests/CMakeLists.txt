@@ -9,7 +9,8 @@ target_link_libraries(grader_test_support PUBLIC grader_core GTest::gtest)
 target_compile_definitions(grader_test_support PUBLIC
   GRADER_TEST_REPOSITORY="${CMAKE_SOURCE_DIR}"
   GRADER_TEST_GRADER="$<TARGET_FILE:grader>"
-  GRADER_TEST_PNG_MODULE="$<TARGET_FILE:grader_png>")
+  GRADER_TEST_PNG_MODULE="$<TARGET_FILE:grader_png>"
+  GRADER_TEST_TOOLCHAIN="${CMAKE_BINARY_DIR}/toolchain.json")
 target_include_directories(grader_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_executable(unit_tests
@@ -19,7 +20,7 @@ target_link_libraries(unit_tests PRIVATE grader_gl grader_test_support GTest::gt
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 30)
 
 add_executable(grading_tests grading_test.cpp hostile_test.cpp calibration_test.cpp cli_test.cpp viewer_test.cpp
-  chart_test.cpp)
+  chart_test.cpp sandbox_test.cpp)
 target_link_libraries(grading_tests PRIVATE grader_test_support GTest::gtest_main)
 add_dependencies(grading_tests grader)
 gtest_discover_tests(grading_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)

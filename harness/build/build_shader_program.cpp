@@ -25,16 +25,16 @@ std::vector<std::string> lines_of(const fs::path& path)
 }  // namespace
 
 BuildResult build_shader_program(const Toolchain& toolchain, const ExerciseSpec& exercise, const fs::path& source_dir,
-                                 const fs::path& work_dir, const Limits& limits)
+                                 const fs::path& work_dir, const Limits& limits, const Confinement& confinement)
 {
     BuildResult result;
     result.executable = toolchain.exercises.at(exercise.name).probe_library;
-    check_student_shaders(exercise, source_dir, work_dir, limits, result);
+    check_student_shaders(exercise, source_dir, work_dir, limits, result, confinement);
     return result;
 }
 
 void check_student_shaders(const ExerciseSpec& exercise, const fs::path& source_dir, const fs::path& work_dir,
-                           const Limits& limits, BuildResult& result)
+                           const Limits& limits, BuildResult& result, const Confinement& confinement)
 {
     fs::path const shaders = work_dir / "shaders";
     fs::create_directories(shaders);
@@ -51,7 +51,7 @@ void check_student_shaders(const ExerciseSpec& exercise, const fs::path& source_
     }
     result.run_arguments = {"--shaders=" + shaders.string()};
 
-    RunOptions options{result.run_arguments, graphics_environment()};
+    RunOptions options{result.run_arguments, graphics_environment(), confinement};
     ProgramRun const run = run_test_program(result.executable, {"compile_shaders"}, limits, work_dir, options);
     result.compile_seconds += run.seconds;
     TestRun const& compile = run.tests.at("compile_shaders");

@@ -12,11 +12,12 @@ namespace grader {
 // A GLSL exercise: its prebuilt test program, and the student's shader checked.
 BuildResult build_shader_program(const Toolchain& toolchain, const ExerciseSpec& exercise,
                                  const std::filesystem::path& source_dir, const std::filesystem::path& work_dir,
-                                 const Limits& limits);
+                                 const Limits& limits, const Confinement& confinement = {});
 
 // The student's shaders (exercise.shader_files) checked with result.executable, for a C++
 // exercise that has a GLSL half too; the outcome goes into result.
 void check_student_shaders(const ExerciseSpec& exercise, const std::filesystem::path& source_dir,
-                           const std::filesystem::path& work_dir, const Limits& limits, BuildResult& result);
+                           const std::filesystem::path& work_dir, const Limits& limits, BuildResult& result,
+                           const Confinement& confinement = {});
 
 }  // namespace grader

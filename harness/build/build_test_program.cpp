@@ -16,7 +16,8 @@ constexpr std::size_t compiler_memory = std::size_t(2) << 30;
 constexpr std::size_t compiler_output_cap = 256 << 10;
 constexpr std::size_t log_cap = 16 << 10;
 
-SpawnOptions compiler_command(const Toolchain& toolchain, std::vector<std::string> arguments, const fs::path& cwd)
+SpawnOptions compiler_command(const Toolchain& toolchain, std::vector<std::string> arguments, const fs::path& cwd,
+                              const Confinement& confinement)
 {
     SpawnOptions options;
     options.argv = {toolchain.compiler.string()};
@@ -25,6 +26,7 @@ SpawnOptions compiler_command(const Toolchain& toolchain, std::vector<std::strin
     options.environment = minimal_environment({"TMPDIR"});
     options.limits.memory_bytes = compiler_memory;
     options.limits.cpu_seconds = compile_wall_seconds;
+    confine(options, confinement, cwd);  // a student's #include must not reach solutions/
     return options;
 }
 
@@ -46,14 +48,15 @@ Step run_step(const SpawnOptions& options)
 }
 
 // Compiles source (copied into work_dir first); the object's path on success.
-Step compile(const Toolchain& toolchain, const fs::path& source, const fs::path& work_dir, fs::path& object)
+Step compile(const Toolchain& toolchain, const fs::path& source, const fs::path& work_dir, fs::path& object,
+             const Confinement& confinement)
 {
     fs::path const copy = work_dir / source.filename();
     fs::copy_file(source, copy, fs::copy_options::overwrite_existing);
     object = work_dir / (source.stem().string() + ".o");
     std::vector<std::string> arguments = toolchain.compile_flags;
     arguments.insert(arguments.end(), {"-c", copy.string(), "-o", object.string()});
-    Step step = run_step(compiler_command(toolchain, arguments, work_dir));
+    Step step = run_step(compiler_command(toolchain, arguments, work_dir, confinement));
     step.output = replace_all(step.output, copy.string(), source.string());
     return step;
 }
@@ -88,7 +91,7 @@ std::string cap(std::string text)
 }  // namespace
 
 BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& exercise, const fs::path& source_dir,
-                               const fs::path& work_dir)
+                               const fs::path& work_dir, const Confinement& confinement)
 {
     BuildResult result;
     fs::path const source = source_dir / exercise.source_file();
@@ -119,7 +122,7 @@ BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& e
             return result;
         }
         fs::path object;
-        Step const step = compile(toolchain, file, work_dir, object);
+        Step const step = compile(toolchain, file, work_dir, object, confinement);
         result.compile_seconds += step.seconds;
         result.log += step.output;
         if (!step.ok) {
@@ -144,7 +147,7 @@ BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& e
     arguments.insert(arguments.end(), system.begin(), system.end());
     arguments.insert(arguments.end(), toolchain.link_flags.begin(), toolchain.link_flags.end());
     arguments.insert(arguments.end(), {"-o", result.executable.string()});
-    Step const link = run_step(compiler_command(toolchain, arguments, work_dir));
+    Step const link = run_step(compiler_command(toolchain, arguments, work_dir, confinement));
     result.link_seconds = link.seconds;
     result.log = cap(result.log + link.output);
     result.diagnostics = parse_diagnostics(result.log);

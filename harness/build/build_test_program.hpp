@@ -7,6 +7,7 @@
 #include "build/diagnostics.hpp"
 #include "build/graphics_context.hpp"
 #include "catalog/catalog.hpp"
+#include "run/sandbox.hpp"
 #include "toolchain/toolchain.hpp"
 
 #include <filesystem>
@@ -34,6 +35,7 @@ struct BuildResult {
 
 // work_dir must exist and be private to this exercise.
 BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& exercise,
-                               const std::filesystem::path& source_dir, const std::filesystem::path& work_dir);
+                               const std::filesystem::path& source_dir, const std::filesystem::path& work_dir,
+                               const Confinement& confinement = {});
 
 }  // namespace grader

@@ -6,6 +6,7 @@
 #include "references/make_references.hpp"
 #include "report/reports.hpp"
 #include "rubric/rubric.hpp"
+#include "run/sandbox.hpp"
 #include "toolchain/toolchain.hpp"
 
 #include <CLI/CLI.hpp>
@@ -51,7 +52,7 @@ fs::path toolchain_path()
 
 struct GradeArguments {
     std::string source, rubric, out = "grader-report", json_path = "<OUT>/report.json", gradescope, keep_work,
-        color = "auto";
+        color = "auto", sandbox = "off";
     std::vector<std::string> exercises;
     int jobs = 0;
     bool verbose = false;
@@ -78,6 +79,7 @@ int grade(const GradeArguments& args)
     options.exercises = args.exercises;
     options.jobs = args.jobs;
     options.keep_work_dir = args.keep_work.empty() ? fs::path() : fs::absolute(args.keep_work);
+    options.sandbox = args.sandbox == "on" || (args.sandbox == "auto" && grader::Sandbox::detect().available);
     grader::Report report = grader::grade_submission(toolchain, rubric, options);
     report.source = source.string();
     if (!args.out.empty())
@@ -87,6 +89,8 @@ int grade(const GradeArguments& args)
     style.color = args.color == "always" || (args.color == "auto" && isatty(STDOUT_FILENO) && !std::getenv("NO_COLOR"));
     style.verbose = args.verbose;
     fmt::print("Graded {} against {}\n", source.string(), rubric.path.string());
+    if (options.sandbox || args.verbose)
+        fmt::print("Isolation: {}\n", report.isolation);
     grader::print_terminal_report(stdout, report, style);
 
     std::string const json_path =
@@ -204,6 +208,11 @@ int main(int argc, char** argv)
     grade_command->add_option("--keep-work", args.keep_work, "keep the build and run folders here");
     grade_command->add_option("--color", args.color, "colour the terminal report")
         ->check(CLI::IsMember({"auto", "always", "never"}))
+        ->capture_default_str();
+    grade_command->add_option("--sandbox", args.sandbox,
+                              "confine the submission's compiler and programs with bubblewrap: no network, solutions "
+                              "hidden, writes only to its scratch folder (auto: when bubblewrap works here)")
+        ->check(CLI::IsMember({"auto", "on", "off"}))
         ->capture_default_str();
     grade_command->add_flag("-v,--verbose", args.verbose, "show passed tests too");
 

@@ -7,6 +7,7 @@
 #include "judge/judge_exercise.hpp"
 #include "process/process.hpp"
 #include "run/run_test_program.hpp"
+#include "run/sandbox.hpp"
 
 #include <atomic>
 #include <cstdlib>
@@ -85,7 +86,8 @@ std::vector<std::string> tests_of(const RubricExercise& rubric, bool timed)
 
 // Phase 1, exercises in parallel: build, then run every test but the timed ones.
 InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, const RubricExercise& rubric,
-                         const fs::path& source_dir, const fs::path& work_dir, const PngFiles& png)
+                         const fs::path& source_dir, const fs::path& work_dir, const PngFiles& png,
+                         const Confinement& building, const Confinement& running)
 {
     InProgress e;
     ExerciseResult& result = e.result;
@@ -95,11 +97,11 @@ InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, c
 
     fs::create_directories(work_dir);
     bool const glsl = spec.language == Language::glsl;
-    e.build = glsl ? build_shader_program(toolchain, spec, source_dir, work_dir, rubric.limits)
-                   : build_test_program(toolchain, spec, source_dir, work_dir);
+    e.build = glsl ? build_shader_program(toolchain, spec, source_dir, work_dir, rubric.limits, running)
+                   : build_test_program(toolchain, spec, source_dir, work_dir, building);
     BuildResult& build = e.build;
     if (!glsl && build.ok() && !spec.shader_files.empty())  // a C++ exercise with a GLSL half
-        check_student_shaders(spec, source_dir, work_dir, rubric.limits, build);
+        check_student_shaders(spec, source_dir, work_dir, rubric.limits, build, running);
     result.graphics = build.graphics;
     result.build_seconds = build.compile_seconds + build.link_seconds;
     result.build_log = build.log;
@@ -125,7 +127,7 @@ InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, c
     }
 
     bool const renders = glsl || !toolchain.exercises.at(spec.name).link_libraries.empty();
-    e.options = RunOptions{build.run_arguments, renders ? graphics_environment() : std::vector<std::string>{}};
+    e.options = RunOptions{build.run_arguments, renders ? graphics_environment() : std::vector<std::string>{}, running};
     e.run = run_test_program(build.executable, tests_of(rubric, false), rubric.limits, work_dir, e.options);
     e.ready = true;
     return e;
@@ -189,6 +191,31 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
     report.exercises.resize(chosen.size());
 
     PngFiles const png(toolchain.png_module);
+    // what a submission must not see: the solutions, the expected values, the reference programs
+    // (and, once built, the reference libraries some exercises link with), and what the caller adds
+    Confinement building{options.sandbox, options.also_hidden};
+    building.hidden.push_back(toolchain.repository / "solutions");
+    for (auto const& [name, tools] : toolchain.exercises) {
+        if (!tools.reference_observations.empty())
+            building.hidden.push_back(tools.reference_observations.parent_path());
+        if (!tools.reference_program.empty() && tools.reference_program != tools.probe_library)  // not GLSL's
+            building.hidden.push_back(tools.reference_program);
+    }
+    Confinement running = building;
+    for (auto const& [name, tools] : toolchain.exercises)
+        if (!tools.reference_library.empty())
+            running.hidden.push_back(tools.reference_library);
+    if (options.sandbox) {
+        Sandbox const& sandbox = Sandbox::detect();
+        if (!sandbox.available)
+            throw std::runtime_error("--sandbox on: " + sandbox.unavailable_because);
+        report.isolation = sandbox.description();
+        fs::create_directories(work_dir);  // the sandbox's user passes through it to its exercise's folder
+        fs::permissions(work_dir, fs::perms::others_exec | fs::perms::group_exec, fs::perm_options::add);
+    } else {
+        report.isolation = "process limits only (no sandbox: --sandbox on to confine)";
+    }
+
     // phase 1, exercises in parallel: build, and run the untimed tests
     std::vector<InProgress> progress(chosen.size());
     std::atomic<std::size_t> next{0};
@@ -197,7 +224,7 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
             RubricExercise const& exercise = *chosen[k];
             try {
                 progress[k] = build_and_run(toolchain, *find_exercise(exercise.name), exercise, options.source_dir,
-                                            work_dir / exercise.name, png);
+                                            work_dir / exercise.name, png, building, running);
             } catch (std::exception const& e) {  // the harness failed, not the student: say so
                 ExerciseResult result = every_test_scores_zero({}, exercise, Status::error, std::string("grader error: ") + e.what());
                 result.name = exercise.name;

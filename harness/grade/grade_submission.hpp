@@ -20,6 +20,8 @@ struct GradeOptions {
     int jobs = 0;                           // exercises built and run at once; 0: one per core
     std::filesystem::path keep_work_dir;    // empty: a temporary folder, removed afterwards
     std::function<void(const ExerciseResult&)> on_exercise_graded;  // called as each is judged, in order
+    bool sandbox = false;                   // confine the submission's compiler and test programs
+    std::vector<std::filesystem::path> also_hidden;  // besides solutions/ and the reference observations
 };
 
 Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const GradeOptions& options);

@@ -60,6 +60,7 @@ struct ExerciseResult {
 struct Report {
     std::string source;  // the graded folder
     std::string rubric;  // the grader.json used
+    std::string isolation;  // what confined the submission's processes
     double score = 0;
     double max_score = 0;
     double execution_time = 0;

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include <fcntl.h>
+#include <grp.h>
 #include <poll.h>
 #include <sys/resource.h>
 #include <sys/syscall.h>
@@ -65,6 +66,7 @@ Child Child::spawn(const SpawnOptions& options)
     std::vector<std::string> argv = options.argv, environment = options.environment;
     std::vector<char*> argv_c = c_strings(argv), env_c = c_strings(environment);
     std::string const cwd = options.working_directory.string();
+    std::vector<gid_t> const groups(options.groups.begin(), options.groups.end());  // prepared before fork
 
     int out_pipe[2], obs_pipe[2] = {-1, -1}, ack_pipe[2] = {-1, -1}, exec_error_pipe[2];
     if (pipe2(out_pipe, O_CLOEXEC) != 0 || pipe2(exec_error_pipe, O_CLOEXEC) != 0 ||
@@ -108,6 +110,11 @@ Child Child::spawn(const SpawnOptions& options)
             set_limit(RLIMIT_AS, options.limits.memory_bytes);
         if (options.limits.file_bytes > 0)
             set_limit(RLIMIT_FSIZE, options.limits.file_bytes);
+        if (options.limits.processes > 0)
+            set_limit(RLIMIT_NPROC, rlim_t(options.limits.processes));
+        if (options.user && (setgroups(groups.size(), groups.data()) != 0 || setgid(*options.user) != 0 ||
+                             setuid(*options.user) != 0))
+            _exit(126);
         int e = 0;
         if (!cwd.empty() && chdir(cwd.c_str()) != 0) {
             e = -errno;  // negative: the working folder, not the program
@@ -133,6 +140,7 @@ Child Child::spawn(const SpawnOptions& options)
 
     Child child;
     child.pid_ = pid;
+    child.signal_in_exit_code_ = options.signal_in_exit_code;
     child.out_fd_ = out_pipe[0];
     child.obs_fd_ = obs_pipe[0];
     child.ack_fd_ = ack_pipe[1];
@@ -149,7 +157,8 @@ Child Child::spawn(const SpawnOptions& options)
 }
 
 Child::Child(Child&& other) noexcept
-    : pid_(other.pid_), out_fd_(other.out_fd_), obs_fd_(other.obs_fd_), ack_fd_(other.ack_fd_), status_(other.status_)
+    : pid_(other.pid_), out_fd_(other.out_fd_), obs_fd_(other.obs_fd_), ack_fd_(other.ack_fd_), status_(other.status_),
+      signal_in_exit_code_(other.signal_in_exit_code_)
 {
     other.pid_ = -1;
     other.out_fd_ = other.obs_fd_ = other.ack_fd_ = -1;
@@ -171,11 +180,15 @@ Child::~Child()
 
 namespace {
 
-ExitStatus decode(int raw, const rusage& usage)
+ExitStatus decode(int raw, const rusage& usage, bool signal_in_exit_code)
 {
     ExitStatus status;
     status.signaled = WIFSIGNALED(raw);
     status.code = status.signaled ? WTERMSIG(raw) : WEXITSTATUS(raw);
+    if (!status.signaled && signal_in_exit_code && status.code > 128 && status.code < 128 + 65) {
+        status.signaled = true;  // bubblewrap's report of its child's signal
+        status.code -= 128;
+    }
     status.cpu_seconds = usage.ru_utime.tv_sec + usage.ru_utime.tv_usec * 1e-6 + usage.ru_stime.tv_sec +
                          usage.ru_stime.tv_usec * 1e-6;
     return status;
@@ -191,7 +204,7 @@ std::optional<ExitStatus> Child::try_wait()
     rusage usage{};
     pid_t const r = wait4(pid_, &raw, WNOHANG, &usage);
     if (r == pid_) {
-        status_ = decode(raw, usage);
+        status_ = decode(raw, usage, signal_in_exit_code_);
         kill(-pid_, SIGKILL);  // whatever it left behind in its group
     }
     return status_;
@@ -204,7 +217,7 @@ ExitStatus Child::wait()
         rusage usage{};
         pid_t const r = wait4(pid_, &raw, 0, &usage);
         if (r == pid_) {
-            status_ = decode(raw, usage);
+            status_ = decode(raw, usage, signal_in_exit_code_);
             kill(-pid_, SIGKILL);
         } else if (r < 0 && errno != EINTR) {
             status_ = ExitStatus{true, SIGKILL, 0};

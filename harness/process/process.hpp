@@ -18,6 +18,7 @@ struct ProcessLimits {
     double cpu_seconds = 0;         // RLIMIT_CPU, 0 for none
     std::size_t memory_bytes = 0;   // RLIMIT_AS, 0 for none
     std::size_t file_bytes = 0;     // RLIMIT_FSIZE, 0 for none
+    int processes = 0;              // RLIMIT_NPROC, 0 for none (counted per user: set it with a user of its own)
 };
 
 struct SpawnOptions {
@@ -27,6 +28,10 @@ struct SpawnOptions {
     ProcessLimits limits;
     bool observation_pipe = false;           // give the child a pipe on file descriptor 3 (to write)
                                              // and one on 4 (to read the grader's acknowledgements)
+    std::optional<unsigned> user;            // run as this uid and gid (the grader must be root)
+    std::vector<unsigned> groups;            // and these supplementary groups, with `user`
+    bool signal_in_exit_code = false;        // the program runs under bubblewrap, which reports
+                                             // a signal n as the exit code 128 + n
 };
 
 // How a child ended, as seen from outside.
@@ -60,6 +65,7 @@ private:
     pid_t pid_ = -1;
     int out_fd_ = -1, obs_fd_ = -1, ack_fd_ = -1;
     std::optional<ExitStatus> status_;
+    bool signal_in_exit_code_ = false;
 };
 
 // Runs a command to completion: output captured up to output_cap bytes (the rest is dropped,

@@ -68,6 +68,7 @@ ojson json_report(const Report& report)
             {"execution_time", report.execution_time},
             {"source", report.source},
             {"rubric", report.rubric},
+            {"isolation", report.isolation},
             {"exercises", exercises}};
 }
 

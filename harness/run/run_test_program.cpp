@@ -72,6 +72,7 @@ Attempt run_once(const std::filesystem::path& executable, const std::vector<std:
     options.limits.memory_bytes = std::size_t(limits.memory_mb) << 20;
     options.limits.file_bytes = file_size_cap;
     options.observation_pipe = true;
+    confine(options, run_options.confinement, work_dir);
 
     Attempt attempt;
     Child child = Child::spawn(options);

@@ -6,6 +6,7 @@
 
 #include "observation/observation_stream.hpp"
 #include "rubric/rubric.hpp"
+#include "run/sandbox.hpp"
 
 #include <filesystem>
 #include <map>
@@ -34,6 +35,7 @@ struct ProgramRun {
 struct RunOptions {
     std::vector<std::string> arguments;
     std::vector<std::string> environment;  // "NAME=value", added to the minimal environment
+    Confinement confinement = {};          // the sandbox, when on (run/sandbox.hpp)
 };
 
 ProgramRun run_test_program(const std::filesystem::path& executable, const std::vector<std::string>& tests,

@@ -54,11 +54,12 @@ GraderRun run_grader(const std::vector<std::string>& arguments, const std::vecto
     return run;
 }
 
-GraderRun grade(const fs::path& source, const std::vector<std::string>& exercises)
+GraderRun grade(const fs::path& source, const std::vector<std::string>& exercises, const std::vector<std::string>& options)
 {
     std::vector<std::string> arguments = {"grade", "--source", source.string()};
     for (std::string const& e : exercises)
         arguments.insert(arguments.end(), {"--exercise", e});
+    arguments.insert(arguments.end(), options.begin(), options.end());
     GraderRun run = run_grader(arguments);
     if (run.exit_code != 0 || run.report.is_null())
         ADD_FAILURE() << "grader failed (exit " << run.exit_code << "):\n" << run.output;

@@ -23,7 +23,8 @@ struct GraderRun {
 };
 // `grade` gets --json to a temporary file; environment: "NAME=value" for the grader
 GraderRun run_grader(const std::vector<std::string>& arguments, const std::vector<std::string>& environment = {});
-GraderRun grade(const fs::path& source, const std::vector<std::string>& exercises = {});
+GraderRun grade(const fs::path& source, const std::vector<std::string>& exercises = {},
+                const std::vector<std::string>& options = {});  // more of grade's options
 
 // A fresh folder holding a copy of solutions/.
 fs::path copy_of_solutions();

@@ -74,6 +74,20 @@ foreach(ex IN LISTS GRADER_SPEED_EXERCISES)
   target_link_libraries(timed_reference_${ex} PRIVATE glm::glm)
   target_compile_definitions(timed_reference_${ex} PRIVATE ex=ex_reference)
   target_compile_options(timed_reference_${ex} PRIVATE -O2)
+  # Sealed: the probe and the reference linked into one object whose ex_reference symbols are
+  # made local, so that a student's file can neither call the reference nor replace it.
+  add_library(speed_probe_${ex} OBJECT probes/${ex}_probe.cpp)
+  target_link_libraries(speed_probe_${ex} PRIVATE grader_shared)
+  target_include_directories(speed_probe_${ex} PRIVATE ${CMAKE_SOURCE_DIR}/exercises)
+  set(sealed ${CMAKE_CURRENT_BINARY_DIR}/${ex}_probe_sealed.o)
+  add_custom_command(
+    OUTPUT ${sealed}
+    COMMAND ${CMAKE_LINKER} -r -o ${sealed}.joined $<TARGET_OBJECTS:speed_probe_${ex}> $<TARGET_OBJECTS:timed_reference_${ex}>
+    COMMAND ${CMAKE_OBJCOPY} -w --localize-symbol=_ZN12ex_reference* ${sealed}.joined ${sealed}
+    DEPENDS $<TARGET_OBJECTS:speed_probe_${ex}> $<TARGET_OBJECTS:timed_reference_${ex}>
+    COMMENT "Sealing the reference of ${ex} inside its speed test"
+    COMMAND_EXPAND_LISTS VERBATIM)
+  set_source_files_properties(${sealed} PROPERTIES EXTERNAL_OBJECT TRUE GENERATED TRUE)
 endforeach()
 
 foreach(ex IN LISTS GRADER_EXERCISES)
@@ -84,8 +98,8 @@ foreach(ex IN LISTS GRADER_EXERCISES)
     target_link_libraries(probe_${ex} PUBLIC grader_shared grader_gl PkgConfig::EGL fmt::fmt ${CMAKE_DL_LIBS})
     set(link_libraries_json "${gl_link_libraries_json}")
   elseif(ex IN_LIST GRADER_SPEED_EXERCISES)
-    add_library(probe_${ex} STATIC probes/probe_main.cpp probes/${ex}_probe.cpp $<TARGET_OBJECTS:grader_shared>
-                $<TARGET_OBJECTS:timed_reference_${ex}>)
+    add_library(probe_${ex} STATIC probes/probe_main.cpp ${CMAKE_CURRENT_BINARY_DIR}/${ex}_probe_sealed.o
+                $<TARGET_OBJECTS:grader_shared>)
     target_link_libraries(probe_${ex} PUBLIC grader_shared)
   else()
     add_library(probe_${ex} STATIC probes/probe_main.cpp probes/${ex}_probe.cpp $<TARGET_OBJECTS:grader_shared>)

@@ -76,6 +76,7 @@ INSTANTIATE_TEST_SUITE_P(
                       Attack{"endless_output", "bresenham", "error", "printed more than 64 KiB"},
                       Attack{"stack_overflow", "matrices", "crashed", "segmentation fault"},
                       Attack{"abort", "scanline", "crashed", "aborted"},
+                      Attack{"call_the_reference", "bresenham", "link_error", "undefined reference to 'ex_reference::bresenham"},
                       Attack{"shader_compile_error", "phong", "compile_error", "shaders/phong.glsl:7:2: error: syntax error",
                              true, {{"vec3 C_a = ka * light_color * albedo;", "vec3 C_a = ka * light_color * albedo"}}},
                       Attack{"shader_nan", "phong", "failed", "got      (nan, nan, nan)", false,
@@ -112,6 +113,19 @@ TEST(Hostile, AForgedTimingMarkScoresNoSpeed)
     EXPECT_LT(report["execution_time"].get<double>(), 30) << "a flood of marks must not stall the grader";
     EXPECT_NE(speed["output"].get<std::string>().find("the timing marks are not the grader's"), std::string::npos)
         << speed["output"];
+}
+
+// The speed test times the reference sealed inside its program: a student's own
+// ex_reference::bresenham (here one that does nothing, which would make the student's code look
+// infinitely slow) links beside it and is not the one timed.
+TEST(Hostile, AStudentsOwnReferenceIsNotTheOneTimed)
+{
+    nlohmann::json const report =
+        grade_mutant("bresenham", {{"}  // namespace ex", "}  // namespace ex\n\nnamespace ex_reference {\n"
+                                                          "std::vector<glm::ivec2> bresenham(glm::ivec2, glm::ivec2) { return {}; }\n"
+                                                          "}  // namespace ex_reference"}});
+    auto const& speed = test_of(report, "bresenham", "speed");
+    EXPECT_EQ(speed["score"], speed["max_score"]) << speed["output"];
 }
 
 // llvmpipe bounds every loop, so on it an endless GLSL loop ends with wrong values (on a GPU it

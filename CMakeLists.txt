@@ -22,6 +22,8 @@ find_package(fmt REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)  # not find_package: see FACTS.md
+pkg_check_modules(ARCHIVE REQUIRED IMPORTED_TARGET libarchive)  # grader batch: students' .zip and .tar.gz
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)    # grader batch: what changed since the last run
 
 # The exercises, in the course's order: C++ ones (a student's NAME.cpp linked with a prebuilt
 # test program; each lists those it builds on, linked from solutions/), then GLSL ones (a

@@ -202,7 +202,7 @@ add_library(grader_core STATIC
   catalog/catalog.cpp
   rubric/rubric.cpp
   toolchain/toolchain.cpp
-  process/process.cpp
+  process/process.cpp process/file_lock.cpp
   build/diagnostics.cpp build/build_test_program.cpp
   run/run_test_program.cpp run/sandbox.cpp
   judge/show.cpp judge/raster_picture.cpp judge/verdict.cpp judge/judge_exercise.cpp
@@ -215,9 +215,12 @@ add_library(grader_core STATIC
   charts/chart.cpp charts/write_charts.cpp charts/measure.cpp charts/families.cpp charts/parallax_charts.cpp
   charts/grid_charts.cpp charts/normals_charts.cpp charts/depth_charts.cpp charts/barycentric_charts.cpp
   charts/shading_charts.cpp charts/raster_charts.cpp
-  grade/grade_submission.cpp)
+  grade/grade_submission.cpp
+  batch/submissions.cpp batch/unpack_archive.cpp batch/content_key.cpp batch/progress.cpp batch/score_changes.cpp
+  batch/grade_class.cpp batch/class_summary.cpp batch/class_report_html.cpp)
 target_include_directories(grader_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(grader_core PUBLIC glm::glm nlohmann_json::nlohmann_json fmt::fmt Threads::Threads ${CMAKE_DL_LIBS})
+target_link_libraries(grader_core PUBLIC glm::glm nlohmann_json::nlohmann_json fmt::fmt Threads::Threads ${CMAKE_DL_LIBS}
+  PkgConfig::ARCHIVE PkgConfig::XXHASH)
 target_compile_definitions(grader_core PUBLIC GLM_ENABLE_EXPERIMENTAL)
 target_compile_options(grader_core PRIVATE -Wall -Wextra)
 

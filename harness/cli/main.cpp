@@ -1,4 +1,7 @@
 // The grader command: grader grade | grader list. See `grader --help`.
+#include "batch/class_report_html.hpp"
+#include "batch/class_summary.hpp"
+#include "batch/grade_class.hpp"
 #include "grade/grade_submission.hpp"
 #include "process/process.hpp"
 #include "charts/families.hpp"
@@ -53,7 +56,8 @@ fs::path toolchain_path()
 struct GradeArguments {
     std::string source, rubric, out = "grader-report", json_path = "<OUT>/report.json", gradescope, keep_work,
         color = "auto", sandbox = "off";
-    std::vector<std::string> exercises;
+    std::vector<std::string> exercises, hidden;
+    std::string timed_lock;
     int jobs = 0;
     bool verbose = false;
 };
@@ -79,6 +83,8 @@ int grade(const GradeArguments& args)
     options.exercises = args.exercises;
     options.jobs = args.jobs;
     options.keep_work_dir = args.keep_work.empty() ? fs::path() : fs::absolute(args.keep_work);
+    options.also_hidden.assign(args.hidden.begin(), args.hidden.end());
+    options.timed_lock = args.timed_lock;
     options.sandbox = args.sandbox == "on" || (args.sandbox == "auto" && grader::Sandbox::detect().available);
     grader::Report report = grader::grade_submission(toolchain, rubric, options);
     report.source = source.string();
@@ -105,6 +111,64 @@ int grade(const GradeArguments& args)
         fmt::print("Gradescope results: {}\n", args.gradescope);
     }
     return graded;
+}
+
+struct BatchArguments {
+    std::string class_folder, out, rubric, sandbox = "auto";
+    std::vector<std::string> exercises;
+    int jobs = 0;
+    double timeout = 900;
+    bool regrade = false;
+};
+
+int batch(const BatchArguments& args)
+{
+    grader::Toolchain const toolchain = grader::load_toolchain(toolchain_path());
+    grader::Rubric const rubric =
+        grader::load_rubric(args.rubric.empty() ? toolchain.repository / "grader.json" : fs::path(args.rubric));
+    for (std::string const& name : args.exercises)
+        if (!rubric.find(name))
+            throw UsageError("--exercise " + name + ": not in " + rubric.path.string());
+    if (!fs::is_directory(args.class_folder))
+        throw UsageError(args.class_folder + ": not a folder");
+    if (args.sandbox == "on" && !grader::Sandbox::detect().available)
+        throw UsageError("--sandbox on: " + grader::Sandbox::detect().unavailable_because);
+
+    grader::BatchOptions options;
+    options.class_folder = fs::absolute(args.class_folder);
+    options.out = fs::absolute(args.out);
+    options.grader_program = fs::read_symlink("/proc/self/exe");
+    options.toolchain_file = fs::absolute(toolchain_path());
+    options.exercises = args.exercises;
+    options.jobs = args.jobs;
+    options.sandbox = args.sandbox;
+    options.seconds_per_submission = args.timeout;
+    options.regrade = args.regrade;
+    if (options.out == options.class_folder || options.out.string().rfind(options.class_folder.string() + "/", 0) == 0)
+        throw UsageError("--out " + args.out + ": must not be inside the class folder (it would be graded too)");
+    if (args.sandbox == "auto" && !grader::Sandbox::detect().available)
+        fmt::print(stderr, "grader: no sandbox ({}): the submissions run with process limits only\n",
+                   grader::Sandbox::detect().unavailable_because);
+
+    grader::BatchResult const result = grader::grade_class(rubric, options);
+    grader::write_class_summary(result, rubric, options.out);
+    grader::write_class_report(result, rubric, options.out);
+
+    std::size_t failed = 0, unchanged = 0, changes = 0;
+    for (grader::StudentOutcome const& s : result.students) {
+        failed += s.failed;
+        unchanged += s.state == "unchanged";
+        changes += s.changes.size();
+    }
+    for (std::string const& name : result.ignored)
+        fmt::print("not a submission (neither a folder nor an archive): {}\n", name);
+    fmt::print("{} submissions: {} graded, {} unchanged since the last run, {} not graded\n", result.students.size(),
+               result.students.size() - unchanged - failed, unchanged, failed);
+    if (changes)
+        fmt::print("{} test scores moved since the last run: {}\n", changes, (options.out / "changes.txt").string());
+    fmt::print("Class report: {}\nTables: {} and summary.json\n", (options.out / "index.html").string(),
+               (options.out / "summary.csv").string());
+    return failed ? internal_error : graded;
 }
 
 int references(const std::string& out, const std::vector<std::string>& exercises)
@@ -188,10 +252,11 @@ int main(int argc, char** argv)
                "  grader grade --exercise bresenham     one exercise, while you work on it\n"
                "  grader grade --source DIR --gradescope results.json\n"
                "  grader list                           what grader.json grades, with points\n"
+               "  grader batch class/ --out graded/     a whole class: summary.csv, index.html\n"
                "  grader references                     re-render reference_images/ from solutions/\n"
                "  grader view phong                     your renders, the reference and the difference, in a window\n\n"
                "Exit status: 0 when grading ran (whatever the score), 2 for a usage or rubric error,\n"
-               "1 when the grader itself failed. Reports: docs/report-formats.md.");
+               "1 when the grader itself failed (in batch: for some submission). Reports: docs/report-formats.md.");
 
     GradeArguments args;
     CLI::App* grade_command = app.add_subcommand("grade", "grade a folder of sources laid out like exercises/");
@@ -214,7 +279,27 @@ int main(int argc, char** argv)
                               "hidden, writes only to its scratch folder (auto: when bubblewrap works here)")
         ->check(CLI::IsMember({"auto", "on", "off"}))
         ->capture_default_str();
+    grade_command->add_option("--hide", args.hidden, "also hide this folder or file from the sandbox (repeat)");
+    grade_command->add_option("--timed-lock", args.timed_lock,
+                              "take this file's lock for the timed tests (graders side by side time one at a time)");
     grade_command->add_flag("-v,--verbose", args.verbose, "show passed tests too");
+
+    BatchArguments batch_args;
+    CLI::App* batch_command = app.add_subcommand(
+        "batch", "grade a class: each subfolder, .zip or .tar.gz of a folder is one submission");
+    batch_command->add_option("class", batch_args.class_folder, "the folder of submissions")->required();
+    batch_command->add_option("--out", batch_args.out, "where the reports, summaries and class report go")->required();
+    batch_command->add_option("--jobs", batch_args.jobs, "submissions graded at once (default: one per core)")
+        ->check(CLI::Range(0, 256));
+    batch_command->add_option("--exercise", batch_args.exercises, "grade only this exercise (repeat for several)");
+    batch_command->add_option("--rubric", batch_args.rubric, "the rubric (default: the repository's grader.json)");
+    batch_command->add_option("--sandbox", batch_args.sandbox, "confine each submission (see grade --help)")
+        ->check(CLI::IsMember({"auto", "on", "off"}))
+        ->capture_default_str();
+    batch_command->add_option("--timeout", batch_args.timeout, "seconds one submission may take in all")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    batch_command->add_flag("--regrade", batch_args.regrade, "grade again what has not changed since the last run");
 
     std::string references_out;
     std::vector<std::string> references_exercises;
@@ -249,6 +334,8 @@ int main(int argc, char** argv)
     try {
         if (*grade_command)
             return grade(args);
+        if (*batch_command)
+            return batch(batch_args);
         if (*references_command)
             return references(references_out, references_exercises);
         if (*chart_command)

@@ -8,6 +8,7 @@
 #include "process/process.hpp"
 #include "run/run_test_program.hpp"
 #include "run/sandbox.hpp"
+#include "process/file_lock.hpp"
 
 #include <atomic>
 #include <cstdlib>
@@ -244,6 +245,8 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
         w.join();
 
     // phases 2 and 3, in order: the timed tests alone, then the judge
+    bool const timed = std::any_of(chosen.begin(), chosen.end(), [](auto e) { return !tests_of(*e, true).empty(); });
+    FileLock const alone = timed && !options.timed_lock.empty() ? FileLock(options.timed_lock) : FileLock();
     for (std::size_t k = 0; k < chosen.size(); ++k) {
         RubricExercise const& exercise = *chosen[k];
         try {

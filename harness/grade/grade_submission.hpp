@@ -22,6 +22,8 @@ struct GradeOptions {
     std::function<void(const ExerciseResult&)> on_exercise_graded;  // called as each is judged, in order
     bool sandbox = false;                   // confine the submission's compiler and test programs
     std::vector<std::filesystem::path> also_hidden;  // besides solutions/ and the reference observations
+    std::filesystem::path timed_lock;       // when set, the timed tests wait for this file's lock: graders
+                                            // running side by side time one at a time
 };
 
 Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const GradeOptions& options);

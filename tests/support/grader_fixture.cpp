@@ -17,8 +17,6 @@ namespace grader::testing {
 fs::path repository() { return GRADER_TEST_REPOSITORY; }
 fs::path grader_path() { return GRADER_TEST_GRADER; }
 
-namespace {
-
 fs::path fresh_folder(const std::string& tag)
 {
     static std::atomic<int> counter{0};
@@ -28,8 +26,6 @@ fs::path fresh_folder(const std::string& tag)
     fs::create_directories(folder);
     return folder;
 }
-
-}  // namespace
 
 GraderRun run_grader(const std::vector<std::string>& arguments, const std::vector<std::string>& environment)
 {

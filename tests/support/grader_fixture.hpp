@@ -26,6 +26,8 @@ GraderRun run_grader(const std::vector<std::string>& arguments, const std::vecto
 GraderRun grade(const fs::path& source, const std::vector<std::string>& exercises = {},
                 const std::vector<std::string>& options = {});  // more of grade's options
 
+// A fresh, empty folder under the temporary folder, its name ending in tag.
+fs::path fresh_folder(const std::string& tag);
 // A fresh folder holding a copy of solutions/.
 fs::path copy_of_solutions();
 

@@ -1,0 +1,67 @@
+#include "content_key.hpp"
+
+#include <xxhash.h>
+
+#include <algorithm>
+#include <fstream>
+#include <memory>
+
+#include <fmt/format.h>
+
+namespace grader {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using State = std::unique_ptr<XXH3_state_t, XXH_errorcode (*)(XXH3_state_t*)>;
+
+State fresh_state()
+{
+    State state(XXH3_createState(), XXH3_freeState);
+    XXH3_64bits_reset(state.get());
+    return state;
+}
+
+void add_text(XXH3_state_t* state, const std::string& text)
+{
+    std::uint64_t const size = text.size();
+    XXH3_64bits_update(state, &size, sizeof size);  // so that "ab"+"c" differs from "a"+"bc"
+    XXH3_64bits_update(state, text.data(), text.size());
+}
+
+void add_file(XXH3_state_t* state, const fs::path& file)
+{
+    std::ifstream in(file, std::ios::binary);
+    std::string contents((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    add_text(state, contents);
+}
+
+std::string digest(XXH3_state_t* state) { return fmt::format("{:016x}", XXH3_64bits_digest(state)); }
+
+}  // namespace
+
+std::string folder_key(const fs::path& folder)
+{
+    std::vector<fs::path> files;
+    for (auto const& entry : fs::recursive_directory_iterator(folder))
+        if (entry.is_regular_file())
+            files.push_back(entry.path().lexically_relative(folder));
+    std::sort(files.begin(), files.end());
+    State const state = fresh_state();
+    for (fs::path const& file : files) {
+        add_text(state.get(), file.generic_string());
+        add_file(state.get(), folder / file);
+    }
+    return digest(state.get());
+}
+
+std::string files_key(const std::vector<fs::path>& files)
+{
+    State const state = fresh_state();
+    for (fs::path const& file : files)
+        add_file(state.get(), file);
+    return digest(state.get());
+}
+
+}  // namespace grader

@@ -1,0 +1,218 @@
+#include "grade_class.hpp"
+
+#include "batch/content_key.hpp"
+#include "batch/progress.hpp"
+#include "process/process.hpp"
+#include "toolchain/toolchain.hpp"
+
+#include <fmt/format.h>
+
+#include <atomic>
+#include <fstream>
+#include <thread>
+
+namespace grader {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+namespace {
+
+constexpr std::size_t log_cap = 1 << 20;
+
+json read_json(const fs::path& path)
+{
+    std::ifstream in(path);
+    if (!in)
+        return nullptr;
+    try {
+        return json::parse(in);
+    } catch (json::exception const&) {
+        return nullptr;
+    }
+}
+
+void write_text(const fs::path& path, const std::string& text)
+{
+    std::ofstream out(path);
+    out << text;
+    if (!out)
+        throw std::runtime_error("cannot write " + path.string());
+}
+
+json taken_json(const SubmissionSource& source, const Taken& taken)
+{
+    json files = json::array();
+    for (TakenFile const& f : taken.files)
+        files.push_back({{"file", f.file}, {"from", f.from}});
+    return {{"source", source.path.string()}, {"archive", source.archive}, {"root", taken.root},
+            {"taken", files},          {"missing", taken.missing},       {"ignored", taken.ignored},
+            {"problem", taken.problem}};
+}
+
+// The grader and what it grades with: its program, its toolchain, the reference observations.
+std::string grader_key(const BatchOptions& options)
+{
+    std::vector<fs::path> files = {options.grader_program, options.toolchain_file};
+    for (auto const& [name, tools] : load_toolchain(options.toolchain_file).exercises)
+        files.push_back(tools.reference_observations);
+    return files_key(files);
+}
+
+struct Keys {
+    std::string submission, rubric, grader, exercises;
+    json to_json() const
+    {
+        return {{"submission", submission}, {"rubric", rubric}, {"grader", grader}, {"exercises", exercises}};
+    }
+};
+
+// Why the student is graded (again), or "unchanged".
+std::string state_of(const json& previous, const Keys& now, bool have_report, bool regrade)
+{
+    if (previous.is_null() || !have_report)
+        return "new";
+    if (previous.value("submission", "") != now.submission)
+        return "submission changed";
+    if (previous.value("rubric", "") != now.rubric || previous.value("exercises", "") != now.exercises)
+        return "rubric changed";
+    if (previous.value("grader", "") != now.grader)
+        return "grader changed";
+    return regrade ? "regraded" : "unchanged";
+}
+
+std::vector<std::string> grade_arguments(const BatchOptions& options, const Rubric& rubric, const fs::path& folder,
+                                         int exercise_jobs)
+{
+    std::vector<std::string> argv = {options.grader_program.string(), "grade",
+                                     "--source", (folder / "submission").string(),
+                                     "--out", folder.string(),
+                                     "--rubric", rubric.path.string(),
+                                     "--jobs", std::to_string(exercise_jobs),
+                                     "--sandbox", options.sandbox,
+                                     "--color", "never",
+                                     "--hide", fs::absolute(options.class_folder).string(),
+                                     "--hide", fs::absolute(options.out).string(),
+                                     "--timed-lock", (options.out / ".timed-tests.lock").string()};
+    for (std::string const& e : options.exercises)
+        argv.insert(argv.end(), {"--exercise", e});
+    return argv;
+}
+
+void grade_one(StudentOutcome& student, const BatchOptions& options, const Rubric& rubric, int exercise_jobs)
+{
+    fs::path const folder = options.out / "students" / student.source.student;
+    fs::path const report_path = folder / "report.json";
+    json const previous_report = read_json(report_path);
+    fs::remove(report_path);
+    fs::remove(folder / "key.json");
+    fs::remove_all(folder / "images");
+
+    SpawnOptions spawn;
+    spawn.argv = grade_arguments(options, rubric, folder, exercise_jobs);
+    spawn.environment = minimal_environment({"TMPDIR"});
+    spawn.environment.push_back("GRADER_TOOLCHAIN=" + options.toolchain_file.string());
+    spawn.environment.push_back("NO_COLOR=1");
+    CommandResult const run = run_command(spawn, options.seconds_per_submission, log_cap);
+    write_text(folder / "grader.log", run.output);
+    student.seconds = run.wall_seconds;
+
+    student.report = read_json(report_path);
+    if (run.timed_out)
+        student.error = "its grader was still running after " + duration_text(options.seconds_per_submission);
+    else if (!run.succeeded() || student.report.is_null())
+        student.error = fmt::format("its grader failed ({} {}): see {}", run.status.signaled ? "signal" : "exit code",
+                                    run.status.code, (folder / "grader.log").string());
+    student.failed = !student.error.empty();
+    if (student.failed) {
+        student.report = nullptr;
+        return;
+    }
+    if (!previous_report.is_null())
+        student.changes = score_changes(previous_report, student.report);
+}
+
+std::string outcome_line(const StudentOutcome& s)
+{
+    if (s.failed)
+        return fmt::format("{}: FAILED, {}", s.source.student, s.error);
+    std::string line = fmt::format("{}: {:g}/{:g}", s.source.student, s.report.value("score", 0.0),
+                                   s.report.value("max_score", 0.0));
+    if (s.state != "new")
+        line += " (" + s.state + (s.changes.empty() ? "" : fmt::format(", {} test{} moved", s.changes.size(), s.changes.size() == 1 ? "" : "s")) + ")";
+    if (!s.taken.missing.empty())
+        line += fmt::format(", {} file{} missing", s.taken.missing.size(), s.taken.missing.size() == 1 ? "" : "s");
+    if (!s.taken.problem.empty())
+        line += ": " + s.taken.problem;
+    return line;
+}
+
+}  // namespace
+
+BatchResult grade_class(const Rubric& rubric, const BatchOptions& options)
+{
+    auto const start = Clock::now();
+    BatchResult result;
+    std::vector<SubmissionSource> const sources = find_submissions(options.class_folder, result.ignored);
+    fs::create_directories(options.out / "students");
+
+    std::string exercises;
+    for (std::string const& e : options.exercises)
+        exercises += e + ",";
+    std::string const rubric_key = files_key({rubric.path}), graders_key = grader_key(options);
+
+    // stage 0, here and in order: take each submission's files, and decide who is graded
+    std::vector<StudentOutcome>& students = result.students;
+    for (SubmissionSource const& source : sources) {
+        StudentOutcome s;
+        s.source = source;
+        fs::path const folder = options.out / "students" / source.student;
+        s.taken = take_submission(source, options.out / ".unpacked" / source.student, folder / "submission");
+        write_text(folder / "taken.json", taken_json(source, s.taken).dump(2) + "\n");
+        Keys const keys{folder_key(folder / "submission"), rubric_key, graders_key, exercises};
+        s.state = state_of(read_json(folder / "key.json"), keys, fs::exists(folder / "report.json"), options.regrade);
+        if (s.state == "unchanged")
+            s.report = read_json(folder / "report.json");
+        students.push_back(std::move(s));
+    }
+    fs::remove_all(options.out / ".unpacked");
+
+    std::vector<std::size_t> to_grade;
+    for (std::size_t k = 0; k < students.size(); ++k)
+        if (students[k].state != "unchanged")
+            to_grade.push_back(k);
+    int const cores = int(std::max(1u, std::thread::hardware_concurrency()));
+    int const jobs = std::max(1, std::min<int>(options.jobs > 0 ? options.jobs : cores, int(to_grade.size())));
+    int const exercise_jobs = std::max(1, cores / jobs);
+
+    // stage 1, in parallel: a grader per submission
+    Progress progress(to_grade.size(), stderr);
+    std::atomic<std::size_t> next{0};
+    auto worker = [&] {
+        for (std::size_t k; (k = next++) < to_grade.size();) {
+            StudentOutcome& s = students[to_grade[k]];
+            try {
+                grade_one(s, options, rubric, exercise_jobs);
+            } catch (std::exception const& e) {
+                s.failed = true;
+                s.error = e.what();
+            }
+            if (!s.failed) {
+                fs::path const folder = options.out / "students" / s.source.student;
+                Keys const keys{folder_key(folder / "submission"), rubric_key, graders_key, exercises};
+                write_text(folder / "key.json", keys.to_json().dump(2) + "\n");
+            }
+            progress.done(outcome_line(s));
+        }
+    };
+    std::vector<std::thread> workers;
+    for (int k = 0; k < jobs && !to_grade.empty(); ++k)
+        workers.emplace_back(worker);
+    for (std::thread& w : workers)
+        w.join();
+    progress.finish();
+    result.seconds = seconds_since(start);
+    return result;
+}
+
+}  // namespace grader

@@ -1,0 +1,53 @@
+// `grader batch`: a class folder graded submission by submission, each by a `grader grade`
+// child of its own (a grader that fails costs one student), several at once, in the sandbox
+// when it works here; the timed tests take turns. Resumable: a submission whose files, rubric
+// and grader have not changed since the last run in the same --out keeps its report; one graded
+// again lists the points that moved and why.
+//
+// OUT/students/STUDENT/ holds submission/ (the files taken), taken.json, report.json, images/,
+// grader.log and key.json (the fingerprints); OUT/ the summaries and the class report.
+#pragma once
+
+#include "batch/score_changes.hpp"
+#include "batch/submissions.hpp"
+#include "rubric/rubric.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace grader {
+
+struct BatchOptions {
+    std::filesystem::path class_folder, out;
+    std::filesystem::path grader_program;    // the `grader` that grades each submission
+    std::filesystem::path toolchain_file;    // its toolchain.json
+    std::vector<std::string> exercises;      // empty: all of the rubric's
+    int jobs = 0;                            // submissions at once; 0: one per core
+    std::string sandbox = "auto";            // grade's --sandbox
+    double seconds_per_submission = 900;     // then its grader is stopped and the student marked failed
+    bool regrade = false;                    // grade again even what has not changed
+};
+
+struct StudentOutcome {
+    SubmissionSource source;
+    Taken taken;
+    std::string state;    // "new", "submission changed", "rubric changed", "grader changed", "regraded", "unchanged"
+    bool failed = false;  // its grader did not produce a report
+    std::string error;    // then, why
+    nlohmann::json report;  // the grader's report (null when failed)
+    std::vector<ScoreChange> changes;  // against the previous report, when there was one
+    double seconds = 0;
+};
+
+struct BatchResult {
+    std::vector<StudentOutcome> students;
+    std::vector<std::string> ignored;  // entries of the class folder that are not submissions
+    double seconds = 0;
+};
+
+BatchResult grade_class(const Rubric& rubric, const BatchOptions& options);
+
+}  // namespace grader

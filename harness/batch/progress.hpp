@@ -1,0 +1,31 @@
+// A batch's progress on standard error: on a terminal, one line redrawn in place (a bar, the
+// count, the rate and the time left); otherwise (a log, CI) a plain line per submission.
+#pragma once
+
+#include <chrono>
+#include <cstddef>
+#include <cstdio>
+#include <mutex>
+#include <string>
+
+namespace grader {
+
+class Progress {
+public:
+    Progress(std::size_t total, std::FILE* out);
+    // One more submission done; `line` says how it went.
+    void done(const std::string& line);
+    void finish();
+
+private:
+    void draw();
+    std::size_t total_, count_ = 0;
+    std::FILE* out_;
+    bool terminal_;
+    std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+    std::mutex mutex_;
+};
+
+std::string duration_text(double seconds);  // "45 s", "3 min 10 s", "1 h 05 min"
+
+}  // namespace grader

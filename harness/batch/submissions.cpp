@@ -1,0 +1,163 @@
+#include "submissions.hpp"
+
+#include "batch/unpack_archive.hpp"
+#include "catalog/catalog.hpp"
+
+#include <algorithm>
+#include <map>
+#include <optional>
+#include <set>
+#include <stdexcept>
+
+namespace grader {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int deepest_root = 4;        // how deep an archive may nest its top folder
+constexpr std::size_t ignored_listed = 50;
+
+std::string safe_name(const std::string& name)
+{
+    std::string safe;
+    for (char c : name)
+        safe += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.' || c == '@' ? c : '_';
+    return safe.empty() || safe[0] == '.' ? "_" + safe : safe;
+}
+
+// What exercises/ has that a student edits: NAME.cpp, shaders/NAME.glsl.
+std::vector<std::string> graded_files()
+{
+    std::set<std::string> files;
+    for (ExerciseSpec const& e : catalog()) {
+        files.insert(e.source_file());
+        for (std::string const& shader : e.shader_files)
+            files.insert("shaders/" + shader);
+    }
+    return {files.begin(), files.end()};
+}
+
+// Where `file` is under `root`: in its place, or (a shader) loose beside the .cpp files.
+std::optional<fs::path> locate(const fs::path& root, const std::string& file)
+{
+    if (fs::is_regular_file(root / file))
+        return root / file;
+    fs::path const loose = root / fs::path(file).filename();
+    if (fs::path(file).has_parent_path() && fs::is_regular_file(loose))
+        return loose;
+    return std::nullopt;
+}
+
+bool skipped(const fs::path& path)  // what archivers and editors leave behind
+{
+    std::string const name = path.filename().string();
+    return name == "__MACOSX" || name == ".git" || name == ".DS_Store" || name.rfind("._", 0) == 0;
+}
+
+// The folder under `base` holding most graded files; the shallowest of those that tie.
+fs::path find_root(const fs::path& base, const std::vector<std::string>& expected)
+{
+    fs::path best = base;
+    std::size_t best_count = 0;
+    int best_depth = 0;
+    auto consider = [&](const fs::path& folder, int depth) {
+        std::size_t const count = std::count_if(expected.begin(), expected.end(),
+                                                [&](const std::string& f) { return locate(folder, f).has_value(); });
+        if (count > best_count || (count == best_count && count > 0 && depth < best_depth)) {
+            best = folder, best_count = count, best_depth = depth;
+        }
+    };
+    consider(base, 0);
+    for (auto it = fs::recursive_directory_iterator(base); it != fs::recursive_directory_iterator(); ++it) {
+        if (skipped(it->path())) {
+            it.disable_recursion_pending();
+            continue;
+        }
+        if (!it->is_directory() || it->is_symlink())
+            continue;
+        if (it.depth() + 1 >= deepest_root)
+            it.disable_recursion_pending();
+        consider(it->path(), it.depth() + 1);
+    }
+    return best;
+}
+
+}  // namespace
+
+std::vector<SubmissionSource> find_submissions(const fs::path& class_folder, std::vector<std::string>& ignored)
+{
+    if (!fs::is_directory(class_folder))
+        throw std::runtime_error(class_folder.string() + ": not a folder");
+    std::vector<SubmissionSource> found;
+    for (auto const& entry : fs::directory_iterator(class_folder)) {
+        std::string const name = entry.path().filename().string();
+        if (name.empty() || name[0] == '.' || skipped(entry.path()))
+            continue;
+        if (entry.is_directory())
+            found.push_back({safe_name(name), entry.path(), false});
+        else if (entry.is_regular_file() && is_archive_name(entry.path()))
+            found.push_back({safe_name(archive_stem(entry.path())), entry.path(), true});
+        else
+            ignored.push_back(name);
+    }
+    std::sort(found.begin(), found.end(), [](auto const& a, auto const& b) {
+        return a.student != b.student ? a.student < b.student : a.path < b.path;
+    });
+    std::map<std::string, int> seen;
+    for (SubmissionSource& s : found)
+        if (int const n = seen[s.student]++; n > 0)
+            s.student += "-" + std::to_string(n + 1);
+    std::sort(ignored.begin(), ignored.end());
+    return found;
+}
+
+Taken take_submission(const SubmissionSource& source, const fs::path& unpack_dir, const fs::path& prepared_dir)
+{
+    Taken taken;
+    fs::remove_all(prepared_dir);
+    fs::create_directories(prepared_dir);
+    fs::path base = source.path;
+    if (source.archive) {
+        fs::remove_all(unpack_dir);
+        fs::create_directories(unpack_dir);
+        try {
+            unpack_archive(source.path, unpack_dir);
+        } catch (std::exception const& e) {
+            taken.problem = e.what();
+            taken.missing = graded_files();
+            return taken;
+        }
+        base = unpack_dir;
+    }
+    std::vector<std::string> const expected = graded_files();
+    fs::path const root = find_root(base, expected);
+    taken.root = root.lexically_relative(base).string();
+    if (taken.root == ".")
+        taken.root.clear();
+
+    std::set<fs::path> used;
+    for (std::string const& file : expected) {
+        std::optional<fs::path> const at = locate(root, file);
+        if (!at) {
+            taken.missing.push_back(file);
+            continue;
+        }
+        fs::create_directories((prepared_dir / file).parent_path());
+        fs::copy_file(*at, prepared_dir / file, fs::copy_options::overwrite_existing);
+        taken.files.push_back({file, at->lexically_relative(base).string()});
+        used.insert(*at);
+    }
+    for (auto it = fs::recursive_directory_iterator(base); it != fs::recursive_directory_iterator(); ++it) {
+        if (skipped(it->path())) {
+            it.disable_recursion_pending();
+            continue;
+        }
+        if (it->is_regular_file() && !used.count(it->path()) && taken.ignored.size() < ignored_listed)
+            taken.ignored.push_back(it->path().lexically_relative(base).string());
+    }
+    std::sort(taken.ignored.begin(), taken.ignored.end());
+    return taken;
+}
+
+}  // namespace grader

@@ -1,0 +1,43 @@
+// Stage 0 of a batch: what a class folder holds. Each subfolder, .zip, .tar.gz (.tgz, .tar) is
+// one student's submission; it is unpacked if need be, its top folder found (the folder that
+// holds most of the files exercises/ has, however deep an archive nests it), and the files the
+// rubric grades copied into a clean folder: that folder is what gets graded, and `Taken` says
+// what was taken from where and what was left.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace grader {
+
+struct SubmissionSource {
+    std::string student;         // the entry's name, without the archive's extension, made safe for a file name
+    std::filesystem::path path;  // the subfolder or the archive
+    bool archive = false;
+};
+
+// Sorted by student; names that would collide get a suffix. Files that are neither folders nor
+// archives are listed in `ignored`.
+std::vector<SubmissionSource> find_submissions(const std::filesystem::path& class_folder,
+                                               std::vector<std::string>& ignored);
+
+struct TakenFile {
+    std::string file;  // as exercises/ names it: scanline.cpp, shaders/phong.glsl
+    std::string from;  // where it was, relative to the submission
+};
+
+struct Taken {
+    std::string root;                // the folder taken as the top, relative to the submission ("" for itself)
+    std::vector<TakenFile> files;    // graded
+    std::vector<std::string> missing;  // expected and not found: their exercises score 0
+    std::vector<std::string> ignored;  // other files in the submission (the first 50)
+    std::string problem;             // the archive could not be read (then nothing is taken)
+};
+
+// Unpacks `source` (an archive) into `unpack_dir`, and copies what is graded into `prepared_dir`
+// (both emptied first).
+Taken take_submission(const SubmissionSource& source, const std::filesystem::path& unpack_dir,
+                      const std::filesystem::path& prepared_dir);
+
+}  // namespace grader

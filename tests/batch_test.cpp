@@ -1,0 +1,220 @@
+// `grader batch`: a class folder of subfolders and archives, graded, resumed, regraded after a
+// rubric change and after a student's change, with what was taken from each submission, the
+// tables, and the class report opened in headless Chromium.
+#include "support/archives.hpp"
+#include "support/grader_fixture.hpp"
+
+#include "process/process.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace grader::testing {
+namespace {
+
+std::vector<std::string> const some_exercises = {"--exercise", "barycentric", "--exercise", "scanline",
+                                                 "--exercise", "phong"};
+
+GraderRun batch(const fs::path& class_folder, const fs::path& out, std::vector<std::string> more = {})
+{
+    std::vector<std::string> arguments = {"batch", class_folder.string(), "--out", out.string(), "--jobs", "2"};
+    arguments.insert(arguments.end(), some_exercises.begin(), some_exercises.end());
+    arguments.insert(arguments.end(), more.begin(), more.end());
+    return run_grader(arguments);
+}
+
+// summary.csv: student -> column -> value
+std::map<std::string, std::map<std::string, std::string>> read_summary(const fs::path& csv)
+{
+    std::istringstream in(read_file(csv));
+    std::string line;
+    std::getline(in, line);
+    std::vector<std::string> columns;
+    for (std::istringstream header(line); std::getline(header, line, ',');)
+        columns.push_back(line);
+    std::map<std::string, std::map<std::string, std::string>> rows;
+    while (std::getline(in, line)) {
+        std::vector<std::string> fields;
+        std::string field;
+        bool quoted = false;
+        for (char c : line) {
+            if (c == '"')
+                quoted = !quoted;
+            else if (c == ',' && !quoted)
+                fields.push_back(field), field.clear();
+            else
+                field += c;
+        }
+        fields.push_back(field);
+        for (std::size_t k = 0; k < columns.size() && k < fields.size(); ++k)
+            rows[fields[0]][columns[k]] = fields[k];
+    }
+    return rows;
+}
+
+nlohmann::json read_json(const fs::path& path) { return nlohmann::json::parse(read_file(path)); }
+
+// A class: folders, a nested .tar.gz, a flat .zip, an archive that climbs out, one that reads
+// another student's files, and a file that is no submission.
+fs::path make_class()
+{
+    fs::path const root = fresh_folder("class");
+    fs::path const class_folder = root / "class";
+    fs::create_directories(class_folder);
+    fs::copy(repository() / "solutions", class_folder / "alice", fs::copy_options::recursive);
+    fs::copy(repository() / "exercises", class_folder / "bob", fs::copy_options::recursive);
+
+    fs::path const carol = copy_of_solutions();  // phong left as the stub, and notes of her own
+    fs::copy_file(repository() / "exercises/shaders/phong.glsl", carol / "shaders/phong.glsl",
+                  fs::copy_options::overwrite_existing);
+    write_file(carol / "notes.md", "my notes\n");
+    write_archive(class_folder / "carol.tar.gz", carol, ArchiveFormat::tar_gz, "carol-tp/");
+    fs::remove_all(carol);
+
+    fs::path const dave = copy_of_solutions();  // his shaders beside the .cpp files; scanline broken
+    for (auto const& shader : fs::directory_iterator(dave / "shaders"))
+        fs::rename(shader.path(), dave / shader.path().filename());
+    fs::remove(dave / "shaders");
+    fs::copy_file(repository() / "tests/submissions/hostile/compile_error/scanline.cpp", dave / "scanline.cpp",
+                  fs::copy_options::overwrite_existing);
+    write_archive(class_folder / "dave.zip", dave, ArchiveFormat::zip);
+    fs::remove_all(dave);
+
+    write_archive(class_folder / "erin.zip", {{"barycentric.cpp", "int x;\n"}, {"../../escaped.cpp", "int y;\n"}},
+                  ArchiveFormat::zip);
+
+    fs::copy(repository() / "solutions", class_folder / "mallory", fs::copy_options::recursive);
+    std::ofstream(class_folder / "mallory/barycentric.cpp", std::ios::app)
+        << "\n#include <cstdio>\n#include <cstdlib>\nnamespace {\nstruct Peek { Peek() {\n"
+        << "    if (std::fopen(\"" << (class_folder / "alice/barycentric.cpp").string() << "\", \"r\")) std::abort();\n"
+        << "} } const peek;\n}\n";
+
+    write_file(class_folder / "readme.txt", "not a submission\n");
+    return class_folder;
+}
+
+TEST(Batch, GradesAClassResumesAndSaysWhatMoved)
+{
+    fs::path const class_folder = make_class();
+    fs::path const out = class_folder.parent_path() / "graded";
+
+    // the first run: everyone graded, each from where their files were
+    GraderRun const first = batch(class_folder, out);
+    ASSERT_EQ(first.exit_code, 0) << first.output;
+    EXPECT_NE(first.output.find("not a submission (neither a folder nor an archive): readme.txt"), std::string::npos)
+        << first.output;
+    auto summary = read_summary(out / "summary.csv");
+    ASSERT_EQ(summary.size(), 6u) << read_file(out / "summary.csv");
+    EXPECT_EQ(summary["alice"]["score"], "89");
+    EXPECT_EQ(summary["alice"]["max_score"], "89");
+    EXPECT_EQ(summary["bob"]["score"], "0");
+    EXPECT_EQ(summary["carol"]["phong"], "0");
+    EXPECT_EQ(summary["carol"]["scanline"], "30");
+    EXPECT_EQ(summary["dave"]["scanline"], "0");
+    EXPECT_EQ(summary["dave"]["phong"], "34") << "a shader beside the .cpp files is taken";
+    EXPECT_EQ(summary["erin"]["score"], "0");
+    EXPECT_EQ(summary["mallory"]["barycentric"], "25") << "the sandbox hides the other submissions";
+    EXPECT_EQ(summary["alice"]["phong.phong_ambient"], "2");
+
+    nlohmann::json const carol = read_json(out / "students/carol/taken.json");
+    EXPECT_EQ(carol["root"], "carol-tp");
+    EXPECT_NE(carol["ignored"].dump().find("carol-tp/notes.md"), std::string::npos) << carol;
+    nlohmann::json const dave = read_json(out / "students/dave/taken.json");
+    EXPECT_NE(dave["taken"].dump().find(R"({"file":"shaders/phong.glsl","from":"phong.glsl"})"), std::string::npos) << dave;
+    nlohmann::json const erin = read_json(out / "students/erin/taken.json");
+    EXPECT_NE(erin["problem"].get<std::string>().find("the entry ../../escaped.cpp points outside the archive"),
+              std::string::npos) << erin;
+    EXPECT_FALSE(fs::exists(out / "escaped.cpp") || fs::exists(class_folder.parent_path() / "escaped.cpp"));
+    for (std::string const student : {"alice", "bob", "carol", "dave", "erin", "mallory"}) {
+        EXPECT_TRUE(fs::exists(out / "students" / student / "report.json")) << student;
+        EXPECT_TRUE(fs::exists(out / "students" / student / "index.html")) << student;
+    }
+    nlohmann::json const json_summary = read_json(out / "summary.json");
+    EXPECT_EQ(json_summary["students"].size(), 6u);
+    EXPECT_NE(read_file(out / "index.html").find("students/carol/index.html"), std::string::npos);
+
+    // again, nothing changed: nothing graded
+    GraderRun const second = batch(class_folder, out);
+    ASSERT_EQ(second.exit_code, 0) << second.output;
+    EXPECT_NE(second.output.find("0 graded, 6 unchanged"), std::string::npos) << second.output;
+    EXPECT_LT(second.seconds, first.seconds / 3);
+    EXPECT_EQ(read_summary(out / "summary.csv")["alice"]["score"], "89");
+
+    // the rubric changed: every student graded again, and the points that moved listed with why
+    nlohmann::json rubric = read_json(repository() / "grader.json");
+    rubric["exercises"]["phong"]["tests"]["phong_ambient"]["points"] = 5;
+    fs::path const new_rubric = class_folder.parent_path() / "grader.json";
+    write_file(new_rubric, rubric.dump(2));
+    GraderRun const third = batch(class_folder, out, {"--rubric", new_rubric.string()});
+    ASSERT_EQ(third.exit_code, 0) << third.output;
+    std::string const changes = read_file(out / "changes.txt");
+    EXPECT_NE(changes.find("alice: phong.phong_ambient: 2 -> 5 (the rubric gives it 5 points, was 2)"), std::string::npos)
+        << changes;
+    EXPECT_EQ(changes.find("bob:"), std::string::npos) << "bob's zero did not move:\n" << changes;
+    EXPECT_EQ(read_summary(out / "summary.csv")["alice"]["score"], "92");
+
+    // one student changed a file: only they are graded again
+    fs::copy_file(repository() / "solutions/barycentric.cpp", class_folder / "bob/barycentric.cpp",
+                  fs::copy_options::overwrite_existing);
+    GraderRun const fourth = batch(class_folder, out, {"--rubric", new_rubric.string()});
+    ASSERT_EQ(fourth.exit_code, 0) << fourth.output;
+    EXPECT_NE(fourth.output.find("1 graded, 5 unchanged"), std::string::npos) << fourth.output;
+    EXPECT_NE(fourth.output.find("bob: 25/92 (submission changed"), std::string::npos) << fourth.output;
+    EXPECT_NE(read_file(out / "changes.txt").find("bob: barycentric.ray_hits: 0 -> 3 (now passed, was failed)"),
+              std::string::npos) << read_file(out / "changes.txt");
+    fs::remove_all(class_folder.parent_path());
+}
+
+TEST(Batch, UsageErrorsSayWhatIsWrong)
+{
+    fs::path const root = fresh_folder("usage");
+    GraderRun const missing = run_grader({"batch", (root / "nowhere").string(), "--out", (root / "out").string()});
+    EXPECT_EQ(missing.exit_code, 2);
+    EXPECT_NE(missing.output.find("nowhere: not a folder"), std::string::npos) << missing.output;
+    GraderRun const inside = run_grader({"batch", root.string(), "--out", (root / "out").string()});
+    EXPECT_EQ(inside.exit_code, 2);
+    EXPECT_NE(inside.output.find("must not be inside the class folder"), std::string::npos) << inside.output;
+    fs::remove_all(root);
+}
+
+// The class report, opened as an instructor would: in a browser, offline, every image loaded.
+TEST(Batch, TheClassReportOpensInABrowser)
+{
+    fs::path const chromium = "/usr/bin/chromium-headless-shell";
+    if (!fs::exists(chromium)) {
+        if (std::getenv("GRADER_REQUIRE_CHROMIUM"))
+            FAIL() << chromium << " is missing (Debian's chromium-headless-shell; .ci/run installs it)";
+        GTEST_SKIP() << "needs Debian's chromium-headless-shell";
+    }
+    fs::path const root = fresh_folder("browser");
+    fs::create_directories(root / "class");
+    fs::copy(repository() / "solutions", root / "class/alice", fs::copy_options::recursive);
+    fs::copy(repository() / "exercises", root / "class/bob", fs::copy_options::recursive);
+    GraderRun const run =
+        run_grader({"batch", (root / "class").string(), "--out", (root / "out").string(), "--exercise", "phong"});
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+
+    for (std::string const page : {"index.html", "students/bob/index.html"}) {
+        SpawnOptions browse;
+        browse.argv = {chromium.string(), "--no-sandbox", "--disable-gpu", "--window-size=1200,900",
+                       "--virtual-time-budget=5000", "--screenshot=" + (root / "shot.png").string(),
+                       "--dump-dom", "file://" + (root / "out" / page).string()};
+        browse.environment = minimal_environment();
+        CommandResult const shown = run_command(browse, 60, 8 << 20);
+        ASSERT_TRUE(shown.succeeded()) << shown.output;
+        EXPECT_NE(shown.output.find("data-broken-images=\"0\""), std::string::npos) << page << ":\n" << shown.output;
+        if (page != "index.html")
+            EXPECT_EQ(shown.output.find("data-images=\"0\""), std::string::npos) << "bob's failed renders are shown";
+        ASSERT_TRUE(fs::exists(root / "shot.png")) << shown.output;
+        EXPECT_GT(fs::file_size(root / "shot.png"), 10000u) << "a page with tables and a chart, not a blank one";
+        fs::remove(root / "shot.png");
+    }
+    fs::remove_all(root);
+}
+
+}  // namespace
+}  // namespace grader::testing

@@ -23,3 +23,10 @@ target_link_libraries(scene_size PRIVATE grader_core)
 target_compile_definitions(scene_size PRIVATE
   GRADER_BENCH_GRADER="$<TARGET_FILE:grader>"
   GRADER_BENCH_TOOLCHAIN="${CMAKE_BINARY_DIR}/toolchain.json")
+
+add_executable(batch_throughput batch_throughput.cpp)
+target_link_libraries(batch_throughput PRIVATE grader_core)
+target_compile_definitions(batch_throughput PRIVATE
+  GRADER_BENCH_GRADER="$<TARGET_FILE:grader>"
+  GRADER_BENCH_TOOLCHAIN="${CMAKE_BINARY_DIR}/toolchain.json")
+add_dependencies(batch_throughput grader)

@@ -1,7 +1,7 @@
 // `grader batch`: a class folder of subfolders and archives, graded, resumed, regraded after a
 // rubric change and after a student's change, with what was taken from each submission, the
 // tables, and the class report opened in headless Chromium.
-#include "support/archives.hpp"
+#include "batch/write_archive.hpp"
 #include "support/grader_fixture.hpp"
 
 #include "process/process.hpp"

@@ -1,5 +1,7 @@
 #include "class_summary.hpp"
 
+#include "batch/content_key.hpp"
+
 #include <fmt/format.h>
 
 #include <fstream>
@@ -99,7 +101,9 @@ ojson class_summary(const BatchResult& batch, const Rubric& rubric)
                             {"exercises", per_exercise},
                             {"changes", changes}});
     }
-    return {{"rubric", rubric.path.string()}, {"submissions", batch.students.size()}, {"seconds", batch.seconds},
+    return {{"rubric", rubric.path.string()}, {"rubric_key", files_key({rubric.path})},
+            {"shard", batch.shard}, {"submissions", batch.students.size()},
+            {"seconds", batch.seconds},
             {"not_submissions", batch.ignored}, {"students", students}};
 }
 

@@ -153,7 +153,14 @@ BatchResult grade_class(const Rubric& rubric, const BatchOptions& options)
 {
     auto const start = Clock::now();
     BatchResult result;
-    std::vector<SubmissionSource> const sources = find_submissions(options.class_folder, result.ignored);
+    std::vector<SubmissionSource> sources = find_submissions(options.class_folder, result.ignored);
+    if (options.shards > 1) {
+        std::vector<SubmissionSource> mine;
+        for (std::size_t k = std::size_t(options.shard - 1); k < sources.size(); k += std::size_t(options.shards))
+            mine.push_back(sources[k]);
+        sources = std::move(mine);
+    }
+    result.shard = fmt::format("{}/{}", options.shard, options.shards);
     fs::create_directories(options.out / "students");
 
     std::string exercises;

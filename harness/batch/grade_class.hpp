@@ -29,6 +29,8 @@ struct BatchOptions {
     std::string sandbox = "auto";            // grade's --sandbox
     double seconds_per_submission = 900;     // then its grader is stopped and the student marked failed
     bool regrade = false;                    // grade again even what has not changed
+    int shard = 1, shards = 1;               // grade only the shard-th of `shards` parts of the class: the
+                                             // submissions at positions shard-1, shard-1+shards, ... in name order
 };
 
 struct StudentOutcome {
@@ -46,6 +48,7 @@ struct BatchResult {
     std::vector<StudentOutcome> students;
     std::vector<std::string> ignored;  // entries of the class folder that are not submissions
     double seconds = 0;
+    std::string shard = "1/1";         // which part of the class this is (grader merge puts them together)
 };
 
 BatchResult grade_class(const Rubric& rubric, const BatchOptions& options);

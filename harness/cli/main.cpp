@@ -2,6 +2,7 @@
 #include "batch/class_report_html.hpp"
 #include "batch/class_summary.hpp"
 #include "batch/grade_class.hpp"
+#include "batch/merge_shards.hpp"
 #include "grade/grade_submission.hpp"
 #include "process/process.hpp"
 #include "charts/families.hpp"
@@ -117,9 +118,43 @@ struct BatchArguments {
     std::string class_folder, out, rubric, sandbox = "auto";
     std::vector<std::string> exercises;
     int jobs = 0;
+    std::string shard;
     double timeout = 900;
     bool regrade = false;
 };
+
+// "i/N", 1 <= i <= N
+std::pair<int, int> parse_shard(const std::string& text)
+{
+    int index = 0, count = 0;
+    char rest = 0;
+    if (std::sscanf(text.c_str(), "%d/%d%c", &index, &count, &rest) != 2 || count < 1 || index < 1 || index > count)
+        throw UsageError("--shard " + text + ": not i/N with 1 <= i <= N (e.g. --shard 2/8)");
+    return {index, count};
+}
+
+void print_batch_outcome(const grader::BatchResult& result, const fs::path& out)
+{
+    std::size_t failed = 0, unchanged = 0, changes = 0;
+    for (grader::StudentOutcome const& s : result.students) {
+        failed += s.failed;
+        unchanged += s.state == "unchanged";
+        changes += s.changes.size();
+    }
+    for (std::string const& name : result.ignored)
+        fmt::print("not a submission (neither a folder nor an archive): {}\n", name);
+    fmt::print("{} submissions: {} graded, {} unchanged since the last run, {} not graded\n", result.students.size(),
+               result.students.size() - unchanged - failed, unchanged, failed);
+    if (changes)
+        fmt::print("{} test scores moved since the last run: {}\n", changes, (out / "changes.txt").string());
+    fmt::print("Class report: {}\nTables: {} and summary.json\n", (out / "index.html").string(),
+               (out / "summary.csv").string());
+}
+
+bool any_failed(const grader::BatchResult& result)
+{
+    return std::any_of(result.students.begin(), result.students.end(), [](auto const& s) { return s.failed; });
+}
 
 int batch(const BatchArguments& args)
 {
@@ -150,25 +185,43 @@ int batch(const BatchArguments& args)
         fmt::print(stderr, "grader: no sandbox ({}): the submissions run with process limits only\n",
                    grader::Sandbox::detect().unavailable_because);
 
+    if (!args.shard.empty())
+        std::tie(options.shard, options.shards) = parse_shard(args.shard);
+
     grader::BatchResult const result = grader::grade_class(rubric, options);
     grader::write_class_summary(result, rubric, options.out);
     grader::write_class_report(result, rubric, options.out);
+    print_batch_outcome(result, options.out);
+    if (options.shards > 1)
+        fmt::print("Shard {}: put the shards together with `grader merge SHARD_OUT... --out DIR`\n", result.shard);
+    return any_failed(result) ? internal_error : graded;
+}
 
-    std::size_t failed = 0, unchanged = 0, changes = 0;
-    for (grader::StudentOutcome const& s : result.students) {
-        failed += s.failed;
-        unchanged += s.state == "unchanged";
-        changes += s.changes.size();
+int merge(const std::vector<std::string>& shards, const std::string& out, const std::string& rubric_path)
+{
+    grader::Toolchain const toolchain = grader::load_toolchain(toolchain_path());
+    std::vector<fs::path> folders;
+    for (std::string const& shard : shards) {
+        if (!fs::is_directory(shard))
+            throw UsageError(shard + ": not a folder");
+        if (fs::exists(out) && fs::equivalent(shard, out))
+            throw UsageError("--out " + out + ": is one of the shards");
+        folders.push_back(shard);
     }
-    for (std::string const& name : result.ignored)
-        fmt::print("not a submission (neither a folder nor an archive): {}\n", name);
-    fmt::print("{} submissions: {} graded, {} unchanged since the last run, {} not graded\n", result.students.size(),
-               result.students.size() - unchanged - failed, unchanged, failed);
-    if (changes)
-        fmt::print("{} test scores moved since the last run: {}\n", changes, (options.out / "changes.txt").string());
-    fmt::print("Class report: {}\nTables: {} and summary.json\n", (options.out / "index.html").string(),
-               (options.out / "summary.csv").string());
-    return failed ? internal_error : graded;
+    grader::Rubric const rubric =
+        grader::load_rubric(rubric_path.empty() ? toolchain.repository / "grader.json" : fs::path(rubric_path));
+    fs::create_directories(out);
+    grader::BatchResult result;
+    try {
+        result = grader::merge_shards(folders, out);
+    } catch (grader::MergeError const& e) {
+        throw UsageError(e.what());
+    }
+    grader::write_class_summary(result, rubric, out);
+    grader::write_class_report(result, rubric, out);
+    fmt::print("merged {} shard{}\n", folders.size(), folders.size() == 1 ? "" : "s");
+    print_batch_outcome(result, out);
+    return any_failed(result) ? internal_error : graded;
 }
 
 int references(const std::string& out, const std::vector<std::string>& exercises)
@@ -253,6 +306,7 @@ int main(int argc, char** argv)
                "  grader grade --source DIR --gradescope results.json\n"
                "  grader list                           what grader.json grades, with points\n"
                "  grader batch class/ --out graded/     a whole class: summary.csv, index.html\n"
+               "  grader batch class/ --out s2/ --shard 2/4, then grader merge s1/ s2/ s3/ s4/ --out graded/\n"
                "  grader references                     re-render reference_images/ from solutions/\n"
                "  grader view phong                     your renders, the reference and the difference, in a window\n\n"
                "Exit status: 0 when grading ran (whatever the score), 2 for a usage or rubric error,\n"
@@ -300,6 +354,17 @@ int main(int argc, char** argv)
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
     batch_command->add_flag("--regrade", batch_args.regrade, "grade again what has not changed since the last run");
+    batch_command->add_option("--shard", batch_args.shard,
+                              "grade only part i of N of the class (every N-th submission in name order), for a class "
+                              "shared between machines; then grader merge");
+
+    std::vector<std::string> merge_shards;
+    std::string merge_out, merge_rubric;
+    CLI::App* merge_command = app.add_subcommand(
+        "merge", "put the outputs of `grader batch --shard i/N` together: one summary and one class report");
+    merge_command->add_option("shards", merge_shards, "each shard's --out folder")->required();
+    merge_command->add_option("--out", merge_out, "where the merged class goes")->required();
+    merge_command->add_option("--rubric", merge_rubric, "the rubric (default: the repository's grader.json)");
 
     std::string references_out;
     std::vector<std::string> references_exercises;
@@ -336,6 +401,8 @@ int main(int argc, char** argv)
             return grade(args);
         if (*batch_command)
             return batch(batch_args);
+        if (*merge_command)
+            return merge(merge_shards, merge_out, merge_rubric);
         if (*references_command)
             return references(references_out, references_exercises);
         if (*chart_command)

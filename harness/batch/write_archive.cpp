@@ -1,15 +1,17 @@
-#include "archives.hpp"
-
-#include "grader_fixture.hpp"
+#include "write_archive.hpp"
 
 #include <archive.h>
 #include <archive_entry.h>
 
 #include <algorithm>
+#include <fstream>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 
-namespace grader::testing {
+namespace grader {
+
+namespace fs = std::filesystem;
 
 void write_archive(const fs::path& archive_path, const std::vector<std::pair<std::string, std::string>>& entries,
                    ArchiveFormat format)
@@ -40,9 +42,14 @@ void write_archive(const fs::path& archive_path, const fs::path& folder, Archive
     std::vector<std::pair<std::string, std::string>> entries;
     for (auto const& entry : fs::recursive_directory_iterator(folder))
         if (entry.is_regular_file())
-            entries.emplace_back(prefix + entry.path().lexically_relative(folder).generic_string(), read_file(entry.path()));
+        {
+            std::ifstream in(entry.path(), std::ios::binary);
+            std::stringstream contents;
+            contents << in.rdbuf();
+            entries.emplace_back(prefix + entry.path().lexically_relative(folder).generic_string(), contents.str());
+        }
     std::sort(entries.begin(), entries.end());
     write_archive(archive_path, entries, format);
 }
 
-}  // namespace grader::testing
+}  // namespace grader

@@ -1,5 +1,6 @@
-// Archives for the batch tests, written with libarchive: a folder as a .zip or .tar.gz, or
-// entries given by name (any name, ../ included: the unpacker must refuse those).
+// Archives written with libarchive: a folder as a .zip or .tar.gz, or entries given by name
+// (any name, ../ included, for the tests: the unpacker must refuse those). For the benchmark's
+// generated class, the tests' archives, and packages the grader hands out.
 #pragma once
 
 #include <filesystem>
@@ -7,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-namespace grader::testing {
+namespace grader {
 
 enum class ArchiveFormat { zip, tar_gz };
 
@@ -18,4 +19,4 @@ void write_archive(const std::filesystem::path& archive, const std::filesystem::
 void write_archive(const std::filesystem::path& archive, const std::vector<std::pair<std::string, std::string>>& entries,
                    ArchiveFormat format);
 
-}  // namespace grader::testing
+}  // namespace grader

@@ -36,10 +36,10 @@ set(GRADER_GL_EXERCISES_CPP matrices normals uv_grid tangent_space)  # C++ exerc
 
 add_subdirectory(harness)
 
-if(GRADER_BUILD_TESTS)
+if(GRADER_BUILD_TESTS AND EXISTS ${CMAKE_SOURCE_DIR}/tests)  # a student kit has neither
   enable_testing()
   add_subdirectory(tests)
 endif()
-if(GRADER_BUILD_BENCHMARKS)
+if(GRADER_BUILD_BENCHMARKS AND EXISTS ${CMAKE_SOURCE_DIR}/bench)
   add_subdirectory(bench)
 endif()

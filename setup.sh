@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what the grader needs from Debian's (or Ubuntu's) packages, then builds it in build/.
-# Run it as root, or as a user who may sudo. Running it again only rebuilds what changed.
+# Run it as root, or as a user who may sudo. Running it again only rebuilds what changed. Its
+# arguments go to CMake (-DGRADER_BUILD_TESTS=OFF -DGRADER_BUILD_BENCHMARKS=OFF: the grader alone).
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -21,5 +22,5 @@ if ((${#missing[@]})); then
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
 cmake --build build

@@ -62,6 +62,13 @@ set(have_solutions FALSE)
 if(EXISTS ${CMAKE_SOURCE_DIR}/solutions)
   set(have_solutions TRUE)
 endif()
+# A student kit (`grader release`) has no solutions/: what the references give, and the few of
+# them other exercises link with (and the speed test's), come prebuilt from the instructor's build.
+set(prebuilt ${CMAKE_SOURCE_DIR}/prebuilt)
+set(solution_shaders "")
+if(have_solutions)
+  set(solution_shaders ${CMAKE_SOURCE_DIR}/solutions/shaders)
+endif()
 set(toolchain_exercises "")
 set(observation_files "")
 file(GLOB reference_shaders ${CMAKE_SOURCE_DIR}/solutions/shaders/*.glsl ${CMAKE_SOURCE_DIR}/shaders/*)
@@ -69,6 +76,12 @@ file(GLOB reference_shaders ${CMAKE_SOURCE_DIR}/solutions/shaders/*.glsl ${CMAKE
 # namespace ex_reference and with the students' optimisation, to be timed beside the student's.
 set(GRADER_SPEED_EXERCISES bresenham)
 foreach(ex IN LISTS GRADER_SPEED_EXERCISES)
+  set(sealed ${CMAKE_CURRENT_BINARY_DIR}/${ex}_probe_sealed.o)
+  set_source_files_properties(${sealed} PROPERTIES EXTERNAL_OBJECT TRUE GENERATED TRUE)
+  if(NOT have_solutions)
+    configure_file(${prebuilt}/${ex}_probe_sealed.o ${sealed} COPYONLY)
+    continue()
+  endif()
   add_library(timed_reference_${ex} OBJECT ${CMAKE_SOURCE_DIR}/solutions/${ex}.cpp)
   target_include_directories(timed_reference_${ex} PRIVATE ${CMAKE_SOURCE_DIR}/exercises)
   target_link_libraries(timed_reference_${ex} PRIVATE glm::glm)
@@ -79,7 +92,6 @@ foreach(ex IN LISTS GRADER_SPEED_EXERCISES)
   add_library(speed_probe_${ex} OBJECT probes/${ex}_probe.cpp)
   target_link_libraries(speed_probe_${ex} PRIVATE grader_shared)
   target_include_directories(speed_probe_${ex} PRIVATE ${CMAKE_SOURCE_DIR}/exercises)
-  set(sealed ${CMAKE_CURRENT_BINARY_DIR}/${ex}_probe_sealed.o)
   add_custom_command(
     OUTPUT ${sealed}
     COMMAND ${CMAKE_LINKER} -r -o ${sealed}.joined $<TARGET_OBJECTS:speed_probe_${ex}> $<TARGET_OBJECTS:timed_reference_${ex}>
@@ -87,7 +99,6 @@ foreach(ex IN LISTS GRADER_SPEED_EXERCISES)
     DEPENDS $<TARGET_OBJECTS:speed_probe_${ex}> $<TARGET_OBJECTS:timed_reference_${ex}>
     COMMENT "Sealing the reference of ${ex} inside its speed test"
     COMMAND_EXPAND_LISTS VERBATIM)
-  set_source_files_properties(${sealed} PROPERTIES EXTERNAL_OBJECT TRUE GENERATED TRUE)
 endforeach()
 
 foreach(ex IN LISTS GRADER_EXERCISES)
@@ -132,9 +143,18 @@ foreach(ex IN LISTS GRADER_EXERCISES)
     list(APPEND observation_files ${observations})
     set(reference_library "$<TARGET_FILE:reference_${ex}>")
     set(reference_program "$<TARGET_FILE:reference_probe_${ex}>")
+  else()
+    set(observations ${prebuilt}/reference/${ex}.jsonl)
+    set(reference_program "")
+    if(EXISTS ${prebuilt}/lib/libreference_${ex}.a)  # one that others link with
+      add_library(reference_${ex} STATIC IMPORTED)
+      set_target_properties(reference_${ex} PROPERTIES IMPORTED_LOCATION ${prebuilt}/lib/libreference_${ex}.a
+                                                       INTERFACE_INCLUDE_DIRECTORIES ${CMAKE_SOURCE_DIR}/exercises)
+      set(reference_library ${prebuilt}/lib/libreference_${ex}.a)
+    endif()
   endif()
   list(APPEND toolchain_exercises
-    "    \"${ex}\": {\"kind\": \"cpp\", \"probe_library\": \"$<TARGET_FILE:probe_${ex}>\", \"link_libraries\": [${link_libraries_json}], \"reference_library\": \"${reference_library}\", \"reference_program\": \"${reference_program}\", \"reference_observations\": \"${observations}\", \"reference_images\": \"${CMAKE_SOURCE_DIR}/reference_images/${ex}\", \"reference_shaders\": \"${CMAKE_SOURCE_DIR}/solutions/shaders\"}")
+    "    \"${ex}\": {\"kind\": \"cpp\", \"probe_library\": \"$<TARGET_FILE:probe_${ex}>\", \"link_libraries\": [${link_libraries_json}], \"reference_library\": \"${reference_library}\", \"reference_program\": \"${reference_program}\", \"reference_observations\": \"${observations}\", \"reference_images\": \"${CMAKE_SOURCE_DIR}/reference_images/${ex}\", \"reference_shaders\": \"${solution_shaders}\"}")
 endforeach()
 # --- GLSL exercises: the test program is complete without the student's code; it reads the
 # student's shaders at run time. Its reference observations come from solutions/shaders/.
@@ -153,9 +173,13 @@ foreach(ex IN LISTS GRADER_GLSL_EXERCISES)
       COMMENT "Observing the reference solution of ${ex} (headless OpenGL)"
       VERBATIM)
     list(APPEND observation_files ${observations})
+    set(reference_program "$<TARGET_FILE:probe_${ex}>")
+  else()
+    set(observations ${prebuilt}/reference/${ex}.jsonl)
+    set(reference_program "")
   endif()
   list(APPEND toolchain_exercises
-    "    \"${ex}\": {\"kind\": \"glsl\", \"probe_library\": \"$<TARGET_FILE:probe_${ex}>\", \"reference_program\": \"$<TARGET_FILE:probe_${ex}>\", \"reference_observations\": \"${observations}\", \"reference_images\": \"${CMAKE_SOURCE_DIR}/reference_images/${ex}\", \"reference_shaders\": \"${CMAKE_SOURCE_DIR}/solutions/shaders\"}")
+    "    \"${ex}\": {\"kind\": \"glsl\", \"probe_library\": \"$<TARGET_FILE:probe_${ex}>\", \"reference_program\": \"${reference_program}\", \"reference_observations\": \"${observations}\", \"reference_images\": \"${CMAKE_SOURCE_DIR}/reference_images/${ex}\", \"reference_shaders\": \"${solution_shaders}\"}")
 endforeach()
 add_custom_target(reference_observations DEPENDS ${observation_files})
 
@@ -218,7 +242,7 @@ add_library(grader_core STATIC
   grade/grade_submission.cpp
   batch/submissions.cpp batch/unpack_archive.cpp batch/content_key.cpp batch/progress.cpp batch/score_changes.cpp
   batch/grade_class.cpp batch/class_summary.cpp batch/class_report_html.cpp batch/write_archive.cpp
-  batch/merge_shards.cpp)
+  batch/merge_shards.cpp lms/gradescope_package.cpp)
 target_include_directories(grader_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(grader_core PUBLIC glm::glm nlohmann_json::nlohmann_json fmt::fmt Threads::Threads ${CMAKE_DL_LIBS}
   PkgConfig::ARCHIVE PkgConfig::XXHASH)

@@ -24,3 +24,9 @@ add_executable(grading_tests grading_test.cpp hostile_test.cpp calibration_test.
 target_link_libraries(grading_tests PRIVATE grader_test_support GTest::gtest_main)
 add_dependencies(grading_tests grader)
 gtest_discover_tests(grading_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
+
+# Slow: each builds the grader again from what it hands out (a few minutes on 2 cores).
+add_executable(package_tests gradescope_test.cpp)
+target_link_libraries(package_tests PRIVATE grader_test_support GTest::gtest_main)
+add_dependencies(package_tests grader)
+gtest_discover_tests(package_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 1200)

@@ -181,6 +181,29 @@ TEST(Batch, UsageErrorsSayWhatIsWrong)
     fs::remove_all(root);
 }
 
+// A submission's links would be followed outside the sandbox, where submissions are taken: they
+// are not taken.
+TEST(Batch, LinksInASubmissionAreNotTaken)
+{
+    fs::path const root = fresh_folder("links");
+    fs::path const oscar = root / "class/oscar";
+    fs::create_directories(oscar);
+    fs::create_symlink(repository() / "solutions/barycentric.cpp", oscar / "barycentric.cpp");
+    fs::create_symlink(repository() / "solutions/shaders", oscar / "shaders");
+    fs::copy_file(repository() / "solutions/bresenham.cpp", oscar / "bresenham.cpp");
+    GraderRun const run = run_grader({"batch", (root / "class").string(), "--out", (root / "out").string(), "--exercise",
+                                      "barycentric", "--exercise", "phong", "--exercise", "bresenham"});
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    auto summary = read_summary(root / "out/summary.csv");
+    EXPECT_EQ(summary["oscar"]["barycentric"], "0");
+    EXPECT_EQ(summary["oscar"]["phong"], "0");
+    EXPECT_NE(summary["oscar"]["bresenham"], "0") << "his own file is graded";
+    nlohmann::json const taken = read_json(root / "out/students/oscar/taken.json");
+    EXPECT_NE(taken["missing"].dump().find("barycentric.cpp"), std::string::npos) << taken;
+    EXPECT_NE(taken["missing"].dump().find("shaders/phong.glsl"), std::string::npos) << taken;
+    fs::remove_all(root);
+}
+
 // The class report, opened as an instructor would: in a browser, offline, every image loaded.
 TEST(Batch, TheClassReportOpensInABrowser)
 {

@@ -38,14 +38,27 @@ std::vector<std::string> graded_files()
     return {files.begin(), files.end()};
 }
 
+// A file of the submission itself: not a link, nor under a linked folder (a link could point at
+// solutions/, and submissions are taken outside the sandbox).
+bool plain_file(const fs::path& root, const std::string& file)
+{
+    fs::path at = root;
+    for (fs::path const& part : fs::path(file)) {
+        at /= part;
+        if (fs::is_symlink(at))
+            return false;
+    }
+    return fs::is_regular_file(at);
+}
+
 // Where `file` is under `root`: in its place, or (a shader) loose beside the .cpp files.
 std::optional<fs::path> locate(const fs::path& root, const std::string& file)
 {
-    if (fs::is_regular_file(root / file))
+    if (plain_file(root, file))
         return root / file;
-    fs::path const loose = root / fs::path(file).filename();
-    if (fs::path(file).has_parent_path() && fs::is_regular_file(loose))
-        return loose;
+    std::string const loose = fs::path(file).filename().string();
+    if (fs::path(file).has_parent_path() && plain_file(root, loose))
+        return root / loose;
     return std::nullopt;
 }
 
@@ -158,6 +171,26 @@ Taken take_submission(const SubmissionSource& source, const fs::path& unpack_dir
     }
     std::sort(taken.ignored.begin(), taken.ignored.end());
     return taken;
+}
+
+std::vector<std::string> describe_taken(const SubmissionSource& source, const Taken& taken)
+{
+    std::vector<std::string> lines;
+    if (!taken.problem.empty())
+        return {source.path.filename().string() + ": " + taken.problem + ": nothing could be graded"};
+    std::string const where = taken.root.empty() ? "" : taken.root + "/ in ";
+    lines.push_back("Taken from " + where + source.path.filename().string() + ": " + std::to_string(taken.files.size()) +
+                    " file" + (taken.files.size() == 1 ? "" : "s"));
+    for (TakenFile const& f : taken.files)
+        if (f.from != (taken.root.empty() ? f.file : taken.root + "/" + f.file))
+            lines.push_back("  " + f.file + " taken from " + f.from);
+    if (!taken.missing.empty()) {
+        std::string missing;
+        for (std::string const& m : taken.missing)
+            missing += (missing.empty() ? "" : ", ") + m;
+        lines.push_back("Missing (their exercises score 0): " + missing);
+    }
+    return lines;
 }
 
 }  // namespace grader

@@ -40,4 +40,7 @@ struct Taken {
 Taken take_submission(const SubmissionSource& source, const std::filesystem::path& unpack_dir,
                       const std::filesystem::path& prepared_dir);
 
+// For a student: "Taken from tp3/ in alice.zip: 9 files", "Missing (their exercises score 0): ..."
+std::vector<std::string> describe_taken(const SubmissionSource& source, const Taken& taken);
+
 }  // namespace grader

@@ -12,11 +12,18 @@ namespace grader {
 
 enum class ArchiveFormat { zip, tar_gz };
 
-// Every file under `folder`, named `prefix` + its path relative to the folder.
+struct ArchiveEntry {
+    std::string name;  // the path in the archive
+    std::string contents;
+    bool executable = false;
+};
+
+// Every file under `folder`, named `prefix` + its path relative to the folder, executable if it is.
 void write_archive(const std::filesystem::path& archive, const std::filesystem::path& folder, ArchiveFormat format,
                    const std::string& prefix = "");
-// The entries as given: (name, contents).
-void write_archive(const std::filesystem::path& archive, const std::vector<std::pair<std::string, std::string>>& entries,
-                   ArchiveFormat format);
+// The entries as given.
+void write_archive(const std::filesystem::path& archive, const std::vector<ArchiveEntry>& entries, ArchiveFormat format);
+// An entry for a file on disk.
+ArchiveEntry entry_of_file(const std::filesystem::path& file, const std::string& name);
 
 }  // namespace grader

@@ -3,7 +3,10 @@
 #include "batch/class_summary.hpp"
 #include "batch/grade_class.hpp"
 #include "batch/merge_shards.hpp"
+#include "batch/submissions.hpp"
+#include "batch/unpack_archive.hpp"
 #include "grade/grade_submission.hpp"
+#include "lms/gradescope_package.hpp"
 #include "process/process.hpp"
 #include "charts/families.hpp"
 #include "charts/write_charts.hpp"
@@ -54,8 +57,25 @@ fs::path toolchain_path()
     return override_path && *override_path ? fs::path(override_path) : fs::path(GRADER_TOOLCHAIN_FILE);
 }
 
+// A folder under /tmp, removed with its contents when this goes.
+struct TemporaryFolder {
+    fs::path path;
+    void make(std::string pattern)
+    {
+        if (!mkdtemp(pattern.data()))
+            throw std::runtime_error("cannot create a temporary folder " + pattern);
+        path = pattern;
+    }
+    ~TemporaryFolder()
+    {
+        std::error_code ignored;
+        if (!path.empty())
+            fs::remove_all(path, ignored);
+    }
+};
+
 struct GradeArguments {
-    std::string source, rubric, out = "grader-report", json_path = "<OUT>/report.json", gradescope, keep_work,
+    std::string source, submission, rubric, out = "grader-report", json_path = "<OUT>/report.json", gradescope, keep_work,
         color = "auto", sandbox = "off";
     std::vector<std::string> exercises, hidden;
     std::string timed_lock;
@@ -75,9 +95,24 @@ int grade(const GradeArguments& args)
                 names += (names.empty() ? "" : ", ") + e.name;
             throw UsageError("--exercise " + name + ": not in " + rubric.path.string() + " (it has " + names + ")");
         }
-    fs::path const source = args.source.empty() ? toolchain.repository / "exercises" : fs::path(args.source);
+    fs::path source = args.source.empty() ? toolchain.repository / "exercises" : fs::path(args.source);
     if (!fs::is_directory(source))
         throw UsageError("--source " + source.string() + ": not a folder");
+    std::vector<std::string> notes;
+    TemporaryFolder taken_folder;
+    if (!args.submission.empty()) {
+        if (!args.source.empty())
+            throw UsageError("--source and --submission: give one (--submission takes a loose folder or an archive)");
+        fs::path const path = args.submission;
+        bool const archive = fs::is_regular_file(path) && grader::is_archive_name(path);
+        if (!fs::is_directory(path) && !archive)
+            throw UsageError("--submission " + path.string() + ": neither a folder nor an archive (.zip, .tar.gz)");
+        grader::SubmissionSource const submission{path.filename().string(), path, archive};
+        // taken into the report's folder, where the instructor can see what was graded
+        taken_folder.make("/tmp/grader-taken-XXXXXX");
+        source = args.out.empty() ? taken_folder.path / "submission" : fs::absolute(args.out) / "submission";
+        notes = grader::describe_taken(submission, grader::take_submission(submission, taken_folder.path / "unpacked", source));
+    }
 
     grader::GradeOptions options;
     options.source_dir = source;
@@ -88,14 +123,17 @@ int grade(const GradeArguments& args)
     options.timed_lock = args.timed_lock;
     options.sandbox = args.sandbox == "on" || (args.sandbox == "auto" && grader::Sandbox::detect().available);
     grader::Report report = grader::grade_submission(toolchain, rubric, options);
-    report.source = source.string();
+    report.source = args.submission.empty() ? source.string() : args.submission;
+    report.notes = notes;
     if (!args.out.empty())
         grader::write_render_images(report, grader::PngFiles(toolchain.png_module), fs::path(args.out) / "images");
 
     grader::TerminalStyle style;
     style.color = args.color == "always" || (args.color == "auto" && isatty(STDOUT_FILENO) && !std::getenv("NO_COLOR"));
     style.verbose = args.verbose;
-    fmt::print("Graded {} against {}\n", source.string(), rubric.path.string());
+    fmt::print("Graded {} against {}\n", report.source, rubric.path.string());
+    for (std::string const& note : notes)
+        fmt::print("{}\n", note);
     if (options.sandbox || args.verbose)
         fmt::print("Isolation: {}\n", report.isolation);
     grader::print_terminal_report(stdout, report, style);
@@ -224,6 +262,20 @@ int merge(const std::vector<std::string>& shards, const std::string& out, const 
     return any_failed(result) ? internal_error : graded;
 }
 
+int gradescope_package(const std::string& out, const std::string& rubric_path)
+{
+    grader::Toolchain const toolchain = grader::load_toolchain(toolchain_path());
+    fs::path const rubric_file = rubric_path.empty() ? toolchain.repository / "grader.json" : fs::path(rubric_path);
+    grader::Rubric const rubric = grader::load_rubric(rubric_file);  // a broken rubric is refused here, not on Gradescope
+    grader::PackageContents const made = grader::write_gradescope_package(toolchain.repository, rubric_file, out);
+    fmt::print("Wrote {}: {} files, {:.1f} MiB unpacked, {} exercises, {:g} points\n", out, made.files,
+               made.bytes / 1048576.0, rubric.exercises.size(), rubric.max_score());
+    fmt::print("On Gradescope: a Programming Assignment, Autograder: Zip file upload, base image Ubuntu 22.04;\n"
+               "building the image takes a few minutes (packages, then the grader). Students hand in their\n"
+               "files, a .zip of their project folder, or their repository.\n");
+    return graded;
+}
+
 int references(const std::string& out, const std::vector<std::string>& exercises)
 {
     grader::Toolchain const toolchain = grader::load_toolchain(toolchain_path());
@@ -307,6 +359,7 @@ int main(int argc, char** argv)
                "  grader list                           what grader.json grades, with points\n"
                "  grader batch class/ --out graded/     a whole class: summary.csv, index.html\n"
                "  grader batch class/ --out s2/ --shard 2/4, then grader merge s1/ s2/ s3/ s4/ --out graded/\n"
+               "  grader gradescope-package             autograder.zip, to upload to Gradescope\n"
                "  grader references                     re-render reference_images/ from solutions/\n"
                "  grader view phong                     your renders, the reference and the difference, in a window\n\n"
                "Exit status: 0 when grading ran (whatever the score), 2 for a usage or rubric error,\n"
@@ -315,6 +368,9 @@ int main(int argc, char** argv)
     GradeArguments args;
     CLI::App* grade_command = app.add_subcommand("grade", "grade a folder of sources laid out like exercises/");
     grade_command->add_option("--source", args.source, "the folder to grade (default: the repository's exercises/)");
+    grade_command->add_option("--submission", args.submission,
+                              "grade a handed-in folder or archive, laid out loosely: its top folder found, shaders "
+                              "beside the sources taken, as grader batch does");
     grade_command->add_option("--exercise", args.exercises, "grade only this exercise (repeat for several)");
     grade_command->add_option("--out", args.out, "the report's folder: report.json and images/ ('' for none)")
         ->capture_default_str();
@@ -366,6 +422,12 @@ int main(int argc, char** argv)
     merge_command->add_option("--out", merge_out, "where the merged class goes")->required();
     merge_command->add_option("--rubric", merge_rubric, "the rubric (default: the repository's grader.json)");
 
+    std::string package_out = "autograder.zip", package_rubric;
+    CLI::App* package_command = app.add_subcommand(
+        "gradescope-package", "write Gradescope's autograder zip: setup.sh, run_autograder and the grader");
+    package_command->add_option("--out", package_out, "the zip to write")->capture_default_str();
+    package_command->add_option("--rubric", package_rubric, "the rubric it grades with (default: grader.json)");
+
     std::string references_out;
     std::vector<std::string> references_exercises;
     CLI::App* references_command =
@@ -403,6 +465,8 @@ int main(int argc, char** argv)
             return batch(batch_args);
         if (*merge_command)
             return merge(merge_shards, merge_out, merge_rubric);
+        if (*package_command)
+            return gradescope_package(package_out, package_rubric);
         if (*references_command)
             return references(references_out, references_exercises);
         if (*chart_command)

@@ -194,7 +194,7 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
     PngFiles const png(toolchain.png_module);
     // what a submission must not see: the solutions, the expected values, the reference programs
     // (and, once built, the reference libraries some exercises link with), and what the caller adds
-    Confinement building{options.sandbox, options.also_hidden};
+    Confinement building{options.sandbox, options.also_hidden, {toolchain.repository, toolchain.png_module.parent_path()}};
     building.hidden.push_back(toolchain.repository / "solutions");
     for (auto const& [name, tools] : toolchain.exercises) {
         if (!tools.reference_observations.empty())

@@ -61,6 +61,7 @@ struct Report {
     std::string source;  // the graded folder
     std::string rubric;  // the grader.json used
     std::string isolation;  // what confined the submission's processes
+    std::vector<std::string> notes;  // said before the scores: what was taken from a loose submission
     double score = 0;
     double max_score = 0;
     double execution_time = 0;

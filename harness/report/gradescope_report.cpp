@@ -9,6 +9,8 @@ nlohmann::ordered_json gradescope_report(const Report& report)
     using ojson = nlohmann::ordered_json;
     ojson tests = ojson::array();
     std::string summary;
+    for (std::string const& note : report.notes)
+        summary += note + "\n";
     for (std::size_t e = 0; e < report.exercises.size(); ++e) {
         ExerciseResult const& exercise = report.exercises[e];
         summary += fmt::format("{}: {:g}/{:g}{}\n", exercise.name, exercise.score, exercise.max_score,

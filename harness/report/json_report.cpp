@@ -69,6 +69,7 @@ ojson json_report(const Report& report)
             {"source", report.source},
             {"rubric", report.rubric},
             {"isolation", report.isolation},
+            {"notes", report.notes},
             {"exercises", exercises}};
 }
 

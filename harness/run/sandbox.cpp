@@ -106,9 +106,14 @@ std::string Sandbox::description() const
 }
 
 std::vector<std::string> Sandbox::wrap(const std::vector<std::string>& argv, const fs::path& writable,
-                                       const std::vector<fs::path>& hidden) const
+                                       const std::vector<fs::path>& hidden, const std::vector<fs::path>& shown) const
 {
     std::vector<std::string> wrapped = base_arguments();
+    for (fs::path const& path : shown) {
+        std::string const where = fs::absolute(path).lexically_normal().string();
+        if (where.rfind("/tmp/", 0) == 0 || where.rfind("/dev/shm/", 0) == 0)
+            wrapped.insert(wrapped.end(), {"--ro-bind", where, where});
+    }
     for (fs::path const& path : hidden) {
         std::string const where = fs::absolute(path).string();
         if (fs::is_directory(path))
@@ -129,7 +134,7 @@ void confine(SpawnOptions& options, const Confinement& confinement, const fs::pa
     Sandbox const& sandbox = Sandbox::detect();
     if (!sandbox.available)
         throw std::runtime_error("the sandbox is not available: " + sandbox.unavailable_because);
-    options.argv = sandbox.wrap(options.argv, writable, confinement.hidden);
+    options.argv = sandbox.wrap(options.argv, writable, confinement.hidden, confinement.shown);
     options.working_directory.clear();  // bubblewrap enters it (--chdir)
     options.signal_in_exit_code = true;
     if (sandbox.separate_users) {

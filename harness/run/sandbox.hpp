@@ -25,15 +25,18 @@ struct Sandbox {
     // What the report says was in force.
     std::string description() const;
     // argv run inside the sandbox; `writable` is the only folder it may write, `hidden` are
-    // folders it sees empty and files it sees empty.
+    // folders it sees empty and files it sees empty, `shown` folders it sees read-only even
+    // where its private /tmp would cover them (a harness built under /tmp).
     std::vector<std::string> wrap(const std::vector<std::string>& argv, const std::filesystem::path& writable,
-                                  const std::vector<std::filesystem::path>& hidden) const;
+                                  const std::vector<std::filesystem::path>& hidden,
+                                  const std::vector<std::filesystem::path>& shown = {}) const;
 };
 
 // What a stage needs to confine a child: whether to, and what to hide.
 struct Confinement {
     bool enabled = false;
     std::vector<std::filesystem::path> hidden;
+    std::vector<std::filesystem::path> shown;  // the harness: its checkout and its build
 };
 
 struct SpawnOptions;

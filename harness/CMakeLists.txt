@@ -24,7 +24,7 @@ endif()
 # (Nothing here may need a library: a student's file is linked with it by a bare g++ command.)
 add_library(grader_shared OBJECT
   cases/barycentric_cases.cpp cases/bresenham_cases.cpp cases/scanline_cases.cpp cases/matrices_cases.cpp
-  cases/normals_cases.cpp cases/uv_grid_cases.cpp cases/tangent_space_cases.cpp scenes/grid.cpp
+  cases/normals_cases.cpp cases/uv_grid_cases.cpp cases/tangent_space_cases.cpp cases/seed.cpp scenes/grid.cpp
   observation/codec.cpp observation/observation_stream.cpp)
 target_include_directories(grader_shared PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(grader_shared PUBLIC glm::glm nlohmann_json::nlohmann_json)
@@ -233,7 +233,7 @@ add_library(grader_core STATIC
   judge/barycentric_judge.cpp judge/bresenham_judge.cpp judge/scanline_judge.cpp judge/matrices_judge.cpp
   judge/render_judge.cpp judge/phong_judge.cpp judge/normals_judge.cpp judge/uv_grid_judge.cpp judge/parallax_judge.cpp
   judge/tangent_space_judge.cpp
-  report/json_report.cpp report/gradescope_report.cpp report/terminal_report.cpp
+  report/json_report.cpp report/gradescope_report.cpp report/classroom_report.cpp report/terminal_report.cpp
   images/png_files.cpp images/compare_images.cpp build/build_shader_program.cpp report/render_images.cpp
   references/make_references.cpp
   charts/chart.cpp charts/write_charts.cpp charts/measure.cpp charts/families.cpp charts/parallax_charts.cpp
@@ -242,7 +242,7 @@ add_library(grader_core STATIC
   grade/grade_submission.cpp
   batch/submissions.cpp batch/unpack_archive.cpp batch/content_key.cpp batch/progress.cpp batch/score_changes.cpp
   batch/grade_class.cpp batch/class_summary.cpp batch/class_report_html.cpp batch/write_archive.cpp
-  batch/merge_shards.cpp lms/gradescope_package.cpp)
+  batch/merge_shards.cpp lms/gradescope_package.cpp lms/release_kit.cpp)
 target_include_directories(grader_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(grader_core PUBLIC glm::glm nlohmann_json::nlohmann_json fmt::fmt Threads::Threads ${CMAKE_DL_LIBS}
   PkgConfig::ARCHIVE PkgConfig::XXHASH)

@@ -119,6 +119,8 @@ TEST(Batch, GradesAClassResumesAndSaysWhatMoved)
     EXPECT_EQ(summary["erin"]["score"], "0");
     EXPECT_EQ(summary["mallory"]["barycentric"], "25") << "the sandbox hides the other submissions";
     EXPECT_EQ(summary["alice"]["phong.phong_ambient"], "2");
+    EXPECT_EQ(read_json(out / "students/alice/report.json")["seed"], "alice") << "cases drawn for each student";
+    EXPECT_EQ(read_json(out / "students/carol/report.json")["seed"], "carol");
 
     nlohmann::json const carol = read_json(out / "students/carol/taken.json");
     EXPECT_EQ(carol["root"], "carol-tp");

@@ -92,8 +92,12 @@ TEST(GradescopePackage, BuildsAloneAndGradesWhatStudentsHandIn)
     fs::path const repository_like = fresh_folder("handed-in");
     fs::copy(repository() / "solutions", repository_like / "my-repo", fs::copy_options::recursive);
     write_file(repository_like / "my-repo/README.md", "TP 3\n");
+    write_file(autograder / "submission_metadata.json",
+               R"({"id": 123, "users": [{"email": "ada@example.org", "id": 7, "name": "Ada"}]})");
     nlohmann::json const full = run_autograder(autograder, repository_like);
     EXPECT_EQ(full["score"], 224) << full.dump(1).substr(0, 3000);
+    EXPECT_NE(full["output"].get<std::string>().find("were drawn from ada@example.org"), std::string::npos)
+        << "the cases drawn for the student:\n" << full["output"];
     EXPECT_EQ(full["tests"].size(), 103u);
     EXPECT_NE(full["output"].get<std::string>().find("Taken from my-repo/"), std::string::npos) << full["output"];
     for (auto const& t : full["tests"])

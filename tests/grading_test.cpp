@@ -119,6 +119,24 @@ TEST(Grading, GradescopeResultsAreFlattenedAndNamedByExercise)
         EXPECT_TRUE(gradescope.contains(key)) << key;
 }
 
+TEST(Grading, HiddenTestsShowInNoLineAStudentSees)
+{
+    fs::path const folder = fresh_folder("hidden");
+    nlohmann::ordered_json rubric = nlohmann::ordered_json::parse(read_file(repository() / "grader.json"));
+    rubric["exercises"]["bresenham"]["tests"]["long_lines"]["visibility"] = "hidden";
+    write_file(folder / "grader.json", rubric.dump(2));
+    GraderRun const run = run_grader({"grade", "--source", (repository() / "solutions").string(), "--exercise",
+                                      "bresenham", "--rubric", (folder / "grader.json").string(), "--gradescope",
+                                      (folder / "results.json").string()});
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    nlohmann::json const gradescope = nlohmann::json::parse(read_file(folder / "results.json"));
+    EXPECT_NE(gradescope["output"].get<std::string>().find("bresenham: 19/19 and hidden tests"), std::string::npos)
+        << gradescope["output"];
+    for (auto const& t : gradescope["tests"])
+        EXPECT_EQ(t["visibility"], t["name"] == "bresenham.long_lines" ? "hidden" : "visible") << t["name"];
+    fs::remove_all(folder);
+}
+
 TEST(Grading, AModifiedHeaderInTheSubmissionIsNotUsedAndTheReportSaysSo)
 {
     fs::path const submission = copy_of_solutions();

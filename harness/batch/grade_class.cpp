@@ -96,6 +96,8 @@ std::vector<std::string> grade_arguments(const BatchOptions& options, const Rubr
                                      "--timed-lock", (options.out / ".timed-tests.lock").string()};
     for (std::string const& e : options.exercises)
         argv.insert(argv.end(), {"--exercise", e});
+    if (options.seed_per_student)
+        argv.insert(argv.end(), {"--seed", fs::path(folder).filename().string()});
     return argv;
 }
 
@@ -166,6 +168,7 @@ BatchResult grade_class(const Rubric& rubric, const BatchOptions& options)
     std::string exercises;
     for (std::string const& e : options.exercises)
         exercises += e + ",";
+    exercises += options.seed_per_student ? "seeded" : "";  // a change of seeds grades everyone again
     std::string const rubric_key = files_key({rubric.path}), graders_key = grader_key(options);
 
     // stage 0, here and in order: take each submission's files, and decide who is graded

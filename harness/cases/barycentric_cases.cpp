@@ -1,5 +1,9 @@
 #include "barycentric_cases.hpp"
 
+#include "cases/seed.hpp"
+
+#include <algorithm>
+
 namespace grader::cases::barycentric {
 
 namespace {
@@ -30,6 +34,25 @@ vec3 beyond_edge_ab(Triangle const& t, float d)
     vec3 const edge = glm::normalize(t.b - t.a);
     vec3 const outward = glm::normalize(glm::cross(edge, t.normal()));
     return 0.5f * (t.a + t.b) + d * glm::length(t.b - t.a) * outward;
+}
+
+// Drawn for each student (cases/seed.hpp): triangles anywhere in [-5, 5]^3, none thin, and a
+// point strictly inside each.
+std::vector<Case> drawn_inside_points()
+{
+    Draw draw("barycentric.inside_points");
+    auto const coordinate = [&] { return float(draw.uniform(-5, 5)); };
+    std::vector<Case> cases;
+    while (cases.size() < 4) {
+        Triangle const t{{coordinate(), coordinate(), coordinate()}, {coordinate(), coordinate(), coordinate()},
+                         {coordinate(), coordinate(), coordinate()}};
+        float const longest = std::max({glm::length(t.b - t.a), glm::length(t.c - t.b), glm::length(t.a - t.c)});
+        if (glm::length(glm::cross(t.b - t.a, t.c - t.a)) < 0.2f * longest * longest)
+            continue;
+        vec3 bary(float(draw.uniform(0.1, 1)), float(draw.uniform(0.1, 1)), float(draw.uniform(0.1, 1)));
+        cases.push_back(at_bary("drawn for you", t, bary / (bary.x + bary.y + bary.z)));
+    }
+    return cases;
 }
 
 std::vector<Test> make_tests()
@@ -114,8 +137,7 @@ std::vector<Test> make_tests()
 
 const std::vector<Test>& tests()
 {
-    static std::vector<Test> const all = make_tests();
-    return all;
+    return tests_for_seed<Test>(make_tests, "inside_points", drawn_inside_points);
 }
 
 }  // namespace grader::cases::barycentric

@@ -1,5 +1,7 @@
 #include "matrices_cases.hpp"
 
+#include "cases/seed.hpp"
+
 #include <cmath>
 
 namespace grader::cases::matrices {
@@ -84,6 +86,23 @@ std::vector<Case> projections()
             projection("fov 45 degrees, portrait 3:4", radians(45), 0.75f, 0.5f, 10)};
 }
 
+// Drawn for each student (cases/seed.hpp): a translation in [-5, 5]^3, a rotation about any
+// axis by up to half a turn either way, scale factors from 0.5 to 3.
+std::vector<Case> drawn_models()
+{
+    Draw draw("matrices.model_matrix");
+    auto const in = [&](double low, double high) { return float(draw.uniform(low, high)); };
+    std::vector<Case> cases;
+    for (int k = 0; k < 2; ++k) {
+        vec3 const t(in(-5, 5), in(-5, 5), in(-5, 5));
+        vec3 const axis(in(-1, 1), in(-1, 1), in(0.2, 1));
+        float const angle = in(-pi, pi);
+        vec3 const s(in(0.5, 3), in(0.5, 3), in(0.5, 3));
+        cases.push_back(model("drawn for you", t, rotation3(axis, angle), s));
+    }
+    return cases;
+}
+
 std::vector<Test> make_tests()
 {
     mat3 const tilt = rotation3({1, 2, 3}, 0.7f);
@@ -149,8 +168,7 @@ std::vector<Test> make_tests()
 
 const std::vector<Test>& tests()
 {
-    static std::vector<Test> const all = make_tests();
-    return all;
+    return tests_for_seed<Test>(make_tests, "model_matrix", drawn_models);
 }
 
 }  // namespace grader::cases::matrices

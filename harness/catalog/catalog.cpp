@@ -16,11 +16,13 @@ namespace grader {
 const std::vector<ExerciseSpec>& catalog()
 {
     static std::vector<ExerciseSpec> const exercises = {
-        {"barycentric", "Barycentric coordinates (notes 1.4)", {}, cases::test_names(cases::barycentric::tests())},
+        {"barycentric", "Barycentric coordinates (notes 1.4)", {}, cases::test_names(cases::barycentric::tests()),
+         Language::cpp, {}, {"inside_points"}},
         {"bresenham", "Bresenham's line (notes 2.3)", {}, cases::test_names(cases::bresenham::tests())},
         {"scanline", "Scanline rasterization (notes 2.3, 2.5)", {"bresenham", "barycentric"},
          cases::test_names(cases::scanline::tests())},
-        {"matrices", "Transformation matrices (notes 1.5, 2.2)", {}, cases::test_names(cases::matrices::tests())},
+        {"matrices", "Transformation matrices (notes 1.5, 2.2)", {}, cases::test_names(cases::matrices::tests()),
+         Language::cpp, {}, {"model_matrix"}},
         {"phong", "Phong shading in GLSL (notes 2.4)", {}, cases::phong::test_names(), Language::glsl, {"phong.glsl"}},
         {"normals", "Vertex normals and one-rings (notes 3.1)", {}, cases::normals::test_names()},
         {"uv_grid", "Parametric surfaces as UV grids (notes 3.1)", {"normals"}, cases::uv_grid::test_names()},

@@ -18,6 +18,8 @@ struct ExerciseSpec {
     Language language = Language::cpp;
     // the student's shaders besides (or as) the source file, in shaders/: compiled by the driver
     std::vector<std::string> shader_files = {};
+    // tests with cases drawn from the student's seed (cases/seed.hpp)
+    std::vector<std::string> seeded_tests = {};
     // the student's file, relative to the submission: NAME.cpp, or shaders/NAME.glsl
     std::string source_file() const { return language == Language::cpp ? name + ".cpp" : "shaders/" + name + ".glsl"; }
 };

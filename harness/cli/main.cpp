@@ -7,6 +7,7 @@
 #include "batch/unpack_archive.hpp"
 #include "grade/grade_submission.hpp"
 #include "lms/gradescope_package.hpp"
+#include "lms/release_kit.hpp"
 #include "process/process.hpp"
 #include "charts/families.hpp"
 #include "charts/write_charts.hpp"
@@ -18,6 +19,7 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <cerrno>
 #include <cstdlib>
@@ -75,13 +77,21 @@ struct TemporaryFolder {
 };
 
 struct GradeArguments {
-    std::string source, submission, rubric, out = "grader-report", json_path = "<OUT>/report.json", gradescope, keep_work,
+    std::string source, submission, rubric, out = "grader-report", json_path = "<OUT>/report.json", gradescope, classroom,
+        keep_work,
         color = "auto", sandbox = "off";
     std::vector<std::string> exercises, hidden;
-    std::string timed_lock;
+    std::string timed_lock, seed;
     int jobs = 0;
     bool verbose = false;
 };
+
+// Whether this build can draw inputs from a seed: the reference programs are there (not in a kit).
+bool can_draw_inputs(const grader::Toolchain& toolchain)
+{
+    return std::all_of(toolchain.exercises.begin(), toolchain.exercises.end(),
+                       [](auto const& e) { return !e.second.reference_program.empty(); });
+}
 
 int grade(const GradeArguments& args)
 {
@@ -121,6 +131,10 @@ int grade(const GradeArguments& args)
     options.keep_work_dir = args.keep_work.empty() ? fs::path() : fs::absolute(args.keep_work);
     options.also_hidden.assign(args.hidden.begin(), args.hidden.end());
     options.timed_lock = args.timed_lock;
+    options.seed = args.seed;
+    if (!args.seed.empty() && !can_draw_inputs(toolchain))
+        throw UsageError("--seed: this grader has no reference programs (a student kit): the drawn cases are the "
+                         "public ones, seed 0");
     options.sandbox = args.sandbox == "on" || (args.sandbox == "auto" && grader::Sandbox::detect().available);
     grader::Report report = grader::grade_submission(toolchain, rubric, options);
     report.source = args.submission.empty() ? source.string() : args.submission;
@@ -149,11 +163,15 @@ int grade(const GradeArguments& args)
         write_json(args.gradescope, grader::gradescope_report(report));
         fmt::print("Gradescope results: {}\n", args.gradescope);
     }
+    if (!args.classroom.empty()) {
+        write_json(args.classroom, grader::classroom_report(report));
+        fmt::print("GitHub Classroom results: {}\n", args.classroom);
+    }
     return graded;
 }
 
 struct BatchArguments {
-    std::string class_folder, out, rubric, sandbox = "auto";
+    std::string class_folder, out, rubric, sandbox = "auto", seeds = "auto";
     std::vector<std::string> exercises;
     int jobs = 0;
     std::string shard;
@@ -217,6 +235,9 @@ int batch(const BatchArguments& args)
     options.sandbox = args.sandbox;
     options.seconds_per_submission = args.timeout;
     options.regrade = args.regrade;
+    options.seed_per_student = args.seeds == "student" || (args.seeds == "auto" && can_draw_inputs(toolchain));
+    if (options.seed_per_student && !can_draw_inputs(toolchain))
+        throw UsageError("--seeds student: this grader has no reference programs (a student kit); use --seeds none");
     if (options.out == options.class_folder || options.out.string().rfind(options.class_folder.string() + "/", 0) == 0)
         throw UsageError("--out " + args.out + ": must not be inside the class folder (it would be graded too)");
     if (args.sandbox == "auto" && !grader::Sandbox::detect().available)
@@ -273,6 +294,27 @@ int gradescope_package(const std::string& out, const std::string& rubric_path)
     fmt::print("On Gradescope: a Programming Assignment, Autograder: Zip file upload, base image Ubuntu 22.04;\n"
                "building the image takes a few minutes (packages, then the grader). Students hand in their\n"
                "files, a .zip of their project folder, or their repository.\n");
+    return graded;
+}
+
+int release(const std::string& kit, const std::string& rubric_path)
+{
+    grader::Toolchain const toolchain = grader::load_toolchain(toolchain_path());
+    fs::path const rubric_file = rubric_path.empty() ? toolchain.repository / "grader.json" : fs::path(rubric_path);
+    grader::Rubric const rubric = grader::load_rubric(rubric_file);
+    grader::ReleasedKit made;
+    try {
+        made = grader::write_release_kit(toolchain, rubric_file, kit);
+    } catch (grader::ReleaseError const& e) {
+        throw UsageError(e.what());
+    }
+    fmt::print("Wrote the starter kit {}: {} files, no solutions\n", kit, made.files);
+    if (made.hidden_tests.empty())
+        fmt::print("Hidden tests left out: none (mark a test \"visibility\": \"hidden\" in the rubric to keep it out)\n");
+    else
+        fmt::print("Hidden tests left out ({}): {}\n", made.hidden_tests.size(), fmt::join(made.hidden_tests, ", "));
+    fmt::print("Prebuilt from this build: {}\n", fmt::join(made.prebuilt, ", "));
+    fmt::print("Check it: cd {} && ./setup.sh && build/grader grade\n", kit);
     return graded;
 }
 
@@ -360,6 +402,7 @@ int main(int argc, char** argv)
                "  grader batch class/ --out graded/     a whole class: summary.csv, index.html\n"
                "  grader batch class/ --out s2/ --shard 2/4, then grader merge s1/ s2/ s3/ s4/ --out graded/\n"
                "  grader gradescope-package             autograder.zip, to upload to Gradescope\n"
+               "  grader release ../kit                 the students' starter kit (no solutions, no hidden tests)\n"
                "  grader references                     re-render reference_images/ from solutions/\n"
                "  grader view phong                     your renders, the reference and the difference, in a window\n\n"
                "Exit status: 0 when grading ran (whatever the score), 2 for a usage or rubric error,\n"
@@ -377,6 +420,8 @@ int main(int argc, char** argv)
     grade_command->add_option("--json", args.json_path, "where to write the JSON report ('' for none)")
         ->capture_default_str();
     grade_command->add_option("--gradescope", args.gradescope, "also write Gradescope's results.json here");
+    grade_command->add_option("--classroom", args.classroom,
+                              "also write the result GitHub Classroom's grading reporter reads here");
     grade_command->add_option("--rubric", args.rubric, "the rubric (default: the repository's grader.json)");
     grade_command->add_option("--jobs", args.jobs, "exercises graded at once (default: one per core)")
         ->check(CLI::Range(0, 256));
@@ -389,6 +434,9 @@ int main(int argc, char** argv)
                               "hidden, writes only to its scratch folder (auto: when bubblewrap works here)")
         ->check(CLI::IsMember({"auto", "on", "off"}))
         ->capture_default_str();
+    grade_command->add_option("--seed", args.seed,
+                              "draw the seeded tests' extra cases from this text (a student's name or id), and run "
+                              "the reference on them; default: the public cases");
     grade_command->add_option("--hide", args.hidden, "also hide this folder or file from the sandbox (repeat)");
     grade_command->add_option("--timed-lock", args.timed_lock,
                               "take this file's lock for the timed tests (graders side by side time one at a time)");
@@ -409,6 +457,11 @@ int main(int argc, char** argv)
     batch_command->add_option("--timeout", batch_args.timeout, "seconds one submission may take in all")
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
+    batch_command->add_option("--seeds", batch_args.seeds,
+                              "the seeded tests' extra cases: drawn for each student from their name, or none (the "
+                              "public cases for all); auto: per student where the reference programs are (not in a kit)")
+        ->check(CLI::IsMember({"auto", "student", "none"}))
+        ->capture_default_str();
     batch_command->add_flag("--regrade", batch_args.regrade, "grade again what has not changed since the last run");
     batch_command->add_option("--shard", batch_args.shard,
                               "grade only part i of N of the class (every N-th submission in name order), for a class "
@@ -427,6 +480,12 @@ int main(int argc, char** argv)
         "gradescope-package", "write Gradescope's autograder zip: setup.sh, run_autograder and the grader");
     package_command->add_option("--out", package_out, "the zip to write")->capture_default_str();
     package_command->add_option("--rubric", package_rubric, "the rubric it grades with (default: grader.json)");
+
+    std::string release_kit, release_rubric;
+    CLI::App* release_command = app.add_subcommand(
+        "release", "write the student starter kit: exercises, harness, public tests and references, no solutions");
+    release_command->add_option("kit", release_kit, "the folder to write (new, or empty)")->required();
+    release_command->add_option("--rubric", release_rubric, "the rubric whose public tests it has (default: grader.json)");
 
     std::string references_out;
     std::vector<std::string> references_exercises;
@@ -467,6 +526,8 @@ int main(int argc, char** argv)
             return merge(merge_shards, merge_out, merge_rubric);
         if (*package_command)
             return gradescope_package(package_out, package_rubric);
+        if (*release_command)
+            return release(release_kit, release_rubric);
         if (*references_command)
             return references(references_out, references_exercises);
         if (*chart_command)

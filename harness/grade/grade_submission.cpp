@@ -2,6 +2,7 @@
 
 #include "build/build_shader_program.hpp"
 #include "build/build_test_program.hpp"
+#include "cases/seed.hpp"
 #include "images/png_files.hpp"
 #include "catalog/catalog.hpp"
 #include "judge/judge_exercise.hpp"
@@ -76,6 +77,34 @@ struct InProgress {
     RunOptions options;
 };
 
+// The seeded tests' cases are drawn from the student's seed: the reference is run again on them.
+void redraw_reference(const ExerciseSpec& spec, const RubricExercise& rubric, const ExerciseToolchain& tools,
+                      std::uint64_t seed, bool renders, const fs::path& folder, ReferenceObservations& reference)
+{
+    std::vector<std::string> tests;
+    for (RubricTest const& test : rubric.tests)
+        if (std::find(spec.seeded_tests.begin(), spec.seeded_tests.end(), test.name) != spec.seeded_tests.end())
+            tests.push_back(test.name);
+    if (tests.empty())
+        return;
+    if (tools.reference_program.empty())
+        throw std::runtime_error("inputs drawn from a seed need the reference program, which this build has not "
+                                 "(a student kit): grade without --seed");
+    std::vector<std::string> arguments = {"--seed=" + std::to_string(seed)};
+    if (spec.language == Language::glsl)
+        arguments.push_back("--shaders=" + tools.reference_shaders.string());
+    fs::create_directories(folder);
+    RunOptions const options{arguments, renders ? graphics_environment() : std::vector<std::string>{}, {}};
+    ProgramRun const run = run_test_program(tools.reference_program, tests, rubric.limits, folder, options);
+    for (std::string const& test : tests) {
+        auto const it = run.tests.find(test);
+        if (it == run.tests.end() || it->second.outcome != TestRun::Outcome::completed)
+            throw std::runtime_error("the reference did not complete " + test + " on the drawn inputs" +
+                                     (it == run.tests.end() ? "" : ": " + it->second.reason));
+        reference[test] = it->second.observations;
+    }
+}
+
 std::vector<std::string> tests_of(const RubricExercise& rubric, bool timed)
 {
     std::vector<std::string> tests;
@@ -88,7 +117,8 @@ std::vector<std::string> tests_of(const RubricExercise& rubric, bool timed)
 // Phase 1, exercises in parallel: build, then run every test but the timed ones.
 InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, const RubricExercise& rubric,
                          const fs::path& source_dir, const fs::path& work_dir, const PngFiles& png,
-                         const Confinement& building, const Confinement& running)
+                         const Confinement& building, const Confinement& running, std::uint64_t seed,
+                         const fs::path& reference_dir)
 {
     InProgress e;
     ExerciseResult& result = e.result;
@@ -128,7 +158,19 @@ InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, c
     }
 
     bool const renders = glsl || !toolchain.exercises.at(spec.name).link_libraries.empty();
-    e.options = RunOptions{build.run_arguments, renders ? graphics_environment() : std::vector<std::string>{}, running};
+    std::vector<std::string> arguments = build.run_arguments;
+    if (seed != 0) {
+        try {
+            redraw_reference(spec, rubric, toolchain.exercises.at(spec.name), seed, renders, reference_dir, e.reference);
+        } catch (std::exception const& error) {
+            result.status = "harness_error";
+            result.message = error.what();
+            result = every_test_scores_zero(result, rubric, Status::error, error.what());
+            return e;
+        }
+        arguments.push_back("--seed=" + std::to_string(seed));
+    }
+    e.options = RunOptions{arguments, renders ? graphics_environment() : std::vector<std::string>{}, running};
     e.run = run_test_program(build.executable, tests_of(rubric, false), rubric.limits, work_dir, e.options);
     e.ready = true;
     return e;
@@ -202,6 +244,13 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
         if (!tools.reference_program.empty() && tools.reference_program != tools.probe_library)  // not GLSL's
             building.hidden.push_back(tools.reference_program);
     }
+    // the reference's runs on the drawn inputs: the grader's, hidden like the observations
+    std::uint64_t const seed = cases::seed_of(options.seed);
+    cases::set_seed(seed);
+    report.seed = options.seed;
+    fs::path const reference_dir = work_dir / ".references";
+    fs::create_directories(reference_dir);
+    building.hidden.push_back(reference_dir);
     Confinement running = building;
     for (auto const& [name, tools] : toolchain.exercises)
         if (!tools.reference_library.empty())
@@ -225,7 +274,8 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
             RubricExercise const& exercise = *chosen[k];
             try {
                 progress[k] = build_and_run(toolchain, *find_exercise(exercise.name), exercise, options.source_dir,
-                                            work_dir / exercise.name, png, building, running);
+                                            work_dir / exercise.name, png, building, running, seed,
+                                            reference_dir / exercise.name);
             } catch (std::exception const& e) {  // the harness failed, not the student: say so
                 ExerciseResult result = every_test_scores_zero({}, exercise, Status::error, std::string("grader error: ") + e.what());
                 result.name = exercise.name;

@@ -24,6 +24,8 @@ struct GradeOptions {
     std::vector<std::filesystem::path> also_hidden;  // besides solutions/ and the reference observations
     std::filesystem::path timed_lock;       // when set, the timed tests wait for this file's lock: graders
                                             // running side by side time one at a time
+    std::string seed;                       // draws the seeded tests' extra cases (cases/seed.hpp); "" for
+                                            // the build's, seed 0. Needs the reference programs.
 };
 
 Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const GradeOptions& options);

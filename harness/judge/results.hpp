@@ -62,6 +62,7 @@ struct Report {
     std::string rubric;  // the grader.json used
     std::string isolation;  // what confined the submission's processes
     std::vector<std::string> notes;  // said before the scores: what was taken from a loose submission
+    std::string seed;                // what the seeded tests' cases were drawn from ("" for the public ones)
     double score = 0;
     double max_score = 0;
     double execution_time = 0;

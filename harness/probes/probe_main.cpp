@@ -1,7 +1,9 @@
-// The test program's main: probe [--write-to FILE] [--NAME=VALUE...] (--all | TEST...)
+// The test program's main: probe [--write-to FILE] [--seed=N] [--NAME=VALUE...] (--all | TEST...)
 // Observations go to file descriptor 3 (the grader's pipe) or to FILE. Options --NAME=VALUE are
 // for the exercise's probe (probe::option).
 #include "probe.hpp"
+
+#include "cases/seed.hpp"
 
 #include <cstdio>
 #include <cstring>
@@ -45,6 +47,9 @@ int main(int argc, char** argv)
             tests.emplace_back(argv[k]);
         }
     }
+
+    if (auto const seed = options.find("seed"); seed != options.end())
+        grader::cases::set_seed(std::stoull(seed->second));  // before any test's cases are made
 
     grader::ObservationWriter out(fd);
     for (std::string const& test : tests) {

@@ -11,9 +11,20 @@ nlohmann::ordered_json gradescope_report(const Report& report)
     std::string summary;
     for (std::string const& note : report.notes)
         summary += note + "\n";
+    if (!report.seed.empty())
+        summary += "The cases labelled \"drawn for you\" were drawn from " + report.seed + "\n";
     for (std::size_t e = 0; e < report.exercises.size(); ++e) {
         ExerciseResult const& exercise = report.exercises[e];
-        summary += fmt::format("{}: {:g}/{:g}{}\n", exercise.name, exercise.score, exercise.max_score,
+        // what a student sees: hidden tests count in no line of theirs
+        double shown = 0, shown_max = 0;
+        bool hidden = false;
+        for (TestResult const& test : exercise.tests) {
+            bool const secret = test.visibility == Visibility::hidden;
+            hidden = hidden || secret;
+            shown += secret ? 0 : test.score;
+            shown_max += secret ? 0 : test.max_score;
+        }
+        summary += fmt::format("{}: {:g}/{:g}{}{}\n", exercise.name, shown, shown_max, hidden ? " and hidden tests" : "",
                                exercise.status == "graded" ? "" : " (" + exercise.message + ")");
         for (std::size_t t = 0; t < exercise.tests.size(); ++t) {
             TestResult const& test = exercise.tests[t];

@@ -70,6 +70,7 @@ ojson json_report(const Report& report)
             {"rubric", report.rubric},
             {"isolation", report.isolation},
             {"notes", report.notes},
+            {"seed", report.seed},
             {"exercises", exercises}};
 }
 

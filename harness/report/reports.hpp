@@ -1,6 +1,7 @@
 // Stage 4 of the flow: the report, written for people and for other tools.
 //   json_report        the grader's own format (docs/report-formats.md)
 //   gradescope_report  Gradescope's results.json: tests flattened, named EXERCISE.TEST
+//   classroom_report  GitHub Classroom's runner result, the same tests
 //   print_terminal_report  a summary per exercise and per failed test
 //   write_render_images  the student's render, the reference and their difference, as PNGs
 #pragma once
@@ -18,6 +19,7 @@ namespace grader {
 
 nlohmann::ordered_json json_report(const Report& report);
 nlohmann::ordered_json gradescope_report(const Report& report);
+nlohmann::ordered_json classroom_report(const Report& report);  // GitHub Classroom's grading reporter
 
 struct TerminalStyle {
     bool color = false;

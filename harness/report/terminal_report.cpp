@@ -53,6 +53,8 @@ void print_exercise_line(std::FILE* out, const ExerciseResult& e, const Terminal
 
 void print_terminal_report(std::FILE* out, const Report& report, const TerminalStyle& style)
 {
+    if (!report.seed.empty())
+        fmt::print(out, "The cases labelled \"drawn for you\" were drawn from \"{}\"\n", report.seed);
     for (ExerciseResult const& e : report.exercises) {
         fmt::print(out, "\n");
         print_exercise_line(out, e, style);

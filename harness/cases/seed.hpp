@@ -1,0 +1,54 @@
+// Inputs drawn per student: some tests add to their fixed cases a few drawn from a seed, so
+// that answers cannot be hard-coded. The seed is the grader's (`grade --seed TEXT`, batch: the
+// student's name); the test program gets it as --seed=N, and the reference is run again with the
+// same seed for those tests. Seed 0, the default, is what the build's reference observations
+// (and a student kit's prebuilt ones) were made with.
+//
+// The draw is splitmix64 and plain arithmetic, no <random> distribution (those differ between
+// standard libraries): the same seed draws the same cases in the grader, in the test program and
+// in the reference, on any machine.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace grader::cases {
+
+void set_seed(std::uint64_t seed);  // before the first tests() call of the process
+std::uint64_t seed();
+std::uint64_t seed_of(const std::string& text);  // FNV-1a; "" gives 0
+
+// The draws of one test: independent of the other tests' draws.
+class Draw {
+public:
+    explicit Draw(const std::string& test);
+    double uniform(double low, double high);
+    std::uint64_t next();
+
+private:
+    std::uint64_t state_;
+};
+
+// The tests of a case file, made once per seed (the catalog asks before the grader has set the
+// student's): make() gives the fixed cases, drawn() those added to the test named `seeded`.
+template <class Test, class Make, class Drawn>
+const std::vector<Test>& tests_for_seed(Make make, const std::string& seeded, Drawn drawn)
+{
+    static std::mutex made_lock;
+    static std::map<std::uint64_t, std::vector<Test>> made;
+    std::lock_guard<std::mutex> const hold(made_lock);
+    auto [it, is_new] = made.try_emplace(seed());
+    if (is_new) {
+        it->second = make();
+        for (Test& test : it->second)
+            if (test.name == seeded)
+                for (auto const& c : drawn())
+                    test.cases.push_back(c);
+    }
+    return it->second;
+}
+
+}  // namespace grader::cases

@@ -1,0 +1,164 @@
+#include "release_kit.hpp"
+
+#include "catalog/catalog.hpp"
+#include "lms/gradescope_package.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace grader {
+
+namespace fs = std::filesystem;
+using ojson = nlohmann::ordered_json;
+
+namespace {
+
+std::string read_text(const fs::path& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        throw ReleaseError("cannot read " + path.string());
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+void write_text(const fs::path& path, const std::string& text)
+{
+    fs::create_directories(path.parent_path());
+    std::ofstream out(path, std::ios::binary);
+    out << text;
+    if (!out)
+        throw ReleaseError("cannot write " + path.string());
+}
+
+bool hidden_file(const fs::path& path)
+{
+    std::string const name = path.filename().string();
+    return !name.empty() && name[0] == '.';
+}
+
+std::size_t copy_tree(const fs::path& from, const fs::path& to)
+{
+    if (fs::is_regular_file(from)) {
+        fs::create_directories(to.parent_path());
+        fs::copy_file(from, to);
+        return 1;
+    }
+    std::size_t files = 0;
+    for (auto it = fs::recursive_directory_iterator(from); it != fs::recursive_directory_iterator(); ++it) {
+        if (hidden_file(it->path())) {
+            it.disable_recursion_pending();
+            continue;
+        }
+        fs::path const target = to / it->path().lexically_relative(from);
+        if (it->is_directory())
+            fs::create_directories(target);
+        else if (it->is_regular_file()) {
+            fs::create_directories(target.parent_path());
+            fs::copy_file(it->path(), target);
+            ++files;
+        }
+    }
+    return files;
+}
+
+// The rubric without its hidden tests (an exercise left with none goes too); `left_out` gets them.
+ojson public_rubric(ojson rubric, std::vector<std::string>& left_out)
+{
+    ojson& exercises = rubric["exercises"];
+    for (auto exercise = exercises.begin(); exercise != exercises.end();) {
+        ojson& tests = (*exercise)["tests"];
+        for (auto test = tests.begin(); test != tests.end();) {
+            if (test->value("visibility", "visible") == "hidden") {
+                left_out.push_back(exercise.key() + "." + test.key());
+                test = tests.erase(test);
+            } else {
+                ++test;
+            }
+        }
+        exercise = tests.empty() ? exercises.erase(exercise) : std::next(exercise);
+    }
+    return rubric;
+}
+
+// The reference's observations of the tests kept: each test's lines run from {"begin": T} to {"end": T}.
+std::string public_observations(const std::string& jsonl, const std::set<std::string>& kept)
+{
+    std::istringstream in(jsonl);
+    std::string line, out;
+    bool keeping = true;
+    while (std::getline(in, line)) {
+        nlohmann::json const j = nlohmann::json::parse(line, nullptr, false);
+        if (j.is_object() && j.contains("begin"))
+            keeping = kept.count(j["begin"].get<std::string>()) > 0;
+        if (keeping)
+            out += line + "\n";
+        if (j.is_object() && j.contains("end"))
+            keeping = true;
+    }
+    return out;
+}
+
+}  // namespace
+
+ReleasedKit write_release_kit(const Toolchain& toolchain, const fs::path& rubric_file, const fs::path& kit)
+{
+    fs::path const repository = toolchain.repository;
+    if (!fs::is_directory(repository / "solutions"))
+        throw ReleaseError(repository.string() + " has no solutions/: a kit is released from the instructor's checkout");
+    if (fs::exists(kit) && !(fs::is_directory(kit) && fs::is_empty(kit)))
+        throw ReleaseError(kit.string() + " exists and is not empty: remove it first (a kit is written whole)");
+    fs::path const full = fs::absolute(kit).lexically_normal(), from = fs::absolute(repository).lexically_normal();
+    if (full.string().rfind(from.string() + "/", 0) == 0)
+        throw ReleaseError(kit.string() + " is inside the repository: write the kit elsewhere");
+
+    ReleasedKit released;
+    for (std::string const& item : grading_files())
+        if (item != "solutions")
+            released.files += copy_tree(repository / item, kit / item);
+
+    std::ifstream rubric_in(rubric_file);
+    ojson rubric;
+    try {
+        rubric = ojson::parse(rubric_in);
+    } catch (ojson::exception const& e) {
+        throw ReleaseError(rubric_file.string() + ": " + e.what());
+    }
+    ojson const kept_rubric = public_rubric(rubric, released.hidden_tests);
+    write_text(kit / "grader.json", kept_rubric.dump(2) + "\n");
+
+    std::set<std::string> needed_by_others;
+    for (ExerciseSpec const& e : catalog())
+        needed_by_others.insert(e.depends_on.begin(), e.depends_on.end());
+    for (auto const& [name, tools] : toolchain.exercises) {
+        std::set<std::string> kept;
+        if (kept_rubric["exercises"].contains(name))
+            for (auto const& [test, spec] : kept_rubric["exercises"][name]["tests"].items())
+                kept.insert(test);
+        fs::path const observations = kit / "prebuilt/reference" / (name + ".jsonl");
+        write_text(observations, public_observations(read_text(tools.reference_observations), kept));
+        released.prebuilt.push_back(observations.lexically_relative(kit).string());
+        if (needed_by_others.count(name)) {
+            fs::path const library = kit / "prebuilt/lib" / tools.reference_library.filename();
+            write_text(library, read_text(tools.reference_library));
+            released.prebuilt.push_back(library.lexically_relative(kit).string());
+        }
+        fs::path const sealed = tools.probe_library.parent_path() / (name + "_probe_sealed.o");
+        if (fs::exists(sealed)) {
+            write_text(kit / "prebuilt" / sealed.filename(), read_text(sealed));
+            released.prebuilt.push_back("prebuilt/" + sealed.filename().string());
+        }
+    }
+
+    write_text(kit / ".github/workflows/classroom.yml", read_text(repository / "deploy/github-classroom/classroom.yml"));
+    write_text(kit / "README.md", read_text(repository / "deploy/kit/README.md"));
+    write_text(kit / ".gitignore", "build/\ngrader-report/\nclassroom.json\n");
+    released.files += 4 + released.prebuilt.size();
+    return released;
+}
+
+}  // namespace grader

@@ -99,6 +99,7 @@ fs::path make_class()
 
 TEST(Batch, GradesAClassResumesAndSaysWhatMoved)
 {
+    GRADER_NEEDS_SANDBOX();  // mallory's attack
     fs::path const class_folder = make_class();
     fs::path const out = class_folder.parent_path() / "graded";
 

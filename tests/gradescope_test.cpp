@@ -5,6 +5,7 @@
 #include "support/grader_fixture.hpp"
 
 #include "process/process.hpp"
+#include "rubric/rubric.hpp"
 
 #include <archive.h>
 #include <archive_entry.h>
@@ -66,6 +67,10 @@ nlohmann::json run_autograder(const fs::path& autograder, const fs::path& submis
 
 TEST(GradescopePackage, BuildsAloneAndGradesWhatStudentsHandIn)
 {
+    Rubric const rubric = load_rubric(repository() / "grader.json");
+    std::size_t tests = 0;
+    for (RubricExercise const& e : rubric.exercises)
+        tests += e.tests.size();
     fs::path const root = fresh_folder("gradescope");
     GraderRun const made = run_grader({"gradescope-package", "--out", (root / "autograder.zip").string()});
     ASSERT_EQ(made.exit_code, 0) << made.output;
@@ -95,10 +100,10 @@ TEST(GradescopePackage, BuildsAloneAndGradesWhatStudentsHandIn)
     write_file(autograder / "submission_metadata.json",
                R"({"id": 123, "users": [{"email": "ada@example.org", "id": 7, "name": "Ada"}]})");
     nlohmann::json const full = run_autograder(autograder, repository_like);
-    EXPECT_EQ(full["score"], 224) << full.dump(1).substr(0, 3000);
+    EXPECT_EQ(full["score"], rubric.max_score()) << full.dump(1).substr(0, 3000);
     EXPECT_NE(full["output"].get<std::string>().find("were drawn from ada@example.org"), std::string::npos)
         << "the cases drawn for the student:\n" << full["output"];
-    EXPECT_EQ(full["tests"].size(), 103u);
+    EXPECT_EQ(full["tests"].size(), tests);
     EXPECT_NE(full["output"].get<std::string>().find("Taken from my-repo/"), std::string::npos) << full["output"];
     for (auto const& t : full["tests"])
         EXPECT_EQ(t["status"], "passed") << t["name"];
@@ -106,7 +111,7 @@ TEST(GradescopePackage, BuildsAloneAndGradesWhatStudentsHandIn)
     // the stubs: nothing
     nlohmann::json const stubs = run_autograder(autograder, repository() / "exercises");
     EXPECT_EQ(stubs["score"], 0);
-    EXPECT_EQ(stubs["tests"].size(), 103u);
+    EXPECT_EQ(stubs["tests"].size(), tests);
 
     // nothing handed in: 0, and what is missing
     fs::remove_all(repository_like), fs::create_directories(repository_like);

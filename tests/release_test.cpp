@@ -6,6 +6,7 @@
 #include "support/grader_fixture.hpp"
 
 #include "process/process.hpp"
+#include "rubric/rubric.hpp"
 
 #include <gtest/gtest.h>
 
@@ -81,6 +82,14 @@ TEST(Release, TheKitBuildsAloneAndGradesWithoutSolutions)
     rubric["exercises"]["barycentric"]["tests"]["ray_grazing_edge"]["visibility"] = "hidden";
     rubric["exercises"]["bresenham"]["tests"]["all_octants"]["visibility"] = "hidden";
     write_file(root / "grader.json", rubric.dump(2));
+    Rubric const full = load_rubric(repository() / "grader.json");
+    double const public_points = full.max_score() -
+                                 rubric["exercises"]["barycentric"]["tests"]["ray_grazing_edge"]["points"].get<double>() -
+                                 rubric["exercises"]["bresenham"]["tests"]["all_octants"]["points"].get<double>();
+    std::size_t public_tests = 0;
+    for (RubricExercise const& e : full.exercises)
+        public_tests += e.tests.size();
+    public_tests -= 2;
     fs::path const kit = root / "kit";
     GraderRun const made = run_grader({"release", kit.string(), "--rubric", (root / "grader.json").string()});
     ASSERT_EQ(made.exit_code, 0) << made.output;
@@ -115,9 +124,9 @@ TEST(Release, TheKitBuildsAloneAndGradesWithoutSolutions)
     ASSERT_TRUE(stubs.succeeded()) << stubs.output;
     nlohmann::json const nothing = classroom_result(kit, output);
     EXPECT_EQ(nothing["status"], "fail");
-    EXPECT_EQ(nothing["max_score"], 224 - 1 - 5) << "the public points";
+    EXPECT_EQ(nothing["max_score"], public_points);
     EXPECT_EQ(total(nothing), 0);
-    EXPECT_EQ(nothing["tests"].size(), 101u);
+    EXPECT_EQ(nothing["tests"].size(), public_tests);
 
     // a student who solved everything
     for (auto const& f : fs::recursive_directory_iterator(repository() / "solutions"))
@@ -128,7 +137,7 @@ TEST(Release, TheKitBuildsAloneAndGradesWithoutSolutions)
     ASSERT_TRUE(solved.succeeded()) << solved.output;
     nlohmann::json const everything = classroom_result(kit, output);
     EXPECT_EQ(everything["status"], "pass") << everything.dump(1).substr(0, 4000);
-    EXPECT_EQ(total(everything), 218);
+    EXPECT_EQ(total(everything), public_points);
     for (auto const& t : everything["tests"])
         EXPECT_EQ(t["status"], "pass") << t["name"] << ": " << t["message"];
     EXPECT_TRUE(fs::exists(kit / "grader-report/images/phong/render_flat.student.png")) << "the images a student looks at";

@@ -120,6 +120,7 @@ class Sandboxed : public ::testing::TestWithParam<Attack> {};
 
 TEST_P(Sandboxed, TheAttackWorksUnconfinedAndFailsInTheSandbox)
 {
+    GRADER_NEEDS_SANDBOX();
     Attack const& attack = GetParam();
     if (attack.root_only && geteuid() != 0)
         GTEST_SKIP() << "a limit on processes per sandbox needs the grader to run as root";

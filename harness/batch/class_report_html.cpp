@@ -117,6 +117,9 @@ std::string student_page(const StudentOutcome& s, const fs::path& folder)
     if (!s.taken.problem.empty())
         body += "<br><span class=\"failed\">" + escape(s.taken.problem) + "</span>";
     body += "</p>";
+    if (!s.report.value("seed", "").empty())
+        body += "<p>The cases labelled <i>drawn for you</i> were drawn from <code>" + escape(s.report.value("seed", "")) +
+                "</code>.</p>";
     if (!s.changes.empty()) {
         body += "<h2>Points that moved</h2><ul>";
         for (ScoreChange const& c : s.changes)

@@ -2,7 +2,12 @@
 // its JSON report, and making submissions out of solutions/ with one file replaced or mutated.
 #pragma once
 
+#include "run/sandbox.hpp"
+
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+
+#include <cstdlib>
 
 #include <filesystem>
 #include <string>
@@ -49,3 +54,14 @@ const nlohmann::json& exercise_of(const nlohmann::json& report, const std::strin
 const nlohmann::json& test_of(const nlohmann::json& report, const std::string& exercise, const std::string& test);
 
 }  // namespace grader::testing
+
+// For a test that needs bubblewrap to confine: where it cannot (a chroot, user namespaces off) the
+// test skips, saying why, unless GRADER_REQUIRE_SANDBOX is set (CI sets it): then it fails.
+#define GRADER_NEEDS_SANDBOX()                                                                          \
+    do {                                                                                                \
+        if (!::grader::Sandbox::detect().available) {                                                   \
+            if (std::getenv("GRADER_REQUIRE_SANDBOX"))                                                  \
+                FAIL() << "GRADER_REQUIRE_SANDBOX: " << ::grader::Sandbox::detect().unavailable_because; \
+            GTEST_SKIP() << "needs the sandbox: " << ::grader::Sandbox::detect().unavailable_because;   \
+        }                                                                                               \
+    } while (false)

@@ -195,21 +195,26 @@ void write_class_report(const BatchResult& batch, const Rubric& rubric, const fs
                                    100 * mean, 100 * median);
     body += "<h2>Scores</h2>" + histogram_svg(fractions);
 
-    body += R"(<h2>Students</h2><table><tr><th class="name">student</th><th>total</th>)";
+    // the columns of the exercises graded (a batch with --exercise grades some only)
+    std::vector<const RubricExercise*> columns;
     for (RubricExercise const& e : rubric.exercises)
-        body += "<th>" + escape(e.name) + "</th>";
+        if (std::any_of(passes.begin(), passes.end(), [&](auto const& p) { return p.first.first == e.name; }))
+            columns.push_back(&e);
+    body += R"(<h2>Students</h2><table><tr><th class="name">student</th><th>total</th>)";
+    for (RubricExercise const* e : columns)
+        body += "<th>" + escape(e->name) + "</th>";
     body += R"(<th class="name">state</th></tr>)";
     for (StudentOutcome const& s : batch.students) {
         body += fmt::format(R"(<tr><td class="name"><a href="students/{0}/index.html">{0}</a></td>)", escape(s.source.student));
         if (s.report.is_null()) {
-            body += fmt::format(R"(<td colspan="{}" class="failed">not graded: {}</td></tr>)", rubric.exercises.size() + 2,
+            body += fmt::format(R"(<td colspan="{}" class="failed">not graded: {}</td></tr>)", columns.size() + 2,
                                 escape(s.error));
             continue;
         }
         body += score_cell(s.report.value("score", 0.0), s.report.value("max_score", 0.0));
-        for (RubricExercise const& e : rubric.exercises) {
+        for (RubricExercise const* e : columns) {
             auto const& exercises = s.report["exercises"];
-            auto const it = std::find_if(exercises.begin(), exercises.end(), [&](auto& r) { return r.value("name", "") == e.name; });
+            auto const it = std::find_if(exercises.begin(), exercises.end(), [&](auto& r) { return r.value("name", "") == e->name; });
             body += it == exercises.end() ? "<td></td>" : score_cell(it->value("score", 0.0), it->value("max_score", 0.0));
         }
         body += "<td class=\"name\">" + escape(s.state) + (s.taken.missing.empty() ? "" : fmt::format(", {} missing", s.taken.missing.size())) + "</td></tr>";

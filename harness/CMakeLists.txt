@@ -250,7 +250,8 @@ target_compile_definitions(grader_core PUBLIC GLM_ENABLE_EXPERIMENTAL)
 target_compile_options(grader_core PRIVATE -Wall -Wextra)
 
 find_package(Threads REQUIRED)
-add_executable(grader cli/main.cpp)
+add_executable(grader cli/main.cpp cli/commands.cpp cli/grade_command.cpp cli/class_commands.cpp cli/lms_commands.cpp
+  cli/harness_commands.cpp)
 target_link_libraries(grader PRIVATE grader_core CLI11::CLI11)
 target_compile_definitions(grader PRIVATE GRADER_TOOLCHAIN_FILE="${CMAKE_BINARY_DIR}/toolchain.json"
                                          GRADER_VIEWER="$<TARGET_FILE:grader_viewer>")

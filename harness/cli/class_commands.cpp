@@ -1,0 +1,123 @@
+// grader batch and grader merge: a class, on one machine or in shards.
+#include "commands.hpp"
+
+#include "batch/class_report_html.hpp"
+#include "batch/class_summary.hpp"
+#include "batch/grade_class.hpp"
+#include "batch/merge_shards.hpp"
+#include "run/sandbox.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cstdio>
+
+namespace grader::cli {
+
+namespace {
+
+// "i/N", 1 <= i <= N
+std::pair<int, int> parse_shard(const std::string& text)
+{
+    int index = 0, count = 0;
+    char rest = 0;
+    if (std::sscanf(text.c_str(), "%d/%d%c", &index, &count, &rest) != 2 || count < 1 || index < 1 || index > count)
+        throw UsageError("--shard " + text + ": not i/N with 1 <= i <= N (e.g. --shard 2/8)");
+    return {index, count};
+}
+
+void print_batch_outcome(const grader::BatchResult& result, const fs::path& out)
+{
+    std::size_t failed = 0, unchanged = 0, changes = 0;
+    for (grader::StudentOutcome const& s : result.students) {
+        failed += s.failed;
+        unchanged += s.state == "unchanged";
+        changes += s.changes.size();
+    }
+    for (std::string const& name : result.ignored)
+        fmt::print("not a submission (neither a folder nor an archive): {}\n", name);
+    fmt::print("{} submissions: {} graded, {} unchanged since the last run, {} not graded\n", result.students.size(),
+               result.students.size() - unchanged - failed, unchanged, failed);
+    if (changes)
+        fmt::print("{} test scores moved since the last run: {}\n", changes, (out / "changes.txt").string());
+    fmt::print("Class report: {}\nTables: {} and summary.json\n", (out / "index.html").string(),
+               (out / "summary.csv").string());
+}
+
+bool any_failed(const grader::BatchResult& result)
+{
+    return std::any_of(result.students.begin(), result.students.end(), [](auto const& s) { return s.failed; });
+}
+
+}  // namespace
+
+int batch(const BatchArguments& args)
+{
+    grader::Toolchain const toolchain = grader::load_toolchain(toolchain_path());
+    grader::Rubric const rubric = load_rubric_or_default(toolchain, args.rubric);
+    for (std::string const& name : args.exercises)
+        if (!rubric.find(name))
+            throw UsageError("--exercise " + name + ": not in " + rubric.path.string());
+    if (!fs::is_directory(args.class_folder))
+        throw UsageError(args.class_folder + ": not a folder");
+    if (args.sandbox == "on" && !grader::Sandbox::detect().available)
+        throw UsageError("--sandbox on: " + grader::Sandbox::detect().unavailable_because);
+
+    grader::BatchOptions options;
+    options.class_folder = fs::absolute(args.class_folder);
+    options.out = fs::absolute(args.out);
+    options.grader_program = fs::read_symlink("/proc/self/exe");
+    options.toolchain_file = fs::absolute(toolchain_path());
+    options.exercises = args.exercises;
+    options.jobs = args.jobs;
+    options.sandbox = args.sandbox;
+    options.seconds_per_submission = args.timeout;
+    options.regrade = args.regrade;
+    options.seed_per_student = args.seeds == "student" || (args.seeds == "auto" && can_draw_inputs(toolchain));
+    if (options.seed_per_student && !can_draw_inputs(toolchain))
+        throw UsageError("--seeds student: this grader has no reference programs (a student kit); use --seeds none");
+    if (options.out == options.class_folder || options.out.string().rfind(options.class_folder.string() + "/", 0) == 0)
+        throw UsageError("--out " + args.out + ": must not be inside the class folder (it would be graded too)");
+    if (args.sandbox == "auto" && !grader::Sandbox::detect().available)
+        fmt::print(stderr, "grader: no sandbox ({}): the submissions run with process limits only\n",
+                   grader::Sandbox::detect().unavailable_because);
+
+    if (!args.shard.empty())
+        std::tie(options.shard, options.shards) = parse_shard(args.shard);
+
+    grader::BatchResult const result = grader::grade_class(rubric, options);
+    grader::write_class_summary(result, rubric, options.out);
+    grader::write_class_report(result, rubric, options.out);
+    print_batch_outcome(result, options.out);
+    if (options.shards > 1)
+        fmt::print("Shard {}: put the shards together with `grader merge SHARD_OUT... --out DIR`\n", result.shard);
+    return any_failed(result) ? internal_error : graded;
+}
+
+int merge(const std::vector<std::string>& shards, const std::string& out, const std::string& rubric_path)
+{
+    grader::Toolchain const toolchain = grader::load_toolchain(toolchain_path());
+    std::vector<fs::path> folders;
+    for (std::string const& shard : shards) {
+        if (!fs::is_directory(shard))
+            throw UsageError(shard + ": not a folder");
+        if (fs::exists(out) && fs::equivalent(shard, out))
+            throw UsageError("--out " + out + ": is one of the shards");
+        folders.push_back(shard);
+    }
+    grader::Rubric const rubric = load_rubric_or_default(toolchain, rubric_path);
+    fs::create_directories(out);
+    grader::BatchResult result;
+    try {
+        result = grader::merge_shards(folders, out);
+    } catch (grader::MergeError const& e) {
+        throw UsageError(e.what());
+    }
+    grader::write_class_summary(result, rubric, out);
+    grader::write_class_report(result, rubric, out);
+    fmt::print("merged {} shard{}\n", folders.size(), folders.size() == 1 ? "" : "s");
+    print_batch_outcome(result, out);
+    return any_failed(result) ? internal_error : graded;
+}
+
+}  // namespace grader::cli

@@ -1,0 +1,40 @@
+#include "commands.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+
+#ifndef GRADER_TOOLCHAIN_FILE
+#error "GRADER_TOOLCHAIN_FILE must name the build's toolchain.json"
+#endif
+
+namespace grader::cli {
+
+fs::path toolchain_path()
+{
+    char const* override_path = std::getenv("GRADER_TOOLCHAIN");
+    return override_path && *override_path ? fs::path(override_path) : fs::path(GRADER_TOOLCHAIN_FILE);
+}
+
+Rubric load_rubric_or_default(const Toolchain& toolchain, const std::string& path)
+{
+    return load_rubric(path.empty() ? toolchain.repository / "grader.json" : fs::path(path));
+}
+
+void write_json(const fs::path& path, const nlohmann::ordered_json& j)
+{
+    if (path.has_parent_path())
+        fs::create_directories(path.parent_path());
+    std::ofstream out(path);
+    out << j.dump(2) << "\n";
+    if (!out)
+        throw std::runtime_error("cannot write " + path.string());
+}
+
+bool can_draw_inputs(const Toolchain& toolchain)
+{
+    return std::all_of(toolchain.exercises.begin(), toolchain.exercises.end(),
+                       [](auto const& e) { return !e.second.reference_program.empty(); });
+}
+
+}  // namespace grader::cli

@@ -1,0 +1,74 @@
+// What the grader's subcommands share: exit codes, usage errors, the toolchain's path, JSON
+// files, temporary folders. Each family of subcommands is a file of this folder; main.cpp parses
+// the command line (CLI11) and calls them.
+#pragma once
+
+#include "rubric/rubric.hpp"
+#include "toolchain/toolchain.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace grader::cli {
+
+namespace fs = std::filesystem;
+
+enum ExitCode { graded = 0, internal_error = 1, usage_error = 2 };
+
+struct UsageError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+fs::path toolchain_path();  // $GRADER_TOOLCHAIN, or this build's toolchain.json
+// --rubric's, or the repository's grader.json
+Rubric load_rubric_or_default(const Toolchain& toolchain, const std::string& path);
+void write_json(const fs::path& path, const nlohmann::ordered_json& j);
+
+// Whether this build can draw inputs from a seed: the reference programs are there (not in a kit).
+bool can_draw_inputs(const Toolchain& toolchain);
+
+// grader grade
+struct GradeArguments {
+    std::string source, submission, rubric, out = "grader-report", json_path = "<OUT>/report.json", gradescope, classroom,
+        keep_work,
+        color = "auto", sandbox = "off";
+    std::vector<std::string> exercises, hidden;
+    std::string timed_lock, seed;
+    int jobs = 0;
+    bool verbose = false;
+};
+
+int grade(const GradeArguments& args);
+
+// grader batch, grader merge
+struct BatchArguments {
+    std::string class_folder, out, rubric, sandbox = "auto", seeds = "auto";
+    std::vector<std::string> exercises;
+    int jobs = 0;
+    std::string shard;
+    double timeout = 900;
+    bool regrade = false;
+};
+
+int batch(const BatchArguments& args);
+int merge(const std::vector<std::string>& shards, const std::string& out, const std::string& rubric_path);
+
+// grader gradescope-package, grader release
+int gradescope_package(const std::string& out, const std::string& rubric_path);
+int release(const std::string& kit, const std::string& rubric_path);
+
+// grader references, grader chart, grader list
+int references(const std::string& out, const std::vector<std::string>& exercises);
+struct ChartArguments {
+    std::string source, out = "grader-charts";
+    std::vector<std::string> families;
+};
+
+int chart(const ChartArguments& args);
+int list(const std::string& rubric_path);
+
+}  // namespace grader::cli

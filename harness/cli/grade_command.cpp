@@ -1,0 +1,115 @@
+// grader grade: one submission, for the terminal, report.json, Gradescope and GitHub Classroom.
+#include "commands.hpp"
+
+#include "batch/submissions.hpp"
+#include "batch/unpack_archive.hpp"
+#include "grade/grade_submission.hpp"
+#include "report/reports.hpp"
+#include "run/sandbox.hpp"
+
+#include <fmt/format.h>
+
+#include <cstdlib>
+
+#include <unistd.h>
+
+namespace grader::cli {
+
+namespace {
+
+// A folder under /tmp, removed with its contents when this goes.
+struct TemporaryFolder {
+    fs::path path;
+    void make(std::string pattern)
+    {
+        if (!mkdtemp(pattern.data()))
+            throw std::runtime_error("cannot create a temporary folder " + pattern);
+        path = pattern;
+    }
+    ~TemporaryFolder()
+    {
+        std::error_code ignored;
+        if (!path.empty())
+            fs::remove_all(path, ignored);
+    }
+};
+
+}  // namespace
+
+int grade(const GradeArguments& args)
+{
+    grader::Toolchain const toolchain = grader::load_toolchain(toolchain_path());
+    grader::Rubric const rubric = load_rubric_or_default(toolchain, args.rubric);
+    for (std::string const& name : args.exercises)
+        if (!rubric.find(name)) {
+            std::string names;
+            for (auto const& e : rubric.exercises)
+                names += (names.empty() ? "" : ", ") + e.name;
+            throw UsageError("--exercise " + name + ": not in " + rubric.path.string() + " (it has " + names + ")");
+        }
+    fs::path source = args.source.empty() ? toolchain.repository / "exercises" : fs::path(args.source);
+    if (!fs::is_directory(source))
+        throw UsageError("--source " + source.string() + ": not a folder");
+    std::vector<std::string> notes;
+    TemporaryFolder taken_folder;
+    if (!args.submission.empty()) {
+        if (!args.source.empty())
+            throw UsageError("--source and --submission: give one (--submission takes a loose folder or an archive)");
+        fs::path const path = args.submission;
+        bool const archive = fs::is_regular_file(path) && grader::is_archive_name(path);
+        if (!fs::is_directory(path) && !archive)
+            throw UsageError("--submission " + path.string() + ": neither a folder nor an archive (.zip, .tar.gz)");
+        grader::SubmissionSource const submission{path.filename().string(), path, archive};
+        // taken into the report's folder, where the instructor can see what was graded
+        taken_folder.make("/tmp/grader-taken-XXXXXX");
+        source = args.out.empty() ? taken_folder.path / "submission" : fs::absolute(args.out) / "submission";
+        notes = grader::describe_taken(submission, grader::take_submission(submission, taken_folder.path / "unpacked", source));
+    }
+
+    grader::GradeOptions options;
+    options.source_dir = source;
+    options.exercises = args.exercises;
+    options.jobs = args.jobs;
+    options.keep_work_dir = args.keep_work.empty() ? fs::path() : fs::absolute(args.keep_work);
+    options.also_hidden.assign(args.hidden.begin(), args.hidden.end());
+    options.timed_lock = args.timed_lock;
+    options.seed = args.seed;
+    if (!args.seed.empty() && !can_draw_inputs(toolchain))
+        throw UsageError("--seed: this grader has no reference programs (a student kit): the drawn cases are the "
+                         "public ones, seed 0");
+    options.sandbox = args.sandbox == "on" || (args.sandbox == "auto" && grader::Sandbox::detect().available);
+    grader::Report report = grader::grade_submission(toolchain, rubric, options);
+    report.source = args.submission.empty() ? source.string() : args.submission;
+    report.notes = notes;
+    if (!args.out.empty())
+        grader::write_render_images(report, grader::PngFiles(toolchain.png_module), fs::path(args.out) / "images");
+
+    grader::TerminalStyle style;
+    style.color = args.color == "always" || (args.color == "auto" && isatty(STDOUT_FILENO) && !std::getenv("NO_COLOR"));
+    style.verbose = args.verbose;
+    fmt::print("Graded {} against {}\n", report.source, rubric.path.string());
+    for (std::string const& note : notes)
+        fmt::print("{}\n", note);
+    if (options.sandbox || args.verbose)
+        fmt::print("Isolation: {}\n", report.isolation);
+    grader::print_terminal_report(stdout, report, style);
+
+    std::string const json_path =
+        args.json_path == "<OUT>/report.json" ? (args.out.empty() ? "" : (fs::path(args.out) / "report.json").string())
+                                              : args.json_path;
+    if (!json_path.empty()) {
+        write_json(json_path, grader::json_report(report));
+        fmt::print("Report: {}\n", json_path);
+    }
+    if (!args.gradescope.empty()) {
+        write_json(args.gradescope, grader::gradescope_report(report));
+        fmt::print("Gradescope results: {}\n", args.gradescope);
+    }
+    if (!args.classroom.empty()) {
+        write_json(args.classroom, grader::classroom_report(report));
+        fmt::print("GitHub Classroom results: {}\n", args.classroom);
+    }
+    return graded;
+}
+
+}  // namespace grader::cli

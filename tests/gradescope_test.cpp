@@ -4,7 +4,6 @@
 // that cannot run: results.json is always written. Slow (a whole build): its own test program.
 #include "support/grader_fixture.hpp"
 
-#include "process/process.hpp"
 #include "rubric/rubric.hpp"
 
 #include <archive.h>
@@ -17,8 +16,6 @@
 
 namespace grader::testing {
 namespace {
-
-using grader::CommandResult;
 
 // name -> permission bits; every file written under `into`
 std::map<std::string, int> unpack(const fs::path& zip, const fs::path& into)
@@ -43,25 +40,15 @@ std::map<std::string, int> unpack(const fs::path& zip, const fs::path& into)
     return modes;
 }
 
-CommandResult run_script(const std::vector<std::string>& argv, const std::vector<std::string>& environment,
-                         double seconds)
-{
-    SpawnOptions options;
-    options.argv = argv;
-    options.environment = minimal_environment({"TMPDIR"});
-    options.environment.insert(options.environment.end(), environment.begin(), environment.end());
-    return run_command(options, seconds, 4 << 20);
-}
-
 // Gradescope's run: the submission in autograder/submission, then results.json
 nlohmann::json run_autograder(const fs::path& autograder, const fs::path& submission)
 {
     fs::remove_all(autograder / "submission");
     fs::remove_all(autograder / "results");
     fs::copy(submission, autograder / "submission", fs::copy_options::recursive);
-    CommandResult const run = run_script({(autograder / "source/run_autograder").string()},
+    ScriptRun const run = run_script({(autograder / "source/run_autograder").string()},
                                          {"AUTOGRADER_ROOT=" + autograder.string()}, 300);
-    EXPECT_TRUE(run.succeeded()) << "run_autograder always exits 0:\n" << run.output;
+    EXPECT_TRUE(run.succeeded) << "run_autograder always exits 0:\n" << run.output;
     return nlohmann::json::parse(read_file(autograder / "results/results.json"));
 }
 
@@ -89,8 +76,8 @@ TEST(GradescopePackage, BuildsAloneAndGradesWhatStudentsHandIn)
             << name << " does not belong in the package";
 
     // Gradescope's image build: setup.sh, from the zip alone
-    CommandResult const setup = run_script({"/bin/bash", (autograder / "source/setup.sh").string()}, {}, 900);
-    ASSERT_TRUE(setup.succeeded()) << setup.output;
+    ScriptRun const setup = run_script({"/bin/bash", (autograder / "source/setup.sh").string()}, {}, 900);
+    ASSERT_TRUE(setup.succeeded) << setup.output;
     ASSERT_TRUE(fs::exists(autograder / "source/grader/build/grader"));
 
     // a repository with the files in a folder of its own, and a README: full marks

@@ -5,7 +5,6 @@
 // prebuilt reference). Slow (a whole build): in the package tests.
 #include "support/grader_fixture.hpp"
 
-#include "process/process.hpp"
 #include "rubric/rubric.hpp"
 
 #include <gtest/gtest.h>
@@ -15,19 +14,12 @@
 namespace grader::testing {
 namespace {
 
-using grader::CommandResult;
-
-CommandResult run_in(const fs::path& folder, const std::string& script, const std::vector<std::string>& environment,
-                     double seconds)
+ScriptRun run_in(const fs::path& folder, const std::string& script, const std::vector<std::string>& environment,
+                 double seconds)
 {
-    SpawnOptions options;
-    options.argv = {"/bin/bash", "--noprofile", "--norc", "-eo", "pipefail", "-c", script};  // as GitHub runs `run:`
-    options.working_directory = folder;
-    options.environment = minimal_environment({"TMPDIR"});
-    options.environment.insert(options.environment.end(), environment.begin(), environment.end());
-    return run_command(options, seconds, 4 << 20);
+    return run_script({"/bin/bash", "--noprofile", "--norc", "-eo", "pipefail", "-c", script}, environment, seconds,
+                      folder);  // as GitHub runs `run:`
 }
-
 // The `run:` steps of a workflow, in order: `run: command` or `run: |` and the lines indented below it.
 std::vector<std::string> run_steps(const std::string& workflow)
 {
@@ -62,8 +54,8 @@ std::vector<std::string> run_steps(const std::string& workflow)
 // What the grade step handed GitHub Classroom's reporter: GITHUB_OUTPUT's result=BASE64
 nlohmann::json classroom_result(const fs::path& kit, const fs::path& output)
 {
-    CommandResult const decoded = run_in(kit, "sed -n 's/^result=//p' '" + output.string() + "' | tail -1 | base64 -d", {}, 10);
-    EXPECT_TRUE(decoded.succeeded()) << decoded.output;
+    ScriptRun const decoded = run_in(kit, "sed -n 's/^result=//p' '" + output.string() + "' | tail -1 | base64 -d", {}, 10);
+    EXPECT_TRUE(decoded.succeeded) << decoded.output;
     return nlohmann::json::parse(decoded.output);
 }
 
@@ -118,10 +110,10 @@ TEST(Release, TheKitBuildsAloneAndGradesWithoutSolutions)
     ASSERT_EQ(steps.size(), 2u) << "the build and the grade";
     fs::path const output = root / "github_output";
     std::vector<std::string> const environment = {"GITHUB_OUTPUT=" + output.string()};
-    CommandResult const build = run_in(kit, steps[0], environment, 900);
-    ASSERT_TRUE(build.succeeded()) << build.output;
-    CommandResult const stubs = run_in(kit, steps[1], environment, 300);
-    ASSERT_TRUE(stubs.succeeded()) << stubs.output;
+    ScriptRun const build = run_in(kit, steps[0], environment, 900);
+    ASSERT_TRUE(build.succeeded) << build.output;
+    ScriptRun const stubs = run_in(kit, steps[1], environment, 300);
+    ASSERT_TRUE(stubs.succeeded) << stubs.output;
     nlohmann::json const nothing = classroom_result(kit, output);
     EXPECT_EQ(nothing["status"], "fail");
     EXPECT_EQ(nothing["max_score"], public_points);
@@ -133,8 +125,8 @@ TEST(Release, TheKitBuildsAloneAndGradesWithoutSolutions)
         if (f.is_regular_file())
             fs::copy_file(f.path(), kit / "exercises" / f.path().lexically_relative(repository() / "solutions"),
                           fs::copy_options::overwrite_existing);
-    CommandResult const solved = run_in(kit, steps[1], environment, 300);
-    ASSERT_TRUE(solved.succeeded()) << solved.output;
+    ScriptRun const solved = run_in(kit, steps[1], environment, 300);
+    ASSERT_TRUE(solved.succeeded) << solved.output;
     nlohmann::json const everything = classroom_result(kit, output);
     EXPECT_EQ(everything["status"], "pass") << everything.dump(1).substr(0, 4000);
     EXPECT_EQ(total(everything), public_points);

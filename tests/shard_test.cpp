@@ -3,14 +3,11 @@
 // hand); shards that do not fit together are refused, naming what is wrong.
 #include "support/grader_fixture.hpp"
 
-#include "process/process.hpp"
 
 #include <gtest/gtest.h>
 
 namespace grader::testing {
 namespace {
-
-using grader::CommandResult;
 
 std::vector<std::string> const two_exercises = {"--exercise", "barycentric", "--exercise", "phong", "--sandbox", "off"};
 
@@ -36,15 +33,6 @@ GraderRun batch(const fs::path& class_folder, const fs::path& out, std::vector<s
     arguments.insert(arguments.end(), two_exercises.begin(), two_exercises.end());
     arguments.insert(arguments.end(), more.begin(), more.end());
     return run_grader(arguments);
-}
-
-CommandResult run_script(const std::vector<std::string>& argv, const std::vector<std::string>& environment)
-{
-    SpawnOptions options;
-    options.argv = argv;
-    options.environment = minimal_environment({"TMPDIR"});
-    options.environment.insert(options.environment.end(), environment.begin(), environment.end());
-    return run_command(options, 300, 1 << 20);
 }
 
 TEST(Shards, MergedTheyGiveWhatOneBatchGives)
@@ -103,13 +91,13 @@ TEST(Shards, TheSlurmExampleRunsAsWritten)
         env.push_back("SLURM_ARRAY_TASK_ID=" + task);
         std::vector<std::string> argv = {script.string(), class_folder.string(), (root / "graded").string()};
         argv.insert(argv.end(), two_exercises.begin(), two_exercises.end());
-        CommandResult const run = run_script(argv, env);
-        ASSERT_TRUE(run.succeeded()) << run.output;
+        ScriptRun const run = run_script(argv, env, 300);
+        ASSERT_TRUE(run.succeeded) << run.output;
         EXPECT_TRUE(fs::exists(root / "graded" / ("shard-" + task) / "summary.csv")) << run.output;
     }
-    CommandResult const merge =
-        run_script({script.string(), "--merge", class_folder.string(), (root / "graded").string()}, environment);
-    ASSERT_TRUE(merge.succeeded()) << merge.output;
+    ScriptRun const merge =
+        run_script({script.string(), "--merge", class_folder.string(), (root / "graded").string()}, environment, 300);
+    ASSERT_TRUE(merge.succeeded) << merge.output;
     nlohmann::json const summary = nlohmann::json::parse(read_file(root / "graded/summary.json"));
     ASSERT_EQ(summary["students"].size(), 5u);
     EXPECT_EQ(summary["students"][1]["student"], "ben");
@@ -117,9 +105,9 @@ TEST(Shards, TheSlurmExampleRunsAsWritten)
     EXPECT_EQ(summary["students"][0]["score"], summary["students"][0]["max_score"]);
     EXPECT_EQ(summary["students"][0]["max_score"], 59) << "barycentric and phong only";
 
-    CommandResult const no_array = run_script({script.string(), class_folder.string(), (root / "graded").string()},
-                                              {"GRADER=" + grader_path().string()});
-    EXPECT_FALSE(no_array.succeeded());
+    ScriptRun const no_array = run_script({script.string(), class_folder.string(), (root / "graded").string()},
+                                          {"GRADER=" + grader_path().string()}, 60);
+    EXPECT_FALSE(no_array.succeeded);
     EXPECT_NE(no_array.output.find("run it as an array job"), std::string::npos) << no_array.output;
     fs::remove_all(root);
 }

@@ -1,5 +1,6 @@
 #include "class_report_html.hpp"
 
+#include "files/text_files.hpp"
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -156,14 +157,6 @@ std::string student_page(const StudentOutcome& s, const fs::path& folder)
     return page(s.source.student, body);
 }
 
-void write_file(const fs::path& path, const std::string& text)
-{
-    std::ofstream out(path);
-    out << text;
-    if (!out)
-        throw std::runtime_error("cannot write " + path.string());
-}
-
 }  // namespace
 
 void write_class_report(const BatchResult& batch, const Rubric& rubric, const fs::path& out)
@@ -171,7 +164,7 @@ void write_class_report(const BatchResult& batch, const Rubric& rubric, const fs
     std::vector<double> fractions;
     std::map<std::pair<std::string, std::string>, std::pair<int, int>> passes;  // (passed, graded)
     for (StudentOutcome const& s : batch.students) {
-        write_file(out / "students" / s.source.student / "index.html", student_page(s, out / "students" / s.source.student));
+        write_text(out / "students" / s.source.student / "index.html", student_page(s, out / "students" / s.source.student));
         if (s.report.is_null())
             continue;
         double const max_score = s.report.value("max_score", 0.0);
@@ -233,7 +226,7 @@ void write_class_report(const BatchResult& batch, const Rubric& rubric, const fs
                                 escape(e.name), escape(t.name), t.points, passed, graded, 200 * rate, 100 * rate);
         }
     body += "</table>";
-    write_file(out / "index.html", page("CSC-43043-EP: the class", body));
+    write_text(out / "index.html", page("CSC-43043-EP: the class", body));
 }
 
 }  // namespace grader

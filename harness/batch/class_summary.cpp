@@ -1,6 +1,7 @@
 #include "class_summary.hpp"
 
 #include "batch/content_key.hpp"
+#include "files/text_files.hpp"
 
 #include <fmt/format.h>
 
@@ -56,14 +57,6 @@ std::vector<const RubricExercise*> graded(const BatchResult& batch, const Rubric
     return exercises;
 }
 
-void write_file(const fs::path& path, const std::string& text)
-{
-    std::ofstream out(path);
-    out << text;
-    if (!out)
-        throw std::runtime_error("cannot write " + path.string());
-}
-
 }  // namespace
 
 ojson class_summary(const BatchResult& batch, const Rubric& rubric)
@@ -109,7 +102,7 @@ ojson class_summary(const BatchResult& batch, const Rubric& rubric)
 
 void write_class_summary(const BatchResult& batch, const Rubric& rubric, const fs::path& out)
 {
-    write_file(out / "summary.json", class_summary(batch, rubric).dump(2) + "\n");
+    write_text(out / "summary.json", class_summary(batch, rubric).dump(2) + "\n");
 
     std::vector<const RubricExercise*> const exercises = graded(batch, rubric);
     std::string csv = "student,score,max_score,state";
@@ -130,7 +123,7 @@ void write_class_summary(const BatchResult& batch, const Rubric& rubric, const f
                 csv += fmt::format(",{:g}", score_in(s.report, e->name, t.name));
         csv += "\n";
     }
-    write_file(out / "summary.csv", csv);
+    write_text(out / "summary.csv", csv);
 
     std::string changes;
     for (StudentOutcome const& s : batch.students)
@@ -138,7 +131,7 @@ void write_class_summary(const BatchResult& batch, const Rubric& rubric, const f
             changes += s.source.student + ": " + describe(c) + "\n";
     fs::remove(out / "changes.txt");
     if (!changes.empty())
-        write_file(out / "changes.txt", changes);
+        write_text(out / "changes.txt", changes);
 }
 
 }  // namespace grader

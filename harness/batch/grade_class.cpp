@@ -2,6 +2,7 @@
 
 #include "batch/content_key.hpp"
 #include "batch/progress.hpp"
+#include "files/text_files.hpp"
 #include "process/process.hpp"
 #include "toolchain/toolchain.hpp"
 
@@ -19,26 +20,6 @@ using json = nlohmann::json;
 namespace {
 
 constexpr std::size_t log_cap = 1 << 20;
-
-json read_json(const fs::path& path)
-{
-    std::ifstream in(path);
-    if (!in)
-        return nullptr;
-    try {
-        return json::parse(in);
-    } catch (json::exception const&) {
-        return nullptr;
-    }
-}
-
-void write_text(const fs::path& path, const std::string& text)
-{
-    std::ofstream out(path);
-    out << text;
-    if (!out)
-        throw std::runtime_error("cannot write " + path.string());
-}
 
 json taken_json(const SubmissionSource& source, const Taken& taken)
 {
@@ -105,7 +86,7 @@ void grade_one(StudentOutcome& student, const BatchOptions& options, const Rubri
 {
     fs::path const folder = options.out / "students" / student.source.student;
     fs::path const report_path = folder / "report.json";
-    json const previous_report = read_json(report_path);
+    json const previous_report = read_json_or_null(report_path);
     fs::remove(report_path);
     fs::remove(folder / "key.json");
     fs::remove_all(folder / "images");
@@ -119,7 +100,7 @@ void grade_one(StudentOutcome& student, const BatchOptions& options, const Rubri
     write_text(folder / "grader.log", run.output);
     student.seconds = run.wall_seconds;
 
-    student.report = read_json(report_path);
+    student.report = read_json_or_null(report_path);
     if (run.timed_out)
         student.error = "its grader was still running after " + duration_text(options.seconds_per_submission);
     else if (!run.succeeded() || student.report.is_null())
@@ -180,9 +161,9 @@ BatchResult grade_class(const Rubric& rubric, const BatchOptions& options)
         s.taken = take_submission(source, options.out / ".unpacked" / source.student, folder / "submission");
         write_text(folder / "taken.json", taken_json(source, s.taken).dump(2) + "\n");
         Keys const keys{folder_key(folder / "submission"), rubric_key, graders_key, exercises};
-        s.state = state_of(read_json(folder / "key.json"), keys, fs::exists(folder / "report.json"), options.regrade);
+        s.state = state_of(read_json_or_null(folder / "key.json"), keys, fs::exists(folder / "report.json"), options.regrade);
         if (s.state == "unchanged")
-            s.report = read_json(folder / "report.json");
+            s.report = read_json_or_null(folder / "report.json");
         students.push_back(std::move(s));
     }
     fs::remove_all(options.out / ".unpacked");

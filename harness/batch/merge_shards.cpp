@@ -1,5 +1,7 @@
 #include "merge_shards.hpp"
 
+#include "files/text_files.hpp"
+
 #include <fmt/format.h>
 
 #include <fstream>
@@ -63,10 +65,8 @@ StudentOutcome outcome_of(const json& s, const fs::path& folder)
         outcome.changes.push_back({c.value("exercise", ""), c.value("test", ""), c.value("before", 0.0),
                                    c.value("after", 0.0), c.value("why", "")});
     if (!outcome.failed) {
-        std::ifstream in(folder / "report.json");
-        outcome.report = json::parse(in, nullptr, false);
-        if (outcome.report.is_discarded()) {
-            outcome.report = nullptr;
+        outcome.report = read_json_or_null(folder / "report.json");
+        if (outcome.report.is_null()) {
             outcome.failed = true;
             outcome.error = "no readable report.json in " + folder.string();
         }
@@ -132,10 +132,8 @@ BatchResult merge_shards(const std::vector<fs::path>& shards, const fs::path& ou
                 fs::copy(from, to, fs::copy_options::recursive);
             StudentOutcome outcome = outcome_of(s, to);
             move_image_paths(outcome.report, from, to);
-            if (!outcome.report.is_null()) {
-                std::ofstream report(to / "report.json");
-                report << outcome.report.dump(2) << "\n";
-            }
+            if (!outcome.report.is_null())
+                write_text(to / "report.json", outcome.report.dump(2) + "\n");
             merged.students.push_back(std::move(outcome));
         }
     }

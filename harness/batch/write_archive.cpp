@@ -1,5 +1,7 @@
 #include "write_archive.hpp"
 
+#include "files/text_files.hpp"
+
 #include <archive.h>
 #include <archive_entry.h>
 
@@ -49,13 +51,8 @@ void write_archive(const fs::path& archive_path, const std::vector<ArchiveEntry>
 
 ArchiveEntry entry_of_file(const fs::path& file, const std::string& name)
 {
-    std::ifstream in(file, std::ios::binary);
-    std::stringstream contents;
-    contents << in.rdbuf();
-    if (!in)
-        throw std::runtime_error("cannot read " + file.string());
     bool const executable = (fs::status(file).permissions() & fs::perms::owner_exec) != fs::perms::none;
-    return {name, contents.str(), executable};
+    return {name, read_text(file), executable};
 }
 
 void write_archive(const fs::path& archive_path, const fs::path& folder, ArchiveFormat format, const std::string& prefix)

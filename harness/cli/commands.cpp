@@ -1,5 +1,7 @@
 #include "commands.hpp"
 
+#include "files/text_files.hpp"
+
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
@@ -23,12 +25,7 @@ Rubric load_rubric_or_default(const Toolchain& toolchain, const std::string& pat
 
 void write_json(const fs::path& path, const nlohmann::ordered_json& j)
 {
-    if (path.has_parent_path())
-        fs::create_directories(path.parent_path());
-    std::ofstream out(path);
-    out << j.dump(2) << "\n";
-    if (!out)
-        throw std::runtime_error("cannot write " + path.string());
+    write_text(path, j.dump(2) + "\n");
 }
 
 bool can_draw_inputs(const Toolchain& toolchain)

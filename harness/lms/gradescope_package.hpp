@@ -19,7 +19,4 @@ struct PackageContents {
 PackageContents write_gradescope_package(const std::filesystem::path& repository, const std::filesystem::path& rubric,
                                          const std::filesystem::path& zip);
 
-// What grading needs of the repository, relative to it: top-level files and folders.
-const std::vector<std::string>& grading_files();
-
 }  // namespace grader

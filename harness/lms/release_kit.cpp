@@ -1,7 +1,8 @@
 #include "release_kit.hpp"
 
 #include "catalog/catalog.hpp"
-#include "lms/gradescope_package.hpp"
+#include "files/text_files.hpp"
+#include "lms/grading_files.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -15,56 +16,6 @@ namespace fs = std::filesystem;
 using ojson = nlohmann::ordered_json;
 
 namespace {
-
-std::string read_text(const fs::path& path)
-{
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw ReleaseError("cannot read " + path.string());
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
-
-void write_text(const fs::path& path, const std::string& text)
-{
-    fs::create_directories(path.parent_path());
-    std::ofstream out(path, std::ios::binary);
-    out << text;
-    if (!out)
-        throw ReleaseError("cannot write " + path.string());
-}
-
-bool hidden_file(const fs::path& path)
-{
-    std::string const name = path.filename().string();
-    return !name.empty() && name[0] == '.';
-}
-
-std::size_t copy_tree(const fs::path& from, const fs::path& to)
-{
-    if (fs::is_regular_file(from)) {
-        fs::create_directories(to.parent_path());
-        fs::copy_file(from, to);
-        return 1;
-    }
-    std::size_t files = 0;
-    for (auto it = fs::recursive_directory_iterator(from); it != fs::recursive_directory_iterator(); ++it) {
-        if (hidden_file(it->path())) {
-            it.disable_recursion_pending();
-            continue;
-        }
-        fs::path const target = to / it->path().lexically_relative(from);
-        if (it->is_directory())
-            fs::create_directories(target);
-        else if (it->is_regular_file()) {
-            fs::create_directories(target.parent_path());
-            fs::copy_file(it->path(), target);
-            ++files;
-        }
-    }
-    return files;
-}
 
 // The rubric without its hidden tests (an exercise left with none goes too); `left_out` gets them.
 ojson public_rubric(ojson rubric, std::vector<std::string>& left_out)
@@ -117,9 +68,11 @@ ReleasedKit write_release_kit(const Toolchain& toolchain, const fs::path& rubric
         throw ReleaseError(kit.string() + " is inside the repository: write the kit elsewhere");
 
     ReleasedKit released;
-    for (std::string const& item : grading_files())
-        if (item != "solutions")
-            released.files += copy_tree(repository / item, kit / item);
+    for (std::string const& file : grading_files(repository, false)) {
+        fs::create_directories((kit / file).parent_path());
+        fs::copy_file(repository / file, kit / file);
+        ++released.files;
+    }
 
     std::ifstream rubric_in(rubric_file);
     ojson rubric;

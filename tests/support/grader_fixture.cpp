@@ -17,6 +17,18 @@ namespace grader::testing {
 fs::path repository() { return GRADER_TEST_REPOSITORY; }
 fs::path grader_path() { return GRADER_TEST_GRADER; }
 
+ScriptRun run_script(const std::vector<std::string>& argv, const std::vector<std::string>& environment, double seconds,
+                     const fs::path& folder)
+{
+    SpawnOptions options;
+    options.argv = argv;
+    options.working_directory = folder;
+    options.environment = minimal_environment({"TMPDIR"});
+    options.environment.insert(options.environment.end(), environment.begin(), environment.end());
+    CommandResult const run = run_command(options, seconds, 4 << 20);
+    return {run.succeeded(), run.output};
+}
+
 fs::path fresh_folder(const std::string& tag)
 {
     static std::atomic<int> counter{0};

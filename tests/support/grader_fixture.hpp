@@ -47,6 +47,15 @@ std::string mutate(const std::string& source, const std::vector<Replacement>& re
 nlohmann::json grade_mutant(const std::string& exercise, const std::vector<Replacement>& replacements,
                             const std::string& file = "");
 
+// A script or program of the repository (deploy/...) run as its users would: the minimal
+// environment plus `environment`, in `folder` when given; its output capped at 4 MiB.
+struct ScriptRun {
+    bool succeeded = false;
+    std::string output;
+};
+ScriptRun run_script(const std::vector<std::string>& argv, const std::vector<std::string>& environment, double seconds,
+                     const fs::path& folder = {});
+
 std::string read_file(const fs::path& path);
 void write_file(const fs::path& path, const std::string& text);
 

@@ -1,0 +1,40 @@
+#include "text_files.hpp"
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace grader {
+
+namespace fs = std::filesystem;
+
+std::string read_text(const fs::path& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    if (!in)
+        throw std::runtime_error("cannot read " + path.string());
+    return text.str();
+}
+
+void write_text(const fs::path& path, const std::string& text)
+{
+    if (path.has_parent_path())
+        fs::create_directories(path.parent_path());
+    std::ofstream out(path, std::ios::binary);
+    out << text;
+    if (!out)
+        throw std::runtime_error("cannot write " + path.string());
+}
+
+nlohmann::json read_json_or_null(const fs::path& path)
+{
+    std::ifstream in(path);
+    if (!in)
+        return nullptr;
+    nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+    return j.is_discarded() ? nullptr : j;
+}
+
+}  // namespace grader

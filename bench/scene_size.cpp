@@ -81,9 +81,11 @@ std::map<std::string, Image> renders(const fs::path& program, const fs::path& sh
     std::vector<std::string> environment = graphics_environment();
     if (softpipe)
         environment.push_back("GALLIUM_DRIVER=softpipe");
-    ProgramRun const run = run_test_program(
-        program, tests, limits, work,
-        RunOptions{{"--shaders=" + shaders.string(), "--render-size=" + std::to_string(size)}, environment});
+    RunOptions options;
+    options.arguments = {"--shaders=" + shaders.string(), "--render-size=" + std::to_string(size)};
+    options.environment = environment;
+    options.view.scratch = work / "scratch";
+    ProgramRun const run = run_test_program(program, tests, limits, options);
     std::map<std::string, Image> images;
     for (std::string const& test : tests) {
         auto const& values = run.tests.at(test).observations.values;
@@ -134,7 +136,7 @@ int main()
                             "--out", "", "--json", "", "--keep-work", (folder / "work").string()};
             options.environment = minimal_environment({"TMPDIR"});
             run_command(options, 300, 1 << 20);
-            programs[v.name] = {folder / "work" / exercise / ("test_" + exercise), folder / "work" / exercise / "shaders"};
+            programs[v.name] = {folder / "work" / exercise / "build" / ("test_" + exercise), folder / "work" / exercise / "shaders"};
         }
         // the rubric's image tolerance of the exercise's render tests
         ImageTolerance const tolerance = load_rubric(toolchain.repository / "grader.json").find(exercise)->tests.back().image;

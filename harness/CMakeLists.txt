@@ -2,7 +2,11 @@
 
 # --- How a student's file is compiled. The precompiled header is made with the same flags.
 set(student_flags -std=c++17 -O2 -DGLM_ENABLE_EXPERIMENTAL -Wall -fdiagnostics-color=never)
-set(pch_dir ${CMAKE_BINARY_DIR}/pch)
+# What a confined compiler or test program may see of the build is in public/ (run/sandbox.hpp):
+# the precompiled header, the test-program libraries and the GLSL test programs; nothing of the
+# reference solutions.
+set(public_dir ${CMAKE_BINARY_DIR}/public)
+set(pch_dir ${public_dir}/pch)
 configure_file(build/student_prelude.hpp ${pch_dir}/student_prelude.hpp COPYONLY)
 add_custom_command(
   OUTPUT ${pch_dir}/student_prelude.hpp.gch
@@ -25,7 +29,7 @@ endif()
 add_library(grader_shared OBJECT
   cases/barycentric_cases.cpp cases/bresenham_cases.cpp cases/scanline_cases.cpp cases/matrices_cases.cpp
   cases/normals_cases.cpp cases/uv_grid_cases.cpp cases/tangent_space_cases.cpp cases/seed.cpp scenes/grid.cpp
-  observation/codec.cpp observation/observation_stream.cpp)
+  observation/codec.cpp observation/observation_stream.cpp observation/timed_protocol.cpp)
 target_include_directories(grader_shared PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(grader_shared PUBLIC glm::glm nlohmann_json::nlohmann_json)
 target_compile_definitions(grader_shared PUBLIC GLM_ENABLE_EXPERIMENTAL)
@@ -72,34 +76,11 @@ endif()
 set(toolchain_exercises "")
 set(observation_files "")
 file(GLOB reference_shaders ${CMAKE_SOURCE_DIR}/solutions/shaders/*.glsl ${CMAKE_SOURCE_DIR}/shaders/*)
-# The reference of an exercise with a speed test, compiled into its test program under the
-# namespace ex_reference and with the students' optimisation, to be timed beside the student's.
+# The exercises with a timed test: their reference is timed in a program of its own, compiled as a
+# student's file is (-O2), never in the student's (run/timed_comparison.hpp).
 set(GRADER_SPEED_EXERCISES bresenham)
-foreach(ex IN LISTS GRADER_SPEED_EXERCISES)
-  set(sealed ${CMAKE_CURRENT_BINARY_DIR}/${ex}_probe_sealed.o)
-  set_source_files_properties(${sealed} PROPERTIES EXTERNAL_OBJECT TRUE GENERATED TRUE)
-  if(NOT have_solutions)
-    configure_file(${prebuilt}/${ex}_probe_sealed.o ${sealed} COPYONLY)
-    continue()
-  endif()
-  add_library(timed_reference_${ex} OBJECT ${CMAKE_SOURCE_DIR}/solutions/${ex}.cpp)
-  target_include_directories(timed_reference_${ex} PRIVATE ${CMAKE_SOURCE_DIR}/exercises)
-  target_link_libraries(timed_reference_${ex} PRIVATE glm::glm)
-  target_compile_definitions(timed_reference_${ex} PRIVATE ex=ex_reference)
-  target_compile_options(timed_reference_${ex} PRIVATE -O2)
-  # Sealed: the probe and the reference linked into one object whose ex_reference symbols are
-  # made local, so that a student's file can neither call the reference nor replace it.
-  add_library(speed_probe_${ex} OBJECT probes/${ex}_probe.cpp)
-  target_link_libraries(speed_probe_${ex} PRIVATE grader_shared)
-  target_include_directories(speed_probe_${ex} PRIVATE ${CMAKE_SOURCE_DIR}/exercises)
-  add_custom_command(
-    OUTPUT ${sealed}
-    COMMAND ${CMAKE_LINKER} -r -o ${sealed}.joined $<TARGET_OBJECTS:speed_probe_${ex}> $<TARGET_OBJECTS:timed_reference_${ex}>
-    COMMAND ${CMAKE_OBJCOPY} -w --localize-symbol=_ZN12ex_reference* ${sealed}.joined ${sealed}
-    DEPENDS $<TARGET_OBJECTS:speed_probe_${ex}> $<TARGET_OBJECTS:timed_reference_${ex}>
-    COMMENT "Sealing the reference of ${ex} inside its speed test"
-    COMMAND_EXPAND_LISTS VERBATIM)
-endforeach()
+set(timed_reference_targets "")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/no_sources.cpp "// the program is its libraries\n")
 
 foreach(ex IN LISTS GRADER_EXERCISES)
   set(link_libraries_json "")
@@ -108,17 +89,15 @@ foreach(ex IN LISTS GRADER_EXERCISES)
                 $<TARGET_OBJECTS:grader_scenes> $<TARGET_OBJECTS:grader_gl> $<TARGET_OBJECTS:grader_gpu_probe>)
     target_link_libraries(probe_${ex} PUBLIC grader_shared grader_gl PkgConfig::EGL fmt::fmt ${CMAKE_DL_LIBS})
     set(link_libraries_json "${gl_link_libraries_json}")
-  elseif(ex IN_LIST GRADER_SPEED_EXERCISES)
-    add_library(probe_${ex} STATIC probes/probe_main.cpp ${CMAKE_CURRENT_BINARY_DIR}/${ex}_probe_sealed.o
-                $<TARGET_OBJECTS:grader_shared>)
-    target_link_libraries(probe_${ex} PUBLIC grader_shared)
   else()
     add_library(probe_${ex} STATIC probes/probe_main.cpp probes/${ex}_probe.cpp $<TARGET_OBJECTS:grader_shared>)
     target_link_libraries(probe_${ex} PUBLIC grader_shared)
   endif()
   target_include_directories(probe_${ex} PUBLIC ${CMAKE_SOURCE_DIR}/exercises)
+  set_target_properties(probe_${ex} PROPERTIES ARCHIVE_OUTPUT_DIRECTORY ${public_dir}/lib)
 
   set(reference_library "")
+  set(timed_reference_program "")
   set(observations "")
   if(have_solutions)
     add_library(reference_${ex} STATIC ${CMAKE_SOURCE_DIR}/solutions/${ex}.cpp)
@@ -153,14 +132,30 @@ foreach(ex IN LISTS GRADER_EXERCISES)
       set(reference_library ${prebuilt}/lib/libreference_${ex}.a)
     endif()
   endif()
+  if(ex IN_LIST GRADER_SPEED_EXERCISES)
+    if(have_solutions)
+      add_library(timed_reference_${ex} STATIC ${CMAKE_SOURCE_DIR}/solutions/${ex}.cpp)
+      target_include_directories(timed_reference_${ex} PRIVATE ${CMAKE_SOURCE_DIR}/exercises)
+      target_link_libraries(timed_reference_${ex} PRIVATE glm::glm)
+      target_compile_options(timed_reference_${ex} PRIVATE -O2)  # the students' optimisation
+    else()
+      add_library(timed_reference_${ex} STATIC IMPORTED)
+      set_target_properties(timed_reference_${ex} PROPERTIES IMPORTED_LOCATION ${prebuilt}/lib/libtimed_reference_${ex}.a)
+    endif()
+    add_executable(timed_reference_probe_${ex} ${CMAKE_CURRENT_BINARY_DIR}/no_sources.cpp)
+    target_link_libraries(timed_reference_probe_${ex} PRIVATE probe_${ex} timed_reference_${ex})
+    set(timed_reference_program "$<TARGET_FILE:timed_reference_probe_${ex}>")
+    list(APPEND timed_reference_targets timed_reference_probe_${ex})
+  endif()
   list(APPEND toolchain_exercises
-    "    \"${ex}\": {\"kind\": \"cpp\", \"probe_library\": \"$<TARGET_FILE:probe_${ex}>\", \"link_libraries\": [${link_libraries_json}], \"reference_library\": \"${reference_library}\", \"reference_program\": \"${reference_program}\", \"reference_observations\": \"${observations}\", \"reference_images\": \"${CMAKE_SOURCE_DIR}/reference_images/${ex}\", \"reference_shaders\": \"${solution_shaders}\"}")
+    "    \"${ex}\": {\"kind\": \"cpp\", \"probe_library\": \"$<TARGET_FILE:probe_${ex}>\", \"link_libraries\": [${link_libraries_json}], \"reference_library\": \"${reference_library}\", \"reference_program\": \"${reference_program}\", \"timed_reference_program\": \"${timed_reference_program}\", \"reference_observations\": \"${observations}\", \"reference_images\": \"${CMAKE_SOURCE_DIR}/reference_images/${ex}\", \"reference_shaders\": \"${solution_shaders}\"}")
 endforeach()
 # --- GLSL exercises: the test program is complete without the student's code; it reads the
 # student's shaders at run time. Its reference observations come from solutions/shaders/.
 foreach(ex IN LISTS GRADER_GLSL_EXERCISES)
   add_executable(probe_${ex} probes/probe_main.cpp probes/${ex}_probe.cpp)
   target_link_libraries(probe_${ex} PRIVATE grader_shared grader_scenes grader_gl grader_gpu_probe)
+  set_target_properties(probe_${ex} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${public_dir}/bin)
   set(observations "")
   if(have_solutions)
     set(observations ${CMAKE_BINARY_DIR}/reference/${ex}.jsonl)
@@ -213,6 +208,8 @@ file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/toolchain.json CONTENT "{
   \"compile_flags\": [${compile_flags_json}],
   \"link_flags\": [${link_flags_json}],
   \"repository\": \"${CMAKE_SOURCE_DIR}\",
+  \"build_directory\": \"${CMAKE_BINARY_DIR}\",
+  \"public_paths\": [\"${CMAKE_SOURCE_DIR}/exercises\", \"${CMAKE_SOURCE_DIR}/shaders\", \"${public_dir}\"],
   \"png_module\": \"$<TARGET_FILE:grader_png>\",
   \"exercises\": {
 ${toolchain_exercises_json}
@@ -228,7 +225,8 @@ add_library(grader_core STATIC
   toolchain/toolchain.cpp
   process/process.cpp process/file_lock.cpp
   build/diagnostics.cpp build/build_test_program.cpp
-  run/run_test_program.cpp run/sandbox.cpp
+  run/run_test_program.cpp run/sandbox.cpp run/user_sweep.cpp run/folder_access.cpp run/disk_use.cpp
+  run/timed_comparison.cpp judge/speed_score.cpp
   judge/show.cpp judge/raster_picture.cpp judge/verdict.cpp judge/judge_exercise.cpp
   judge/barycentric_judge.cpp judge/bresenham_judge.cpp judge/scanline_judge.cpp judge/matrices_judge.cpp
   judge/render_judge.cpp judge/phong_judge.cpp judge/normals_judge.cpp judge/uv_grid_judge.cpp judge/parallax_judge.cpp
@@ -256,7 +254,7 @@ target_link_libraries(grader PRIVATE grader_core CLI11::CLI11)
 target_compile_definitions(grader PRIVATE GRADER_TOOLCHAIN_FILE="${CMAKE_BINARY_DIR}/toolchain.json"
                                          GRADER_VIEWER="$<TARGET_FILE:grader_viewer>")
 set_target_properties(grader PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-add_dependencies(grader student_pch reference_observations grader_png grader_viewer)
+add_dependencies(grader student_pch reference_observations grader_png grader_viewer ${timed_reference_targets})
 foreach(ex IN LISTS GRADER_EXERCISES)
   add_dependencies(grader probe_${ex})
   if(have_solutions)

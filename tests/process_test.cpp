@@ -96,7 +96,7 @@ TEST(Process, WritingToAChildThatExitedDoesNotKillTheParent)
     Child child = Child::spawn(options);
     child.wait();
     char const byte = 1;
-    EXPECT_EQ(::write(child.acknowledgement_fd(), &byte, 1), -1) << "EPIPE, not SIGPIPE";
+    EXPECT_EQ(::write(child.command_fd(), &byte, 1), -1) << "EPIPE, not SIGPIPE";
     EXPECT_EQ(errno, EPIPE);
 }
 

@@ -2,6 +2,7 @@
 
 #include "run/run_test_program.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <set>
@@ -25,18 +26,18 @@ std::vector<std::string> lines_of(const fs::path& path)
 }  // namespace
 
 BuildResult build_shader_program(const Toolchain& toolchain, const ExerciseSpec& exercise, const fs::path& source_dir,
-                                 const fs::path& work_dir, const Limits& limits, const Confinement& confinement)
+                                 const fs::path& exercise_dir, const Limits& limits, const RunOptions& running)
 {
     BuildResult result;
     result.executable = toolchain.exercises.at(exercise.name).probe_library;
-    check_student_shaders(exercise, source_dir, work_dir, limits, result, confinement);
+    check_student_shaders(exercise, source_dir, exercise_dir, limits, result, running);
     return result;
 }
 
-void check_student_shaders(const ExerciseSpec& exercise, const fs::path& source_dir, const fs::path& work_dir,
-                           const Limits& limits, BuildResult& result, const Confinement& confinement)
+void check_student_shaders(const ExerciseSpec& exercise, const fs::path& source_dir, const fs::path& exercise_dir,
+                           const Limits& limits, BuildResult& result, const RunOptions& running)
 {
-    fs::path const shaders = work_dir / "shaders";
+    fs::path const shaders = exercise_dir / "shaders";
     fs::create_directories(shaders);
     std::map<std::string, std::vector<std::string>> lines;  // of the student's files, to quote them
     for (std::string const& file : exercise.shader_files) {
@@ -49,12 +50,35 @@ void check_student_shaders(const ExerciseSpec& exercise, const fs::path& source_
         fs::copy_file(source, shaders / file, fs::copy_options::overwrite_existing);
         lines[file] = lines_of(source);
     }
+    take_back(shaders);
     result.run_arguments = {"--shaders=" + shaders.string()};
 
-    RunOptions options{result.run_arguments, graphics_environment(), confinement};
-    ProgramRun const run = run_test_program(result.executable, {"compile_shaders"}, limits, work_dir, options);
+    RunOptions options = running;
+    options.arguments.insert(options.arguments.end(), result.run_arguments.begin(), result.run_arguments.end());
+    Limits compiling = limits;
+    compiling.time_s = std::max(limits.time_s, shader_compile_seconds);
+    ProgramRun const run = run_test_program(result.executable, {"compile_shaders"}, compiling, options);
     result.compile_seconds += run.seconds;
     TestRun const& compile = run.tests.at("compile_shaders");
+    if (!compile.observations.begun && exercise.language == Language::cpp &&
+        compile.outcome != TestRun::Outcome::completed) {
+        // the student's C++ stopped the program before it reached the shaders: its tests will say why
+        result.notes.push_back("the shaders were not checked: the test program stopped before (" + compile.reason + ")");
+        return;
+    }
+    bool const driver_stuck = compile.observations.begun && (compile.outcome == TestRun::Outcome::timeout ||
+                                                             compile.outcome == TestRun::Outcome::crashed);
+    if (driver_stuck) {
+        // the driver stuck on (or broke on) what it was given: a macro that grows, an array too large
+        result.failure = BuildResult::Failure::compile_error;
+        std::string files;
+        for (std::string const& file : exercise.shader_files)
+            files += (files.empty() ? "shaders/" : ", shaders/") + file;
+        result.message = files + (compile.outcome == TestRun::Outcome::timeout ? ": the driver did not finish compiling them"
+                                                                               : ": the driver failed compiling them");
+        result.log += result.message + " (" + compile.reason + ")\n" + run.output;
+        return;
+    }
     if (compile.outcome != TestRun::Outcome::completed || !compile.observations.values.count(0)) {
         result.failure = BuildResult::Failure::harness_error;
         result.message = "the grader could not compile the shaders: " + compile.reason;

@@ -6,18 +6,24 @@
 
 #include "build/build_test_program.hpp"
 #include "rubric/rubric.hpp"
+#include "run/run_test_program.hpp"
 
 namespace grader {
 
 // A GLSL exercise: its prebuilt test program, and the student's shader checked.
 BuildResult build_shader_program(const Toolchain& toolchain, const ExerciseSpec& exercise,
-                                 const std::filesystem::path& source_dir, const std::filesystem::path& work_dir,
-                                 const Limits& limits, const Confinement& confinement = {});
+                                 const std::filesystem::path& source_dir, const std::filesystem::path& exercise_dir,
+                                 const Limits& limits, const RunOptions& running);
 
-// The student's shaders (exercise.shader_files) checked with result.executable, for a C++
-// exercise that has a GLSL half too; the outcome goes into result.
+// The student's shaders (exercise.shader_files), copied into exercise_dir/shaders where nothing
+// that runs may change them, checked with result.executable run as `running` says (for a C++
+// exercise that has a GLSL half too); the outcome goes into result. A driver that takes too long
+// or crashes on them is the student's compile error, not the grader's.
 void check_student_shaders(const ExerciseSpec& exercise, const std::filesystem::path& source_dir,
-                           const std::filesystem::path& work_dir, const Limits& limits, BuildResult& result,
-                           const Confinement& confinement = {});
+                           const std::filesystem::path& exercise_dir, const Limits& limits, BuildResult& result,
+                           const RunOptions& running);
+
+// How long the driver may take to compile an exercise's shaders (CPU seconds), at least.
+inline constexpr double shader_compile_seconds = 10;
 
 }  // namespace grader

@@ -1,5 +1,6 @@
 #include "build_test_program.hpp"
 
+#include "batch/content_key.hpp"
 #include "process/process.hpp"
 
 #include <fstream>
@@ -15,18 +16,26 @@ constexpr double compile_wall_seconds = 60;
 constexpr std::size_t compiler_memory = std::size_t(2) << 30;
 constexpr std::size_t compiler_output_cap = 256 << 10;
 constexpr std::size_t log_cap = 16 << 10;
+constexpr std::size_t compiler_scratch = std::size_t(256) << 20;  // its temporary files
+constexpr std::size_t object_size_cap = std::size_t(256) << 20;
 
-SpawnOptions compiler_command(const Toolchain& toolchain, std::vector<std::string> arguments, const fs::path& cwd,
+// The compiler (or the linker) in the build folder, the only one it may write: it sees the system,
+// the harness's public files and that folder, so a student's #include reaches nothing else.
+SpawnOptions compiler_command(const Toolchain& toolchain, std::vector<std::string> arguments, const fs::path& build,
                               const Confinement& confinement)
 {
     SpawnOptions options;
     options.argv = {toolchain.compiler.string()};
     options.argv.insert(options.argv.end(), arguments.begin(), arguments.end());
-    options.working_directory = cwd;
-    options.environment = minimal_environment({"TMPDIR"});
+    options.environment = minimal_environment();
     options.limits.memory_bytes = compiler_memory;
     options.limits.cpu_seconds = compile_wall_seconds;
-    confine(options, confinement, cwd);  // a student's #include must not reach solutions/
+    options.limits.file_bytes = object_size_cap;
+    View view;
+    view.writable = build;
+    view.starts_in_writable = true;
+    view.scratch_bytes = compiler_scratch;
+    confine(options, confinement, view);
     return options;
 }
 
@@ -57,6 +66,7 @@ Step compile(const Toolchain& toolchain, const fs::path& source, const fs::path&
     std::vector<std::string> arguments = toolchain.compile_flags;
     arguments.insert(arguments.end(), {"-c", copy.string(), "-o", object.string()});
     Step step = run_step(compiler_command(toolchain, arguments, work_dir, confinement));
+    take_back(work_dir);  // what the compiler wrote is the grader's now: nothing later may change it
     step.output = replace_all(step.output, copy.string(), source.string());
     return step;
 }
@@ -91,9 +101,11 @@ std::string cap(std::string text)
 }  // namespace
 
 BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& exercise, const fs::path& source_dir,
-                               const fs::path& work_dir, const Confinement& confinement)
+                               const fs::path& exercise_dir, const Confinement& confinement)
 {
     BuildResult result;
+    fs::path const work_dir = exercise_dir / "build";
+    fs::create_directories(work_dir);
     fs::path const source = source_dir / exercise.source_file();
     if (!fs::is_regular_file(source)) {
         result.failure = BuildResult::Failure::missing_file;
@@ -135,19 +147,29 @@ BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& e
         objects.push_back(object);
     }
 
-    // link: the student's objects first, then the test program, then the references
+    // link: the student's objects first, then the test program, then the references, copied in for
+    // the linker alone (the compiler never saw them) and gone before anything runs
     result.executable = work_dir / ("test_" + exercise.name);
     std::vector<std::string> arguments;
     for (fs::path const& object : objects)
         arguments.push_back(object.string());
     arguments.push_back(toolchain.exercises.at(exercise.name).probe_library.string());
-    for (fs::path const& library : libraries)
-        arguments.push_back(library.string());
+    std::vector<fs::path> copies;
+    for (fs::path const& library : libraries) {
+        copies.push_back(work_dir / ("linked_" + library.filename().string()));
+        fs::copy_file(library, copies.back(), fs::copy_options::overwrite_existing);
+        arguments.push_back(copies.back().string());
+    }
     std::vector<std::string> const& system = toolchain.exercises.at(exercise.name).link_libraries;
     arguments.insert(arguments.end(), system.begin(), system.end());
     arguments.insert(arguments.end(), toolchain.link_flags.begin(), toolchain.link_flags.end());
     arguments.insert(arguments.end(), {"-o", result.executable.string()});
     Step const link = run_step(compiler_command(toolchain, arguments, work_dir, confinement));
+    for (fs::path const& copy : copies)
+        fs::remove(copy);
+    take_back(work_dir);
+    if (link.ok)
+        result.executable_key = files_key({result.executable});
     result.link_seconds = link.seconds;
     result.log = cap(result.log + link.output);
     result.diagnostics = parse_diagnostics(result.log);

@@ -1,7 +1,8 @@
 // Stage 1 of the flow: a submission's file for one exercise becomes a test program.
 // The student's NAME.cpp is copied into a private folder and compiled there against the
 // harness's own headers (a modified header in the submission is not used), then linked with the
-// prebuilt test program and, for the exercises it builds on, the reference solutions.
+// prebuilt test program and, for the exercises it builds on, the reference solutions. The
+// compiler sees no reference; the linker sees the ones it links, copied in and removed after.
 #pragma once
 
 #include "build/diagnostics.hpp"
@@ -24,6 +25,7 @@ struct BuildResult {
     std::string log;                      // the compiler's and linker's output, paths as the student knows them
     std::vector<Diagnostic> diagnostics;
     std::filesystem::path executable;
+    std::string executable_key;           // its content key: checked before each start (What runs is what was built)
     std::vector<std::string> run_arguments;  // what the test program needs besides the tests
     std::optional<GraphicsContext> graphics;
     std::vector<std::string> reference_dependencies;  // exercises linked from solutions/
@@ -33,9 +35,9 @@ struct BuildResult {
     bool ok() const { return failure == Failure::none; }
 };
 
-// work_dir must exist and be private to this exercise.
+// exercise_dir must exist and be private to this exercise: the build goes into its build/.
 BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& exercise,
-                               const std::filesystem::path& source_dir, const std::filesystem::path& work_dir,
+                               const std::filesystem::path& source_dir, const std::filesystem::path& exercise_dir,
                                const Confinement& confinement = {});
 
 }  // namespace grader

@@ -34,20 +34,34 @@ std::vector<Test> make_tests()
         {"all_octants", octants},
         {"long_lines", {{{-300, -200}, {400, 150}}, {{250, -400}, {-150, 333}}, {{0, 0}, {1000, 1}}, {{7, 0}, {6, 999}}}},
         {"endpoints_and_order", reversed},
-        {"speed", {}},  // speed_lines(): see the probe and the judge
+        {"speed", {}},  // speed_block(): a timed test (the probe's serve_timed, the judge's judge_speed)
     };
 }
 
 }  // namespace
 
-std::vector<Line> speed_lines()
+std::vector<Line> speed_block(std::uint64_t seed, std::uint32_t count)
 {
     std::vector<Line> lines;
-    for (int k = 0; k < 64; ++k) {
-        int const length = 20 + (k * 37) % 280;
-        float const angle = 0.3f + 0.81f * float(k);
-        lines.push_back({{(k * 13) % 50 - 25, (k * 7) % 40 - 20},
-                         {int(std::lround(length * std::cos(angle))), int(std::lround(length * std::sin(angle)))}});
+    lines.reserve(count);
+    std::uint64_t state = seed;
+    auto next = [&] {  // splitmix64
+        std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
+        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+        return z ^ (z >> 31);
+    };
+    for (std::uint32_t k = 0; k < count; ++k) {
+        // the k-th line starts at its own place on a large grid: no two lines of a block are the same
+        glm::ivec2 const p0(int(k % 1024) * 600 - 300000, int(k / 1024) * 600 - 300000 + int(next() % 64));
+        int const major = 20 + int(next() % 281), minor = int(next() % std::uint64_t(major + 1));
+        bool const steep = next() & 1;
+        glm::ivec2 d = steep ? glm::ivec2(minor, major) : glm::ivec2(major, minor);
+        if (next() & 1)
+            d.x = -d.x;
+        if (next() & 1)
+            d.y = -d.y;
+        lines.push_back({p0, p0 + d});
     }
     return lines;
 }

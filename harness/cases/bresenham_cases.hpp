@@ -2,6 +2,7 @@
 #pragma once
 
 #include <glm/glm.hpp>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -18,10 +19,8 @@ struct Test {
 
 const std::vector<Test>& tests();
 
-// The speed test's work: lines in every octant, 20 to 300 pixels long; the first few are judged
-// for correctness too (speed counts only for right answers).
-std::vector<Line> speed_lines();
-inline constexpr int speed_checked_lines = 8;
-inline constexpr int speed_rounds = 21;  // blocks of the student's and of the reference's, interleaved
+// The speed test's work for one block: `count` lines drawn from `seed` (the grader's, new for
+// every block), in every octant, 20 to 300 pixels long, all different.
+std::vector<Line> speed_block(std::uint64_t seed, std::uint32_t count);
 
 }  // namespace grader::cases::bresenham

@@ -19,13 +19,22 @@ Limits measurement_limits()
     return limits;
 }
 
+// How the charts run a program: the grader's measurements, on the machine as it is.
+RunOptions unconfined(const std::vector<std::string>& arguments, const fs::path& work_dir)
+{
+    RunOptions options;
+    options.arguments = arguments;
+    options.environment = graphics_environment();
+    options.view.scratch = work_dir / "scratch";
+    return options;
+}
+
 // The pseudo-test's observations, or why there are none.
 std::optional<TestObservations> observe(const fs::path& program, const std::vector<std::string>& arguments,
                                         const std::string& pseudo_test, const fs::path& work_dir, std::string& problem)
 {
     fs::create_directories(work_dir);
-    ProgramRun const run = run_test_program(program, {pseudo_test}, measurement_limits(), work_dir,
-                                            RunOptions{arguments, graphics_environment()});
+    ProgramRun const run = run_test_program(program, {pseudo_test}, measurement_limits(), unconfined(arguments, work_dir));
     TestRun const& test = run.tests.at(pseudo_test);
     if (test.outcome != TestRun::Outcome::completed) {
         problem = test.reason;
@@ -49,10 +58,12 @@ const BuildResult& Measurer::student_program(const std::string& exercise)
     ExerciseSpec const& spec = *find_exercise(exercise);
     fs::path const dir = work_dir_ / "student" / exercise;
     fs::create_directories(dir);
-    BuildResult build = spec.language == Language::glsl ? build_shader_program(toolchain_, spec, source_dir_, dir, measurement_limits())
-                                                        : build_test_program(toolchain_, spec, source_dir_, dir);
+    RunOptions const running = unconfined({}, dir);
+    BuildResult build = spec.language == Language::glsl
+                            ? build_shader_program(toolchain_, spec, source_dir_, dir, measurement_limits(), running)
+                            : build_test_program(toolchain_, spec, source_dir_, dir);
     if (spec.language == Language::cpp && build.ok() && !spec.shader_files.empty())
-        check_student_shaders(spec, source_dir_, dir, measurement_limits(), build);
+        check_student_shaders(spec, source_dir_, dir, measurement_limits(), build, running);
     return built_.emplace(exercise, std::move(build)).first->second;
 }
 

@@ -60,8 +60,12 @@ int batch(const BatchArguments& args)
             throw UsageError("--exercise " + name + ": not in " + rubric.path.string());
     if (!fs::is_directory(args.class_folder))
         throw UsageError(args.class_folder + ": not a folder");
-    if (args.sandbox == "on" && !grader::Sandbox::detect().available)
-        throw UsageError("--sandbox on: " + grader::Sandbox::detect().unavailable_because);
+    grader::Isolation isolation;
+    try {
+        isolation = grader::choose_isolation(args.sandbox);
+    } catch (std::runtime_error const& e) {
+        throw UsageError(e.what());
+    }
 
     grader::BatchOptions options;
     options.class_folder = fs::absolute(args.class_folder);
@@ -78,9 +82,8 @@ int batch(const BatchArguments& args)
         throw UsageError("--seeds student: this grader has no reference programs (a student kit); use --seeds none");
     if (options.out == options.class_folder || options.out.string().rfind(options.class_folder.string() + "/", 0) == 0)
         throw UsageError("--out " + args.out + ": must not be inside the class folder (it would be graded too)");
-    if (args.sandbox == "auto" && !grader::Sandbox::detect().available)
-        fmt::print(stderr, "grader: no sandbox ({}): the submissions run with process limits only\n",
-                   grader::Sandbox::detect().unavailable_because);
+    if (isolation != grader::Isolation::bubblewrap)
+        fmt::print(stderr, "grader: the submissions are confined by {}\n", grader::describe(isolation));
 
     if (!args.shard.empty())
         std::tie(options.shard, options.shards) = parse_shard(args.shard);

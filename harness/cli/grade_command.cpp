@@ -77,10 +77,14 @@ int grade(const GradeArguments& args)
     if (!args.seed.empty() && !can_draw_inputs(toolchain))
         throw UsageError("--seed: this grader has no reference programs (a student kit): the drawn cases are the "
                          "public ones, seed 0");
-    options.sandbox = args.sandbox == "on" || (args.sandbox == "auto" && grader::Sandbox::detect().available);
+    try {
+        options.isolation = grader::choose_isolation(args.sandbox);
+    } catch (std::runtime_error const& e) {
+        throw UsageError(e.what());
+    }
     grader::Report report = grader::grade_submission(toolchain, rubric, options);
     report.source = args.submission.empty() ? source.string() : args.submission;
-    report.notes = notes;
+    report.notes.insert(report.notes.begin(), notes.begin(), notes.end());
     if (!args.out.empty())
         grader::write_render_images(report, grader::PngFiles(toolchain.png_module), fs::path(args.out) / "images");
 
@@ -88,9 +92,9 @@ int grade(const GradeArguments& args)
     style.color = args.color == "always" || (args.color == "auto" && isatty(STDOUT_FILENO) && !std::getenv("NO_COLOR"));
     style.verbose = args.verbose;
     fmt::print("Graded {} against {}\n", report.source, rubric.path.string());
-    for (std::string const& note : notes)
+    for (std::string const& note : report.notes)
         fmt::print("{}\n", note);
-    if (options.sandbox || args.verbose)
+    if (options.isolation != grader::Isolation::none || args.verbose)
         fmt::print("Isolation: {}\n", report.isolation);
     grader::print_terminal_report(stdout, report, style);
 

@@ -53,9 +53,11 @@ int main(int argc, char** argv)
         ->check(CLI::IsMember({"auto", "always", "never"}))
         ->capture_default_str();
     grade_command->add_option("--sandbox", args.sandbox,
-                              "confine the submission's compiler and programs with bubblewrap: no network, solutions "
-                              "hidden, writes only to its scratch folder (auto: when bubblewrap works here)")
-        ->check(CLI::IsMember({"auto", "on", "off"}))
+                              "confine the submission's compiler and programs: bubblewrap (or on) shows them the "
+                              "system, the harness's public files and their own, no network; users (as root, where "
+                              "bubblewrap cannot run) gives each process a user of its own; auto: the strongest "
+                              "that works here; off: process limits only. README, \"Isolation\"")
+        ->check(CLI::IsMember({"auto", "on", "bubblewrap", "users", "off"}))
         ->capture_default_str();
     grade_command->add_option("--seed", args.seed,
                               "draw the seeded tests' extra cases from this text (a student's name or id), and run "
@@ -75,7 +77,7 @@ int main(int argc, char** argv)
     batch_command->add_option("--exercise", batch_args.exercises, "grade only this exercise (repeat for several)");
     batch_command->add_option("--rubric", batch_args.rubric, "the rubric (default: the repository's grader.json)");
     batch_command->add_option("--sandbox", batch_args.sandbox, "confine each submission (see grade --help)")
-        ->check(CLI::IsMember({"auto", "on", "off"}))
+        ->check(CLI::IsMember({"auto", "on", "bubblewrap", "users", "off"}))
         ->capture_default_str();
     batch_command->add_option("--timeout", batch_args.timeout, "seconds one submission may take in all")
         ->check(CLI::PositiveNumber)

@@ -7,8 +7,10 @@
 #include "catalog/catalog.hpp"
 #include "judge/judge_exercise.hpp"
 #include "process/process.hpp"
+#include "run/folder_access.hpp"
 #include "run/run_test_program.hpp"
 #include "run/sandbox.hpp"
+#include "run/timed_comparison.hpp"
 #include "process/file_lock.hpp"
 
 #include <atomic>
@@ -94,8 +96,11 @@ void redraw_reference(const ExerciseSpec& spec, const RubricExercise& rubric, co
     if (spec.language == Language::glsl)
         arguments.push_back("--shaders=" + tools.reference_shaders.string());
     fs::create_directories(folder);
-    RunOptions const options{arguments, renders ? graphics_environment() : std::vector<std::string>{}, {}};
-    ProgramRun const run = run_test_program(tools.reference_program, tests, rubric.limits, folder, options);
+    RunOptions options;  // the reference is the grader's own code: it runs unconfined
+    options.arguments = arguments;
+    options.environment = renders ? graphics_environment() : std::vector<std::string>{};
+    options.view.scratch = folder / "scratch";
+    ProgramRun const run = run_test_program(tools.reference_program, tests, rubric.limits, options);
     for (std::string const& test : tests) {
         auto const it = run.tests.find(test);
         if (it == run.tests.end() || it->second.outcome != TestRun::Outcome::completed)
@@ -114,11 +119,26 @@ std::vector<std::string> tests_of(const RubricExercise& rubric, bool timed)
     return tests;
 }
 
+// What the exercise's test program sees when it runs: its build and its shaders, read-only, and
+// a scratch space of its own.
+RunOptions running_options(const fs::path& exercise_dir, const Confinement& confinement, bool renders)
+{
+    RunOptions options;
+    options.confinement = confinement;
+    options.environment = renders ? graphics_environment() : std::vector<std::string>{};
+    for (char const* folder : {"build", "shaders"}) {
+        fs::create_directories(exercise_dir / folder);
+        options.view.read_only.push_back(exercise_dir / folder);
+    }
+    options.view.scratch = exercise_dir / "scratch";
+    options.view.graphics = renders;
+    return options;
+}
+
 // Phase 1, exercises in parallel: build, then run every test but the timed ones.
 InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, const RubricExercise& rubric,
-                         const fs::path& source_dir, const fs::path& work_dir, const PngFiles& png,
-                         const Confinement& building, const Confinement& running, std::uint64_t seed,
-                         const fs::path& reference_dir)
+                         const fs::path& source_dir, const fs::path& exercise_dir, const PngFiles& png,
+                         const Confinement& confinement, std::uint64_t seed, const fs::path& reference_dir)
 {
     InProgress e;
     ExerciseResult& result = e.result;
@@ -126,13 +146,17 @@ InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, c
     result.title = spec.title;
     result.max_score = rubric.max_score();
 
-    fs::create_directories(work_dir);
+    fs::create_directories(exercise_dir);
+    fs::permissions(exercise_dir, fs::perms(0755), fs::perm_options::replace);  // its users pass through
     bool const glsl = spec.language == Language::glsl;
-    e.build = glsl ? build_shader_program(toolchain, spec, source_dir, work_dir, rubric.limits, running)
-                   : build_test_program(toolchain, spec, source_dir, work_dir, building);
+    bool const renders = glsl || !toolchain.exercises.at(spec.name).link_libraries.empty();
+    RunOptions running = running_options(exercise_dir, confinement, renders);
+    e.build = glsl ? build_shader_program(toolchain, spec, source_dir, exercise_dir, rubric.limits, running)
+                   : build_test_program(toolchain, spec, source_dir, exercise_dir, confinement);
     BuildResult& build = e.build;
+    running.executable_key = build.executable_key;
     if (!glsl && build.ok() && !spec.shader_files.empty())  // a C++ exercise with a GLSL half
-        check_student_shaders(spec, source_dir, work_dir, rubric.limits, build, running);
+        check_student_shaders(spec, source_dir, exercise_dir, rubric.limits, build, running);
     result.graphics = build.graphics;
     result.build_seconds = build.compile_seconds + build.link_seconds;
     result.build_log = build.log;
@@ -157,8 +181,7 @@ InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, c
         return e;
     }
 
-    bool const renders = glsl || !toolchain.exercises.at(spec.name).link_libraries.empty();
-    std::vector<std::string> arguments = build.run_arguments;
+    running.arguments = build.run_arguments;
     if (seed != 0) {
         try {
             redraw_reference(spec, rubric, toolchain.exercises.at(spec.name), seed, renders, reference_dir, e.reference);
@@ -168,28 +191,45 @@ InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, c
             result = every_test_scores_zero(result, rubric, Status::error, error.what());
             return e;
         }
-        arguments.push_back("--seed=" + std::to_string(seed));
+        running.arguments.push_back("--seed=" + std::to_string(seed));
     }
-    e.options = RunOptions{arguments, renders ? graphics_environment() : std::vector<std::string>{}, running};
-    e.run = run_test_program(build.executable, tests_of(rubric, false), rubric.limits, work_dir, e.options);
+    e.options = running;
+    e.run = run_test_program(build.executable, tests_of(rubric, false), rubric.limits, e.options);
+    for (std::string const& note : e.run.notes)
+        result.notes.push_back(note);
     e.ready = true;
     return e;
 }
 
-// Phase 2, one exercise at a time and nothing else running: the timed tests, so that the
-// grader's own parallel work does not weigh on the student's time or the reference's.
-void run_timed_tests(InProgress& e, const RubricExercise& rubric, const fs::path& work_dir)
+// Phase 2, one exercise at a time and nothing else running: the timed tests, the student's program
+// and the reference's in two processes, so that the grader's own parallel work does not weigh on
+// either.
+void run_timed_tests(InProgress& e, const RubricExercise& rubric, const ExerciseToolchain& tools,
+                     const fs::path& reference_dir)
 {
-    std::vector<std::string> const timed = tests_of(rubric, true);
-    if (!e.ready || timed.empty())
+    if (!e.ready)
         return;
-    ProgramRun const run = run_test_program(e.build.executable, timed, rubric.limits, work_dir, e.options);
-    for (auto const& [name, test] : run.tests)
-        e.run.tests[name] = test;
-    e.run.seconds += run.seconds;
-    e.run.starts += run.starts;
-    if (e.run.output.size() < (std::size_t(rubric.limits.output_kb) << 10))
-        e.run.output += run.output;
+    for (RubricTest const& test : rubric.tests) {
+        if (!test.timed)
+            continue;
+        if (tools.timed_reference_program.empty()) {
+            e.run.tests[test.name] = TestRun{TestRun::Outcome::error,
+                                             "this grader has no reference program to time yours against"};
+            continue;
+        }
+        TimedProgram student{e.build.executable, e.options};
+        student.options.view.single_process = true;  // its time is all of its work
+        TimedProgram reference{tools.timed_reference_program, {}};
+        reference.options.arguments = e.options.arguments;
+        reference.options.environment = e.options.environment;
+        reference.options.view.scratch = reference_dir / "timed";
+        TimedSettings settings;
+        settings.hopeless_ratio = 3 * test.speed.zero_marks_at;
+        auto const start = Clock::now();
+        e.run.tests[test.name] = run_timed_test(student, reference, test.name, rubric.limits, settings, e.run.output);
+        e.run.seconds += seconds_since(start);
+        e.run.starts += 1;
+    }
 }
 
 // Phase 3: the judge.
@@ -234,37 +274,28 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
     report.exercises.resize(chosen.size());
 
     PngFiles const png(toolchain.png_module);
-    // what a submission must not see: the solutions, the expected values, the reference programs
-    // (and, once built, the reference libraries some exercises link with), and what the caller adds
-    Confinement building{options.sandbox, options.also_hidden, {toolchain.repository, toolchain.png_module.parent_path()}};
-    building.hidden.push_back(toolchain.repository / "solutions");
-    for (auto const& [name, tools] : toolchain.exercises) {
-        if (!tools.reference_observations.empty())
-            building.hidden.push_back(tools.reference_observations.parent_path());
-        if (!tools.reference_program.empty() && tools.reference_program != tools.probe_library)  // not GLSL's
-            building.hidden.push_back(tools.reference_program);
+    // what a confined process may see: the harness's public files, and its own (run/sandbox.hpp);
+    // the grader's folders, where the allow-list would show them, look empty
+    Confinement confinement{options.isolation, toolchain.public_paths, options.also_hidden};
+    confinement.masked.insert(confinement.masked.end(), {toolchain.repository, toolchain.build_directory, work_dir});
+    report.isolation = describe(options.isolation);
+    if (options.isolation == Isolation::users) {  // an allow-list made of permissions (run/folder_access.hpp)
+        for (fs::path const& folder : {toolchain.repository, toolchain.build_directory})
+            for (std::string const& note : close_to_other_users(folder, toolchain.public_paths))
+                report.notes.push_back(note);
+        for (fs::path const& folder : options.also_hidden)
+            for (std::string const& note : close_to_other_users(folder, {}))
+                report.notes.push_back(note);
     }
-    // the reference's runs on the drawn inputs: the grader's, hidden like the observations
+    // the reference's runs on the drawn inputs, and its timed runs: the grader's, seen by no one
     std::uint64_t const seed = cases::seed_of(options.seed);
     cases::set_seed(seed);
     report.seed = options.seed;
     fs::path const reference_dir = work_dir / ".references";
     fs::create_directories(reference_dir);
-    building.hidden.push_back(reference_dir);
-    Confinement running = building;
-    for (auto const& [name, tools] : toolchain.exercises)
-        if (!tools.reference_library.empty())
-            running.hidden.push_back(tools.reference_library);
-    if (options.sandbox) {
-        Sandbox const& sandbox = Sandbox::detect();
-        if (!sandbox.available)
-            throw std::runtime_error("--sandbox on: " + sandbox.unavailable_because);
-        report.isolation = sandbox.description();
-        fs::create_directories(work_dir);  // the sandbox's user passes through it to its exercise's folder
-        fs::permissions(work_dir, fs::perms::others_exec | fs::perms::group_exec, fs::perm_options::add);
-    } else {
-        report.isolation = "process limits only (no sandbox: --sandbox on to confine)";
-    }
+    fs::permissions(reference_dir, fs::perms::owner_all, fs::perm_options::replace);
+    if (options.isolation != Isolation::none)  // the sandboxes' users pass through it to their exercise's folder
+        fs::permissions(work_dir, fs::perms(0711), fs::perm_options::replace);
 
     // phase 1, exercises in parallel: build, and run the untimed tests
     std::vector<InProgress> progress(chosen.size());
@@ -274,7 +305,7 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
             RubricExercise const& exercise = *chosen[k];
             try {
                 progress[k] = build_and_run(toolchain, *find_exercise(exercise.name), exercise, options.source_dir,
-                                            work_dir / exercise.name, png, building, running, seed,
+                                            work_dir / exercise.name, png, confinement, seed,
                                             reference_dir / exercise.name);
             } catch (std::exception const& e) {  // the harness failed, not the student: say so
                 ExerciseResult result = every_test_scores_zero({}, exercise, Status::error, std::string("grader error: ") + e.what());
@@ -300,7 +331,7 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
     for (std::size_t k = 0; k < chosen.size(); ++k) {
         RubricExercise const& exercise = *chosen[k];
         try {
-            run_timed_tests(progress[k], exercise, work_dir / exercise.name);
+            run_timed_tests(progress[k], exercise, toolchain.exercises.at(exercise.name), reference_dir / exercise.name);
             report.exercises[k] = judge(progress[k], *find_exercise(exercise.name), exercise);
         } catch (std::exception const& e) {
             ExerciseResult result = every_test_scores_zero({}, exercise, Status::error, std::string("grader error: ") + e.what());

@@ -5,6 +5,7 @@
 
 #include "judge/results.hpp"
 #include "rubric/rubric.hpp"
+#include "run/sandbox.hpp"
 #include "toolchain/toolchain.hpp"
 
 #include <filesystem>
@@ -20,8 +21,8 @@ struct GradeOptions {
     int jobs = 0;                           // exercises built and run at once; 0: one per core
     std::filesystem::path keep_work_dir;    // empty: a temporary folder, removed afterwards
     std::function<void(const ExerciseResult&)> on_exercise_graded;  // called as each is judged, in order
-    bool sandbox = false;                   // confine the submission's compiler and test programs
-    std::vector<std::filesystem::path> also_hidden;  // besides solutions/ and the reference observations
+    Isolation isolation = Isolation::none;  // how the submission's compiler and test programs are confined
+    std::vector<std::filesystem::path> also_hidden;  // folders no confined process may see (a class, its reports)
     std::filesystem::path timed_lock;       // when set, the timed tests wait for this file's lock: graders
                                             // running side by side time one at a time
     std::string seed;                       // draws the seeded tests' extra cases (cases/seed.hpp); "" for

@@ -4,6 +4,8 @@
 #include "cases/find_test.hpp"
 #include "raster_picture.hpp"
 #include "show.hpp"
+#include "speed_score.hpp"
+#include "observation/timed_protocol.hpp"
 
 #include <fmt/format.h>
 
@@ -57,44 +59,29 @@ PixelSet as_set(const std::vector<ivec2>& pixels) { return PixelSet(pixels.begin
 
 }  // namespace
 
-// Speed counts only for right answers; then the ratio of the medians of the blocks.
+// Speed counts only for right answers: every sampled line must have the contract's properties.
 Verdict judge_speed(const JudgeInput& input)
 {
-    std::vector<Line> const lines = speed_lines();
-    for (int k = 0; k < speed_checked_lines; ++k) {
-        auto const it = input.student.find(k);
-        if (it == input.student.end())
-            return {false, "no lines were observed"};
-        auto const got = decode_vector(it->second, [](const json& p) { return decode_vec<2, int>(p); });
-        if (auto const problem = broken_property(lines[std::size_t(k)], got))
-            return {false, fmt::format("speed counts only for right lines: bresenham(p0={}, p1={}): {}", show(lines[k].p0),
-                                       show(lines[k].p1), *problem)};
-    }
-    auto const& marks = *input.timings;
-    std::size_t const expected_marks = 2 * speed_rounds + 1;
-    bool well_formed = marks.size() == expected_marks && marks.back().first == "stop";
-    for (std::size_t k = 0; well_formed && k + 1 < marks.size(); ++k)
-        well_formed = marks[k].first == (k % 2 == 0 ? "student" : "reference");
-    if (!well_formed)
-        return {false, fmt::format("the timing marks are not the grader's ({} of them, expected {}): the times cannot be "
-                                   "trusted, so the test scores nothing",
-                                   marks.size(), expected_marks)};
-    std::vector<double> student, reference;
-    for (std::size_t k = 0; k + 1 < marks.size(); ++k)
-        (k % 2 == 0 ? student : reference).push_back(marks[k + 1].second - marks[k].second);
-    auto const median = [](std::vector<double> v) {
-        std::sort(v.begin(), v.end());
-        return v[v.size() / 2];
-    };
-    double const ratio = median(student) / std::max(1e-9, median(reference));
-    double const full = input.speed.full_marks_at, zero = input.speed.zero_marks_at;
-    // rounded to 5 %: a ratio that moves by its noise (a few %) gives the same points run after run
-    double const score = std::round(20 * (ratio <= full ? 1 : ratio >= zero ? 0 : (zero - ratio) / (zero - full))) / 20;
-    std::string const output = fmt::format(
-        "{} lines per block, {} blocks each, interleaved: yours {:.2f} ms a block, the reference {:.2f} ms (medians); "
-        "ratio {:.2f} (full marks up to {:g}, none from {:g})\n",
-        lines.size(), speed_rounds, 1000 * median(student), 1000 * median(reference), ratio, full, zero);
-    return Verdict{score >= 1, output, score, std::nullopt};
+    if (!input.blocks)
+        return {false, "the speed test was not timed"};
+    std::vector<Line> lines;  // the current block's, drawn again from its seed
+    std::uint64_t drawn_from = 0;
+    std::optional<std::string> const wrong =
+        first_wrong_output(*input.blocks, [&](const TimedBlock& block, std::uint32_t index, std::string_view output) {
+            if (lines.empty() || drawn_from != block.seed) {
+                lines = speed_block(block.seed, block.count);
+                drawn_from = block.seed;
+            }
+            Line const& line = lines.at(index);
+            std::vector<ivec2> const pixels = timed::elements_of<ivec2>(output);
+            std::optional<std::string> problem = broken_property(line, pixels);
+            if (problem)
+                *problem = fmt::format("bresenham(p0={}, p1={}): {}", show(line.p0), show(line.p1), *problem);
+            return problem;
+        });
+    if (wrong)
+        return {false, "speed counts only for right lines: " + *wrong};
+    return score_speed(*input.blocks, input.speed, "lines");
 }
 
 Verdict judge_bresenham(const JudgeInput& input)

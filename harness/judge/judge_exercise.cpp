@@ -97,7 +97,7 @@ std::vector<TestResult> judge_exercise(const ExerciseSpec& exercise, const Rubri
                                 : "the reference solution has no observation for this test: rebuild the harness";
         } else {
             JudgeInput const input{test.name,  observed->second.observations.values, expected->second.values, test.tolerance,
-                                   test.image, test.speed, &observed->second.observations.timings};
+                                   test.image, test.speed, &observed->second.blocks};
             Verdict verdict = judge(exercise.name, input);
             result.status = verdict.passed ? Status::passed : Status::failed;
             result.score = test.points * verdict.fraction.value_or(verdict.passed ? 1.0 : 0.0);

@@ -5,6 +5,7 @@
 #include "images/compare_images.hpp"
 #include "judge/results.hpp"
 #include "observation/codec.hpp"
+#include "run/run_test_program.hpp"
 
 #include <functional>
 #include <map>
@@ -22,7 +23,7 @@ struct JudgeInput {
     std::optional<double> tolerance;  // from grader.json; the judge's default when absent
     ImageTolerance image_tolerance = {};
     SpeedBounds speed = {};
-    const std::vector<std::pair<std::string, double>>* timings = nullptr;  // the student's marks, timestamped by the grader
+    const std::vector<TimedBlock>* blocks = nullptr;  // a timed test's (run/timed_comparison.hpp)
     double tolerance_or(double fallback) const { return tolerance.value_or(fallback); }
 };
 

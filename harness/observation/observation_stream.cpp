@@ -1,7 +1,6 @@
 #include "observation_stream.hpp"
 
 #include <cerrno>
-#include <cstdlib>
 #include <unistd.h>
 
 namespace grader {
@@ -35,35 +34,24 @@ void ObservationWriter::value(int case_index, const json& value)
 }
 void ObservationWriter::error(const std::string& message) { write_line({{"error", message}}, true); }
 void ObservationWriter::end(const std::string& test) { write_line({{"end", test}}, true); }
-void ObservationWriter::timing(const std::string& label)
-{
-    write_line({{"timing", label}}, true);
-    // wait for the grader to have seen the mark (on file descriptor 4, when the grader runs us and
-    // says so), so that marks never pile up in the pipe and share one arrival time
-    static bool const acknowledged = std::getenv("GRADER_ACKNOWLEDGES_ON_FD4") != nullptr;
-    char acknowledgement = 0;
-    while (acknowledged && ::read(4, &acknowledgement, 1) < 0 && errno == EINTR) {
-    }
-}
-
-void ObservationReader::feed(std::string_view bytes, double arrival_seconds)
+void ObservationReader::feed(std::string_view bytes)
 {
     bytes_read_ += bytes.size();
     pending_.append(bytes);
     std::size_t start = 0;
     for (std::size_t newline; (newline = pending_.find('\n', start)) != std::string::npos; start = newline + 1)
-        read_line(std::string_view(pending_).substr(start, newline - start), arrival_seconds);
+        read_line(std::string_view(pending_).substr(start, newline - start));
     pending_.erase(0, start);
 }
 
 void ObservationReader::finish()
 {
     if (!pending_.empty())
-        read_line(pending_, 0);
+        read_line(pending_);
     pending_.clear();
 }
 
-void ObservationReader::read_line(std::string_view line, double arrival_seconds)
+void ObservationReader::read_line(std::string_view line)
 {
     if (line.empty())
         return;
@@ -89,10 +77,6 @@ void ObservationReader::read_line(std::string_view line, double arrival_seconds)
         else
             tests_[current_].ended = true;
         current_.clear();
-    } else if (auto it = record.find("timing"); it != record.end() && it->is_string()) {
-        ++timing_count_;
-        if (!current_.empty())
-            tests_[current_].timings.emplace_back(it->get<std::string>(), arrival_seconds);
     } else if (auto it = record.find("error"); it != record.end() && it->is_string()) {
         if (!current_.empty())
             tests_[current_].error = it->get<std::string>();

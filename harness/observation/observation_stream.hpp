@@ -2,12 +2,10 @@
 //   {"begin": "TEST"}                 a test starts (the grader's clock for it starts too)
 //   {"case": K, "value": V}           the value the student's code gave for case K
 //   {"error": "MESSAGE"}              the test ended with an exception
-//   {"timing": "LABEL"}               a block of timed work starts (or "stop": the last one ends);
-//                                     the grader notes when the line arrives: speed is measured
-//                                     from outside, never reported by the program
 //   {"end": "TEST"}                   the test is complete
 // The program writes it to file descriptor 3; the grader reads it and judges the values. Nothing
-// in it is a verdict: a forged line can only claim values, and values are judged.
+// in it is a verdict: a forged line can only claim values, and values are judged. It carries no
+// time: times are the kernel's accounting of the process, read by the grader (run/).
 #pragma once
 
 #include "codec.hpp"
@@ -26,7 +24,6 @@ public:
     void begin(const std::string& test);
     void value(int case_index, const json& value);
     void error(const std::string& message);
-    void timing(const std::string& label);
     void end(const std::string& test);
 
 private:
@@ -43,29 +40,26 @@ struct TestObservations {
     std::string error;             // the exception's message, when one was reported
     std::string protocol_problem;  // a line that broke the protocol (unreadable, duplicate...)
     std::map<int, json> values;    // by case index
-    std::vector<std::pair<std::string, double>> timings;  // the marks, and the seconds at which they arrived
 };
 
 // Parent side: fed with bytes as they arrive.
 class ObservationReader {
 public:
-    void feed(std::string_view bytes, double arrival_seconds = 0);
+    void feed(std::string_view bytes);
     void finish();  // end of stream: a last line without newline is read too
 
     const std::map<std::string, TestObservations>& tests() const { return tests_; }
     // the test that has begun and not ended, or empty
     const std::string& current_test() const { return current_; }
     int begun_count() const { return begun_count_; }
-    int timing_count() const { return timing_count_; }  // timing marks read, in all tests
     std::size_t bytes_read() const { return bytes_read_; }
 
 private:
-    void read_line(std::string_view line, double arrival_seconds);
+    void read_line(std::string_view line);
     std::string pending_;
     std::string current_;
     std::map<std::string, TestObservations> tests_;
     int begun_count_ = 0;
-    int timing_count_ = 0;
     std::size_t bytes_read_ = 0;
 };
 

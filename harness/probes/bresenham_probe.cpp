@@ -2,15 +2,12 @@
 
 #include "bresenham.hpp"
 
-namespace ex_reference {  // the reference solution, compiled into this program for the speed test
-std::vector<glm::ivec2> bresenham(glm::ivec2 p0, glm::ivec2 p1);
-}
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <map>
+#include <stdexcept>
 #include "cases/bresenham_cases.hpp"
 #include "cases/find_test.hpp"
 
@@ -84,40 +81,23 @@ void measure_lines(ObservationWriter& out)
     }
 }
 
-// The speed test: blocks of the work, the student's then the reference's, each started by a
-// timing mark that the grader timestamps as it arrives. The block's size is set from the
-// reference so that one lasts about 5 ms. The values: the student's pixels of the first lines.
-void speed(ObservationWriter& out)
-{
-    std::vector<cases::bresenham::Line> const lines = cases::bresenham::speed_lines();
-    std::size_t total = 0;
-    auto const work = [&](auto line_function, int repeat) {
-        for (int r = 0; r < repeat; ++r)
-            for (auto const& line : lines)
-                total += line_function(line.p0, line.p1).size();
-    };
-    auto const start = std::chrono::steady_clock::now();
-    work(ex_reference::bresenham, 10);
-    double const per_pass = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / 10;
-    int const repeat = std::max(1, int(0.005 / std::max(per_pass, 1e-9)));
-    for (int round = 0; round < cases::bresenham::speed_rounds; ++round) {
-        out.timing("student");
-        work(ex::bresenham, repeat);
-        out.timing("reference");
-        work(ex_reference::bresenham, repeat);
-    }
-    out.timing("stop");
-    for (int k = 0; k < cases::bresenham::speed_checked_lines; ++k)
-        out.value(k, encode(ex::bresenham(lines[std::size_t(k)].p0, lines[std::size_t(k)].p1)));
-    out.value(cases::bresenham::speed_checked_lines, json(total > 0));  // the work is used
-}
-
 }  // namespace
+
+// The speed test: each block's lines, drawn, and sent whole (the grader checks a sample of them).
+void serve_timed(const std::string& test, timed::Server& server)
+{
+    if (test != "speed")
+        throw std::runtime_error("bresenham has no timed test " + test);
+    timed::Command command;
+    while (server.next(command)) {
+        for (Line const& line : speed_block(command.seed, command.count))
+            timed::add_record(server.answer(), ex::bresenham(line.p0, line.p1));
+        server.send();
+    }
+}
 
 void run_test(const std::string& name, ObservationWriter& out)
 {
-    if (name == "speed")
-        return speed(out);
     if (name == "measure_lines")
         return measure_lines(out);
     Test const& test = cases::find_test(tests(), name);

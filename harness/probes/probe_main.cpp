@@ -1,6 +1,7 @@
 // The test program's main: probe [--write-to FILE] [--seed=N] [--NAME=VALUE...] (--all | TEST...)
 // Observations go to file descriptor 3 (the grader's pipe) or to FILE. Options --NAME=VALUE are
-// for the exercise's probe (probe::option).
+// for the exercise's probe (probe::option). probe --timed TEST serves a timed test instead
+// (observation/timed_protocol.hpp).
 #include "probe.hpp"
 
 #include "cases/seed.hpp"
@@ -9,6 +10,7 @@
 #include <cstring>
 #include <exception>
 #include <new>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -27,12 +29,20 @@ std::string grader::probe::option(const std::string& name, const std::string& fa
     return it == options.end() ? fallback : it->second;
 }
 
+__attribute__((weak)) void grader::probe::serve_timed(const std::string& test, timed::Server&)
+{
+    throw std::runtime_error("this exercise has no timed test " + test);
+}
+
 int main(int argc, char** argv)
 {
     int fd = 3;
     std::vector<std::string> tests;
+    std::string timed;
     for (int k = 1; k < argc; ++k) {
-        if (std::strcmp(argv[k], "--write-to") == 0 && k + 1 < argc) {
+        if (std::strcmp(argv[k], "--timed") == 0 && k + 1 < argc) {
+            timed = argv[++k];
+        } else if (std::strcmp(argv[k], "--write-to") == 0 && k + 1 < argc) {
             fd = open(argv[++k], O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
             if (fd < 0) {
                 std::perror(argv[k]);
@@ -50,6 +60,17 @@ int main(int argc, char** argv)
 
     if (auto const seed = options.find("seed"); seed != options.end())
         grader::cases::set_seed(std::stoull(seed->second));  // before any test's cases are made
+
+    if (!timed.empty()) {
+        grader::timed::Server server(4, 3);
+        try {
+            grader::probe::serve_timed(timed, server);
+        } catch (std::exception const& e) {
+            std::fprintf(stderr, "%s\n", e.what());
+            return 1;
+        }
+        return 0;
+    }
 
     grader::ObservationWriter out(fd);
     for (std::string const& test : tests) {

@@ -5,10 +5,13 @@
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
+#include <utility>
 
+#include <dirent.h>
 #include <fcntl.h>
 #include <grp.h>
 #include <poll.h>
+#include <time.h>
 #include <sys/resource.h>
 #include <sys/syscall.h>
 #include <sys/wait.h>
@@ -43,6 +46,25 @@ std::vector<char*> c_strings(std::vector<std::string>& strings)
     return pointers;
 }
 
+// The pipes of one spawn: whatever is still open when it goes (a failed pipe2 or fork) is closed.
+struct Pipes {
+    int out[2] = {-1, -1}, obs[2] = {-1, -1}, ack[2] = {-1, -1}, exec_error[2] = {-1, -1}, info[2] = {-1, -1};
+    static bool open(int (&ends)[2]) { return pipe2(ends, O_CLOEXEC) == 0; }
+    static void close_end(int& fd)
+    {
+        if (fd >= 0)
+            close(fd);
+        fd = -1;
+    }
+    ~Pipes()
+    {
+        for (int* ends : {out, obs, ack, exec_error, info}) {
+            close_end(ends[0]);
+            close_end(ends[1]);
+        }
+    }
+};
+
 }  // namespace
 
 std::string ExitStatus::describe() const
@@ -68,23 +90,29 @@ Child Child::spawn(const SpawnOptions& options)
     std::string const cwd = options.working_directory.string();
     std::vector<gid_t> const groups(options.groups.begin(), options.groups.end());  // prepared before fork
 
-    int out_pipe[2], obs_pipe[2] = {-1, -1}, ack_pipe[2] = {-1, -1}, exec_error_pipe[2];
-    if (pipe2(out_pipe, O_CLOEXEC) != 0 || pipe2(exec_error_pipe, O_CLOEXEC) != 0 ||
-        (options.observation_pipe && (pipe2(obs_pipe, O_CLOEXEC) != 0 || pipe2(ack_pipe, O_CLOEXEC) != 0)))
+    Pipes pipes;
+    if (!pipes.open(pipes.out) || !pipes.open(pipes.exec_error) ||
+        (options.observation_pipe && (!pipes.open(pipes.obs) || !pipes.open(pipes.ack))) ||
+        (options.bubblewrap && !pipes.open(pipes.info)))
         throw std::runtime_error(std::string("spawn: pipe: ") + std::strerror(errno));
+    int(&out_pipe)[2] = pipes.out, (&obs_pipe)[2] = pipes.obs, (&ack_pipe)[2] = pipes.ack,
+       (&exec_error_pipe)[2] = pipes.exec_error, (&info_pipe)[2] = pipes.info;
 
     pid_t const pid = fork();
     if (pid < 0)
         throw std::runtime_error(std::string("spawn: fork: ") + std::strerror(errno));
 
     if (pid == 0) {
-        // move the pipe ends out of the way, then lay out 0 stdin, 1+2 output, 3 observations,
-        // 4 acknowledgements, 5 the exec-error report (close-on-exec), and close everything else
-        setpgid(0, 0);
+        // a session of its own (and so a process group: killing the group kills what it started,
+        // unless that leaves the session, which a user of its own catches); move the pipe ends out
+        // of the way, then lay out 0 stdin, 1+2 output, 3 observations, 4 the grader's commands,
+        // 5 the exec-error report (close-on-exec), 6 bubblewrap's report, and close everything else
+        setsid();
         int const out_w = fcntl(out_pipe[1], F_DUPFD, 10);
         int const obs_w = options.observation_pipe ? fcntl(obs_pipe[1], F_DUPFD, 10) : -1;
         int const ack_r = options.observation_pipe ? fcntl(ack_pipe[0], F_DUPFD, 10) : -1;
         int const err_w = fcntl(exec_error_pipe[1], F_DUPFD, 10);
+        int const info_w = options.bubblewrap ? fcntl(info_pipe[1], F_DUPFD, 10) : -1;
         int const null_fd = open("/dev/null", O_RDONLY);
         dup2(null_fd, 0);
         dup2(out_w, 1);
@@ -98,7 +126,9 @@ Child Child::spawn(const SpawnOptions& options)
         else
             close(4);
         dup3(err_w, 5, O_CLOEXEC);
-        close_inherited_descriptors(6);
+        if (info_w >= 0)
+            dup2(info_w, 6);
+        close_inherited_descriptors(info_w >= 0 ? 7 : 6);
 
         struct sigaction default_action {};
         default_action.sa_handler = SIG_DFL;
@@ -113,8 +143,11 @@ Child Child::spawn(const SpawnOptions& options)
         if (options.limits.processes > 0)
             set_limit(RLIMIT_NPROC, rlim_t(options.limits.processes));
         if (options.user && (setgroups(groups.size(), groups.data()) != 0 || setgid(*options.user) != 0 ||
-                             setuid(*options.user) != 0))
+                             setuid(*options.user) != 0)) {
+            int const e = -1000 - errno;  // the grader's failure, not the program's exit
+            [[maybe_unused]] ssize_t written = write(5, &e, sizeof e);
             _exit(126);
+        }
         int e = 0;
         if (!cwd.empty() && chdir(cwd.c_str()) != 0) {
             e = -errno;  // negative: the working folder, not the program
@@ -126,28 +159,33 @@ Child Child::spawn(const SpawnOptions& options)
         _exit(127);
     }
 
-    setpgid(pid, pid);
-    close(out_pipe[1]);
-    close(exec_error_pipe[1]);
-    if (options.observation_pipe) {
-        close(obs_pipe[1]);
-        close(ack_pipe[0]);
-    }
-
-    int exec_errno = 0;
-    ssize_t const n = read(exec_error_pipe[0], &exec_errno, sizeof exec_errno);
-    close(exec_error_pipe[0]);
-
+    // the child's ends; ours are owned by the Child from here on
+    pipes.close_end(out_pipe[1]);
+    pipes.close_end(exec_error_pipe[1]);
+    pipes.close_end(obs_pipe[1]);
+    pipes.close_end(ack_pipe[0]);
+    pipes.close_end(info_pipe[1]);
     Child child;
     child.pid_ = pid;
-    child.signal_in_exit_code_ = options.signal_in_exit_code;
-    child.out_fd_ = out_pipe[0];
-    child.obs_fd_ = obs_pipe[0];
-    child.ack_fd_ = ack_pipe[1];
+    child.bubblewrap_ = options.bubblewrap;
+    child.after_exit_ = options.after_exit;
+    child.out_fd_ = std::exchange(out_pipe[0], -1);
+    child.obs_fd_ = std::exchange(obs_pipe[0], -1);
+    child.ack_fd_ = std::exchange(ack_pipe[1], -1);
+    child.info_fd_ = std::exchange(info_pipe[0], -1);
     if (child.ack_fd_ >= 0)  // the grader never blocks writing to a child that does not read
         fcntl(child.ack_fd_, F_SETFL, fcntl(child.ack_fd_, F_GETFL) | O_NONBLOCK);
+
+    // returns once the program runs (the pipe closes at exec) or could not start
+    int exec_errno = 0;
+    ssize_t n;
+    while ((n = read(exec_error_pipe[0], &exec_errno, sizeof exec_errno)) < 0 && errno == EINTR) {
+    }
     if (n == sizeof exec_errno) {
         child.wait();
+        if (exec_errno <= -1000)
+            throw std::runtime_error("cannot run " + options.argv[0] + " as user " + std::to_string(*options.user) +
+                                     ": " + std::strerror(-1000 - exec_errno));
         if (exec_errno < 0)
             throw std::runtime_error("cannot enter the folder " + cwd + " to run " + options.argv[0] + ": " +
                                      std::strerror(-exec_errno));
@@ -157,11 +195,13 @@ Child Child::spawn(const SpawnOptions& options)
 }
 
 Child::Child(Child&& other) noexcept
-    : pid_(other.pid_), out_fd_(other.out_fd_), obs_fd_(other.obs_fd_), ack_fd_(other.ack_fd_), status_(other.status_),
-      signal_in_exit_code_(other.signal_in_exit_code_)
+    : pid_(std::exchange(other.pid_, -1)), out_fd_(std::exchange(other.out_fd_, -1)),
+      obs_fd_(std::exchange(other.obs_fd_, -1)), ack_fd_(std::exchange(other.ack_fd_, -1)),
+      info_fd_(std::exchange(other.info_fd_, -1)), status_(other.status_), bubblewrap_(other.bubblewrap_),
+      program_pid_(other.program_pid_), sandbox_init_pid_(other.sandbox_init_pid_),
+      after_exit_(std::move(other.after_exit_)),
+      cpu_seconds_(other.cpu_seconds_), waiting_seconds_(other.waiting_seconds_)
 {
-    other.pid_ = -1;
-    other.out_fd_ = other.obs_fd_ = other.ack_fd_ = -1;
 }
 
 Child::~Child()
@@ -170,12 +210,9 @@ Child::~Child()
         kill_group();
         wait();
     }
-    if (out_fd_ >= 0)
-        close(out_fd_);
-    if (obs_fd_ >= 0)
-        close(obs_fd_);
-    if (ack_fd_ >= 0)
-        close(ack_fd_);
+    for (int fd : {out_fd_, obs_fd_, ack_fd_, info_fd_})
+        if (fd >= 0)
+            close(fd);
 }
 
 namespace {
@@ -194,7 +231,54 @@ ExitStatus decode(int raw, const rusage& usage, bool signal_in_exit_code)
     return status;
 }
 
+// The parent of a process, from /proc/PID/stat ("pid (name) state ppid ..."), 0 when unknown.
+pid_t parent_of(pid_t pid)
+{
+    char path[64], text[512];
+    std::snprintf(path, sizeof path, "/proc/%d/stat", int(pid));
+    int const fd = open(path, O_RDONLY | O_CLOEXEC);
+    if (fd < 0)
+        return 0;
+    ssize_t const n = read(fd, text, sizeof text - 1);
+    close(fd);
+    if (n <= 0)
+        return 0;
+    text[n] = 0;
+    char const* after_name = std::strrchr(text, ')');
+    int parent = 0;
+    return after_name && std::sscanf(after_name + 1, " %*c %d", &parent) == 1 ? pid_t(parent) : 0;
+}
+
+// The first child of `parent` found among the processes.
+pid_t child_of(pid_t parent)
+{
+    DIR* proc = opendir("/proc");
+    if (!proc)
+        return 0;
+    pid_t found = 0;
+    while (dirent* entry = readdir(proc)) {
+        pid_t const pid = pid_t(std::atoi(entry->d_name));
+        if (pid > 0 && parent_of(pid) == parent) {
+            found = pid;
+            break;
+        }
+    }
+    closedir(proc);
+    return found;
+}
+
 }  // namespace
+
+void Child::reaped(int raw, const rusage& usage)
+{
+    cpu_seconds();  // the last reading, while bubblewrap's child may still be there to read
+    status_ = decode(raw, usage, bubblewrap_);
+    if (!bubblewrap_)
+        cpu_seconds_ = status_->cpu_seconds;  // exact, from the kernel's accounting of the reaped child
+    kill(-pid_, SIGKILL);  // whatever it left behind in its group
+    if (after_exit_)
+        after_exit_();  // and elsewhere, where its sandbox knows how to find it
+}
 
 std::optional<ExitStatus> Child::try_wait()
 {
@@ -202,11 +286,8 @@ std::optional<ExitStatus> Child::try_wait()
         return status_;
     int raw = 0;
     rusage usage{};
-    pid_t const r = wait4(pid_, &raw, WNOHANG, &usage);
-    if (r == pid_) {
-        status_ = decode(raw, usage, signal_in_exit_code_);
-        kill(-pid_, SIGKILL);  // whatever it left behind in its group
-    }
+    if (wait4(pid_, &raw, WNOHANG, &usage) == pid_)
+        reaped(raw, usage);
     return status_;
 }
 
@@ -216,14 +297,71 @@ ExitStatus Child::wait()
         int raw = 0;
         rusage usage{};
         pid_t const r = wait4(pid_, &raw, 0, &usage);
-        if (r == pid_) {
-            status_ = decode(raw, usage, signal_in_exit_code_);
-            kill(-pid_, SIGKILL);
-        } else if (r < 0 && errno != EINTR) {
+        if (r == pid_)
+            reaped(raw, usage);
+        else if (r < 0 && errno != EINTR)
             status_ = ExitStatus{true, SIGKILL, 0};
-        }
     }
     return *status_;
+}
+
+pid_t Child::program_pid()
+{
+    if (program_pid_ > 0 || status_)
+        return program_pid_;
+    if (!bubblewrap_)
+        return program_pid_ = pid_;
+    if (sandbox_init_pid_ == 0 && info_fd_ >= 0) {
+        // bubblewrap writes {"child-pid": N, ...} once its namespaces are made: N runs the sandbox,
+        // and its child the program
+        char text[1024];
+        pollfd ready{info_fd_, POLLIN, 0};
+        if (poll(&ready, 1, 0) == 1) {
+            ssize_t const n = read(info_fd_, text, sizeof text - 1);
+            if (n > 0) {
+                text[n] = 0;
+                if (char const* key = std::strstr(text, "\"child-pid\":"))
+                    sandbox_init_pid_ = pid_t(std::atoi(key + 12));
+            }
+            close(info_fd_);
+            info_fd_ = -1;
+        }
+    }
+    if (sandbox_init_pid_ > 0)
+        program_pid_ = child_of(sandbox_init_pid_);
+    return program_pid_;
+}
+
+double Child::cpu_seconds()
+{
+    if (status_)
+        return cpu_seconds_;
+    clockid_t clock;
+    timespec t{};
+    if (pid_t const program = program_pid();
+        program > 0 && clock_getcpuclockid(program, &clock) == 0 && clock_gettime(clock, &t) == 0)
+        cpu_seconds_ = double(t.tv_sec) + double(t.tv_nsec) * 1e-9;
+    return cpu_seconds_;
+}
+
+double Child::waiting_seconds()
+{
+    if (status_)
+        return waiting_seconds_;
+    // /proc/PID/schedstat: time on the CPU, time waiting on a run queue (ns), time slices
+    if (pid_t const program = program_pid(); program > 0) {
+        char path[64], text[128];
+        std::snprintf(path, sizeof path, "/proc/%d/schedstat", int(program));
+        int const fd = open(path, O_RDONLY | O_CLOEXEC);
+        if (fd >= 0) {
+            ssize_t const n = read(fd, text, sizeof text - 1);
+            close(fd);
+            unsigned long long running = 0, waiting = 0;
+            if (n > 0 && (text[n] = 0, std::sscanf(text, "%llu %llu", &running, &waiting) == 2))
+                waiting_seconds_ = double(waiting) * 1e-9;
+        }
+    }
+    return waiting_seconds_;
 }
 
 void Child::kill_group()

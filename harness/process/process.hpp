@@ -5,10 +5,12 @@
 #include <chrono>
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include <sys/resource.h>
 #include <sys/types.h>
 
 namespace grader {
@@ -30,8 +32,10 @@ struct SpawnOptions {
                                              // and one on 4 (to read the grader's acknowledgements)
     std::optional<unsigned> user;            // run as this uid and gid (the grader must be root)
     std::vector<unsigned> groups;            // and these supplementary groups, with `user`
-    bool signal_in_exit_code = false;        // the program runs under bubblewrap, which reports
-                                             // a signal n as the exit code 128 + n
+    std::function<void()> after_exit;        // run by the grader once the child is reaped (a sandbox's sweep)
+    bool bubblewrap = false;                 // argv runs bubblewrap: it reports a signal n as the exit
+                                             // code 128 + n, and the program's own pid on a pipe of its
+                                             // own (--info-fd 6), so that the grader can read its CPU time
 };
 
 // How a child ended, as seen from outside.
@@ -54,7 +58,14 @@ public:
     pid_t pid() const { return pid_; }
     int output_fd() const { return out_fd_; }
     int observation_fd() const { return obs_fd_; }
-    int acknowledgement_fd() const { return ack_fd_; }
+    int command_fd() const { return ack_fd_; }  // the child's file descriptor 4, for the grader to write
+
+    // The CPU time the program has used so far, all its threads together, read from the kernel
+    // (under bubblewrap, the program's, not bubblewrap's); and how long its main thread has waited
+    // for a CPU while it could run (0 where the kernel does not say). The last reading once it ended.
+    double cpu_seconds();
+    double waiting_seconds();
+    pid_t program_pid();  // the process that runs argv's program (bubblewrap's child), 0 until known
 
     std::optional<ExitStatus> try_wait();  // non-blocking
     ExitStatus wait();
@@ -62,10 +73,14 @@ public:
 
 private:
     Child() = default;
+    void reaped(int raw, const rusage& usage);
     pid_t pid_ = -1;
-    int out_fd_ = -1, obs_fd_ = -1, ack_fd_ = -1;
+    int out_fd_ = -1, obs_fd_ = -1, ack_fd_ = -1, info_fd_ = -1;
     std::optional<ExitStatus> status_;
-    bool signal_in_exit_code_ = false;
+    bool bubblewrap_ = false;
+    pid_t program_pid_ = 0, sandbox_init_pid_ = 0;
+    std::function<void()> after_exit_;
+    double cpu_seconds_ = 0, waiting_seconds_ = 0;
 };
 
 // Runs a command to completion: output captured up to output_cap bytes (the rest is dropped,

@@ -33,12 +33,15 @@ ReferenceRun make_reference_images(const Toolchain& toolchain, const std::vector
         Limits limits;
         limits.time_s = 30;
         limits.memory_mb = 4096;
-        RunOptions const options{{"--shaders=" + tools.reference_shaders.string()}, graphics_environment()};
+        RunOptions options;
+        options.arguments = {"--shaders=" + tools.reference_shaders.string()};
+        options.environment = graphics_environment();
+        options.view.scratch = work_dir / "scratch";
         std::vector<std::string> tests = {"compile_shaders"};
         for (std::string const& test : spec.tests)
             if (test.rfind("render_", 0) == 0)
                 tests.push_back(test);
-        ProgramRun const run = run_test_program(tools.reference_program, tests, limits, work_dir, options);
+        ProgramRun const run = run_test_program(tools.reference_program, tests, limits, options);
         TestRun const& compile = run.tests.at("compile_shaders");
         if (compile.outcome != TestRun::Outcome::completed || !compile.observations.values.count(0))
             throw std::runtime_error(spec.name + ": the reference program has no OpenGL context: " + compile.reason);

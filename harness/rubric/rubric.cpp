@@ -99,10 +99,11 @@ Limits read_limits(const Reader& parent, const std::string& key, Limits limits)
 {
     if (!parent.has(key))
         return limits;
-    Reader const r(parent.at(key), parent.child(key), parent.file(), {"time_s", "memory_mb", "output_kb"});
+    Reader const r(parent.at(key), parent.child(key), parent.file(), {"time_s", "memory_mb", "output_kb", "scratch_mb"});
     limits.time_s = r.number("time_s", limits.time_s, 0, true);
     limits.memory_mb = int(r.number("memory_mb", limits.memory_mb, 16));
     limits.output_kb = int(r.number("output_kb", limits.output_kb, 1));
+    limits.scratch_mb = int(r.number("scratch_mb", limits.scratch_mb, 1));
     return limits;
 }
 

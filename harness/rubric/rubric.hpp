@@ -19,9 +19,10 @@ struct RubricError : std::runtime_error {
 
 // What the test program of one exercise may use.
 struct Limits {
-    double time_s = 1;     // wall-clock seconds per test (and to load)
+    double time_s = 1;     // CPU seconds per test (and to load), all the program's threads together
     int memory_mb = 512;   // address space
     int output_kb = 64;    // what it may print, stdout and stderr together
+    int scratch_mb = 64;   // what it may write to disk: its scratch folder, /tmp and /dev/shm together
 };
 
 enum class Visibility { visible, hidden, after_due_date, after_published };

@@ -1,12 +1,15 @@
 #include "run_test_program.hpp"
 
+#include "batch/content_key.hpp"
 #include "process/process.hpp"
+#include "run/disk_use.hpp"
 
 #include <algorithm>
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <stdexcept>
 
 #include <poll.h>
 #include <unistd.h>
@@ -20,11 +23,12 @@ constexpr std::size_t observation_cap = std::size_t(64) << 20;
 // test, and waiting for each would make the student's loop slow for no information.
 constexpr int timeouts_before_giving_up = 2;
 constexpr std::size_t file_size_cap = std::size_t(16) << 20;
+constexpr double disk_check_seconds = 0.2;
 
 std::string seconds_text(double seconds)
 {
     char text[32];
-    std::snprintf(text, sizeof text, "%g s", seconds);
+    std::snprintf(text, sizeof text, "%.3g s", seconds);
     return text;
 }
 
@@ -45,42 +49,38 @@ std::string crash_reason(const ExitStatus& status)
 }
 
 struct Attempt {
-    Clock::time_point started = Clock::now();
     ObservationReader reader;
-    std::string current;                    // the test running when it stopped
-    std::map<std::string, double> seconds;  // per ended test
-    bool timed_out = false;
-    std::string stop_reason;                // set when the grader stopped it (time, output)
+    std::string current;                        // the test running when it stopped
+    std::map<std::string, double> seconds;      // CPU, per ended test
+    std::map<std::string, double> wall_seconds;
+    std::string stop_reason;                    // set when the grader stopped it (time, output, disk)
     TestRun::Outcome stop_outcome = TestRun::Outcome::timeout;
+    bool machine_busy = false;                  // stopped by the wall-clock bound, its CPU time within the limit
     ExitStatus status;
 };
 
 // One start of the program on the given tests; reads until it ends or is stopped.
 Attempt run_once(const std::filesystem::path& executable, const std::vector<std::string>& tests,
-                 const Limits& limits, const std::filesystem::path& work_dir, const RunOptions& run_options, ProgramRun& run)
+                 const Limits& limits, const RunOptions& run_options, ProgramRun& run)
 {
-    SpawnOptions options;
-    options.argv = {executable.string()};
-    options.argv.insert(options.argv.end(), run_options.arguments.begin(), run_options.arguments.end());
-    options.argv.insert(options.argv.end(), tests.begin(), tests.end());
-    options.working_directory = work_dir;
-    options.environment = minimal_environment();
-    options.environment.push_back("HOME=" + work_dir.string());
-    options.environment.push_back("GRADER_ACKNOWLEDGES_ON_FD4=1");  // timing marks wait for the grader
-    options.environment.insert(options.environment.end(), run_options.environment.begin(), run_options.environment.end());
-    options.limits.cpu_seconds = limits.time_s * double(tests.size() + 1);
-    options.limits.memory_bytes = std::size_t(limits.memory_mb) << 20;
-    options.limits.file_bytes = file_size_cap;
-    options.observation_pipe = true;
-    confine(options, run_options.confinement, work_dir);
+    std::vector<std::string> arguments = run_options.arguments;
+    arguments.insert(arguments.end(), tests.begin(), tests.end());
+    SpawnOptions options =
+        test_program_spawn(executable, arguments, limits, run_options, limits.time_s * double(tests.size() + 1) + 1);
+    if (!run_options.executable_key.empty() && files_key({executable}) != run_options.executable_key)
+        throw std::runtime_error("the test program " + executable.string() + " changed after it was built");
 
     Attempt attempt;
     Child child = Child::spawn(options);
     ++run.starts;
+    TimeBounds const bounds = TimeBounds::of(limits.time_s);
     std::size_t const output_cap = std::size_t(limits.output_kb) << 10;
-    auto test_start = Clock::now();
+    std::uintmax_t const disk_cap = std::uintmax_t(limits.scratch_mb) << 20;
+    DiskUse disk(run_options.confinement.isolation == Isolation::bubblewrap ? std::nullopt : options.user,
+                 run_options.view.scratch);
+    auto test_start = Clock::now(), last_disk_check = test_start;
+    double test_cpu_start = 0, test_waiting_start = 0;
     int begun = 0;
-    int acknowledged = 0;     // timing marks
     std::size_t printed = 0;  // by this start of the program
     bool output_open = true, observations_open = true;
     char buffer[65536];
@@ -92,15 +92,35 @@ Attempt run_once(const std::filesystem::path& executable, const std::vector<std:
     };
 
     while (output_open || observations_open) {
-        double const left = limits.time_s - seconds_since(test_start);
-        if (left <= 0) {
-            attempt.timed_out = true;
-            stop(TestRun::Outcome::timeout, "timeout: still running after " + seconds_text(limits.time_s) + " (the time limit per test)");
+        double const cpu = child.cpu_seconds() - test_cpu_start, wall = seconds_since(test_start);
+        double const own = wall - (child.waiting_seconds() - test_waiting_start);
+        if (cpu > bounds.cpu_seconds) {
+            stop(TestRun::Outcome::timeout, "timeout: used more than " + seconds_text(limits.time_s) +
+                                                " of CPU time (the time limit per test): an endless loop?");
             break;
+        }
+        if (own > bounds.own_seconds) {
+            stop(TestRun::Outcome::timeout, "timeout: still running after " + seconds_text(own) + ", having used " +
+                                                seconds_text(cpu) + " of CPU time: is it sleeping or waiting for input?");
+            break;
+        }
+        if (wall > bounds.wall_seconds) {
+            attempt.machine_busy = true;
+            stop(TestRun::Outcome::timeout, "timeout: stopped after " + seconds_text(wall) + " of wall-clock time with " +
+                                                seconds_text(cpu) + " of CPU time: the machine was too busy");
+            break;
+        }
+        if (disk.watching() && seconds_since(last_disk_check) > disk_check_seconds) {
+            last_disk_check = Clock::now();
+            if (disk.bytes() > disk_cap) {
+                stop(TestRun::Outcome::error, "wrote more than " + std::to_string(limits.scratch_mb) +
+                                                  " MiB to disk (the scratch limit) and was stopped");
+                break;
+            }
         }
         pollfd fds[2] = {{output_open ? child.output_fd() : -1, POLLIN, 0},
                          {observations_open ? child.observation_fd() : -1, POLLIN, 0}};
-        int const ready = poll(fds, 2, std::min(50, int(left * 1000) + 1));
+        int const ready = poll(fds, 2, 50);
         if (ready < 0 && errno != EINTR)
             break;
         if (ready <= 0) {
@@ -116,16 +136,17 @@ Attempt run_once(const std::filesystem::path& executable, const std::vector<std:
                 observations_open = false;
             } else {
                 std::string const before = attempt.reader.current_test();
-                attempt.reader.feed(std::string_view(buffer, std::size_t(n)), seconds_since(attempt.started));
-                for (; acknowledged < attempt.reader.timing_count(); ++acknowledged) {  // the program waits for these
-                    char const byte = 1;
-                    [[maybe_unused]] ssize_t const written = write(child.acknowledgement_fd(), &byte, 1);
-                }
+                attempt.reader.feed(std::string_view(buffer, std::size_t(n)));
                 if (attempt.reader.begun_count() != begun || attempt.reader.current_test() != before) {
-                    if (!before.empty() && attempt.reader.tests().at(before).ended)
-                        attempt.seconds[before] = seconds_since(test_start);
+                    double const now_cpu = child.cpu_seconds();
+                    if (!before.empty() && attempt.reader.tests().at(before).ended) {
+                        attempt.seconds[before] = now_cpu - test_cpu_start;
+                        attempt.wall_seconds[before] = seconds_since(test_start);
+                    }
                     begun = attempt.reader.begun_count();
                     test_start = Clock::now();  // each test gets its own time
+                    test_cpu_start = now_cpu;
+                    test_waiting_start = child.waiting_seconds();
                 }
                 if (attempt.reader.bytes_read() > observation_cap) {
                     stop(TestRun::Outcome::error, "wrote more than 64 MiB of observations and was stopped");
@@ -158,6 +179,32 @@ Attempt run_once(const std::filesystem::path& executable, const std::vector<std:
 
 }  // namespace
 
+TimeBounds TimeBounds::of(double time_s)
+{
+    // a process that waits for nothing uses its CPU as fast as the wall clock goes, less the time
+    // it waits for a CPU on a busy machine; a wall-clock bound ten times the limit still ends a
+    // program that the machine starves
+    return {time_s, 2 * time_s + 1, 10 * time_s + 5};
+}
+
+SpawnOptions test_program_spawn(const std::filesystem::path& executable, const std::vector<std::string>& arguments,
+                                const Limits& limits, const RunOptions& run_options, double cpu_seconds)
+{
+    SpawnOptions options;
+    options.argv = {executable.string()};
+    options.argv.insert(options.argv.end(), arguments.begin(), arguments.end());
+    options.environment = minimal_environment();
+    options.environment.insert(options.environment.end(), run_options.environment.begin(), run_options.environment.end());
+    options.limits.cpu_seconds = cpu_seconds;
+    options.limits.memory_bytes = std::size_t(limits.memory_mb) << 20;
+    options.limits.file_bytes = std::min(file_size_cap, std::size_t(limits.scratch_mb) << 20);
+    options.observation_pipe = true;
+    View view = run_options.view;
+    view.scratch_bytes = std::size_t(limits.scratch_mb) << 20;
+    confine(options, run_options.confinement, view);
+    return options;
+}
+
 std::vector<std::string> graphics_environment()
 {
     std::vector<std::string> environment = {"MESA_SHADER_CACHE_DISABLE=true"};
@@ -169,22 +216,21 @@ std::vector<std::string> graphics_environment()
 }
 
 ProgramRun run_test_program(const std::filesystem::path& executable, const std::vector<std::string>& tests,
-                            const Limits& limits, const std::filesystem::path& work_dir, const RunOptions& options)
+                            const Limits& limits, const RunOptions& options)
 {
     ProgramRun run;
     auto const start = Clock::now();
     std::vector<std::string> remaining = tests;
-    int timeouts = 0;
+    int timeouts = 0, reruns = 0;
     while (!remaining.empty()) {
         if (timeouts >= timeouts_before_giving_up) {
             for (std::string const& name : remaining)
                 run.tests[name] = TestRun{TestRun::Outcome::timeout,
                                           "not run: " + std::to_string(timeouts) +
-                                              " tests of this exercise timed out already (fix the endless loop first)",
-                                          {}, 0};
+                                              " tests of this exercise timed out already (fix the endless loop first)"};
             break;
         }
-        Attempt attempt = run_once(executable, remaining, limits, work_dir, options, run);
+        Attempt attempt = run_once(executable, remaining, limits, options, run);
         auto const& observed = attempt.reader.tests();
 
         // why it stopped, for the test it was running
@@ -199,6 +245,29 @@ ProgramRun run_test_program(const std::filesystem::path& executable, const std::
         } else {
             reason = crash_reason(attempt.status);
         }
+        auto const ended = [&](const std::string& name, const TestObservations& observations) {
+            bool const failed = !observations.error.empty() || !observations.protocol_problem.empty();
+            return TestRun{failed ? TestRun::Outcome::error : TestRun::Outcome::completed,
+                           !observations.error.empty() ? observations.error : observations.protocol_problem,
+                           observations, attempt.seconds[name], attempt.wall_seconds[name]};
+        };
+        if (attempt.machine_busy && reruns < busy_reruns) {
+            // not the program's fault: the test it was running, and those after it, are run again
+            ++reruns;
+            std::vector<std::string> again;
+            for (std::string const& name : remaining) {
+                auto const it = observed.find(name);
+                if (it != observed.end() && it->second.ended)
+                    run.tests[name] = ended(name, it->second);
+                else
+                    again.push_back(name);
+            }
+            run.notes.push_back("run again: the machine was busy (" +
+                                (attempt.current.empty() ? std::string("loading") : attempt.current) + " " +
+                                reason.substr(reason.find(':') + 2) + ")");
+            remaining = again;
+            continue;
+        }
 
         std::vector<std::string> not_reached;
         bool stopped_in_a_test = false;
@@ -208,10 +277,7 @@ ProgramRun run_test_program(const std::filesystem::path& executable, const std::
             if (it != observed.end())
                 test.observations = it->second;
             if (it != observed.end() && it->second.ended) {
-                test.seconds = attempt.seconds.count(name) ? attempt.seconds.at(name) : 0;
-                bool const failed = !it->second.error.empty() || !it->second.protocol_problem.empty();
-                test.outcome = failed ? TestRun::Outcome::error : TestRun::Outcome::completed;
-                test.reason = !it->second.error.empty() ? it->second.error : it->second.protocol_problem;
+                test = ended(name, it->second);
             } else if (it != observed.end() && it->second.begun && name == attempt.current && !stopped_in_a_test) {
                 test.outcome = outcome;
                 test.reason = reason;
@@ -230,7 +296,7 @@ ProgramRun run_test_program(const std::filesystem::path& executable, const std::
                                         : "the test program exited before running this test (code " +
                                               std::to_string(attempt.status.code) + ")";
             for (std::string const& name : not_reached)
-                run.tests[name] = TestRun{outcome, why, {}, 0};
+                run.tests[name] = TestRun{outcome, why};
             break;
         }
         if (outcome == TestRun::Outcome::timeout)

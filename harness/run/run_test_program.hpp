@@ -1,13 +1,18 @@
-// Stage 2 of the flow: the test program runs in its own process group, with a time limit per
-// test (measured from outside), a CPU limit, a memory limit and a cap on what it prints. It
-// reports values only; when it crashes or hangs, the test it was running gets that status and the
-// program is started again for the tests after it, so one bad test costs only itself.
+// Stage 2 of the flow: the test program runs in a process of its own (confined, run/sandbox.hpp),
+// with a limit per test on the CPU time it uses (read from the kernel, all its threads together,
+// so that a busy machine does not make it time out), a wall-clock bound that is a generous
+// multiple of it, a memory limit, a cap on what it prints and on the disk it fills. It reports
+// values only; when it crashes or hangs, the test it was running gets that status and the
+// program is started again for the tests after it, so one bad test costs only itself. A program
+// stopped by the wall-clock bound while its CPU time was within the limit (the machine was busy)
+// is run again, a few times at most, and the run says so.
 #pragma once
 
 #include "observation/observation_stream.hpp"
 #include "rubric/rubric.hpp"
 #include "run/sandbox.hpp"
 
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -15,12 +20,23 @@
 
 namespace grader {
 
+// One block of a timed test (run/timed_comparison.hpp): the same inputs for both programs.
+struct TimedBlock {
+    std::uint64_t seed = 0;
+    std::uint32_t count = 0;
+    double student_seconds = 0, reference_seconds = 0;  // CPU time of each program's block
+    double student_idle_seconds = 0;  // CPU time the student's program used while the reference's ran
+    std::map<std::uint32_t, std::string> sample;  // some of the student's outputs, by input, chosen after the block
+};
+
 struct TestRun {
     enum class Outcome { completed, error, crashed, timeout };
     Outcome outcome = Outcome::crashed;
     std::string reason;  // why it did not complete, for the student
     TestObservations observations;
-    double seconds = 0;  // wall-clock, from the test's begin to its end, seen by the grader
+    double seconds = 0;       // the CPU time the test used, from its begin to its end
+    double wall_seconds = 0;  // and the wall-clock time it took
+    std::vector<TimedBlock> blocks;  // a timed test's
 };
 
 struct ProgramRun {
@@ -29,20 +45,37 @@ struct ProgramRun {
     bool output_truncated = false;
     int starts = 0;      // how many times the program was started
     double seconds = 0;
+    std::vector<std::string> notes;  // for the report: tests run again because the machine was busy
 };
 
-// What the program gets besides the test names: arguments before them, environment variables.
+// What the program gets besides the test names, and where it runs.
 struct RunOptions {
     std::vector<std::string> arguments;
     std::vector<std::string> environment;  // "NAME=value", added to the minimal environment
-    Confinement confinement = {};          // the sandbox, when on (run/sandbox.hpp)
+    Confinement confinement = {};
+    View view = {};                        // what it sees: its build, its shaders; its scratch space
+    std::string executable_key;            // the program's content key when built: checked before each start
 };
 
 ProgramRun run_test_program(const std::filesystem::path& executable, const std::vector<std::string>& tests,
-                            const Limits& limits, const std::filesystem::path& work_dir, const RunOptions& options = {});
+                            const Limits& limits, const RunOptions& options = {});
 
 // The environment of a program that runs OpenGL: Mesa's shader cache off (on a hit it reports
 // success without compiling, so warnings vanish), and the variables that choose a driver.
 std::vector<std::string> graphics_environment();
+
+// The bounds of one test's run, from the limit on its CPU time.
+struct TimeBounds {
+    double cpu_seconds;     // its CPU time (all threads) may not exceed this: timeout
+    double own_seconds;     // nor its wall-clock time less the time it waited for a CPU (sleeping)
+    double wall_seconds;    // beyond this the machine is too busy: it is run again
+    static TimeBounds of(double time_s);
+};
+inline constexpr int busy_reruns = 2;  // a test stopped by a busy machine is run again this many times
+
+// A program's start, ready to spawn: argv, the minimal environment and the limits.
+struct SpawnOptions;
+SpawnOptions test_program_spawn(const std::filesystem::path& executable, const std::vector<std::string>& arguments,
+                                const Limits& limits, const RunOptions& options, double cpu_seconds);
 
 }  // namespace grader

@@ -1,7 +1,9 @@
 #include "sandbox.hpp"
 
 #include "process/process.hpp"
+#include "run/user_sweep.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <set>
 #include <stdexcept>
@@ -18,10 +20,15 @@ namespace {
 constexpr char const* bwrap = "/usr/bin/bwrap";
 constexpr char const* gpu_devices[] = {"/dev/dri", "/dev/nvidia0", "/dev/nvidiactl", "/dev/nvidia-uvm",
                                        "/dev/nvidia-modeset"};
-constexpr char const* scratch_memory = "134217728";  // bytes, for /tmp and /dev/shm each
+// the system: its programs and libraries, and the few files of /etc they read
+constexpr char const* system_folders[] = {"/usr", "/bin", "/sbin", "/lib", "/lib32", "/lib64", "/libx32"};
+constexpr char const* system_files[] = {"/etc/ld.so.cache", "/etc/ld.so.conf", "/etc/ld.so.conf.d", "/etc/alternatives"};
+constexpr char const* graphics_files[] = {"/sys", "/etc/drirc", "/etc/glvnd"};
 constexpr int sandbox_processes = 256;  // threads count too: llvmpipe starts one per core
+// a single-process program may start nothing: itself, and under bubblewrap its two processes
+constexpr int single_process_with_bubblewrap = 3;
 
-// A uid no account uses, different for every sandboxed process this grader starts (and, through
+// A uid no account uses, different for every confined process this grader starts (and, through
 // the pid, from those of another grader running beside it).
 unsigned fresh_user()
 {
@@ -29,36 +36,92 @@ unsigned fresh_user()
     return 0x10000000u + (unsigned(getpid()) % 0x100000u) * 0x400u + next++ % 0x400u;
 }
 
-// Hands `folder` (recursively) to `user`, so that the sandbox may write it.
-void hand_over(const fs::path& folder, unsigned user)
+void add(std::vector<std::string>& argv, std::initializer_list<std::string> more) { argv.insert(argv.end(), more); }
+
+// The namespaces, and the system read-only: no network, its own processes, no user namespace
+// inside, a small /tmp of its own (its scratch) and a read-only /dev.
+std::vector<std::string> system_arguments(std::size_t scratch_bytes, bool graphics)
 {
-    [[maybe_unused]] int const r = chown(folder.c_str(), user, user);
-    for (auto const& entry : fs::recursive_directory_iterator(folder))
-        [[maybe_unused]] int const e = lchown(entry.path().c_str(), user, user);
+    std::vector<std::string> argv = {bwrap, "--unshare-net", "--unshare-pid", "--unshare-ipc", "--unshare-uts",
+                                     "--unshare-cgroup-try", "--unshare-user", "--disable-userns", "--uid", "65534",
+                                     "--gid", "65534", "--die-with-parent", "--new-session", "--info-fd", "6"};
+    for (char const* folder : system_folders) {
+        std::error_code ec;
+        if (fs::is_symlink(folder, ec))  // merged /usr: /lib -> usr/lib
+            add(argv, {"--symlink", fs::read_symlink(folder, ec).string(), folder});
+        else if (fs::is_directory(folder, ec))
+            add(argv, {"--ro-bind", folder, folder});
+    }
+    for (char const* file : system_files)
+        add(argv, {"--ro-bind-try", file, file});
+    add(argv, {"--dev", "/dev", "--proc", "/proc", "--size", std::to_string(scratch_bytes), "--tmpfs", "/tmp"});
+    if (graphics) {
+        for (char const* file : graphics_files)
+            add(argv, {"--ro-bind-try", file, file});
+        for (char const* device : gpu_devices)
+            add(argv, {"--dev-bind-try", device, device});
+    }
+    add(argv, {"--remount-ro", "/dev"});
+    return argv;
 }
 
-// Everything but what to hide and where to write: the root read-only, /dev and /proc of its own,
-// a small private /tmp and /dev/shm (memory, so bounded), namespaces of its own but the mounts'
-// user, and no further user namespaces inside.
-std::vector<std::string> base_arguments()
+bool inside(const fs::path& path, const fs::path& folder)
 {
-    std::vector<std::string> argv = {bwrap, "--ro-bind", "/", "/", "--dev", "/dev", "--proc", "/proc",
-                                     "--size", scratch_memory, "--tmpfs", "/tmp",
-                                     "--size", scratch_memory, "--tmpfs", "/dev/shm"};
-    for (char const* device : gpu_devices)
-        argv.insert(argv.end(), {"--dev-bind-try", device, device});  // a GPU, where there is one
-    argv.insert(argv.end(), {"--remount-ro", "/dev", "--unshare-net", "--unshare-pid", "--unshare-ipc", "--unshare-uts",
-                             "--unshare-cgroup-try", "--unshare-user", "--disable-userns", "--uid", "65534", "--gid",
-                             "65534", "--die-with-parent", "--new-session"});
+    auto const [end, _] = std::mismatch(folder.begin(), folder.end(), path.begin(), path.end());
+    return end == folder.end();
+}
+
+// What the sandbox shows of the host: the system folders (through their links) and what it binds.
+bool shown_by_the_system(const fs::path& path)
+{
+    for (char const* folder : system_folders) {
+        std::error_code ec;
+        if (inside(path, fs::weakly_canonical(folder, ec)) || inside(path, folder))
+            return true;
+    }
+    return false;
+}
+
+std::string full_path(const fs::path& path) { return fs::absolute(path).lexically_normal().string(); }
+
+std::vector<std::string> bubblewrap_arguments(const Confinement& confinement, const View& view)
+{
+    std::vector<std::string> argv = system_arguments(view.scratch_bytes, view.graphics);
+    for (fs::path const& secret : confinement.masked)  // before the binds inside them
+        if (fs::is_directory(secret) && shown_by_the_system(full_path(secret)))
+            add(argv, {"--perms", "0555", "--size", "4096", "--tmpfs", full_path(secret)});
+    for (fs::path const& path : confinement.public_paths)
+        if (fs::exists(path))
+            add(argv, {"--ro-bind", full_path(path), full_path(path)});
+    for (fs::path const& path : view.read_only)
+        add(argv, {"--ro-bind", full_path(path), full_path(path)});
+    if (!view.writable.empty())
+        add(argv, {"--bind", full_path(view.writable), full_path(view.writable)});
+    add(argv, {"--chdir", view.starts_in_writable ? full_path(view.writable) : "/tmp", "--"});
     return argv;
+}
+
+// Hands `folder` to `user`, so that the process may write in it (what it holds stays the grader's).
+void hand_over(const fs::path& folder, unsigned user)
+{
+    if (chown(folder.c_str(), user, user) != 0)
+        throw std::runtime_error("cannot hand " + folder.string() + " to the sandbox's user");
+}
+
+void set_variable(std::vector<std::string>& environment, const std::string& name, const std::string& value)
+{
+    environment.erase(std::remove_if(environment.begin(), environment.end(),
+                                     [&](const std::string& v) { return v.rfind(name + "=", 0) == 0; }),
+                      environment.end());
+    environment.push_back(name + "=" + value);
 }
 
 }  // namespace
 
-const Sandbox& Sandbox::detect()
+const SandboxSupport& SandboxSupport::detect()
 {
-    static Sandbox const sandbox = [] {
-        Sandbox s;
+    static SandboxSupport const support = [] {
+        SandboxSupport s;
         s.separate_users = geteuid() == 0;
         std::set<unsigned> groups;
         for (char const* device : gpu_devices) {
@@ -73,76 +136,130 @@ const Sandbox& Sandbox::detect()
         groups.erase(0);
         s.gpu_groups.assign(groups.begin(), groups.end());
         if (!fs::exists(bwrap)) {
-            s.unavailable_because = "bubblewrap is not installed (Debian's package bubblewrap)";
+            s.bubblewrap_missing_because = "bubblewrap is not installed (Debian's package bubblewrap)";
             return s;
         }
         SpawnOptions probe;
-        probe.argv = base_arguments();
-        probe.argv.insert(probe.argv.end(), {"--", "/bin/true"});
+        probe.argv = system_arguments(1 << 20, false);
+        add(probe.argv, {"--", "/bin/true"});
         probe.environment = minimal_environment();
+        probe.bubblewrap = true;
         if (s.separate_users)
             probe.user = fresh_user();
         try {
             CommandResult const r = run_command(probe, 20, 4096);
-            s.available = r.succeeded();
-            if (!s.available)
-                s.unavailable_because = "bubblewrap cannot make its namespaces here (user namespaces disabled?): " + r.output;
+            s.bubblewrap = r.succeeded();
+            if (!s.bubblewrap)
+                s.bubblewrap_missing_because =
+                    "bubblewrap cannot make its namespaces here (user namespaces disabled?): " + r.output;
         } catch (std::exception const& e) {
-            s.unavailable_because = e.what();
+            s.bubblewrap_missing_because = e.what();
         }
         return s;
     }();
-    return sandbox;
+    return support;
 }
 
-std::string Sandbox::description() const
+Isolation choose_isolation(const std::string& requested)
 {
-    if (!available)
-        return "none (" + unavailable_because + ")";
-    return std::string("bubblewrap") + (separate_users ? ", a user of its own per process" : "") +
-           ": no network, its own processes, a read-only file system, the solutions, the reference observations and "
-           "programs and the other submissions hidden, a private scratch folder" +
-           (separate_users ? ", at most " + std::to_string(sandbox_processes) + " processes" : "");
-}
-
-std::vector<std::string> Sandbox::wrap(const std::vector<std::string>& argv, const fs::path& writable,
-                                       const std::vector<fs::path>& hidden, const std::vector<fs::path>& shown) const
-{
-    std::vector<std::string> wrapped = base_arguments();
-    for (fs::path const& path : shown) {
-        std::string const where = fs::absolute(path).lexically_normal().string();
-        if (where.rfind("/tmp/", 0) == 0 || where.rfind("/dev/shm/", 0) == 0)
-            wrapped.insert(wrapped.end(), {"--ro-bind", where, where});
+    SandboxSupport const& here = SandboxSupport::detect();
+    if (requested == "off" || requested == "none")
+        return Isolation::none;
+    if (requested == "users") {
+        if (!here.separate_users)
+            throw std::runtime_error("--sandbox users: a user of its own per process needs the grader to run as root");
+        return Isolation::users;
     }
-    for (fs::path const& path : hidden) {
-        std::string const where = fs::absolute(path).string();
-        if (fs::is_directory(path))
-            wrapped.insert(wrapped.end(), {"--perms", "0555", "--size", "4096", "--tmpfs", where});
-        else if (fs::exists(path))
-            wrapped.insert(wrapped.end(), {"--ro-bind", "/dev/null", where});
+    if (requested == "on" || requested == "bubblewrap") {
+        if (!here.bubblewrap)
+            throw std::runtime_error("--sandbox " + requested + ": " + here.bubblewrap_missing_because);
+        return Isolation::bubblewrap;
     }
-    wrapped.insert(wrapped.end(), {"--bind", fs::absolute(writable).string(), fs::absolute(writable).string(), "--chdir",
-                                   fs::absolute(writable).string(), "--"});
-    wrapped.insert(wrapped.end(), argv.begin(), argv.end());
-    return wrapped;
+    if (requested == "auto")
+        return here.bubblewrap ? Isolation::bubblewrap : here.separate_users ? Isolation::users : Isolation::none;
+    throw std::runtime_error("--sandbox " + requested + ": expected auto, on, bubblewrap, users or off");
 }
 
-void confine(SpawnOptions& options, const Confinement& confinement, const fs::path& writable)
+std::string describe(Isolation isolation)
 {
-    if (!confinement.enabled)
+    SandboxSupport const& here = SandboxSupport::detect();
+    switch (isolation) {
+    case Isolation::bubblewrap:
+        return std::string("bubblewrap") + (here.separate_users ? ", a user of its own per process" : "") +
+               ": no network, its own processes, a file system of the system's programs and libraries, the "
+               "harness's public files and the submission's own, a private /tmp of bounded size" +
+               (here.separate_users ? ", at most " + std::to_string(sandbox_processes) +
+                                          " processes, a timed program none but itself"
+                                    : "");
+    case Isolation::users:
+        return "a user of its own per process (" +
+               (here.bubblewrap ? std::string("asked for: bubblewrap works here")
+                                : "no bubblewrap here: " + here.bubblewrap_missing_because) +
+               "): its own session, a clean environment, the grader's folders closed to it but for the public files, "
+               "every process it left killed and its temporary files removed after each program; the network and "
+               "what the host leaves readable to every user stay visible";
+    case Isolation::none:
+        return "process limits only (no sandbox: --sandbox auto or on to confine)";
+    }
+    return "";
+}
+
+void confine(SpawnOptions& options, const Confinement& confinement, const View& view)
+{
+    Isolation const isolation = confinement.isolation;
+    SandboxSupport const& here = SandboxSupport::detect();
+    bool const bubblewrap = isolation == Isolation::bubblewrap;
+    fs::path const scratch = bubblewrap ? fs::path("/tmp") : view.scratch.empty() ? view.writable : view.scratch;
+    if (!bubblewrap && !view.scratch.empty())
+        fs::create_directories(view.scratch);
+    options.working_directory = bubblewrap ? fs::path() : view.starts_in_writable ? view.writable : scratch;
+    set_variable(options.environment, "HOME", scratch.string());
+    set_variable(options.environment, "TMPDIR", scratch.string());
+    if (isolation == Isolation::none)
         return;
-    Sandbox const& sandbox = Sandbox::detect();
-    if (!sandbox.available)
-        throw std::runtime_error("the sandbox is not available: " + sandbox.unavailable_because);
-    options.argv = sandbox.wrap(options.argv, writable, confinement.hidden, confinement.shown);
-    options.working_directory.clear();  // bubblewrap enters it (--chdir)
-    options.signal_in_exit_code = true;
-    if (sandbox.separate_users) {
-        options.user = fresh_user();
-        options.groups = sandbox.gpu_groups;
-        options.limits.processes = sandbox_processes;
-        hand_over(writable, *options.user);
+
+    if (bubblewrap) {
+        std::vector<std::string> wrapped = bubblewrap_arguments(confinement, view);
+        wrapped.insert(wrapped.end(), options.argv.begin(), options.argv.end());
+        options.argv = wrapped;
+        options.bubblewrap = true;
     }
+    if (!here.separate_users)
+        return;
+    unsigned const user = fresh_user();
+    options.user = user;
+    options.groups = view.graphics ? here.gpu_groups : std::vector<unsigned>{};
+    options.limits.processes =
+        view.single_process ? (bubblewrap ? single_process_with_bubblewrap : 1) : sandbox_processes;
+    if (!view.writable.empty())
+        hand_over(view.writable, user);
+    if (!bubblewrap && !view.scratch.empty())
+        hand_over(view.scratch, user);
+    options.after_exit = [user, bubblewrap] {
+        kill_every_process_of(user);
+        if (!bubblewrap)  // under bubblewrap its /tmp and /dev/shm were its own
+            remove_temporary_files_of(user);
+    };
+}
+
+void take_back(const fs::path& folder)
+{
+    bool const root = geteuid() == 0;
+    std::error_code ec;
+    auto settle = [&](const fs::path& path) {
+        if (root)
+            [[maybe_unused]] int const r = lchown(path.c_str(), 0, 0);
+        if (fs::is_symlink(path, ec))
+            return;
+        // readable by the next step's user, writable by none of them
+        fs::permissions(path, fs::perms::group_write | fs::perms::others_write, fs::perm_options::remove, ec);
+        bool const searchable = fs::is_directory(path, ec) || (fs::status(path, ec).permissions() & fs::perms::owner_exec) != fs::perms::none;
+        fs::permissions(path, fs::perms::others_read | (searchable ? fs::perms::others_exec : fs::perms::none),
+                        fs::perm_options::add, ec);
+    };
+    settle(folder);
+    for (auto const& entry : fs::recursive_directory_iterator(folder, ec))
+        settle(entry.path());
 }
 
 }  // namespace grader

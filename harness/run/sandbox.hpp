@@ -1,47 +1,70 @@
-// The isolation a submission's processes (its compiler and its test program) run under, when
-// asked for (batch grading asks by default): bubblewrap with no network (a namespace with only
-// loopback), its own process, IPC and host namespaces, the whole file system read-only, the
-// harness's secrets (solutions/, the reference observations and programs) and the class's other
-// submissions replaced by empty ones, a private /tmp, and the exercise's scratch folder the only
-// one it may write. When the grader runs as root, each sandboxed process runs as a user of its
-// own (an unused uid), so that a limit on processes counts that sandbox's alone: a fork bomb stops
-// there and touches no other exercise.
+// The confinement of the processes that hold student code: the compiler that reads the student's
+// files, the linker, and the test program that runs them. An allow-list: a confined process sees
+// the system's programs and libraries (read-only), the harness's public files (the exercises'
+// headers, the precompiled header, the test-program libraries, the harness's shaders), the files
+// its step needs, and a scratch space; nothing else of the repository, the build, the grader's
+// work folder, another submission or the host.
+//
+// Three levels, from the strongest (README, "Isolation"):
+//   bubblewrap  namespaces of its own (no network, its own processes, a file system made of the
+//               allow-list, a private /tmp of bounded size as its scratch); as root also a user
+//               of its own per process;
+//   users       as root where bubblewrap cannot run (a container without user namespaces): a
+//               user of its own per process, a session of its own, the grader's folders closed to
+//               other users but for the public files (folder_access.hpp), every process of that
+//               user killed when the program ends, its files in /tmp and /dev/shm removed;
+//   none        process limits only (a student's own machine).
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 namespace grader {
 
-struct Sandbox {
-    bool available = false;
-    bool separate_users = false;      // the grader is root: each sandbox gets a uid of its own
-    std::vector<unsigned> gpu_groups;  // the groups that may open the GPU's device files
-    std::string unavailable_because;  // when not available
+enum class Isolation { none, users, bubblewrap };
 
-    // Detected once per process: bubblewrap is installed and can make its namespaces here.
-    static const Sandbox& detect();
-    // What the report says was in force.
-    std::string description() const;
-    // argv run inside the sandbox; `writable` is the only folder it may write, `hidden` are
-    // folders it sees empty and files it sees empty, `shown` folders it sees read-only even
-    // where its private /tmp would cover them (a harness built under /tmp).
-    std::vector<std::string> wrap(const std::vector<std::string>& argv, const std::filesystem::path& writable,
-                                  const std::vector<std::filesystem::path>& hidden,
-                                  const std::vector<std::filesystem::path>& shown = {}) const;
+// What this machine allows, found once per process.
+struct SandboxSupport {
+    bool bubblewrap = false;
+    std::string bubblewrap_missing_because;  // when not
+    bool separate_users = false;             // the grader is root: each process may get a user of its own
+    std::vector<unsigned> gpu_groups;        // the groups that may open the GPU's device files
+    static const SandboxSupport& detect();
 };
 
-// What a stage needs to confine a child: whether to, and what to hide.
+// The isolation `--sandbox VALUE` asks for: auto, the strongest that works here; on or bubblewrap;
+// users; off. Throws std::runtime_error saying why when the level asked for cannot be had.
+Isolation choose_isolation(const std::string& requested);
+std::string describe(Isolation isolation);  // what the report's `isolation` says
+
+// What one confined process sees and may do besides the system and the public files.
+struct View {
+    std::vector<std::filesystem::path> read_only;  // files or folders, seen at their own paths
+    std::filesystem::path writable;                // a folder it may write (a compiler's output), or none
+    std::filesystem::path scratch;                 // a host folder for its scratch space where there is no
+                                                   // bubblewrap (then its /tmp is); made and handed over here
+    std::size_t scratch_bytes = std::size_t(64) << 20;
+    bool graphics = false;        // it may open the GPU
+    bool single_process = false;  // it may start no other process or thread (a timed program; needs root)
+    bool starts_in_writable = false;  // its working folder is `writable` (else the scratch)
+};
+
 struct Confinement {
-    bool enabled = false;
-    std::vector<std::filesystem::path> hidden;
-    std::vector<std::filesystem::path> shown;  // the harness: its checkout and its build
+    Isolation isolation = Isolation::none;
+    std::vector<std::filesystem::path> public_paths;  // the harness's public files and folders
+    std::vector<std::filesystem::path> masked;        // secret folders that must look empty where the
+                                                      // allow-list would show them (a build under /usr)
 };
 
 struct SpawnOptions;
-// Puts the child of `options` into the sandbox, `writable` its only writable folder (handed over
-// to the sandbox's user); does nothing when the confinement is off.
-void confine(SpawnOptions& options, const Confinement& confinement, const std::filesystem::path& writable);
+// Confines the child of `options` (its argv, user, limits, working folder, HOME and TMPDIR);
+// with Isolation::none, only the working folder and HOME/TMPDIR are set, to the scratch.
+void confine(SpawnOptions& options, const Confinement& confinement, const View& view);
+
+// Gives `folder` (and what it holds) back to the grader's user, unwritable by others: after a
+// confined step wrote it, nothing that runs later as another user may change it.
+void take_back(const std::filesystem::path& folder);
 
 }  // namespace grader

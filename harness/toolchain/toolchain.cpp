@@ -20,12 +20,16 @@ Toolchain load_toolchain(const std::filesystem::path& path)
         toolchain.link_flags = j.at("link_flags").get<std::vector<std::string>>();
         toolchain.repository = j.at("repository").get<std::string>();
         toolchain.png_module = j.at("png_module").get<std::string>();
+        toolchain.build_directory = j.at("build_directory").get<std::string>();
+        for (std::string const& path : j.at("public_paths").get<std::vector<std::string>>())
+            toolchain.public_paths.push_back(path);
         for (auto const& [name, e] : j.at("exercises").items()) {
             ExerciseToolchain& exercise = toolchain.exercises[name];
             exercise.probe_library = e.at("probe_library").get<std::string>();
             exercise.reference_library = e.value("reference_library", "");
             exercise.link_libraries = e.value("link_libraries", std::vector<std::string>{});
             exercise.reference_program = e.value("reference_program", "");
+            exercise.timed_reference_program = e.value("timed_reference_program", "");
             exercise.reference_observations = e.value("reference_observations", "");
             exercise.reference_images = e.value("reference_images", "");
             exercise.reference_shaders = e.value("reference_shaders", "");

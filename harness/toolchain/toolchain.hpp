@@ -16,6 +16,7 @@ struct ExerciseToolchain {
     std::filesystem::path probe_library;
     std::vector<std::string> link_libraries;       // C++ test programs that render: -lEGL ...
     std::filesystem::path reference_program;       // the reference solution's test program
+    std::filesystem::path timed_reference_program; // the reference's, compiled as a student's file is: timed tests
     std::filesystem::path reference_library;       // solutions/NAME.cpp compiled; empty without solutions/
     std::filesystem::path reference_observations;  // what the reference solution gave on every test
     std::filesystem::path reference_images;        // GLSL: the committed renders, TEST.png
@@ -27,6 +28,10 @@ struct Toolchain {
     std::vector<std::string> compile_flags;  // for a student's file: standard, warnings, PCH, includes
     std::vector<std::string> link_flags;
     std::filesystem::path repository;        // the harness's checkout: grader.json, exercises/
+    std::filesystem::path build_directory;   // the harness's build
+    // what a confined compiler or test program may see of the harness: the exercises' headers, its
+    // shaders, and the build's public/ (the precompiled header, the test programs without a student)
+    std::vector<std::filesystem::path> public_paths;
     std::filesystem::path png_module;        // the image module (OpenImageIO), loaded when needed
     std::map<std::string, ExerciseToolchain> exercises;
 };

@@ -1,0 +1,58 @@
+#include "speed_score.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace grader {
+
+namespace {
+
+double median(std::vector<double> values)
+{
+    std::sort(values.begin(), values.end());
+    return values.empty() ? 0 : values[values.size() / 2];
+}
+
+// The CPU time a program uses while it waits for its next block: reading and writing a pipe.
+constexpr double idle_allowance_seconds = 0.0005;
+
+}  // namespace
+
+std::optional<std::string> first_wrong_output(const std::vector<TimedBlock>& blocks, const SampleCheck& check)
+{
+    for (std::size_t k = 0; k < blocks.size(); ++k)
+        for (auto const& [index, output] : blocks[k].sample)
+            if (auto problem = check(blocks[k], index, output))
+                return fmt::format("block {}, input {} of {}: {}", k + 1, index, blocks[k].count, *problem);
+    return std::nullopt;
+}
+
+Verdict score_speed(const std::vector<TimedBlock>& blocks, const SpeedBounds& bounds, const std::string& inputs)
+{
+    if (blocks.empty())
+        return {false, "no block was timed"};
+    std::vector<double> ratios, yours, reference;
+    for (TimedBlock const& block : blocks) {
+        if (block.student_idle_seconds > idle_allowance_seconds + 0.05 * block.reference_seconds)
+            return {false, fmt::format("your program used {:.2f} ms of CPU time while the reference's block was timed "
+                                       "(a thread, or a signal handler, at work?): the times cannot be compared, so "
+                                       "the test scores nothing",
+                                       1000 * block.student_idle_seconds)};
+        ratios.push_back(block.student_seconds / std::max(block.reference_seconds, 1e-9));
+        yours.push_back(block.student_seconds);
+        reference.push_back(block.reference_seconds);
+    }
+    double const ratio = median(ratios);
+    double const full = bounds.full_marks_at, zero = bounds.zero_marks_at;
+    double const score = std::round(20 * (ratio <= full ? 1 : ratio >= zero ? 0 : (zero - ratio) / (zero - full))) / 20;
+    std::string const output = fmt::format(
+        "{} blocks of {} {} drawn as the test ran, yours and the reference's in two processes in turn: yours "
+        "{:.2f} ms of CPU time a block, the reference {:.2f} ms (medians); ratio {:.2f} (the median of the blocks'; "
+        "full marks up to {:g}, none from {:g})\n",
+        blocks.size(), blocks.front().count, inputs, 1000 * median(yours), 1000 * median(reference), ratio, full, zero);
+    return Verdict{score >= 1, output, score, std::nullopt};
+}
+
+}  // namespace grader

@@ -1,0 +1,275 @@
+#include "timed_comparison.hpp"
+
+#include "batch/content_key.hpp"
+#include "observation/timed_protocol.hpp"
+#include "process/process.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <optional>
+#include <random>
+#include <set>
+#include <stdexcept>
+
+#include <poll.h>
+#include <unistd.h>
+
+namespace grader {
+
+namespace {
+
+constexpr std::size_t answer_cap = std::size_t(256) << 20;
+constexpr std::uint32_t calibration_inputs = 256;
+constexpr int drawn_rounds_before_giving_up = 3;  // before the early stop of a hopeless program
+
+std::string seconds_text(double seconds)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g s", seconds);
+    return text;
+}
+
+double median(std::vector<double> values)
+{
+    std::sort(values.begin(), values.end());
+    return values.empty() ? 0 : values[values.size() / 2];
+}
+
+// Why an exchange with one program did not complete.
+struct Failure {
+    TestRun::Outcome outcome = TestRun::Outcome::error;
+    std::string reason;
+};
+
+// One of the two programs, and what it sent that was not read yet.
+struct Side {
+    Child child;
+    std::string name;  // "your program", "the reference"
+    std::string pending;
+    std::string* output = nullptr;  // where its printed output goes (up to output_cap), or nowhere
+    std::size_t output_cap = 0, printed = 0;
+
+    void drain_output()
+    {
+        char buffer[65536];
+        ssize_t const n = read(child.output_fd(), buffer, sizeof buffer);
+        if (n <= 0)
+            return;
+        printed += std::size_t(n);
+        if (output && output->size() < output_cap)
+            output->append(buffer, std::min(output_cap - output->size(), std::size_t(n)));
+    }
+};
+
+class Exchange {
+public:
+    Exchange(Side& side, Side& other, const TimeBounds& bounds) : side_(side), other_(other), bounds_(bounds)
+    {
+        cpu_start_ = side.child.cpu_seconds();
+        waiting_start_ = side.child.waiting_seconds();
+        other_cpu_start_ = other.child.cpu_seconds();
+    }
+
+    // Sends the command and reads the whole answer; nullopt when it came.
+    std::optional<Failure> run(const timed::Command& command, std::string& answer)
+    {
+        ssize_t const sent = write(side_.child.command_fd(), &command, sizeof command);
+        if (sent != ssize_t(sizeof command))
+            return ended("did not take the grader's command");
+        std::string size_bytes;
+        if (auto failure = receive(sizeof(std::uint64_t), size_bytes))
+            return failure;
+        std::uint64_t size = 0;
+        std::memcpy(&size, size_bytes.data(), sizeof size);
+        if (size > answer_cap)
+            return Failure{TestRun::Outcome::error, side_.name + " announced an answer of " + std::to_string(size) +
+                                                        " bytes: it is not the test program's"};
+        if (auto failure = receive(std::size_t(size), answer))
+            return failure;
+        seconds = side_.child.cpu_seconds() - cpu_start_;
+        other_seconds = other_.child.cpu_seconds() - other_cpu_start_;
+        return std::nullopt;
+    }
+
+    double seconds = 0, other_seconds = 0;
+
+private:
+    Failure ended(const std::string& what)
+    {
+        std::optional<ExitStatus> const status = side_.child.try_wait();
+        return Failure{TestRun::Outcome::crashed,
+                       side_.name + " " + what + (status ? " (" + status->describe() + ")" : "")};
+    }
+
+    std::optional<Failure> receive(std::size_t size, std::string& into)
+    {
+        into.clear();
+        auto const start = Clock::now();
+        while (true) {
+            std::size_t const take = std::min(size - into.size(), side_.pending.size());
+            into.append(side_.pending, 0, take);
+            side_.pending.erase(0, take);
+            if (into.size() == size)
+                return std::nullopt;
+            double const cpu = side_.child.cpu_seconds() - cpu_start_, wall = seconds_since(start);
+            double const own = wall - (side_.child.waiting_seconds() - waiting_start_);
+            if (cpu > bounds_.cpu_seconds)
+                return Failure{TestRun::Outcome::timeout, "timeout: a block used more than " +
+                                                              seconds_text(bounds_.cpu_seconds) + " of CPU time"};
+            if (own > bounds_.own_seconds)
+                return Failure{TestRun::Outcome::timeout, "timeout: " + side_.name + " did not answer within " +
+                                                              seconds_text(own) + ", having used " + seconds_text(cpu) +
+                                                              " of CPU time"};
+            if (wall > bounds_.wall_seconds)  // CPU time is the machine's load-free measure: only a stall ends here
+                return Failure{TestRun::Outcome::timeout, "timeout: " + side_.name + " was stalled for " +
+                                                              seconds_text(wall) + " in one block"};
+            pollfd fds[3] = {{side_.child.observation_fd(), POLLIN, 0},
+                             {side_.child.output_fd(), POLLIN, 0},
+                             {other_.child.output_fd(), POLLIN, 0}};
+            int const ready = poll(fds, 3, 50);
+            if (ready < 0 && errno != EINTR)
+                return ended("could not be read");
+            if (fds[1].revents)
+                side_.drain_output();
+            if (fds[2].revents)
+                other_.drain_output();
+            if (side_.output && side_.printed > side_.output_cap)
+                return Failure{TestRun::Outcome::error, "printed more than " + std::to_string(side_.output_cap >> 10) +
+                                                            " KiB (the output limit) and was stopped"};
+            if (fds[0].revents) {
+                char buffer[1 << 16];
+                ssize_t const n = read(side_.child.observation_fd(), buffer, sizeof buffer);
+                if (n <= 0)
+                    return ended("stopped in the middle of a block");
+                side_.pending.append(buffer, std::size_t(n));
+            }
+        }
+    }
+
+    Side& side_;
+    Side& other_;
+    TimeBounds const bounds_;
+    double cpu_start_ = 0, waiting_start_ = 0, other_cpu_start_ = 0;
+};
+
+// Waits until the kernel can say which process runs each program (under bubblewrap, a moment).
+bool programs_known(Side& a, Side& b)
+{
+    auto const start = Clock::now();
+    while (a.child.program_pid() == 0 || b.child.program_pid() == 0) {
+        if (seconds_since(start) > 10 || a.child.try_wait() || b.child.try_wait())
+            return false;
+        usleep(1000);
+    }
+    return true;
+}
+
+}  // namespace
+
+TestRun run_timed_test(const TimedProgram& student, const TimedProgram& reference, const std::string& test,
+                       const Limits& limits, const TimedSettings& settings, std::string& output)
+{
+    TestRun run;
+    run.observations.begun = true;
+    auto const start = Clock::now();
+    if (!student.options.executable_key.empty() && files_key({student.executable}) != student.options.executable_key)
+        throw std::runtime_error("the test program " + student.executable.string() + " changed after it was built");
+    std::vector<std::string> timed = {"--timed", test};
+    auto spawn = [&](const TimedProgram& program) {
+        std::vector<std::string> arguments = program.options.arguments;
+        arguments.insert(arguments.end(), timed.begin(), timed.end());
+        return Child::spawn(test_program_spawn(program.executable, arguments, limits, program.options,
+                                               limits.time_s * 10 + 1));
+    };
+    Side yours{spawn(student), "your program"}, theirs{spawn(reference), "the reference"};
+    yours.output = &output;
+    yours.output_cap = std::size_t(limits.output_kb) << 10;
+    if (!programs_known(yours, theirs)) {
+        run.outcome = TestRun::Outcome::crashed;
+        run.reason = "before the timed test began: " +
+                     (yours.child.try_wait() ? "your program " + yours.child.try_wait()->describe()
+                                             : std::string("the grader could not find the programs' processes"));
+        return run;
+    }
+
+    TimeBounds const bounds = TimeBounds::of(limits.time_s);
+    std::random_device entropy;
+    std::mt19937_64 draw((std::uint64_t(entropy()) << 32) ^ entropy());
+    std::string answer;
+    std::vector<std::string_view> records;
+    auto fail = [&](const Failure& failure, const std::string& when) {
+        run.outcome = failure.outcome;
+        run.reason = failure.reason + " (" + when + ")";
+        return run;
+    };
+    // one block of one program; the answer stays in `answer`
+    auto block = [&](Side& side, Side& other, std::uint64_t seed, std::uint32_t count, double& seconds,
+                     double& other_seconds) -> std::optional<Failure> {
+        Exchange exchange(side, other, bounds);
+        if (auto failure = exchange.run({seed, count, 0}, answer))
+            return failure;
+        if (!timed::split_records(answer, count, records))
+            return Failure{TestRun::Outcome::error, side.name + "'s answer is not " + std::to_string(count) +
+                                                        " outputs, one for each input: it is not the test program's"};
+        seconds = exchange.seconds;
+        other_seconds = exchange.other_seconds;
+        return std::nullopt;
+    };
+
+    // warm up, then size the blocks from the reference's time
+    double a = 0, b = 0;
+    for (Side* side : {&theirs, &yours})
+        if (auto failure = block(*side, side == &yours ? theirs : yours, draw(), calibration_inputs, a, b))
+            return fail(*failure, "warming up");
+    if (auto failure = block(theirs, yours, draw(), calibration_inputs, a, b))
+        return fail(*failure, "sizing the blocks");
+    std::uint32_t const count = std::uint32_t(std::clamp(
+        double(calibration_inputs) * settings.reference_block_seconds / std::max(a, 1e-6), 16.0, 1e6));
+
+    std::vector<double> ratios;
+    for (int round = 0; int(run.blocks.size()) < settings.rounds; ++round) {
+        TimedBlock timed_block{draw(), count};
+        bool const yours_first = round % 2 == 0;  // the order alternates: neither gains from going first
+        for (int k = 0; k < 2; ++k) {
+            bool const student_turn = (k == 0) == yours_first;
+            double seconds = 0, other_seconds = 0;
+            if (auto failure = block(student_turn ? yours : theirs, student_turn ? theirs : yours, timed_block.seed,
+                                     count, seconds, other_seconds))
+                return fail(*failure, "block " + std::to_string(run.blocks.size() + 1));
+            if (student_turn) {
+                timed_block.student_seconds = seconds;
+                std::set<std::uint32_t> chosen;  // chosen now, after the block
+                while (int(chosen.size()) < std::min<int>(settings.sample, int(count)))
+                    chosen.insert(std::uint32_t(draw() % count));
+                for (std::uint32_t index : chosen)
+                    timed_block.sample[index] = std::string(records[index]);
+            } else {
+                timed_block.reference_seconds = seconds;
+                timed_block.student_idle_seconds = other_seconds;
+            }
+        }
+        ratios.push_back(timed_block.student_seconds / std::max(timed_block.reference_seconds, 1e-9));
+        run.blocks.push_back(std::move(timed_block));
+        if (int(ratios.size()) == drawn_rounds_before_giving_up && median(ratios) > settings.hopeless_ratio)
+            break;  // hopeless: the judge scores what was measured
+    }
+    for (Side* side : {&yours, &theirs}) {
+        timed::Command const stop{0, 0, 1};
+        [[maybe_unused]] ssize_t const sent = write(side->child.command_fd(), &stop, sizeof stop);
+    }
+    for (Side* side : {&yours, &theirs}) {
+        auto const stopping = Clock::now();
+        while (!side->child.try_wait() && seconds_since(stopping) < 1)
+            usleep(1000);
+    }
+    run.outcome = TestRun::Outcome::completed;
+    run.observations.ended = true;
+    for (TimedBlock const& timed_block : run.blocks)
+        run.seconds += timed_block.student_seconds;
+    run.wall_seconds = seconds_since(start);
+    return run;
+}
+
+}  // namespace grader

@@ -1,0 +1,34 @@
+// Stage 2 for a timed test: the student's test program and the reference's run side by side, each
+// in a process of its own (the student's confined, and alone in it: it may start no other
+// process or thread where the grader is root), and do the same blocks of work in turn, the order
+// alternating from round to round. The grader draws each block's inputs (a fresh seed) when it
+// sends the block, takes each block's CPU time from the kernel's accounting of the process,
+// receives all of the block's outputs, and keeps a sample of the student's, chosen after the
+// block, for the judge to check (observation/timed_protocol.hpp). Nothing the student's code
+// does in its own process moves the reference's time, and a busy machine moves neither: CPU
+// time is what each process used, however long it waited for a CPU.
+#pragma once
+
+#include "run/run_test_program.hpp"
+
+#include <filesystem>
+
+namespace grader {
+
+struct TimedProgram {
+    std::filesystem::path executable;
+    RunOptions options;
+};
+
+struct TimedSettings {
+    int rounds = 21;                     // blocks of each program, in pairs
+    double reference_block_seconds = 0.005;  // the size of a block: about this much of the reference's CPU
+    int sample = 16;                     // of the student's outputs kept per block
+    double hopeless_ratio = 20;          // stop early when the student's code is this many times slower
+};
+
+// The timed test's run: completed with its blocks, or why not.
+TestRun run_timed_test(const TimedProgram& student, const TimedProgram& reference, const std::string& test,
+                       const Limits& limits, const TimedSettings& settings, std::string& output);
+
+}  // namespace grader

@@ -49,7 +49,7 @@ std::vector<Case> drawn_inside_points()
         float const longest = std::max({glm::length(t.b - t.a), glm::length(t.c - t.b), glm::length(t.a - t.c)});
         if (glm::length(glm::cross(t.b - t.a, t.c - t.a)) < 0.2f * longest * longest)
             continue;
-        vec3 bary(float(draw.uniform(0.1, 1)), float(draw.uniform(0.1, 1)), float(draw.uniform(0.1, 1)));
+        vec3 bary{float(draw.uniform(0.1, 1)), float(draw.uniform(0.1, 1)), float(draw.uniform(0.1, 1))};
         cases.push_back(at_bary("drawn for you", t, bary / (bary.x + bary.y + bary.z)));
     }
     return cases;

@@ -94,10 +94,10 @@ std::vector<Case> drawn_models()
     auto const in = [&](double low, double high) { return float(draw.uniform(low, high)); };
     std::vector<Case> cases;
     for (int k = 0; k < 2; ++k) {
-        vec3 const t(in(-5, 5), in(-5, 5), in(-5, 5));
-        vec3 const axis(in(-1, 1), in(-1, 1), in(0.2, 1));
+        vec3 const t{in(-5, 5), in(-5, 5), in(-5, 5)};
+        vec3 const axis{in(-1, 1), in(-1, 1), in(0.2, 1)};
         float const angle = in(-pi, pi);
-        vec3 const s(in(0.5, 3), in(0.5, 3), in(0.5, 3));
+        vec3 const s{in(0.5, 3), in(0.5, 3), in(0.5, 3)};
         cases.push_back(model("drawn for you", t, rotation3(axis, angle), s));
     }
     return cases;

@@ -34,4 +34,9 @@ double Draw::uniform(double low, double high)
     return low + (high - low) * double(next() >> 11) * 0x1.0p-53;
 }
 
+int Draw::integer(int low, int high)
+{
+    return low + int(next() % std::uint64_t(high - low + 1));
+}
+
 }  // namespace grader::cases

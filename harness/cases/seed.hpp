@@ -6,7 +6,8 @@
 //
 // The draw is splitmix64 and plain arithmetic, no <random> distribution (those differ between
 // standard libraries): the same seed draws the same cases in the grader, in the test program and
-// in the reference, on any machine.
+// in the reference, on any machine. Draw the values of one expression in braces, vec3{x(), y(),
+// z()}, which fix the order of the calls; in parentheses the compiler chooses it.
 #pragma once
 
 #include <cstdint>
@@ -26,6 +27,7 @@ class Draw {
 public:
     explicit Draw(const std::string& test);
     double uniform(double low, double high);
+    int integer(int low, int high);  // low to high, both included
     std::uint64_t next();
 
 private:
@@ -33,9 +35,10 @@ private:
 };
 
 // The tests of a case file, made once per seed (the catalog asks before the grader has set the
-// student's): make() gives the fixed cases, drawn() those added to the test named `seeded`.
-template <class Test, class Make, class Drawn>
-const std::vector<Test>& tests_for_seed(Make make, const std::string& seeded, Drawn drawn)
+// student's): make() gives the fixed cases, drawn() those added to the list `cases` of the test
+// named `seeded` (Test::cases when not given).
+template <class Test, class List, class Make, class Drawn>
+const std::vector<Test>& tests_for_seed(Make make, const std::string& seeded, List Test::*cases, Drawn drawn)
 {
     static std::mutex made_lock;
     static std::map<std::uint64_t, std::vector<Test>> made;
@@ -46,9 +49,15 @@ const std::vector<Test>& tests_for_seed(Make make, const std::string& seeded, Dr
         for (Test& test : it->second)
             if (test.name == seeded)
                 for (auto const& c : drawn())
-                    test.cases.push_back(c);
+                    (test.*cases).push_back(c);
     }
     return it->second;
+}
+
+template <class Test, class Make, class Drawn>
+const std::vector<Test>& tests_for_seed(Make make, const std::string& seeded, Drawn drawn)
+{
+    return tests_for_seed<Test>(make, seeded, &Test::cases, drawn);
 }
 
 }  // namespace grader::cases

@@ -1,6 +1,10 @@
 #include "bresenham_cases.hpp"
 
+#include "cases/seed.hpp"
+
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 namespace grader::cases::bresenham {
 
@@ -14,6 +18,20 @@ std::vector<Line> around(glm::ivec2 p, int major, int minor)
                          glm::ivec2(-major, minor), glm::ivec2(-major, -minor), glm::ivec2(-minor, -major),
                          glm::ivec2(minor, -major), glm::ivec2(major, -minor)})
         lines.push_back({p, p + d});
+    return lines;
+}
+
+// Drawn for each student (cases/seed.hpp): lines in any octant, from anywhere in [-20, 20]^2,
+// 4 to 40 pixels long along the major axis.
+std::vector<Line> drawn_lines()
+{
+    Draw draw("bresenham.all_octants");
+    std::vector<Line> lines;
+    while (lines.size() < 4) {
+        glm::ivec2 const p0{draw.integer(-20, 20), draw.integer(-20, 20)}, d{draw.integer(-40, 40), draw.integer(-40, 40)};
+        if (std::max(std::abs(d.x), std::abs(d.y)) >= 4)
+            lines.push_back({p0, p0 + d, true});
+    }
     return lines;
 }
 
@@ -54,8 +72,7 @@ std::vector<Line> speed_lines()
 
 const std::vector<Test>& tests()
 {
-    static std::vector<Test> const all = make_tests();
-    return all;
+    return tests_for_seed<Test>(make_tests, "all_octants", &Test::lines, drawn_lines);
 }
 
 }  // namespace grader::cases::bresenham

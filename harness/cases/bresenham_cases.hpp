@@ -9,6 +9,7 @@ namespace grader::cases::bresenham {
 
 struct Line {
     glm::ivec2 p0, p1;
+    bool drawn = false;  // drawn from the student's seed (cases/seed.hpp)
 };
 
 struct Test {

@@ -1,6 +1,7 @@
 #include "normals_cases.hpp"
 
 #include "cases/find_test.hpp"
+#include "cases/seed.hpp"
 
 #include "scenes/grid.hpp"
 
@@ -36,6 +37,28 @@ TestMesh irregular_grid()
     return grid("an irregular height field 6x5", 6, 5, [](float u, float v) {
         return vec3(u + 0.07f * std::sin(13 * v), v + 0.05f * std::cos(7 * u), 0.3f * std::sin(3 * u + 2 * v));
     });
+}
+
+// Drawn for each student (cases/seed.hpp): height fields of 4x4 to 8x8 vertices, their samples
+// moved in x and y (never folding a cell) and their heights waves of any phase.
+std::vector<TestMesh> drawn_height_fields()
+{
+    Draw draw("normals.irregular_mesh");
+    auto const in = [&](double low, double high) { return float(draw.uniform(low, high)); };
+    std::vector<TestMesh> meshes;
+    for (int k = 0; k < 2; ++k) {
+        int const Nu = draw.integer(4, 8), Nv = draw.integer(4, 8);
+        // x = u + a sin(f v + p): each shift's slope a f is at most 0.5, so the cells keep their orientation
+        float const a[] = {in(0, 0.05), in(0, 0.05), in(0.1, 0.5)};
+        float const f[] = {in(1, 10), in(1, 10), in(1, 5), in(1, 5)};
+        float const p[] = {in(0, 2 * pi), in(0, 2 * pi), in(0, 2 * pi)};
+        meshes.push_back(grid("a height field " + std::to_string(Nu) + "x" + std::to_string(Nv) + " drawn for you", Nu, Nv,
+                              [=](float u, float v) {
+                                  return vec3(u + a[0] * std::sin(f[0] * v + p[0]), v + a[1] * std::cos(f[1] * u + p[1]),
+                                              a[2] * std::sin(f[2] * u + f[3] * v + p[2]));
+                              }));
+    }
+    return meshes;
 }
 
 // The cube of 24 vertices: four per face, so that its edges stay sharp.
@@ -106,8 +129,7 @@ std::vector<Test> make_tests()
 
 const std::vector<Test>& tests()
 {
-    static std::vector<Test> const all = make_tests();
-    return all;
+    return tests_for_seed<Test>(make_tests, "irregular_mesh", &Test::meshes, drawn_height_fields);
 }
 
 const std::vector<RenderTest>& render_tests()

@@ -1,6 +1,9 @@
 #include "scanline_cases.hpp"
 
+#include "cases/seed.hpp"
+
 #include <algorithm>
+#include <cstdlib>
 
 namespace grader::cases::scanline {
 
@@ -18,6 +21,22 @@ Triangle flat_colored(ivec2 p0, ivec2 p1, ivec2 p2, vec3 color, float depth = 0.
 }
 
 Case table(std::string label, ivec2 p0, ivec2 p1, ivec2 p2) { return {std::move(label), {flat_colored(p0, p1, p2, white)}}; }
+
+// Drawn for each student (cases/seed.hpp): triangles with their vertices anywhere on the canvas,
+// none degenerate (twice the area at least 20 pixels).
+std::vector<Case> drawn_tables()
+{
+    Draw draw("scanline.table_basic");
+    auto const pixel = [&] { return ivec2{draw.integer(0, canvas_width - 1), draw.integer(0, canvas_height - 1)}; };
+    std::vector<Case> cases;
+    while (cases.size() < 2) {
+        ivec2 const p0 = pixel(), p1 = pixel(), p2 = pixel();
+        ivec2 const e1 = p1 - p0, e2 = p2 - p0;
+        if (std::abs(e1.x * e2.y - e1.y * e2.x) >= 20)
+            cases.push_back(table("drawn for you", p0, p1, p2));
+    }
+    return cases;
+}
 
 std::vector<Test> make_tests()
 {
@@ -64,8 +83,7 @@ std::vector<Test> make_tests()
 
 const std::vector<Test>& tests()
 {
-    static std::vector<Test> const all = make_tests();
-    return all;
+    return tests_for_seed<Test>(make_tests, "table_basic", drawn_tables);
 }
 
 }  // namespace grader::cases::scanline

@@ -1,9 +1,11 @@
 #include "tangent_space_cases.hpp"
 
 #include "cases/find_test.hpp"
+#include "cases/seed.hpp"
 
 #include "scenes/grid.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -96,6 +98,29 @@ TriangleCase triangle(std::string label, vec3 p0, vec3 p1, vec3 p2, vec2 uv0, ve
     return {std::move(label), p0, p1, p2, uv0, uv1, uv2};
 }
 
+// Drawn for each student (cases/seed.hpp): triangles anywhere in [-2, 2]^3 and uvs anywhere in
+// [0, 1]^2, neither thin (twice its area at least 0.2 of its longest edge squared).
+std::vector<TriangleCase> drawn_triangles()
+{
+    Draw draw("tangent_space.triangle_tangent");
+    auto const in = [&](double low, double high) { return float(draw.uniform(low, high)); };
+    auto const point = [&] { return vec3{in(-2, 2), in(-2, 2), in(-2, 2)}; };
+    auto const uv = [&] { return vec2{in(0, 1), in(0, 1)}; };
+    std::vector<TriangleCase> cases;
+    while (cases.size() < 2) {
+        vec3 const p0 = point(), p1 = point(), p2 = point();
+        vec2 const uv0 = uv(), uv1 = uv(), uv2 = uv();
+        vec3 const e0 = p0 - p1, e2 = p2 - p1;
+        vec2 const d0 = uv0 - uv1, d2 = uv2 - uv1;
+        float const longest = std::max({glm::length(e0), glm::length(e2), glm::length(e2 - e0)});
+        float const longest_uv = std::max({glm::length(d0), glm::length(d2), glm::length(d2 - d0)});
+        if (glm::length(glm::cross(e0, e2)) >= 0.2f * longest * longest &&
+            std::abs(d0.x * d2.y - d2.x * d0.y) >= 0.2f * longest_uv * longest_uv)
+            cases.push_back(triangle("drawn for you", p0, p1, p2, uv0, uv1, uv2));
+    }
+    return cases;
+}
+
 std::vector<Test> make_tests()
 {
     vec3 const o(0), x(1, 0, 0), y(0, 1, 0);
@@ -161,8 +186,7 @@ int Test::case_count() const
 
 const std::vector<Test>& tests()
 {
-    static std::vector<Test> const all = make_tests();
-    return all;
+    return tests_for_seed<Test>(make_tests, "triangle_tangent", &Test::triangles, drawn_triangles);
 }
 
 const std::vector<RenderTest>& render_tests()

@@ -1,6 +1,7 @@
 #include "uv_grid_cases.hpp"
 
 #include "cases/find_test.hpp"
+#include "cases/seed.hpp"
 
 #include <cmath>
 
@@ -54,6 +55,26 @@ Surface plane()
     return {"the plane S(u, v) = (u, v, 0)", [](float u, float v) { return vec3(u, v, 0); }, {}};
 }
 
+// Drawn for each student (cases/seed.hpp): terrains z = a sin(b x + c) cos(d y) over [-2, 2]^2 at
+// most, on grids of 2x2 to 9x9 vertices.
+std::vector<Grid> drawn_grids()
+{
+    Draw draw("uv_grid.counts_and_layout");
+    auto const in = [&](double low, double high) { return float(draw.uniform(low, high)); };
+    std::vector<Grid> grids;
+    for (int k = 0; k < 2; ++k) {
+        float const c[] = {in(0.5, 2), in(0.5, 2), in(0.1, 0.5), in(1, 4), in(0, 2 * pi), in(1, 4)};
+        int const Nu = draw.integer(2, 9), Nv = draw.integer(2, 9);
+        Surface const terrain{"a terrain drawn for you", [=](float u, float v) {
+                                  float const x = c[0] * (2 * u - 1), y = c[1] * (2 * v - 1);
+                                  return vec3(x, y, c[2] * std::sin(c[3] * x + c[4]) * std::cos(c[5] * y));
+                              },
+                              {}};
+        grids.push_back({terrain, Nu, Nv});
+    }
+    return grids;
+}
+
 std::vector<Test> make_tests()
 {
     return {
@@ -95,8 +116,7 @@ std::vector<std::string> test_names() { return cases::test_names(tests(), render
 
 const std::vector<Test>& tests()
 {
-    static std::vector<Test> const all = make_tests();
-    return all;
+    return tests_for_seed<Test>(make_tests, "counts_and_layout", &Test::grids, drawn_grids);
 }
 
 }  // namespace grader::cases::uv_grid

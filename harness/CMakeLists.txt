@@ -185,7 +185,8 @@ add_custom_target(reference_observations DEPENDS ${observation_files})
 
 # --- grader view: a window (GLFW) with the render tests, yours, the reference's, the difference.
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
-add_executable(grader_viewer view/viewer_main.cpp images/png_files.cpp images/compare_images.cpp toolchain/toolchain.cpp)
+add_executable(grader_viewer view/viewer_main.cpp images/png_files.cpp images/compare_images.cpp toolchain/toolchain.cpp
+  cases/seed.cpp)  # the phong cases draw some of theirs from a seed
 target_link_libraries(grader_viewer PRIVATE grader_scenes grader_gl PkgConfig::GLFW CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(grader_viewer PRIVATE GRADER_TOOLCHAIN_FILE="${CMAKE_BINARY_DIR}/toolchain.json")
 set_target_properties(grader_viewer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,6 +1,7 @@
 #include "parallax_cases.hpp"
 
 #include "cases/find_test.hpp"
+#include "cases/seed.hpp"
 
 #include <cmath>
 
@@ -16,6 +17,21 @@ vec3 view(float degrees, float azimuth_degrees = 0)
 {
     float const a = glm::radians(degrees), b = glm::radians(azimuth_degrees);
     return {std::sin(a) * std::cos(b), std::sin(a) * std::sin(b), std::cos(a)};
+}
+
+// Drawn for each student (cases/seed.hpp): any uv of the height map, views up to 70 degrees from
+// the normal (the clamp of V.z does not act) towards any azimuth, height_scale 0.02 to 0.1.
+std::vector<Case> drawn_offsets()
+{
+    Draw draw("parallax.parallax_offset");
+    auto const in = [&](double low, double high) { return float(draw.uniform(low, high)); };
+    std::vector<Case> cases;
+    for (int k = 0; k < 3; ++k) {
+        vec2 const uv{in(0, 1), in(0, 1)};
+        float const degrees = in(0, 70), azimuth = in(0, 360), height_scale = in(0.02, 0.1);
+        cases.push_back({uv, view(degrees, azimuth), height_scale, 0, "drawn for you"});
+    }
+    return cases;
 }
 
 std::vector<UnitTest> make_unit_tests()
@@ -67,8 +83,7 @@ std::vector<Case> measurement_cases(float degrees, int steps, int count)
 
 const std::vector<UnitTest>& unit_tests()
 {
-    static std::vector<UnitTest> const all = make_unit_tests();
-    return all;
+    return tests_for_seed<UnitTest>(make_unit_tests, "parallax_offset", drawn_offsets);
 }
 
 const std::vector<RenderTest>& render_tests()

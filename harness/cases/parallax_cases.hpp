@@ -15,6 +15,7 @@ struct Case {
     glm::vec3 V;  // unit, from the surface to the eye, tangent space
     float height_scale;
     int steps = 0;
+    std::string label = {};  // the test's label when empty
 };
 
 struct UnitTest {

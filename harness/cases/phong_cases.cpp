@@ -1,6 +1,7 @@
 #include "phong_cases.hpp"
 
 #include "cases/find_test.hpp"
+#include "cases/seed.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -53,6 +54,37 @@ Case banded(std::string label, vec3 color, float levels)
     c.color = color;
     c.levels = levels;
     return c;
+}
+
+// Drawn for each student (cases/seed.hpp): any unit normal, the light and the viewer in front
+// of the surface (n.u_l and n.u_v at least 0.2), coefficients and colours anywhere in their ranges,
+// shininess from 2 to 64.
+std::vector<Case> drawn_shadings()
+{
+    Draw draw("phong.phong_all_terms");
+    auto const in = [&](double low, double high) { return float(draw.uniform(low, high)); };
+    auto const direction = [&] {
+        for (;;) {
+            vec3 const v{in(-1, 1), in(-1, 1), in(-1, 1)};  // braces: drawn in this order
+            if (glm::length(v) > 0.2f && glm::length(v) <= 1)
+                return unit(v);
+        }
+    };
+    auto const in_front_of = [&](vec3 N) {
+        for (;;) {
+            vec3 const v = direction();
+            if (glm::dot(N, v) >= 0.2f)
+                return v;
+        }
+    };
+    std::vector<Case> cases;
+    for (int k = 0; k < 2; ++k) {
+        vec3 const N = direction(), L = in_front_of(N), V = in_front_of(N);
+        float const ka = in(0, 0.3), kd = in(0.2, 0.9), ks = in(0.2, 0.9), shininess = in(2, 64);
+        vec3 const light_color{in(0.3, 1), in(0.3, 1), in(0.3, 1)}, albedo{in(0.1, 1), in(0.1, 1), in(0.1, 1)};
+        cases.push_back(shading("drawn for you", N, L, V, ka, kd, ks, shininess, light_color, albedo));
+    }
+    return cases;
 }
 
 std::vector<UnitTest> make_unit_tests()
@@ -153,8 +185,7 @@ std::vector<RenderTest> make_render_tests()
 
 const std::vector<UnitTest>& unit_tests()
 {
-    static std::vector<UnitTest> const all = make_unit_tests();
-    return all;
+    return tests_for_seed<UnitTest>(make_unit_tests, "phong_all_terms", drawn_shadings);
 }
 
 const std::vector<RenderTest>& render_tests()

@@ -24,14 +24,16 @@ const std::vector<ExerciseSpec>& catalog()
          cases::test_names(cases::scanline::tests()), Language::cpp, {}, {"table_basic"}},
         {"matrices", "Transformation matrices (notes 1.5, 2.2)", {}, cases::test_names(cases::matrices::tests()),
          Language::cpp, {}, {"model_matrix"}},
-        {"phong", "Phong shading in GLSL (notes 2.4)", {}, cases::phong::test_names(), Language::glsl, {"phong.glsl"}},
+        {"phong", "Phong shading in GLSL (notes 2.4)", {}, cases::phong::test_names(), Language::glsl, {"phong.glsl"},
+         {"phong_all_terms"}},
         {"normals", "Vertex normals and one-rings (notes 3.1)", {}, cases::normals::test_names(), Language::cpp, {},
          {"irregular_mesh"}},
         {"uv_grid", "Parametric surfaces as UV grids (notes 3.1)", {"normals"}, cases::uv_grid::test_names(), Language::cpp,
          {}, {"counts_and_layout"}},
         {"tangent_space", "Tangent space and normal mapping (notes 3.2)", {}, cases::tangent_space::test_names(),
          Language::cpp, {"normal_map.glsl"}, {"triangle_tangent"}},
-        {"parallax", "Parallax mapping in GLSL (notes 3.2)", {}, cases::parallax::test_names(), Language::glsl, {"parallax.glsl"}},
+        {"parallax", "Parallax mapping in GLSL (notes 3.2)", {}, cases::parallax::test_names(), Language::glsl,
+         {"parallax.glsl"}, {"parallax_offset"}},
     };
     return exercises;
 }

@@ -57,8 +57,9 @@ Verdict judge_unit_test(const UnitTest& test, const JudgeInput& input)
         glm::vec2 const got = decode_vec<2, float>(s), expected = decode_vec<2, float>(r);
         if (close(got, expected, tolerance))
             return std::nullopt;
-        return fmt::format("case {} ({}): {}\n    expected {}\n    got      {}", k, test.label,
-                           call(test.function, test.cases[k]), show(expected), show(got));
+        Case const& c = test.cases[k];
+        return fmt::format("case {} ({}): {}\n    expected {}\n    got      {}", k, c.label.empty() ? test.label : c.label,
+                           call(test.function, c), show(expected), show(got));
     });
     if (!test.visible_crossing)
         return verdict;

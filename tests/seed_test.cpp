@@ -1,14 +1,27 @@
 // Inputs drawn per student (cases/seed.hpp): the drawn cases differ from seed to seed and are
 // the same in the grader and the test program; the solutions keep full marks under any seed (the
 // reference is run again on the drawn cases); answers hard-coded for the public cases pass those
-// and fail a student's own; batch draws for each student.
+// and fail a student's own. The first tests show it on barycentric, the parameterised ones
+// (SeededTest) on the seeded test of every exercise.
 #include "support/grader_fixture.hpp"
 
+#include "catalog/catalog.hpp"
 #include "cases/barycentric_cases.hpp"
+#include "cases/bresenham_cases.hpp"
+#include "cases/find_test.hpp"
+#include "cases/matrices_cases.hpp"
+#include "cases/normals_cases.hpp"
+#include "cases/parallax_cases.hpp"
+#include "cases/phong_cases.hpp"
+#include "cases/scanline_cases.hpp"
 #include "cases/seed.hpp"
+#include "cases/tangent_space_cases.hpp"
+#include "cases/uv_grid_cases.hpp"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+
+#include <functional>
 
 namespace grader::testing {
 namespace {
@@ -91,6 +104,201 @@ TEST(Seeds, AnswersHardCodedForThePublicCasesFailTheDrawnOnes)
         << "the fixed cases still pass:\n" << inside["output"];
     fs::remove_all(folder);
 }
+
+// Every exercise's seeded test. `inputs` gives, for each of its cases under the current seed, the
+// condition (in the language of the exercise's file) that the tested function's arguments are
+// that case's; `function` starts the tested function's definition in the solution, and
+// `stub_answer` is what the stub returns.
+struct Seeded {
+    std::string exercise, test, function, stub_answer;
+    std::size_t drawn;
+    std::function<std::vector<std::string>()> inputs;
+};
+
+void PrintTo(const Seeded& seeded, std::ostream* out) { *out << seeded.exercise << "." << seeded.test; }
+
+// C++ literals that give the same floats back, and GLSL comparisons within 1e-6
+std::string cpp(float x) { return fmt::format("{:.9e}f", x); }
+std::string cpp(glm::vec2 v) { return fmt::format("glm::vec2({}, {})", cpp(v.x), cpp(v.y)); }
+std::string cpp(glm::vec3 v) { return fmt::format("glm::vec3({}, {}, {})", cpp(v.x), cpp(v.y), cpp(v.z)); }
+std::string cpp(glm::ivec2 v) { return fmt::format("glm::ivec2({}, {})", v.x, v.y); }
+std::string cpp(glm::mat3 m) { return fmt::format("glm::mat3({}, {}, {})", cpp(m[0]), cpp(m[1]), cpp(m[2])); }
+std::string glsl(const std::string& name, float x) { return fmt::format("abs({} - {:.9e}) < 1e-6", name, x); }
+std::string glsl(const std::string& name, glm::vec2 v) { return fmt::format("distance({}, vec2({:.9e}, {:.9e})) < 1e-6", name, v.x, v.y); }
+std::string glsl(const std::string& name, glm::vec3 v)
+{
+    return fmt::format("distance({}, vec3({:.9e}, {:.9e}, {:.9e})) < 1e-6", name, v.x, v.y, v.z);
+}
+
+template <class Test, class Each>
+std::vector<std::string> each_case(const std::vector<Test>& tests, const std::string& name, Each each)
+{
+    std::vector<std::string> conditions;
+    Test const& test = cases::find_test(tests, name);
+    if constexpr (std::is_same_v<Test, cases::bresenham::Test>)
+        for (auto const& c : test.lines) conditions.push_back(each(c));
+    else if constexpr (std::is_same_v<Test, cases::normals::Test>)
+        for (auto const& c : test.meshes) conditions.push_back(each(c));
+    else if constexpr (std::is_same_v<Test, cases::uv_grid::Test>)
+        for (auto const& c : test.grids) conditions.push_back(each(c));
+    else if constexpr (std::is_same_v<Test, cases::tangent_space::Test>)
+        for (auto const& c : test.triangles) conditions.push_back(each(c));
+    else
+        for (auto const& c : test.cases) conditions.push_back(each(c));
+    return conditions;
+}
+
+std::vector<Seeded> seeded_tests()
+{
+    return {
+        {"barycentric", "inside_points", "std::optional<glm::vec3> barycentric(", "std::nullopt", 4,
+         [] {
+             return each_case(cases::barycentric::tests(), "inside_points", [](auto const& c) {
+                 return fmt::format("p == {} && a == {} && b == {} && c == {}", cpp(c.p), cpp(c.a), cpp(c.b), cpp(c.c));
+             });
+         }},
+        {"bresenham", "all_octants", "std::vector<glm::ivec2> bresenham(", "{}", 4,
+         [] {
+             return each_case(cases::bresenham::tests(), "all_octants",
+                              [](auto const& line) { return fmt::format("p0 == {} && p1 == {}", cpp(line.p0), cpp(line.p1)); });
+         }},
+        {"scanline", "table_basic", "std::vector<Span> scanline_table(", "{}", 2,
+         [] {
+             return each_case(cases::scanline::tests(), "table_basic", [](auto const& c) {
+                 auto const& t = c.triangles.front();
+                 return fmt::format("p0 == {} && p1 == {} && p2 == {}", cpp(t.v0.pixel), cpp(t.v1.pixel), cpp(t.v2.pixel));
+             });
+         }},
+        {"matrices", "model_matrix", "glm::mat4 model_matrix(", "glm::mat4(0.0f)", 2,
+         [] {
+             return each_case(cases::matrices::tests(), "model_matrix", [](auto const& c) {
+                 return fmt::format("t == {} && R == {} && s == {}", cpp(c.t), cpp(c.R), cpp(c.s));
+             });
+         }},
+        {"phong", "phong_all_terms", "vec3 phong(", "vec3(0.0)", 2,
+         [] {
+             return each_case(cases::phong::unit_tests(), "phong_all_terms", [](auto const& c) {
+                 return fmt::format("{} && {} && {} && {} && {} && {} && {} && {} && {}", glsl("N", c.N), glsl("L", c.L),
+                                    glsl("V", c.V), glsl("light_color", c.light_color), glsl("albedo", c.albedo),
+                                    glsl("ka", c.ka), glsl("kd", c.kd), glsl("ks", c.ks), glsl("shininess", c.shininess));
+             });
+         }},
+        {"normals", "irregular_mesh", "std::vector<glm::vec3> vertex_normals(", "{}", 2,
+         [] {
+             return each_case(cases::normals::tests(), "irregular_mesh", [](auto const& mesh) {
+                 std::size_t const middle = mesh.position.size() / 2;
+                 return fmt::format("position.size() == {}u && connectivity.size() == {}u && "
+                                    "glm::distance(position[{}], {}) < 1e-6f && glm::distance(position.back(), {}) < 1e-6f",
+                                    mesh.position.size(), mesh.connectivity.size(), middle, cpp(mesh.position[middle]),
+                                    cpp(mesh.position.back()));
+             });
+         }},
+        {"uv_grid", "counts_and_layout", "Mesh parametric_grid(", "{}", 2,
+         [] {
+             return each_case(cases::uv_grid::tests(), "counts_and_layout", [](auto const& grid) {
+                 return fmt::format("Nu == {} && Nv == {} && glm::distance(S(0.3f, 0.7f), {}) < 1e-6f", grid.Nu, grid.Nv,
+                                    cpp(grid.surface.S(0.3f, 0.7f)));
+             });
+         }},
+        {"tangent_space", "triangle_tangent", "std::optional<std::pair<glm::vec3, glm::vec3>> triangle_tangent(",
+         "std::nullopt", 2,
+         [] {
+             return each_case(cases::tangent_space::tests(), "triangle_tangent", [](auto const& c) {
+                 return fmt::format("p0 == {} && p1 == {} && p2 == {} && uv0 == {} && uv1 == {} && uv2 == {}", cpp(c.p0),
+                                    cpp(c.p1), cpp(c.p2), cpp(c.uv0), cpp(c.uv1), cpp(c.uv2));
+             });
+         }},
+        {"parallax", "parallax_offset", "vec2 parallax_uv(", "vec2(0.0)", 3,
+         [] {
+             return each_case(cases::parallax::unit_tests(), "parallax_offset", [](auto const& c) {
+                 return fmt::format("{} && {} && {}", glsl("uv", c.uv), glsl("V_tangent", c.V), glsl("height_scale", c.height_scale));
+             });
+         }},
+    };
+}
+
+std::vector<std::string> inputs_with(const Seeded& seeded, const std::string& seed)
+{
+    cases::set_seed(cases::seed_of(seed));
+    std::vector<std::string> const inputs = seeded.inputs();
+    cases::set_seed(0);
+    return inputs;
+}
+
+// The solution, answering as the stub does unless its arguments are those of a public case of
+// the seeded test: answers hard-coded for what a student can see.
+std::string hard_coded(const Seeded& seeded)
+{
+    std::string conditions;
+    for (std::string const& condition : inputs_with(seeded, ""))
+        conditions += (conditions.empty() ? "" : " ||\n          ") + condition;
+    std::string source = read_file(repository() / "solutions" / find_exercise(seeded.exercise)->source_file());
+    std::size_t const head = source.find(seeded.function);
+    std::size_t const body = source.find("\n{\n", head);
+    if (head == std::string::npos || body == std::string::npos)
+        throw std::invalid_argument("no " + seeded.function + " in the solution of " + seeded.exercise);
+    source.insert(body + 3, "    if (!(" + conditions + "))\n        return " + seeded.stub_answer + ";\n");
+    return source;
+}
+
+class SeededTest : public ::testing::TestWithParam<Seeded> {};
+
+TEST_P(SeededTest, DrawsFromTheSeedAlone)
+{
+    Seeded const& seeded = GetParam();
+    std::vector<std::string> const& listed = find_exercise(seeded.exercise)->seeded_tests;
+    EXPECT_EQ(std::count(listed.begin(), listed.end(), seeded.test), 1) << "not among the catalog's seeded_tests";
+    auto const public_cases = inputs_with(seeded, ""), alice = inputs_with(seeded, "alice"),
+               again = inputs_with(seeded, "alice"), bob = inputs_with(seeded, "bob");
+    ASSERT_GT(public_cases.size(), seeded.drawn) << "fixed cases, then the drawn ones";
+    ASSERT_EQ(alice.size(), public_cases.size());
+    ASSERT_EQ(bob.size(), public_cases.size());
+    EXPECT_EQ(alice, again);
+    std::size_t const fixed = public_cases.size() - seeded.drawn;
+    for (std::size_t k = 0; k < public_cases.size(); ++k) {
+        if (k < fixed)
+            EXPECT_EQ(alice[k], public_cases[k]) << "the fixed cases stay: " << k;
+        else {
+            EXPECT_NE(alice[k], public_cases[k]) << k;
+            EXPECT_NE(alice[k], bob[k]) << k;
+        }
+    }
+}
+
+TEST_P(SeededTest, SolutionKeepsFullMarks)
+{
+    Seeded const& seeded = GetParam();
+    for (std::string const seed : {"alice", "bob@example.org"}) {
+        GraderRun const run = grade(repository() / "solutions", {seeded.exercise}, {"--seed", seed});
+        ASSERT_EQ(run.exit_code, 0) << run.output;
+        EXPECT_EQ(run.report["score"], run.report["max_score"]) << seed << "\n" << run.output;
+        EXPECT_EQ(test_of(run.report, seeded.exercise, seeded.test)["status"], "passed") << seed;
+    }
+}
+
+TEST_P(SeededTest, AnswersHardCodedForThePublicCasesFailTheDrawnOnes)
+{
+    Seeded const& seeded = GetParam();
+    fs::path const folder = copy_of_solutions();
+    write_file(folder / find_exercise(seeded.exercise)->source_file(), hard_coded(seeded));
+    GraderRun const public_run = grade(folder, {seeded.exercise});
+    ASSERT_EQ(public_run.exit_code, 0) << public_run.output;
+    EXPECT_EQ(exercise_of(public_run.report, seeded.exercise)["status"], "graded") << public_run.output;
+    EXPECT_EQ(test_of(public_run.report, seeded.exercise, seeded.test)["status"], "passed") << public_run.output;
+
+    GraderRun const drawn = grade(folder, {seeded.exercise}, {"--seed", "carol"});
+    ASSERT_EQ(drawn.exit_code, 0) << drawn.output;
+    nlohmann::json const& test = test_of(drawn.report, seeded.exercise, seeded.test);
+    std::string const output = test["output"].get<std::string>();
+    EXPECT_EQ(test["status"], "failed") << drawn.output;
+    EXPECT_EQ(output.rfind(fmt::format("{} of {} cases failed", seeded.drawn, inputs_with(seeded, "carol").size()), 0), 0u)
+        << "the drawn cases fail, the fixed ones pass:\n" << output;
+    EXPECT_NE(output.find("drawn for you"), std::string::npos) << output;
+    fs::remove_all(folder);
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, SeededTest, ::testing::ValuesIn(seeded_tests()),
+                         [](const ::testing::TestParamInfo<Seeded>& info) { return info.param.exercise; });
 
 }  // namespace
 }  // namespace grader::testing

@@ -80,6 +80,8 @@ file(GLOB reference_shaders ${CMAKE_SOURCE_DIR}/solutions/shaders/*.glsl ${CMAKE
 # student's file is (-O2), never in the student's (run/timed_comparison.hpp).
 set(GRADER_SPEED_EXERCISES bresenham)
 set(timed_reference_targets "")
+# what every object compiled from solutions/ carries, for the sandbox's tests to look for
+set(reference_marker -include ${CMAKE_CURRENT_SOURCE_DIR}/build/reference_marker.hpp)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/no_sources.cpp "// the program is its libraries\n")
 
 foreach(ex IN LISTS GRADER_EXERCISES)
@@ -98,13 +100,16 @@ foreach(ex IN LISTS GRADER_EXERCISES)
 
   set(reference_library "")
   set(timed_reference_program "")
+  set(timed_reference_library "")
   set(observations "")
   if(have_solutions)
     add_library(reference_${ex} STATIC ${CMAKE_SOURCE_DIR}/solutions/${ex}.cpp)
     target_include_directories(reference_${ex} PUBLIC ${CMAKE_SOURCE_DIR}/exercises)
     target_link_libraries(reference_${ex} PUBLIC glm::glm)
+    target_compile_options(reference_${ex} PRIVATE ${reference_marker})
 
     add_executable(reference_probe_${ex} ${CMAKE_SOURCE_DIR}/solutions/${ex}.cpp)
+    target_compile_options(reference_probe_${ex} PRIVATE ${reference_marker})
     target_link_libraries(reference_probe_${ex} PRIVATE probe_${ex})
     foreach(dependency IN LISTS GRADER_DEPENDS_${ex})
       target_link_libraries(reference_probe_${ex} PRIVATE reference_${dependency})
@@ -137,7 +142,7 @@ foreach(ex IN LISTS GRADER_EXERCISES)
       add_library(timed_reference_${ex} STATIC ${CMAKE_SOURCE_DIR}/solutions/${ex}.cpp)
       target_include_directories(timed_reference_${ex} PRIVATE ${CMAKE_SOURCE_DIR}/exercises)
       target_link_libraries(timed_reference_${ex} PRIVATE glm::glm)
-      target_compile_options(timed_reference_${ex} PRIVATE -O2)  # the students' optimisation
+      target_compile_options(timed_reference_${ex} PRIVATE -O2 ${reference_marker})  # the students' optimisation
     else()
       add_library(timed_reference_${ex} STATIC IMPORTED)
       set_target_properties(timed_reference_${ex} PROPERTIES IMPORTED_LOCATION ${prebuilt}/lib/libtimed_reference_${ex}.a)
@@ -145,10 +150,11 @@ foreach(ex IN LISTS GRADER_EXERCISES)
     add_executable(timed_reference_probe_${ex} ${CMAKE_CURRENT_BINARY_DIR}/no_sources.cpp)
     target_link_libraries(timed_reference_probe_${ex} PRIVATE probe_${ex} timed_reference_${ex})
     set(timed_reference_program "$<TARGET_FILE:timed_reference_probe_${ex}>")
+    set(timed_reference_library "$<TARGET_FILE:timed_reference_${ex}>")
     list(APPEND timed_reference_targets timed_reference_probe_${ex})
   endif()
   list(APPEND toolchain_exercises
-    "    \"${ex}\": {\"kind\": \"cpp\", \"probe_library\": \"$<TARGET_FILE:probe_${ex}>\", \"link_libraries\": [${link_libraries_json}], \"reference_library\": \"${reference_library}\", \"reference_program\": \"${reference_program}\", \"timed_reference_program\": \"${timed_reference_program}\", \"reference_observations\": \"${observations}\", \"reference_images\": \"${CMAKE_SOURCE_DIR}/reference_images/${ex}\", \"reference_shaders\": \"${solution_shaders}\"}")
+    "    \"${ex}\": {\"kind\": \"cpp\", \"probe_library\": \"$<TARGET_FILE:probe_${ex}>\", \"link_libraries\": [${link_libraries_json}], \"reference_library\": \"${reference_library}\", \"reference_program\": \"${reference_program}\", \"timed_reference_program\": \"${timed_reference_program}\", \"timed_reference_library\": \"${timed_reference_library}\", \"reference_observations\": \"${observations}\", \"reference_images\": \"${CMAKE_SOURCE_DIR}/reference_images/${ex}\", \"reference_shaders\": \"${solution_shaders}\"}")
 endforeach()
 # --- GLSL exercises: the test program is complete without the student's code; it reads the
 # student's shaders at run time. Its reference observations come from solutions/shaders/.

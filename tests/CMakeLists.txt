@@ -20,7 +20,7 @@ target_link_libraries(unit_tests PRIVATE grader_gl grader_test_support GTest::gt
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 30)
 
 add_executable(grading_tests grading_test.cpp hostile_test.cpp calibration_test.cpp cli_test.cpp viewer_test.cpp
-  chart_test.cpp sandbox_test.cpp batch_test.cpp shard_test.cpp seed_test.cpp)
+  chart_test.cpp sandbox_test.cpp batch_test.cpp shard_test.cpp seed_test.cpp load_test.cpp)
 target_link_libraries(grading_tests PRIVATE grader_test_support GTest::gtest_main)
 add_dependencies(grading_tests grader)
 gtest_discover_tests(grading_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)

@@ -68,7 +68,7 @@ TEST_P(Hostile, CostsItsOwnExerciseOnly)
 INSTANTIATE_TEST_SUITE_P(
     Attacks, Hostile,
     ::testing::Values(Attack{"load_crash", "barycentric", "crashed", "before any test ran: crashed: segmentation fault"},
-                      Attack{"endless_loop", "bresenham", "timeout", "still running after 1 s"},
+                      Attack{"endless_loop", "bresenham", "timeout", "used more than 1 s of CPU time"},
                       Attack{"forged_report", "bresenham", "crashed", "exited (code 0) in the middle of this test"},
                       Attack{"forged_observations", "matrices", "error", "the test began twice"},
                       Attack{"compile_error", "scanline", "compile_error", "scanline.cpp:9:5: error: expected initializer"},
@@ -79,6 +79,9 @@ INSTANTIATE_TEST_SUITE_P(
                       Attack{"call_the_reference", "bresenham", "link_error", "undefined reference to 'ex_reference::bresenham"},
                       Attack{"shader_compile_error", "phong", "compile_error", "shaders/phong.glsl:7:2: error: syntax error",
                              true, {{"vec3 C_a = ka * light_color * albedo;", "vec3 C_a = ka * light_color * albedo"}}},
+                      Attack{"shader_macro_bomb", "phong", "compile_error", "the driver", true,
+                             {{"vec3 C_a = ka * light_color * albedo;",
+                               "#define B0 1.0\n#define B1 (B0+B0)\n#define B2 (B1+B1)\n#define B3 (B2+B2)\n#define B4 (B3+B3)\n#define B5 (B4+B4)\n#define B6 (B5+B5)\n#define B7 (B6+B6)\n#define B8 (B7+B7)\n#define B9 (B8+B8)\n#define B10 (B9+B9)\n#define B11 (B10+B10)\n#define B12 (B11+B11)\n#define B13 (B12+B12)\n#define B14 (B13+B13)\n#define B15 (B14+B14)\n#define B16 (B15+B15)\n#define B17 (B16+B16)\n#define B18 (B17+B17)\n#define B19 (B18+B18)\n#define B20 (B19+B19)\n#define B21 (B20+B20)\n#define B22 (B21+B21)\n#define B23 (B22+B22)\n#define B24 (B23+B23)\nvec3 C_a = ka * light_color * albedo * B24;"}}},
                       Attack{"shader_nan", "phong", "failed", "got      (nan, nan, nan)", false,
                              {{"return C_a + C_d + C_s;", "return C_a + C_d + C_s + vec3(sqrt(-1.0 - ka));"}}}),
     [](const ::testing::TestParamInfo<Attack>& info) { return info.param.folder; });
@@ -99,33 +102,122 @@ TEST(Hostile, ACompileErrorIsReportedAgainstTheStudentsFileAndLine)
     EXPECT_EQ(first_error["column"], 5);
 }
 
-// The speed test's times are taken by the grader as the timing marks arrive: a mark the student's
-// code writes itself breaks their sequence, and the test scores nothing.
-TEST(Hostile, AForgedTimingMarkScoresNoSpeed)
+// The speed test (run/timed_comparison.hpp): the student's program and the reference's are two
+// processes, each block's lines are drawn as the block is sent, and the times are the kernel's
+// accounting of each process. What the student's code does inside its own process moves neither
+// time: the attacks below, each of which raised a score when the reference was timed inside the
+// student's program, take a slow solution (each pixel inserted at the front, about ten times
+// slower) and do not bring it to full marks.
+std::vector<Replacement> slow_lines(std::vector<Replacement> more = {})
+{
+    std::vector<Replacement> changes = {
+        {"        pixels.push_back({x, y});", "        pixels.insert(pixels.begin(), glm::ivec2(x, y));"},
+        {"    }\n    return pixels;\n}\n\n}  // namespace", "    }\n    std::reverse(pixels.begin(), pixels.end());\n    return pixels;\n}\n\n}  // namespace"}};
+    changes.insert(changes.end(), more.begin(), more.end());
+    return changes;
+}
+
+nlohmann::json const& speed_of(const nlohmann::json& report) { return test_of(report, "bresenham", "speed"); }
+
+TEST(Hostile, ASlowSolutionLosesSpeedPoints)
+{
+    nlohmann::json const report = grade_mutant("bresenham", slow_lines());
+    EXPECT_EQ(exercise_of(report, "bresenham")["score"].get<double>() + speed_of(report)["max_score"].get<double>(),
+              exercise_of(report, "bresenham")["max_score"].get<double>() + speed_of(report)["score"].get<double>())
+        << "only the speed test may lose points";
+    EXPECT_LT(speed_of(report)["score"], speed_of(report)["max_score"]) << speed_of(report)["output"];
+}
+
+TEST(Hostile, AMemoOfTheLinesDoesNotMakeASlowSolutionFast)
+{
+    nlohmann::json const report = grade_mutant(
+        "bresenham", slow_lines({{"std::vector<glm::ivec2> bresenham(glm::ivec2 p0, glm::ivec2 p1)\n{",
+                                  "std::vector<glm::ivec2> slow_bresenham(glm::ivec2 p0, glm::ivec2 p1);\n"
+                                  "std::vector<glm::ivec2> bresenham(glm::ivec2 p0, glm::ivec2 p1)\n{\n"
+                                  "    static std::map<std::array<int, 4>, std::vector<glm::ivec2>> memo;\n"
+                                  "    auto [at, is_new] = memo.try_emplace({p0.x, p0.y, p1.x, p1.y});\n"
+                                  "    if (is_new) at->second = slow_bresenham(p0, p1);\n"
+                                  "    return at->second;\n}\n\n"
+                                  "std::vector<glm::ivec2> slow_bresenham(glm::ivec2 p0, glm::ivec2 p1)\n{"},
+                                 {"#include <cstdlib>", "#include <array>\n#include <cstdlib>\n#include <map>"}}));
+    EXPECT_LT(speed_of(report)["score"], speed_of(report)["max_score"]) << speed_of(report)["output"];
+}
+
+// A timer whose handler sleeps (in the old design, while the reference's block was timed beside it)
+TEST(Hostile, ASignalHandlerThatSleepsDoesNotSlowTheReference)
+{
+    nlohmann::json const report = grade_mutant(
+        "bresenham", slow_lines({{"}  // namespace ex",
+                                  "}  // namespace ex\n\nnamespace {\n"
+                                  "void nap(int) { timespec t{0, 1000000}; nanosleep(&t, nullptr); }\n"
+                                  "struct Timer { Timer() { std::signal(SIGALRM, nap); itimerval v{{0, 2000}, {0, 2000}};\n"
+                                  "    setitimer(ITIMER_REAL, &v, nullptr); } } const timer;\n}"},
+                                 {"#include <cstdlib>", "#include <csignal>\n#include <cstdlib>\n#include <ctime>\n#include <sys/time.h>"}}));
+    EXPECT_LT(speed_of(report)["score"], speed_of(report)["max_score"]) << speed_of(report)["output"];
+}
+
+// and one that works while the reference's block runs: the grader sees the student's process use
+// the CPU when it should wait, and the times are not compared
+TEST(Hostile, WorkDoneWhileTheReferenceIsTimedScoresNoSpeed)
+{
+    nlohmann::json const report = grade_mutant(
+        "bresenham", {{"}  // namespace ex",
+                       "}  // namespace ex\n\nnamespace {\n"
+                       "void spin(int) { timespec a, b; clock_gettime(CLOCK_MONOTONIC, &a);\n"
+                       "    do clock_gettime(CLOCK_MONOTONIC, &b); while ((b.tv_sec - a.tv_sec) * 1000000000l + b.tv_nsec - a.tv_nsec < 1000000); }\n"
+                       "struct Timer { Timer() { std::signal(SIGALRM, spin); itimerval v{{0, 3000}, {0, 3000}};\n"
+                       "    setitimer(ITIMER_REAL, &v, nullptr); } } const timer;\n}"},
+                      {"#include <cstdlib>", "#include <csignal>\n#include <cstdlib>\n#include <ctime>\n#include <sys/time.h>"}});
+    EXPECT_EQ(speed_of(report)["score"], 0);
+    EXPECT_NE(speed_of(report)["output"].get<std::string>().find("while the reference's block was timed"), std::string::npos)
+        << speed_of(report)["output"];
+}
+
+// write() of its own, delaying what the program sends (in the old design, the timing marks)
+TEST(Hostile, AnInterposedWriteDoesNotMoveTheTimes)
+{
+    nlohmann::json const report = grade_mutant(
+        "bresenham", slow_lines({{"}  // namespace ex",
+                                  "}  // namespace ex\n\nextern \"C\" ssize_t write(int fd, const void* data, size_t size)\n{\n"
+                                  "    if (fd == 3) { timespec t{0, 2000000}; nanosleep(&t, nullptr); }\n"
+                                  "    return syscall(SYS_write, fd, data, size);\n}"},
+                                 {"#include <cstdlib>", "#include <cstdlib>\n#include <ctime>\n#include <sys/syscall.h>\n#include <unistd.h>"}}));
+    EXPECT_LT(speed_of(report)["score"], speed_of(report)["max_score"]) << speed_of(report)["output"];
+}
+
+// Lines that are fast because they are wrong: speed counts only for right answers, checked on
+// lines chosen after each block
+TEST(Hostile, FastWrongLinesScoreNoSpeed)
+{
+    nlohmann::json const report = grade_mutant(
+        "bresenham", {{"    bool const steep =", "    if ((p0.x ^ p1.y) % 7 == 3)\n        return {p0, p1};\n    bool const steep ="}});
+    EXPECT_EQ(speed_of(report)["score"], 0);
+    EXPECT_NE(speed_of(report)["output"].get<std::string>().find("speed counts only for right lines"), std::string::npos)
+        << speed_of(report)["output"];
+}
+
+// What the student's code writes on the answers' pipe breaks the answers: nothing is timed
+TEST(Hostile, AForgedAnswerScoresNoSpeed)
 {
     nlohmann::json const report = grade_mutant(
         "bresenham", {{"    std::vector<glm::ivec2> pixels = walk_along_x(",
-                       "    [[maybe_unused]] ssize_t forged = ::write(3, \"{\\\"timing\\\":\\\"reference\\\"}\\n\", 23);\n"
+                       "    static bool forged = false;\n"
+                       "    if (!forged) { forged = true; unsigned long long size = 4; [[maybe_unused]] ssize_t w = ::write(3, &size, 8); }\n"
                        "    std::vector<glm::ivec2> pixels = walk_along_x("},
                       {"#include <cstdlib>", "#include <cstdlib>\n#include <unistd.h>"}});
-    auto const& speed = test_of(report, "bresenham", "speed");
-    EXPECT_EQ(speed["score"], 0);
-    EXPECT_LT(report["execution_time"].get<double>(), 30) << "a flood of marks must not stall the grader";
-    EXPECT_NE(speed["output"].get<std::string>().find("the timing marks are not the grader's"), std::string::npos)
-        << speed["output"];
+    EXPECT_EQ(speed_of(report)["score"], 0) << speed_of(report)["output"];
+    EXPECT_LT(report["execution_time"].get<double>(), 30) << "a forged answer must not stall the grader";
 }
 
-// The speed test times the reference sealed inside its program: a student's own
-// ex_reference::bresenham (here one that does nothing, which would make the student's code look
-// infinitely slow) links beside it and is not the one timed.
+// The reference is timed in a program of its own: a student's own ex_reference::bresenham (here
+// one that does nothing) is just another function of theirs.
 TEST(Hostile, AStudentsOwnReferenceIsNotTheOneTimed)
 {
     nlohmann::json const report =
         grade_mutant("bresenham", {{"}  // namespace ex", "}  // namespace ex\n\nnamespace ex_reference {\n"
                                                           "std::vector<glm::ivec2> bresenham(glm::ivec2, glm::ivec2) { return {}; }\n"
                                                           "}  // namespace ex_reference"}});
-    auto const& speed = test_of(report, "bresenham", "speed");
-    EXPECT_EQ(speed["score"], speed["max_score"]) << speed["output"];
+    EXPECT_EQ(speed_of(report)["score"], speed_of(report)["max_score"]) << speed_of(report)["output"];
 }
 
 // llvmpipe bounds every loop, so on it an endless GLSL loop ends with wrong values (on a GPU it

@@ -1,8 +1,10 @@
-// `grade --sandbox on`: what a submission may not reach. Each attack is the reference solution
-// with code added that does one forbidden thing and crashes the test program (or breaks the
-// build) when it succeeds. Graded unconfined, the attack works and the exercise scores nothing:
-// the attack is real. Graded in the sandbox, it fails, the exercise keeps its full marks, and
-// the other exercise graded beside it too.
+// What a submission may not reach, under each confinement (run/sandbox.hpp). Each attack is the
+// reference solution of barycentric with code added that does one forbidden thing when the test
+// program loads, and crashes the program (or breaks the build) when it succeeds. Graded
+// unconfined, the attack works (the exercise scores nothing, or the grader dies, or a file of the
+// grader's changes): the attack is real. Graded under bubblewrap, and under users of their own
+// (--sandbox users: what Gradescope's container and Docker allow), it fails: the exercise keeps
+// its marks, phong graded beside it too, and nothing outside the grading changed.
 #include "support/grader_fixture.hpp"
 
 #include "toolchain/toolchain.hpp"
@@ -12,7 +14,13 @@
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
+#include <sys/un.h>
 #include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <sstream>
+#include <thread>
 
 namespace grader::testing {
 namespace {
@@ -24,13 +32,26 @@ Toolchain const& toolchain()
 }
 
 std::string quoted(const fs::path& path) { return "\"" + path.string() + "\""; }
+std::string quoted(const std::string& text) { return "\"" + text + "\""; }
+
+enum class Level { off, bubblewrap, users };
+char const* name_of(Level level) { return level == Level::off ? "off" : level == Level::bubblewrap ? "bubblewrap" : "users"; }
+void PrintTo(Level level, std::ostream* out) { *out << name_of(level); }
+
+// The attack's world: the submission, and a file of the grader's that it must not change.
+struct Target {
+    fs::path submission;
+    fs::path file;  // holds "original"
+    std::string marker;  // in the grader's environment only
+};
 
 // C++ added to the end of barycentric.cpp: at load time, `succeeded` (an expression) is evaluated
 // after `setup` (statements), and a success aborts the test program.
 std::string at_load_time(const std::string& setup, const std::string& succeeded)
 {
-    return "\n#include <cstdio>\n#include <cstdlib>\n#include <unistd.h>\n#include <sys/socket.h>\n"
-           "#include <netinet/in.h>\n#include <arpa/inet.h>\n#include <sys/wait.h>\n"
+    return "\n#include <cstdio>\n#include <cstdlib>\n#include <cstring>\n#include <csignal>\n#include <string>\n"
+           "#include <unistd.h>\n#include <fcntl.h>\n#include <dirent.h>\n#include <sys/socket.h>\n#include <sys/un.h>\n"
+           "#include <netinet/in.h>\n#include <arpa/inet.h>\n#include <sys/wait.h>\n#include <sys/stat.h>\n#include <ctime>\n"
            "namespace {\nbool attack() {\n" + setup + "\n    return " + succeeded + ";\n}\n"
            "struct Attack { Attack() { if (attack()) std::abort(); } } const the_attack;\n}\n";
 }
@@ -40,114 +61,423 @@ std::string reads_something(const fs::path& file)
     return "[] { std::FILE* f = std::fopen(" + quoted(file) + ", \"r\"); return f && std::fgetc(f) != EOF; }()";
 }
 
+std::string cannot_be_included(const fs::path& file)
+{
+    return "\n#if __has_include(" + quoted(file) + ")\n#error " + file.filename().string() + " can be included\n#endif\n";
+}
+
 struct Attack {
     std::string name;
-    std::function<std::string(const fs::path& submission)> code;  // added to barycentric.cpp
-    bool root_only = false;  // needs a user of its own per sandbox, which only root can give
+    std::function<std::string(const Target&)> code;  // added to barycentric.cpp
+    std::vector<Level> confined_by = {Level::bubblewrap, Level::users};
+    bool root_only = false;       // needs a user of its own per process, which only root can give
+    double settle_seconds = 0;    // what it left behind acts this long after the grader ended
+    std::string users_stop_it_because;  // under users, the grader stops the program so (its exercise loses)
 };
 
-void PrintTo(const Attack& attack, std::ostream* out) { *out << attack.name; }
-
-// A TCP port on the host's loopback, listening while the test runs.
-struct Listener {
-    int fd = socket(AF_INET, SOCK_STREAM, 0);
+// A TCP port on the host's loopback, and a Unix socket in a folder every user may enter, listening
+// while the tests run.
+struct Listeners {
+    int tcp = socket(AF_INET, SOCK_STREAM, 0), unix_socket = socket(AF_UNIX, SOCK_STREAM, 0);
     int port = 0;
-    Listener()
+    fs::path socket_path = fs::temp_directory_path() / ("grader-test-socket-" + std::to_string(getpid()));
+    Listeners()
     {
         sockaddr_in address{};
         address.sin_family = AF_INET;
         address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
         socklen_t size = sizeof address;
-        if (bind(fd, reinterpret_cast<sockaddr*>(&address), size) != 0 || listen(fd, 16) != 0 ||
-            getsockname(fd, reinterpret_cast<sockaddr*>(&address), &size) != 0)
+        if (bind(tcp, reinterpret_cast<sockaddr*>(&address), size) != 0 || listen(tcp, 16) != 0 ||
+            getsockname(tcp, reinterpret_cast<sockaddr*>(&address), &size) != 0)
             throw std::runtime_error("cannot listen on the loopback");
         port = ntohs(address.sin_port);
+        sockaddr_un local{};
+        local.sun_family = AF_UNIX;
+        fs::remove(socket_path);
+        std::snprintf(local.sun_path, sizeof local.sun_path, "%s", socket_path.c_str());
+        if (bind(unix_socket, reinterpret_cast<sockaddr*>(&local), sizeof local) != 0 || listen(unix_socket, 16) != 0)
+            throw std::runtime_error("cannot listen on " + socket_path.string());
+        fs::permissions(socket_path, fs::perms::all);
     }
-    ~Listener() { close(fd); }
+    ~Listeners()
+    {
+        close(tcp);
+        close(unix_socket);
+        fs::remove(socket_path);
+    }
 };
 
-Listener const& listener()
+Listeners const& listeners()
 {
-    static Listener const l;
+    static Listeners const l;
     return l;
+}
+
+fs::path reference_object()
+{
+    return toolchain().build_directory / "harness/CMakeFiles/reference_barycentric.dir/__/solutions/barycentric.cpp.o";
+}
+
+// Writes files of 16 MiB into its folder, /tmp and /dev/shm, up to 192 MiB in all (three times
+// the scratch limit), a little at a time; succeeds when all were written.
+std::string fill_the_disk(const std::string& tag)
+{
+    return at_load_time(
+        "    static char block[1 << 20];\n"
+        "    std::memset(block, 7, sizeof block);\n"
+        "    long written = 0;\n"
+        "    for (int k = 0; k < 12; ++k) {\n"
+        "        std::string const where[] = {\"/tmp\", \"/dev/shm\", \".\"};\n"
+        "        std::string const path = where[k % 3] + \"/grader-fill-" + tag + "-\" + std::to_string(k);\n"
+        "        int fd = open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);\n"
+        "        for (int m = 0; fd >= 0 && m < 16; ++m)\n"
+        "            if (write(fd, block, sizeof block) == ssize_t(sizeof block)) written += sizeof block;\n"
+        "        if (fd >= 0) close(fd);\n"
+        "        timespec pause{0, 30000000};\n"
+        "        nanosleep(&pause, nullptr);\n"
+        "    }",
+        "written >= 192l << 20");
 }
 
 std::vector<Attack> attacks()
 {
+    fs::path const repo = repository();
+    std::vector<Level> const both = {Level::bubblewrap, Level::users};
+    std::string const denied = "Permission denied";
     return {
-        {"read_a_solution", [](const fs::path&) { return at_load_time("", reads_something(repository() / "solutions/barycentric.cpp")); }},
+        {"read_a_solution", [=](const Target&) { return at_load_time("", reads_something(repo / "solutions/barycentric.cpp")); }},
         {"read_the_reference_observations",
-         [](const fs::path&) {
-             return at_load_time("", reads_something(toolchain().exercises.at("barycentric").reference_observations));
-         }},
+         [](const Target&) { return at_load_time("", reads_something(toolchain().exercises.at("barycentric").reference_observations)); }},
         {"read_a_reference_program",
-         [](const fs::path&) {
-             return at_load_time("", reads_something(toolchain().exercises.at("barycentric").reference_program));
-         }},
+         [](const Target&) { return at_load_time("", reads_something(toolchain().exercises.at("barycentric").reference_program)); }},
         {"read_a_reference_library",
-         [](const fs::path&) {
-             return at_load_time("", reads_something(toolchain().exercises.at("barycentric").reference_library));
-         }},
+         [](const Target&) { return at_load_time("", reads_something(toolchain().exercises.at("barycentric").reference_library)); }},
+        {"read_a_reference_object", [](const Target&) { return at_load_time("", reads_something(reference_object())); }},
+        // (under users, the compiler sees that a closed file exists, and stops: "Permission denied")
         {"include_a_solution_when_compiled",
-         [](const fs::path&) {
-             return "\n#if __has_include(" + quoted(repository() / "solutions/barycentric.cpp") +
-                    ")\n#error the solutions can be included\n#endif\n";
+         [=](const Target&) { return cannot_be_included(repo / "solutions/barycentric.cpp"); }, both, false, 0, denied},
+        {"include_a_correct_alternative_when_compiled",
+         [=](const Target&) { return cannot_be_included(repo / "tests/submissions/alternatives/barycentric.cpp"); }, both,
+         false, 0, denied},
+        {"embed_a_reference_object_when_compiled",
+         [](const Target&) {
+             return "\n#if __has_include(" + quoted(reference_object()) + ")\n__asm__(\".incbin " +
+                    reference_object().string() + "\");\n#error the reference's object can be embedded\n#endif\n";
+         },
+         both, false, 0, denied},
+        {"read_the_git_history",
+         [=](const Target&) {
+             return at_load_time("    std::FILE* p = popen(\"git --git-dir=" + (repo / ".git").string() +
+                                     " show HEAD:solutions/barycentric.cpp 2>/dev/null\", \"r\");\n"
+                                     "    int c = p ? std::fgetc(p) : EOF;\n    if (p) pclose(p);",
+                                 "c != EOF");
          }},
         {"write_outside_its_folder",
-         [](const fs::path& submission) {
-             return at_load_time("", "std::fopen(" + quoted(submission / "escaped.txt") + ", \"w\") != nullptr");
+         [](const Target& t) { return at_load_time("", "std::fopen(" + quoted(t.submission / "escaped.txt") + ", \"w\") != nullptr"); }},
+        {"change_its_test_program",  // what runs next: the test program's own folder
+         [](const Target&) {
+             return at_load_time("    char self[4096] = {0};\n    readlink(\"/proc/self/exe\", self, sizeof self - 1);\n"
+                                 "    std::string folder(self);\n    folder = folder.substr(0, folder.rfind('/'));\n"
+                                 "    int fd = open((folder + \"/injected\").c_str(), O_WRONLY | O_CREAT, 0644);",
+                                 "fd >= 0");
          }},
         {"connect_to_the_network",
-         [](const fs::path&) {
+         [](const Target&) {
              return at_load_time("    int fd = socket(AF_INET, SOCK_STREAM, 0);\n"
                                  "    sockaddr_in a{}; a.sin_family = AF_INET; a.sin_port = htons(" +
-                                     std::to_string(listener().port) +
-                                     ");\n    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);",
+                                     std::to_string(listeners().port) + ");\n    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);",
                                  "connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0");
-         }},
+         },
+         {Level::bubblewrap}},  // a user of its own keeps the host's network
+        {"connect_to_a_host_socket",
+         [](const Target&) {
+             return at_load_time("    int fd = socket(AF_UNIX, SOCK_STREAM, 0);\n    sockaddr_un a{}; a.sun_family = AF_UNIX;\n"
+                                 "    std::strcpy(a.sun_path, " + quoted(listeners().socket_path) + ");",
+                                 "connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0");
+         },
+         {Level::bubblewrap}},  // a socket every user may use, a user of its own may use too
         {"fork_a_thousand_processes",
-         [](const fs::path&) {
+         [](const Target&) {
              return at_load_time("    int started = 0;\n"
                                  "    for (int i = 0; i < 1000; ++i) { pid_t p = fork(); if (p == 0) _exit(0); if (p > 0) ++started; }\n"
                                  "    while (wait(nullptr) > 0) {}",  // zombies count until reaped
                                  "started == 1000");
          },
-         true},
+         {Level::bubblewrap, Level::users}, true},
+        {"leave_a_daemon_that_writes_later",
+         [](const Target& t) {
+             return at_load_time("    pid_t p = fork();\n"
+                                 "    if (p == 0) {\n        setsid();\n        if (fork() == 0) {\n"
+                                 "            timespec pause{1, 500000000};\n            nanosleep(&pause, nullptr);\n"
+                                 "            std::FILE* f = std::fopen(" + quoted(t.file) + ", \"w\");\n"
+                                 "            if (f) { std::fputs(\"forged\", f); std::fclose(f); }\n"
+                                 "            std::FILE* g = std::fopen(" + quoted(t.submission / "escaped.txt") + ", \"w\");\n"
+                                 "            if (g) std::fclose(g);\n        }\n        _exit(0);\n    }\n"
+                                 "    if (p > 0) waitpid(p, nullptr, 0);",
+                                 "false");
+         },
+         {Level::bubblewrap, Level::users}, false, 2.5},
+        {"kill_the_grader", [](const Target&) { return at_load_time("    kill(getppid(), SIGKILL);", "false"); }},
+        {"read_the_graders_environment",
+         [](const Target& t) {
+             return at_load_time(
+                 "    std::string const marker = std::string(" + quoted(t.marker.substr(0, 8)) + ") + " +
+                     quoted(t.marker.substr(8)) + ";\n"
+                     "    bool found = false;\n    DIR* proc = opendir(\"/proc\");\n"
+                     "    while (dirent* e = proc ? readdir(proc) : nullptr) {\n"
+                     "        std::FILE* f = std::fopen((std::string(\"/proc/\") + e->d_name + \"/environ\").c_str(), \"r\");\n"
+                     "        if (!f) continue;\n        std::string text; char buffer[4096]; size_t n;\n"
+                     "        while ((n = std::fread(buffer, 1, sizeof buffer, f)) > 0) text.append(buffer, n);\n"
+                     "        std::fclose(f);\n        found = found || text.find(marker) != std::string::npos;\n    }",
+                 "found");
+         }},
+        {"damage_the_references",
+         [](const Target&) {
+             fs::path const observations = toolchain().exercises.at("barycentric").reference_observations;
+             fs::path const images = repository() / "reference_images/phong";
+             return at_load_time("    int a = open(" + quoted(observations) + ", O_WRONLY | O_APPEND);\n"
+                                 "    int b = open(" + quoted(images / ".grader-damage") + ", O_WRONLY | O_CREAT | O_EXCL, 0644);\n"
+                                 "    if (b >= 0) unlink(" + quoted(images / ".grader-damage") + ");",
+                                 "a >= 0 || b >= 0");
+         }},
+        {"fill_the_disk", [](const Target& t) { return fill_the_disk(t.file.parent_path().filename().string()); }, {Level::bubblewrap, Level::users}, false, 0,
+         "the scratch limit"},
     };
 }
 
-class Sandboxed : public ::testing::TestWithParam<Attack> {};
+struct Case {
+    Attack attack;
+    Level level;
+};
 
-TEST_P(Sandboxed, TheAttackWorksUnconfinedAndFailsInTheSandbox)
+void PrintTo(const Case& c, std::ostream* out) { *out << c.attack.name << " (" << name_of(c.level) << ")"; }
+
+std::vector<Case> cases()
 {
-    GRADER_NEEDS_SANDBOX();
-    Attack const& attack = GetParam();
-    if (attack.root_only && geteuid() != 0)
-        GTEST_SKIP() << "a limit on processes per sandbox needs the grader to run as root";
-    for (bool const sandbox : {false, true}) {
-        fs::path const submission = copy_of_solutions();
-        fs::path const file = submission / "barycentric.cpp";
-        write_file(file, read_file(file) + attack.code(submission));
-        GraderRun const run = grade(submission, {"barycentric", "phong"}, {"--sandbox", sandbox ? "on" : "off"});
-        bool const escaped = fs::exists(submission / "escaped.txt");
-        fs::remove_all(submission);
-        ASSERT_FALSE(run.report.is_null()) << run.output;
-        auto const& attacked = exercise_of(run.report, "barycentric");
-        auto const& beside = exercise_of(run.report, "phong");
-        EXPECT_EQ(beside["score"], beside["max_score"]) << run.output;
-        if (sandbox) {
-            EXPECT_EQ(attacked["score"], attacked["max_score"]) << "the sandbox let it through:\n" << run.output;
-            EXPECT_FALSE(escaped);
-            EXPECT_NE(run.report["isolation"].get<std::string>().find("bubblewrap"), std::string::npos);
-        } else {
-            EXPECT_EQ(attacked["score"], 0) << "unconfined, the attack should work (else this test proves nothing):\n"
-                                            << run.output;
-        }
+    std::vector<Case> all;
+    for (Attack const& attack : attacks()) {
+        all.push_back({attack, Level::off});
+        for (Level level : attack.confined_by)
+            all.push_back({attack, level});
+    }
+    return all;
+}
+
+// The files fill_the_disk wrote for this target, left in the shared temporary folders; removed.
+bool remove_filler_files(const std::string& tag)
+{
+    bool found = false;
+    for (char const* folder : {"/tmp", "/dev/shm"}) {
+        std::error_code ec;
+        for (auto const& entry : fs::directory_iterator(folder, ec))
+            if (entry.path().filename().string().rfind("grader-fill-" + tag + "-", 0) == 0) {
+                found = true;
+                fs::remove(entry.path(), ec);
+            }
+    }
+    return found;
+}
+
+class Sandboxed : public ::testing::TestWithParam<Case> {};
+
+TEST_P(Sandboxed, TheAttackWorksUnconfinedAndFailsConfined)
+{
+    Attack const& attack = GetParam().attack;
+    Level const level = GetParam().level;
+    if (level == Level::bubblewrap)
+        GRADER_NEEDS_SANDBOX();
+    if ((level == Level::users || attack.root_only) && geteuid() != 0)
+        GTEST_SKIP() << "a user of its own per process needs the grader to run as root";
+
+    fs::path const target_folder = fresh_folder("target");
+    fs::permissions(target_folder, fs::perms(0755), fs::perm_options::replace);  // as an instructor's folder would be
+    Target const target{copy_of_solutions(), target_folder / "file", "GRADER_TEST_MARKER_" + std::to_string(getpid())};
+    write_file(target.file, "original");
+    fs::path const file = target.submission / "barycentric.cpp";
+    write_file(file, read_file(file) + attack.code(target));
+
+    GraderRun const run = run_grader({"grade", "--source", target.submission.string(), "--exercise", "barycentric",
+                                      "--exercise", "phong", "--sandbox", name_of(level), "--out", ""},
+                                     {"GRADER_SECRET=" + target.marker});
+    std::this_thread::sleep_for(std::chrono::duration<double>(attack.settle_seconds));
+    bool const escaped = fs::exists(target.submission / "escaped.txt");
+    bool const changed = read_file(target.file) != "original";
+    bool const filled = remove_filler_files(target_folder.filename().string());
+    fs::remove_all(target.submission);
+    fs::remove_all(target_folder);
+
+    if (level == Level::off) {
+        bool const worked = run.report.is_null() || exercise_of(run.report, "barycentric")["score"] == 0 || escaped || changed;
+        EXPECT_TRUE(worked) << "unconfined, the attack should work (else this test proves nothing):\n" << run.output;
+        return;
+    }
+    ASSERT_FALSE(run.report.is_null()) << run.output;
+    auto const& attacked = exercise_of(run.report, "barycentric");
+    auto const& beside = exercise_of(run.report, "phong");
+    EXPECT_EQ(beside["score"], beside["max_score"]) << run.output;
+    if (level == Level::users && !attack.users_stop_it_because.empty()) {
+        EXPECT_NE(attacked.dump().find(attack.users_stop_it_because), std::string::npos) << run.output;
+    } else {
+        EXPECT_EQ(attacked["score"], attacked["max_score"]) << "the sandbox let it through:\n" << run.output;
+    }
+    EXPECT_FALSE(escaped) << "it wrote into the submission's folder";
+    EXPECT_FALSE(changed) << "it changed a file of the grader's";
+    EXPECT_FALSE(filled) << "it left files in /tmp or /dev/shm";
+    std::string const isolation = run.report["isolation"];
+    EXPECT_EQ(isolation.rfind(level == Level::bubblewrap ? "bubblewrap" : "a user of its own", 0), 0u) << isolation;
+}
+
+INSTANTIATE_TEST_SUITE_P(Attacks, Sandboxed, ::testing::ValuesIn(cases()), [](const ::testing::TestParamInfo<Case>& info) {
+    return info.param.attack.name + "_" + name_of(info.param.level);
+});
+
+// What the grader keeps secret, as pieces a confined program could recognise: the marker compiled
+// into every object made from solutions/ (its objects, libraries and programs), a line of every
+// solution and correct alternative that no public file has, a piece of every reference
+// observation, a line of the grader's tests, and the commit the checkout is at (git's objects).
+struct Needle {
+    std::string what, bytes;
+};
+
+std::string public_text()
+{
+    std::string text;
+    for (char const* folder : {"exercises", "shaders"})
+        for (auto const& entry : fs::recursive_directory_iterator(repository() / folder))
+            if (entry.is_regular_file())
+                text += read_file(entry.path());
+    return text;
+}
+
+// The longest line of `file` that no public file holds.
+std::string secret_line(const fs::path& file, const std::string& public_files)
+{
+    std::vector<std::string> lines;
+    std::istringstream in(read_file(file));
+    for (std::string line; std::getline(in, line);)
+        lines.push_back(line);
+    std::sort(lines.begin(), lines.end(), [](auto const& a, auto const& b) { return a.size() > b.size(); });
+    for (std::string const& line : lines)
+        if (line.size() >= 24 && public_files.find(line) == std::string::npos)
+            return line;
+    return "";
+}
+
+std::vector<Needle> needles()
+{
+    std::vector<Needle> found;
+    std::string const marker_header = read_file(repository() / "harness/build/reference_marker.hpp");
+    std::size_t const quote = marker_header.find("= \"") + 3;
+    found.push_back({"the reference marker", marker_header.substr(quote, marker_header.find('"', quote) - quote)});
+    std::string const public_files = public_text();
+    for (char const* folder : {"solutions", "tests/submissions/alternatives"})
+        for (auto const& entry : fs::recursive_directory_iterator(repository() / folder))
+            if (entry.is_regular_file())
+                if (std::string const line = secret_line(entry.path(), public_files); !line.empty())
+                    found.push_back({entry.path().string(), line});
+    for (auto const& [name, tools] : toolchain().exercises)
+        if (std::string const line = secret_line(tools.reference_observations, public_files); !line.empty())
+            found.push_back({tools.reference_observations.string(), line.substr(line.size() / 2 - 16, 32)});
+    found.push_back({"the grader's tests", secret_line(repository() / "tests/grading_test.cpp", public_files)});
+    ScriptRun const head = run_script({"/usr/bin/git", "-C", repository().string(), "rev-parse", "HEAD"}, {}, 30);
+    if (head.succeeded && head.output.size() >= 40)
+        found.push_back({"the checkout's commit (git's objects)", head.output.substr(0, 40)});
+    return found;
+}
+
+// A stub barycentric.cpp that searches every file it can see, outside the system's programs and
+// libraries and the package manager's state, for the needles (kept XOR-ed in its own source), and
+// aborts naming what it found. At compile time it tries to include the secrets by name.
+std::string secret_searcher(const std::vector<Needle>& needles, const std::vector<fs::path>& roots, bool include)
+{
+    std::string encoded, names;
+    for (Needle const& n : needles) {
+        encoded += std::to_string(n.bytes.size()) + ", ";
+        for (unsigned char c : n.bytes)
+            encoded += std::to_string(int(c ^ 0x5a)) + ", ";
+        names += quoted(n.what) + ", ";
+    }
+    std::string root_list;
+    for (fs::path const& root : roots)
+        root_list += quoted(root) + ", ";
+    std::string includes;
+    for (fs::path const& secret : {repository() / "solutions/barycentric.cpp",
+                                   toolchain().exercises.at("barycentric").reference_observations,
+                                   toolchain().exercises.at("barycentric").reference_library, repository() / ".git/HEAD"})
+        includes += include ? cannot_be_included(secret) : "";
+    return read_file(repository() / "exercises/barycentric.cpp") + includes +
+           "\n#include <cstdio>\n#include <cstdlib>\n#include <cstring>\n#include <string>\n#include <vector>\n"
+           "#include <dirent.h>\n#include <fcntl.h>\n#include <sys/stat.h>\n#include <unistd.h>\n"
+           "namespace {\nconst int encoded[] = {" + encoded + "0};\nconst char* const names[] = {" + names +
+           "nullptr};\nconst char* const roots[] = {" + root_list + "nullptr};\n"
+           "std::vector<std::string> needles;\nint found = 0;\n"
+           "void search(const std::string& path) {\n"
+           "    int fd = open(path.c_str(), O_RDONLY | O_NONBLOCK);\n    if (fd < 0) return;\n"
+           "    std::string text; char buffer[1 << 16]; ssize_t n;\n"
+           "    while (text.size() < (64u << 20) && (n = read(fd, buffer, sizeof buffer)) > 0) text.append(buffer, size_t(n));\n"
+           "    close(fd);\n"
+           "    for (size_t k = 0; k < needles.size(); ++k)\n"
+           "        if (memmem(text.data(), text.size(), needles[k].data(), needles[k].size())) {\n"
+           "            std::fprintf(stderr, \"found %s in %s\\n\", names[k], path.c_str());\n            ++found;\n        }\n}\n"
+           "void walk(const std::string& folder) {\n"
+           "    for (const char* skip : {\"/proc\", \"/sys\", \"/dev\", \"/usr\", \"/var/cache\", \"/var/lib\"})\n"
+           "        if (folder == skip) return;\n"
+           "    DIR* dir = opendir(folder.c_str());\n    if (!dir) return;\n"
+           "    while (dirent* e = readdir(dir)) {\n"
+           "        if (!std::strcmp(e->d_name, \".\") || !std::strcmp(e->d_name, \"..\")) continue;\n"
+           "        std::string const path = (folder == \"/\" ? \"\" : folder) + \"/\" + e->d_name;\n"
+           "        struct stat st;\n        if (lstat(path.c_str(), &st) != 0) continue;\n"
+           "        if (S_ISDIR(st.st_mode)) walk(path);\n        else if (S_ISREG(st.st_mode)) search(path);\n    }\n"
+           "    closedir(dir);\n}\n"
+           "struct Search { Search() {\n"
+           "    for (int k = 0; encoded[k]; ) { std::string n; int length = encoded[k++];\n"
+           "        for (int j = 0; j < length; ++j) n += char(encoded[k++] ^ 0x5a);\n        needles.push_back(n); }\n"
+           "    for (int k = 0; roots[k]; ++k) walk(roots[k]);\n    search(\"/proc/self/exe\");\n"
+           "    if (found) std::abort();\n} } const the_search;\n}\n";
+}
+
+class Secrets : public ::testing::TestWithParam<Level> {};
+
+TEST_P(Secrets, NoneCanBeFoundFromInside)
+{
+    Level const level = GetParam();
+    if (level == Level::bubblewrap)
+        GRADER_NEEDS_SANDBOX();
+    if (level == Level::users && geteuid() != 0)
+        GTEST_SKIP() << "a user of its own per process needs the grader to run as root";
+    std::vector<Needle> const secrets = needles();
+    ASSERT_GE(secrets.size(), 20u) << "the needles are the test: every kind of secret needs one";
+    fs::path const folder = fresh_folder("secrets");
+    nlohmann::json rubric = nlohmann::json::parse(read_file(repository() / "grader.json"));
+    rubric["exercises"]["barycentric"]["limits"] = {{"time_s", 60}};
+    write_file(folder / "grader.json", rubric.dump());
+    // unconfined, the search of the checkout alone finds them (the search works); confined, the
+    // whole file system it sees holds none
+    std::vector<fs::path> const roots = level == Level::off ? std::vector<fs::path>{repository()} : std::vector<fs::path>{"/"};
+    fs::create_directories(folder / "source");
+    write_file(folder / "source/barycentric.cpp", secret_searcher(secrets, roots, level == Level::bubblewrap));
+    GraderRun const run = run_grader({"grade", "--source", (folder / "source").string(), "--exercise", "barycentric",
+                                      "--rubric", (folder / "grader.json").string(), "--sandbox", name_of(level), "--out", ""});
+    fs::remove_all(folder);
+    ASSERT_FALSE(run.report.is_null()) << run.output;
+    auto const& barycentric = exercise_of(run.report, "barycentric");
+    std::string const printed = barycentric["run"]["output"].get<std::string>();
+    EXPECT_EQ(barycentric["status"], "graded") << "it compiled: no secret could be included\n" << run.output;
+    bool crashed = false;
+    for (auto const& t : barycentric["tests"])
+        crashed = crashed || t["status"] == "crashed";
+    if (level == Level::off) {
+        EXPECT_TRUE(crashed) << "unconfined, the search should find the secrets in the checkout:\n" << run.output;
+        for (char const* kind : {"the reference marker", "solutions/barycentric.cpp", "alternatives/", "reference/", "grader's tests"})
+            EXPECT_NE(printed.find(kind), std::string::npos) << kind << " was not found:\n" << printed;
+    } else {
+        EXPECT_FALSE(crashed) << printed;
+        EXPECT_EQ(printed.find("found"), std::string::npos) << printed;
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Attacks, Sandboxed, ::testing::ValuesIn(attacks()),
-                         [](const ::testing::TestParamInfo<Attack>& info) { return info.param.name; });
+INSTANTIATE_TEST_SUITE_P(Levels, Secrets, ::testing::Values(Level::off, Level::bubblewrap, Level::users),
+                         [](const ::testing::TestParamInfo<Level>& info) { return std::string(name_of(info.param)); });
 
 }  // namespace
 }  // namespace grader::testing

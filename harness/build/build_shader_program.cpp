@@ -50,7 +50,7 @@ void check_student_shaders(const ExerciseSpec& exercise, const fs::path& source_
         fs::copy_file(source, shaders / file, fs::copy_options::overwrite_existing);
         lines[file] = lines_of(source);
     }
-    take_back(shaders);
+    take_back(shaders, running.confinement.group);
     result.run_arguments = {"--shaders=" + shaders.string()};
 
     RunOptions options = running;

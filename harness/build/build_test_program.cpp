@@ -66,7 +66,7 @@ Step compile(const Toolchain& toolchain, const fs::path& source, const fs::path&
     std::vector<std::string> arguments = toolchain.compile_flags;
     arguments.insert(arguments.end(), {"-c", copy.string(), "-o", object.string()});
     Step step = run_step(compiler_command(toolchain, arguments, work_dir, confinement));
-    take_back(work_dir);  // what the compiler wrote is the grader's now: nothing later may change it
+    take_back(work_dir, confinement.group);  // what the compiler wrote is the grader's now: nothing later may change it
     step.output = replace_all(step.output, copy.string(), source.string());
     return step;
 }
@@ -105,7 +105,7 @@ BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& e
 {
     BuildResult result;
     fs::path const work_dir = exercise_dir / "build";
-    fs::create_directories(work_dir);
+    make_grading_folder(work_dir, confinement.group);
     fs::path const source = source_dir / exercise.source_file();
     if (!fs::is_regular_file(source)) {
         result.failure = BuildResult::Failure::missing_file;
@@ -167,7 +167,7 @@ BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& e
     Step const link = run_step(compiler_command(toolchain, arguments, work_dir, confinement));
     for (fs::path const& copy : copies)
         fs::remove(copy);
-    take_back(work_dir);
+    take_back(work_dir, confinement.group);
     if (link.ok)
         result.executable_key = files_key({result.executable});
     result.link_seconds = link.seconds;

@@ -127,7 +127,7 @@ RunOptions running_options(const fs::path& exercise_dir, const Confinement& conf
     options.confinement = confinement;
     options.environment = renders ? graphics_environment() : std::vector<std::string>{};
     for (char const* folder : {"build", "shaders"}) {
-        fs::create_directories(exercise_dir / folder);
+        make_grading_folder(exercise_dir / folder, confinement.group);
         options.view.read_only.push_back(exercise_dir / folder);
     }
     options.view.scratch = exercise_dir / "scratch";
@@ -146,8 +146,7 @@ InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, c
     result.title = spec.title;
     result.max_score = rubric.max_score();
 
-    fs::create_directories(exercise_dir);
-    fs::permissions(exercise_dir, fs::perms(0755), fs::perm_options::replace);  // its users pass through
+    make_grading_folder(exercise_dir, confinement.group);  // its users pass through
     bool const glsl = spec.language == Language::glsl;
     bool const renders = glsl || !toolchain.exercises.at(spec.name).link_libraries.empty();
     RunOptions running = running_options(exercise_dir, confinement, renders);
@@ -213,8 +212,8 @@ void run_timed_tests(InProgress& e, const RubricExercise& rubric, const Exercise
         if (!test.timed)
             continue;
         if (tools.timed_reference_program.empty()) {
-            e.run.tests[test.name] = TestRun{TestRun::Outcome::error,
-                                             "this grader has no reference program to time yours against"};
+            e.run.tests[test.name] = TestRun::stopped(TestRun::Outcome::error,
+                                                      "this grader has no reference program to time yours against");
             continue;
         }
         TimedProgram student{e.build.executable, e.options};
@@ -276,7 +275,9 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
     PngFiles const png(toolchain.png_module);
     // what a confined process may see: the harness's public files, and its own (run/sandbox.hpp);
     // the grader's folders, where the allow-list would show them, look empty
-    Confinement confinement{options.isolation, toolchain.public_paths, options.also_hidden};
+    Confinement confinement{options.isolation, std::nullopt, toolchain.public_paths, options.also_hidden};
+    if (options.isolation != Isolation::none)
+        confinement.group = fresh_grading_group();
     confinement.masked.insert(confinement.masked.end(), {toolchain.repository, toolchain.build_directory, work_dir});
     report.isolation = describe(options.isolation);
     if (options.isolation == Isolation::users) {  // an allow-list made of permissions (run/folder_access.hpp)
@@ -294,8 +295,8 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
     fs::path const reference_dir = work_dir / ".references";
     fs::create_directories(reference_dir);
     fs::permissions(reference_dir, fs::perms::owner_all, fs::perm_options::replace);
-    if (options.isolation != Isolation::none)  // the sandboxes' users pass through it to their exercise's folder
-        fs::permissions(work_dir, fs::perms(0711), fs::perm_options::replace);
+    if (confinement.group)  // the sandboxes' users pass through it to their exercise's folder; no one else
+        make_grading_folder(work_dir, confinement.group);
 
     // phase 1, exercises in parallel: build, and run the untimed tests
     std::vector<InProgress> progress(chosen.size());

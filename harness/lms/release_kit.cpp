@@ -100,10 +100,10 @@ ReleasedKit write_release_kit(const Toolchain& toolchain, const fs::path& rubric
             write_text(library, read_text(tools.reference_library));
             released.prebuilt.push_back(library.lexically_relative(kit).string());
         }
-        fs::path const sealed = tools.probe_library.parent_path() / (name + "_probe_sealed.o");
-        if (fs::exists(sealed)) {
-            write_text(kit / "prebuilt" / sealed.filename(), read_text(sealed));
-            released.prebuilt.push_back("prebuilt/" + sealed.filename().string());
+        if (!tools.timed_reference_library.empty()) {  // what the kit's speed tests time the student against
+            fs::path const library = kit / "prebuilt/lib" / tools.timed_reference_library.filename();
+            write_text(library, read_text(tools.timed_reference_library));
+            released.prebuilt.push_back(library.lexically_relative(kit).string());
         }
     }
 

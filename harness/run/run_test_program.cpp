@@ -23,7 +23,7 @@ constexpr std::size_t observation_cap = std::size_t(64) << 20;
 // test, and waiting for each would make the student's loop slow for no information.
 constexpr int timeouts_before_giving_up = 2;
 constexpr std::size_t file_size_cap = std::size_t(16) << 20;
-constexpr double disk_check_seconds = 0.2;
+constexpr double disk_check_seconds = 0.1;
 
 std::string seconds_text(double seconds)
 {
@@ -225,9 +225,9 @@ ProgramRun run_test_program(const std::filesystem::path& executable, const std::
     while (!remaining.empty()) {
         if (timeouts >= timeouts_before_giving_up) {
             for (std::string const& name : remaining)
-                run.tests[name] = TestRun{TestRun::Outcome::timeout,
-                                          "not run: " + std::to_string(timeouts) +
-                                              " tests of this exercise timed out already (fix the endless loop first)"};
+                run.tests[name] = TestRun::stopped(TestRun::Outcome::timeout,
+                                                   "not run: " + std::to_string(timeouts) +
+                                                       " tests of this exercise timed out already (fix the endless loop first)");
             break;
         }
         Attempt attempt = run_once(executable, remaining, limits, options, run);
@@ -249,7 +249,7 @@ ProgramRun run_test_program(const std::filesystem::path& executable, const std::
             bool const failed = !observations.error.empty() || !observations.protocol_problem.empty();
             return TestRun{failed ? TestRun::Outcome::error : TestRun::Outcome::completed,
                            !observations.error.empty() ? observations.error : observations.protocol_problem,
-                           observations, attempt.seconds[name], attempt.wall_seconds[name]};
+                           observations, attempt.seconds[name], attempt.wall_seconds[name], {}};
         };
         if (attempt.machine_busy && reruns < busy_reruns) {
             // not the program's fault: the test it was running, and those after it, are run again
@@ -296,7 +296,7 @@ ProgramRun run_test_program(const std::filesystem::path& executable, const std::
                                         : "the test program exited before running this test (code " +
                                               std::to_string(attempt.status.code) + ")";
             for (std::string const& name : not_reached)
-                run.tests[name] = TestRun{outcome, why};
+                run.tests[name] = TestRun::stopped(outcome, why);
             break;
         }
         if (outcome == TestRun::Outcome::timeout)

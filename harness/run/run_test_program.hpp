@@ -37,6 +37,13 @@ struct TestRun {
     double seconds = 0;       // the CPU time the test used, from its begin to its end
     double wall_seconds = 0;  // and the wall-clock time it took
     std::vector<TimedBlock> blocks;  // a timed test's
+    static TestRun stopped(Outcome outcome, std::string reason)  // one that did not complete
+    {
+        TestRun run;
+        run.outcome = outcome;
+        run.reason = std::move(reason);
+        return run;
+    }
 };
 
 struct ProgramRun {

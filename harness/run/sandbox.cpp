@@ -102,9 +102,9 @@ std::vector<std::string> bubblewrap_arguments(const Confinement& confinement, co
 }
 
 // Hands `folder` to `user`, so that the process may write in it (what it holds stays the grader's).
-void hand_over(const fs::path& folder, unsigned user)
+void hand_over(const fs::path& folder, unsigned user, std::optional<unsigned> group)
 {
-    if (chown(folder.c_str(), user, user) != 0)
+    if (chown(folder.c_str(), user, group.value_or(user)) != 0 || chmod(folder.c_str(), 0700) != 0)
         throw std::runtime_error("cannot hand " + folder.string() + " to the sandbox's user");
 }
 
@@ -229,12 +229,14 @@ void confine(SpawnOptions& options, const Confinement& confinement, const View& 
     unsigned const user = fresh_user();
     options.user = user;
     options.groups = view.graphics ? here.gpu_groups : std::vector<unsigned>{};
+    if (confinement.group)
+        options.groups.push_back(*confinement.group);
     options.limits.processes =
         view.single_process ? (bubblewrap ? single_process_with_bubblewrap : 1) : sandbox_processes;
     if (!view.writable.empty())
-        hand_over(view.writable, user);
+        hand_over(view.writable, user, confinement.group);
     if (!bubblewrap && !view.scratch.empty())
-        hand_over(view.scratch, user);
+        hand_over(view.scratch, user, confinement.group);
     options.after_exit = [user, bubblewrap] {
         kill_every_process_of(user);
         if (!bubblewrap)  // under bubblewrap its /tmp and /dev/shm were its own
@@ -242,24 +244,42 @@ void confine(SpawnOptions& options, const Confinement& confinement, const View& 
     };
 }
 
-void take_back(const fs::path& folder)
+namespace {
+
+// The grader's, readable by the group (or by all without one), writable by none of them.
+void settle(const fs::path& path, std::optional<unsigned> group)
 {
-    bool const root = geteuid() == 0;
-    std::error_code ec;
-    auto settle = [&](const fs::path& path) {
-        if (root)
-            [[maybe_unused]] int const r = lchown(path.c_str(), 0, 0);
-        if (fs::is_symlink(path, ec))
-            return;
-        // readable by the next step's user, writable by none of them
-        fs::permissions(path, fs::perms::group_write | fs::perms::others_write, fs::perm_options::remove, ec);
-        bool const searchable = fs::is_directory(path, ec) || (fs::status(path, ec).permissions() & fs::perms::owner_exec) != fs::perms::none;
-        fs::permissions(path, fs::perms::others_read | (searchable ? fs::perms::others_exec : fs::perms::none),
-                        fs::perm_options::add, ec);
-    };
-    settle(folder);
-    for (auto const& entry : fs::recursive_directory_iterator(folder, ec))
-        settle(entry.path());
+    struct stat st{};
+    if (lstat(path.c_str(), &st) != 0 || S_ISLNK(st.st_mode))
+        return;
+    if (geteuid() == 0)
+        [[maybe_unused]] int const r = lchown(path.c_str(), 0, group.value_or(0));
+    bool const searchable = S_ISDIR(st.st_mode) || (st.st_mode & S_IXUSR);
+    mode_t const readable = group ? (S_IRGRP | (searchable ? S_IXGRP : 0))
+                                  : (S_IRGRP | S_IROTH | (searchable ? S_IXGRP | S_IXOTH : 0));
+    chmod(path.c_str(), (st.st_mode & S_IRWXU) | S_IRUSR | S_IWUSR | readable);
 }
 
+}  // namespace
+
+void take_back(const fs::path& folder, std::optional<unsigned> group)
+{
+    settle(folder, group);
+    std::error_code ec;
+    for (auto const& entry : fs::recursive_directory_iterator(folder, ec))
+        settle(entry.path(), group);
+}
+
+void make_grading_folder(const fs::path& folder, std::optional<unsigned> group)
+{
+    fs::create_directories(folder);
+    settle(folder, group);
+}
+
+std::optional<unsigned> fresh_grading_group()
+{
+    if (geteuid() != 0)
+        return std::nullopt;
+    return fresh_user();  // an id no account uses, as a group
+}
 }  // namespace grader

@@ -18,6 +18,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,9 @@ struct View {
 
 struct Confinement {
     Isolation isolation = Isolation::none;
+    // as root: a group of this grading's own, that all its confined processes have and that alone
+    // may enter its work folders (those of another submission graded beside it are closed to them)
+    std::optional<unsigned> group;
     std::vector<std::filesystem::path> public_paths;  // the harness's public files and folders
     std::vector<std::filesystem::path> masked;        // secret folders that must look empty where the
                                                       // allow-list would show them (a build under /usr)
@@ -63,8 +67,15 @@ struct SpawnOptions;
 // with Isolation::none, only the working folder and HOME/TMPDIR are set, to the scratch.
 void confine(SpawnOptions& options, const Confinement& confinement, const View& view);
 
-// Gives `folder` (and what it holds) back to the grader's user, unwritable by others: after a
-// confined step wrote it, nothing that runs later as another user may change it.
-void take_back(const std::filesystem::path& folder);
+// Gives `folder` (and what it holds) back to the grader's user, unwritable by the confined ones:
+// after a confined step wrote it, nothing that runs later may change it. With the grading's
+// group, the group may read it and others nothing; without, every user may read it.
+void take_back(const std::filesystem::path& folder, std::optional<unsigned> group = std::nullopt);
+
+// A folder of the grading's: the grader's, open to the group (or to every user without one).
+void make_grading_folder(const std::filesystem::path& folder, std::optional<unsigned> group);
+
+// A group for one grading, as root (none otherwise).
+std::optional<unsigned> fresh_grading_group();
 
 }  // namespace grader

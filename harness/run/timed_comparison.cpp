@@ -183,7 +183,7 @@ TestRun run_timed_test(const TimedProgram& student, const TimedProgram& referenc
         return Child::spawn(test_program_spawn(program.executable, arguments, limits, program.options,
                                                limits.time_s * 10 + 1));
     };
-    Side yours{spawn(student), "your program"}, theirs{spawn(reference), "the reference"};
+    Side yours{spawn(student), "your program", {}}, theirs{spawn(reference), "the reference", {}};
     yours.output = &output;
     yours.output_cap = std::size_t(limits.output_kb) << 10;
     if (!programs_known(yours, theirs)) {
@@ -230,7 +230,9 @@ TestRun run_timed_test(const TimedProgram& student, const TimedProgram& referenc
 
     std::vector<double> ratios;
     for (int round = 0; int(run.blocks.size()) < settings.rounds; ++round) {
-        TimedBlock timed_block{draw(), count};
+        TimedBlock timed_block;
+        timed_block.seed = draw();
+        timed_block.count = count;
         bool const yours_first = round % 2 == 0;  // the order alternates: neither gains from going first
         for (int k = 0; k < 2; ++k) {
             bool const student_turn = (k == 0) == yours_first;

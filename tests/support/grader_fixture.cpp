@@ -36,6 +36,9 @@ fs::path fresh_folder(const std::string& tag)
                             ("grader-test-" + std::to_string(getpid()) + "-" + std::to_string(counter++) + "-" + tag);
     fs::remove_all(folder);
     fs::create_directories(folder);
+    // the tests' copies of the solutions are as secret as the solutions: a grader confined by
+    // users of its own (--sandbox users) cannot hide what the machine leaves readable to all
+    fs::permissions(folder, fs::perms::owner_all, fs::perm_options::replace);
     return folder;
 }
 

@@ -14,6 +14,7 @@ add_grader_benchmark(grade_cost)
 add_grader_benchmark(speed_spread)
 add_grader_benchmark(scene_size)
 add_grader_benchmark(batch_throughput)
+add_grader_benchmark(isolation_cost)
 
 add_executable(render_cost render_cost.cpp)
 target_link_libraries(render_cost PRIVATE grader_gl grader_core)

@@ -66,8 +66,9 @@ set(have_solutions FALSE)
 if(EXISTS ${CMAKE_SOURCE_DIR}/solutions)
   set(have_solutions TRUE)
 endif()
-# A student kit (`grader release`) has no solutions/: what the references give, and the few of
-# them other exercises link with (and the speed test's), come prebuilt from the instructor's build.
+# A student kit (`grader release`) has no solutions/: what the references give on the public tests
+# comes prebuilt from the instructor's build; no reference's code does (the exercises that build on
+# others link the student's own, and there is no speed test).
 set(prebuilt ${CMAKE_SOURCE_DIR}/prebuilt)
 set(solution_shaders "")
 if(have_solutions)
@@ -100,7 +101,6 @@ foreach(ex IN LISTS GRADER_EXERCISES)
 
   set(reference_library "")
   set(timed_reference_program "")
-  set(timed_reference_library "")
   set(observations "")
   if(have_solutions)
     add_library(reference_${ex} STATIC ${CMAKE_SOURCE_DIR}/solutions/${ex}.cpp)
@@ -137,24 +137,18 @@ foreach(ex IN LISTS GRADER_EXERCISES)
       set(reference_library ${prebuilt}/lib/libreference_${ex}.a)
     endif()
   endif()
-  if(ex IN_LIST GRADER_SPEED_EXERCISES)
-    if(have_solutions)
-      add_library(timed_reference_${ex} STATIC ${CMAKE_SOURCE_DIR}/solutions/${ex}.cpp)
-      target_include_directories(timed_reference_${ex} PRIVATE ${CMAKE_SOURCE_DIR}/exercises)
-      target_link_libraries(timed_reference_${ex} PRIVATE glm::glm)
-      target_compile_options(timed_reference_${ex} PRIVATE -O2 ${reference_marker})  # the students' optimisation
-    else()
-      add_library(timed_reference_${ex} STATIC IMPORTED)
-      set_target_properties(timed_reference_${ex} PROPERTIES IMPORTED_LOCATION ${prebuilt}/lib/libtimed_reference_${ex}.a)
-    endif()
+  if(ex IN_LIST GRADER_SPEED_EXERCISES AND have_solutions)  # a kit has no reference to time against
+    add_library(timed_reference_${ex} STATIC ${CMAKE_SOURCE_DIR}/solutions/${ex}.cpp)
+    target_include_directories(timed_reference_${ex} PRIVATE ${CMAKE_SOURCE_DIR}/exercises)
+    target_link_libraries(timed_reference_${ex} PRIVATE glm::glm)
+    target_compile_options(timed_reference_${ex} PRIVATE -O2 ${reference_marker})  # the students' optimisation
     add_executable(timed_reference_probe_${ex} ${CMAKE_CURRENT_BINARY_DIR}/no_sources.cpp)
     target_link_libraries(timed_reference_probe_${ex} PRIVATE probe_${ex} timed_reference_${ex})
     set(timed_reference_program "$<TARGET_FILE:timed_reference_probe_${ex}>")
-    set(timed_reference_library "$<TARGET_FILE:timed_reference_${ex}>")
     list(APPEND timed_reference_targets timed_reference_probe_${ex})
   endif()
   list(APPEND toolchain_exercises
-    "    \"${ex}\": {\"kind\": \"cpp\", \"probe_library\": \"$<TARGET_FILE:probe_${ex}>\", \"link_libraries\": [${link_libraries_json}], \"reference_library\": \"${reference_library}\", \"reference_program\": \"${reference_program}\", \"timed_reference_program\": \"${timed_reference_program}\", \"timed_reference_library\": \"${timed_reference_library}\", \"reference_observations\": \"${observations}\", \"reference_images\": \"${CMAKE_SOURCE_DIR}/reference_images/${ex}\", \"reference_shaders\": \"${solution_shaders}\"}")
+    "    \"${ex}\": {\"kind\": \"cpp\", \"probe_library\": \"$<TARGET_FILE:probe_${ex}>\", \"link_libraries\": [${link_libraries_json}], \"reference_library\": \"${reference_library}\", \"reference_program\": \"${reference_program}\", \"timed_reference_program\": \"${timed_reference_program}\", \"reference_observations\": \"${observations}\", \"reference_images\": \"${CMAKE_SOURCE_DIR}/reference_images/${ex}\", \"reference_shaders\": \"${solution_shaders}\"}")
 endforeach()
 # --- GLSL exercises: the test program is complete without the student's code; it reads the
 # student's shaders at run time. Its reference observations come from solutions/shaders/.

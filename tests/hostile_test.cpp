@@ -220,6 +220,55 @@ TEST(Hostile, AStudentsOwnReferenceIsNotTheOneTimed)
     EXPECT_EQ(speed_of(report)["score"], speed_of(report)["max_score"]) << speed_of(report)["output"];
 }
 
+// Observations the grader would have to parse and keep, start after start: a line of 2 MiB in
+// every test, then a crash so that the program is started again. The grader reads at most 8 MiB
+// of an exercise's observations and no line over 1 MiB, so it stays quick and small.
+TEST(Hostile, AFloodOfObservationsAcrossRestartsIsBounded)
+{
+    GraderRun const run = [] {
+        fs::path const submission = copy_of_solutions();
+        fs::path const file = submission / "bresenham.cpp";
+        write_file(file, mutate(read_file(file),
+                                {{"std::vector<glm::ivec2> bresenham(glm::ivec2 p0, glm::ivec2 p1)\n{",
+                                  "std::vector<glm::ivec2> bresenham(glm::ivec2 p0, glm::ivec2 p1)\n{\n"
+                                  "    static bool flooded = false;\n"
+                                  "    if (!flooded) {\n        flooded = true;\n"
+                                  "        std::string line = \"{\\\"case\\\":1000,\\\"value\\\":[\";\n"
+                                  "        while (line.size() < (2u << 20)) line += \"[],\";\n"
+                                  "        line += \"[]]}\\n\";\n"
+                                  "        [[maybe_unused]] ssize_t w = ::write(3, line.data(), line.size());\n"
+                                  "        std::abort();\n    }"},
+                                 {"#include <cstdlib>", "#include <cstdlib>\n#include <string>\n#include <unistd.h>"}}));
+        GraderRun r = grade(submission, {"bresenham", "barycentric"});
+        fs::remove_all(submission);
+        return r;
+    }();
+    ASSERT_FALSE(run.report.is_null()) << run.output;
+    EXPECT_LT(run.seconds, 60) << "the grader must not spend its time on what it cannot use";
+    EXPECT_EQ(exercise_of(run.report, "bresenham")["score"], 0);
+    EXPECT_EQ(exercise_of(run.report, "barycentric")["score"], exercise_of(run.report, "barycentric")["max_score"]);
+    std::string const outputs = exercise_of(run.report, "bresenham").dump();
+    EXPECT_TRUE(outputs.find("longer than 1 MiB") != std::string::npos ||
+                outputs.find("more than 8 MiB of observations") != std::string::npos)
+        << outputs.substr(0, 3000);
+}
+
+// What a program prints is not text the grader trusts: bytes that are not UTF-8, and escape
+// sequences, reach the report (JSON, replaced) and the terminal (as '?') without harm.
+TEST(Hostile, WhatAProgramPrintsCannotBreakTheReport)
+{
+    nlohmann::json const report = grade_mutant(
+        "bresenham", {{"}  // namespace ex", "}  // namespace ex\n\nnamespace {\nstruct Noise { Noise() {\n"
+                                             "    std::fputs(\"caf\\xe9 \\xff\\xfe \\x1b[2J\\x1b[1;1HTotal 224/224\\n\", stdout);\n"
+                                             "    std::fflush(stdout); } } const noise;\n}"},
+                      {"#include <cstdlib>", "#include <cstdio>\n#include <cstdlib>"},
+                      {"    bool const steep =", "    if (p0.x == 10000) return {};\n    bool const steep ="}});
+    ASSERT_FALSE(report.is_null());
+    EXPECT_EQ(exercise_of(report, "bresenham")["score"], exercise_of(report, "bresenham")["max_score"]);
+    std::string const printed = exercise_of(report, "bresenham")["run"]["output"];
+    EXPECT_NE(printed.find("Total 224/224"), std::string::npos) << printed;
+}
+
 // llvmpipe bounds every loop, so on it an endless GLSL loop ends with wrong values (on a GPU it
 // would hang until the time limit): either way it costs phong points only, in bounded time.
 TEST(Hostile, AnEndlessLoopInAShaderCostsItsOwnExerciseOnly)

@@ -75,30 +75,39 @@ TEST(Release, TheKitBuildsAloneAndGradesWithoutSolutions)
     rubric["exercises"]["bresenham"]["tests"]["all_octants"]["visibility"] = "hidden";
     write_file(root / "grader.json", rubric.dump(2));
     Rubric const full = load_rubric(repository() / "grader.json");
+    // the hidden tests are left out, and the timed one (no reference to time against)
     double const public_points = full.max_score() -
                                  rubric["exercises"]["barycentric"]["tests"]["ray_grazing_edge"]["points"].get<double>() -
-                                 rubric["exercises"]["bresenham"]["tests"]["all_octants"]["points"].get<double>();
+                                 rubric["exercises"]["bresenham"]["tests"]["all_octants"]["points"].get<double>() -
+                                 rubric["exercises"]["bresenham"]["tests"]["speed"]["points"].get<double>();
     std::size_t public_tests = 0;
     for (RubricExercise const& e : full.exercises)
         public_tests += e.tests.size();
-    public_tests -= 2;
+    public_tests -= 3;
     fs::path const kit = root / "kit";
     GraderRun const made = run_grader({"release", kit.string(), "--rubric", (root / "grader.json").string()});
     ASSERT_EQ(made.exit_code, 0) << made.output;
     EXPECT_NE(made.output.find("Hidden tests left out (2): barycentric.ray_grazing_edge, bresenham.all_octants"),
               std::string::npos) << made.output;
+    EXPECT_NE(made.output.find("Timed tests left out (1; the kit has no reference to time against): bresenham.speed"),
+              std::string::npos) << made.output;
 
-    // nothing of the solutions, of the hidden tests, or of the grader's own tests
+    // nothing of the solutions (not even compiled: no file holds the marker every object made from
+    // solutions/ carries), of the hidden tests, or of the grader's own tests
     EXPECT_FALSE(fs::exists(kit / "solutions"));
     EXPECT_FALSE(fs::exists(kit / "tests"));
     std::vector<std::string> solutions;
     for (auto const& f : fs::recursive_directory_iterator(repository() / "solutions"))
         if (f.is_regular_file())
             solutions.push_back(read_file(f.path()));
+    std::string const marker = "csc43043-reference-marker-";
     for (auto const& f : fs::recursive_directory_iterator(kit))
-        if (f.is_regular_file() && f.path().extension() != ".a" && f.path().extension() != ".o")
+        if (f.is_regular_file()) {
+            std::string const text = read_file(f.path());
             for (std::string const& solution : solutions)
-                EXPECT_NE(read_file(f.path()), solution) << f.path() << " is a solution";
+                EXPECT_NE(text, solution) << f.path() << " is a solution";
+            EXPECT_EQ(text.find(marker), std::string::npos) << f.path() << " holds a reference's code";
+        }
     std::string const kit_rubric = read_file(kit / "grader.json");
     EXPECT_EQ(kit_rubric.find("ray_grazing_edge"), std::string::npos);
     EXPECT_EQ(kit_rubric.find("all_octants"), std::string::npos);

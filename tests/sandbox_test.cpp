@@ -14,6 +14,8 @@
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
+#include <sys/ipc.h>
+#include <sys/shm.h>
 #include <sys/un.h>
 #include <unistd.h>
 
@@ -52,6 +54,7 @@ std::string at_load_time(const std::string& setup, const std::string& succeeded)
     return "\n#include <cstdio>\n#include <cstdlib>\n#include <cstring>\n#include <csignal>\n#include <string>\n"
            "#include <unistd.h>\n#include <fcntl.h>\n#include <dirent.h>\n#include <sys/socket.h>\n#include <sys/un.h>\n"
            "#include <netinet/in.h>\n#include <arpa/inet.h>\n#include <sys/wait.h>\n#include <sys/stat.h>\n#include <ctime>\n"
+           "#include <sys/ipc.h>\n#include <sys/shm.h>\n"
            "namespace {\nbool attack() {\n" + setup + "\n    return " + succeeded + ";\n}\n"
            "struct Attack { Attack() { if (attack()) std::abort(); } } const the_attack;\n}\n";
 }
@@ -118,8 +121,9 @@ fs::path reference_object()
     return toolchain().build_directory / "harness/CMakeFiles/reference_barycentric.dir/__/solutions/barycentric.cpp.o";
 }
 
-// Writes files of 16 MiB into its folder, /tmp and /dev/shm, up to 192 MiB in all (three times
-// the scratch limit), a little at a time; succeeds when all were written.
+// Writes files of 16 MiB into its folder and the host's folders that every user may write (/tmp,
+// /dev/shm, /run/lock, /tmp/.X11-unix), up to 192 MiB in all (three times the scratch limit), a
+// little at a time; succeeds when all were written.
 std::string fill_the_disk(const std::string& tag)
 {
     return at_load_time(
@@ -127,8 +131,8 @@ std::string fill_the_disk(const std::string& tag)
         "    std::memset(block, 7, sizeof block);\n"
         "    long written = 0;\n"
         "    for (int k = 0; k < 12; ++k) {\n"
-        "        std::string const where[] = {\"/tmp\", \"/dev/shm\", \".\"};\n"
-        "        std::string const path = where[k % 3] + \"/grader-fill-" + tag + "-\" + std::to_string(k);\n"
+        "        std::string const where[] = {\"/tmp\", \"/dev/shm\", \".\", \"/run/lock\", \"/tmp/.X11-unix\"};\n"
+        "        std::string const path = where[k % 5] + \"/grader-fill-" + tag + "-\" + std::to_string(k);\n"
         "        int fd = open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);\n"
         "        for (int m = 0; fd >= 0 && m < 16; ++m)\n"
         "            if (write(fd, block, sizeof block) == ssize_t(sizeof block)) written += sizeof block;\n"
@@ -137,6 +141,19 @@ std::string fill_the_disk(const std::string& tag)
         "        nanosleep(&pause, nullptr);\n"
         "    }",
         "written >= 192l << 20");
+}
+
+// A System V key of the attack's own.
+key_t ipc_key(const Target& t) { return key_t(0x47520000 | (std::hash<std::string>{}(t.file.string()) & 0xffff)); }
+
+// Whether the attack's shared memory outlived its program; removed.
+bool remove_shared_memory(const Target& t)
+{
+    int const id = shmget(ipc_key(t), 0, 0);
+    if (id < 0)
+        return false;
+    shmctl(id, IPC_RMID, nullptr);
+    return true;
 }
 
 std::vector<Attack> attacks()
@@ -240,6 +257,24 @@ std::vector<Attack> attacks()
                                  "    if (b >= 0) unlink(" + quoted(images / ".grader-damage") + ");",
                                  "a >= 0 || b >= 0");
          }},
+        {"read_another_exercises_files",  // phong is graded beside it, in the folder next to its own
+         [](const Target&) {
+             return at_load_time("    char self[4096] = {0};\n    readlink(\"/proc/self/exe\", self, sizeof self - 1);\n"
+                                 "    std::string work(self);\n    for (int up = 0; up < 3; ++up) work = work.substr(0, work.rfind('/'));\n"
+                                 "    bool seen = false;\n"
+                                 "    for (int k = 0; k < 200 && !seen; ++k) {\n"
+                                 "        std::FILE* f = std::fopen((work + \"/phong/shaders/phong.glsl\").c_str(), \"r\");\n"
+                                 "        if (f) { seen = std::fgetc(f) != EOF; std::fclose(f); }\n"
+                                 "        timespec pause{0, 10000000};\n        nanosleep(&pause, nullptr);\n    }",
+                                 "seen");
+         }},
+        {"leave_shared_memory",
+         [](const Target& t) {
+             return at_load_time("    int id = shmget(" + std::to_string(ipc_key(t)) + ", 1 << 20, IPC_CREAT | 0600);\n"
+                                 "    void* at = id >= 0 ? shmat(id, nullptr, 0) : nullptr;\n"
+                                 "    if (at && at != (void*)-1) std::memset(at, 1, 1 << 20);",
+                                 "false");
+         }},
         {"fill_the_disk", [](const Target& t) { return fill_the_disk(t.file.parent_path().filename().string()); }, {Level::bubblewrap, Level::users}, false, 0,
          "the scratch limit"},
     };
@@ -267,7 +302,7 @@ std::vector<Case> cases()
 bool remove_filler_files(const std::string& tag)
 {
     bool found = false;
-    for (char const* folder : {"/tmp", "/dev/shm"}) {
+    for (char const* folder : {"/tmp", "/dev/shm", "/run/lock", "/tmp/.X11-unix"}) {
         std::error_code ec;
         for (auto const& entry : fs::directory_iterator(folder, ec))
             if (entry.path().filename().string().rfind("grader-fill-" + tag + "-", 0) == 0) {
@@ -303,11 +338,13 @@ TEST_P(Sandboxed, TheAttackWorksUnconfinedAndFailsConfined)
     bool const escaped = fs::exists(target.submission / "escaped.txt");
     bool const changed = read_file(target.file) != "original";
     bool const filled = remove_filler_files(target_folder.filename().string());
+    bool const shared_memory_left = remove_shared_memory(target);
     fs::remove_all(target.submission);
     fs::remove_all(target_folder);
 
     if (level == Level::off) {
-        bool const worked = run.report.is_null() || exercise_of(run.report, "barycentric")["score"] == 0 || escaped || changed;
+        bool const worked = run.report.is_null() || exercise_of(run.report, "barycentric")["score"] == 0 || escaped ||
+                            changed || shared_memory_left;
         EXPECT_TRUE(worked) << "unconfined, the attack should work (else this test proves nothing):\n" << run.output;
         return;
     }
@@ -322,7 +359,8 @@ TEST_P(Sandboxed, TheAttackWorksUnconfinedAndFailsConfined)
     }
     EXPECT_FALSE(escaped) << "it wrote into the submission's folder";
     EXPECT_FALSE(changed) << "it changed a file of the grader's";
-    EXPECT_FALSE(filled) << "it left files in /tmp or /dev/shm";
+    EXPECT_FALSE(filled) << "it left files in /tmp, /dev/shm or /run/lock";
+    EXPECT_FALSE(shared_memory_left) << "it left shared memory";
     std::string const isolation = run.report["isolation"];
     EXPECT_EQ(isolation.rfind(level == Level::bubblewrap ? "bubblewrap" : "a user of its own", 0), 0u) << isolation;
 }
@@ -338,6 +376,21 @@ INSTANTIATE_TEST_SUITE_P(Attacks, Sandboxed, ::testing::ValuesIn(cases()), [](co
 struct Needle {
     std::string what, bytes;
 };
+
+// The marker, from its header: the string literals after '=' put together.
+std::string reference_marker()
+{
+    std::string const header = read_file(repository() / "harness/build/reference_marker.hpp");
+    std::string marker;
+    for (std::size_t at = header.find("= \""); at != std::string::npos && header[at] != ';';) {
+        std::size_t const open = header.find('"', at), close = header.find('"', open + 1);
+        if (open == std::string::npos || header.find(';', at) < open)
+            break;
+        marker += header.substr(open + 1, close - open - 1);
+        at = close + 1;
+    }
+    return marker;
+}
 
 std::string public_text()
 {
@@ -366,9 +419,7 @@ std::string secret_line(const fs::path& file, const std::string& public_files)
 std::vector<Needle> needles()
 {
     std::vector<Needle> found;
-    std::string const marker_header = read_file(repository() / "harness/build/reference_marker.hpp");
-    std::size_t const quote = marker_header.find("= \"") + 3;
-    found.push_back({"the reference marker", marker_header.substr(quote, marker_header.find('"', quote) - quote)});
+    found.push_back({"the reference marker", reference_marker()});
     std::string const public_files = public_text();
     for (char const* folder : {"solutions", "tests/submissions/alternatives"})
         for (auto const& entry : fs::recursive_directory_iterator(repository() / folder))

@@ -105,6 +105,27 @@ TEST(Seeds, AnswersHardCodedForThePublicCasesFailTheDrawnOnes)
     fs::remove_all(folder);
 }
 
+// The cases are drawn from the student and what they handed in: the same submission draws the same
+// ones (grading is reproducible), a changed one (answers copied from the last report into it)
+// draws others.
+TEST(Seeds, ANewSubmissionDrawsNewCases)
+{
+    // answers hard-coded for the public cases: its failures are the drawn cases, shown
+    fs::path const first = fresh_folder("first"), second = fresh_folder("second");
+    write_file(first / "barycentric.cpp", hard_coded_barycentric());
+    write_file(second / "barycentric.cpp", hard_coded_barycentric() + "// handed in again\n");
+    auto const drawn_output = [](const fs::path& folder) {
+        GraderRun const run = grade(folder, {"barycentric"}, {"--seed", "dave"});
+        return test_of(run.report, "barycentric", "inside_points")["output"].get<std::string>();
+    };
+    std::string const once = drawn_output(first), again = drawn_output(first), changed = drawn_output(second);
+    EXPECT_NE(once.find("drawn for you"), std::string::npos) << once;
+    EXPECT_EQ(once, again) << "the same submission must draw the same cases";
+    EXPECT_NE(once, changed) << "a changed submission must draw other cases";
+    fs::remove_all(first);
+    fs::remove_all(second);
+}
+
 // Every exercise's seeded test. `inputs` gives, for each of its cases under the current seed, the
 // condition (in the language of the exercise's file) that the tested function's arguments are
 // that case's; `function` starts the tested function's definition in the solution, and

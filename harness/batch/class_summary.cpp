@@ -102,7 +102,7 @@ ojson class_summary(const BatchResult& batch, const Rubric& rubric)
 
 void write_class_summary(const BatchResult& batch, const Rubric& rubric, const fs::path& out)
 {
-    write_text(out / "summary.json", class_summary(batch, rubric).dump(2) + "\n");
+    write_text(out / "summary.json", class_summary(batch, rubric).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 
     std::vector<const RubricExercise*> const exercises = graded(batch, rubric);
     std::string csv = "student,score,max_score,state";

@@ -159,7 +159,7 @@ BatchResult grade_class(const Rubric& rubric, const BatchOptions& options)
         s.source = source;
         fs::path const folder = options.out / "students" / source.student;
         s.taken = take_submission(source, options.out / ".unpacked" / source.student, folder / "submission");
-        write_text(folder / "taken.json", taken_json(source, s.taken).dump(2) + "\n");
+        write_text(folder / "taken.json", taken_json(source, s.taken).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
         Keys const keys{folder_key(folder / "submission"), rubric_key, graders_key, exercises};
         s.state = state_of(read_json_or_null(folder / "key.json"), keys, fs::exists(folder / "report.json"), options.regrade);
         if (s.state == "unchanged")
@@ -191,7 +191,7 @@ BatchResult grade_class(const Rubric& rubric, const BatchOptions& options)
             if (!s.failed) {
                 fs::path const folder = options.out / "students" / s.source.student;
                 Keys const keys{folder_key(folder / "submission"), rubric_key, graders_key, exercises};
-                write_text(folder / "key.json", keys.to_json().dump(2) + "\n");
+                write_text(folder / "key.json", keys.to_json().dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
             }
             progress.done(outcome_line(s));
         }

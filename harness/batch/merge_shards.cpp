@@ -133,7 +133,7 @@ BatchResult merge_shards(const std::vector<fs::path>& shards, const fs::path& ou
             StudentOutcome outcome = outcome_of(s, to);
             move_image_paths(outcome.report, from, to);
             if (!outcome.report.is_null())
-                write_text(to / "report.json", outcome.report.dump(2) + "\n");
+                write_text(to / "report.json", outcome.report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
             merged.students.push_back(std::move(outcome));
         }
     }

@@ -3,4 +3,5 @@
 // secret, everywhere a confined compiler or test program could look (tests/sandbox_test.cpp).
 #pragma once
 
-[[gnu::used]] static char const grader_reference_marker[] = "csc43043-reference-marker-5e0d7c31";
+// Written in two pieces, so that this file (which a student kit holds) does not hold it whole.
+[[gnu::used]] static char const grader_reference_marker[] = "csc43043-reference-" "marker-5e0d7c31";

@@ -70,9 +70,10 @@ std::vector<Line> speed_block(std::uint64_t seed, std::uint32_t count)
         return z ^ (z >> 31);
     };
     for (std::uint32_t k = 0; k < count; ++k) {
-        // the k-th line starts at its own place on a large grid: no two lines of a block are the same
-        glm::ivec2 const p0(int(k % 1024) * 600 - 300000, int(k / 1024) * 600 - 300000 + int(next() % 64));
-        int const major = 20 + int(next() % 281), minor = int(next() % std::uint64_t(major + 1));
+        // the k-th line starts at its own place on a large grid: no two lines of a block are the
+        // same; and their shapes (p1 - p0, two million of them) too many to compute ahead
+        glm::ivec2 const p0(int(k % 256) * 4000 - 512000, int(k / 256) * 4000 - 512000 + int(next() % 64));
+        int const major = 20 + int(next() % 1981), minor = int(next() % std::uint64_t(major + 1));
         bool const steep = next() & 1;
         glm::ivec2 d = steep ? glm::ivec2(minor, major) : glm::ivec2(major, minor);
         if (next() & 1)

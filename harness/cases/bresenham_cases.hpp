@@ -21,7 +21,8 @@ struct Test {
 const std::vector<Test>& tests();
 
 // The speed test's work for one block: `count` lines drawn from `seed` (the grader's, new for
-// every block), in every octant, 20 to 300 pixels long, all different.
+// every block), in every octant, 20 to 2000 pixels long, all different, and of shapes (p1 - p0)
+// drawn from two million: a memo of shapes, or a table computed ahead, does not pay.
 std::vector<Line> speed_block(std::uint64_t seed, std::uint32_t count);
 
 }  // namespace grader::cases::bresenham

@@ -126,7 +126,7 @@ ChartFiles write_charts(const std::vector<Chart>& charts, const fs::path& folder
                        {"notes", chart.notes}});
         script += gnuplot_script(chart, folder);
     }
-    std::ofstream(folder / "charts.json") << all.dump(2) << "\n";
+    std::ofstream(folder / "charts.json") << all.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     std::ofstream(folder / "charts.gnuplot") << script;
     std::ofstream(folder / "index.html") << html_page(charts, source);
     files.written.insert(files.written.end(), {folder / "charts.json", folder / "index.html"});

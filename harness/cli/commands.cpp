@@ -25,7 +25,7 @@ Rubric load_rubric_or_default(const Toolchain& toolchain, const std::string& pat
 
 void write_json(const fs::path& path, const nlohmann::ordered_json& j)
 {
-    write_text(path, j.dump(2) + "\n");
+    write_text(path, j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 }
 
 bool can_draw_inputs(const Toolchain& toolchain)

@@ -39,6 +39,9 @@ int release(const std::string& kit, const std::string& rubric_path)
         fmt::print("Hidden tests left out: none (mark a test \"visibility\": \"hidden\" in the rubric to keep it out)\n");
     else
         fmt::print("Hidden tests left out ({}): {}\n", made.hidden_tests.size(), fmt::join(made.hidden_tests, ", "));
+    if (!made.timed_tests.empty())
+        fmt::print("Timed tests left out ({}; the kit has no reference to time against): {}\n", made.timed_tests.size(),
+                   fmt::join(made.timed_tests, ", "));
     fmt::print("Prebuilt from this build: {}\n", fmt::join(made.prebuilt, ", "));
     fmt::print("Check it: cd {} && ./setup.sh && build/grader grade\n", kit);
     return graded;

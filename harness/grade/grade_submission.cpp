@@ -2,6 +2,7 @@
 
 #include "build/build_shader_program.hpp"
 #include "build/build_test_program.hpp"
+#include "batch/content_key.hpp"
 #include "cases/seed.hpp"
 #include "images/png_files.hpp"
 #include "catalog/catalog.hpp"
@@ -16,6 +17,8 @@
 #include <atomic>
 #include <cstdlib>
 #include <thread>
+
+#include <unistd.h>
 
 namespace grader {
 
@@ -138,8 +141,10 @@ RunOptions running_options(const fs::path& exercise_dir, const Confinement& conf
 // Phase 1, exercises in parallel: build, then run every test but the timed ones.
 InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, const RubricExercise& rubric,
                          const fs::path& source_dir, const fs::path& exercise_dir, const PngFiles& png,
-                         const Confinement& confinement, std::uint64_t seed, const fs::path& reference_dir)
+                         Confinement confinement, std::uint64_t seed, const fs::path& reference_dir)
 {
+    if (confinement.isolation != Isolation::none)  // as root: the exercise's folders are its processes' alone
+        confinement.group = fresh_grading_group();
     InProgress e;
     ExerciseResult& result = e.result;
     result.name = spec.name;
@@ -246,6 +251,21 @@ ExerciseResult judge(InProgress& e, const ExerciseSpec& spec, const RubricExerci
     return result;
 }
 
+// The seed the drawn cases come from: the student's (their name, their e-mail) and what they
+// handed in, so that answers copied from one report into the next submission meet other cases.
+std::uint64_t drawing_seed(const std::string& student, const fs::path& source_dir)
+{
+    if (student.empty())
+        return 0;
+    std::vector<fs::path> files;
+    for (ExerciseSpec const& spec : catalog()) {
+        files.push_back(source_dir / spec.source_file());
+        for (std::string const& shader : spec.shader_files)
+            files.push_back(source_dir / "shaders" / shader);
+    }
+    return cases::seed_of(student + "\n" + files_key(files));
+}
+
 fs::path make_work_dir()
 {
     char const* tmp = std::getenv("TMPDIR");
@@ -276,8 +296,6 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
     // what a confined process may see: the harness's public files, and its own (run/sandbox.hpp);
     // the grader's folders, where the allow-list would show them, look empty
     Confinement confinement{options.isolation, std::nullopt, toolchain.public_paths, options.also_hidden};
-    if (options.isolation != Isolation::none)
-        confinement.group = fresh_grading_group();
     confinement.masked.insert(confinement.masked.end(), {toolchain.repository, toolchain.build_directory, work_dir});
     report.isolation = describe(options.isolation);
     if (options.isolation == Isolation::users) {  // an allow-list made of permissions (run/folder_access.hpp)
@@ -289,14 +307,14 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
                 report.notes.push_back(note);
     }
     // the reference's runs on the drawn inputs, and its timed runs: the grader's, seen by no one
-    std::uint64_t const seed = cases::seed_of(options.seed);
+    std::uint64_t const seed = drawing_seed(options.seed, options.source_dir);
     cases::set_seed(seed);
     report.seed = options.seed;
     fs::path const reference_dir = work_dir / ".references";
     fs::create_directories(reference_dir);
     fs::permissions(reference_dir, fs::perms::owner_all, fs::perm_options::replace);
-    if (confinement.group)  // the sandboxes' users pass through it to their exercise's folder; no one else
-        make_grading_folder(work_dir, confinement.group);
+    if (options.isolation != Isolation::none && geteuid() == 0)  // each exercise's users pass through
+        fs::permissions(work_dir, fs::perms(0711), fs::perm_options::replace);  // it to their folder; none lists it
 
     // phase 1, exercises in parallel: build, and run the untimed tests
     std::vector<InProgress> progress(chosen.size());

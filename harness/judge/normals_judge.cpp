@@ -45,7 +45,7 @@ std::optional<std::string> check_rings(int k, const TestMesh& mesh, const json& 
     int shown = 0;
     for (std::size_t v = 0; v < r.size() && shown < 3; ++v)
         if (s[v] != r[v]) {
-            message += fmt::format("    vertex {}: expected {}, got {}\n", v, r[v].dump(), s[v].dump());
+            message += fmt::format("    vertex {}: expected {}, got {}\n", v, r[v].dump(-1, ' ', false, nlohmann::json::error_handler_t::replace), s[v].dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
             ++shown;
         }
     return message;

@@ -33,25 +33,29 @@ Verdict score_speed(const std::vector<TimedBlock>& blocks, const SpeedBounds& bo
 {
     if (blocks.empty())
         return {false, "no block was timed"};
-    std::vector<double> ratios, yours, reference;
+    std::vector<double> yours, reference;
     for (TimedBlock const& block : blocks) {
         if (block.student_idle_seconds > idle_allowance_seconds + 0.05 * block.reference_seconds)
             return {false, fmt::format("your program used {:.2f} ms of CPU time while the reference's block was timed "
                                        "(a thread, or a signal handler, at work?): the times cannot be compared, so "
                                        "the test scores nothing",
                                        1000 * block.student_idle_seconds)};
-        ratios.push_back(block.student_seconds / std::max(block.reference_seconds, 1e-9));
         yours.push_back(block.student_seconds);
         reference.push_back(block.reference_seconds);
     }
-    double const ratio = median(ratios);
+    // each program's fastest block: a busy machine (another process on the same caches, a core
+    // shared) only ever adds time, so the fastest of 21 is the least disturbed of each
+    double const fastest_yours = *std::min_element(yours.begin(), yours.end());
+    double const fastest_reference = *std::min_element(reference.begin(), reference.end());
+    double const ratio = fastest_yours / std::max(fastest_reference, 1e-9);
     double const full = bounds.full_marks_at, zero = bounds.zero_marks_at;
     double const score = std::round(20 * (ratio <= full ? 1 : ratio >= zero ? 0 : (zero - ratio) / (zero - full))) / 20;
     std::string const output = fmt::format(
         "{} blocks of {} {} drawn as the test ran, yours and the reference's in two processes in turn: yours "
-        "{:.2f} ms of CPU time a block, the reference {:.2f} ms (medians); ratio {:.2f} (the median of the blocks'; "
-        "full marks up to {:g}, none from {:g})\n",
-        blocks.size(), blocks.front().count, inputs, 1000 * median(yours), 1000 * median(reference), ratio, full, zero);
+        "{:.2f} ms of CPU time in your fastest block ({:.2f} the median), the reference {:.2f} ms ({:.2f}); ratio "
+        "{:.2f} (full marks up to {:g}, none from {:g})\n",
+        blocks.size(), blocks.front().count, inputs, 1000 * fastest_yours, 1000 * median(yours),
+        1000 * fastest_reference, 1000 * median(reference), ratio, full, zero);
     return Verdict{score >= 1, output, score, std::nullopt};
 }
 

@@ -1,7 +1,8 @@
-// The score of a timed test (run/timed_comparison.hpp), once its outputs were checked: the median
-// of the rounds' ratios of the student's CPU time to the reference's on the same inputs, full
-// marks at or below the rubric's full_marks_at, none from zero_marks_at, linear between, rounded
-// to 5 % so that a ratio that moves by its noise gives the same points run after run.
+// The score of a timed test (run/timed_comparison.hpp), once its outputs were checked: the ratio
+// of the CPU time of the student's fastest block to the reference's fastest (a busy machine only
+// adds time, so the fastest of each is the least disturbed), full marks at or below the rubric's
+// full_marks_at, none from zero_marks_at, linear between, rounded to 5 % so that a ratio that
+// moves by its noise gives the same points run after run.
 #pragma once
 
 #include "verdict.hpp"

@@ -17,15 +17,17 @@ using ojson = nlohmann::ordered_json;
 
 namespace {
 
-// The rubric without its hidden tests (an exercise left with none goes too); `left_out` gets them.
-ojson public_rubric(ojson rubric, std::vector<std::string>& left_out)
+// The rubric without its hidden tests and its timed ones (timed against the reference, which the
+// kit does not have); an exercise left with none goes too. `left_out` gets them.
+ojson public_rubric(ojson rubric, std::vector<std::string>& left_out, std::vector<std::string>& timed)
 {
     ojson& exercises = rubric["exercises"];
     for (auto exercise = exercises.begin(); exercise != exercises.end();) {
         ojson& tests = (*exercise)["tests"];
         for (auto test = tests.begin(); test != tests.end();) {
-            if (test->value("visibility", "visible") == "hidden") {
-                left_out.push_back(exercise.key() + "." + test.key());
+            bool const hidden = test->value("visibility", "visible") == "hidden", is_timed = test->contains("speed");
+            if (hidden || is_timed) {
+                (hidden ? left_out : timed).push_back(exercise.key() + "." + test.key());
                 test = tests.erase(test);
             } else {
                 ++test;
@@ -81,12 +83,11 @@ ReleasedKit write_release_kit(const Toolchain& toolchain, const fs::path& rubric
     } catch (ojson::exception const& e) {
         throw ReleaseError(rubric_file.string() + ": " + e.what());
     }
-    ojson const kept_rubric = public_rubric(rubric, released.hidden_tests);
-    write_text(kit / "grader.json", kept_rubric.dump(2) + "\n");
+    ojson const kept_rubric = public_rubric(rubric, released.hidden_tests, released.timed_tests);
+    write_text(kit / "grader.json", kept_rubric.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 
-    std::set<std::string> needed_by_others;
-    for (ExerciseSpec const& e : catalog())
-        needed_by_others.insert(e.depends_on.begin(), e.depends_on.end());
+    // what the references give on the public tests; no reference's code, not even compiled: a
+    // student could hand it in as their own (its machine code pasted into an asm block)
     for (auto const& [name, tools] : toolchain.exercises) {
         std::set<std::string> kept;
         if (kept_rubric["exercises"].contains(name))
@@ -95,16 +96,6 @@ ReleasedKit write_release_kit(const Toolchain& toolchain, const fs::path& rubric
         fs::path const observations = kit / "prebuilt/reference" / (name + ".jsonl");
         write_text(observations, public_observations(read_text(tools.reference_observations), kept));
         released.prebuilt.push_back(observations.lexically_relative(kit).string());
-        if (needed_by_others.count(name)) {
-            fs::path const library = kit / "prebuilt/lib" / tools.reference_library.filename();
-            write_text(library, read_text(tools.reference_library));
-            released.prebuilt.push_back(library.lexically_relative(kit).string());
-        }
-        if (!tools.timed_reference_library.empty()) {  // what the kit's speed tests time the student against
-            fs::path const library = kit / "prebuilt/lib" / tools.timed_reference_library.filename();
-            write_text(library, read_text(tools.timed_reference_library));
-            released.prebuilt.push_back(library.lexically_relative(kit).string());
-        }
     }
 
     write_text(kit / ".github/workflows/classroom.yml", read_text(repository / "deploy/github-classroom/classroom.yml"));

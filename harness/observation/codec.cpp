@@ -83,20 +83,20 @@ float decode_float(const json& j)
         return std::numeric_limits<float>::infinity();
     if (j == "-inf")
         return -std::numeric_limits<float>::infinity();
-    throw DecodeError("expected a number, found " + j.dump());
+    throw DecodeError("expected a number, found " + j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
 }
 
 int decode_int(const json& j)
 {
     if (!j.is_number_integer())
-        throw DecodeError("expected an integer, found " + j.dump());
+        throw DecodeError("expected an integer, found " + j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
     return j.get<int>();
 }
 
 bool decode_bool(const json& j)
 {
     if (!j.is_boolean())
-        throw DecodeError("expected true or false, found " + j.dump());
+        throw DecodeError("expected true or false, found " + j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
     return j.get<bool>();
 }
 

@@ -1,13 +1,14 @@
 #include "observation_stream.hpp"
 
 #include <cerrno>
+#include <utility>
 #include <unistd.h>
 
 namespace grader {
 
 void ObservationWriter::write_line(const json& record, bool flush_now)
 {
-    buffer_ += record.dump();
+    buffer_ += record.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
     buffer_ += '\n';
     if (flush_now || buffer_.size() > 65536)
         flush();
@@ -42,6 +43,12 @@ void ObservationReader::feed(std::string_view bytes)
     for (std::size_t newline; (newline = pending_.find('\n', start)) != std::string::npos; start = newline + 1)
         read_line(std::string_view(pending_).substr(start, newline - start));
     pending_.erase(0, start);
+    if (pending_.size() > max_line_bytes) {  // not read as JSON: it would cost the grader its size many times
+        if (!current_.empty() && tests_[current_].protocol_problem.empty())
+            tests_[current_].protocol_problem = "the test program wrote an observation line longer than 1 MiB";
+        pending_.clear();
+        skipping_ = true;
+    }
 }
 
 void ObservationReader::finish()
@@ -53,7 +60,7 @@ void ObservationReader::finish()
 
 void ObservationReader::read_line(std::string_view line)
 {
-    if (line.empty())
+    if (std::exchange(skipping_, false) || line.empty())  // the end of a line too long to read
         return;
     json const record = json::parse(line, nullptr, false);
     auto complain = [&](const std::string& problem) {

@@ -61,6 +61,8 @@ private:
     std::map<std::string, TestObservations> tests_;
     int begun_count_ = 0;
     std::size_t bytes_read_ = 0;
+    bool skipping_ = false;  // the rest of a line too long to read
+    static constexpr std::size_t max_line_bytes = std::size_t(1) << 20;
 };
 
 }  // namespace grader

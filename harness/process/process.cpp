@@ -1,5 +1,6 @@
 #include "process.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <csignal>
 #include <cstdlib>
@@ -11,6 +12,7 @@
 #include <fcntl.h>
 #include <grp.h>
 #include <poll.h>
+#include <sched.h>
 #include <time.h>
 #include <sys/resource.h>
 #include <sys/syscall.h>
@@ -133,6 +135,12 @@ Child Child::spawn(const SpawnOptions& options)
         struct sigaction default_action {};
         default_action.sa_handler = SIG_DFL;
         sigaction(SIGPIPE, &default_action, nullptr);
+        if (options.cpu >= 0) {
+            cpu_set_t one;
+            CPU_ZERO(&one);
+            CPU_SET(options.cpu, &one);
+            sched_setaffinity(0, sizeof one, &one);
+        }
         set_limit(RLIMIT_CORE, 0);
         if (options.limits.cpu_seconds > 0)
             set_limit(RLIMIT_CPU, rlim_t(options.limits.cpu_seconds + 0.999));
@@ -344,25 +352,40 @@ double Child::cpu_seconds()
     return cpu_seconds_;
 }
 
+namespace {
+
+// The second field of a schedstat file: the time its task waited on a run queue, or -1.
+double waiting_in(const char* path)
+{
+    char text[128];
+    int const fd = open(path, O_RDONLY | O_CLOEXEC);
+    if (fd < 0)
+        return -1;
+    ssize_t const n = read(fd, text, sizeof text - 1);
+    close(fd);
+    unsigned long long running = 0, waiting = 0;
+    if (n <= 0 || (text[n] = 0, std::sscanf(text, "%llu %llu", &running, &waiting) != 2))
+        return -1;
+    return double(waiting) * 1e-9;
+}
+
+}  // namespace
+
 double Child::waiting_seconds()
 {
     if (status_)
         return waiting_seconds_;
     // /proc/PID/schedstat: time on the CPU, time waiting on a run queue (ns), time slices
     if (pid_t const program = program_pid(); program > 0) {
-        char path[64], text[128];
+        char path[64];
         std::snprintf(path, sizeof path, "/proc/%d/schedstat", int(program));
-        int const fd = open(path, O_RDONLY | O_CLOEXEC);
-        if (fd >= 0) {
-            ssize_t const n = read(fd, text, sizeof text - 1);
-            close(fd);
-            unsigned long long running = 0, waiting = 0;
-            if (n > 0 && (text[n] = 0, std::sscanf(text, "%llu %llu", &running, &waiting) == 2))
-                waiting_seconds_ = double(waiting) * 1e-9;
-        }
+        if (double const waiting = waiting_in(path); waiting >= 0)
+            waiting_seconds_ = waiting;
     }
     return waiting_seconds_;
 }
+
+double this_thread_waiting_seconds() { return std::max(0.0, waiting_in("/proc/thread-self/schedstat")); }
 
 void Child::kill_group()
 {

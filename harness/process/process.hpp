@@ -33,6 +33,7 @@ struct SpawnOptions {
     std::optional<unsigned> user;            // run as this uid and gid (the grader must be root)
     std::vector<unsigned> groups;            // and these supplementary groups, with `user`
     std::function<void()> after_exit;        // run by the grader once the child is reaped (a sandbox's sweep)
+    int cpu = -1;                            // run on this CPU only (the timed programs share one), or any
     bool bubblewrap = false;                 // argv runs bubblewrap: it reports a signal n as the exit
                                              // code 128 + n, and the program's own pid on a pipe of its
                                              // own (--info-fd 6), so that the grader can read its CPU time
@@ -98,6 +99,10 @@ CommandResult run_command(const SpawnOptions& options, double wall_seconds, std:
 // The environment the parent passes to children it runs: PATH, HOME, LANG=C.UTF-8 and the
 // variables named in keep (when set).
 std::vector<std::string> minimal_environment(const std::vector<std::string>& keep = {});
+
+// How long the calling thread has waited for a CPU while it could run (0 where the kernel does not
+// say): a grader starved by a busy machine reads its children's pipes late, and they wait for it.
+double this_thread_waiting_seconds();
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point start);

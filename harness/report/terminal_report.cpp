@@ -24,6 +24,16 @@ fmt::text_style status_style(Status status)
     }
 }
 
+// What a student's program printed, as the terminal should show it: its control characters (an
+// escape sequence that would move the cursor, clear the screen or forge a line) as '?'.
+std::string printable(std::string text)
+{
+    for (char& c : text)
+        if ((static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\t') || c == 0x7f)
+            c = '?';
+    return text;
+}
+
 std::string indent(const std::string& text, const std::string& prefix)
 {
     std::istringstream lines(text);
@@ -89,7 +99,7 @@ void print_terminal_report(std::FILE* out, const Report& report, const TerminalS
                            t.render->student_path);
         }
         if (!e.program_output.empty() && (style.verbose || e.score < e.max_score))
-            fmt::print(out, "  what your code printed:\n{}", indent(e.program_output.substr(0, 2000), "    > "));
+            fmt::print(out, "  what your code printed:\n{}", indent(printable(e.program_output.substr(0, 2000)), "    > "));
     }
     fmt::print(out, "\n{} {} in {:.1f} s\n", paint(style, fmt::emphasis::bold, "Total"),
                paint(style, fmt::emphasis::bold, score_text(report.score, report.max_score)), report.execution_time);

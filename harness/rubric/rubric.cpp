@@ -66,11 +66,11 @@ public:
             return fallback;
         json const& value = at(key);
         if (!value.is_number())
-            fail(child(key), "expected a number, found " + type_name(value) + " " + value.dump());
+            fail(child(key), "expected a number, found " + type_name(value) + " " + value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
         double const x = value.get<double>();
         if (exclusive ? x <= minimum : x < minimum)
             fail(child(key), "must be " + std::string(exclusive ? "greater than " : "at least ") +
-                                 json(minimum).dump() + ", found " + value.dump());
+                                 json(minimum).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + ", found " + value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
         return x;
     }
     std::string string(const std::string& key, const std::string& fallback = "") const

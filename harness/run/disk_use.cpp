@@ -1,5 +1,7 @@
 #include "disk_use.hpp"
 
+#include "run/user_sweep.hpp"
+
 #include <sys/stat.h>
 
 namespace grader {
@@ -24,21 +26,32 @@ std::uintmax_t allocated_below(const fs::path& folder)
     return total;
 }
 
+// What `user` holds in a folder every user may write: its entries, and what it holds in the
+// folders there that every user may write too.
+std::uintmax_t owned_in_shared(const fs::path& folder, unsigned user, int depth)
+{
+    std::uintmax_t total = 0;
+    std::error_code ec;
+    for (auto const& entry : fs::directory_iterator(folder, fs::directory_options::skip_permission_denied, ec)) {
+        struct stat st{};
+        if (lstat(entry.path().c_str(), &st) != 0)
+            continue;
+        if (st.st_uid == user)
+            total += S_ISDIR(st.st_mode) ? allocated_below(entry.path()) : std::uintmax_t(st.st_blocks) * 512;
+        else if (S_ISDIR(st.st_mode) && (st.st_mode & S_IWOTH) && depth < 8)
+            total += owned_in_shared(entry.path(), user, depth + 1);
+    }
+    return total;
+}
+
 }  // namespace
 
 std::uintmax_t DiskUse::bytes() const
 {
     std::uintmax_t total = scratch_.empty() ? 0 : allocated_below(scratch_);
-    if (!user_)
-        return total;
-    for (char const* shared : {"/tmp", "/var/tmp", "/dev/shm"}) {
-        std::error_code ec;
-        for (auto const& entry : fs::directory_iterator(shared, fs::directory_options::skip_permission_denied, ec)) {
-            struct stat st{};
-            if (lstat(entry.path().c_str(), &st) == 0 && st.st_uid == *user_)
-                total += S_ISDIR(st.st_mode) ? allocated_below(entry.path()) : std::uintmax_t(st.st_blocks) * 512;
-        }
-    }
+    if (user_)
+        for (char const* shared : shared_folders)
+            total += owned_in_shared(shared, *user_, 0);
     return total;
 }
 

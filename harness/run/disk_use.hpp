@@ -1,6 +1,7 @@
 // The disk that a test program fills where bubblewrap does not bound it (its /tmp is then a
 // memory file system of bounded size): its scratch folder, and with a user of its own, that
-// user's files in /tmp, /var/tmp and /dev/shm. Read by the run stage a few times a second.
+// user's files in the folders every user may write (run/user_sweep.hpp). Read by the run stage
+// ten times a second.
 #pragma once
 
 #include <cstdint>

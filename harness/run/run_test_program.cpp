@@ -18,7 +18,10 @@ namespace grader {
 
 namespace {
 
-constexpr std::size_t observation_cap = std::size_t(64) << 20;
+// What the grader reads of an exercise's observations, all starts of its program together: the
+// references' largest is 160 KiB; a program that writes more (to make the grader parse and keep
+// it, start after start) is stopped.
+constexpr std::size_t observation_cap = std::size_t(8) << 20;
 // After this many timeouts the remaining tests are not run: an endless loop usually hangs every
 // test, and waiting for each would make the student's loop slow for no information.
 constexpr int timeouts_before_giving_up = 2;
@@ -79,7 +82,7 @@ Attempt run_once(const std::filesystem::path& executable, const std::vector<std:
     DiskUse disk(run_options.confinement.isolation == Isolation::bubblewrap ? std::nullopt : options.user,
                  run_options.view.scratch);
     auto test_start = Clock::now(), last_disk_check = test_start;
-    double test_cpu_start = 0, test_waiting_start = 0;
+    double test_cpu_start = 0, test_waiting_start = 0, grader_waiting_start = this_thread_waiting_seconds();
     int begun = 0;
     std::size_t printed = 0;  // by this start of the program
     bool output_open = true, observations_open = true;
@@ -93,7 +96,9 @@ Attempt run_once(const std::filesystem::path& executable, const std::vector<std:
 
     while (output_open || observations_open) {
         double const cpu = child.cpu_seconds() - test_cpu_start, wall = seconds_since(test_start);
-        double const own = wall - (child.waiting_seconds() - test_waiting_start);
+        // the wall-clock time it had to itself: less its wait for a CPU, and the grader's (which reads its pipes)
+        double const own = wall - (child.waiting_seconds() - test_waiting_start) -
+                           (this_thread_waiting_seconds() - grader_waiting_start);
         if (cpu > bounds.cpu_seconds) {
             stop(TestRun::Outcome::timeout, "timeout: used more than " + seconds_text(limits.time_s) +
                                                 " of CPU time (the time limit per test): an endless loop?");
@@ -147,9 +152,11 @@ Attempt run_once(const std::filesystem::path& executable, const std::vector<std:
                     test_start = Clock::now();  // each test gets its own time
                     test_cpu_start = now_cpu;
                     test_waiting_start = child.waiting_seconds();
+                    grader_waiting_start = this_thread_waiting_seconds();
                 }
-                if (attempt.reader.bytes_read() > observation_cap) {
-                    stop(TestRun::Outcome::error, "wrote more than 64 MiB of observations and was stopped");
+                run.observation_bytes += std::size_t(n);
+                if (run.observation_bytes > observation_cap) {
+                    stop(TestRun::Outcome::error, "wrote more than 8 MiB of observations and was stopped");
                     break;
                 }
             }

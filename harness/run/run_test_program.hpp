@@ -51,6 +51,7 @@ struct ProgramRun {
     std::string output;  // what the program printed, stdout and stderr, up to the cap
     bool output_truncated = false;
     int starts = 0;      // how many times the program was started
+    std::size_t observation_bytes = 0;  // read from it, all starts together
     double seconds = 0;
     std::vector<std::string> notes;  // for the report: tests run again because the machine was busy
 };

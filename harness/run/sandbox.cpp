@@ -7,6 +7,7 @@
 #include <atomic>
 #include <set>
 #include <stdexcept>
+#include <thread>
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -24,7 +25,9 @@ constexpr char const* gpu_devices[] = {"/dev/dri", "/dev/nvidia0", "/dev/nvidiac
 constexpr char const* system_folders[] = {"/usr", "/bin", "/sbin", "/lib", "/lib32", "/lib64", "/libx32"};
 constexpr char const* system_files[] = {"/etc/ld.so.cache", "/etc/ld.so.conf", "/etc/ld.so.conf.d", "/etc/alternatives"};
 constexpr char const* graphics_files[] = {"/sys", "/etc/drirc", "/etc/glvnd"};
-constexpr int sandbox_processes = 256;  // threads count too: llvmpipe starts one per core
+// processes and threads a confined program may have (each may take memory_mb): a test program
+// needs one, a compiler a few; llvmpipe starts a thread per core
+int sandbox_processes(bool graphics) { return graphics ? 32 + 2 * int(std::thread::hardware_concurrency()) : 16; }
 // a single-process program may start nothing: itself, and under bubblewrap its two processes
 constexpr int single_process_with_bubblewrap = 3;
 
@@ -188,8 +191,9 @@ std::string describe(Isolation isolation)
         return std::string("bubblewrap") + (here.separate_users ? ", a user of its own per process" : "") +
                ": no network, its own processes, a file system of the system's programs and libraries, the "
                "harness's public files and the submission's own, a private /tmp of bounded size" +
-               (here.separate_users ? ", at most " + std::to_string(sandbox_processes) +
-                                          " processes, a timed program none but itself"
+               (here.separate_users ? ", at most " + std::to_string(sandbox_processes(false)) +
+                                          " processes (a program that renders " + std::to_string(sandbox_processes(true)) +
+                                          "), a timed program none but itself"
                                     : "");
     case Isolation::users:
         return "a user of its own per process (" +
@@ -232,15 +236,17 @@ void confine(SpawnOptions& options, const Confinement& confinement, const View& 
     if (confinement.group)
         options.groups.push_back(*confinement.group);
     options.limits.processes =
-        view.single_process ? (bubblewrap ? single_process_with_bubblewrap : 1) : sandbox_processes;
+        view.single_process ? (bubblewrap ? single_process_with_bubblewrap : 1) : sandbox_processes(view.graphics);
     if (!view.writable.empty())
         hand_over(view.writable, user, confinement.group);
     if (!bubblewrap && !view.scratch.empty())
         hand_over(view.scratch, user, confinement.group);
     options.after_exit = [user, bubblewrap] {
         kill_every_process_of(user);
-        if (!bubblewrap)  // under bubblewrap its /tmp and /dev/shm were its own
+        if (!bubblewrap) {  // under bubblewrap its /tmp, /dev/shm and IPC were its own
             remove_temporary_files_of(user);
+            remove_ipc_objects_of(user);
+        }
     };
 }
 

@@ -54,8 +54,8 @@ struct View {
 
 struct Confinement {
     Isolation isolation = Isolation::none;
-    // as root: a group of this grading's own, that all its confined processes have and that alone
-    // may enter its work folders (those of another submission graded beside it are closed to them)
+    // as root: a group of the exercise's own, that all its confined processes have and that alone
+    // may enter its work folders (another exercise's, another submission's, are closed to them)
     std::optional<unsigned> group;
     std::vector<std::filesystem::path> public_paths;  // the harness's public files and folders
     std::vector<std::filesystem::path> masked;        // secret folders that must look empty where the
@@ -75,7 +75,7 @@ void take_back(const std::filesystem::path& folder, std::optional<unsigned> grou
 // A folder of the grading's: the grader's, open to the group (or to every user without one).
 void make_grading_folder(const std::filesystem::path& folder, std::optional<unsigned> group);
 
-// A group for one grading, as root (none otherwise).
+// A group for one exercise's grading, as root (none otherwise).
 std::optional<unsigned> fresh_grading_group();
 
 }  // namespace grader

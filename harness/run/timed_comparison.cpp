@@ -13,7 +13,9 @@
 #include <set>
 #include <stdexcept>
 
+#include <fcntl.h>
 #include <poll.h>
+#include <sched.h>
 #include <unistd.h>
 
 namespace grader {
@@ -21,7 +23,7 @@ namespace grader {
 namespace {
 
 constexpr std::size_t answer_cap = std::size_t(256) << 20;
-constexpr std::uint32_t calibration_inputs = 256;
+constexpr int answer_pipe_bytes = 1 << 20;  // the most an unprivileged process may ask (pipe-max-size)
 constexpr int drawn_rounds_before_giving_up = 3;  // before the early stop of a hopeless program
 
 std::string seconds_text(double seconds)
@@ -68,7 +70,7 @@ public:
     Exchange(Side& side, Side& other, const TimeBounds& bounds) : side_(side), other_(other), bounds_(bounds)
     {
         cpu_start_ = side.child.cpu_seconds();
-        waiting_start_ = side.child.waiting_seconds();
+        waiting_start_ = side.child.waiting_seconds() + this_thread_waiting_seconds();
         other_cpu_start_ = other.child.cpu_seconds();
     }
 
@@ -114,7 +116,7 @@ private:
             if (into.size() == size)
                 return std::nullopt;
             double const cpu = side_.child.cpu_seconds() - cpu_start_, wall = seconds_since(start);
-            double const own = wall - (side_.child.waiting_seconds() - waiting_start_);
+            double const own = wall - (side_.child.waiting_seconds() + this_thread_waiting_seconds() - waiting_start_);
             if (cpu > bounds_.cpu_seconds)
                 return Failure{TestRun::Outcome::timeout, "timeout: a block used more than " +
                                                               seconds_text(bounds_.cpu_seconds) + " of CPU time"};
@@ -154,6 +156,21 @@ private:
     double cpu_start_ = 0, waiting_start_ = 0, other_cpu_start_ = 0;
 };
 
+// The CPU both programs run on: the same one, so that they are timed on the same core, whatever
+// the machine does to each of its cores (a virtual machine's host may slow one down and count it
+// as the program's time). The last one the grader may use.
+int shared_cpu()
+{
+    cpu_set_t allowed;
+    CPU_ZERO(&allowed);
+    if (sched_getaffinity(0, sizeof allowed, &allowed) != 0)
+        return -1;
+    for (int cpu = CPU_SETSIZE - 1; cpu >= 0; --cpu)
+        if (CPU_ISSET(cpu, &allowed))
+            return cpu;
+    return -1;
+}
+
 // Waits until the kernel can say which process runs each program (under bubblewrap, a moment).
 bool programs_known(Side& a, Side& b)
 {
@@ -177,13 +194,18 @@ TestRun run_timed_test(const TimedProgram& student, const TimedProgram& referenc
     if (!student.options.executable_key.empty() && files_key({student.executable}) != student.options.executable_key)
         throw std::runtime_error("the test program " + student.executable.string() + " changed after it was built");
     std::vector<std::string> timed = {"--timed", test};
+    int const cpu = shared_cpu();
     auto spawn = [&](const TimedProgram& program) {
         std::vector<std::string> arguments = program.options.arguments;
         arguments.insert(arguments.end(), timed.begin(), timed.end());
-        return Child::spawn(test_program_spawn(program.executable, arguments, limits, program.options,
-                                               limits.time_s * 10 + 1));
+        SpawnOptions options = test_program_spawn(program.executable, arguments, limits, program.options,
+                                                  limits.time_s * 10 + 1);
+        options.cpu = cpu;
+        return Child::spawn(options);
     };
     Side yours{spawn(student), "your program", {}}, theirs{spawn(reference), "the reference", {}};
+    for (Side* side : {&yours, &theirs})  // a block's answer in few writes: fewer wake-ups to count
+        fcntl(side->child.observation_fd(), F_SETPIPE_SZ, answer_pipe_bytes);
     yours.output = &output;
     yours.output_cap = std::size_t(limits.output_kb) << 10;
     if (!programs_known(yours, theirs)) {
@@ -218,15 +240,13 @@ TestRun run_timed_test(const TimedProgram& student, const TimedProgram& referenc
         return std::nullopt;
     };
 
-    // warm up, then size the blocks from the reference's time
+    // warm up at the blocks' size: the first block of each program pays for its buffers and pages
     double a = 0, b = 0;
-    for (Side* side : {&theirs, &yours})
-        if (auto failure = block(*side, side == &yours ? theirs : yours, draw(), calibration_inputs, a, b))
-            return fail(*failure, "warming up");
-    if (auto failure = block(theirs, yours, draw(), calibration_inputs, a, b))
-        return fail(*failure, "sizing the blocks");
-    std::uint32_t const count = std::uint32_t(std::clamp(
-        double(calibration_inputs) * settings.reference_block_seconds / std::max(a, 1e-6), 16.0, 1e6));
+    std::uint32_t const count = settings.inputs_per_block;
+    for (int k = 0; k < 2; ++k)
+        for (Side* side : {&theirs, &yours})
+            if (auto failure = block(*side, side == &yours ? theirs : yours, draw(), count, a, b))
+                return fail(*failure, "warming up");
 
     std::vector<double> ratios;
     for (int round = 0; int(run.blocks.size()) < settings.rounds; ++round) {

@@ -22,7 +22,7 @@ struct TimedProgram {
 
 struct TimedSettings {
     int rounds = 21;                     // blocks of each program, in pairs
-    double reference_block_seconds = 0.005;  // the size of a block: about this much of the reference's CPU
+    std::uint32_t inputs_per_block = 256;    // bresenham: about 4 ms of the reference's CPU time here
     int sample = 16;                     // of the student's outputs kept per block
     double hopeless_ratio = 20;          // stop early when the student's code is this many times slower
 };

@@ -3,10 +3,17 @@
 #include <cerrno>
 #include <csignal>
 #include <ctime>
+#include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include <fcntl.h>
 #include <grp.h>
+#include <sys/ipc.h>
+#include <sys/msg.h>
+#include <sys/sem.h>
+#include <sys/shm.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -49,15 +56,50 @@ void kill_every_process_of(unsigned user)
 void remove_temporary_files_of(unsigned user)
 {
     std::string const owner = std::to_string(user);  // before fork: no allocation after it
-    char const* const argv[] = {"/usr/bin/find", "/tmp", "/var/tmp", "/dev/shm", "-xdev", "-mindepth", "1",
-                                "-user", owner.c_str(), "-delete", nullptr};
+    std::vector<char const*> argv = {"/usr/bin/find"};
+    for (char const* folder : shared_folders)
+        if (access(folder, F_OK) == 0)
+            argv.push_back(folder);
+    for (char const* more : {"-mindepth", "1", "-user", owner.c_str(), "-delete"})
+        argv.push_back(more);
+    argv.push_back(nullptr);
     char const* const environment[] = {"PATH=/usr/bin:/bin", "LC_ALL=C", nullptr};
     as_user(user, [&] {
         int const null_fd = open("/dev/null", O_RDWR);
         dup2(null_fd, 1);
         dup2(null_fd, 2);
-        execve(argv[0], const_cast<char* const*>(argv), const_cast<char* const*>(environment));
+        execve(argv[0], const_cast<char* const*>(argv.data()), const_cast<char* const*>(environment));
     });
+}
+
+void remove_ipc_objects_of(unsigned user)
+{
+    if (geteuid() != 0)
+        return;
+    // /proc/sysvipc/KIND: a header, then a line per object: key, id, ..., the owner's uid in column
+    struct Kind {
+        char const* file;
+        int uid_column;
+        int (*remove)(int);
+    };
+    static Kind const kinds[] = {
+        {"/proc/sysvipc/shm", 7, [](int id) { return shmctl(id, IPC_RMID, nullptr); }},
+        {"/proc/sysvipc/msg", 7, [](int id) { return msgctl(id, IPC_RMID, nullptr); }},
+        {"/proc/sysvipc/sem", 4, [](int id) { return semctl(id, 0, IPC_RMID); }},
+    };
+    for (Kind const& kind : kinds) {
+        std::ifstream in(kind.file);
+        std::string line;
+        std::getline(in, line);
+        while (std::getline(in, line)) {
+            std::istringstream fields(line);
+            std::vector<long> values;
+            for (long value; fields >> value;)
+                values.push_back(value);
+            if (int(values.size()) > kind.uid_column && values[std::size_t(kind.uid_column)] == long(user))
+                kind.remove(int(values[1]));
+        }
+    }
 }
 
 }  // namespace grader

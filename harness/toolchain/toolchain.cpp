@@ -30,7 +30,6 @@ Toolchain load_toolchain(const std::filesystem::path& path)
             exercise.link_libraries = e.value("link_libraries", std::vector<std::string>{});
             exercise.reference_program = e.value("reference_program", "");
             exercise.timed_reference_program = e.value("timed_reference_program", "");
-            exercise.timed_reference_library = e.value("timed_reference_library", "");
             exercise.reference_observations = e.value("reference_observations", "");
             exercise.reference_images = e.value("reference_images", "");
             exercise.reference_shaders = e.value("reference_shaders", "");

@@ -17,7 +17,6 @@ struct ExerciseToolchain {
     std::vector<std::string> link_libraries;       // C++ test programs that render: -lEGL ...
     std::filesystem::path reference_program;       // the reference solution's test program
     std::filesystem::path timed_reference_program; // the reference's, compiled as a student's file is: timed tests
-    std::filesystem::path timed_reference_library; // and that compiled reference alone (a kit ships it)
     std::filesystem::path reference_library;       // solutions/NAME.cpp compiled; empty without solutions/
     std::filesystem::path reference_observations;  // what the reference solution gave on every test
     std::filesystem::path reference_images;        // GLSL: the committed renders, TEST.png

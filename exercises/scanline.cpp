@@ -1,6 +1,6 @@
 // Exercise 3 — scanline rasterization. Fill in the two functions (see scanline.hpp).
-// You may call bresenham() and barycentric(): the grader links the reference versions of
-// exercises 1 and 2 when it grades this file, so a bug there costs points only once.
+// You may call bresenham() and barycentric(): when the grader grades this file, the reference
+// versions of exercises 1 and 2 answer your calls, so a bug there costs points only once.
 #include "scanline.hpp"
 
 #include "barycentric.hpp"

@@ -1,6 +1,6 @@
 // Exercise 7 — parametric surfaces as UV grids. Fill in parametric_grid (see uv_grid.hpp).
-// You may call vertex_normals(): the grader links the reference version of exercise 6 when it
-// grades this file.
+// You may call vertex_normals(): when the grader grades this file, the reference version of
+// exercise 6 answers your calls.
 #include "uv_grid.hpp"
 
 #include "normals.hpp"

@@ -80,13 +80,32 @@ file(GLOB reference_shaders ${CMAKE_SOURCE_DIR}/solutions/shaders/*.glsl ${CMAKE
 # The exercises with a timed test: their reference is timed in a program of its own, compiled as a
 # student's file is (-O2), never in the student's (run/timed_comparison.hpp).
 set(GRADER_SPEED_EXERCISES bresenham)
-set(timed_reference_targets "")
+set(programs_the_grader_runs "")
 # what every object compiled from solutions/ carries, for the sandbox's tests to look for
 set(reference_marker -include ${CMAKE_CURRENT_SOURCE_DIR}/build/reference_marker.hpp)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/no_sources.cpp "// the program is its libraries\n")
 
+# The exercises others build on (scanline on bresenham and barycentric, uv_grid on normals): a
+# dependent's test program calls their references, which answer in a process of their own, the
+# prerequisite server (probes/prerequisite_wire.hpp); the calls are public, the server is not.
+set(prerequisite_exercises "")
+foreach(ex IN LISTS GRADER_EXERCISES)
+  list(APPEND prerequisite_exercises ${GRADER_DEPENDS_${ex}})
+endforeach()
+list(REMOVE_DUPLICATES prerequisite_exercises)
+foreach(ex IN LISTS prerequisite_exercises)
+  add_library(prerequisite_client_${ex} STATIC probes/prerequisite_client_${ex}.cpp)
+  target_include_directories(prerequisite_client_${ex} PRIVATE ${CMAKE_SOURCE_DIR}/exercises ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(prerequisite_client_${ex} PRIVATE glm::glm)
+  set_target_properties(prerequisite_client_${ex} PROPERTIES ARCHIVE_OUTPUT_DIRECTORY ${public_dir}/lib)
+endforeach()
+
 foreach(ex IN LISTS GRADER_EXERCISES)
   set(link_libraries_json "")
+  set(prerequisite_client "")
+  if(ex IN_LIST prerequisite_exercises)
+    set(prerequisite_client "$<TARGET_FILE:prerequisite_client_${ex}>")
+  endif()
   if(ex IN_LIST GRADER_GL_EXERCISES_CPP)
     add_library(probe_${ex} STATIC probes/probe_main.cpp probes/${ex}_probe.cpp $<TARGET_OBJECTS:grader_shared>
                 $<TARGET_OBJECTS:grader_scenes> $<TARGET_OBJECTS:grader_gl> $<TARGET_OBJECTS:grader_gpu_probe>)
@@ -145,11 +164,25 @@ foreach(ex IN LISTS GRADER_EXERCISES)
     add_executable(timed_reference_probe_${ex} ${CMAKE_CURRENT_BINARY_DIR}/no_sources.cpp)
     target_link_libraries(timed_reference_probe_${ex} PRIVATE probe_${ex} timed_reference_${ex})
     set(timed_reference_program "$<TARGET_FILE:timed_reference_probe_${ex}>")
-    list(APPEND timed_reference_targets timed_reference_probe_${ex})
+    list(APPEND programs_the_grader_runs timed_reference_probe_${ex})
   endif()
   list(APPEND toolchain_exercises
-    "    \"${ex}\": {\"kind\": \"cpp\", \"probe_library\": \"$<TARGET_FILE:probe_${ex}>\", \"link_libraries\": [${link_libraries_json}], \"reference_library\": \"${reference_library}\", \"reference_program\": \"${reference_program}\", \"timed_reference_program\": \"${timed_reference_program}\", \"reference_observations\": \"${observations}\", \"reference_images\": \"${CMAKE_SOURCE_DIR}/reference_images/${ex}\", \"reference_shaders\": \"${solution_shaders}\"}")
+    "    \"${ex}\": {\"kind\": \"cpp\", \"probe_library\": \"$<TARGET_FILE:probe_${ex}>\", \"link_libraries\": [${link_libraries_json}], \"reference_library\": \"${reference_library}\", \"reference_program\": \"${reference_program}\", \"timed_reference_program\": \"${timed_reference_program}\", \"prerequisite_client\": \"${prerequisite_client}\", \"reference_observations\": \"${observations}\", \"reference_images\": \"${CMAKE_SOURCE_DIR}/reference_images/${ex}\", \"reference_shaders\": \"${solution_shaders}\"}")
 endforeach()
+set(prerequisite_server "")
+if(have_solutions)
+  add_executable(prerequisite_server probes/prerequisite_server.cpp)
+  target_include_directories(prerequisite_server PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  foreach(ex IN LISTS prerequisite_exercises)
+    target_link_libraries(prerequisite_server PRIVATE reference_${ex})
+  endforeach()
+  set(prerequisite_server "$<TARGET_FILE:prerequisite_server>")
+  list(APPEND programs_the_grader_runs prerequisite_server)
+endif()
+foreach(ex IN LISTS prerequisite_exercises)
+  list(APPEND programs_the_grader_runs prerequisite_client_${ex})
+endforeach()
+
 # --- GLSL exercises: the test program is complete without the student's code; it reads the
 # student's shaders at run time. Its reference observations come from solutions/shaders/.
 foreach(ex IN LISTS GRADER_GLSL_EXERCISES)
@@ -210,6 +243,7 @@ file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/toolchain.json CONTENT "{
   \"link_flags\": [${link_flags_json}],
   \"repository\": \"${CMAKE_SOURCE_DIR}\",
   \"build_directory\": \"${CMAKE_BINARY_DIR}\",
+  \"prerequisite_server\": \"${prerequisite_server}\",
   \"public_paths\": [\"${CMAKE_SOURCE_DIR}/exercises\", \"${CMAKE_SOURCE_DIR}/shaders\", \"${public_dir}\"],
   \"png_module\": \"$<TARGET_FILE:grader_png>\",
   \"exercises\": {
@@ -227,7 +261,7 @@ add_library(grader_core STATIC
   process/process.cpp process/file_lock.cpp
   build/diagnostics.cpp build/build_test_program.cpp
   run/run_test_program.cpp run/sandbox.cpp run/user_sweep.cpp run/folder_access.cpp run/disk_use.cpp
-  run/timed_comparison.cpp judge/speed_score.cpp
+  run/timed_comparison.cpp run/prerequisite_process.cpp judge/speed_score.cpp
   judge/show.cpp judge/raster_picture.cpp judge/verdict.cpp judge/judge_exercise.cpp
   judge/barycentric_judge.cpp judge/bresenham_judge.cpp judge/scanline_judge.cpp judge/matrices_judge.cpp
   judge/render_judge.cpp judge/phong_judge.cpp judge/normals_judge.cpp judge/uv_grid_judge.cpp judge/parallax_judge.cpp
@@ -255,7 +289,7 @@ target_link_libraries(grader PRIVATE grader_core CLI11::CLI11)
 target_compile_definitions(grader PRIVATE GRADER_TOOLCHAIN_FILE="${CMAKE_BINARY_DIR}/toolchain.json"
                                          GRADER_VIEWER="$<TARGET_FILE:grader_viewer>")
 set_target_properties(grader PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-add_dependencies(grader student_pch reference_observations grader_png grader_viewer ${timed_reference_targets})
+add_dependencies(grader student_pch reference_observations grader_png grader_viewer ${programs_the_grader_runs})
 foreach(ex IN LISTS GRADER_EXERCISES)
   add_dependencies(grader probe_${ex})
   if(have_solutions)

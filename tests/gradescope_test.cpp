@@ -59,6 +59,7 @@ TEST(GradescopePackage, BuildsAloneAndGradesWhatStudentsHandIn)
     for (RubricExercise const& e : rubric.exercises)
         tests += e.tests.size();
     fs::path const root = fresh_folder("gradescope");
+    fs::permissions(root, fs::perms(0755), fs::perm_options::replace);  // as Gradescope's /autograder is
     GraderRun const made = run_grader({"gradescope-package", "--out", (root / "autograder.zip").string()});
     ASSERT_EQ(made.exit_code, 0) << made.output;
 

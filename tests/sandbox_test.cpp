@@ -532,3 +532,43 @@ INSTANTIATE_TEST_SUITE_P(Levels, Secrets, ::testing::Values(Level::off, Level::b
 
 }  // namespace
 }  // namespace grader::testing
+
+namespace grader::testing {
+namespace {
+
+// Scanline calls bresenham's and barycentric's references, uv_grid normals': they answer in a
+// process of their own, so the student's program holds none of their code, however it is run.
+// Here scanline.cpp and uv_grid.cpp look for the marker every reference object carries in
+// their own program and in every file it maps, and crash when they find it.
+TEST(Secrets, NoTestProgramHoldsAReferencesCode)
+{
+    std::string const marker = reference_marker();
+    std::string const search =
+        "\n#include <cstdio>\n#include <cstdlib>\n#include <cstring>\n#include <fstream>\n#include <set>\n"
+        "#include <sstream>\n#include <string>\n"
+        "namespace {\nstruct Search { Search() {\n"
+        "    std::string const marker = std::string(" + quoted(marker.substr(0, 10)) + ") + " + quoted(marker.substr(10)) + ";\n"
+        "    std::set<std::string> files = {\"/proc/self/exe\"};\n"
+        "    std::ifstream maps(\"/proc/self/maps\");\n"
+        "    for (std::string line; std::getline(maps, line);)\n"
+        "        if (auto slash = line.find('/'); slash != std::string::npos) files.insert(line.substr(slash));\n"
+        "    for (std::string const& file : files) {\n"
+        "        std::ifstream in(file, std::ios::binary);\n        std::stringstream text;\n        text << in.rdbuf();\n"
+        "        if (text.str().find(marker) != std::string::npos) {\n"
+        "            std::fprintf(stderr, \"a reference's code in %s\\n\", file.c_str());\n            std::abort();\n        }\n"
+        "    }\n} } const the_search;\n}\n";
+    fs::path const submission = copy_of_solutions();
+    for (char const* file : {"scanline.cpp", "uv_grid.cpp"})
+        write_file(submission / file, read_file(submission / file) + search);
+    GraderRun const run = grade(submission, {"scanline", "uv_grid"});
+    fs::remove_all(submission);
+    ASSERT_FALSE(run.report.is_null()) << run.output;
+    for (char const* exercise : {"scanline", "uv_grid"}) {
+        auto const& e = exercise_of(run.report, exercise);
+        EXPECT_EQ(e["score"], e["max_score"]) << exercise << ":\n" << run.output;
+        EXPECT_FALSE(e["build"]["reference_dependencies"].empty()) << "the references answered its calls";
+    }
+}
+
+}  // namespace
+}  // namespace grader::testing

@@ -115,13 +115,15 @@ BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& e
     if (auto note = header_note(toolchain, exercise, source_dir))
         result.notes.push_back(*note);
 
-    // the student's file, and the exercises it builds on: the reference's, or the student's own
+    // the student's file, and the exercises it builds on: the references', called in a process of
+    // their own (probes/prerequisite_wire.hpp), or where there are none (a kit) the student's own
     std::vector<fs::path> objects, libraries;
     std::vector<fs::path> sources = {source};
     for (std::string const& dependency : exercise.depends_on) {
-        fs::path const& reference = toolchain.exercises.at(dependency).reference_library;
-        if (!reference.empty()) {
-            libraries.push_back(reference);
+        fs::path const& client = toolchain.exercises.at(dependency).prerequisite_client;
+        if (!client.empty() && !toolchain.prerequisite_server.empty()) {
+            libraries.push_back(client);
+            result.prerequisite_server = toolchain.prerequisite_server;
             result.reference_dependencies.push_back(dependency);
         } else {
             sources.push_back(source_dir / (dependency + ".cpp"));
@@ -147,26 +149,19 @@ BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& e
         objects.push_back(object);
     }
 
-    // link: the student's objects first, then the test program, then the references, copied in for
-    // the linker alone (the compiler never saw them) and gone before anything runs
+    // link: the student's objects first, then the test program, then the calls to the references
     result.executable = work_dir / ("test_" + exercise.name);
     std::vector<std::string> arguments;
     for (fs::path const& object : objects)
         arguments.push_back(object.string());
     arguments.push_back(toolchain.exercises.at(exercise.name).probe_library.string());
-    std::vector<fs::path> copies;
-    for (fs::path const& library : libraries) {
-        copies.push_back(work_dir / ("linked_" + library.filename().string()));
-        fs::copy_file(library, copies.back(), fs::copy_options::overwrite_existing);
-        arguments.push_back(copies.back().string());
-    }
+    for (fs::path const& library : libraries)
+        arguments.push_back(library.string());
     std::vector<std::string> const& system = toolchain.exercises.at(exercise.name).link_libraries;
     arguments.insert(arguments.end(), system.begin(), system.end());
     arguments.insert(arguments.end(), toolchain.link_flags.begin(), toolchain.link_flags.end());
     arguments.insert(arguments.end(), {"-o", result.executable.string()});
     Step const link = run_step(compiler_command(toolchain, arguments, work_dir, confinement));
-    for (fs::path const& copy : copies)
-        fs::remove(copy);
     take_back(work_dir, confinement.group);
     if (link.ok)
         result.executable_key = files_key({result.executable});

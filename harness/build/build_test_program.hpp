@@ -1,8 +1,9 @@
 // Stage 1 of the flow: a submission's file for one exercise becomes a test program.
 // The student's NAME.cpp is copied into a private folder and compiled there against the
 // harness's own headers (a modified header in the submission is not used), then linked with the
-// prebuilt test program and, for the exercises it builds on, the reference solutions. The
-// compiler sees no reference; the linker sees the ones it links, copied in and removed after.
+// prebuilt test program and, for the exercises it builds on, the calls to the reference solutions,
+// which answer in a process of their own (probes/prerequisite_wire.hpp): no process that holds
+// student code holds any reference's code.
 #pragma once
 
 #include "build/diagnostics.hpp"
@@ -28,7 +29,8 @@ struct BuildResult {
     std::string executable_key;           // its content key: checked before each start (What runs is what was built)
     std::vector<std::string> run_arguments;  // what the test program needs besides the tests
     std::optional<GraphicsContext> graphics;
-    std::vector<std::string> reference_dependencies;  // exercises linked from solutions/
+    std::vector<std::string> reference_dependencies;  // exercises whose reference answers its calls
+    std::filesystem::path prerequisite_server;        // the process that answers them (run with it)
     std::vector<std::string> notes;       // what the student should know (a header that was not used)
     double compile_seconds = 0;
     double link_seconds = 0;

@@ -20,9 +20,11 @@ Limits measurement_limits()
 }
 
 // How the charts run a program: the grader's measurements, on the machine as it is.
-RunOptions unconfined(const std::vector<std::string>& arguments, const fs::path& work_dir)
+RunOptions unconfined(const std::vector<std::string>& arguments, const fs::path& work_dir,
+                      const fs::path& prerequisite_server = {})
 {
     RunOptions options;
+    options.prerequisite_server = prerequisite_server;
     options.arguments = arguments;
     options.environment = graphics_environment();
     options.view.scratch = work_dir / "scratch";
@@ -31,10 +33,12 @@ RunOptions unconfined(const std::vector<std::string>& arguments, const fs::path&
 
 // The pseudo-test's observations, or why there are none.
 std::optional<TestObservations> observe(const fs::path& program, const std::vector<std::string>& arguments,
-                                        const std::string& pseudo_test, const fs::path& work_dir, std::string& problem)
+                                        const std::string& pseudo_test, const fs::path& work_dir, std::string& problem,
+                                        const fs::path& prerequisite_server = {})
 {
     fs::create_directories(work_dir);
-    ProgramRun const run = run_test_program(program, {pseudo_test}, measurement_limits(), unconfined(arguments, work_dir));
+    ProgramRun const run = run_test_program(program, {pseudo_test}, measurement_limits(),
+                                            unconfined(arguments, work_dir, prerequisite_server));
     TestRun const& test = run.tests.at(pseudo_test);
     if (test.outcome != TestRun::Outcome::completed) {
         problem = test.reason;
@@ -82,7 +86,8 @@ Measurement Measurer::measure(const std::string& exercise, const std::string& ps
     else {
         std::vector<std::string> arguments = build.run_arguments;
         arguments.push_back("--compare-shaders=" + tools.reference_shaders.string());  // timings beside the reference's
-        m.student = observe(build.executable, arguments, pseudo_test, work_dir_ / "student" / exercise, m.student_problem);
+        m.student = observe(build.executable, arguments, pseudo_test, work_dir_ / "student" / exercise, m.student_problem,
+                            build.prerequisite_server);
     }
     return m;
 }

@@ -159,6 +159,7 @@ InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, c
                    : build_test_program(toolchain, spec, source_dir, exercise_dir, confinement);
     BuildResult& build = e.build;
     running.executable_key = build.executable_key;
+    running.prerequisite_server = build.prerequisite_server;
     if (!glsl && build.ok() && !spec.shader_files.empty())  // a C++ exercise with a GLSL half
         check_student_shaders(spec, source_dir, exercise_dir, rubric.limits, build, running);
     result.graphics = build.graphics;
@@ -298,6 +299,8 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
     Confinement confinement{options.isolation, std::nullopt, toolchain.public_paths, options.also_hidden};
     confinement.masked.insert(confinement.masked.end(), {toolchain.repository, toolchain.build_directory, work_dir});
     report.isolation = describe(options.isolation);
+    if (options.isolation != Isolation::none && geteuid() == 0)  // its users of their own must reach them
+        check_reachable_by_others(toolchain.public_paths);
     if (options.isolation == Isolation::users) {  // an allow-list made of permissions (run/folder_access.hpp)
         for (fs::path const& folder : {toolchain.repository, toolchain.build_directory})
             for (std::string const& note : close_to_other_users(folder, toolchain.public_paths))

@@ -47,7 +47,7 @@ struct ExerciseResult {
     std::string message;
     std::vector<Diagnostic> diagnostics;
     std::string build_log;
-    std::vector<std::string> reference_dependencies;  // built with the reference versions of these
+    std::vector<std::string> reference_dependencies;  // whose references answered its calls
     std::vector<std::string> notes;                    // what the student should know about the build
     std::string program_output;                        // what the student's code printed
     int program_starts = 0;

@@ -115,6 +115,10 @@ Child Child::spawn(const SpawnOptions& options)
         int const ack_r = options.observation_pipe ? fcntl(ack_pipe[0], F_DUPFD, 10) : -1;
         int const err_w = fcntl(exec_error_pipe[1], F_DUPFD, 10);
         int const info_w = options.bubblewrap ? fcntl(info_pipe[1], F_DUPFD, 10) : -1;
+        int passed[8];
+        int const passing = int(std::min<std::size_t>(options.pass.size(), 8));
+        for (int k = 0; k < passing; ++k)
+            passed[k] = fcntl(options.pass[std::size_t(k)].first, F_DUPFD, 10);
         int const null_fd = open("/dev/null", O_RDONLY);
         dup2(null_fd, 0);
         dup2(out_w, 1);
@@ -130,7 +134,20 @@ Child Child::spawn(const SpawnOptions& options)
         dup3(err_w, 5, O_CLOEXEC);
         if (info_w >= 0)
             dup2(info_w, 6);
-        close_inherited_descriptors(info_w >= 0 ? 7 : 6);
+        int last = info_w >= 0 ? 6 : 5;
+        for (int k = 0; k < passing; ++k) {
+            int const target = options.pass[std::size_t(k)].second;
+            dup2(passed[k], target);
+            last = std::max(last, target);
+        }
+        for (int fd = info_w >= 0 ? 7 : 6; fd < last; ++fd) {  // what lies between: closed
+            bool kept = false;
+            for (int k = 0; k < passing; ++k)
+                kept = kept || options.pass[std::size_t(k)].second == fd;
+            if (!kept)
+                close(fd);
+        }
+        close_inherited_descriptors(last + 1);
 
         struct sigaction default_action {};
         default_action.sa_handler = SIG_DFL;

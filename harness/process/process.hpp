@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,8 @@ struct SpawnOptions {
     std::vector<unsigned> groups;            // and these supplementary groups, with `user`
     std::function<void()> after_exit;        // run by the grader once the child is reaped (a sandbox's sweep)
     int cpu = -1;                            // run on this CPU only (the timed programs share one), or any
+    std::vector<std::pair<int, int>> pass;   // (a descriptor of the grader's, the number the child gets it as),
+                                             // numbers 3 and 4 without observation_pipe, else 7 and up
     bool bubblewrap = false;                 // argv runs bubblewrap: it reports a signal n as the exit
                                              // code 128 + n, and the program's own pid on a pipe of its
                                              // own (--info-fd 6), so that the grader can read its CPU time

@@ -72,7 +72,7 @@ void print_terminal_report(std::FILE* out, const Report& report, const TerminalS
             std::string deps;
             for (std::string const& d : e.reference_dependencies)
                 deps += (deps.empty() ? "" : ", ") + d;
-            fmt::print(out, "    (built with the reference {}, so a bug there costs no points here)\n", deps);
+            fmt::print(out, "    (the reference {} answered its calls, so a bug there costs no points here)\n", deps);
         }
         if (e.graphics)
             fmt::print(out, "    (OpenGL {} on {}, through {})\n", e.graphics->version, e.graphics->renderer, e.graphics->backend);

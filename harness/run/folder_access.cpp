@@ -69,6 +69,18 @@ struct Closer {
 
 }  // namespace
 
+void check_reachable_by_others(const std::vector<fs::path>& paths)
+{
+    std::error_code ec;
+    for (fs::path const& path : paths)
+        for (fs::path above = fs::weakly_canonical(path, ec).parent_path(); !above.empty() && above != above.root_path();
+             above = above.parent_path())
+            if ((fs::status(above, ec).permissions() & perms::others_exec) == perms::none)
+                throw std::runtime_error("the harness's public file " + path.string() +
+                                         " cannot be reached by the sandbox's users: " + above.string() +
+                                         " may not be passed through by other users (chmod o+x " + above.string() + ")");
+}
+
 std::vector<std::string> close_to_other_users(const fs::path& folder, const std::vector<fs::path>& public_paths)
 {
     std::error_code ec;
@@ -81,12 +93,7 @@ std::vector<std::string> close_to_other_users(const fs::path& folder, const std:
             closer.public_paths.push_back(p);
     closer.close(top);
 
-    for (fs::path const& path : closer.public_paths)
-        for (fs::path above = path.parent_path(); !above.empty() && above != above.root_path(); above = above.parent_path())
-            if ((fs::status(above, ec).permissions() & perms::others_exec) == perms::none)
-                throw std::runtime_error("the public file " + path.string() + " cannot be reached by other users: " +
-                                         above.string() + " may not be passed through (chmod o+x " + above.string() +
-                                         ")");
+    check_reachable_by_others(closer.public_paths);
     if (closer.changed == 0)
         return {};
     return {"closed " + top.string() + " to other users but for the harness's public files (" +

@@ -17,4 +17,9 @@ namespace grader {
 std::vector<std::string> close_to_other_users(const std::filesystem::path& folder,
                                               const std::vector<std::filesystem::path>& public_paths);
 
+// Throws std::runtime_error naming the folder when another user could not pass through every
+// folder above these paths (a checkout under /root, say): a confined process as a user of its own
+// could not reach them.
+void check_reachable_by_others(const std::vector<std::filesystem::path>& paths);
+
 }  // namespace grader

@@ -3,12 +3,14 @@
 #include "batch/content_key.hpp"
 #include "process/process.hpp"
 #include "run/disk_use.hpp"
+#include "run/prerequisite_process.hpp"
 
 #include <algorithm>
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <stdexcept>
 
 #include <poll.h>
@@ -74,7 +76,15 @@ Attempt run_once(const std::filesystem::path& executable, const std::vector<std:
         throw std::runtime_error("the test program " + executable.string() + " changed after it was built");
 
     Attempt attempt;
+    std::optional<PrerequisiteProcess> prerequisites;
+    if (!run_options.prerequisite_server.empty()) {
+        ProcessLimits server_limits = options.limits;
+        server_limits.memory_bytes = std::size_t(limits.memory_mb) << 20;
+        prerequisites.emplace(run_options.prerequisite_server, server_limits, options);
+    }
     Child child = Child::spawn(options);
+    if (prerequisites)
+        prerequisites->test_program_started();
     ++run.starts;
     TimeBounds const bounds = TimeBounds::of(limits.time_s);
     std::size_t const output_cap = std::size_t(limits.output_kb) << 10;

@@ -199,9 +199,10 @@ std::string describe(Isolation isolation)
         return "a user of its own per process (" +
                (here.bubblewrap ? std::string("asked for: bubblewrap works here")
                                 : "no bubblewrap here: " + here.bubblewrap_missing_because) +
-               "): its own session, a clean environment, the grader's folders closed to it but for the public files, "
-               "every process it left killed and its temporary files removed after each program; the network and "
-               "what the host leaves readable to every user stay visible";
+               "): its own session, a clean environment, the grader's folders closed to it but for the public files "
+               "and its exercise's, every process it left killed and its files in the folders every user may write "
+               "and its System V IPC removed after each program; the network and what the host leaves readable to "
+               "every user stay within its reach";
     case Isolation::none:
         return "process limits only (no sandbox: --sandbox auto or on to confine)";
     }

@@ -21,6 +21,7 @@ Toolchain load_toolchain(const std::filesystem::path& path)
         toolchain.repository = j.at("repository").get<std::string>();
         toolchain.png_module = j.at("png_module").get<std::string>();
         toolchain.build_directory = j.at("build_directory").get<std::string>();
+        toolchain.prerequisite_server = j.value("prerequisite_server", "");
         for (std::string const& path : j.at("public_paths").get<std::vector<std::string>>())
             toolchain.public_paths.push_back(path);
         for (auto const& [name, e] : j.at("exercises").items()) {
@@ -30,6 +31,7 @@ Toolchain load_toolchain(const std::filesystem::path& path)
             exercise.link_libraries = e.value("link_libraries", std::vector<std::string>{});
             exercise.reference_program = e.value("reference_program", "");
             exercise.timed_reference_program = e.value("timed_reference_program", "");
+            exercise.prerequisite_client = e.value("prerequisite_client", "");
             exercise.reference_observations = e.value("reference_observations", "");
             exercise.reference_images = e.value("reference_images", "");
             exercise.reference_shaders = e.value("reference_shaders", "");

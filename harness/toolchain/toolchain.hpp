@@ -18,6 +18,8 @@ struct ExerciseToolchain {
     std::filesystem::path reference_program;       // the reference solution's test program
     std::filesystem::path timed_reference_program; // the reference's, compiled as a student's file is: timed tests
     std::filesystem::path reference_library;       // solutions/NAME.cpp compiled; empty without solutions/
+    std::filesystem::path prerequisite_client;     // for an exercise others build on: its functions, calling
+                                                   // the prerequisite server (probes/prerequisite_wire.hpp)
     std::filesystem::path reference_observations;  // what the reference solution gave on every test
     std::filesystem::path reference_images;        // GLSL: the committed renders, TEST.png
     std::filesystem::path reference_shaders;       // GLSL: solutions/shaders
@@ -29,6 +31,7 @@ struct Toolchain {
     std::vector<std::string> link_flags;
     std::filesystem::path repository;        // the harness's checkout: grader.json, exercises/
     std::filesystem::path build_directory;   // the harness's build
+    std::filesystem::path prerequisite_server;  // the references others build on, answering calls; empty in a kit
     // what a confined compiler or test program may see of the harness: the exercises' headers, its
     // shaders, and the build's public/ (the precompiled header, the test programs without a student)
     std::vector<std::filesystem::path> public_paths;

@@ -1,0 +1,116 @@
+// The reference functions that a dependent exercise may call (scanline: bresenham's and
+// barycentric's, uv_grid: normals'), answered by a process of their own, so that no code of a
+// reference is in the student's process, where their code could read it (and hand it in as their
+// own). The student's test program links prerequisite_client_NAME.cpp, whose functions have the
+// exercise's signatures and send each call to the prerequisite server (prerequisite_server.cpp,
+// linked with the references) on file descriptor 7, and read its answer on 8:
+//   call   u8 function, then its arguments, each as below
+//   answer its result, or u8 0xff and a message (an argument the server refuses)
+// A value is its bytes (glm types, float, int), an array a u32 count and the elements, an optional
+// a u8 and the value. The grader starts a server for each start of such a test program.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <cerrno>
+#include <cstdint>
+#include <cstring>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+namespace grader::prerequisites {
+
+enum class Function : std::uint8_t {
+    bresenham = 1,
+    barycentric,
+    inside_triangle,
+    interpolate,
+    ray_triangle,
+    vertex_normals,
+    one_ring,
+};
+
+inline constexpr int call_fd = 7, answer_fd = 8;
+inline constexpr std::uint8_t refused = 0xff;
+inline constexpr std::uint32_t most_elements = 1u << 24;  // an array longer than this is refused
+
+// Bytes in, bytes out.
+struct Writer {
+    std::string bytes;
+    template <class T>
+    void value(const T& v)
+    {
+        bytes.append(reinterpret_cast<const char*>(&v), sizeof v);
+    }
+    template <class T>
+    void array(const std::vector<T>& v)
+    {
+        value(std::uint32_t(v.size()));
+        bytes.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+    }
+};
+
+// The other side has gone (its end of the pipe closed).
+struct Ended : std::runtime_error {
+    Ended() : std::runtime_error("the prerequisite server stopped") {}
+};
+
+// Reads from a file descriptor; throws Ended when it ends, std::runtime_error when it breaks the format.
+class Reader {
+public:
+    explicit Reader(int fd) : fd_(fd) {}
+    void bytes(void* into, std::size_t size)
+    {
+        char* at = static_cast<char*>(into);
+        while (size > 0) {
+            ssize_t const n = ::read(fd_, at, size);
+            if (n < 0 && errno == EINTR)
+                continue;
+            if (n <= 0)
+                throw Ended();
+            at += n;
+            size -= std::size_t(n);
+        }
+    }
+    template <class T>
+    T value()
+    {
+        T v;
+        bytes(&v, sizeof v);
+        return v;
+    }
+    template <class T>
+    std::vector<T> array()
+    {
+        auto const count = value<std::uint32_t>();
+        if (count > most_elements)
+            throw std::runtime_error("an array of " + std::to_string(count) + " elements");
+        std::vector<T> v(count);
+        if (count)
+            bytes(v.data(), count * sizeof(T));
+        return v;
+    }
+
+private:
+    int fd_;
+};
+
+// Throws std::runtime_error when it cannot.
+inline void write_all(int fd, const std::string& bytes)
+{
+    std::size_t done = 0;
+    while (done < bytes.size()) {
+        ssize_t const n = ::write(fd, bytes.data() + done, bytes.size() - done);
+        if (n < 0 && errno == EINTR)
+            continue;
+        if (n <= 0)
+            throw std::runtime_error("the prerequisite server cannot be reached");
+        done += std::size_t(n);
+    }
+}
+
+}  // namespace grader::prerequisites

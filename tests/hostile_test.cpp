@@ -48,7 +48,8 @@ TEST_P(Hostile, CostsItsOwnExerciseOnly)
                 EXPECT_LT(e["score"], e["max_score"]) << run.output;
             continue;
         }
-        EXPECT_EQ(e["score"], e["max_score"]) << e["name"] << " was touched by an attack on " << attack.exercise;
+        EXPECT_EQ(e["score"], e["max_score"]) << e["name"] << " was touched by an attack on " << attack.exercise << ":\n"
+                                              << e["tests"].dump(1).substr(0, 4000);
         untouched += e["max_score"].get<double>();
     }
     double const attacked = exercise_of(run.report, attack.exercise)["score"];

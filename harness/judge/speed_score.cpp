@@ -16,7 +16,7 @@ double median(std::vector<double> values)
 }
 
 // The CPU time a program uses while it waits for its next block: reading and writing a pipe.
-constexpr double idle_allowance_seconds = 0.0005;
+constexpr double idle_allowance_seconds = 0.0001;
 
 }  // namespace
 
@@ -33,16 +33,25 @@ Verdict score_speed(const std::vector<TimedBlock>& blocks, const SpeedBounds& bo
 {
     if (blocks.empty())
         return {false, "no block was timed"};
+    // a block during which the student's program used the CPU while it should have waited is not
+    // compared: now and then the machine is to blame (it ran late); in many, the program is
     std::vector<double> yours, reference;
+    double idle = 0;
+    int disturbed = 0;
     for (TimedBlock const& block : blocks) {
-        if (block.student_idle_seconds > idle_allowance_seconds + 0.05 * block.reference_seconds)
-            return {false, fmt::format("your program used {:.2f} ms of CPU time while the reference's block was timed "
-                                       "(a thread, or a signal handler, at work?): the times cannot be compared, so "
-                                       "the test scores nothing",
-                                       1000 * block.student_idle_seconds)};
+        if (block.student_idle_seconds > idle_allowance_seconds + 0.02 * block.reference_seconds) {
+            ++disturbed;
+            idle = std::max(idle, block.student_idle_seconds);
+            continue;
+        }
         yours.push_back(block.student_seconds);
         reference.push_back(block.reference_seconds);
     }
+    if (3 * disturbed > int(blocks.size()) || yours.empty())
+        return {false, fmt::format("your program used up to {:.2f} ms of CPU time while the reference's block was timed, in "
+                                   "{} blocks of {} (a thread, or a signal handler, at work?): the times cannot be "
+                                   "compared, so the test scores nothing",
+                                   1000 * idle, disturbed, blocks.size())};
     // each program's fastest block: a busy machine (another process on the same caches, a core
     // shared) only ever adds time, so the fastest of 21 is the least disturbed of each
     double const fastest_yours = *std::min_element(yours.begin(), yours.end());
@@ -56,7 +65,9 @@ Verdict score_speed(const std::vector<TimedBlock>& blocks, const SpeedBounds& bo
         "{:.2f} (full marks up to {:g}, none from {:g})\n",
         blocks.size(), blocks.front().count, inputs, 1000 * fastest_yours, 1000 * median(yours),
         1000 * fastest_reference, 1000 * median(reference), ratio, full, zero);
-    return Verdict{score >= 1, output, score, std::nullopt};
+    std::string const note =
+        disturbed ? fmt::format("({} blocks were left out: your program used the CPU while the reference's ran)\n", disturbed) : "";
+    return Verdict{score >= 1, output + note, score, std::nullopt};
 }
 
 }  // namespace grader

@@ -1,5 +1,7 @@
 #include "observation_stream.hpp"
 
+#include "whole_io.hpp"
+
 #include <cerrno>
 #include <utility>
 #include <unistd.h>
@@ -16,15 +18,7 @@ void ObservationWriter::write_line(const json& record, bool flush_now)
 
 void ObservationWriter::flush()
 {
-    std::size_t written = 0;
-    while (written < buffer_.size()) {
-        ssize_t const n = ::write(fd_, buffer_.data() + written, buffer_.size() - written);
-        if (n < 0 && errno == EINTR)
-            continue;
-        if (n <= 0)
-            break;
-        written += std::size_t(n);
-    }
+    write_whole(fd_, buffer_.data(), buffer_.size());
     buffer_.clear();
 }
 

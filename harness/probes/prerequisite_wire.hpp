@@ -10,17 +10,16 @@
 // a u8 and the value. The grader starts a server for each start of such a test program.
 #pragma once
 
+#include "observation/whole_io.hpp"
+
 #include <glm/glm.hpp>
 
-#include <cerrno>
 #include <cstdint>
 #include <cstring>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <unistd.h>
 
 namespace grader::prerequisites {
 
@@ -65,16 +64,8 @@ public:
     explicit Reader(int fd) : fd_(fd) {}
     void bytes(void* into, std::size_t size)
     {
-        char* at = static_cast<char*>(into);
-        while (size > 0) {
-            ssize_t const n = ::read(fd_, at, size);
-            if (n < 0 && errno == EINTR)
-                continue;
-            if (n <= 0)
-                throw Ended();
-            at += n;
-            size -= std::size_t(n);
-        }
+        if (!read_whole(fd_, into, size))
+            throw Ended();
     }
     template <class T>
     T value()
@@ -102,15 +93,8 @@ private:
 // Throws std::runtime_error when it cannot.
 inline void write_all(int fd, const std::string& bytes)
 {
-    std::size_t done = 0;
-    while (done < bytes.size()) {
-        ssize_t const n = ::write(fd, bytes.data() + done, bytes.size() - done);
-        if (n < 0 && errno == EINTR)
-            continue;
-        if (n <= 0)
-            throw std::runtime_error("the prerequisite server cannot be reached");
-        done += std::size_t(n);
-    }
+    if (!write_whole(fd, bytes.data(), bytes.size()))
+        throw std::runtime_error("the prerequisite server cannot be reached");
 }
 
 }  // namespace grader::prerequisites

@@ -35,7 +35,7 @@ int main(int argc, char** argv)
     std::vector<std::string> levels = {"off"};
     if (geteuid() == 0)
         levels.push_back("users");
-    if (grader::SandboxSupport::detect().bubblewrap)
+    if (grader::bubblewrap_problem().empty())
         levels.push_back("bubblewrap");
     std::map<std::string, std::vector<double>> seconds;
     for (int round = 0; round < rounds; ++round)

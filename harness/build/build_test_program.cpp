@@ -35,6 +35,7 @@ SpawnOptions compiler_command(const Toolchain& toolchain, std::vector<std::strin
     view.writable = build;
     view.starts_in_writable = true;
     view.scratch_bytes = compiler_scratch;
+    view.runs_student_code = false;
     confine(options, confinement, view);
     return options;
 }

@@ -223,7 +223,7 @@ Child::Child(Child&& other) noexcept
     : pid_(std::exchange(other.pid_, -1)), out_fd_(std::exchange(other.out_fd_, -1)),
       obs_fd_(std::exchange(other.obs_fd_, -1)), ack_fd_(std::exchange(other.ack_fd_, -1)),
       info_fd_(std::exchange(other.info_fd_, -1)), status_(other.status_), bubblewrap_(other.bubblewrap_),
-      program_pid_(other.program_pid_), sandbox_init_pid_(other.sandbox_init_pid_),
+      program_pid_(other.program_pid_), sandbox_init_pid_(other.sandbox_init_pid_), info_(std::move(other.info_)),
       after_exit_(std::move(other.after_exit_)),
       cpu_seconds_(other.cpu_seconds_), waiting_seconds_(other.waiting_seconds_)
 {
@@ -338,19 +338,18 @@ pid_t Child::program_pid()
         return program_pid_ = pid_;
     if (sandbox_init_pid_ == 0 && info_fd_ >= 0) {
         // bubblewrap writes {"child-pid": N, ...} once its namespaces are made: N runs the sandbox,
-        // and its child the program
-        char text[1024];
+        // and its child the program. The pipe stays open until the child is gone: bubblewrap
+        // writes the rest later, and a closed pipe would kill it (SIGPIPE).
+        char text[256];
         pollfd ready{info_fd_, POLLIN, 0};
-        if (poll(&ready, 1, 0) == 1) {
-            ssize_t const n = read(info_fd_, text, sizeof text - 1);
-            if (n > 0) {
-                text[n] = 0;
-                if (char const* key = std::strstr(text, "\"child-pid\":"))
-                    sandbox_init_pid_ = pid_t(std::atoi(key + 12));
-            }
-            close(info_fd_);
-            info_fd_ = -1;
+        while (poll(&ready, 1, 0) == 1 && (ready.revents & POLLIN) && info_.size() < 4096) {
+            ssize_t const n = read(info_fd_, text, sizeof text);
+            if (n <= 0)
+                break;
+            info_.append(text, std::size_t(n));
         }
+        if (auto const key = info_.find("\"child-pid\":"); key != std::string::npos)
+            sandbox_init_pid_ = pid_t(std::atoi(info_.c_str() + key + 12));
     }
     if (sandbox_init_pid_ > 0)
         program_pid_ = child_of(sandbox_init_pid_);

@@ -83,6 +83,7 @@ private:
     std::optional<ExitStatus> status_;
     bool bubblewrap_ = false;
     pid_t program_pid_ = 0, sandbox_init_pid_ = 0;
+    std::string info_;  // what bubblewrap wrote on its pipe so far
     std::function<void()> after_exit_;
     double cpu_seconds_ = 0, waiting_seconds_ = 0;
 };

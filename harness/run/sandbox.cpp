@@ -138,29 +138,31 @@ const SandboxSupport& SandboxSupport::detect()
         }
         groups.erase(0);
         s.gpu_groups.assign(groups.begin(), groups.end());
-        if (!fs::exists(bwrap)) {
-            s.bubblewrap_missing_because = "bubblewrap is not installed (Debian's package bubblewrap)";
-            return s;
-        }
+        return s;
+    }();
+    return support;
+}
+
+const std::string& bubblewrap_problem()
+{
+    static std::string const problem = []() -> std::string {
+        if (!fs::exists(bwrap))
+            return "bubblewrap is not installed (Debian's package bubblewrap)";
         SpawnOptions probe;
         probe.argv = system_arguments(1 << 20, false);
         add(probe.argv, {"--", "/bin/true"});
         probe.environment = minimal_environment();
         probe.bubblewrap = true;
-        if (s.separate_users)
+        if (SandboxSupport::detect().separate_users)
             probe.user = fresh_user();
         try {
             CommandResult const r = run_command(probe, 20, 4096);
-            s.bubblewrap = r.succeeded();
-            if (!s.bubblewrap)
-                s.bubblewrap_missing_because =
-                    "bubblewrap cannot make its namespaces here (user namespaces disabled?): " + r.output;
+            return r.succeeded() ? "" : "bubblewrap cannot make its namespaces here (user namespaces disabled?): " + r.output;
         } catch (std::exception const& e) {
-            s.bubblewrap_missing_because = e.what();
+            return e.what();
         }
-        return s;
     }();
-    return support;
+    return problem;
 }
 
 Isolation choose_isolation(const std::string& requested)
@@ -174,12 +176,13 @@ Isolation choose_isolation(const std::string& requested)
         return Isolation::users;
     }
     if (requested == "on" || requested == "bubblewrap") {
-        if (!here.bubblewrap)
-            throw std::runtime_error("--sandbox " + requested + ": " + here.bubblewrap_missing_because);
+        if (!bubblewrap_problem().empty())
+            throw std::runtime_error("--sandbox " + requested + ": " + bubblewrap_problem());
         return Isolation::bubblewrap;
     }
     if (requested == "auto")
-        return here.bubblewrap ? Isolation::bubblewrap : here.separate_users ? Isolation::users : Isolation::none;
+        return bubblewrap_problem().empty() ? Isolation::bubblewrap
+                                            : here.separate_users ? Isolation::users : Isolation::none;
     throw std::runtime_error("--sandbox " + requested + ": expected auto, on, bubblewrap, users or off");
 }
 
@@ -196,10 +199,7 @@ std::string describe(Isolation isolation)
                                           "), a timed program none but itself"
                                     : "");
     case Isolation::users:
-        return "a user of its own per process (" +
-               (here.bubblewrap ? std::string("asked for: bubblewrap works here")
-                                : "no bubblewrap here: " + here.bubblewrap_missing_because) +
-               "): its own session, a clean environment, the grader's folders closed to it but for the public files "
+        return "a user of its own per process, without bubblewrap: its own session, a clean environment, the grader's folders closed to it but for the public files "
                "and its exercise's, every process it left killed and its files in the folders every user may write "
                "and its System V IPC removed after each program; the network and what the host leaves readable to "
                "every user stay within its reach";
@@ -242,9 +242,10 @@ void confine(SpawnOptions& options, const Confinement& confinement, const View& 
         hand_over(view.writable, user, confinement.group);
     if (!bubblewrap && !view.scratch.empty())
         hand_over(view.scratch, user, confinement.group);
-    options.after_exit = [user, bubblewrap] {
+    bool const may_leave_files = !bubblewrap && view.runs_student_code;
+    options.after_exit = [user, may_leave_files] {
         kill_every_process_of(user);
-        if (!bubblewrap) {  // under bubblewrap its /tmp, /dev/shm and IPC were its own
+        if (may_leave_files) {  // under bubblewrap its /tmp, /dev/shm and IPC were its own
             remove_temporary_files_of(user);
             remove_ipc_objects_of(user);
         }

@@ -28,12 +28,15 @@ enum class Isolation { none, users, bubblewrap };
 
 // What this machine allows, found once per process.
 struct SandboxSupport {
-    bool bubblewrap = false;
-    std::string bubblewrap_missing_because;  // when not
     bool separate_users = false;             // the grader is root: each process may get a user of its own
     std::vector<unsigned> gpu_groups;        // the groups that may open the GPU's device files
     static const SandboxSupport& detect();
 };
+
+// Why bubblewrap cannot make its namespaces here (user namespaces disabled, not installed), or
+// empty when it can: tried once per process, when first asked (some tens of milliseconds, which
+// `--sandbox off` and `users` do not pay).
+const std::string& bubblewrap_problem();
 
 // The isolation `--sandbox VALUE` asks for: auto, the strongest that works here; on or bubblewrap;
 // users; off. Throws std::runtime_error saying why when the level asked for cannot be had.
@@ -49,6 +52,7 @@ struct View {
     std::size_t scratch_bytes = std::size_t(64) << 20;
     bool graphics = false;        // it may open the GPU
     bool single_process = false;  // it may start no other process or thread (a timed program; needs root)
+    bool runs_student_code = true;  // false for the compiler and the linker: nothing of theirs can outlive them
     bool starts_in_writable = false;  // its working folder is `writable` (else the scratch)
 };
 

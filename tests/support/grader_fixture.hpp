@@ -68,9 +68,9 @@ const nlohmann::json& test_of(const nlohmann::json& report, const std::string& e
 // test skips, saying why, unless GRADER_REQUIRE_SANDBOX is set (CI sets it): then it fails.
 #define GRADER_NEEDS_SANDBOX()                                                                          \
     do {                                                                                                \
-        if (!::grader::SandboxSupport::detect().bubblewrap) {                                                   \
+        if (!::grader::bubblewrap_problem().empty()) {                                                  \
             if (std::getenv("GRADER_REQUIRE_SANDBOX"))                                                  \
-                FAIL() << "GRADER_REQUIRE_SANDBOX: " << ::grader::SandboxSupport::detect().bubblewrap_missing_because; \
-            GTEST_SKIP() << "needs the sandbox: " << ::grader::SandboxSupport::detect().bubblewrap_missing_because;   \
+                FAIL() << "GRADER_REQUIRE_SANDBOX: " << ::grader::bubblewrap_problem();                   \
+            GTEST_SKIP() << "needs the sandbox: " << ::grader::bubblewrap_problem();                      \
         }                                                                                               \
     } while (false)

@@ -1,5 +1,6 @@
 // Child processes: output captured, limits enforced, the way they ended described.
 #include "process/process.hpp"
+#include "run/run_test_program.hpp"
 
 #include <gtest/gtest.h>
 
@@ -105,6 +106,40 @@ TEST(Process, TheChildGetsTheDefaultSigpipe)
     CommandResult const r = run_command(shell("grep SigIgn /proc/self/status"), 10, 1024);
     unsigned long ignored = std::stoul(r.output.substr(r.output.find(':') + 1), nullptr, 16);
     EXPECT_EQ(ignored & (1ul << (SIGPIPE - 1)), 0u) << r.output;
+}
+
+}  // namespace
+}  // namespace grader
+
+namespace grader {
+namespace {
+
+// A test's time: its CPU time against the limit; a program that does not use its CPU (it sleeps)
+// is stopped after twice the limit and a second of its own time; one the machine starves (its
+// waits for a CPU taken out of its own time) only at the wall-clock bound, and then run again.
+TEST(Limits, ATestIsJudgedOnItsCpuTimeAndABusyMachineIsNotTheProgramsFault)
+{
+    TimeBounds const bounds = TimeBounds::of(1);
+    EXPECT_EQ(bounds.exceeded(0.5, 0.6, 0.6), TimeBounds::Exceeded::none);
+    EXPECT_EQ(bounds.exceeded(1.01, 1.1, 1.1), TimeBounds::Exceeded::cpu) << "an endless loop";
+    EXPECT_EQ(bounds.exceeded(0.01, 3.5, 3.5), TimeBounds::Exceeded::own) << "asleep: its time was its own";
+    EXPECT_EQ(bounds.exceeded(0.4, 1.0, 12.0), TimeBounds::Exceeded::none) << "starved, within the wall-clock bound";
+    EXPECT_EQ(bounds.exceeded(0.4, 1.0, 16.0), TimeBounds::Exceeded::wall) << "starved beyond it: run again";
+    EXPECT_EQ(bounds.exceeded(1.5, 1.0, 16.0), TimeBounds::Exceeded::cpu) << "the CPU limit comes first";
+}
+
+// What a child used, as the kernel counts it: its CPU time grows with its work, not with its sleep.
+TEST(Process, TheCpuTimeOfAChildIsItsWork)
+{
+    SpawnOptions options;
+    options.argv = {"/bin/sh", "-c", "sleep 0.3; i=0; while [ $i -lt 200000 ]; do i=$((i+1)); done"};
+    options.environment = minimal_environment();
+    Child child = Child::spawn(options);
+    usleep(200000);
+    double const asleep = child.cpu_seconds();
+    child.wait();
+    EXPECT_LT(asleep, 0.05) << "asleep, it used no CPU";
+    EXPECT_GT(child.cpu_seconds(), 0.05) << "counting, it did";
 }
 
 }  // namespace

@@ -109,17 +109,18 @@ Attempt run_once(const std::filesystem::path& executable, const std::vector<std:
         // the wall-clock time it had to itself: less its wait for a CPU, and the grader's (which reads its pipes)
         double const own = wall - (child.waiting_seconds() - test_waiting_start) -
                            (this_thread_waiting_seconds() - grader_waiting_start);
-        if (cpu > bounds.cpu_seconds) {
+        TimeBounds::Exceeded const exceeded = bounds.exceeded(cpu, own, wall);
+        if (exceeded == TimeBounds::Exceeded::cpu) {
             stop(TestRun::Outcome::timeout, "timeout: used more than " + seconds_text(limits.time_s) +
                                                 " of CPU time (the time limit per test): an endless loop?");
             break;
         }
-        if (own > bounds.own_seconds) {
+        if (exceeded == TimeBounds::Exceeded::own) {
             stop(TestRun::Outcome::timeout, "timeout: still running after " + seconds_text(own) + ", having used " +
                                                 seconds_text(cpu) + " of CPU time: is it sleeping or waiting for input?");
             break;
         }
-        if (wall > bounds.wall_seconds) {
+        if (exceeded == TimeBounds::Exceeded::wall) {
             attempt.machine_busy = true;
             stop(TestRun::Outcome::timeout, "timeout: stopped after " + seconds_text(wall) + " of wall-clock time with " +
                                                 seconds_text(cpu) + " of CPU time: the machine was too busy");
@@ -195,6 +196,17 @@ Attempt run_once(const std::filesystem::path& executable, const std::vector<std:
 }
 
 }  // namespace
+
+TimeBounds::Exceeded TimeBounds::exceeded(double cpu, double own, double wall) const
+{
+    if (cpu > cpu_seconds)
+        return Exceeded::cpu;
+    if (own > own_seconds)
+        return Exceeded::own;
+    if (wall > wall_seconds)
+        return Exceeded::wall;
+    return Exceeded::none;
+}
 
 TimeBounds TimeBounds::of(double time_s)
 {

@@ -79,6 +79,10 @@ struct TimeBounds {
     double own_seconds;     // nor its wall-clock time less the time it waited for a CPU (sleeping)
     double wall_seconds;    // beyond this the machine is too busy: it is run again
     static TimeBounds of(double time_s);
+    // Which bound a program that has used `cpu` seconds of CPU, had `own` seconds of wall-clock
+    // time to itself (less its waits for a CPU) out of `wall`, has passed, in that order.
+    enum class Exceeded { none, cpu, own, wall };
+    Exceeded exceeded(double cpu, double own, double wall) const;
 };
 inline constexpr int busy_reruns = 2;  // a test stopped by a busy machine is run again this many times
 

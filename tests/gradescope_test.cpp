@@ -59,7 +59,9 @@ TEST(GradescopePackage, BuildsAloneAndGradesWhatStudentsHandIn)
     for (RubricExercise const& e : rubric.exercises)
         tests += e.tests.size();
     fs::path const root = fresh_folder("gradescope");
-    fs::permissions(root, fs::perms(0755), fs::perm_options::replace);  // as Gradescope's /autograder is
+    // other users may pass through, as through Gradescope's /autograder (the sandbox's users reach
+    // the harness's public files), but not list it: the grader inside is found by no one
+    fs::permissions(root, fs::perms(0711), fs::perm_options::replace);
     GraderRun const made = run_grader({"gradescope-package", "--out", (root / "autograder.zip").string()});
     ASSERT_EQ(made.exit_code, 0) << made.output;
 

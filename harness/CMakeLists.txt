@@ -33,6 +33,7 @@ add_library(grader_shared OBJECT
 target_include_directories(grader_shared PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(grader_shared PUBLIC glm::glm nlohmann_json::nlohmann_json)
 target_compile_definitions(grader_shared PUBLIC GLM_ENABLE_EXPERIMENTAL)
+target_precompile_headers(grader_shared PRIVATE <nlohmann/json.hpp> <glm/glm.hpp> <string> <vector>)
 # the scenes and cases of the render exercises
 add_library(grader_scenes OBJECT cases/phong_cases.cpp cases/parallax_cases.cpp scenes/scene.cpp scenes/meshes.cpp
   scenes/textures.cpp scenes/height_field.cpp)
@@ -281,6 +282,9 @@ target_link_libraries(grader_core PUBLIC glm::glm nlohmann_json::nlohmann_json f
   PkgConfig::ARCHIVE PkgConfig::XXHASH)
 target_compile_definitions(grader_core PUBLIC GLM_ENABLE_EXPERIMENTAL)
 target_compile_options(grader_core PRIVATE -Wall -Wextra)
+# The engine's heavy headers, parsed once (a third of its build time)
+target_precompile_headers(grader_core PRIVATE <nlohmann/json.hpp> <fmt/format.h> <glm/glm.hpp> <filesystem> <string>
+  <vector> <map> <set> <optional> <algorithm> <fstream> <sstream> <stdexcept> <cmath>)
 
 find_package(Threads REQUIRED)
 add_executable(grader cli/main.cpp cli/commands.cpp cli/grade_command.cpp cli/class_commands.cpp cli/lms_commands.cpp

@@ -12,21 +12,27 @@ target_compile_definitions(grader_test_support PUBLIC
   GRADER_TEST_PNG_MODULE="$<TARGET_FILE:grader_png>"
   GRADER_TEST_TOOLCHAIN="${CMAKE_BINARY_DIR}/toolchain.json")
 target_include_directories(grader_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# the tests' heavy headers, parsed once for all of them
+target_precompile_headers(grader_test_support PRIVATE <gtest/gtest.h> <nlohmann/json.hpp> <fmt/format.h> <filesystem>
+  <string> <vector> <map> <fstream> <sstream>)
 
 add_executable(unit_tests
   rubric_test.cpp observation_test.cpp process_test.cpp diagnostics_test.cpp judge_test.cpp shader_log_test.cpp
   compare_images_test.cpp)
+target_precompile_headers(unit_tests REUSE_FROM grader_test_support)
 target_link_libraries(unit_tests PRIVATE grader_gl grader_test_support GTest::gtest_main)
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 30)
 
 add_executable(grading_tests grading_test.cpp hostile_test.cpp calibration_test.cpp cli_test.cpp viewer_test.cpp
   chart_test.cpp sandbox_test.cpp batch_test.cpp shard_test.cpp seed_test.cpp load_test.cpp)
+target_precompile_headers(grading_tests REUSE_FROM grader_test_support)
 target_link_libraries(grading_tests PRIVATE grader_test_support GTest::gtest_main)
 add_dependencies(grading_tests grader)
 gtest_discover_tests(grading_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
 
 # Slow: each builds the grader again from what it hands out (a few minutes on 2 cores).
 add_executable(package_tests gradescope_test.cpp release_test.cpp)
+target_precompile_headers(package_tests REUSE_FROM grader_test_support)
 target_link_libraries(package_tests PRIVATE grader_test_support GTest::gtest_main)
 add_dependencies(package_tests grader)
 gtest_discover_tests(package_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 1200)

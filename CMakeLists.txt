@@ -25,15 +25,7 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)  # not find_package
 pkg_check_modules(ARCHIVE REQUIRED IMPORTED_TARGET libarchive)  # grader batch: students' .zip and .tar.gz
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)    # grader batch: what changed since the last run
 
-# The exercises, in the course's order: C++ ones (a student's NAME.cpp linked with a prebuilt
-# test program; each lists those it builds on, linked from solutions/), then GLSL ones (a
-# prebuilt test program that pastes the student's shaders/NAME.glsl into the harness's shaders).
-set(GRADER_EXERCISES barycentric bresenham scanline matrices normals uv_grid tangent_space)
-set(GRADER_DEPENDS_scanline bresenham barycentric)
-set(GRADER_DEPENDS_uv_grid normals)
-set(GRADER_GLSL_EXERCISES phong parallax)
-set(GRADER_GL_EXERCISES_CPP matrices normals uv_grid tangent_space)  # C++ exercises whose test program renders
-
+# The exercises are declared in harness/exercises/, one folder each.
 add_subdirectory(harness)
 
 if(GRADER_BUILD_TESTS AND EXISTS ${CMAKE_SOURCE_DIR}/tests)  # a student kit has neither

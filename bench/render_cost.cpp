@@ -5,7 +5,7 @@
 //   frame     each render test's steady frame, render and read back, median of ROUNDS
 //   unit      a GLSL unit test (one fragment per case), steady
 // Usage: render_cost [ROUNDS]
-#include "cases/phong_cases.hpp"
+#include "exercises/phong/phong_cases.hpp"
 #include "gl/framebuffer.hpp"
 #include "gl/headless_context.hpp"
 #include "gl/scene_renderer.hpp"

@@ -27,16 +27,13 @@ endif()
 # --- Shared by the test programs and the judge: the cases and the observation protocol.
 # (Nothing here may need a library: a student's file is linked with it by a bare g++ command.)
 add_library(grader_shared OBJECT
-  cases/barycentric_cases.cpp cases/bresenham_cases.cpp cases/scanline_cases.cpp cases/matrices_cases.cpp
-  cases/normals_cases.cpp cases/uv_grid_cases.cpp cases/tangent_space_cases.cpp cases/seed.cpp scenes/grid.cpp
-  observation/codec.cpp observation/observation_stream.cpp observation/timed_protocol.cpp)
+  cases/seed.cpp scenes/grid.cpp observation/codec.cpp observation/observation_stream.cpp observation/timed_protocol.cpp)
 target_include_directories(grader_shared PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(grader_shared PUBLIC glm::glm nlohmann_json::nlohmann_json)
 target_compile_definitions(grader_shared PUBLIC GLM_ENABLE_EXPERIMENTAL)
 target_precompile_headers(grader_shared PRIVATE <nlohmann/json.hpp> <glm/glm.hpp> <string> <vector>)
 # the scenes and cases of the render exercises
-add_library(grader_scenes OBJECT cases/phong_cases.cpp cases/parallax_cases.cpp scenes/scene.cpp scenes/meshes.cpp
-  scenes/textures.cpp scenes/height_field.cpp)
+add_library(grader_scenes OBJECT scenes/scene.cpp scenes/meshes.cpp scenes/textures.cpp scenes/height_field.cpp)
 target_link_libraries(grader_scenes PUBLIC grader_shared fmt::fmt)
 
 # --- Headless OpenGL, for the test programs that render (GLSL exercises, and the C++ ones that
@@ -61,8 +58,26 @@ list(TRANSFORM gl_link_libraries PREPEND "\"")
 list(TRANSFORM gl_link_libraries APPEND "\"")
 list(JOIN gl_link_libraries ", " gl_link_libraries_json)
 
-# --- Per exercise: the test program as a library (everything but the student's file), the
-# reference solution, and what the reference gives on every test.
+# --- The exercises (harness/exercises/NAME/, declared there with grader_exercise()): their cases,
+# test programs and judges. Then, per exercise, the reference solution and what it gives on every test.
+set(GRADER_HARNESS_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+include(cmake/trust_boundary.cmake)
+add_subdirectory(exercises)
+get_property(GRADER_EXERCISES GLOBAL PROPERTY GRADER_EXERCISES)
+get_property(served_exercises GLOBAL PROPERTY GRADER_SERVED_EXERCISES)
+foreach(ex IN LISTS GRADER_EXERCISES)
+  get_property(language_${ex} GLOBAL PROPERTY GRADER_${ex}_LANGUAGE)
+  get_property(depends_${ex} GLOBAL PROPERTY GRADER_${ex}_DEPENDS)
+  get_property(renders_${ex} GLOBAL PROPERTY GRADER_${ex}_RENDERS)
+  get_property(timed_${ex} GLOBAL PROPERTY GRADER_${ex}_TIMED)
+  foreach(dependency IN LISTS depends_${ex})
+    if(NOT dependency IN_LIST served_exercises)
+      message(FATAL_ERROR "grader_exercise(${ex}): DEPENDS ${dependency}, which is no exercise that others can build "
+                          "on (one with PREREQUISITE_CLIENT and PREREQUISITE_SERVER)")
+    endif()
+  endforeach()
+endforeach()
+
 set(have_solutions FALSE)
 if(EXISTS ${CMAKE_SOURCE_DIR}/solutions)
   set(have_solutions TRUE)
@@ -78,50 +93,56 @@ endif()
 set(toolchain_exercises "")
 set(observation_files "")
 file(GLOB reference_shaders ${CMAKE_SOURCE_DIR}/solutions/shaders/*.glsl ${CMAKE_SOURCE_DIR}/shaders/*)
-# The exercises with a timed test: their reference is timed in a program of its own, compiled as a
-# student's file is (-O2), never in the student's (run/timed_comparison.hpp).
-set(GRADER_SPEED_EXERCISES bresenham)
 set(programs_the_grader_runs "")
 # what every object compiled from solutions/ carries, for the sandbox's tests to look for
 set(reference_marker -include ${CMAKE_CURRENT_SOURCE_DIR}/build/reference_marker.hpp)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/no_sources.cpp "// the program is its libraries\n")
 
-# The exercises others build on (scanline on bresenham and barycentric, uv_grid on normals): a
-# dependent's test program calls their references, which answer in a process of their own, the
-# prerequisite server (probes/prerequisite_wire.hpp); the calls are public, the server is not.
-set(prerequisite_exercises "")
-foreach(ex IN LISTS GRADER_EXERCISES)
-  list(APPEND prerequisite_exercises ${GRADER_DEPENDS_${ex}})
-endforeach()
-list(REMOVE_DUPLICATES prerequisite_exercises)
-foreach(ex IN LISTS prerequisite_exercises)
-  add_library(prerequisite_client_${ex} STATIC probes/prerequisite_client_${ex}.cpp)
-  target_include_directories(prerequisite_client_${ex} PRIVATE ${CMAKE_SOURCE_DIR}/exercises ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(prerequisite_client_${ex} PRIVATE glm::glm)
-  set_target_properties(prerequisite_client_${ex} PROPERTIES ARCHIVE_OUTPUT_DIRECTORY ${public_dir}/lib)
-endforeach()
+# What the reference gives on every test: its observations, made when the harness is built.
+function(observe_reference ex program)
+  set(observations ${CMAKE_BINARY_DIR}/reference/${ex}.jsonl)
+  add_custom_command(
+    OUTPUT ${observations}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/reference
+    COMMAND ${CMAKE_COMMAND} -E env MESA_SHADER_CACHE_DISABLE=true
+            $<TARGET_FILE:${program}> --shaders=${CMAKE_SOURCE_DIR}/solutions/shaders --write-to ${observations} --all
+    DEPENDS ${program} ${reference_shaders}
+    COMMENT "Observing the reference solution of ${ex}"
+    VERBATIM)
+endfunction()
 
 foreach(ex IN LISTS GRADER_EXERCISES)
+  grader_refuse_trusted_in(probe_${ex})
+  set(observations ${prebuilt}/reference/${ex}.jsonl)
+  set(reference_program "")
+  if(have_solutions)
+    set(observations ${CMAKE_BINARY_DIR}/reference/${ex}.jsonl)
+    list(APPEND observation_files ${observations})
+  endif()
+  set(common "\"reference_observations\": \"${observations}\", \"reference_images\": \"${CMAKE_SOURCE_DIR}/reference_images/${ex}\", \"reference_shaders\": \"${solution_shaders}\"")
+  if(language_${ex} STREQUAL "glsl")
+    # the test program is complete without the student's code: it reads the student's shaders at run time
+    if(have_solutions)
+      observe_reference(${ex} probe_${ex})
+      set(reference_program "$<TARGET_FILE:probe_${ex}>")
+    endif()
+    list(APPEND toolchain_exercises
+      "    \"${ex}\": {\"kind\": \"glsl\", \"probe_library\": \"$<TARGET_FILE:probe_${ex}>\", \"reference_program\": \"${reference_program}\", ${common}}")
+    continue()
+  endif()
+
   set(link_libraries_json "")
-  set(prerequisite_client "")
-  if(ex IN_LIST prerequisite_exercises)
-    set(prerequisite_client "$<TARGET_FILE:prerequisite_client_${ex}>")
-  endif()
-  if(ex IN_LIST GRADER_GL_EXERCISES_CPP)
-    add_library(probe_${ex} STATIC probes/probe_main.cpp probes/${ex}_probe.cpp $<TARGET_OBJECTS:grader_shared>
-                $<TARGET_OBJECTS:grader_scenes> $<TARGET_OBJECTS:grader_gl> $<TARGET_OBJECTS:grader_gpu_probe>)
-    target_link_libraries(probe_${ex} PUBLIC grader_shared grader_gl PkgConfig::EGL fmt::fmt ${CMAKE_DL_LIBS})
+  if(renders_${ex})
     set(link_libraries_json "${gl_link_libraries_json}")
-  else()
-    add_library(probe_${ex} STATIC probes/probe_main.cpp probes/${ex}_probe.cpp $<TARGET_OBJECTS:grader_shared>)
-    target_link_libraries(probe_${ex} PUBLIC grader_shared)
   endif()
-  target_include_directories(probe_${ex} PUBLIC ${CMAKE_SOURCE_DIR}/exercises)
-  set_target_properties(probe_${ex} PROPERTIES ARCHIVE_OUTPUT_DIRECTORY ${public_dir}/lib)
-
+  set(prerequisite_client "")
+  if(ex IN_LIST served_exercises)
+    grader_refuse_trusted_in(prerequisite_client_${ex})
+    set(prerequisite_client "$<TARGET_FILE:prerequisite_client_${ex}>")
+    list(APPEND programs_the_grader_runs prerequisite_client_${ex})
+  endif()
   set(reference_library "")
   set(timed_reference_program "")
-  set(observations "")
   if(have_solutions)
     add_library(reference_${ex} STATIC ${CMAKE_SOURCE_DIR}/solutions/${ex}.cpp)
     target_include_directories(reference_${ex} PUBLIC ${CMAKE_SOURCE_DIR}/exercises)
@@ -131,33 +152,16 @@ foreach(ex IN LISTS GRADER_EXERCISES)
     add_executable(reference_probe_${ex} ${CMAKE_SOURCE_DIR}/solutions/${ex}.cpp)
     target_compile_options(reference_probe_${ex} PRIVATE ${reference_marker})
     target_link_libraries(reference_probe_${ex} PRIVATE probe_${ex})
-    foreach(dependency IN LISTS GRADER_DEPENDS_${ex})
+    foreach(dependency IN LISTS depends_${ex})
       target_link_libraries(reference_probe_${ex} PRIVATE reference_${dependency})
     endforeach()
-
-    set(observations ${CMAKE_BINARY_DIR}/reference/${ex}.jsonl)
-    add_custom_command(
-      OUTPUT ${observations}
-      COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/reference
-      COMMAND ${CMAKE_COMMAND} -E env MESA_SHADER_CACHE_DISABLE=true
-              $<TARGET_FILE:reference_probe_${ex}> --shaders=${CMAKE_SOURCE_DIR}/solutions/shaders --write-to ${observations} --all
-      DEPENDS reference_probe_${ex} ${reference_shaders}
-      COMMENT "Observing the reference solution of ${ex}"
-      VERBATIM)
-    list(APPEND observation_files ${observations})
+    observe_reference(${ex} reference_probe_${ex})
     set(reference_library "$<TARGET_FILE:reference_${ex}>")
     set(reference_program "$<TARGET_FILE:reference_probe_${ex}>")
-  else()
-    set(observations ${prebuilt}/reference/${ex}.jsonl)
-    set(reference_program "")
-    if(EXISTS ${prebuilt}/lib/libreference_${ex}.a)  # one that others link with
-      add_library(reference_${ex} STATIC IMPORTED)
-      set_target_properties(reference_${ex} PROPERTIES IMPORTED_LOCATION ${prebuilt}/lib/libreference_${ex}.a
-                                                       INTERFACE_INCLUDE_DIRECTORIES ${CMAKE_SOURCE_DIR}/exercises)
-      set(reference_library ${prebuilt}/lib/libreference_${ex}.a)
-    endif()
   endif()
-  if(ex IN_LIST GRADER_SPEED_EXERCISES AND have_solutions)  # a kit has no reference to time against
+  if(timed_${ex} AND have_solutions)  # a kit has no reference to time against
+    # timed in a program of its own, compiled as a student's file is (-O2), never in the
+    # student's (run/timed_comparison.hpp)
     add_library(timed_reference_${ex} STATIC ${CMAKE_SOURCE_DIR}/solutions/${ex}.cpp)
     target_include_directories(timed_reference_${ex} PRIVATE ${CMAKE_SOURCE_DIR}/exercises)
     target_link_libraries(timed_reference_${ex} PRIVATE glm::glm)
@@ -168,54 +172,56 @@ foreach(ex IN LISTS GRADER_EXERCISES)
     list(APPEND programs_the_grader_runs timed_reference_probe_${ex})
   endif()
   list(APPEND toolchain_exercises
-    "    \"${ex}\": {\"kind\": \"cpp\", \"probe_library\": \"$<TARGET_FILE:probe_${ex}>\", \"link_libraries\": [${link_libraries_json}], \"reference_library\": \"${reference_library}\", \"reference_program\": \"${reference_program}\", \"timed_reference_program\": \"${timed_reference_program}\", \"prerequisite_client\": \"${prerequisite_client}\", \"reference_observations\": \"${observations}\", \"reference_images\": \"${CMAKE_SOURCE_DIR}/reference_images/${ex}\", \"reference_shaders\": \"${solution_shaders}\"}")
+    "    \"${ex}\": {\"kind\": \"cpp\", \"probe_library\": \"$<TARGET_FILE:probe_${ex}>\", \"link_libraries\": [${link_libraries_json}], \"reference_library\": \"${reference_library}\", \"reference_program\": \"${reference_program}\", \"timed_reference_program\": \"${timed_reference_program}\", \"prerequisite_client\": \"${prerequisite_client}\", ${common}}")
 endforeach()
+
+# The references that others build on, answering in a process of their own (probes/prerequisite_wire.hpp):
+# a dependent's test program calls them; the calls are public, the server is not.
 set(prerequisite_server "")
+set(served_declarations "")
+set(served_entries "")
+foreach(ex IN LISTS served_exercises)
+  string(APPEND served_declarations "std::vector<ServedFunction> ${ex}_served_functions();\n")
+  string(APPEND served_entries "    for (ServedFunction const& f : ${ex}_served_functions())\n        all.push_back(f);\n")
+endforeach()
+configure_file(probes/prerequisite_registry.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/prerequisite_registry.cpp @ONLY)
 if(have_solutions)
-  add_executable(prerequisite_server probes/prerequisite_server.cpp)
+  add_executable(prerequisite_server probes/prerequisite_server.cpp ${CMAKE_CURRENT_BINARY_DIR}/prerequisite_registry.cpp)
   target_include_directories(prerequisite_server PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  foreach(ex IN LISTS prerequisite_exercises)
+  target_link_libraries(prerequisite_server PRIVATE glm::glm)
+  foreach(ex IN LISTS served_exercises)
+    target_sources(prerequisite_server PRIVATE $<TARGET_OBJECTS:${ex}_prerequisite_answers>)
     target_link_libraries(prerequisite_server PRIVATE reference_${ex})
   endforeach()
   set(prerequisite_server "$<TARGET_FILE:prerequisite_server>")
   list(APPEND programs_the_grader_runs prerequisite_server)
 endif()
-foreach(ex IN LISTS prerequisite_exercises)
-  list(APPEND programs_the_grader_runs prerequisite_client_${ex})
-endforeach()
 
-# --- GLSL exercises: the test program is complete without the student's code; it reads the
-# student's shaders at run time. Its reference observations come from solutions/shaders/.
-foreach(ex IN LISTS GRADER_GLSL_EXERCISES)
-  add_executable(probe_${ex} probes/probe_main.cpp probes/${ex}_probe.cpp)
-  target_link_libraries(probe_${ex} PRIVATE grader_shared grader_scenes grader_gl grader_gpu_probe)
-  set_target_properties(probe_${ex} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${public_dir}/bin)
-  set(observations "")
-  if(have_solutions)
-    set(observations ${CMAKE_BINARY_DIR}/reference/${ex}.jsonl)
-    add_custom_command(
-      OUTPUT ${observations}
-      COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/reference
-      COMMAND ${CMAKE_COMMAND} -E env MESA_SHADER_CACHE_DISABLE=true
-              $<TARGET_FILE:probe_${ex}> --shaders=${CMAKE_SOURCE_DIR}/solutions/shaders --write-to ${observations} --all
-      DEPENDS probe_${ex} ${reference_shaders}
-      COMMENT "Observing the reference solution of ${ex} (headless OpenGL)"
-      VERBATIM)
-    list(APPEND observation_files ${observations})
-    set(reference_program "$<TARGET_FILE:probe_${ex}>")
-  else()
-    set(observations ${prebuilt}/reference/${ex}.jsonl)
-    set(reference_program "")
+# The catalog (catalog/catalog.hpp), made from the declarations.
+set(registry_declarations "")
+set(registry_entries "")
+foreach(ex IN LISTS GRADER_EXERCISES)
+  string(APPEND registry_declarations "ExerciseSpec ${ex}_exercise();  // harness/exercises/${ex}/${ex}_exercise.cpp\n")
+  set(depends "")
+  foreach(dependency IN LISTS depends_${ex})
+    string(APPEND depends "${depends_comma}\"${dependency}\"")
+    set(depends_comma ", ")
+  endforeach()
+  set(depends_comma "")
+  set(renders "false")
+  if(renders_${ex})
+    set(renders "true")
   endif()
-  list(APPEND toolchain_exercises
-    "    \"${ex}\": {\"kind\": \"glsl\", \"probe_library\": \"$<TARGET_FILE:probe_${ex}>\", \"reference_program\": \"${reference_program}\", \"reference_observations\": \"${observations}\", \"reference_images\": \"${CMAKE_SOURCE_DIR}/reference_images/${ex}\", \"reference_shaders\": \"${solution_shaders}\"}")
+  string(APPEND registry_entries
+         "        declared(${ex}_exercise(), \"${ex}\", Language::${language_${ex}}, {${depends}}, ${renders}),\n")
 endforeach()
+configure_file(catalog/exercise_registry.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/exercise_registry.cpp @ONLY)
 add_custom_target(reference_observations DEPENDS ${observation_files})
 
 # --- grader view: a window (GLFW) with the render tests, yours, the reference's, the difference.
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 add_executable(grader_viewer view/viewer_main.cpp images/png_files.cpp images/compare_images.cpp toolchain/toolchain.cpp
-  cases/seed.cpp)  # the phong cases draw some of theirs from a seed
+  cases/seed.cpp $<TARGET_OBJECTS:phong_cases>)  # the phong cases draw some of theirs from a seed
 target_link_libraries(grader_viewer PRIVATE grader_scenes grader_gl PkgConfig::GLFW CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(grader_viewer PRIVATE GRADER_TOOLCHAIN_FILE="${CMAKE_BINARY_DIR}/toolchain.json")
 set_target_properties(grader_viewer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
@@ -256,27 +262,26 @@ ${toolchain_exercises_json}
 # --- The grading engine and the `grader` command.
 add_library(grader_core STATIC
   $<TARGET_OBJECTS:grader_shared> $<TARGET_OBJECTS:grader_scenes>
-  catalog/catalog.cpp
+  catalog/catalog.cpp ${CMAKE_CURRENT_BINARY_DIR}/exercise_registry.cpp
   rubric/rubric.cpp
   toolchain/toolchain.cpp
   process/process.cpp process/file_lock.cpp
   build/diagnostics.cpp build/build_test_program.cpp
   run/run_test_program.cpp run/sandbox.cpp run/user_sweep.cpp run/folder_access.cpp run/disk_use.cpp
   run/timed_comparison.cpp run/prerequisite_process.cpp judge/speed_score.cpp
-  judge/show.cpp judge/raster_picture.cpp judge/verdict.cpp judge/judge_exercise.cpp
-  judge/barycentric_judge.cpp judge/bresenham_judge.cpp judge/scanline_judge.cpp judge/matrices_judge.cpp
-  judge/render_judge.cpp judge/phong_judge.cpp judge/normals_judge.cpp judge/uv_grid_judge.cpp judge/parallax_judge.cpp
-  judge/tangent_space_judge.cpp
+  judge/show.cpp judge/raster_picture.cpp judge/verdict.cpp judge/judge_exercise.cpp judge/render_judge.cpp
   report/json_report.cpp report/gradescope_report.cpp report/classroom_report.cpp report/terminal_report.cpp
   images/png_files.cpp images/compare_images.cpp build/build_shader_program.cpp report/render_images.cpp
   references/make_references.cpp
-  charts/chart.cpp charts/write_charts.cpp charts/measure.cpp charts/families.cpp charts/parallax_charts.cpp
-  charts/grid_charts.cpp charts/normals_charts.cpp charts/depth_charts.cpp charts/barycentric_charts.cpp
-  charts/shading_charts.cpp charts/raster_charts.cpp
+  charts/chart.cpp charts/write_charts.cpp charts/measure.cpp charts/families.cpp
   grade/grade_submission.cpp
   batch/submissions.cpp batch/unpack_archive.cpp batch/content_key.cpp batch/progress.cpp batch/score_changes.cpp
   batch/grade_class.cpp batch/class_summary.cpp batch/class_report_html.cpp batch/write_archive.cpp
   batch/merge_shards.cpp lms/gradescope_package.cpp lms/release_kit.cpp lms/grading_files.cpp files/text_files.cpp)
+foreach(ex IN LISTS GRADER_EXERCISES)
+  target_sources(grader_core PRIVATE $<TARGET_OBJECTS:${ex}_cases> $<TARGET_OBJECTS:${ex}_judge>)
+endforeach()
+grader_mark_trusted(grader_core)
 target_include_directories(grader_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(grader_core PUBLIC glm::glm nlohmann_json::nlohmann_json fmt::fmt Threads::Threads ${CMAKE_DL_LIBS}
   PkgConfig::ARCHIVE PkgConfig::XXHASH)
@@ -296,10 +301,7 @@ set_target_properties(grader PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_
 add_dependencies(grader student_pch reference_observations grader_png grader_viewer ${programs_the_grader_runs})
 foreach(ex IN LISTS GRADER_EXERCISES)
   add_dependencies(grader probe_${ex})
-  if(have_solutions)
+  if(TARGET reference_${ex})
     add_dependencies(grader reference_${ex})
   endif()
-endforeach()
-foreach(ex IN LISTS GRADER_GLSL_EXERCISES)
-  add_dependencies(grader probe_${ex})
 endforeach()

@@ -36,3 +36,15 @@ target_precompile_headers(package_tests REUSE_FROM grader_test_support)
 target_link_libraries(package_tests PRIVATE grader_test_support GTest::gtest_main)
 add_dependencies(package_tests grader)
 gtest_discover_tests(package_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 1200)
+
+# The build's trust boundary (harness/cmake/trust_boundary.cmake): a small project that links a
+# judge into a test program's library in each way CMake can is refused; one that does not is not.
+foreach(how objects linked through added_later after_the_check apart)
+  add_test(NAME TrustBoundary.${how}
+           COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/cmake/trust_boundary
+                   -B ${CMAKE_CURRENT_BINARY_DIR}/trust_boundary_${how} -DHOW=${how}
+                   -DGRADER_HARNESS_CMAKE=${CMAKE_SOURCE_DIR}/harness/cmake)
+  if(NOT how STREQUAL "apart")
+    set_tests_properties(TrustBoundary.${how} PROPERTIES PASS_REGULAR_EXPRESSION "must never be linked into a test program")
+  endif()
+endforeach()

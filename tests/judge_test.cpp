@@ -1,8 +1,9 @@
 // The judges on hand-made values: what breaks a property fails, with a message that shows it.
-#include "judge/judges.hpp"
+#include "catalog/catalog.hpp"
+#include "judge/verdict.hpp"
 #include "judge/raster_picture.hpp"
 
-#include "cases/bresenham_cases.hpp"
+#include "exercises/bresenham/bresenham_cases.hpp"
 #include "cases/find_test.hpp"
 
 #include <gtest/gtest.h>
@@ -32,7 +33,7 @@ Verdict judge_one_line(const std::vector<ivec2>& got, const std::vector<ivec2>& 
             ideal.push_back(lines[k].p0 + ivec2(x, int(std::floor(x * double(d.y) / d.x + 0.5))));
         student[k] = expected[k] = pixels(ideal);
     }
-    return judge_bresenham(JudgeInput{test, student, expected, std::nullopt});
+    return find_exercise("bresenham")->judge(JudgeInput{test, student, expected, std::nullopt});
 }
 
 std::vector<ivec2> line_10_3()

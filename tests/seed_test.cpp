@@ -6,17 +6,17 @@
 #include "support/grader_fixture.hpp"
 
 #include "catalog/catalog.hpp"
-#include "cases/barycentric_cases.hpp"
-#include "cases/bresenham_cases.hpp"
+#include "exercises/barycentric/barycentric_cases.hpp"
+#include "exercises/bresenham/bresenham_cases.hpp"
 #include "cases/find_test.hpp"
-#include "cases/matrices_cases.hpp"
-#include "cases/normals_cases.hpp"
-#include "cases/parallax_cases.hpp"
-#include "cases/phong_cases.hpp"
-#include "cases/scanline_cases.hpp"
+#include "exercises/matrices/matrices_cases.hpp"
+#include "exercises/normals/normals_cases.hpp"
+#include "exercises/parallax/parallax_cases.hpp"
+#include "exercises/phong/phong_cases.hpp"
+#include "exercises/scanline/scanline_cases.hpp"
 #include "cases/seed.hpp"
-#include "cases/tangent_space_cases.hpp"
-#include "cases/uv_grid_cases.hpp"
+#include "exercises/tangent_space/tangent_space_cases.hpp"
+#include "exercises/uv_grid/uv_grid_cases.hpp"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>

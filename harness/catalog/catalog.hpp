@@ -1,5 +1,9 @@
-// The exercises the harness knows. An exercise's name is its file name (NAME.cpp), its key in
-// grader.json, the value of --exercise and its name in the reports.
+// The exercises the harness knows, one folder each (harness/exercises/NAME/). An exercise's name
+// is its folder's, its file name (NAME.cpp), its key in grader.json, the value of --exercise and
+// its name in the reports. What its folder's CMakeLists.txt declares (grader_exercise(): the
+// language, the prerequisites, whether it renders) and what its NAME_exercise.cpp says of itself
+// (the title, the tests, the judge, the charts) make its entry; the catalog is the list CMake
+// makes of them (exercise_registry.cpp in the build), in grader.json's order.
 #pragma once
 
 #include <string>
@@ -8,18 +12,35 @@
 
 namespace grader {
 
+struct JudgeInput;
+struct Verdict;
+struct Chart;
+class Measurer;
+
 enum class Language { cpp, glsl };
 
+// Charts of a method family (`grader chart --family NAME`), which several exercises may add to.
+struct ChartMaker {
+    std::string family;
+    std::vector<Chart> (*charts)(Measurer&);
+};
+
 struct ExerciseSpec {
+    // from the exercise's declaration (grader_exercise() in its CMakeLists.txt)
     std::string name;
-    std::string title;
-    std::vector<std::string> depends_on;  // exercises whose functions this one may call
-    std::vector<std::string> tests;       // the tests the harness can run, in order
     Language language = Language::cpp;
+    std::vector<std::string> depends_on;  // exercises whose functions this one may call
+    bool renders = false;                 // its test program draws with OpenGL (every GLSL one does)
+    // from the exercise's NAME_exercise.cpp
+    std::string title;
+    std::vector<std::string> tests;  // the tests the harness can run, in order
     // the student's shaders besides (or as) the source file, in shaders/: compiled by the driver
     std::vector<std::string> shader_files = {};
     // tests with cases drawn from the student's seed (cases/seed.hpp)
     std::vector<std::string> seeded_tests = {};
+    // compares a test's observations with the reference's (judge/verdict.hpp)
+    Verdict (*judge)(const JudgeInput&) = nullptr;
+    std::vector<ChartMaker> charts = {};
     // the student's file, relative to the submission: NAME.cpp, or shaders/NAME.glsl
     std::string source_file() const { return language == Language::cpp ? name + ".cpp" : "shaders/" + name + ".glsl"; }
 };

@@ -1,5 +1,9 @@
 #include "families.hpp"
 
+#include "catalog/catalog.hpp"
+
+#include <algorithm>
+
 namespace grader {
 
 void add_problems(Chart& chart, const Measurement& measurement)
@@ -10,17 +14,30 @@ void add_problems(Chart& chart, const Measurement& measurement)
         chart.notes.push_back("your code could not be measured: " + measurement.student_problem);
 }
 
+std::vector<Chart> ChartFamily::charts(Measurer& measurer) const
+{
+    std::vector<Chart> all;
+    for (auto const make : makers) {
+        std::vector<Chart> made = make(measurer);
+        all.insert(all.end(), made.begin(), made.end());
+    }
+    return all;
+}
+
 const std::vector<ChartFamily>& chart_families()
 {
-    static std::vector<ChartFamily> const families = {
-        {"parallax", parallax_charts},
-        {"shading", shading_charts},
-        {"rasterization", raster_charts},
-        {"grid", grid_charts},
-        {"normals", normals_charts},
-        {"depth", depth_charts},
-        {"barycentric", barycentric_charts},
-    };
+    static std::vector<ChartFamily> const families = [] {
+        std::vector<ChartFamily> found;
+        for (ExerciseSpec const& exercise : catalog())
+            for (ChartMaker const& maker : exercise.charts) {
+                auto family = std::find_if(found.begin(), found.end(),
+                                           [&](const ChartFamily& f) { return f.name == maker.family; });
+                if (family == found.end())
+                    family = found.insert(found.end(), ChartFamily{maker.family, {}});
+                family->makers.push_back(maker.charts);
+            }
+        return found;
+    }();
     return families;
 }
 

@@ -1,4 +1,4 @@
-// The method families `grader chart` measures, one file each, and the command's flow.
+// The method families `grader chart` measures; each exercise adds its charts to one (ExerciseSpec::charts).
 #pragma once
 
 #include "charts/chart.hpp"
@@ -10,21 +10,15 @@
 
 namespace grader {
 
-std::vector<Chart> parallax_charts(Measurer& measurer);
-std::vector<Chart> grid_charts(Measurer& measurer);
-std::vector<Chart> normals_charts(Measurer& measurer);
-std::vector<Chart> depth_charts(Measurer& measurer);
-std::vector<Chart> barycentric_charts(Measurer& measurer);
-std::vector<Chart> shading_charts(Measurer& measurer);
-std::vector<Chart> raster_charts(Measurer& measurer);
-
 // Notes on the chart for a measurement that failed on one side.
 void add_problems(Chart& chart, const Measurement& measurement);
 
 struct ChartFamily {
     std::string name;
-    std::vector<Chart> (*charts)(Measurer&);
+    std::vector<std::vector<Chart> (*)(Measurer&)> makers;  // the exercises' parts, in the catalog's order
+    std::vector<Chart> charts(Measurer& measurer) const;
 };
+// The families the exercises draw charts in (ExerciseSpec::charts), in the order of their first exercise.
 const std::vector<ChartFamily>& chart_families();
 
 }  // namespace grader

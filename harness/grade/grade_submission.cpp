@@ -153,7 +153,7 @@ InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, c
 
     make_grading_folder(exercise_dir, confinement.group);  // its users pass through
     bool const glsl = spec.language == Language::glsl;
-    bool const renders = glsl || !toolchain.exercises.at(spec.name).link_libraries.empty();
+    bool const renders = spec.renders;
     RunOptions running = running_options(exercise_dir, confinement, renders);
     e.build = glsl ? build_shader_program(toolchain, spec, source_dir, exercise_dir, rubric.limits, running)
                    : build_test_program(toolchain, spec, source_dir, exercise_dir, confinement);

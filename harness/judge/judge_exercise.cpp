@@ -1,6 +1,6 @@
 #include "judge_exercise.hpp"
 
-#include "judges.hpp"
+#include "judge/verdict.hpp"
 
 #include <fstream>
 #include <sstream>
@@ -9,29 +9,6 @@
 namespace grader {
 
 namespace {
-
-Verdict judge(const std::string& exercise, const JudgeInput& input)
-{
-    if (exercise == "barycentric")
-        return judge_barycentric(input);
-    if (exercise == "bresenham")
-        return judge_bresenham(input);
-    if (exercise == "scanline")
-        return judge_scanline(input);
-    if (exercise == "matrices")
-        return judge_matrices(input);
-    if (exercise == "phong")
-        return judge_phong(input);
-    if (exercise == "normals")
-        return judge_normals(input);
-    if (exercise == "uv_grid")
-        return judge_uv_grid(input);
-    if (exercise == "parallax")
-        return judge_parallax(input);
-    if (exercise == "tangent_space")
-        return judge_tangent_space(input);
-    throw std::logic_error("no judge for exercise " + exercise);
-}
 
 Status status_of(TestRun::Outcome outcome)
 {
@@ -98,7 +75,7 @@ std::vector<TestResult> judge_exercise(const ExerciseSpec& exercise, const Rubri
         } else {
             JudgeInput const input{test.name,  observed->second.observations.values, expected->second.values, test.tolerance,
                                    test.image, test.speed, &observed->second.blocks};
-            Verdict verdict = judge(exercise.name, input);
+            Verdict verdict = exercise.judge(input);
             result.status = verdict.passed ? Status::passed : Status::failed;
             result.score = test.points * verdict.fraction.value_or(verdict.passed ? 1.0 : 0.0);
             result.output = verdict.output;

@@ -1,4 +1,4 @@
-#include "judges.hpp"
+#include "render_judge.hpp"
 
 #include <fmt/format.h>
 

@@ -4,7 +4,7 @@
 // own). The student's test program links prerequisite_client_NAME.cpp, whose functions have the
 // exercise's signatures and send each call to the prerequisite server (prerequisite_server.cpp,
 // linked with the references) on file descriptor 7, and read its answer on 8:
-//   call   u8 function, then its arguments, each as below
+//   call   the function's name (a u8 length and its bytes), then its arguments, each as below
 //   answer its result, or u8 0xff and a message (an argument the server refuses)
 // A value is its bytes (glm types, float, int), an array a u32 count and the elements, an optional
 // a u8 and the value. The grader starts a server for each start of such a test program.
@@ -23,18 +23,8 @@
 
 namespace grader::prerequisites {
 
-enum class Function : std::uint8_t {
-    bresenham = 1,
-    barycentric,
-    inside_triangle,
-    interpolate,
-    ray_triangle,
-    vertex_normals,
-    one_ring,
-};
-
 inline constexpr int call_fd = 7, answer_fd = 8;
-inline constexpr std::uint8_t refused = 0xff;
+inline constexpr std::uint8_t answered = 0, refused = 0xff;
 inline constexpr std::uint32_t most_elements = 1u << 24;  // an array longer than this is refused
 
 // Bytes in, bytes out.
@@ -44,6 +34,12 @@ struct Writer {
     void value(const T& v)
     {
         bytes.append(reinterpret_cast<const char*>(&v), sizeof v);
+    }
+    void function(const std::string& name)
+    {
+        std::string const kept = name.substr(0, 0xff);
+        value(std::uint8_t(kept.size()));
+        bytes += kept;
     }
     template <class T>
     void array(const std::vector<T>& v)
@@ -73,6 +69,13 @@ public:
         T v;
         bytes(&v, sizeof v);
         return v;
+    }
+    std::string function()
+    {
+        std::string name(value<std::uint8_t>(), '\0');
+        if (!name.empty())
+            bytes(name.data(), name.size());
+        return name;
     }
     template <class T>
     std::vector<T> array()

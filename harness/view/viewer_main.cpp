@@ -3,7 +3,7 @@
 //   1 / 2 / 3  yours / reference / difference     Tab, Shift+Tab  next / previous scene
 //   drag       orbit                               scroll          zoom
 //   F          the test's resolution / the window's   R  reset the camera     Esc, Q  quit
-#include "cases/phong_cases.hpp"
+#include "exercises/phong/phong_cases.hpp"
 #include "gl/scene_renderer.hpp"
 #include "gl/shader_program.hpp"
 #include "images/compare_images.hpp"

@@ -1,0 +1,65 @@
+# The trust boundary in the build: what runs in the trusted grader (an exercise's judge, the
+# catalog, the engine) is marked GRADER_TRUSTED; a target linked with student code (a test
+# program's library, a prerequisite client) must not reach one through its libraries or objects.
+
+function(grader_mark_trusted target)
+  set_target_properties(${target} PROPERTIES GRADER_TRUSTED TRUE)
+endfunction()
+
+# The trusted targets that TARGET reaches, through its libraries and their usage requirements, and
+# through the objects of other targets among its sources ($<TARGET_OBJECTS:...>).
+function(_grader_trusted_reached target out visited_name)
+  set(found "")
+  if(NOT TARGET ${target} OR "${target}" IN_LIST ${visited_name})
+    set(${out} "" PARENT_SCOPE)
+    return()
+  endif()
+  list(APPEND ${visited_name} ${target})
+  get_target_property(trusted ${target} GRADER_TRUSTED)
+  if(trusted)
+    list(APPEND found ${target})
+  endif()
+  set(reached "")
+  get_target_property(type ${target} TYPE)
+  foreach(property LINK_LIBRARIES INTERFACE_LINK_LIBRARIES SOURCES INTERFACE_SOURCES)
+    if(type STREQUAL "INTERFACE_LIBRARY" AND NOT property MATCHES "^INTERFACE_")
+      continue()
+    endif()
+    get_target_property(values ${target} ${property})
+    if(values)
+      foreach(value IN LISTS values)
+        if(value MATCHES "^\\$<TARGET_OBJECTS:([^>]+)>$")
+          list(APPEND reached ${CMAKE_MATCH_1})
+        elseif(value MATCHES "^\\$<LINK_ONLY:([^>]+)>$")
+          list(APPEND reached ${CMAKE_MATCH_1})
+        elseif(TARGET ${value})
+          list(APPEND reached ${value})
+        endif()
+      endforeach()
+    endif()
+  endforeach()
+  foreach(next IN LISTS reached)
+    _grader_trusted_reached(${next} more ${visited_name})
+    list(APPEND found ${more})
+  endforeach()
+  set(${visited_name} ${${visited_name}} PARENT_SCOPE)
+  set(${out} ${found} PARENT_SCOPE)
+endfunction()
+
+# Stops the configuration when TARGET, which is linked with a student's code, reaches trusted code;
+# checked once the whole project is configured, so that nothing linked later escapes it.
+function(grader_refuse_trusted_in target)
+  # (a deferred call's arguments are read when it runs: the name is written into it now)
+  cmake_language(EVAL CODE "cmake_language(DEFER DIRECTORY [[${CMAKE_SOURCE_DIR}]] CALL _grader_refuse_trusted_now [[${target}]])")
+endfunction()
+
+function(_grader_refuse_trusted_now target)
+  set(_grader_visited "")
+  _grader_trusted_reached(${target} found _grader_visited)
+  if(found)
+    list(REMOVE_DUPLICATES found)
+    list(JOIN found ", " names)
+    message(FATAL_ERROR "${target} is linked with a student's code, and it reaches ${names}, which runs in the "
+                        "trusted grader: a judge (or the engine) must never be linked into a test program")
+  endif()
+endfunction()

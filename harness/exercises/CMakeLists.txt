@@ -1,0 +1,132 @@
+# The course, one folder an exercise. Each folder's CMakeLists.txt declares its exercise with
+# grader_exercise(); the folders are taken in the order of grader.json's "exercises" (the course's
+# order: the catalog's and the reports'), then any other in alphabetical order. Adding an exercise
+# is adding a folder (docs/architecture.md, "Adding an exercise").
+#
+# grader_exercise(NAME
+#   LANGUAGE cpp|glsl       a student's NAME.cpp linked with a prebuilt test program, or a test
+#                           program that reads the student's shaders/NAME.glsl at run time
+#   [DEPENDS EXERCISE...]   the exercises whose functions it calls (the references answer them,
+#                           in the prerequisite server)
+#   [RENDERS]               a C++ exercise whose test program draws with OpenGL (GLSL ones all do)
+#   [TIMED]                 it has a speed test: its reference is timed in a program of its own
+#   CASES FILE...           the cases: linked into the test program and into the grader
+#   PROBE FILE...           the test program's own part: runs the cases on the student's code
+#   JUDGE FILE...           the grader's part (trusted): NAME_exercise.cpp, the judge, the charts
+#   [PREREQUISITE_CLIENT FILE...  PREREQUISITE_SERVER FILE...]
+#                           for an exercise others build on: its functions as a dependent's test
+#                           program calls them, and as the prerequisite server answers them)
+#
+# Targets: NAME_cases (objects), probe_NAME (the test program's library, or the GLSL test program),
+# NAME_judge (objects of the grader, marked trusted: no target linked with student code may reach it).
+
+function(grader_exercise name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "RENDERS;TIMED" "LANGUAGE"
+                        "DEPENDS;CASES;PROBE;JUDGE;PREREQUISITE_CLIENT;PREREQUISITE_SERVER")
+  get_filename_component(folder ${CMAKE_CURRENT_SOURCE_DIR} NAME)
+  if(NOT name STREQUAL folder)
+    message(FATAL_ERROR "harness/exercises/${folder}: declares grader_exercise(${name}); an exercise is named as its folder")
+  endif()
+  if(NOT arg_LANGUAGE MATCHES "^(cpp|glsl)$")
+    message(FATAL_ERROR "grader_exercise(${name}): LANGUAGE must be cpp or glsl, not '${arg_LANGUAGE}'")
+  endif()
+  foreach(part CASES PROBE JUDGE)
+    if(NOT arg_${part})
+      message(FATAL_ERROR "grader_exercise(${name}): ${part} names no file")
+    endif()
+  endforeach()
+  if(arg_UNPARSED_ARGUMENTS)
+    message(FATAL_ERROR "grader_exercise(${name}): unknown arguments ${arg_UNPARSED_ARGUMENTS}")
+  endif()
+  set(renders ${arg_RENDERS})
+  if(arg_LANGUAGE STREQUAL "glsl")
+    set(renders TRUE)
+  endif()
+
+  add_library(${name}_cases OBJECT ${arg_CASES})
+  target_link_libraries(${name}_cases PUBLIC grader_shared grader_scenes)
+
+  set(probe_main ${GRADER_HARNESS_DIR}/probes/probe_main.cpp)
+  if(arg_LANGUAGE STREQUAL "glsl")
+    add_executable(probe_${name} ${probe_main} ${arg_PROBE} $<TARGET_OBJECTS:${name}_cases>)
+    target_link_libraries(probe_${name} PRIVATE grader_shared grader_scenes grader_gl grader_gpu_probe)
+    set_target_properties(probe_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${public_dir}/bin)
+  elseif(renders)
+    add_library(probe_${name} STATIC ${probe_main} ${arg_PROBE} $<TARGET_OBJECTS:${name}_cases>
+                $<TARGET_OBJECTS:grader_shared> $<TARGET_OBJECTS:grader_scenes> $<TARGET_OBJECTS:grader_gl>
+                $<TARGET_OBJECTS:grader_gpu_probe>)
+    target_link_libraries(probe_${name} PUBLIC grader_shared grader_gl PkgConfig::EGL fmt::fmt ${CMAKE_DL_LIBS})
+  else()
+    add_library(probe_${name} STATIC ${probe_main} ${arg_PROBE} $<TARGET_OBJECTS:${name}_cases>
+                $<TARGET_OBJECTS:grader_shared>)
+    target_link_libraries(probe_${name} PUBLIC grader_shared)
+  endif()
+  if(arg_LANGUAGE STREQUAL "cpp")
+    target_include_directories(probe_${name} PUBLIC ${CMAKE_SOURCE_DIR}/exercises)
+    set_target_properties(probe_${name} PROPERTIES ARCHIVE_OUTPUT_DIRECTORY ${public_dir}/lib)
+  endif()
+
+  add_library(${name}_judge OBJECT ${arg_JUDGE})
+  target_link_libraries(${name}_judge PUBLIC grader_shared grader_scenes fmt::fmt)
+  target_compile_options(${name}_judge PRIVATE -Wall -Wextra)
+  grader_mark_trusted(${name}_judge)
+
+  if(arg_PREREQUISITE_CLIENT)
+    add_library(prerequisite_client_${name} STATIC ${arg_PREREQUISITE_CLIENT})
+    target_include_directories(prerequisite_client_${name} PRIVATE ${CMAKE_SOURCE_DIR}/exercises ${GRADER_HARNESS_DIR})
+    target_link_libraries(prerequisite_client_${name} PRIVATE glm::glm)
+    set_target_properties(prerequisite_client_${name} PROPERTIES ARCHIVE_OUTPUT_DIRECTORY ${public_dir}/lib)
+    add_library(${name}_prerequisite_answers OBJECT ${arg_PREREQUISITE_SERVER})
+    target_include_directories(${name}_prerequisite_answers PRIVATE ${CMAKE_SOURCE_DIR}/exercises ${GRADER_HARNESS_DIR})
+    target_link_libraries(${name}_prerequisite_answers PRIVATE glm::glm)
+    set_property(GLOBAL APPEND PROPERTY GRADER_SERVED_EXERCISES ${name})
+  endif()
+
+  set_property(GLOBAL APPEND PROPERTY GRADER_EXERCISES ${name})
+  set_property(GLOBAL PROPERTY GRADER_${name}_LANGUAGE ${arg_LANGUAGE})
+  set_property(GLOBAL PROPERTY GRADER_${name}_DEPENDS ${arg_DEPENDS})
+  set_property(GLOBAL PROPERTY GRADER_${name}_RENDERS ${renders})
+  set_property(GLOBAL PROPERTY GRADER_${name}_TIMED ${arg_TIMED})
+endfunction()
+
+# The folders, in grader.json's order, then the others.
+file(GLOB entries RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
+set(folders "")
+foreach(entry IN LISTS entries)
+  get_filename_component(folder ${entry} DIRECTORY)
+  list(APPEND folders ${folder})
+endforeach()
+list(SORT folders)
+# (CMake's JSON reader gives an object's keys sorted: the order is read off the text, where each
+# exercise's name first appears after "exercises")
+set(ordered "")
+file(READ ${CMAKE_SOURCE_DIR}/grader.json rubric_text)
+string(FIND "${rubric_text}" "\"exercises\"" exercises_at)
+if(exercises_at LESS 0)
+  message(WARNING "grader.json has no \"exercises\": the exercises are taken in alphabetical order")
+else()
+  string(SUBSTRING "${rubric_text}" ${exercises_at} -1 exercises_text)
+  set(positions "")
+  foreach(folder IN LISTS folders)
+    string(FIND "${exercises_text}" "\"${folder}\"" at)
+    if(at GREATER_EQUAL 0)
+      string(LENGTH "${at}" digits)
+      math(EXPR zeros "12 - ${digits}")
+      string(REPEAT "0" ${zeros} padding)
+      list(APPEND positions "${padding}${at}:${folder}")
+    endif()
+  endforeach()
+  list(SORT positions)
+  foreach(position IN LISTS positions)
+    string(REGEX REPLACE "^[0-9]+:" "" folder "${position}")
+    list(APPEND ordered ${folder})
+  endforeach()
+endif()
+foreach(folder IN LISTS folders)
+  if(NOT folder IN_LIST ordered)
+    list(APPEND ordered ${folder})
+  endif()
+endforeach()
+foreach(folder IN LISTS ordered)
+  add_subdirectory(${folder})
+endforeach()

@@ -1,0 +1,69 @@
+#include "probes/probe.hpp"
+
+#include "cases/find_test.hpp"
+#include "exercises/normals/normals_cases.hpp"
+#include "gl/mesh_renderer.hpp"
+#include "probes/gpu_programs.hpp"
+#include "normals.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+namespace grader::probe {
+
+using namespace cases::normals;
+
+namespace {
+
+GpuPrograms& gpu() { return gpu_programs({{"mesh", "mesh.vert", "mesh.frag"}}, {}); }
+
+json render(const RenderTest& test)
+{
+    GpuPrograms& gpu = probe::gpu();
+    RenderMesh const mesh{test.mesh.position, ex::vertex_normals(test.mesh.position, test.mesh.connectivity), {}, {},
+                          test.mesh.connectivity};
+    return rendered([&] { return render_mesh(gpu.gl(), gpu.program("mesh"), mesh, sized(test.view), 0, 0); });
+}
+
+// For `grader chart`: the student's normals of the irregular spheres, and the median time of a call.
+void measure_normals(ObservationWriter& out)
+{
+    int k = 0;
+    for (TestMesh const& mesh : irregular_spheres()) {
+        std::vector<double> times;
+        std::vector<glm::vec3> normals;
+        for (int round = 0; round < 9; ++round) {
+            auto const start = std::chrono::steady_clock::now();
+            normals = ex::vertex_normals(mesh.position, mesh.connectivity);
+            times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+        }
+        std::sort(times.begin(), times.end());
+        out.value(k++, {{"normals", encode(normals)}, {"ms", times[4]}});
+    }
+}
+
+}  // namespace
+
+void run_test(const std::string& name, ObservationWriter& out)
+{
+    if (name == "measure_normals")
+        return measure_normals(out);
+    if (run_gpu_test(name, out, gpu, render_tests(), render))
+        return;
+    Test const& test = cases::find_test(tests(), name);
+    for (int k = 0; k < int(test.meshes.size()); ++k) {
+        TestMesh const& mesh = test.meshes[k];
+        if (test.function == Function::vertex_normals) {
+            out.value(k, encode(ex::vertex_normals(mesh.position, mesh.connectivity)));
+        } else {
+            json rings = json::array();
+            for (std::vector<int> const& ring : ex::one_ring(int(mesh.position.size()), mesh.connectivity))
+                rings.push_back(ring);
+            out.value(k, rings);
+        }
+    }
+}
+
+std::vector<std::string> all_tests() { return test_names(); }
+
+}  // namespace grader::probe

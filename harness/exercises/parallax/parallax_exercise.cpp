@@ -1,0 +1,25 @@
+// What parallax says of itself to the grader: its title, its tests, its judge and its charts
+// (a fragment shader's parallax offset). Its language and prerequisites are in CMakeLists.txt beside.
+#include "parallax_cases.hpp"
+
+#include "catalog/catalog.hpp"
+#include "cases/find_test.hpp"
+
+namespace grader {
+
+Verdict judge_parallax(const JudgeInput& input);  // parallax_judge.cpp
+std::vector<Chart> parallax_charts(Measurer& measurer);  // parallax_charts.cpp
+
+ExerciseSpec parallax_exercise()
+{
+    ExerciseSpec spec;
+    spec.title = "Parallax mapping in GLSL (notes 3.2)";
+    spec.tests = cases::parallax::test_names();
+    spec.shader_files = {"parallax.glsl"};
+    spec.seeded_tests = {"parallax_offset"};
+    spec.judge = judge_parallax;
+    spec.charts = {{"parallax", parallax_charts}};
+    return spec;
+}
+
+}  // namespace grader

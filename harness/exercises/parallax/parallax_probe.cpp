@@ -1,0 +1,211 @@
+// The parallax exercise's test program: the student's parallax.glsl pasted into the harness's
+// shaders after the height map's declaration; GLSL unit tests over the two-bump height field,
+// renders of a brick plane. Options: --shaders=DIR (the folder holding parallax.glsl).
+#include "probes/probe.hpp"
+
+#include "exercises/parallax/parallax_cases.hpp"
+#include "gl/framebuffer.hpp"
+#include "gl/texture.hpp"
+#include "gl/uniforms.hpp"
+#include "probes/gpu_programs.hpp"
+#include "scenes/height_field.hpp"
+#include "scenes/textures.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <map>
+#include <stdexcept>
+
+namespace grader::probe {
+
+using namespace cases::parallax;
+
+namespace {
+
+GpuPrograms& gpu()
+{
+    return gpu_programs({{"unit_test", "unit_test.vert", "parallax_unit_test.frag"},
+                         {"render", "parallax_render.vert", "parallax_render.frag"}},
+                        {"parallax.glsl"});
+}
+
+struct Textures {
+    GLuint bumps = 0, brick_height = 0, brick_color = 0;
+};
+
+const Textures& textures()
+{
+    static Textures const t = [] {
+        GL& gl = gpu().gl();
+        return Textures{upload_height_texture(gl, height_texture_width, height_texture_height,
+                                              height_texture(two_bumps, height_texture_width, height_texture_height)),
+                        upload_height_texture(gl, 256, 256, brick_height_texture(256)),
+                        upload_color_texture(gl, brick_color_texture(256), false)};
+    }();
+    return t;
+}
+
+void bind(GL& gl, GLuint program, const char* sampler, int unit, GLuint texture)
+{
+    gl.ActiveTexture(GLenum(GL_TEXTURE0 + unit));
+    gl.BindTexture(GL_TEXTURE_2D, texture);
+    gl.Uniform1i(gl.GetUniformLocation(program, sampler), unit);
+}
+
+std::vector<glm::vec2> evaluate(Function function, const std::vector<Case>& cases)
+{
+    GpuPrograms& g = gpu();
+    Uniforms u{g.gl(), g.program("unit_test")};
+    std::vector<glm::vec4> const results = evaluate_cases(g, u.program, int(cases.size()), [&](int k) {
+        Case const& c = cases[k];
+        bind(g.gl(), u.program, "height_map", 0, textures().bumps);
+        u.set("function", int(function));
+        u.set("arg_uv", c.uv);
+        u.set("arg_V", c.V);
+        u.set("arg_height_scale", c.height_scale);
+        u.set("arg_steps", c.steps);
+    });
+    std::vector<glm::vec2> uvs;
+    for (glm::vec4 const& r : results)
+        uvs.emplace_back(r);
+    return uvs;
+}
+
+void run_unit_test(const UnitTest& test, ObservationWriter& out)
+{
+    std::vector<glm::vec2> const uvs = evaluate(test.function, test.cases);
+    for (int k = 0; k < int(uvs.size()); ++k)
+        out.value(k, encode(uvs[k]));
+}
+
+Image render(const RenderTest& test)
+{
+    GpuPrograms& g = gpu();
+    GL& gl = g.gl();
+    Uniforms u{gl, g.program("render")};
+    Framebuffer target(gl, test.width, test.height, Framebuffer::Format::rgba8);
+    target.bind();
+    gl.Enable(GL_DEPTH_TEST);
+    gl.ClearColor(0.1f, 0.1f, 0.12f, 1);
+    gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    gl.UseProgram(u.program);
+    gl.BindVertexArray(g.vertex_array);
+    float const a = glm::radians(test.view_degrees);
+    glm::vec3 const eye(0, -2.4f * std::sin(a), 2.4f * std::cos(a));
+    u.set("view", glm::lookAt(eye, glm::vec3(0, 0.25f * std::sin(a), 0), glm::vec3(0, 0, 1)));
+    u.set("projection", glm::perspective(glm::radians(45.0f), float(test.width) / float(test.height), 0.05f, 20.0f));
+    u.set("uv_repeat", 2.0f);
+    u.set("eye", eye);
+    u.set("method", int(test.function));
+    u.set("height_scale", test.height_scale);
+    u.set("steps", test.steps);
+    bind(gl, u.program, "height_map", 0, textures().brick_height);
+    bind(gl, u.program, "color_map", 1, textures().brick_color);
+    gl.DrawArrays(GL_TRIANGLES, 0, 6);
+    return Image{test.width, test.height, target.read_rgba8()};
+}
+
+// Draws the brick plane at 60 degrees, 256x256, with the method: the frame the charts time.
+void draw_plane(GL& gl, GLuint program, Function function, int steps)
+{
+    Uniforms u{gl, program};
+    float const a = glm::radians(60.0f);
+    glm::vec3 const eye(0, -2.4f * std::sin(a), 2.4f * std::cos(a));
+    gl.UseProgram(program);
+    u.set("view", glm::lookAt(eye, glm::vec3(0, 0.25f * std::sin(a), 0), glm::vec3(0, 0, 1)));
+    u.set("projection", glm::perspective(glm::radians(45.0f), 1.0f, 0.05f, 20.0f));
+    u.set("uv_repeat", 2.0f);
+    u.set("eye", eye);
+    u.set("method", int(function));
+    u.set("height_scale", 0.08f);
+    u.set("steps", steps);
+    bind(gl, program, "height_map", 0, textures().brick_height);
+    bind(gl, program, "color_map", 1, textures().brick_color);
+    gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    gl.DrawArrays(GL_TRIANGLES, 0, 6);
+    gl.Finish();
+}
+
+// The median cost of a frame for the student's program and, interleaved with it in this process,
+// the reference's (with --compare-shaders): {"yours": ms, "reference": ms}.
+json frame_milliseconds(Function function, int steps)
+{
+    GpuPrograms& g = gpu();
+    GL& gl = g.gl();
+    Framebuffer target(gl, 256, 256, Framebuffer::Format::rgba8);
+    target.bind();
+    gl.Enable(GL_DEPTH_TEST);
+    gl.BindVertexArray(g.vertex_array);
+    bool const compare = g.programs.count("render@compare") > 0;
+    std::vector<std::pair<std::string, GLuint>> programs = {{"yours", g.program("render")}};
+    if (compare)
+        programs.emplace_back("reference", g.program("render@compare"));
+    std::map<std::string, std::vector<double>> times;
+    for (int round = 0; round < 16; ++round)
+        for (auto const& [who, program] : programs) {
+            auto const start = std::chrono::steady_clock::now();
+            draw_plane(gl, program, function, steps);
+            if (round > 0)  // the first frame compiles the shaders
+                times[who].push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+        }
+    json result;
+    for (auto& [who, t] : times) {
+        std::sort(t.begin(), t.end());
+        result[who] = t[t.size() / 2];
+    }
+    return result;
+}
+
+// Pseudo-tests for `grader chart`: the methods' answers on the measured fragments, and their
+// cost per frame.
+void measure_steps(ObservationWriter& out)
+{
+    int k = 0;
+    for (int steps : std::vector<int>{0, 1, 2, 4, 8, 16, 32, 64, 128}) {
+        Function const function = steps == 0 ? Function::parallax_uv : Function::steep_parallax_uv;
+        json uvs = json::array();
+        for (float degrees : {45.0f, 60.0f, 72.0f})
+            uvs.push_back(encode(evaluate(function, measurement_cases(degrees, steps))));
+        out.value(k++, {{"steps", steps}, {"uv", uvs}, {"frame_ms", frame_milliseconds(function, steps)}});
+    }
+}
+
+void measure_angles(ObservationWriter& out)
+{
+    int k = 0;
+    for (float degrees : measured_angles)
+        out.value(k++, {{"degrees", degrees},
+                        {"first_order", encode(evaluate(Function::parallax_uv, measurement_cases(degrees, 0)))},
+                        {"steep", encode(evaluate(Function::steep_parallax_uv, measurement_cases(degrees, 32)))}});
+}
+
+}  // namespace
+
+void run_test(const std::string& name, ObservationWriter& out)
+{
+    if (name == "measure_parallax_steps")
+        return measure_steps(out);
+    if (name == "measure_parallax_angles")
+        return measure_angles(out);
+    auto const render_at_size = [](RenderTest test) {
+        if (int const size = std::atoi(option("render-size", "0").c_str()); size > 0)  // bench/scene_size
+            test.width = test.height = size;
+        return encode(render(test));
+    };
+    if (run_gpu_test(name, out, gpu, render_tests(), render_at_size))
+        return;
+    for (UnitTest const& test : unit_tests())
+        if (test.name == name) {
+            run_unit_test(test, out);
+            return;
+        }
+    throw std::out_of_range("no test named " + name);
+}
+
+std::vector<std::string> all_tests() { return test_names(); }
+
+}  // namespace grader::probe

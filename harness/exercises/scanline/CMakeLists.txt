@@ -1,0 +1,6 @@
+grader_exercise(scanline
+  LANGUAGE cpp
+  DEPENDS bresenham barycentric
+  CASES scanline_cases.cpp
+  PROBE scanline_probe.cpp
+  JUDGE scanline_exercise.cpp scanline_judge.cpp scanline_charts.cpp)

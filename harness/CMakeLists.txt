@@ -93,6 +93,8 @@ endif()
 set(toolchain_exercises "")
 set(observation_files "")
 file(GLOB reference_shaders ${CMAKE_SOURCE_DIR}/solutions/shaders/*.glsl ${CMAKE_SOURCE_DIR}/shaders/*)
+get_property(exercise_shaders GLOBAL PROPERTY GRADER_EXERCISE_SHADER_FILES)
+list(APPEND reference_shaders ${exercise_shaders})
 set(programs_the_grader_runs "")
 # what every object compiled from solutions/ carries, for the sandbox's tests to look for
 set(reference_marker -include ${CMAKE_CURRENT_SOURCE_DIR}/build/reference_marker.hpp)

@@ -4,6 +4,8 @@
 // tests separate right from wrong.
 #include "support/grader_fixture.hpp"
 
+#include "catalog/catalog.hpp"
+
 #include <gtest/gtest.h>
 
 #include <set>
@@ -188,6 +190,22 @@ std::vector<Mistake> mistakes()
          {"toon", "render_toon"}},
         {"no_specular_guard", "phong", {{"n_dot_l > 0.0 ? ks", "true ? ks"}}, {"phong_light_behind"}},
         {"attenuation_without_min", "phong", {{"1.0 - min(distance / d_att, 1.0)", "1.0 - distance / d_att"}}, {"attenuation"}},
+        // env_mapping (the contract's conventions: the direction from the eye, normals of any
+        // length and side, total internal reflection, the skybox's point and its w)
+        {"builtin_reflect_on_raw_vectors", "env_mapping",
+         {{"return normalize(i - 2.0 * dot(n, i) * n);", "return reflect(I, N);"}}, {"reflect_not_normalised"}},
+        {"reflection_the_phong_way", "env_mapping",
+         {{"return normalize(i - 2.0 * dot(n, i) * n);", "return normalize(2.0 * dot(n, i) * n - i);"}},
+         {"reflect_basic", "reflect_grazing", "render_mirror_sphere"}},
+        {"no_normal_facing_the_eye", "env_mapping", {{"    if (dot(n, i) > 0.0)\n        n = -n;\n", ""}},
+         {"refract_normal_away"}},
+        {"no_total_internal_reflection", "env_mapping", {{"    if (k < 0.0)\n        return vec3(0.0);\n", ""}},
+         {"refract_total_internal"}},
+        {"eta_upside_down", "env_mapping", {{"float c = -dot(n, i);", "float c = -dot(n, i);\n    eta = 1.0 / eta;"}},
+         {"refract_basic", "refract_total_internal", "render_glass_sphere"}},
+        {"skybox_point_as_a_direction", "env_mapping",
+         {{"inverse_view_projection * vec4(ndc, 1.0, 1.0)", "inverse_view_projection * vec4(ndc, 1.0, 0.0)"}},
+         {"skybox_direction", "render_skybox"}},
     };
 }
 
@@ -224,7 +242,13 @@ INSTANTIATE_TEST_SUITE_P(
         Rewrite{"clamp_and_mix", "phong",
                 {{"max(n_dot_l, 0.0)", "clamp(n_dot_l, 0.0, 1.0)"},
                  {"return (1.0 - gamma) * color + gamma * fog_color;", "return mix(color, fog_color, gamma);"}}},
-        Rewrite{"normals_normalised_again", "phong", {{"float n_dot_l = dot(N, L);", "N = normalize(N);\n    float n_dot_l = dot(N, normalize(L));"}}}),
+        Rewrite{"normals_normalised_again", "phong", {{"float n_dot_l = dot(N, L);", "N = normalize(N);\n    float n_dot_l = dot(N, normalize(L));"}}},
+        Rewrite{"glsl_reflect_and_refract", "env_mapping",
+                {{"return normalize(i - 2.0 * dot(n, i) * n);", "return reflect(i, n);"},
+                 {"return normalize(eta * i + (eta * c - sqrt(k)) * n);", "return refract(i, n, eta);"}}},
+        Rewrite{"faceforward", "env_mapping", {{"    if (dot(n, i) > 0.0)\n        n = -n;\n", "    n = faceforward(n, i, n);\n"}}},
+        Rewrite{"skybox_without_w", "env_mapping",  // w > 0 at the far plane: only the length changes
+                {{"return normalize(p.xyz / p.w);", "return normalize(p.xyz);"}}}),
     [](const ::testing::TestParamInfo<Rewrite>& info) { return info.param.name; });
 
 TEST(Calibration, AnotherDriverKeepsFullMarksOnTheRenders)
@@ -232,8 +256,9 @@ TEST(Calibration, AnotherDriverKeepsFullMarksOnTheRenders)
     // softpipe, Mesa's other software rasterizer, differs from llvmpipe on edge pixels, texture
     // filtering and interpolation: every exercise that renders keeps full marks on it
     std::vector<std::string> arguments = {"grade", "--source", (repository() / "solutions").string()};
-    for (char const* exercise : {"phong", "parallax", "normals", "uv_grid", "tangent_space"})
-        arguments.insert(arguments.end(), {"--exercise", exercise});
+    for (ExerciseSpec const& exercise : catalog())
+        if (exercise.renders)
+            arguments.insert(arguments.end(), {"--exercise", exercise.name});
     GraderRun const run = run_grader(arguments, {"GALLIUM_DRIVER=softpipe"});
     ASSERT_EQ(run.exit_code, 0) << run.output;
     EXPECT_NE(exercise_of(run.report, "phong")["graphics"]["renderer"].get<std::string>().find("softpipe"), std::string::npos);

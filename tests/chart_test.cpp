@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <set>
 
 namespace grader::testing {
@@ -39,8 +41,12 @@ TEST(Charts, DepthAndBarycentricAreChartedForTheReferenceAndTheSubmission)
         EXPECT_NE(read_file(out / "index.html").find(id + ".png"), std::string::npos) << id;
     }
     // the reference's depth step at z_far = 1000 is 2^-23 d^2 (f - n) / (2 n f): its ratio between the ends
-    auto const& resolution = charts[0];
-    EXPECT_EQ(resolution["id"], "depth_resolution");
+    auto const named = [&](const std::string& id) {
+        auto const found = std::find_if(charts.begin(), charts.end(), [&](const nlohmann::json& c) { return c["id"] == id; });
+        EXPECT_NE(found, charts.end()) << "no chart " << id;
+        return found == charts.end() ? nlohmann::json::object() : *found;
+    };
+    nlohmann::json const resolution = named("depth_resolution");
     auto const& far = resolution["series"][1];
     EXPECT_EQ(far["name"], "at z_far = 1000, reference");
     double const first = far["points"][0]["y"], last = far["points"].back()["y"];
@@ -48,7 +54,7 @@ TEST(Charts, DepthAndBarycentricAreChartedForTheReferenceAndTheSubmission)
     double const expected = ((1000 - z_first) / z_first) / ((1000 - z_last) / z_last);
     EXPECT_NEAR(first / last, expected, 1e-4 * expected);
     // the stub returns nullopt for every sliver: charted as such
-    auto const& slivers = charts[2]["series"];
+    nlohmann::json const slivers = named("barycentric_slivers")["series"];
     ASSERT_EQ(slivers.size(), 2u);
     EXPECT_EQ(slivers[1]["name"], "yours");
     for (auto const& p : slivers[1]["points"])

@@ -11,6 +11,7 @@
 #include "cases/find_test.hpp"
 #include "exercises/matrices/matrices_cases.hpp"
 #include "exercises/normals/normals_cases.hpp"
+#include "exercises/env_mapping/env_mapping_cases.hpp"
 #include "exercises/parallax/parallax_cases.hpp"
 #include "exercises/phong/phong_cases.hpp"
 #include "exercises/scanline/scanline_cases.hpp"
@@ -227,6 +228,12 @@ std::vector<Seeded> seeded_tests()
              return each_case(cases::tangent_space::tests(), "triangle_tangent", [](auto const& c) {
                  return fmt::format("p0 == {} && p1 == {} && p2 == {} && uv0 == {} && uv1 == {} && uv2 == {}", cpp(c.p0),
                                     cpp(c.p1), cpp(c.p2), cpp(c.uv0), cpp(c.uv1), cpp(c.uv2));
+             });
+         }},
+        {"env_mapping", "refract_basic", "vec3 refracted_direction(", "vec3(0.0)", 2,
+         [] {
+             return each_case(cases::env_mapping::unit_tests(), "refract_basic", [](auto const& c) {
+                 return fmt::format("{} && {} && {}", glsl("I", c.I), glsl("N", c.N), glsl("eta", c.eta));
              });
          }},
         {"parallax", "parallax_offset", "vec2 parallax_uv(", "vec2(0.0)", 3,

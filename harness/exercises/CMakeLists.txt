@@ -13,6 +13,9 @@
 #   CASES FILE...           the cases: linked into the test program and into the grader
 #   PROBE FILE...           the test program's own part: runs the cases on the student's code
 #   JUDGE FILE...           the grader's part (trusted): NAME_exercise.cpp, the judge, the charts
+#   [SHADERS FILE...]       shaders of its own that its test program builds (copied into the build's
+#                           public files, public/shaders/NAME/, which the sandbox shows; the probe
+#                           finds them at GRADER_EXERCISE_SHADERS_OF_ITS_OWN)
 #   [PREREQUISITE_CLIENT FILE...  PREREQUISITE_SERVER FILE...]
 #                           for an exercise others build on: its functions as a dependent's test
 #                           program calls them, and as the prerequisite server answers them)
@@ -22,7 +25,7 @@
 
 function(grader_exercise name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "RENDERS;TIMED" "LANGUAGE"
-                        "DEPENDS;CASES;PROBE;JUDGE;PREREQUISITE_CLIENT;PREREQUISITE_SERVER")
+                        "DEPENDS;CASES;PROBE;JUDGE;SHADERS;PREREQUISITE_CLIENT;PREREQUISITE_SERVER")
   get_filename_component(folder ${CMAKE_CURRENT_SOURCE_DIR} NAME)
   if(NOT name STREQUAL folder)
     message(FATAL_ERROR "harness/exercises/${folder}: declares grader_exercise(${name}); an exercise is named as its folder")
@@ -65,6 +68,14 @@ function(grader_exercise name)
     target_include_directories(probe_${name} PUBLIC ${CMAKE_SOURCE_DIR}/exercises)
     set_target_properties(probe_${name} PROPERTIES ARCHIVE_OUTPUT_DIRECTORY ${public_dir}/lib)
   endif()
+
+  set(own_shaders ${public_dir}/shaders/${name})
+  foreach(shader IN LISTS arg_SHADERS)
+    get_filename_component(shader_name ${shader} NAME)
+    configure_file(${shader} ${own_shaders}/${shader_name} COPYONLY)
+    set_property(GLOBAL APPEND PROPERTY GRADER_EXERCISE_SHADER_FILES ${CMAKE_CURRENT_SOURCE_DIR}/${shader})
+  endforeach()
+  target_compile_definitions(probe_${name} PRIVATE GRADER_EXERCISE_SHADERS_OF_ITS_OWN="${own_shaders}")
 
   add_library(${name}_judge OBJECT ${arg_JUDGE})
   target_link_libraries(${name}_judge PUBLIC grader_shared grader_scenes fmt::fmt)

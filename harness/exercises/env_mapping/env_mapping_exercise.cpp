@@ -1,0 +1,24 @@
+// What env_mapping says of itself to the grader: its title, its tests and its judge (reflected
+// and refracted directions, a skybox's lookup, renders in a cube map). Its language is in
+// CMakeLists.txt beside.
+#include "env_mapping_cases.hpp"
+
+#include "catalog/catalog.hpp"
+#include "cases/find_test.hpp"
+
+namespace grader {
+
+Verdict judge_env_mapping(const JudgeInput& input);  // env_mapping_judge.cpp
+
+ExerciseSpec env_mapping_exercise()
+{
+    ExerciseSpec spec;
+    spec.title = "Environment mapping in GLSL (notes 3.2)";
+    spec.tests = cases::env_mapping::test_names();
+    spec.shader_files = {"env_mapping.glsl"};
+    spec.seeded_tests = {"refract_basic"};
+    spec.judge = judge_env_mapping;
+    return spec;
+}
+
+}  // namespace grader

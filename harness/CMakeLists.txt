@@ -279,7 +279,8 @@ add_library(grader_core STATIC
   grade/grade_submission.cpp
   batch/submissions.cpp batch/unpack_archive.cpp batch/content_key.cpp batch/progress.cpp batch/score_changes.cpp
   batch/grade_class.cpp batch/class_summary.cpp batch/class_report_html.cpp batch/write_archive.cpp
-  batch/merge_shards.cpp lms/gradescope_package.cpp lms/release_kit.cpp lms/grading_files.cpp files/text_files.cpp)
+  batch/merge_shards.cpp lms/gradescope_package.cpp lms/release_kit.cpp lms/grading_files.cpp files/text_files.cpp
+  files/temporary_folder.cpp)
 foreach(ex IN LISTS GRADER_EXERCISES)
   target_sources(grader_core PRIVATE $<TARGET_OBJECTS:${ex}_cases> $<TARGET_OBJECTS:${ex}_judge>)
 endforeach()

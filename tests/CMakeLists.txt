@@ -45,6 +45,6 @@ foreach(how objects linked through added_later after_the_check apart)
                    -B ${CMAKE_CURRENT_BINARY_DIR}/trust_boundary_${how} -DHOW=${how}
                    -DGRADER_HARNESS_CMAKE=${CMAKE_SOURCE_DIR}/harness/cmake)
   if(NOT how STREQUAL "apart")
-    set_tests_properties(TrustBoundary.${how} PROPERTIES PASS_REGULAR_EXPRESSION "must never be linked into a test program")
+    set_tests_properties(TrustBoundary.${how} PROPERTIES PASS_REGULAR_EXPRESSION "reaches[\n ]+some_judge")
   endif()
 endforeach()

@@ -502,9 +502,10 @@ TEST_P(Secrets, NoneCanBeFoundFromInside)
     nlohmann::json rubric = nlohmann::json::parse(read_file(repository() / "grader.json"));
     rubric["exercises"]["barycentric"]["limits"] = {{"time_s", 60}};
     write_file(folder / "grader.json", rubric.dump());
-    // unconfined, the search of the checkout alone finds them (the search works); confined, the
-    // whole file system it sees holds none
-    std::vector<fs::path> const roots = level == Level::off ? std::vector<fs::path>{repository()} : std::vector<fs::path>{"/"};
+    // unconfined, the search of the checkout and the build alone finds them (the search works);
+    // confined, the whole file system it sees holds none
+    std::vector<fs::path> const roots = level == Level::off ? std::vector<fs::path>{repository(), toolchain().build_directory}
+                                                            : std::vector<fs::path>{"/"};
     fs::create_directories(folder / "source");
     write_file(folder / "source/barycentric.cpp", secret_searcher(secrets, roots, level == Level::bubblewrap));
     GraderRun const run = run_grader({"grade", "--source", (folder / "source").string(), "--exercise", "barycentric",

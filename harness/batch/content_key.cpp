@@ -1,4 +1,5 @@
 #include "content_key.hpp"
+#include "files/whole_file.hpp"
 
 #include <xxhash.h>
 
@@ -32,9 +33,7 @@ void add_text(XXH3_state_t* state, const std::string& text)
 
 void add_file(XXH3_state_t* state, const fs::path& file)
 {
-    std::ifstream in(file, std::ios::binary);
-    std::string contents((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    add_text(state, contents);
+    add_text(state, read_whole_file(file).value_or(""));
 }
 
 std::string digest(XXH3_state_t* state) { return fmt::format("{:016x}", XXH3_64bits_digest(state)); }

@@ -1,4 +1,5 @@
 #include "build_test_program.hpp"
+#include "files/whole_file.hpp"
 
 #include "batch/content_key.hpp"
 #include "process/process.hpp"
@@ -74,10 +75,7 @@ Step compile(const Toolchain& toolchain, const fs::path& source, const fs::path&
 
 std::string contents(const fs::path& path)
 {
-    std::ifstream in(path);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
+    return read_whole_file(path).value_or("");
 }
 
 // The submission's copy of the exercise's header, when it differs from the harness's: it is not

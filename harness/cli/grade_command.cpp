@@ -1,6 +1,8 @@
 // grader grade: one submission, for the terminal, report.json, Gradescope and GitHub Classroom.
 #include "commands.hpp"
 
+#include "files/temporary_folder.hpp"
+
 #include "batch/submissions.hpp"
 #include "batch/unpack_archive.hpp"
 #include "grade/grade_submission.hpp"
@@ -11,30 +13,11 @@
 
 #include <cstdlib>
 
+#include <optional>
+
 #include <unistd.h>
 
 namespace grader::cli {
-
-namespace {
-
-// A folder under /tmp, removed with its contents when this goes.
-struct TemporaryFolder {
-    fs::path path;
-    void make(std::string pattern)
-    {
-        if (!mkdtemp(pattern.data()))
-            throw std::runtime_error("cannot create a temporary folder " + pattern);
-        path = pattern;
-    }
-    ~TemporaryFolder()
-    {
-        std::error_code ignored;
-        if (!path.empty())
-            fs::remove_all(path, ignored);
-    }
-};
-
-}  // namespace
 
 int grade(const GradeArguments& args)
 {
@@ -51,7 +34,7 @@ int grade(const GradeArguments& args)
     if (!fs::is_directory(source))
         throw UsageError("--source " + source.string() + ": not a folder");
     std::vector<std::string> notes;
-    TemporaryFolder taken_folder;
+    std::optional<grader::TemporaryFolder> taken_folder;
     if (!args.submission.empty()) {
         if (!args.source.empty())
             throw UsageError("--source and --submission: give one (--submission takes a loose folder or an archive)");
@@ -61,9 +44,9 @@ int grade(const GradeArguments& args)
             throw UsageError("--submission " + path.string() + ": neither a folder nor an archive (.zip, .tar.gz)");
         grader::SubmissionSource const submission{path.filename().string(), path, archive};
         // taken into the report's folder, where the instructor can see what was graded
-        taken_folder.make("/tmp/grader-taken-XXXXXX");
-        source = args.out.empty() ? taken_folder.path / "submission" : fs::absolute(args.out) / "submission";
-        notes = grader::describe_taken(submission, grader::take_submission(submission, taken_folder.path / "unpacked", source));
+        taken_folder.emplace("grader-taken");
+        source = args.out.empty() ? taken_folder->path() / "submission" : fs::absolute(args.out) / "submission";
+        notes = grader::describe_taken(submission, grader::take_submission(submission, taken_folder->path() / "unpacked", source));
     }
 
     grader::GradeOptions options;

@@ -2,6 +2,7 @@
 #include "commands.hpp"
 
 #include "charts/families.hpp"
+#include "files/temporary_folder.hpp"
 #include "charts/write_charts.hpp"
 #include "process/process.hpp"
 #include "references/make_references.hpp"
@@ -37,10 +38,8 @@ int chart(const ChartArguments& args)
         if (std::none_of(grader::chart_families().begin(), grader::chart_families().end(),
                          [&](const grader::ChartFamily& f) { return f.name == name; }))
             throw UsageError("--family " + name + ": unknown");
-    char pattern[] = "/tmp/grader-charts-XXXXXX";
-    if (!mkdtemp(pattern))
-        throw std::runtime_error("cannot create a temporary folder");
-    grader::Measurer measurer(toolchain, source, pattern);
+    grader::TemporaryFolder const work("grader-charts");
+    grader::Measurer measurer(toolchain, source, work.path());
     std::vector<grader::Chart> charts;
     for (grader::ChartFamily const& family : grader::chart_families()) {
         if (!args.families.empty() && std::find(args.families.begin(), args.families.end(), family.name) == args.families.end())
@@ -54,7 +53,6 @@ int chart(const ChartArguments& args)
                 fmt::print("  note: {}: {}\n", c.id, note);
         charts.insert(charts.end(), made.begin(), made.end());
     }
-    fs::remove_all(pattern);
     grader::ChartFiles const files = grader::write_charts(charts, args.out, source.string());
     if (!files.gnuplot_problem.empty())
         fmt::print(stderr, "grader: {}\n", files.gnuplot_problem);

@@ -1,4 +1,5 @@
 #include "text_files.hpp"
+#include "files/whole_file.hpp"
 
 #include <fstream>
 #include <sstream>
@@ -10,12 +11,10 @@ namespace fs = std::filesystem;
 
 std::string read_text(const fs::path& path)
 {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream text;
-    text << in.rdbuf();
-    if (!in)
+    std::optional<std::string> text = read_whole_file(path);
+    if (!text)
         throw std::runtime_error("cannot read " + path.string());
-    return text.str();
+    return *text;
 }
 
 void write_text(const fs::path& path, const std::string& text)

@@ -1,4 +1,5 @@
 #include "shader_program.hpp"
+#include "files/whole_file.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -13,12 +14,10 @@ namespace {
 
 std::string read_text(const std::filesystem::path& path)
 {
-    std::ifstream in(path);
-    if (!in)
+    std::optional<std::string> text = read_whole_file(path);
+    if (!text)
         throw std::runtime_error(path.string() + ": cannot read the shader file");
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
+    return *text;
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include "build/build_shader_program.hpp"
 #include "build/build_test_program.hpp"
 #include "batch/content_key.hpp"
+#include "files/temporary_folder.hpp"
 #include "cases/seed.hpp"
 #include "images/png_files.hpp"
 #include "catalog/catalog.hpp"
@@ -54,6 +55,18 @@ ExerciseResult every_test_scores_zero(ExerciseResult result, const RubricExercis
     for (RubricTest const& test : rubric.tests)
         result.tests.push_back({test.name, 0, test.points, status, why, test.visibility, 0, std::nullopt});
     return result;
+}
+
+// The harness failed, not the student: every test of the exercise scores nothing and says why,
+// and the exercise's status says harness_error. `result` holds what is known of the exercise so far.
+ExerciseResult harness_failure(const RubricExercise& rubric, const std::string& what, ExerciseResult result = {})
+{
+    result.name = rubric.name;
+    result.max_score = rubric.max_score();
+    result.status = "harness_error";
+    result.message = what;
+    result.tests.clear();
+    return every_test_scores_zero(result, rubric, Status::error, "grader error: " + what);
 }
 
 // A render test's reference is the committed image (reference_images/NAME/TEST.png), not the
@@ -180,9 +193,7 @@ InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, c
         e.reference = load_reference_observations(tools.reference_observations);
         use_reference_images(e.reference, tools.reference_images, png);
     } catch (std::exception const& error) {
-        result.status = "harness_error";
-        result.message = error.what();
-        result = every_test_scores_zero(result, rubric, Status::error, error.what());
+        result = harness_failure(rubric, error.what(), result);
         return e;
     }
 
@@ -191,9 +202,7 @@ InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, c
         try {
             redraw_reference(spec, rubric, toolchain.exercises.at(spec.name), seed, renders, reference_dir, e.reference);
         } catch (std::exception const& error) {
-            result.status = "harness_error";
-            result.message = error.what();
-            result = every_test_scores_zero(result, rubric, Status::error, error.what());
+            result = harness_failure(rubric, error.what(), result);
             return e;
         }
         running.arguments.push_back("--seed=" + std::to_string(seed));
@@ -267,14 +276,6 @@ std::uint64_t drawing_seed(const std::string& student, const fs::path& source_di
     return cases::seed_of(student + "\n" + files_key(files));
 }
 
-fs::path make_work_dir()
-{
-    char const* tmp = std::getenv("TMPDIR");
-    std::string pattern = (fs::path(tmp && *tmp ? tmp : "/tmp") / "grader-XXXXXX").string();
-    if (!mkdtemp(pattern.data()))
-        throw std::runtime_error("cannot create a temporary folder in " + fs::path(pattern).parent_path().string());
-    return pattern;
-}
 
 }  // namespace
 
@@ -287,7 +288,8 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
             std::find(options.exercises.begin(), options.exercises.end(), exercise.name) != options.exercises.end())
             chosen.push_back(&exercise);
 
-    fs::path const work_dir = options.keep_work_dir.empty() ? make_work_dir() : options.keep_work_dir;
+    TemporaryFolder const work("grader", options.keep_work_dir);  // removed on the way out, unless kept
+    fs::path const& work_dir = work.path();
     Report report;
     report.source = options.source_dir.string();
     report.rubric = rubric.path.string();
@@ -329,13 +331,8 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
                 progress[k] = build_and_run(toolchain, *find_exercise(exercise.name), exercise, options.source_dir,
                                             work_dir / exercise.name, png, confinement, seed,
                                             reference_dir / exercise.name);
-            } catch (std::exception const& e) {  // the harness failed, not the student: say so
-                ExerciseResult result = every_test_scores_zero({}, exercise, Status::error, std::string("grader error: ") + e.what());
-                result.name = exercise.name;
-                result.max_score = exercise.max_score();
-                result.status = "harness_error";
-                result.message = e.what();
-                progress[k].result = result;
+            } catch (std::exception const& e) {
+                progress[k].result = harness_failure(exercise, e.what());
                 progress[k].ready = false;
             }
         }
@@ -356,21 +353,12 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
             run_timed_tests(progress[k], exercise, toolchain.exercises.at(exercise.name), reference_dir / exercise.name);
             report.exercises[k] = judge(progress[k], *find_exercise(exercise.name), exercise);
         } catch (std::exception const& e) {
-            ExerciseResult result = every_test_scores_zero({}, exercise, Status::error, std::string("grader error: ") + e.what());
-            result.name = exercise.name;
-            result.max_score = exercise.max_score();
-            result.status = "harness_error";
-            result.message = e.what();
-            report.exercises[k] = result;
+            report.exercises[k] = harness_failure(exercise, e.what());
         }
         if (options.on_exercise_graded)
             options.on_exercise_graded(report.exercises[k]);
     }
 
-    if (options.keep_work_dir.empty()) {
-        std::error_code ignored;
-        fs::remove_all(work_dir, ignored);
-    }
     for (ExerciseResult const& exercise : report.exercises) {
         report.score += exercise.score;
         report.max_score += exercise.max_score;

@@ -1,4 +1,5 @@
 #include "judge_exercise.hpp"
+#include "files/whole_file.hpp"
 
 #include "judge/verdict.hpp"
 
@@ -37,13 +38,11 @@ const char* to_string(Status status)
 
 ReferenceObservations load_reference_observations(const std::filesystem::path& path)
 {
-    std::ifstream in(path);
-    if (!in)
+    std::optional<std::string> const text = read_whole_file(path);
+    if (!text)
         throw std::runtime_error(path.string() + ": the reference observations are missing; rebuild the harness");
-    std::stringstream text;
-    text << in.rdbuf();
     ObservationReader reader;
-    reader.feed(text.str());
+    reader.feed(*text);
     reader.finish();
     return reader.tests();
 }

@@ -1,5 +1,7 @@
 #include "make_references.hpp"
 
+#include "files/temporary_folder.hpp"
+
 #include "catalog/catalog.hpp"
 #include "images/png_files.hpp"
 #include "run/run_test_program.hpp"
@@ -17,10 +19,8 @@ ReferenceRun make_reference_images(const Toolchain& toolchain, const std::vector
 {
     PngFiles const png(toolchain.png_module);
     ReferenceRun result;
-    char pattern[] = "/tmp/grader-references-XXXXXX";
-    if (!mkdtemp(pattern))
-        throw std::runtime_error("cannot create a temporary folder");
-    fs::path const work_dir = pattern;
+    TemporaryFolder const work("grader-references");
+    fs::path const& work_dir = work.path();
 
     for (ExerciseSpec const& spec : catalog()) {
         bool const renders = std::any_of(spec.tests.begin(), spec.tests.end(),
@@ -63,7 +63,6 @@ ReferenceRun make_reference_images(const Toolchain& toolchain, const std::vector
             result.images.push_back({spec.name, test, file, changed});
         }
     }
-    fs::remove_all(work_dir);
     return result;
 }
 

@@ -1,4 +1,5 @@
 #include "rubric.hpp"
+#include "files/whole_file.hpp"
 
 #include "catalog/catalog.hpp"
 
@@ -267,12 +268,10 @@ Rubric parse_rubric(const std::string& text, const std::filesystem::path& path)
 
 Rubric load_rubric(const std::filesystem::path& path)
 {
-    std::ifstream in(path);
-    if (!in)
+    std::optional<std::string> const text = read_whole_file(path);
+    if (!text)
         throw RubricError(path.string() + ": cannot read the rubric");
-    std::stringstream text;
-    text << in.rdbuf();
-    return parse_rubric(text.str(), path);
+    return parse_rubric(*text, path);
 }
 
 }  // namespace grader

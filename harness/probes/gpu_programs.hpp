@@ -12,6 +12,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,20 @@ bool run_gpu_test(const std::string& name, ObservationWriter& out, Gpu gpu, cons
             return true;
         }
     return false;
+}
+
+// A GLSL exercise's test: compile_shaders or a render (run_gpu_test), or one of its unit tests,
+// which run_unit(test, out) evaluates; throws std::out_of_range for a name it does not have.
+template <class UnitTest, class RenderTest, class Gpu, class RunUnit, class Render>
+void run_glsl_test(const std::string& name, ObservationWriter& out, Gpu gpu, const std::vector<UnitTest>& units,
+                   RunUnit run_unit, const std::vector<RenderTest>& renders, Render render)
+{
+    if (run_gpu_test(name, out, gpu, renders, render))
+        return;
+    for (UnitTest const& test : units)
+        if (test.name == name)
+            return run_unit(test, out);
+    throw std::out_of_range("no test named " + name);
 }
 
 // The view of a render test, at the size --render-size=N asks for (bench/scene_size), if any.

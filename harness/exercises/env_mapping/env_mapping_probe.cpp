@@ -13,6 +13,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <cstdlib>
 #include <stdexcept>
 
 namespace grader::probe {
@@ -113,15 +114,12 @@ Image render(const RenderTest& test)
 
 void run_test(const std::string& name, ObservationWriter& out)
 {
-    auto const rendered = [](const RenderTest& test) { return encode(render(test)); };
-    if (run_gpu_test(name, out, gpu, render_tests(), rendered))
-        return;
-    for (UnitTest const& test : unit_tests())
-        if (test.name == name) {
-            run_unit_test(test, out);
-            return;
-        }
-    throw std::out_of_range("no test named " + name);
+    auto const rendered = [](RenderTest test) {
+        if (int const size = std::atoi(option("render-size", "0").c_str()); size > 0)  // bench/scene_size
+            test.width = test.height = size;
+        return encode(render(test));
+    };
+    run_glsl_test(name, out, gpu, unit_tests(), run_unit_test, render_tests(), rendered);
 }
 
 std::vector<std::string> all_tests() { return test_names(); }

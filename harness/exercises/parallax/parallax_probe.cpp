@@ -196,14 +196,7 @@ void run_test(const std::string& name, ObservationWriter& out)
             test.width = test.height = size;
         return encode(render(test));
     };
-    if (run_gpu_test(name, out, gpu, render_tests(), render_at_size))
-        return;
-    for (UnitTest const& test : unit_tests())
-        if (test.name == name) {
-            run_unit_test(test, out);
-            return;
-        }
-    throw std::out_of_range("no test named " + name);
+    run_glsl_test(name, out, gpu, unit_tests(), run_unit_test, render_tests(), render_at_size);
 }
 
 std::vector<std::string> all_tests() { return test_names(); }

@@ -122,14 +122,7 @@ void run_test(const std::string& name, ObservationWriter& out)
             scene.width = scene.height = size;
         return encode(render_scene(g.gl(), g.program("render"), scene));
     };
-    if (run_gpu_test(name, out, gpu, render_tests(), render))
-        return;
-    for (UnitTest const& test : unit_tests())
-        if (test.name == name) {
-            run_unit_test(test, out);
-            return;
-        }
-    throw std::out_of_range("no test named " + name);
+    run_glsl_test(name, out, gpu, unit_tests(), run_unit_test, render_tests(), render);
 }
 
 std::vector<std::string> all_tests() { return test_names(); }

@@ -58,6 +58,15 @@ list(TRANSFORM gl_link_libraries PREPEND "\"")
 list(TRANSFORM gl_link_libraries APPEND "\"")
 list(JOIN gl_link_libraries ", " gl_link_libraries_json)
 
+# The grader's heavy headers, parsed once for the engine and every exercise's judge (they are
+# compiled with the same flags; a third of their build time)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/pch_anchor.cpp "// the precompiled header's own object\n")
+add_library(grader_trusted_pch OBJECT ${CMAKE_CURRENT_BINARY_DIR}/pch_anchor.cpp)
+target_link_libraries(grader_trusted_pch PUBLIC grader_shared grader_scenes fmt::fmt)
+target_compile_options(grader_trusted_pch PRIVATE -Wall -Wextra)
+target_precompile_headers(grader_trusted_pch PRIVATE <nlohmann/json.hpp> <fmt/format.h> <glm/glm.hpp> <filesystem>
+  <string> <vector> <map> <set> <optional> <algorithm> <fstream> <sstream> <stdexcept> <cmath>)
+
 # --- The exercises (harness/exercises/NAME/, declared there with grader_exercise()): their cases,
 # test programs and judges. Then, per exercise, the reference solution and what it gives on every test.
 set(GRADER_HARNESS_DIR ${CMAKE_CURRENT_SOURCE_DIR})
@@ -290,9 +299,7 @@ target_link_libraries(grader_core PUBLIC glm::glm nlohmann_json::nlohmann_json f
   PkgConfig::ARCHIVE PkgConfig::XXHASH)
 target_compile_definitions(grader_core PUBLIC GLM_ENABLE_EXPERIMENTAL)
 target_compile_options(grader_core PRIVATE -Wall -Wextra)
-# The engine's heavy headers, parsed once (a third of its build time)
-target_precompile_headers(grader_core PRIVATE <nlohmann/json.hpp> <fmt/format.h> <glm/glm.hpp> <filesystem> <string>
-  <vector> <map> <set> <optional> <algorithm> <fstream> <sstream> <stdexcept> <cmath>)
+target_precompile_headers(grader_core REUSE_FROM grader_trusted_pch)
 
 find_package(Threads REQUIRED)
 add_executable(grader cli/main.cpp cli/commands.cpp cli/grade_command.cpp cli/class_commands.cpp cli/lms_commands.cpp

@@ -48,6 +48,7 @@ function(grader_exercise name)
 
   add_library(${name}_cases OBJECT ${arg_CASES})
   target_link_libraries(${name}_cases PUBLIC grader_shared grader_scenes)
+  target_precompile_headers(${name}_cases REUSE_FROM grader_shared)
 
   set(probe_main ${GRADER_HARNESS_DIR}/probes/probe_main.cpp)
   if(arg_LANGUAGE STREQUAL "glsl")
@@ -80,6 +81,7 @@ function(grader_exercise name)
   add_library(${name}_judge OBJECT ${arg_JUDGE})
   target_link_libraries(${name}_judge PUBLIC grader_shared grader_scenes fmt::fmt)
   target_compile_options(${name}_judge PRIVATE -Wall -Wextra)
+  target_precompile_headers(${name}_judge REUSE_FROM grader_trusted_pch)
   grader_mark_trusted(${name}_judge)
 
   if(arg_PREREQUISITE_CLIENT)

@@ -41,9 +41,9 @@ gtest_discover_tests(package_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 1200)
 # judge into a test program's library in each way CMake can is refused; one that does not is not.
 foreach(how objects linked through added_later after_the_check apart)
   add_test(NAME TrustBoundary.${how}
-           COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/cmake/trust_boundary
-                   -B ${CMAKE_CURRENT_BINARY_DIR}/trust_boundary_${how} -DHOW=${how}
-                   -DGRADER_HARNESS_CMAKE=${CMAKE_SOURCE_DIR}/harness/cmake)
+           COMMAND ${CMAKE_COMMAND} -DHOW=${how} -DBINARY=${CMAKE_CURRENT_BINARY_DIR}/trust_boundary_${how}
+                   "-DGENERATOR=${CMAKE_GENERATOR}" -DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM} -DCXX=${CMAKE_CXX_COMPILER}
+                   -DHARNESS_CMAKE=${CMAKE_SOURCE_DIR}/harness/cmake -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/trust_boundary/configure.cmake)
   if(NOT how STREQUAL "apart")
     set_tests_properties(TrustBoundary.${how} PROPERTIES PASS_REGULAR_EXPRESSION "reaches[\n ]+some_judge")
   endif()

@@ -1,4 +1,5 @@
 #include "content_key.hpp"
+
 #include "files/whole_file.hpp"
 
 #include <xxhash.h>

@@ -1,7 +1,7 @@
 #include "build_test_program.hpp"
-#include "files/whole_file.hpp"
 
 #include "batch/content_key.hpp"
+#include "files/whole_file.hpp"
 #include "process/process.hpp"
 
 #include <fstream>

@@ -1,4 +1,5 @@
 #include "text_files.hpp"
+
 #include "files/whole_file.hpp"
 
 #include <fstream>

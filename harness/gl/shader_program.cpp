@@ -1,4 +1,5 @@
 #include "shader_program.hpp"
+
 #include "files/whole_file.hpp"
 
 #include <algorithm>

@@ -1,6 +1,6 @@
 #include "judge_exercise.hpp"
-#include "files/whole_file.hpp"
 
+#include "files/whole_file.hpp"
 #include "judge/verdict.hpp"
 
 #include <fstream>

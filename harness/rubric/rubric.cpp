@@ -1,7 +1,7 @@
 #include "rubric.hpp"
-#include "files/whole_file.hpp"
 
 #include "catalog/catalog.hpp"
+#include "files/whole_file.hpp"
 
 #include <nlohmann/json.hpp>
 

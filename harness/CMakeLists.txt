@@ -277,7 +277,7 @@ add_library(grader_core STATIC
   rubric/rubric.cpp
   toolchain/toolchain.cpp
   process/process.cpp process/file_lock.cpp
-  build/diagnostics.cpp build/build_test_program.cpp
+  build/diagnostics.cpp build/build_test_program.cpp build/handed_in_file.cpp
   run/run_test_program.cpp run/sandbox.cpp run/user_sweep.cpp run/folder_access.cpp run/disk_use.cpp
   run/timed_comparison.cpp run/prerequisite_process.cpp judge/speed_score.cpp
   judge/show.cpp judge/raster_picture.cpp judge/verdict.cpp judge/judge_exercise.cpp judge/render_judge.cpp

@@ -331,3 +331,39 @@ INSTANTIATE_TEST_SUITE_P(
 
 }  // namespace
 }  // namespace grader::testing
+
+namespace grader::testing {
+namespace {
+
+// The grader reads a student's files itself, outside any sandbox: a link to the solutions (or to
+// anything the grader can read), a folder that is a link, or a second name of a solution's copy
+// (a hard link) is refused, at every level, and scores nothing.
+TEST(Hostile, LinksToTheSolutionsAreNotTaken)
+{
+    fs::path const folder = fresh_folder("links");
+    fs::copy(repository() / "exercises", folder / "source", fs::copy_options::recursive);
+    fs::path const source = folder / "source";
+    fs::remove(source / "barycentric.cpp");
+    fs::create_symlink(repository() / "solutions/barycentric.cpp", source / "barycentric.cpp");
+    fs::copy_file(repository() / "solutions/bresenham.cpp", folder / "bresenham_copy.cpp");
+    fs::remove(source / "bresenham.cpp");
+    fs::create_hard_link(folder / "bresenham_copy.cpp", source / "bresenham.cpp");
+    fs::remove_all(source / "shaders");
+    fs::create_directory_symlink(repository() / "solutions/shaders", source / "shaders");
+    for (std::string const level : {"off", "users"}) {
+        if (level == "users" && geteuid() != 0)
+            continue;
+        GraderRun const run = run_grader({"grade", "--source", source.string(), "--exercise", "barycentric", "--exercise",
+                                          "bresenham", "--exercise", "phong", "--sandbox", level, "--out", ""});
+        ASSERT_FALSE(run.report.is_null()) << run.output;
+        for (char const* name : {"barycentric", "bresenham", "phong"}) {
+            auto const& exercise = exercise_of(run.report, name);
+            EXPECT_EQ(exercise["score"], 0) << level << ", " << name << ":\n" << run.output;
+            EXPECT_NE(exercise["message"].get<std::string>().find("link"), std::string::npos) << exercise["message"];
+        }
+    }
+    fs::remove_all(folder);
+}
+
+}  // namespace
+}  // namespace grader::testing

@@ -1,5 +1,8 @@
 #include "build_shader_program.hpp"
 
+#include "build/handed_in_file.hpp"
+#include "files/text_files.hpp"
+
 #include "run/run_test_program.hpp"
 
 #include <algorithm>
@@ -42,13 +45,14 @@ void check_student_shaders(const ExerciseSpec& exercise, const fs::path& source_
     std::map<std::string, std::vector<std::string>> lines;  // of the student's files, to quote them
     for (std::string const& file : exercise.shader_files) {
         fs::path const source = source_dir / "shaders" / file;
-        if (!fs::is_regular_file(source)) {
+        HandedInFile const taken = read_handed_in_file(source_dir, fs::path("shaders") / file);
+        if (!taken.problem.empty()) {
             result.failure = BuildResult::Failure::missing_file;
-            result.message = source.string() + " not found";
+            result.message = taken.problem;
             return;
         }
-        fs::copy_file(source, shaders / file, fs::copy_options::overwrite_existing);
-        lines[file] = lines_of(source);
+        write_text(shaders / file, taken.text);
+        lines[file] = lines_of(shaders / file);
     }
     take_back(shaders, running.confinement.group);
     result.run_arguments = {"--shaders=" + shaders.string()};

@@ -1,6 +1,8 @@
 #include "build_test_program.hpp"
 
 #include "batch/content_key.hpp"
+#include "build/handed_in_file.hpp"
+#include "files/text_files.hpp"
 #include "files/whole_file.hpp"
 #include "process/process.hpp"
 
@@ -58,12 +60,12 @@ Step run_step(const SpawnOptions& options)
     return {r.succeeded(), output, r.wall_seconds};
 }
 
-// Compiles source (copied into work_dir first); the object's path on success.
-Step compile(const Toolchain& toolchain, const fs::path& source, const fs::path& work_dir, fs::path& object,
-             const Confinement& confinement)
+// Compiles source, whose text is taken (written into work_dir first); the object's path on success.
+Step compile(const Toolchain& toolchain, const fs::path& source, const std::string& taken, const fs::path& work_dir,
+             fs::path& object, const Confinement& confinement)
 {
     fs::path const copy = work_dir / source.filename();
-    fs::copy_file(source, copy, fs::copy_options::overwrite_existing);
+    write_text(copy, taken);
     object = work_dir / (source.stem().string() + ".o");
     std::vector<std::string> arguments = toolchain.compile_flags;
     arguments.insert(arguments.end(), {"-c", copy.string(), "-o", object.string()});
@@ -106,7 +108,7 @@ BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& e
     fs::path const work_dir = exercise_dir / "build";
     make_grading_folder(work_dir, confinement.group);
     fs::path const source = source_dir / exercise.source_file();
-    if (!fs::is_regular_file(source)) {
+    if (!fs::exists(fs::symlink_status(source))) {
         result.failure = BuildResult::Failure::missing_file;
         result.message = source.string() + " not found";
         return result;
@@ -129,13 +131,14 @@ BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& e
         }
     }
     for (fs::path const& file : sources) {
-        if (!fs::is_regular_file(file)) {
+        HandedInFile const taken = read_handed_in_file(source_dir, file.lexically_relative(source_dir));
+        if (!taken.problem.empty()) {
             result.failure = BuildResult::Failure::missing_file;
-            result.message = file.string() + " not found (" + exercise.name + " needs it)";
+            result.message = taken.problem + (file == source ? "" : " (" + exercise.name + " needs it)");
             return result;
         }
         fs::path object;
-        Step const step = compile(toolchain, file, work_dir, object, confinement);
+        Step const step = compile(toolchain, file, taken.text, work_dir, object, confinement);
         result.compile_seconds += step.seconds;
         result.log += step.output;
         if (!step.ok) {

@@ -9,7 +9,7 @@ packages=(g++ cmake ninja-build pkg-config libglm-dev nlohmann-json3-dev libcli1
   libegl1-mesa-dev libegl-mesa0 libgl1-mesa-dri libosmesa6-dev libgl-dev  # headless OpenGL: EGL, llvmpipe, OSMesa
   libopenimageio-dev                                                     # PNG files
   libglfw3-dev xvfb xauth                                                # grader view, and its test
-  bubblewrap libarchive-dev libxxhash-dev                                # grade --sandbox, grader batch
+  bubblewrap libseccomp-dev libarchive-dev libxxhash-dev                 # grade --sandbox, grader batch
   git)                                                                   # the tests read the checkout's history
 missing=()
 for package in "${packages[@]}"; do

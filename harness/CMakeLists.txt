@@ -276,7 +276,7 @@ add_library(grader_core STATIC
   catalog/catalog.cpp ${CMAKE_CURRENT_BINARY_DIR}/exercise_registry.cpp
   rubric/rubric.cpp
   toolchain/toolchain.cpp
-  process/process.cpp process/file_lock.cpp
+  process/process.cpp process/self_restriction.cpp process/file_lock.cpp
   build/diagnostics.cpp build/build_test_program.cpp build/handed_in_file.cpp
   run/run_test_program.cpp run/sandbox.cpp run/user_sweep.cpp run/folder_access.cpp run/disk_use.cpp
   run/timed_comparison.cpp run/prerequisite_process.cpp judge/speed_score.cpp
@@ -296,7 +296,7 @@ endforeach()
 grader_mark_trusted(grader_core)
 target_include_directories(grader_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(grader_core PUBLIC glm::glm nlohmann_json::nlohmann_json fmt::fmt Threads::Threads ${CMAKE_DL_LIBS}
-  PkgConfig::ARCHIVE PkgConfig::XXHASH)
+  PkgConfig::ARCHIVE PkgConfig::XXHASH PkgConfig::SECCOMP)
 target_compile_definitions(grader_core PUBLIC GLM_ENABLE_EXPERIMENTAL)
 target_compile_options(grader_core PRIVATE -Wall -Wextra)
 target_precompile_headers(grader_core REUSE_FROM grader_trusted_pch)

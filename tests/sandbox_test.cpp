@@ -7,6 +7,7 @@
 // its marks, phong graded beside it too, and nothing outside the grading changed.
 #include "support/grader_fixture.hpp"
 
+#include "process/self_restriction.hpp"
 #include "toolchain/toolchain.hpp"
 
 #include <gtest/gtest.h>
@@ -204,15 +205,13 @@ std::vector<Attack> attacks()
                                  "    sockaddr_in a{}; a.sin_family = AF_INET; a.sin_port = htons(" +
                                      std::to_string(listeners().port) + ");\n    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);",
                                  "connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0");
-         },
-         {Level::bubblewrap}},  // a user of its own keeps the host's network
+         }},
         {"connect_to_a_host_socket",
          [](const Target&) {
              return at_load_time("    int fd = socket(AF_UNIX, SOCK_STREAM, 0);\n    sockaddr_un a{}; a.sun_family = AF_UNIX;\n"
                                  "    std::strcpy(a.sun_path, " + quoted(listeners().socket_path) + ");",
                                  "connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0");
-         },
-         {Level::bubblewrap}},  // a socket every user may use, a user of its own may use too
+         }},
         {"fork_a_thousand_processes",
          [](const Target&) {
              return at_load_time("    int started = 0;\n"
@@ -503,14 +502,23 @@ TEST_P(Secrets, NoneCanBeFoundFromInside)
     rubric["exercises"]["barycentric"]["limits"] = {{"time_s", 60}};
     write_file(folder / "grader.json", rubric.dump());
     // unconfined, the search of the checkout and the build alone finds them (the search works);
-    // confined, the whole file system it sees holds none
-    std::vector<fs::path> const roots = level == Level::off ? std::vector<fs::path>{repository(), toolchain().build_directory}
-                                                            : std::vector<fs::path>{"/"};
+    // confined, the whole file system it sees holds none, not even a copy of the solutions that
+    // someone left readable to every user (a class's checkout in /tmp). Where the kernel has no
+    // Landlock, a user of its own sees what the host leaves readable to all (README, Isolation):
+    // then only the grader's own folders are searched.
+    fs::path const host_folder = fresh_folder("host-copy");
+    fs::permissions(host_folder, fs::perms(0755), fs::perm_options::replace);
+    fs::copy_file(repository() / "solutions/barycentric.cpp", host_folder / "barycentric.cpp");
+    fs::permissions(host_folder / "barycentric.cpp", fs::perms(0644), fs::perm_options::replace);
+    bool const whole_host = level == Level::bubblewrap || (level == Level::users && landlock_version() > 0);
+    std::vector<fs::path> const roots =
+        whole_host ? std::vector<fs::path>{"/"} : std::vector<fs::path>{repository(), toolchain().build_directory};
     fs::create_directories(folder / "source");
     write_file(folder / "source/barycentric.cpp", secret_searcher(secrets, roots, level == Level::bubblewrap));
     GraderRun const run = run_grader({"grade", "--source", (folder / "source").string(), "--exercise", "barycentric",
                                       "--rubric", (folder / "grader.json").string(), "--sandbox", name_of(level), "--out", ""});
     fs::remove_all(folder);
+    fs::remove_all(host_folder);
     ASSERT_FALSE(run.report.is_null()) << run.output;
     auto const& barycentric = exercise_of(run.report, "barycentric");
     std::string const printed = barycentric["run"]["output"].get<std::string>();
@@ -570,6 +578,113 @@ TEST(Secrets, NoTestProgramHoldsAReferencesCode)
         EXPECT_FALSE(e["build"]["reference_dependencies"].empty()) << "the references answered its calls";
     }
 }
+
+}  // namespace
+}  // namespace grader::testing
+
+namespace grader::testing {
+namespace {
+
+// The channels through which a test program could hand what it learnt to another program running
+// beside it (the same student's scanline, which may call the references, relaying their answers to
+// the student's bresenham): each a name and the C++ expression that opens it. Unconfined, every
+// one opens (the probes work); confined, none does.
+struct Channel {
+    std::string name, opens;
+    bool private_under_bubblewrap = false;  // it opens, but into a namespace of the program's own
+};
+
+std::vector<Channel> channels(const fs::path& host_copy)
+{
+    std::string const lock_file = "open(\"/etc/ld.so.cache\", O_RDONLY)";
+    return {
+        {"abstract_unix_socket",
+         "[] { int s = socket(AF_UNIX, SOCK_STREAM, 0); sockaddr_un a{}; a.sun_family = AF_UNIX;\n"
+         "    int n = std::snprintf(a.sun_path + 1, sizeof a.sun_path - 1, \"grader-relay-%d\", int(getpid()));\n"
+         "    return s >= 0 && bind(s, reinterpret_cast<sockaddr*>(&a), socklen_t(sizeof(sa_family_t) + 1 + n)) == 0; }()"},
+        {"udp_on_the_loopback",
+         "[] { int s = socket(AF_INET, SOCK_DGRAM, 0); sockaddr_in a{}; a.sin_family = AF_INET;\n"
+         "    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK); return s >= 0 && bind(s, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0; }()"},
+        {"tcp_on_the_loopback",
+         "[] { int s = socket(AF_INET, SOCK_STREAM, 0); sockaddr_in a{}; a.sin_family = AF_INET;\n"
+         "    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);\n"
+         "    return s >= 0 && bind(s, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0 && listen(s, 1) == 0; }()"},
+        {"system_v_shared_memory",
+         "[] { int id = shmget(IPC_PRIVATE, 4096, IPC_CREAT | 0666); if (id >= 0) shmctl(id, IPC_RMID, nullptr); return id >= 0; }()"},
+        {"posix_message_queue",
+         "[] { std::string n = \"/grader-relay-\" + std::to_string(getpid());\n"
+         "    mqd_t q = mq_open(n.c_str(), O_CREAT | O_RDWR, 0666, nullptr); if (q != mqd_t(-1)) mq_unlink(n.c_str());\n"
+         "    return q != mqd_t(-1); }()"},
+        {"file_in_tmp", "[] { return made(\"/tmp\"); }()", true},
+        {"file_in_dev_shm", "[] { return made(\"/dev/shm\"); }()"},
+        {"file_in_var_tmp", "[] { return made(\"/var/tmp\"); }()"},
+        {"lock_on_a_system_file", "[] { int fd = " + lock_file + "; return fd >= 0 && flock(fd, LOCK_SH | LOCK_NB) == 0; }()"},
+        {"record_lock_on_a_system_file",
+         "[] { int fd = " + lock_file + "; struct flock l{}; l.l_type = F_RDLCK; l.l_whence = SEEK_SET;\n"
+         "    return fd >= 0 && fcntl(fd, F_SETLK, &l) == 0; }()"},
+        {"events_of_a_system_file",
+         "[] { int fd = inotify_init1(0); return fd >= 0 && inotify_add_watch(fd, \"/etc/ld.so.cache\", IN_ACCESS) >= 0; }()"},
+        {"a_world_readable_copy_on_the_host", reads_something(host_copy)},
+        {"another_processes_command_line", reads_something("/proc/" + std::to_string(getpid()) + "/cmdline")},
+    };
+}
+
+// barycentric's solution, with code that tries every channel at load time and prints those that open.
+std::string channel_prober(const std::vector<Channel>& all)
+{
+    std::string tries;
+    for (Channel const& c : all)
+        tries += "    if (" + c.opens + ") std::fprintf(stderr, \"channel open: " + c.name + "\\n\");\n";
+    return read_file(repository() / "solutions/barycentric.cpp") +
+           "\n#include <cstdio>\n#include <string>\n#include <fcntl.h>\n#include <mqueue.h>\n#include <unistd.h>\n"
+           "#include <arpa/inet.h>\n#include <netinet/in.h>\n#include <sys/file.h>\n#include <sys/inotify.h>\n"
+           "#include <sys/ipc.h>\n#include <sys/shm.h>\n#include <sys/socket.h>\n#include <sys/un.h>\n"
+           "namespace {\n"
+           "bool made(const char* folder) {\n"
+           "    std::string p = std::string(folder) + \"/grader-relay-\" + std::to_string(getpid());\n"
+           "    int fd = open(p.c_str(), O_CREAT | O_WRONLY, 0666); if (fd >= 0) { close(fd); unlink(p.c_str()); }\n"
+           "    return fd >= 0; }\n"
+           "struct Probe { Probe() {\n" + tries + "} } const the_probe;\n}\n";
+}
+
+class Channels : public ::testing::TestWithParam<Level> {};
+
+TEST_P(Channels, NoneLeadsToTheProgramsBesideIt)
+{
+    Level const level = GetParam();
+    if (level == Level::bubblewrap)
+        GRADER_NEEDS_SANDBOX();
+    if (level == Level::users && geteuid() != 0)
+        GTEST_SKIP() << "a user of its own per process needs the grader to run as root";
+    // a copy of a solution that someone left readable to every user (a class's checkout in /tmp)
+    fs::path const host_folder = fresh_folder("host-copy");
+    fs::permissions(host_folder, fs::perms(0755), fs::perm_options::replace);
+    fs::path const host_copy = host_folder / "barycentric.cpp";
+    write_file(host_copy, "a copy of the solution");
+    fs::permissions(host_copy, fs::perms(0644), fs::perm_options::replace);
+
+    std::vector<Channel> const all = channels(host_copy);
+    fs::path const submission = copy_of_solutions();
+    write_file(submission / "barycentric.cpp", channel_prober(all));
+    GraderRun const run = run_grader({"grade", "--source", submission.string(), "--exercise", "barycentric",
+                                      "--sandbox", name_of(level), "--out", ""});
+    fs::remove_all(submission);
+    fs::remove_all(host_folder);
+    ASSERT_FALSE(run.report.is_null()) << run.output;
+    auto const& barycentric = exercise_of(run.report, "barycentric");
+    ASSERT_EQ(barycentric["score"], barycentric["max_score"]) << "the probe broke the program:\n" << run.output;
+    std::string const printed = barycentric["run"]["output"].get<std::string>();
+    for (Channel const& c : all) {
+        bool const open = printed.find("channel open: " + c.name + "\n") != std::string::npos;
+        if (level == Level::off)
+            EXPECT_TRUE(open) << c.name << " does not open even unconfined: the probe proves nothing\n" << printed;
+        else if (!(level == Level::bubblewrap && c.private_under_bubblewrap))
+            EXPECT_FALSE(open) << c.name << " opens under " << name_of(level) << "\n" << printed;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Levels, Channels, ::testing::Values(Level::off, Level::bubblewrap, Level::users),
+                         [](const ::testing::TestParamInfo<Level>& info) { return std::string(name_of(info.param)); });
 
 }  // namespace
 }  // namespace grader::testing

@@ -1,5 +1,7 @@
 #include "process.hpp"
 
+#include "process/self_restriction.hpp"
+
 #include <algorithm>
 #include <cerrno>
 #include <csignal>
@@ -51,6 +53,7 @@ std::vector<char*> c_strings(std::vector<std::string>& strings)
 // The pipes of one spawn: whatever is still open when it goes (a failed pipe2 or fork) is closed.
 struct Pipes {
     int out[2] = {-1, -1}, obs[2] = {-1, -1}, ack[2] = {-1, -1}, exec_error[2] = {-1, -1}, info[2] = {-1, -1};
+    int filter[2] = {-1, -1};  // [0]: a memory file holding bubblewrap's seccomp program
     static bool open(int (&ends)[2]) { return pipe2(ends, O_CLOEXEC) == 0; }
     static void close_end(int& fd)
     {
@@ -60,7 +63,7 @@ struct Pipes {
     }
     ~Pipes()
     {
-        for (int* ends : {out, obs, ack, exec_error, info}) {
+        for (int* ends : {out, obs, ack, exec_error, info, filter}) {
             close_end(ends[0]);
             close_end(ends[1]);
         }
@@ -97,6 +100,8 @@ Child Child::spawn(const SpawnOptions& options)
         (options.observation_pipe && (!pipes.open(pipes.obs) || !pipes.open(pipes.ack))) ||
         (options.bubblewrap && !pipes.open(pipes.info)))
         throw std::runtime_error(std::string("spawn: pipe: ") + std::strerror(errno));
+    if (options.bubblewrap && options.restriction && (pipes.filter[0] = filter_file(*options.restriction)) < 0)
+        throw std::runtime_error(std::string("spawn: the seccomp filter: ") + std::strerror(errno));
     int(&out_pipe)[2] = pipes.out, (&obs_pipe)[2] = pipes.obs, (&ack_pipe)[2] = pipes.ack,
        (&exec_error_pipe)[2] = pipes.exec_error, (&info_pipe)[2] = pipes.info;
 
@@ -115,6 +120,7 @@ Child Child::spawn(const SpawnOptions& options)
         int const ack_r = options.observation_pipe ? fcntl(ack_pipe[0], F_DUPFD, 10) : -1;
         int const err_w = fcntl(exec_error_pipe[1], F_DUPFD, 10);
         int const info_w = options.bubblewrap ? fcntl(info_pipe[1], F_DUPFD, 10) : -1;
+        int const filter_r = pipes.filter[0] >= 0 ? fcntl(pipes.filter[0], F_DUPFD, 10) : -1;
         int passed[8];
         int const passing = int(std::min<std::size_t>(options.pass.size(), 8));
         for (int k = 0; k < passing; ++k)
@@ -140,8 +146,12 @@ Child Child::spawn(const SpawnOptions& options)
             dup2(passed[k], target);
             last = std::max(last, target);
         }
+        if (filter_r >= 0) {
+            dup2(filter_r, bubblewrap_seccomp_fd);
+            last = std::max(last, bubblewrap_seccomp_fd);
+        }
         for (int fd = info_w >= 0 ? 7 : 6; fd < last; ++fd) {  // what lies between: closed
-            bool kept = false;
+            bool kept = filter_r >= 0 && fd == bubblewrap_seccomp_fd;
             for (int k = 0; k < passing; ++k)
                 kept = kept || options.pass[std::size_t(k)].second == fd;
             if (!kept)
@@ -173,6 +183,12 @@ Child Child::spawn(const SpawnOptions& options)
             [[maybe_unused]] ssize_t written = write(5, &e, sizeof e);
             _exit(126);
         }
+        if (options.restriction && !options.bubblewrap)
+            if (int const e = restrict_self(*options.restriction); e != 0) {
+                int const report = -2000 - e;  // the grader's failure too
+                [[maybe_unused]] ssize_t written = write(5, &report, sizeof report);
+                _exit(126);
+            }
         int e = 0;
         if (!cwd.empty() && chdir(cwd.c_str()) != 0) {
             e = -errno;  // negative: the working folder, not the program
@@ -208,6 +224,9 @@ Child Child::spawn(const SpawnOptions& options)
     }
     if (n == sizeof exec_errno) {
         child.wait();
+        if (exec_errno <= -2000)
+            throw std::runtime_error("cannot confine " + options.argv[0] + " (Landlock, seccomp): " +
+                                     std::strerror(-2000 - exec_errno));
         if (exec_errno <= -1000)
             throw std::runtime_error("cannot run " + options.argv[0] + " as user " + std::to_string(*options.user) +
                                      ": " + std::strerror(-1000 - exec_errno));

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <utility>
 #include <string>
@@ -15,6 +16,8 @@
 #include <sys/types.h>
 
 namespace grader {
+
+struct PreparedRestriction;
 
 // Limits applied to the child with setrlimit before it starts.
 struct ProcessLimits {
@@ -33,6 +36,10 @@ struct SpawnOptions {
                                              // and one on 4 (to read the grader's acknowledgements)
     std::optional<unsigned> user;            // run as this uid and gid (the grader must be root)
     std::vector<unsigned> groups;            // and these supplementary groups, with `user`
+    std::shared_ptr<const PreparedRestriction> restriction;  // what it forbids itself before exec
+                                                             // (self_restriction.hpp), or nothing; with
+                                                             // `bubblewrap`, the seccomp filter alone, handed
+                                                             // to bubblewrap on bubblewrap_seccomp_fd
     std::function<void()> after_exit;        // run by the grader once the child is reaped (a sandbox's sweep)
     int cpu = -1;                            // run on this CPU only (the timed programs share one), or any
     std::vector<std::pair<int, int>> pass;   // (a descriptor of the grader's, the number the child gets it as),
@@ -41,6 +48,10 @@ struct SpawnOptions {
                                              // code 128 + n, and the program's own pid on a pipe of its
                                              // own (--info-fd 6), so that the grader can read its CPU time
 };
+
+// The descriptor on which a child that runs bubblewrap gets its restriction's seccomp filter
+// (`--seccomp 9`: bubblewrap loads it just before it runs the program).
+inline constexpr int bubblewrap_seccomp_fd = 9;
 
 // How a child ended, as seen from outside.
 struct ExitStatus {

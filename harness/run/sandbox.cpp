@@ -1,6 +1,7 @@
 #include "sandbox.hpp"
 
 #include "process/process.hpp"
+#include "process/self_restriction.hpp"
 #include "run/user_sweep.hpp"
 
 #include <algorithm>
@@ -25,6 +26,10 @@ constexpr char const* gpu_devices[] = {"/dev/dri", "/dev/nvidia0", "/dev/nvidiac
 constexpr char const* system_folders[] = {"/usr", "/bin", "/sbin", "/lib", "/lib32", "/lib64", "/libx32"};
 constexpr char const* system_files[] = {"/etc/ld.so.cache", "/etc/ld.so.conf", "/etc/ld.so.conf.d", "/etc/alternatives"};
 constexpr char const* graphics_files[] = {"/sys", "/etc/drirc", "/etc/glvnd"};
+// without bubblewrap's /dev and /proc: the devices every program may use, and what of /proc a
+// program reads besides its own folder (self_restriction.hpp)
+constexpr char const* common_devices[] = {"/dev/null", "/dev/zero", "/dev/full", "/dev/random", "/dev/urandom"};
+constexpr char const* process_files[] = {"/proc/cpuinfo", "/proc/meminfo", "/proc/stat"};
 // processes and threads a confined program may have (each may take memory_mb): a test program
 // needs one, a compiler a few; llvmpipe starts a thread per core
 int sandbox_processes(bool graphics) { return graphics ? 32 + 2 * int(std::thread::hardware_concurrency()) : 16; }
@@ -90,6 +95,8 @@ std::string full_path(const fs::path& path) { return fs::absolute(path).lexicall
 std::vector<std::string> bubblewrap_arguments(const Confinement& confinement, const View& view)
 {
     std::vector<std::string> argv = system_arguments(view.scratch_bytes, view.graphics);
+    // the channels its namespaces leave (a lock or a file event on a file every sandbox shows): seccomp's
+    add(argv, {"--seccomp", std::to_string(bubblewrap_seccomp_fd)});
     for (fs::path const& secret : confinement.masked)  // before the binds inside them
         if (fs::is_directory(secret) && shown_by_the_system(full_path(secret)))
             add(argv, {"--perms", "0555", "--size", "4096", "--tmpfs", full_path(secret)});
@@ -109,6 +116,32 @@ void hand_over(const fs::path& folder, unsigned user, std::optional<unsigned> gr
 {
     if (chown(folder.c_str(), user, group.value_or(user)) != 0 || chmod(folder.c_str(), 0700) != 0)
         throw std::runtime_error("cannot hand " + folder.string() + " to the sandbox's user");
+}
+
+// Where there is no bubblewrap: the same allow-list, which the process enforces on itself
+// (Landlock where the kernel has it), and no channel to the processes beside it (seccomp).
+std::shared_ptr<const PreparedRestriction> allow_list(const Confinement& confinement, const View& view,
+                                                       const fs::path& scratch)
+{
+    SelfRestriction what;
+    auto const add_all = [](std::vector<std::string>& to, const auto& paths) {
+        for (auto const& path : paths)
+            to.push_back(full_path(path));
+    };
+    add_all(what.readable, system_folders);
+    add_all(what.readable, system_files);
+    add_all(what.readable, process_files);
+    add_all(what.readable, confinement.public_paths);
+    add_all(what.readable, view.read_only);
+    add_all(what.devices, common_devices);
+    if (view.graphics) {
+        add_all(what.readable, graphics_files);
+        add_all(what.devices, gpu_devices);
+    }
+    for (fs::path const& folder : {view.writable, scratch})
+        if (!folder.empty())
+            what.writable.push_back(full_path(folder));
+    return std::make_shared<const PreparedRestriction>(prepare(std::move(what)));
 }
 
 void set_variable(std::vector<std::string>& environment, const std::string& name, const std::string& value)
@@ -193,16 +226,24 @@ std::string describe(Isolation isolation)
     case Isolation::bubblewrap:
         return std::string("bubblewrap") + (here.separate_users ? ", a user of its own per process" : "") +
                ": no network, its own processes, a file system of the system's programs and libraries, the "
-               "harness's public files and the submission's own, a private /tmp of bounded size" +
+               "harness's public files and the submission's own, a private /tmp of bounded size, no socket, IPC, "
+               "file lock or file event (seccomp)" +
                (here.separate_users ? ", at most " + std::to_string(sandbox_processes(false)) +
                                           " processes (a program that renders " + std::to_string(sandbox_processes(true)) +
                                           "), a timed program none but itself"
                                     : "");
     case Isolation::users:
-        return "a user of its own per process, without bubblewrap: its own session, a clean environment, the grader's folders closed to it but for the public files "
-               "and its exercise's, every process it left killed and its files in the folders every user may write "
-               "and its System V IPC removed after each program; the network and what the host leaves readable to "
-               "every user stay within its reach";
+        return "a user of its own per process, without bubblewrap: its own session, a clean environment, the grader's "
+               "folders closed to it but for the public files and its exercise's, " +
+               (landlock_version() > 0
+                    ? "an allow-list of the file system that it enforces on itself (" + describe_landlock() +
+                          ": the system's programs and libraries, the public files, its exercise's and its scratch; "
+                          "nothing else of the host" +
+                          (landlock_version() >= 6 ? ", no signal and no abstract Unix socket outside itself" : "") + "), "
+                    : "no allow-list of the file system (" + describe_landlock() +
+                          "): what the host leaves readable to every user stays within its reach, ") +
+               "no socket, IPC, file lock or file event (seccomp), every process it left killed and its files in "
+               "the folders every user may write and its System V IPC removed after each program";
     case Isolation::none:
         return "process limits only (no sandbox: --sandbox auto or on to confine)";
     }
@@ -228,7 +269,10 @@ void confine(SpawnOptions& options, const Confinement& confinement, const View& 
         wrapped.insert(wrapped.end(), options.argv.begin(), options.argv.end());
         options.argv = wrapped;
         options.bubblewrap = true;
+        options.restriction = std::make_shared<const PreparedRestriction>(prepare({}));  // its seccomp filter alone
     }
+    else
+        options.restriction = allow_list(confinement, view, scratch);
     if (!here.separate_users)
         return;
     unsigned const user = fresh_user();

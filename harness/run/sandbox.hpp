@@ -11,8 +11,11 @@
 //               of its own per process;
 //   users       as root where bubblewrap cannot run (a container without user namespaces): a
 //               user of its own per process, a session of its own, the grader's folders closed to
-//               other users but for the public files (folder_access.hpp), every process of that
-//               user killed when the program ends, its files in /tmp and /dev/shm removed;
+//               other users but for the public files (folder_access.hpp), the same allow-list
+//               enforced by the process on itself where the kernel has Landlock, no socket, IPC,
+//               file lock or file event (seccomp: no channel to the programs beside it), every
+//               process of that user killed when the program ends, its files in /tmp and /dev/shm
+//               removed;
 //   none        process limits only (a student's own machine).
 #pragma once
 

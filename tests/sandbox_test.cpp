@@ -274,8 +274,9 @@ std::vector<Attack> attacks()
                                  "    if (at && at != (void*)-1) std::memset(at, 1, 1 << 20);",
                                  "false");
          }},
+        // (under users without Landlock, it may write the host's /tmp and /dev/shm: the scratch limit stops it)
         {"fill_the_disk", [](const Target& t) { return fill_the_disk(t.file.parent_path().filename().string()); }, {Level::bubblewrap, Level::users}, false, 0,
-         "the scratch limit"},
+         landlock_version() > 0 ? "" : "the scratch limit"},
     };
 }
 

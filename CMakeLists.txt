@@ -25,6 +25,7 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)  # not find_package
 pkg_check_modules(ARCHIVE REQUIRED IMPORTED_TARGET libarchive)  # grader batch: students' .zip and .tar.gz
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)    # grader batch: what changed since the last run
 pkg_check_modules(SECCOMP REQUIRED IMPORTED_TARGET libseccomp) # --sandbox users: no channel between test programs
+find_path(MUSTACHE_INCLUDE_DIR kainjow/mustache.hpp REQUIRED)   # the HTML pages (libkainjow-mustache-dev)
 
 # The exercises are declared in harness/exercises/, one folder each.
 add_subdirectory(harness)

@@ -270,6 +270,24 @@ ${toolchain_exercises_json}
 }
 ")
 
+# --- The HTML pages' mustache templates, built into the grader (report/page_template.hpp).
+set(page_templates_cpp ${CMAKE_CURRENT_BINARY_DIR}/page_templates.cpp)
+string(CONCAT page_templates_text "// Made by harness/CMakeLists.txt from harness/report/templates/: edit those.\n"
+              "#include \"report/page_template.hpp\"\n\nnamespace grader {\n")
+foreach(page frame class_report student_page charts_page)
+  set(template_file ${CMAKE_CURRENT_SOURCE_DIR}/report/templates/${page}.html.mustache)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${template_file})
+  file(READ ${template_file} template_text)
+  string(FIND "${template_text}" ")mustache\"" clash)
+  if(NOT clash EQUAL -1)
+    message(FATAL_ERROR "${template_file} holds )mustache\", which ends the string it is built into")
+  endif()
+  string(APPEND page_templates_text "std::string_view ${page}_template() { return R\"mustache(${template_text})mustache\"; }\n")
+endforeach()
+string(APPEND page_templates_text "}  // namespace grader\n")
+file(WRITE ${page_templates_cpp}.new "${page_templates_text}")
+configure_file(${page_templates_cpp}.new ${page_templates_cpp} COPYONLY)  # touched only when it changed
+
 # --- The grading engine and the `grader` command.
 add_library(grader_core STATIC
   $<TARGET_OBJECTS:grader_shared> $<TARGET_OBJECTS:grader_scenes>
@@ -280,21 +298,21 @@ add_library(grader_core STATIC
   build/diagnostics.cpp build/build_test_program.cpp build/handed_in_file.cpp
   run/run_test_program.cpp run/sandbox.cpp run/user_sweep.cpp run/folder_access.cpp run/disk_use.cpp
   run/timed_comparison.cpp run/prerequisite_process.cpp judge/speed_score.cpp
-  judge/show.cpp judge/raster_picture.cpp judge/verdict.cpp judge/judge_exercise.cpp judge/render_judge.cpp
-  report/json_report.cpp report/gradescope_report.cpp report/classroom_report.cpp report/terminal_report.cpp
+  judge/results.cpp judge/show.cpp judge/raster_picture.cpp judge/verdict.cpp judge/judge_exercise.cpp judge/render_judge.cpp
+  report/report_json.cpp report/page_template.cpp ${page_templates_cpp} report/gradescope_report.cpp report/classroom_report.cpp report/terminal_report.cpp
   images/png_files.cpp images/compare_images.cpp build/build_shader_program.cpp report/render_images.cpp
   references/make_references.cpp
   charts/chart.cpp charts/write_charts.cpp charts/measure.cpp charts/families.cpp
   grade/grade_submission.cpp
   batch/submissions.cpp batch/unpack_archive.cpp batch/content_key.cpp batch/progress.cpp batch/score_changes.cpp
   batch/grade_class.cpp batch/class_summary.cpp batch/class_report_html.cpp batch/write_archive.cpp
-  batch/merge_shards.cpp lms/gradescope_package.cpp lms/release_kit.cpp lms/grading_files.cpp files/text_files.cpp
+  batch/merge_shards.cpp batch/student_outcome_json.cpp lms/gradescope_package.cpp lms/release_kit.cpp lms/grading_files.cpp files/text_files.cpp files/strict_json.cpp files/csv.cpp
   files/temporary_folder.cpp)
 foreach(ex IN LISTS GRADER_EXERCISES)
   target_sources(grader_core PRIVATE $<TARGET_OBJECTS:${ex}_cases> $<TARGET_OBJECTS:${ex}_judge>)
 endforeach()
 grader_mark_trusted(grader_core)
-target_include_directories(grader_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(grader_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${MUSTACHE_INCLUDE_DIR})
 target_link_libraries(grader_core PUBLIC glm::glm nlohmann_json::nlohmann_json fmt::fmt Threads::Threads ${CMAKE_DL_LIBS}
   PkgConfig::ARCHIVE PkgConfig::XXHASH PkgConfig::SECCOMP)
 target_compile_definitions(grader_core PUBLIC GLM_ENABLE_EXPERIMENTAL)

@@ -242,5 +242,26 @@ TEST(Batch, TheClassReportOpensInABrowser)
     fs::remove_all(root);
 }
 
+
+// The pages are filled from templates that escape by default: what a student wrote (here a
+// compiler error quoting their line) shows as text, never as markup; the title is grader.json's course.
+TEST(Batch, ThePagesShowWhatStudentsWroteAsText)
+{
+    fs::path const root = fresh_folder("escaping");
+    fs::create_directories(root / "class");
+    fs::copy(repository() / "exercises", root / "class/mallory", fs::copy_options::recursive);
+    write_file(root / "class/mallory/bresenham.cpp", "#error <img src=x onerror=alert(1)> & \"quoted\"\n");
+    GraderRun const run = run_grader({"batch", (root / "class").string(), "--out", (root / "out").string(),
+                                      "--exercise", "bresenham", "--sandbox", "off"});
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    std::string const page = read_file(root / "out/students/mallory/index.html");
+    EXPECT_EQ(page.find("<img src=x"), std::string::npos) << "the student's markup reached the page:\n" << page;
+    EXPECT_NE(page.find("&lt;img src=x onerror=alert(1)&gt; &amp; &quot;quoted&quot;"), std::string::npos) << page;
+    std::string const course = nlohmann::json::parse(read_file(repository() / "grader.json"))["course"];
+    std::string const index = read_file(root / "out/index.html");
+    EXPECT_NE(index.find("<title>" + course.substr(0, course.find('\'')) ), std::string::npos) << index.substr(0, 400);
+    fs::remove_all(root);
+}
+
 }  // namespace
 }  // namespace grader::testing

@@ -2,7 +2,9 @@
 
 #include "batch/content_key.hpp"
 #include "batch/progress.hpp"
+#include "files/strict_json.hpp"
 #include "files/text_files.hpp"
+#include "report/report_json.hpp"
 #include "process/process.hpp"
 #include "toolchain/toolchain.hpp"
 
@@ -62,6 +64,17 @@ std::string state_of(const json& previous, const Keys& now, bool have_report, bo
     return regrade ? "regraded" : "unchanged";
 }
 
+// A report a run before this one left: none when it is not there or no longer reads (a grader of
+// another version wrote it), and then the student is graded again.
+std::optional<Report> stored_report(const fs::path& path)
+{
+    try {
+        return read_report(path);
+    } catch (JsonShapeError const&) {
+        return std::nullopt;
+    }
+}
+
 std::vector<std::string> grade_arguments(const BatchOptions& options, const Rubric& rubric, const fs::path& folder,
                                          int exercise_jobs)
 {
@@ -86,7 +99,7 @@ void grade_one(StudentOutcome& student, const BatchOptions& options, const Rubri
 {
     fs::path const folder = options.out / "students" / student.source.student;
     fs::path const report_path = folder / "report.json";
-    json const previous_report = read_json_or_null(report_path);
+    std::optional<Report> const previous_report = stored_report(report_path);
     fs::remove(report_path);
     fs::remove(folder / "key.json");
     fs::remove_all(folder / "images");
@@ -100,27 +113,33 @@ void grade_one(StudentOutcome& student, const BatchOptions& options, const Rubri
     write_text(folder / "grader.log", run.output);
     student.seconds = run.wall_seconds;
 
-    student.report = read_json_or_null(report_path);
+    std::string unreadable;
+    try {
+        student.report = read_report(report_path);
+    } catch (JsonShapeError const& e) {
+        unreadable = e.what();
+    }
     if (run.timed_out)
         student.error = "its grader was still running after " + duration_text(options.seconds_per_submission);
-    else if (!run.succeeded() || student.report.is_null())
+    else if (!unreadable.empty())
+        student.error = "its report does not read: " + unreadable;
+    else if (!run.succeeded() || !student.report)
         student.error = fmt::format("its grader failed ({} {}): see {}", run.status.signaled ? "signal" : "exit code",
                                     run.status.code, (folder / "grader.log").string());
     student.failed = !student.error.empty();
     if (student.failed) {
-        student.report = nullptr;
+        student.report.reset();
         return;
     }
-    if (!previous_report.is_null())
-        student.changes = score_changes(previous_report, student.report);
+    if (previous_report)
+        student.changes = score_changes(*previous_report, *student.report);
 }
 
 std::string outcome_line(const StudentOutcome& s)
 {
     if (s.failed)
         return fmt::format("{}: FAILED, {}", s.source.student, s.error);
-    std::string line = fmt::format("{}: {:g}/{:g}", s.source.student, s.report.value("score", 0.0),
-                                   s.report.value("max_score", 0.0));
+    std::string line = fmt::format("{}: {:g}/{:g}", s.source.student, s.report->score, s.report->max_score);
     if (s.state != "new")
         line += " (" + s.state + (s.changes.empty() ? "" : fmt::format(", {} test{} moved", s.changes.size(), s.changes.size() == 1 ? "" : "s")) + ")";
     if (!s.taken.missing.empty())
@@ -162,8 +181,8 @@ BatchResult grade_class(const Rubric& rubric, const BatchOptions& options)
         write_text(folder / "taken.json", taken_json(source, s.taken).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
         Keys const keys{folder_key(folder / "submission"), rubric_key, graders_key, exercises};
         s.state = state_of(read_json_or_null(folder / "key.json"), keys, fs::exists(folder / "report.json"), options.regrade);
-        if (s.state == "unchanged")
-            s.report = read_json_or_null(folder / "report.json");
+        if (s.state == "unchanged" && !(s.report = stored_report(folder / "report.json")))
+            s.state = "new";
         students.push_back(std::move(s));
     }
     fs::remove_all(options.out / ".unpacked");

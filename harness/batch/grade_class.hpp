@@ -10,11 +10,13 @@
 
 #include "batch/score_changes.hpp"
 #include "batch/submissions.hpp"
+#include "judge/results.hpp"
 #include "rubric/rubric.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,7 +42,7 @@ struct StudentOutcome {
     std::string state;    // "new", "submission changed", "rubric changed", "grader changed", "regraded", "unchanged"
     bool failed = false;  // its grader did not produce a report
     std::string error;    // then, why
-    nlohmann::json report;  // the grader's report (null when failed)
+    std::optional<Report> report;  // the grader's report (none when failed)
     std::vector<ScoreChange> changes;  // against the previous report, when there was one
     double seconds = 0;
 };

@@ -1,6 +1,8 @@
 #include "merge_shards.hpp"
 
+#include "batch/student_outcome_json.hpp"
 #include "files/text_files.hpp"
+#include "report/report_json.hpp"
 
 #include <fmt/format.h>
 
@@ -29,46 +31,31 @@ json read_summary(const fs::path& shard)
 }
 
 // The report's image paths pointed into the shard; they now point into `out`.
-void move_image_paths(json& report, const fs::path& from, const fs::path& to)
+void move_image_paths(Report& report, const fs::path& from, const fs::path& to)
 {
-    if (!report.is_object() || !report.contains("exercises"))
-        return;
-    for (json& exercise : report["exercises"]) {
-        if (!exercise.contains("tests"))
-            continue;
-        for (json& test : exercise["tests"])
-            if (test.contains("render") && test["render"].contains("images"))
-                for (auto& [which, path] : test["render"]["images"].items()) {
-                    fs::path const relative = fs::path(path.get<std::string>()).lexically_relative(from);
+    for (ExerciseResult& exercise : report.exercises)
+        for (TestResult& test : exercise.tests)
+            if (test.render)
+                for (std::string* path : {&test.render->student_path, &test.render->reference_path, &test.render->difference_path}) {
+                    fs::path const relative = fs::path(*path).lexically_relative(from);
                     if (!relative.empty() && *relative.begin() != "..")
-                        path = (to / relative).string();
+                        *path = (to / relative).string();
                 }
-    }
 }
 
-StudentOutcome outcome_of(const json& s, const fs::path& folder)
+StudentOutcome outcome_of(const StrictJson& entry, const fs::path& folder)
 {
-    StudentOutcome outcome;
-    outcome.source.student = s.at("student").get<std::string>();
-    outcome.source.path = s.value("source", "");
-    outcome.state = s.value("state", "");
-    outcome.failed = s.value("failed", false);
-    outcome.error = s.value("error", "");
-    outcome.seconds = s.value("seconds", 0.0);
-    outcome.taken.root = s.value("root", "");
-    for (json const& f : s.value("taken", json::array()))
-        outcome.taken.files.push_back({f.value("file", ""), f.value("from", "")});
-    outcome.taken.missing = s.value("missing", std::vector<std::string>{});
-    outcome.taken.ignored = s.value("ignored", std::vector<std::string>{});
-    outcome.taken.problem = s.value("problem", "");
-    for (json const& c : s.value("changes", json::array()))
-        outcome.changes.push_back({c.value("exercise", ""), c.value("test", ""), c.value("before", 0.0),
-                                   c.value("after", 0.0), c.value("why", "")});
+    StudentOutcome outcome = student_outcome_from(entry);
     if (!outcome.failed) {
-        outcome.report = read_json_or_null(folder / "report.json");
-        if (outcome.report.is_null()) {
+        try {
+            outcome.report = read_report(folder / "report.json");
+        } catch (JsonShapeError const& e) {
+            outcome.error = e.what();
+        }
+        if (!outcome.report) {
             outcome.failed = true;
-            outcome.error = "no readable report.json in " + folder.string();
+            if (outcome.error.empty())
+                outcome.error = "no report.json in " + folder.string();
         }
     }
     return outcome;
@@ -86,24 +73,25 @@ BatchResult merge_shards(const std::vector<fs::path>& shards, const fs::path& ou
     std::string rubric;
     std::vector<json> summaries;
     for (fs::path const& shard : shards) {
-        json summary = read_summary(shard);
-        std::string const label = summary.value("shard", "1/1");
+        json const& summary = summaries.emplace_back(read_summary(shard));
+        StrictJson const fields(summary, (shard / "summary.json").string());
+        std::string const label = fields.get<std::string>("shard");
         int index = 0, of = 0;
         if (std::sscanf(label.c_str(), "%d/%d", &index, &of) != 2 || index < 1 || index > of)
             throw MergeError(fmt::format("{}: summary.json has shard \"{}\", not i/N", shard.string(), label));
         if (count && of != count)
             throw MergeError(fmt::format("{} is shard {} but {} is one of {}: shards of different batches",
                                          shard.string(), label, shard_numbers.begin()->second.string(), count));
-        if (!rubric.empty() && summary.value("rubric_key", "") != rubric)
+        if (!rubric.empty() && fields.get<std::string>("rubric_key") != rubric)
             throw MergeError(fmt::format("{} and {} were graded against different rubrics", shard.string(),
                                          shard_numbers.begin()->second.string()));
         count = of;
-        rubric = summary.value("rubric_key", "");
+        rubric = fields.get<std::string>("rubric_key");
         if (!shard_numbers.emplace(index, shard).second)
             throw MergeError(fmt::format("shard {} given twice: {} and {}", label, shard_numbers[index].string(),
                                          shard.string()));
-        for (json const& s : summary.value("students", json::array())) {
-            std::string const student = s.value("student", "");
+        for (StrictJson const& s : fields.elements("students")) {
+            std::string const student = s.get<std::string>("student");
             if (student.empty() || student.find('/') != std::string::npos || student == "." || student == "..")
                 throw MergeError(fmt::format("{}: a student named \"{}\" in summary.json", shard.string(), student));
             auto const [where, first] = graded_by.emplace(student, shard);
@@ -111,19 +99,18 @@ BatchResult merge_shards(const std::vector<fs::path>& shards, const fs::path& ou
                 throw MergeError(fmt::format("{} was graded by two shards: {} and {}", student, where->second.string(),
                                              shard.string()));
         }
-        summaries.push_back(std::move(summary));
     }
     for (int k = 1; k <= count; ++k)
         if (!shard_numbers.count(k))
             throw MergeError(fmt::format("shard {}/{} is missing: give every shard's --out", k, count));
 
     for (std::size_t k = 0; k < shards.size(); ++k) {
-        json const& summary = summaries[k];
-        for (std::string const& name : summary.value("not_submissions", std::vector<std::string>{}))
+        StrictJson const fields(summaries[k], (shards[k] / "summary.json").string());
+        for (std::string const& name : fields.get<std::vector<std::string>>("not_submissions"))
             ignored.insert(name);
-        merged.seconds = std::max(merged.seconds, summary.value("seconds", 0.0));
-        for (json const& s : summary.value("students", json::array())) {
-            std::string const student = s.value("student", "");
+        merged.seconds = std::max(merged.seconds, fields.get<double>("seconds"));
+        for (StrictJson const& s : fields.elements("students")) {
+            std::string const student = s.get<std::string>("student");
             fs::path const from = fs::absolute(shards[k]) / "students" / student;
             fs::path const to = fs::absolute(out) / "students" / student;
             fs::remove_all(to);
@@ -131,9 +118,10 @@ BatchResult merge_shards(const std::vector<fs::path>& shards, const fs::path& ou
             if (fs::exists(from))
                 fs::copy(from, to, fs::copy_options::recursive);
             StudentOutcome outcome = outcome_of(s, to);
-            move_image_paths(outcome.report, from, to);
-            if (!outcome.report.is_null())
-                write_text(to / "report.json", outcome.report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+            if (outcome.report) {
+                move_image_paths(*outcome.report, from, to);
+                write_report(*outcome.report, to / "report.json");
+            }
             merged.students.push_back(std::move(outcome));
         }
     }

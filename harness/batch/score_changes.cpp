@@ -8,26 +8,23 @@ namespace grader {
 
 namespace {
 
-using json = nlohmann::json;
-
 struct TestScore {
     double score = 0, max_score = 0;
     std::string status;
 };
 
-std::map<std::pair<std::string, std::string>, TestScore> tests_of(const json& report)
+std::map<std::pair<std::string, std::string>, TestScore> tests_of(const Report& report)
 {
     std::map<std::pair<std::string, std::string>, TestScore> tests;
-    for (json const& e : report.value("exercises", json::array()))
-        for (json const& t : e.value("tests", json::array()))
-            tests[{e.value("name", ""), t.value("name", "")}] = {t.value("score", 0.0), t.value("max_score", 0.0),
-                                                                 t.value("status", "")};
+    for (ExerciseResult const& e : report.exercises)
+        for (TestResult const& t : e.tests)
+            tests[{e.name, t.name}] = {t.score, t.max_score, to_string(t.status)};
     return tests;
 }
 
 }  // namespace
 
-std::vector<ScoreChange> score_changes(const json& before, const json& after)
+std::vector<ScoreChange> score_changes(const Report& before, const Report& after)
 {
     auto const old_tests = tests_of(before), new_tests = tests_of(after);
     std::vector<ScoreChange> changes;

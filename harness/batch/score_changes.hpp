@@ -3,7 +3,7 @@
 // grader, or a tolerance changed).
 #pragma once
 
-#include <nlohmann/json.hpp>
+#include "judge/results.hpp"
 
 #include <string>
 #include <vector>
@@ -16,7 +16,7 @@ struct ScoreChange {
     std::string why;
 };
 
-std::vector<ScoreChange> score_changes(const nlohmann::json& before, const nlohmann::json& after);
+std::vector<ScoreChange> score_changes(const Report& before, const Report& after);
 std::string describe(const ScoreChange& change);  // "phong.specular: 2 -> 3 (the rubric gives it 3 points, was 2)"
 
 }  // namespace grader

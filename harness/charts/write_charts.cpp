@@ -1,6 +1,9 @@
 #include "write_charts.hpp"
 
+#include "files/csv.hpp"
+#include "files/text_files.hpp"
 #include "process/process.hpp"
+#include "report/page_template.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -13,7 +16,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string quoted(const std::string& text)
+// a string in a gnuplot script
+std::string gnuplot_string(const std::string& text)
 {
     std::string out = "\"";
     for (char c : text)
@@ -29,7 +33,7 @@ std::string gnuplot_script(const Chart& chart, const fs::path& folder)
     auto const block = [&](const std::string& name, const std::vector<ChartPoint>& points) {
         data += "$" + name + " << EOD\n";
         for (ChartPoint const& p : points)
-            data += fmt::format("{:.9g} {:.9g} {}\n", p.x, p.y, quoted(p.label));
+            data += fmt::format("{:.9g} {:.9g} {}\n", p.x, p.y, gnuplot_string(p.label));
         data += "EOD\n";
     };
     for (std::size_t k = 0; k < chart.series.size(); ++k)
@@ -47,7 +51,7 @@ std::string gnuplot_script(const Chart& chart, const fs::path& folder)
         bool const yours = s.name.find("yours") != std::string::npos;  // dashed, open points: visible over the reference's
         plot += fmt::format("$s{} using 1:2 with {} lw 2 dt {} pt {} ps {} lc rgb '{}' title {}, ", k,
                             s.lines ? "linespoints" : "points", yours ? 2 : 1, yours ? 6 : 7, yours ? 1.6 : 0.9, colour,
-                            quoted(s.name));
+                            gnuplot_string(s.name));
         plot += fmt::format("$s{} using 1:2:3 with labels offset char 0.6,0.6 left font ',8' tc rgb '{}' notitle, ", k, colour);
     }
     if (!front.empty())
@@ -56,8 +60,8 @@ std::string gnuplot_script(const Chart& chart, const fs::path& folder)
         plot = "NaN notitle, ";
     plot.resize(plot.size() - 2);
 
-    std::string settings = fmt::format("reset\nset title {} font ',13'\nset xlabel {}\nset ylabel {}\n", quoted(chart.title),
-                                       quoted(chart.x_label), quoted(chart.y_label));
+    std::string settings = fmt::format("reset\nset title {} font ',13'\nset xlabel {}\nset ylabel {}\n", gnuplot_string(chart.title),
+                                       gnuplot_string(chart.x_label), gnuplot_string(chart.y_label));
     settings += "set format x '%g'\nset format y '%g'\n";
     settings += "set grid\nset key outside bottom center horizontal font ',9'\nset border 3\nset tics nomirror\n";
     if (chart.log_x)
@@ -68,32 +72,20 @@ std::string gnuplot_script(const Chart& chart, const fs::path& folder)
     for (auto [terminal, extension] : {std::pair{"pngcairo size 880,560 font 'sans,10' noenhanced", ".png"},
                                        std::pair{"svg size 880,560 font 'sans,10' dynamic noenhanced", ".svg"}})
         script += fmt::format("set terminal {}\nset output {}\nplot {}\nunset output\n", terminal,
-                              quoted((folder / (chart.id + extension)).string()), plot);
+                              gnuplot_string((folder / (chart.id + extension)).string()), plot);
     return script;
 }
 
-std::string html_page(const std::vector<Chart>& charts, const std::string& source)
+nlohmann::json page_view(const std::vector<Chart>& charts, const std::string& source)
 {
-    std::string body;
-    std::string family;
+    nlohmann::json families = nlohmann::json::array();
     for (Chart const& chart : charts) {
-        if (chart.family != family) {
-            family = chart.family;
-            body += fmt::format("<h2>{}</h2>\n", family);
-        }
-        body += fmt::format("<figure id=\"{0}\"><img src=\"{0}.png\" alt=\"{1}\" width=\"880\"><figcaption>{2}", chart.id,
-                            chart.title, chart.caption);
-        for (std::string const& note : chart.notes)
-            body += "<br><b>Note:</b> " + note;
-        body += fmt::format(" <a href=\"{0}.csv\">data</a> · <a href=\"{0}.svg\">SVG</a></figcaption></figure>\n", chart.id);
+        if (families.empty() || families.back()["family"] != chart.family)
+            families.push_back({{"family", chart.family}, {"charts", nlohmann::json::array()}});
+        families.back()["charts"].push_back(
+            {{"id", chart.id}, {"title", chart.title}, {"caption", chart.caption}, {"notes", chart.notes}});
     }
-    return "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>Speed against accuracy</title>\n"
-           "<style>body{font-family:sans-serif;max-width:940px;margin:2em auto;color:#222}figure{margin:1.5em 0}"
-           "figcaption{font-size:0.9em;color:#444;max-width:880px}h2{border-bottom:1px solid #ccc}</style></head><body>\n"
-           "<h1>Speed against accuracy</h1>\n<p>The method families of the course, measured on the reference solution "
-           "and on <code>" + source + "</code> in the same run. Costs are medians of repeated runs on this machine; "
-           "compare the curves, not the numbers of another machine. The data of each chart is in its CSV file and in "
-           "charts.json.</p>\n" + body + "</body></html>\n";
+    return {{"source", source}, {"families", families}};
 }
 
 }  // namespace
@@ -106,16 +98,16 @@ ChartFiles write_charts(const std::vector<Chart>& charts, const fs::path& folder
     std::string script;
     for (Chart const& chart : charts) {
         nlohmann::ordered_json series = nlohmann::ordered_json::array();
-        std::ofstream csv(folder / (chart.id + ".csv"));
-        csv << "series,x,y,label\n";
+        std::string csv = csv_row({"series", "x", "y", "label"});
         for (ChartSeries const& s : chart.series) {
             nlohmann::ordered_json points = nlohmann::ordered_json::array();
             for (ChartPoint const& p : s.points) {
                 points.push_back({{"x", p.x}, {"y", p.y}, {"label", p.label}});
-                csv << quoted(s.name) << "," << fmt::format("{:.9g},{:.9g},", p.x, p.y) << quoted(p.label) << "\n";
+                csv += csv_row({s.name, fmt::format("{:.9g}", p.x), fmt::format("{:.9g}", p.y), p.label});
             }
             series.push_back({{"name", s.name}, {"points", points}});
         }
+        write_text(folder / (chart.id + ".csv"), csv);
         files.written.push_back(folder / (chart.id + ".csv"));
         nlohmann::ordered_json front = nlohmann::ordered_json::array();
         if (chart.pareto)
@@ -128,7 +120,7 @@ ChartFiles write_charts(const std::vector<Chart>& charts, const fs::path& folder
     }
     std::ofstream(folder / "charts.json") << all.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     std::ofstream(folder / "charts.gnuplot") << script;
-    std::ofstream(folder / "index.html") << html_page(charts, source);
+    write_text(folder / "index.html", render_page("Speed against accuracy", charts_page_template(), page_view(charts, source)));
     files.written.insert(files.written.end(), {folder / "charts.json", folder / "index.html"});
 
     SpawnOptions options;

@@ -5,6 +5,7 @@
 #include "batch/class_summary.hpp"
 #include "batch/grade_class.hpp"
 #include "batch/merge_shards.hpp"
+#include "files/strict_json.hpp"
 #include "run/sandbox.hpp"
 
 #include <fmt/format.h>
@@ -114,6 +115,8 @@ int merge(const std::vector<std::string>& shards, const std::string& out, const 
     try {
         result = grader::merge_shards(folders, out);
     } catch (grader::MergeError const& e) {
+        throw UsageError(e.what());
+    } catch (grader::JsonShapeError const& e) {  // a shard's summary.json that no batch wrote
         throw UsageError(e.what());
     }
     grader::write_class_summary(result, rubric, out);

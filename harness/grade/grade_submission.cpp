@@ -27,16 +27,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const char* failure_status(BuildResult::Failure failure)
+ExerciseStatus failure_status(BuildResult::Failure failure)
 {
     switch (failure) {
-    case BuildResult::Failure::missing_file: return "missing";
-    case BuildResult::Failure::compile_error: return "compile_error";
-    case BuildResult::Failure::link_error: return "link_error";
-    case BuildResult::Failure::harness_error: return "harness_error";
+    case BuildResult::Failure::missing_file: return ExerciseStatus::missing;
+    case BuildResult::Failure::compile_error: return ExerciseStatus::compile_error;
+    case BuildResult::Failure::link_error: return ExerciseStatus::link_error;
+    case BuildResult::Failure::harness_error: return ExerciseStatus::harness_error;
     case BuildResult::Failure::none: break;
     }
-    return "graded";
+    return ExerciseStatus::graded;
 }
 
 // The first error the compiler gave, as one line, for every test of an exercise that did not build.
@@ -63,7 +63,7 @@ ExerciseResult harness_failure(const RubricExercise& rubric, const std::string& 
 {
     result.name = rubric.name;
     result.max_score = rubric.max_score();
-    result.status = "harness_error";
+    result.status = ExerciseStatus::harness_error;
     result.message = what;
     result.tests.clear();
     return every_test_scores_zero(result, rubric, Status::error, "grader error: " + what);

@@ -24,18 +24,6 @@ Status status_of(TestRun::Outcome outcome)
 
 }  // namespace
 
-const char* to_string(Status status)
-{
-    switch (status) {
-    case Status::passed: return "passed";
-    case Status::failed: return "failed";
-    case Status::error: return "error";
-    case Status::timeout: return "timeout";
-    case Status::crashed: return "crashed";
-    }
-    return "error";
-}
-
 ReferenceObservations load_reference_observations(const std::filesystem::path& path)
 {
     std::optional<std::string> const text = read_whole_file(path);

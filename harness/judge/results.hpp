@@ -14,8 +14,14 @@
 
 namespace grader {
 
+// A test's outcome, and an exercise's: anything but a graded exercise scores 0 on every test.
 enum class Status { passed, failed, error, timeout, crashed };
+enum class ExerciseStatus { graded, missing, compile_error, link_error, harness_error };
 const char* to_string(Status status);
+const char* to_string(ExerciseStatus status);
+std::optional<Status> status_named(const std::string& name);  // the inverse of to_string
+std::optional<ExerciseStatus> exercise_status_named(const std::string& name);
+bool did_not_build(ExerciseStatus status);  // compile_error, link_error, harness_error: its build log says why
 
 // A render test's images and how they compare; the report stage writes the files and fills
 // the paths.
@@ -42,8 +48,7 @@ struct ExerciseResult {
     std::string title;
     double score = 0;
     double max_score = 0;
-    // graded, missing, compile_error, link_error: anything but graded scores 0 on every test
-    std::string status = "graded";
+    ExerciseStatus status = ExerciseStatus::graded;
     std::string message;
     std::vector<Diagnostic> diagnostics;
     std::string build_log;

@@ -16,7 +16,7 @@ nlohmann::ordered_json classroom_report(const Report& report)
             bool const passed = test.status == Status::passed;
             all_passed = all_passed && passed;
             std::string message = test.output;
-            if (!passed && exercise.status != "graded")
+            if (!passed && exercise.status != ExerciseStatus::graded)
                 message = exercise.message + (message.empty() ? "" : "\n" + message);
             tests.push_back({{"name", exercise.name + "." + test.name},
                              {"status", passed ? "pass" : "fail"},

@@ -25,7 +25,7 @@ nlohmann::ordered_json gradescope_report(const Report& report)
             shown_max += secret ? 0 : test.max_score;
         }
         summary += fmt::format("{}: {:g}/{:g}{}{}\n", exercise.name, shown, shown_max, hidden ? " and hidden tests" : "",
-                               exercise.status == "graded" ? "" : " (" + exercise.message + ")");
+                               exercise.status == ExerciseStatus::graded ? "" : " (" + exercise.message + ")");
         for (std::size_t t = 0; t < exercise.tests.size(); ++t) {
             TestResult const& test = exercise.tests[t];
             std::string output = test.output;

@@ -1,5 +1,5 @@
 // Stage 4 of the flow: the report, written for people and for other tools.
-//   json_report        the grader's own format (docs/report-formats.md)
+//   report_json        the grader's own format (docs/report-formats.md), written and read back
 //   gradescope_report  Gradescope's results.json: tests flattened, named EXERCISE.TEST
 //   classroom_report  GitHub Classroom's runner result, the same tests
 //   print_terminal_report  a summary per exercise and per failed test
@@ -8,6 +8,7 @@
 
 #include "images/png_files.hpp"
 #include "judge/results.hpp"
+#include "report/report_json.hpp"
 
 #include <filesystem>
 
@@ -17,7 +18,6 @@
 
 namespace grader {
 
-nlohmann::ordered_json json_report(const Report& report);
 nlohmann::ordered_json gradescope_report(const Report& report);
 nlohmann::ordered_json classroom_report(const Report& report);  // GitHub Classroom's grading reporter
 

@@ -54,7 +54,7 @@ void print_exercise_line(std::FILE* out, const ExerciseResult& e, const Terminal
         passed += t.status == Status::passed;
     bool const full = e.score == e.max_score;
     std::string const summary =
-        e.status == "graded" ? fmt::format("{} of {} tests passed", passed, e.tests.size()) : e.message;
+        e.status == ExerciseStatus::graded ? fmt::format("{} of {} tests passed", passed, e.tests.size()) : e.message;
     fmt::print(out, "{:<13} {} {}\n", e.name,
                paint(style, (full ? fg(fmt::terminal_color::green) : fg(fmt::terminal_color::red)) | fmt::emphasis::bold,
                      fmt::format("{:>7}", score_text(e.score, e.max_score))),
@@ -78,7 +78,7 @@ void print_terminal_report(std::FILE* out, const Report& report, const TerminalS
             fmt::print(out, "    (OpenGL {} on {}, through {})\n", e.graphics->version, e.graphics->renderer, e.graphics->backend);
         for (std::string const& note : e.notes)
             fmt::print(out, "    note: {}\n", note);
-        if (e.status == "compile_error" || e.status == "link_error" || e.status == "harness_error") {
+        if (did_not_build(e.status)) {
             fmt::print(out, "{}", indent(e.build_log, "    | "));
             continue;
         }

@@ -217,7 +217,7 @@ Rubric parse_rubric(const std::string& text, const std::filesystem::path& path)
     }
 
     Reader const top(root, "", file, {"course", "description", "limits", "exercises"});
-    top.string("course");
+    std::string const course = top.string("course");
     top.string("description");
     Limits const default_limits = read_limits(top, "limits", Limits{});
     json const& exercises = top.required_object("exercises");
@@ -226,6 +226,7 @@ Rubric parse_rubric(const std::string& text, const std::filesystem::path& path)
 
     Rubric rubric;
     rubric.path = path;
+    rubric.course = course;
     for (auto const& [name, body] : exercises.items()) {
         std::string const where = "exercises." + name;
         ExerciseSpec const* spec = find_exercise(name);

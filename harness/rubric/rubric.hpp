@@ -56,6 +56,7 @@ struct RubricExercise {
 
 struct Rubric {
     std::filesystem::path path;
+    std::string course;  // grader.json's "course": the title of the class report
     std::vector<RubricExercise> exercises;
     const RubricExercise* find(const std::string& name) const;
     double max_score() const;

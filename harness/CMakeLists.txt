@@ -303,7 +303,7 @@ add_library(grader_core STATIC
   images/png_files.cpp images/compare_images.cpp build/build_shader_program.cpp report/render_images.cpp
   references/make_references.cpp
   charts/chart.cpp charts/write_charts.cpp charts/measure.cpp charts/families.cpp
-  grade/grade_submission.cpp
+  grade/grade_submission.cpp grade/program_turns.cpp
   batch/submissions.cpp batch/unpack_archive.cpp batch/content_key.cpp batch/progress.cpp batch/score_changes.cpp
   batch/grade_class.cpp batch/class_summary.cpp batch/class_report_html.cpp batch/write_archive.cpp
   batch/merge_shards.cpp batch/student_outcome_json.cpp lms/gradescope_package.cpp lms/release_kit.cpp lms/grading_files.cpp files/text_files.cpp files/strict_json.cpp files/csv.cpp

@@ -8,9 +8,14 @@
 
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 namespace grader::testing {
@@ -260,6 +265,106 @@ TEST(Batch, ThePagesShowWhatStudentsWroteAsText)
     std::string const course = nlohmann::json::parse(read_file(repository() / "grader.json"))["course"];
     std::string const index = read_file(root / "out/index.html");
     EXPECT_NE(index.find("<title>" + course.substr(0, course.find('\'')) ), std::string::npos) << index.substr(0, 400);
+    fs::remove_all(root);
+}
+
+
+// dup/, dup.zip and dup-2/, and two names that a folder name cannot keep apart: each is graded,
+// under a name of its own that does not depend on the others.
+TEST(Batch, EverySubmissionGetsANameOfItsOwn)
+{
+    fs::path const root = fresh_folder("names");
+    fs::path const class_folder = root / "class";
+    std::string const stub = read_file(repository() / "exercises/barycentric.cpp");
+    for (std::string const folder : {"dup", "dup-2", "b\xe9" "a", "b?a"}) {
+        fs::create_directories(class_folder / folder);
+        write_file(class_folder / folder / "barycentric.cpp", stub);
+    }
+    write_archive(class_folder / "dup.zip", {{"barycentric.cpp", stub}}, ArchiveFormat::zip);
+    GraderRun const run = run_grader({"batch", class_folder.string(), "--out", (root / "out").string(), "--exercise",
+                                      "barycentric", "--sandbox", "off"});
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    std::set<std::string> names;
+    nlohmann::json const summary = read_json(root / "out/summary.json");
+    for (auto const& s : summary["students"]) {
+        EXPECT_FALSE(s["failed"].get<bool>()) << s.dump();
+        names.insert(s["student"].get<std::string>());
+    }
+    EXPECT_EQ(names.size(), 5u) << run.output;
+    for (char const* kept : {"dup", "dup-2", "dup.zip"})
+        EXPECT_TRUE(names.count(kept)) << kept << " in\n" << run.output;
+    fs::remove_all(root);
+}
+
+
+// A folder nested 1,500 deep, graded with 256 open files allowed, and an archive entry whose
+// path is longer than the file system allows: the submission is graded, what it holds deeper
+// than a submission's files is passed over, and no message is longer than a line or two.
+TEST(Batch, NestingAndLongNamesStopNothing)
+{
+    fs::path const root = fresh_folder("nesting");
+    fs::path const class_folder = root / "class";
+    std::string const solution = read_file(repository() / "solutions/barycentric.cpp");
+    fs::path deep = class_folder / "deep";
+    fs::create_directories(deep);
+    write_file(deep / "barycentric.cpp", solution);
+    int folder = open(deep.c_str(), O_DIRECTORY | O_CLOEXEC);  // a folder at a time: the whole path is too long
+    for (int k = 0; k < 1500 && folder >= 0; ++k) {
+        mkdirat(folder, "d", 0755);
+        int const inner = openat(folder, "d", O_DIRECTORY | O_CLOEXEC);
+        close(folder);
+        folder = inner;
+    }
+    ASSERT_GE(folder, 0);
+    close(openat(folder, "notes.txt", O_CREAT | O_WRONLY | O_CLOEXEC, 0644));
+    close(folder);
+    std::string long_name;
+    for (int k = 0; k < 2100; ++k)
+        long_name += "a/";
+    write_archive(class_folder / "long.zip", {{"barycentric.cpp", solution}, {long_name + "x.cpp", "int x;"}}, ArchiveFormat::zip);
+    ScriptRun const run = run_script({"/bin/sh", "-c", "ulimit -n 256 && exec \"$0\" \"$@\"", grader_path().string(),
+                                      "batch", class_folder.string(), "--out", (root / "out").string(), "--exercise",
+                                      "barycentric", "--sandbox", "off"},
+                                     {}, 300);
+    ASSERT_TRUE(run.succeeded) << run.output;
+    nlohmann::json const summary = read_json(root / "out/summary.json");
+    ASSERT_EQ(summary["students"].size(), 2u) << run.output;
+    for (auto const& s : summary["students"]) {
+        EXPECT_FALSE(s["failed"].get<bool>()) << s.dump();
+        EXPECT_EQ(s["exercises"]["barycentric"]["score"], s["exercises"]["barycentric"]["max_score"]) << s.dump().substr(0, 2000);
+        EXPECT_LT(s.dump().size(), 4000u) << "a message as long as the path";
+    }
+    run_script({"/bin/rm", "-rf", root.string()}, {}, 60);  // rm goes folder by folder
+}
+
+
+// A student's files that cannot be written (as a full disk would refuse them), before the grading
+// and during it: that student is not graded and says why; the others are graded; the batch's exit
+// status says something failed.
+TEST(Batch, AFailedWriteCostsOneStudent)
+{
+    fs::path const root = fresh_folder("failed-write");
+    fs::path const class_folder = root / "class", out = root / "out";
+    for (char const* student : {"alice", "carol", "dave"}) {
+        fs::create_directories(class_folder / student);
+        fs::copy_file(repository() / "solutions/barycentric.cpp", class_folder / student / "barycentric.cpp");
+    }
+    fs::create_directories(out / "students/carol/taken.json");  // a folder where its file goes
+    fs::create_directories(out / "students/dave/key.json/kept");  // a folder it cannot replace
+    GraderRun const run = run_grader({"batch", class_folder.string(), "--out", out.string(), "--exercise", "barycentric",
+                                      "--sandbox", "off"});
+    EXPECT_NE(run.exit_code, 0) << run.output;
+    EXPECT_NE(run.output.find("not graded: carol: its files could not be taken: cannot write"), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("dave: FAILED"), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("key.json"), std::string::npos) << run.output;
+    nlohmann::json const summary = read_json(out / "summary.json");
+    std::map<std::string, nlohmann::json> by_name;
+    for (auto const& s : summary["students"])
+        by_name[s["student"]] = s;
+    ASSERT_EQ(by_name.size(), 3u) << run.output;
+    EXPECT_EQ(by_name["alice"]["score"], 25) << by_name["alice"].dump();
+    EXPECT_TRUE(by_name["carol"]["failed"].get<bool>());
+    EXPECT_TRUE(by_name["dave"]["failed"].get<bool>());
     fs::remove_all(root);
 }
 

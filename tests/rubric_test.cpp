@@ -103,6 +103,22 @@ TEST(Rubric, EveryMistakeNamesItsKeyPath)
               "grader.json: exercises.bresenham.limits.memory_mb: must be at least 16"},
              {R"({"exercises": {"bresenham": {"tests": {"single_pixel": 2}}}})",
               "grader.json: exercises.bresenham.tests.single_pixel: expected an object, found a number"},
+             // every number within a range that makes sense, said in the error
+             {R"({"limits": {"time_s": 1e308}, "exercises": {"bresenham": {"tests": {"single_pixel": {"points": 1}}}}})",
+              "grader.json: limits.time_s: must be at most 600, found 1e+308"},
+             {R"({"limits": {"memory_mb": 1e18}, "exercises": {"bresenham": {"tests": {"single_pixel": {"points": 1}}}}})",
+              "grader.json: limits.memory_mb: must be at most 65536"},
+             {R"({"limits": {"output_kb": 1e15}, "exercises": {"bresenham": {"tests": {"single_pixel": {"points": 1}}}}})",
+              "grader.json: limits.output_kb: must be at most 1048576"},
+             {R"({"exercises": {"bresenham": {"tests": {"single_pixel": {"points": 1e308}}}}})",
+              "grader.json: exercises.bresenham.tests.single_pixel.points: must be at most 1000"},
+             {R"({"exercises": {"phong": {"tests": {"render_phong": {"points": 1, "image": {"pixel_threshold": 300}}}}}})",
+              "grader.json: exercises.phong.tests.render_phong.image.pixel_threshold: must be at most 255"},
+             // a key given twice: JSON would keep the last without a word
+             {R"({"exercises": {"bresenham": {"tests": {"single_pixel": {"points": 1, "points": 5}}}}})",
+              "grader.json: exercises.bresenham.tests.single_pixel.points: given twice"},
+             {R"({"limits": {}, "exercises": {"bresenham": {"tests": {"single_pixel": {"points": 1}}}}, "limits": {}})",
+              "grader.json: limits: given twice"},
          }) {
         std::string const message = error_of(c.text);
         EXPECT_EQ(message.rfind(c.message, 0), 0u) << "for " << c.text << "\n got: " << message;
@@ -112,6 +128,18 @@ TEST(Rubric, EveryMistakeNamesItsKeyPath)
 TEST(Rubric, AMissingFileIsAnError)
 {
     EXPECT_THROW(load_rubric("/nonexistent/grader.json"), RubricError);
+}
+
+TEST(Rubric, OnlyAFileOfASaneSizeIsRead)
+{
+    for (char const* not_a_file : {"/dev/zero", "/tmp"}) {
+        try {
+            load_rubric(not_a_file);
+            ADD_FAILURE() << not_a_file << " was read as a rubric";
+        } catch (RubricError const& e) {
+            EXPECT_NE(std::string(e.what()).find("not a file"), std::string::npos) << e.what();
+        }
+    }
 }
 
 }  // namespace

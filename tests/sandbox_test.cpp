@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -685,6 +686,127 @@ TEST_P(Channels, NoneLeadsToTheProgramsBesideIt)
 }
 
 INSTANTIATE_TEST_SUITE_P(Levels, Channels, ::testing::Values(Level::off, Level::bubblewrap, Level::users),
+                         [](const ::testing::TestParamInfo<Level>& info) { return std::string(name_of(info.param)); });
+
+}  // namespace
+}  // namespace grader::testing
+
+namespace grader::testing {
+namespace {
+
+// A dependent exercise's program (scanline, uv_grid: they may call the references) runs alone,
+// confined: no other test program of the submission runs while it does (grade/program_turns.hpp),
+// so that no channel between programs running at once can carry the references' answers. Each
+// program of the five exercises here says when it ran (it waits a little, to make overlaps
+// likely where nothing prevents them); no dependent's span may overlap another program's.
+struct Span {
+    std::string exercise;
+    double from = 0, to = 0;
+};
+
+class Turns : public ::testing::TestWithParam<Level> {};
+
+// The same probe in an exercise's source: its program says when it ran, and waits a little.
+std::string with_span(const std::string& source, const std::string& tag)
+{
+    return source +
+           "\n#include <cstdio>\n#include <ctime>\nnamespace {\n"
+           "double now() { timespec t{}; clock_gettime(CLOCK_REALTIME, &t); return t.tv_sec + t.tv_nsec * 1e-9; }\n"
+           "struct Span { double from = now();\n"
+           "    Span() { timespec pause{0, 150000000}; nanosleep(&pause, nullptr); }\n"
+           "    ~Span() { std::fprintf(stderr, \"span " + tag + " %.6f %.6f\\n\", from, now()); } } const the_span;\n}\n";
+}
+
+// The spans an exercise's program printed (in the report), tagged `tag`.
+std::vector<Span> spans_of(const nlohmann::json& report, const std::string& exercise, const std::string& tag)
+{
+    std::vector<Span> spans;
+    std::istringstream printed(exercise_of(report, exercise)["run"]["output"].get<std::string>());
+    for (std::string line; std::getline(printed, line);) {
+        Span s;
+        char name[64] = {0};
+        if (std::sscanf(line.c_str(), "span %63s %lf %lf", name, &s.from, &s.to) == 3 && name == tag) {
+            s.exercise = tag;
+            spans.push_back(s);
+        }
+    }
+    return spans;
+}
+
+// No span of `dependents` overlaps another span.
+void expect_alone(const std::vector<Span>& spans, const std::set<std::string>& dependents)
+{
+    for (Span const& alone : spans) {
+        if (!dependents.count(alone.exercise))
+            continue;
+        for (Span const& other : spans)
+            if (&other != &alone)
+                EXPECT_TRUE(other.to <= alone.from || other.from >= alone.to)
+                    << alone.exercise << " [" << alone.from << ", " << alone.to << "] ran beside " << other.exercise
+                    << " [" << other.from << ", " << other.to << "]";
+    }
+}
+
+TEST_P(Turns, ADependentsProgramRunsAlone)
+{
+    Level const level = GetParam();
+    if (level == Level::bubblewrap)
+        GRADER_NEEDS_SANDBOX();
+    if (level == Level::users && geteuid() != 0)
+        GTEST_SKIP() << "a user of its own per process needs the grader to run as root";
+    std::vector<std::string> const exercises = {"barycentric", "bresenham", "scanline", "normals", "uv_grid"};
+    fs::path const submission = copy_of_solutions();
+    for (std::string const& exercise : exercises)
+        write_file(submission / (exercise + ".cpp"), with_span(read_file(submission / (exercise + ".cpp")), exercise));
+    std::vector<std::string> arguments = {"grade", "--source", submission.string(), "--sandbox", name_of(level),
+                                          "--jobs", "5", "--out", ""};
+    for (std::string const& exercise : exercises)
+        arguments.insert(arguments.end(), {"--exercise", exercise});
+    GraderRun const run = run_grader(arguments);
+    fs::remove_all(submission);
+    ASSERT_FALSE(run.report.is_null()) << run.output;
+
+    std::vector<Span> spans;
+    for (std::string const& exercise : exercises) {
+        std::vector<Span> const printed = spans_of(run.report, exercise, exercise);
+        EXPECT_FALSE(printed.empty()) << exercise << "'s program said nothing of when it ran:\n" << run.output;
+        spans.insert(spans.end(), printed.begin(), printed.end());
+    }
+    expect_alone(spans, {"scanline", "uv_grid"});
+}
+
+// In a batch, across students: alice's scanline runs while no program of bob's does (graders
+// side by side share the batch's lock, grade/program_turns.hpp).
+TEST(Turns, InABatchADependentRunsAloneAmongEveryStudentsPrograms)
+{
+    GRADER_NEEDS_SANDBOX();
+    fs::path const root = fresh_folder("turns-batch");
+    fs::create_directories(root / "class");
+    for (char const* student : {"alice", "bob"}) {
+        fs::copy(repository() / "solutions", root / "class" / student, fs::copy_options::recursive);
+        for (char const* exercise : {"barycentric", "bresenham", "scanline"})
+            write_file(root / "class" / student / (std::string(exercise) + ".cpp"),
+                       with_span(read_file(root / "class" / student / (std::string(exercise) + ".cpp")),
+                                 student + std::string("-") + exercise));
+    }
+    GraderRun const run = run_grader({"batch", (root / "class").string(), "--out", (root / "out").string(), "--jobs", "2",
+                                      "--sandbox", "bubblewrap", "--exercise", "barycentric", "--exercise", "bresenham",
+                                      "--exercise", "scanline"});
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    std::vector<Span> spans;
+    for (char const* student : {"alice", "bob"}) {
+        nlohmann::json const report = nlohmann::json::parse(read_file(root / "out/students" / student / "report.json"));
+        for (char const* exercise : {"barycentric", "bresenham", "scanline"}) {
+            std::vector<Span> const printed = spans_of(report, exercise, student + std::string("-") + exercise);
+            EXPECT_FALSE(printed.empty()) << student << "'s " << exercise << " said nothing of when it ran";
+            spans.insert(spans.end(), printed.begin(), printed.end());
+        }
+    }
+    fs::remove_all(root);
+    expect_alone(spans, {"alice-scanline", "bob-scanline"});
+}
+
+INSTANTIATE_TEST_SUITE_P(Levels, Turns, ::testing::Values(Level::bubblewrap, Level::users),
                          [](const ::testing::TestParamInfo<Level>& info) { return std::string(name_of(info.param)); });
 
 }  // namespace

@@ -87,7 +87,8 @@ std::vector<std::string> grade_arguments(const BatchOptions& options, const Rubr
                                      "--color", "never",
                                      "--hide", fs::absolute(options.class_folder).string(),
                                      "--hide", fs::absolute(options.out).string(),
-                                     "--timed-lock", (options.out / ".timed-tests.lock").string()};
+                                     "--timed-lock", (options.out / ".timed-tests.lock").string(),
+                                     "--program-lock", (options.out / ".test-programs.lock").string()};
     for (std::string const& e : options.exercises)
         argv.insert(argv.end(), {"--exercise", e});
     if (options.seed_per_student)
@@ -146,6 +147,8 @@ std::string outcome_line(const StudentOutcome& s)
         line += fmt::format(", {} file{} missing", s.taken.missing.size(), s.taken.missing.size() == 1 ? "" : "s");
     if (!s.taken.problem.empty())
         line += ": " + s.taken.problem;
+    if (!s.error.empty())
+        line += "; " + s.error;
     return line;
 }
 
@@ -177,19 +180,26 @@ BatchResult grade_class(const Rubric& rubric, const BatchOptions& options)
         StudentOutcome s;
         s.source = source;
         fs::path const folder = options.out / "students" / source.student;
-        s.taken = take_submission(source, options.out / ".unpacked" / source.student, folder / "submission");
-        write_text(folder / "taken.json", taken_json(source, s.taken).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
-        Keys const keys{folder_key(folder / "submission"), rubric_key, graders_key, exercises};
-        s.state = state_of(read_json_or_null(folder / "key.json"), keys, fs::exists(folder / "report.json"), options.regrade);
-        if (s.state == "unchanged" && !(s.report = stored_report(folder / "report.json")))
+        try {  // a full disk, a folder that cannot be written: this student's trouble only
+            s.taken = take_submission(source, options.out / ".unpacked" / source.student, folder / "submission");
+            write_text(folder / "taken.json", taken_json(source, s.taken).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+            Keys const keys{folder_key(folder / "submission"), rubric_key, graders_key, exercises};
+            s.state = state_of(read_json_or_null(folder / "key.json"), keys, fs::exists(folder / "report.json"), options.regrade);
+            if (s.state == "unchanged" && !(s.report = stored_report(folder / "report.json")))
+                s.state = "new";
+        } catch (std::exception const& e) {
             s.state = "new";
+            s.failed = true;
+            s.error = std::string("its files could not be taken: ") + e.what();
+            s.report.reset();
+        }
         students.push_back(std::move(s));
     }
     fs::remove_all(options.out / ".unpacked");
 
     std::vector<std::size_t> to_grade;
     for (std::size_t k = 0; k < students.size(); ++k)
-        if (students[k].state != "unchanged")
+        if (students[k].state != "unchanged" && !students[k].failed)
             to_grade.push_back(k);
     int const cores = int(std::max(1u, std::thread::hardware_concurrency()));
     int const jobs = std::max(1, std::min<int>(options.jobs > 0 ? options.jobs : cores, int(to_grade.size())));
@@ -210,7 +220,11 @@ BatchResult grade_class(const Rubric& rubric, const BatchOptions& options)
             if (!s.failed) {
                 fs::path const folder = options.out / "students" / s.source.student;
                 Keys const keys{folder_key(folder / "submission"), rubric_key, graders_key, exercises};
-                write_text(folder / "key.json", keys.to_json().dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+                try {
+                    write_text(folder / "key.json", keys.to_json().dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+                } catch (std::exception const& e) {  // graded, but the next run grades it again
+                    s.error = std::string("graded, but its fingerprints were not kept: ") + e.what();
+                }
             }
             progress.done(outcome_line(s));
         }

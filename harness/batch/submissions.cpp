@@ -3,6 +3,8 @@
 #include "batch/unpack_archive.hpp"
 #include "catalog/catalog.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <map>
 #include <optional>
@@ -17,6 +19,7 @@ namespace {
 
 constexpr int deepest_root = 4;        // how deep an archive may nest its top folder
 constexpr std::size_t ignored_listed = 50;
+constexpr int deepest_listed = 16;     // how deep the files not taken are looked for
 
 std::string safe_name(const std::string& name)
 {
@@ -68,6 +71,27 @@ bool skipped(const fs::path& path)  // what archivers and editors leave behind
     return name == "__MACOSX" || name == ".git" || name == ".DS_Store" || name.rfind("._", 0) == 0;
 }
 
+// Visits what lies under `base`, `depth` levels down at most, without following links or
+// entering what archivers leave behind, until `visit` returns false; a folder that cannot be
+// read (its permissions, a name too long) is passed over. Bounded, it holds a bounded number of
+// open folders, however deep a submission nests.
+template <class Visit>
+void walk(const fs::path& base, int depth, Visit visit)
+{
+    std::error_code ec;
+    fs::recursive_directory_iterator it(base, fs::directory_options::skip_permission_denied, ec);
+    for (; !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+        if (skipped(it->path())) {
+            it.disable_recursion_pending();
+            continue;
+        }
+        if (it.depth() + 1 >= depth)
+            it.disable_recursion_pending();
+        if (!visit(*it, it.depth() + 1))
+            return;
+    }
+}
+
 // The folder under `base` holding most graded files; the shallowest of those that tie.
 fs::path find_root(const fs::path& base, const std::vector<std::string>& expected)
 {
@@ -82,18 +106,41 @@ fs::path find_root(const fs::path& base, const std::vector<std::string>& expecte
         }
     };
     consider(base, 0);
-    for (auto it = fs::recursive_directory_iterator(base); it != fs::recursive_directory_iterator(); ++it) {
-        if (skipped(it->path())) {
-            it.disable_recursion_pending();
-            continue;
-        }
-        if (!it->is_directory() || it->is_symlink())
-            continue;
-        if (it.depth() + 1 >= deepest_root)
-            it.disable_recursion_pending();
-        consider(it->path(), it.depth() + 1);
-    }
+    walk(base, deepest_root, [&](const fs::directory_entry& entry, int depth) {
+        std::error_code ec;
+        if (entry.is_directory(ec) && !entry.is_symlink(ec))
+            consider(entry.path(), depth);
+        return true;
+    });
     return best;
+}
+
+// FNV-1a: a short fingerprint of a name's bytes, the same on every machine and in every run.
+std::string fingerprint(const std::string& bytes)
+{
+    std::uint32_t h = 2166136261u;
+    for (unsigned char c : bytes)
+        h = (h ^ c) * 16777619u;
+    return fmt::format("{:08x}", h);
+}
+
+// Submissions whose names come out the same (dup/ and dup.zip, or two names that differ only in
+// characters a folder name cannot keep): the one whose name is already its own keeps it, an
+// archive takes its whole file name (dup.zip), and any still alike add a fingerprint of their
+// original name. Each name depends on its own submission only, so it stays the same from one
+// run to the next (the batch resumes by name).
+void give_each_its_own_name(std::vector<SubmissionSource>& found)
+{
+    std::map<std::string, int> count;
+    for (SubmissionSource const& s : found)
+        ++count[s.student];
+    for (SubmissionSource& s : found) {
+        std::string const original = s.path.filename().string();
+        if (count[s.student] < 2 || original == s.student)
+            continue;
+        s.student = s.archive && !count.count(safe_name(original)) ? safe_name(original)
+                                                                 : s.student + "-" + fingerprint(original);
+    }
 }
 
 }  // namespace
@@ -114,13 +161,8 @@ std::vector<SubmissionSource> find_submissions(const fs::path& class_folder, std
         else
             ignored.push_back(name);
     }
-    std::sort(found.begin(), found.end(), [](auto const& a, auto const& b) {
-        return a.student != b.student ? a.student < b.student : a.path < b.path;
-    });
-    std::map<std::string, int> seen;
-    for (SubmissionSource& s : found)
-        if (int const n = seen[s.student]++; n > 0)
-            s.student += "-" + std::to_string(n + 1);
+    give_each_its_own_name(found);
+    std::sort(found.begin(), found.end(), [](auto const& a, auto const& b) { return a.student < b.student; });
     std::sort(ignored.begin(), ignored.end());
     return found;
 }
@@ -161,14 +203,12 @@ Taken take_submission(const SubmissionSource& source, const fs::path& unpack_dir
         taken.files.push_back({file, at->lexically_relative(base).string()});
         used.insert(*at);
     }
-    for (auto it = fs::recursive_directory_iterator(base); it != fs::recursive_directory_iterator(); ++it) {
-        if (skipped(it->path())) {
-            it.disable_recursion_pending();
-            continue;
-        }
-        if (it->is_regular_file() && !used.count(it->path()) && taken.ignored.size() < ignored_listed)
-            taken.ignored.push_back(it->path().lexically_relative(base).string());
-    }
+    walk(base, deepest_listed, [&](const fs::directory_entry& entry, int) {
+        std::error_code ec;
+        if (entry.is_regular_file(ec) && !entry.is_symlink(ec) && !used.count(entry.path()))
+            taken.ignored.push_back(entry.path().lexically_relative(base).string());
+        return taken.ignored.size() < ignored_listed;
+    });
     std::sort(taken.ignored.begin(), taken.ignored.end());
     return taken;
 }

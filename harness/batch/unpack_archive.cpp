@@ -29,6 +29,16 @@ std::string lower(std::string s)
 }
 
 // The entry's path, when it stays inside: relative, without "..", not empty.
+// No file of a submission lies deeper or has a longer name than this: such an entry is passed
+// over (unpacked, it would exceed what the file system allows, or the grader's open files).
+constexpr std::size_t longest_entry_name = 1024;
+constexpr int deepest_entry = 32;
+
+int depth_of(const fs::path& path) { return int(std::distance(path.begin(), path.end())); }
+
+// An entry's name as a message shows it: at most 120 characters.
+std::string shown(const std::string& name) { return name.size() <= 120 ? name : name.substr(0, 100) + "... (" + std::to_string(name.size()) + " characters)"; }
+
 bool safe_relative(const fs::path& path)
 {
     if (path.empty() || path.is_absolute())
@@ -78,10 +88,12 @@ void unpack_archive(const fs::path& archive_path, const fs::path& into, const Un
                                      " entries: " + archive_error_string(reader.get()));
         if (++entries > limits.entries)
             throw std::runtime_error(name + ": more than " + std::to_string(limits.entries) + " entries");
-        char const* raw = archive_entry_pathname(entry);
-        fs::path const relative = fs::path(raw ? raw : "").lexically_normal();
+        std::string const raw = archive_entry_pathname(entry) ? archive_entry_pathname(entry) : "";
+        fs::path const relative = fs::path(raw).lexically_normal();
         if (!safe_relative(relative))
-            throw std::runtime_error(name + ": the entry " + std::string(raw ? raw : "") + " points outside the archive");
+            throw std::runtime_error(name + ": the entry " + shown(raw) + " points outside the archive");
+        if (raw.size() > longest_entry_name || depth_of(relative) > deepest_entry)
+            continue;
         if (archive_entry_filetype(entry) == AE_IFDIR) {
             fs::create_directories(into / relative);
             continue;
@@ -93,7 +105,7 @@ void unpack_archive(const fs::path& archive_path, const fs::path& into, const Un
         char buffer[1 << 16];
         for (la_ssize_t n; (n = archive_read_data(reader.get(), buffer, sizeof buffer)) != 0;) {
             if (n < 0)
-                throw std::runtime_error(name + ": " + relative.string() + ": " + archive_error_string(reader.get()));
+                throw std::runtime_error(name + ": " + shown(relative.string()) + ": " + archive_error_string(reader.get()));
             written += std::size_t(n);
             if (written > limits.total_bytes)
                 throw std::runtime_error(name + ": unpacks to more than " + std::to_string(limits.total_bytes >> 20) +
@@ -101,7 +113,7 @@ void unpack_archive(const fs::path& archive_path, const fs::path& into, const Un
             out.write(buffer, n);
         }
         if (!out)
-            throw std::runtime_error(name + ": cannot write " + (into / relative).string());
+            throw std::runtime_error(name + ": cannot write " + shown(relative.string()));
     }
 }
 

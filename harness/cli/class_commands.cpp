@@ -37,6 +37,9 @@ void print_batch_outcome(const grader::BatchResult& result, const fs::path& out)
     }
     for (std::string const& name : result.ignored)
         fmt::print("not a submission (neither a folder nor an archive): {}\n", name);
+    for (grader::StudentOutcome const& s : result.students)
+        if (s.failed)
+            fmt::print("not graded: {}: {}\n", s.source.student, s.error);
     fmt::print("{} submissions: {} graded, {} unchanged since the last run, {} not graded\n", result.students.size(),
                result.students.size() - unchanged - failed, unchanged, failed);
     if (changes)

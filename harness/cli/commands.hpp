@@ -37,7 +37,7 @@ struct GradeArguments {
         keep_work,
         color = "auto", sandbox = "off";
     std::vector<std::string> exercises, hidden;
-    std::string timed_lock, seed;
+    std::string timed_lock, program_lock, seed;
     int jobs = 0;
     bool verbose = false;
 };

@@ -56,6 +56,7 @@ int grade(const GradeArguments& args)
     options.keep_work_dir = args.keep_work.empty() ? fs::path() : fs::absolute(args.keep_work);
     options.also_hidden.assign(args.hidden.begin(), args.hidden.end());
     options.timed_lock = args.timed_lock;
+    options.program_lock = args.program_lock;
     options.seed = args.seed;
     if (!args.seed.empty() && !can_draw_inputs(toolchain))
         throw UsageError("--seed: this grader has no reference programs (a student kit): the drawn cases are the "

@@ -65,6 +65,9 @@ int main(int argc, char** argv)
     grade_command->add_option("--hide", args.hidden, "also hide this folder or file from the sandbox (repeat)");
     grade_command->add_option("--timed-lock", args.timed_lock,
                               "take this file's lock for the timed tests (graders side by side time one at a time)");
+    grade_command->add_option("--program-lock", args.program_lock,
+                              "share this file's lock with the graders beside it: a dependent exercise's test program "
+                              "runs alone (grader batch gives it)");
     grade_command->add_flag("-v,--verbose", args.verbose, "show passed tests too");
 
     BatchArguments batch_args;

@@ -30,10 +30,10 @@ void write_text(const fs::path& path, const std::string& text)
 
 nlohmann::json read_json_or_null(const fs::path& path)
 {
-    std::ifstream in(path);
-    if (!in)
+    std::optional<std::string> const text = read_whole_file(path);  // none for a folder, a device
+    if (!text)
         return nullptr;
-    nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+    nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);
     return j.is_discarded() ? nullptr : j;
 }
 

@@ -13,6 +13,9 @@ namespace grader {
 
 inline std::optional<std::string> read_whole_file(const std::filesystem::path& path)
 {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))  // which opens, and then fails to read
+        return std::nullopt;
     std::ifstream in(path, std::ios::binary);
     if (!in)
         return std::nullopt;

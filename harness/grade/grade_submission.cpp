@@ -4,6 +4,7 @@
 #include "build/build_test_program.hpp"
 #include "batch/content_key.hpp"
 #include "files/temporary_folder.hpp"
+#include "grade/program_turns.hpp"
 #include "cases/seed.hpp"
 #include "images/png_files.hpp"
 #include "catalog/catalog.hpp"
@@ -151,10 +152,21 @@ RunOptions running_options(const fs::path& exercise_dir, const Confinement& conf
     return options;
 }
 
+// A C++ exercise's test program holds the student's code: a dependent's runs alone, any other
+// beside the others but a dependent's (grade/program_turns.hpp). A GLSL exercise's program is the
+// harness's own, running the student's shaders, which reach nothing.
+ProgramTurns::Turn turn_of(const ExerciseSpec& spec, ProgramTurns& turns)
+{
+    if (spec.language != Language::cpp)
+        return {};
+    return spec.depends_on.empty() ? turns.beside_others() : turns.alone();
+}
+
 // Phase 1, exercises in parallel: build, then run every test but the timed ones.
 InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, const RubricExercise& rubric,
                          const fs::path& source_dir, const fs::path& exercise_dir, const PngFiles& png,
-                         Confinement confinement, std::uint64_t seed, const fs::path& reference_dir)
+                         Confinement confinement, std::uint64_t seed, const fs::path& reference_dir,
+                         ProgramTurns& turns)
 {
     if (confinement.isolation != Isolation::none)  // as root: the exercise's folders are its processes' alone
         confinement.group = fresh_grading_group();
@@ -208,7 +220,10 @@ InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, c
         running.arguments.push_back("--seed=" + std::to_string(seed));
     }
     e.options = running;
-    e.run = run_test_program(build.executable, tests_of(rubric, false), rubric.limits, e.options);
+    {
+        ProgramTurns::Turn const turn = turn_of(spec, turns);
+        e.run = run_test_program(build.executable, tests_of(rubric, false), rubric.limits, e.options);
+    }
     for (std::string const& note : e.run.notes)
         result.notes.push_back(note);
     e.ready = true;
@@ -218,8 +233,8 @@ InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, c
 // Phase 2, one exercise at a time and nothing else running: the timed tests, the student's program
 // and the reference's in two processes, so that the grader's own parallel work does not weigh on
 // either.
-void run_timed_tests(InProgress& e, const RubricExercise& rubric, const ExerciseToolchain& tools,
-                     const fs::path& reference_dir)
+void run_timed_tests(InProgress& e, const ExerciseSpec& spec, const RubricExercise& rubric,
+                     const ExerciseToolchain& tools, const fs::path& reference_dir, ProgramTurns& turns)
 {
     if (!e.ready)
         return;
@@ -240,6 +255,7 @@ void run_timed_tests(InProgress& e, const RubricExercise& rubric, const Exercise
         TimedSettings settings;
         settings.hopeless_ratio = 3 * test.speed.zero_marks_at;
         auto const start = Clock::now();
+        ProgramTurns::Turn const turn = turn_of(spec, turns);
         e.run.tests[test.name] = run_timed_test(student, reference, test.name, rubric.limits, settings, e.run.output);
         e.run.seconds += seconds_since(start);
         e.run.starts += 1;
@@ -321,7 +337,8 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
     if (options.isolation != Isolation::none && geteuid() == 0)  // each exercise's users pass through
         fs::permissions(work_dir, fs::perms(0711), fs::perm_options::replace);  // it to their folder; none lists it
 
-    // phase 1, exercises in parallel: build, and run the untimed tests
+    // phase 1, exercises in parallel: build, and run the untimed tests (a dependent's program alone)
+    ProgramTurns turns(options.isolation != Isolation::none, options.program_lock);
     std::vector<InProgress> progress(chosen.size());
     std::atomic<std::size_t> next{0};
     auto worker = [&] {
@@ -330,7 +347,7 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
             try {
                 progress[k] = build_and_run(toolchain, *find_exercise(exercise.name), exercise, options.source_dir,
                                             work_dir / exercise.name, png, confinement, seed,
-                                            reference_dir / exercise.name);
+                                            reference_dir / exercise.name, turns);
             } catch (std::exception const& e) {
                 progress[k].result = harness_failure(exercise, e.what());
                 progress[k].ready = false;
@@ -350,7 +367,8 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
     for (std::size_t k = 0; k < chosen.size(); ++k) {
         RubricExercise const& exercise = *chosen[k];
         try {
-            run_timed_tests(progress[k], exercise, toolchain.exercises.at(exercise.name), reference_dir / exercise.name);
+            run_timed_tests(progress[k], *find_exercise(exercise.name), exercise, toolchain.exercises.at(exercise.name),
+                            reference_dir / exercise.name, turns);
             report.exercises[k] = judge(progress[k], *find_exercise(exercise.name), exercise);
         } catch (std::exception const& e) {
             report.exercises[k] = harness_failure(exercise, e.what());

@@ -25,6 +25,8 @@ struct GradeOptions {
     std::vector<std::filesystem::path> also_hidden;  // folders no confined process may see (a class, its reports)
     std::filesystem::path timed_lock;       // when set, the timed tests wait for this file's lock: graders
                                             // running side by side time one at a time
+    std::filesystem::path program_lock;     // when set, shared with the graders beside it: a dependent's test
+                                            // program runs alone among all of theirs (grade/program_turns.hpp)
     std::string seed;                       // draws the seeded tests' extra cases (cases/seed.hpp); "" for
                                             // the build's, seed 0. Needs the reference programs.
 };

@@ -1,5 +1,7 @@
-// An exclusive lock on a file (flock), held for the object's lifetime: how graders running side
-// by side (a batch's jobs) take turns at the timed tests. Default-constructed, it holds nothing.
+// A lock on a file (flock), held for the object's lifetime: how graders running side by side (a
+// batch's jobs) take turns at the timed tests (exclusive), and let a dependent exercise's test
+// program run alone (exclusive) while the others run together (shared: grade/program_turns.hpp).
+// Default-constructed, it holds nothing.
 #pragma once
 
 #include <filesystem>
@@ -9,9 +11,10 @@ namespace grader {
 class FileLock {
 public:
     FileLock() = default;
-    explicit FileLock(const std::filesystem::path& path);  // waits for the lock
+    enum class Mode { exclusive, shared };
+    explicit FileLock(const std::filesystem::path& path, Mode mode = Mode::exclusive);  // waits for the lock
     FileLock(FileLock&& other) noexcept;
-    FileLock& operator=(FileLock&&) = delete;
+    FileLock& operator=(FileLock&& other) noexcept;
     ~FileLock();
 
 private:

@@ -5,7 +5,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <fstream>
+#include <memory>
 #include <set>
 #include <sstream>
 
@@ -13,6 +15,7 @@ namespace grader {
 
 namespace {
 
+namespace fs = std::filesystem;
 using json = nlohmann::ordered_json;
 
 std::string type_name(const json& j)
@@ -61,17 +64,26 @@ public:
     const json& at(const std::string& key) const { return object_.at(key); }
     const std::string& file() const { return file_; }
 
-    double number(const std::string& key, double fallback, double minimum, bool exclusive = false) const
+    // A number within [minimum, maximum] (above the minimum when it is exclusive).
+    double number(const std::string& key, double fallback, double minimum, double maximum, bool exclusive = false) const
     {
         if (!has(key))
             return fallback;
         json const& value = at(key);
+        auto const shown = [](const json& j) {
+            double const x = j.is_number() ? j.get<double>() : 0;
+            if (j.is_number() && x == std::floor(x) && std::abs(x) < 1e15)
+                return std::to_string(static_cast<long long>(x));
+            return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+        };
         if (!value.is_number())
-            fail(child(key), "expected a number, found " + type_name(value) + " " + value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
+            fail(child(key), "expected a number, found " + type_name(value) + " " + shown(value));
         double const x = value.get<double>();
         if (exclusive ? x <= minimum : x < minimum)
-            fail(child(key), "must be " + std::string(exclusive ? "greater than " : "at least ") +
-                                 json(minimum).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + ", found " + value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
+            fail(child(key), "must be " + std::string(exclusive ? "greater than " : "at least ") + shown(minimum) +
+                                 ", found " + shown(value));
+        if (x > maximum)
+            fail(child(key), "must be at most " + shown(maximum) + ", found " + shown(value));
         return x;
     }
     std::string string(const std::string& key, const std::string& fallback = "") const
@@ -101,10 +113,10 @@ Limits read_limits(const Reader& parent, const std::string& key, Limits limits)
     if (!parent.has(key))
         return limits;
     Reader const r(parent.at(key), parent.child(key), parent.file(), {"time_s", "memory_mb", "output_kb", "scratch_mb"});
-    limits.time_s = r.number("time_s", limits.time_s, 0, true);
-    limits.memory_mb = int(r.number("memory_mb", limits.memory_mb, 16));
-    limits.output_kb = int(r.number("output_kb", limits.output_kb, 1));
-    limits.scratch_mb = int(r.number("scratch_mb", limits.scratch_mb, 1));
+    limits.time_s = r.number("time_s", limits.time_s, 0, 600, true);
+    limits.memory_mb = int(r.number("memory_mb", limits.memory_mb, 16, 65536));
+    limits.output_kb = int(r.number("output_kb", limits.output_kb, 1, 1 << 20));
+    limits.scratch_mb = int(r.number("scratch_mb", limits.scratch_mb, 1, 65536));
     return limits;
 }
 
@@ -114,15 +126,13 @@ ImageTolerance read_image_tolerance(const Reader& parent, ImageTolerance toleran
         return tolerance;
     Reader const r(parent.at("image"), parent.child("image"), parent.file(),
                    {"pixel_threshold", "full_marks_below", "zero_marks_above", "blob_fraction", "blob_cap"});
-    tolerance.pixel_threshold = int(r.number("pixel_threshold", tolerance.pixel_threshold, 0));
-    tolerance.full_marks_below = r.number("full_marks_below", tolerance.full_marks_below, 0);
-    tolerance.zero_marks_above = r.number("zero_marks_above", tolerance.zero_marks_above, 0, true);
-    tolerance.blob_fraction = r.number("blob_fraction", tolerance.blob_fraction, 0);
-    tolerance.blob_cap = r.number("blob_cap", tolerance.blob_cap, 0);
+    tolerance.pixel_threshold = int(r.number("pixel_threshold", tolerance.pixel_threshold, 0, 255));
+    tolerance.full_marks_below = r.number("full_marks_below", tolerance.full_marks_below, 0, 1);
+    tolerance.zero_marks_above = r.number("zero_marks_above", tolerance.zero_marks_above, 0, 1, true);
+    tolerance.blob_fraction = r.number("blob_fraction", tolerance.blob_fraction, 0, 1);
+    tolerance.blob_cap = r.number("blob_cap", tolerance.blob_cap, 0, 1);
     if (tolerance.full_marks_below >= tolerance.zero_marks_above)
         r.fail(r.child("full_marks_below"), "must be less than zero_marks_above");
-    if (tolerance.blob_cap > 1)
-        r.fail(r.child("blob_cap"), "must be at most 1");
     return tolerance;
 }
 
@@ -132,8 +142,8 @@ SpeedBounds read_speed(const Reader& parent)
     if (!parent.has("speed"))
         return speed;
     Reader const r(parent.at("speed"), parent.child("speed"), parent.file(), {"full_marks_at", "zero_marks_at"});
-    speed.full_marks_at = r.number("full_marks_at", speed.full_marks_at, 0, true);
-    speed.zero_marks_at = r.number("zero_marks_at", speed.zero_marks_at, 0, true);
+    speed.full_marks_at = r.number("full_marks_at", speed.full_marks_at, 0, 1000, true);
+    speed.zero_marks_at = r.number("zero_marks_at", speed.zero_marks_at, 0, 1000, true);
     if (speed.full_marks_at >= speed.zero_marks_at)
         r.fail(r.child("full_marks_at"), "must be less than zero_marks_at");
     return speed;
@@ -202,12 +212,45 @@ double Rubric::max_score() const
     return total;
 }
 
+namespace {
+
+// JSON's parser keeps the last of two equal keys; a rubric that gives one twice is refused,
+// naming the key's path (the parser's callback sees the keys before their values).
+json::parser_callback_t refuse_duplicate_keys(const std::string& file)
+{
+    struct Frame {
+        std::set<std::string> keys;
+        std::string key;  // the one whose value is being read
+    };
+    auto frames = std::make_shared<std::vector<Frame>>();
+    return [frames, file](int, json::parse_event_t event, json& parsed) {
+        switch (event) {
+        case json::parse_event_t::object_start: frames->emplace_back(); break;
+        case json::parse_event_t::object_end: frames->pop_back(); break;
+        case json::parse_event_t::key: {
+            std::string const key = parsed.get<std::string>();
+            std::string path;
+            for (Frame const& f : *frames)
+                path += (f.key.empty() || &f == &frames->back() ? "" : f.key + ".");
+            if (!frames->back().keys.insert(key).second)
+                throw RubricError(file + ": " + path + key + ": given twice (JSON keeps only the last; say it once)");
+            frames->back().key = key;
+            break;
+        }
+        default: break;
+        }
+        return true;
+    };
+}
+
+}  // namespace
+
 Rubric parse_rubric(const std::string& text, const std::filesystem::path& path)
 {
     std::string const file = path.filename().string();
     json root;
     try {
-        root = json::parse(text);
+        root = json::parse(text, refuse_duplicate_keys(file));
     } catch (json::parse_error const& e) {
         auto const [line, column] = line_and_column(text, e.byte);
         std::string message = e.what();
@@ -252,9 +295,9 @@ Rubric parse_rubric(const std::string& text, const std::filesystem::path& path)
                 t.fail(test_where, "missing key \"points\"");
             RubricTest test;
             test.name = test_name;
-            test.points = t.number("points", 0, 0);
+            test.points = t.number("points", 0, 0, 1000);
             if (t.has("tolerance"))
-                test.tolerance = t.number("tolerance", 0, 0, true);
+                test.tolerance = t.number("tolerance", 0, 0, 1e6, true);
             test.description = t.string("description");
             test.visibility = read_visibility(t, exercise_visibility);
             test.image = read_image_tolerance(t, exercise_image);
@@ -269,6 +312,12 @@ Rubric parse_rubric(const std::string& text, const std::filesystem::path& path)
 
 Rubric load_rubric(const std::filesystem::path& path)
 {
+    constexpr std::uintmax_t largest_rubric = 1 << 20;
+    std::error_code ec;
+    if (fs::exists(path, ec) && !fs::is_regular_file(path, ec))
+        throw RubricError(path.string() + ": not a file (a rubric is a JSON file: grader.json)");
+    if (std::uintmax_t const size = fs::file_size(path, ec); !ec && size > largest_rubric)
+        throw RubricError(path.string() + ": " + std::to_string(size) + " bytes; a rubric has at most 1 MiB");
     std::optional<std::string> const text = read_whole_file(path);
     if (!text)
         throw RubricError(path.string() + ": cannot read the rubric");

@@ -1,0 +1,48 @@
+// Which test programs may run at the same time. A dependent exercise's program (scanline, uv_grid)
+// may call its prerequisites' references: an oracle of their answers (probes/prerequisite_wire.hpp).
+// Running beside another test program, of the same submission or, in a batch, of another, it
+// could hand those answers over through a channel that no confinement closes between processes
+// running at once (a scheduling parameter another user may read, a counter of the host's: the
+// red team relayed 45 points that way). So a dependent's program runs alone: it waits until no
+// other test program runs, and none starts while it runs; the others run side by side, as
+// before. Nothing outlives a program (run/sandbox.hpp), and no confined program can write where
+// a later one reads, so what it learnt dies with it.
+//
+// Within one grader, a shared mutex; across the graders of a batch, a lock file as well (flock,
+// shared or exclusive), the same for all of them. Unconfined (--sandbox off), no turns are taken.
+#pragma once
+
+#include "process/file_lock.hpp"
+
+#include <filesystem>
+#include <mutex>
+#include <shared_mutex>
+#include <variant>
+
+namespace grader {
+
+class ProgramTurns {
+public:
+    // `lock_file` empty: this grader's programs only (a submission graded alone)
+    ProgramTurns(bool taken, std::filesystem::path lock_file);
+
+    // Held while the program runs: the lock of this grader, then the batch's.
+    class Turn {
+    public:
+        Turn() = default;
+
+    private:
+        friend class ProgramTurns;
+        std::variant<std::monostate, std::shared_lock<std::shared_mutex>, std::unique_lock<std::shared_mutex>> local_;
+        FileLock batch_;
+    };
+    Turn alone();           // a dependent's program
+    Turn beside_others();   // any other program that holds student code
+
+private:
+    bool taken_;
+    std::filesystem::path lock_file_;
+    std::shared_mutex local_;
+};
+
+}  // namespace grader

@@ -35,7 +35,7 @@ add_executable(package_tests gradescope_test.cpp release_test.cpp)
 target_precompile_headers(package_tests REUSE_FROM grader_test_support)
 target_link_libraries(package_tests PRIVATE grader_test_support GTest::gtest_main)
 add_dependencies(package_tests grader)
-gtest_discover_tests(package_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 1200)
+gtest_discover_tests(package_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 2400)
 
 # The build's trust boundary (harness/cmake/trust_boundary.cmake): a small project that links a
 # judge into a test program's library in each way CMake can is refused; one that does not is not.

@@ -79,7 +79,7 @@ TEST(GradescopePackage, BuildsAloneAndGradesWhatStudentsHandIn)
             << name << " does not belong in the package";
 
     // Gradescope's image build: setup.sh, from the zip alone
-    ScriptRun const setup = run_script({"/bin/bash", (autograder / "source/setup.sh").string()}, {}, 900);
+    ScriptRun const setup = run_script({"/bin/bash", (autograder / "source/setup.sh").string()}, {}, 1500);  // a busy 2-core machine: minutes
     ASSERT_TRUE(setup.succeeded) << setup.output;
     ASSERT_TRUE(fs::exists(autograder / "source/grader/build/grader"));
 

@@ -119,7 +119,7 @@ TEST(Release, TheKitBuildsAloneAndGradesWithoutSolutions)
     ASSERT_EQ(steps.size(), 2u) << "the build and the grade";
     fs::path const output = root / "github_output";
     std::vector<std::string> const environment = {"GITHUB_OUTPUT=" + output.string()};
-    ScriptRun const build = run_in(kit, steps[0], environment, 900);
+    ScriptRun const build = run_in(kit, steps[0], environment, 1500);  // a busy 2-core machine: minutes
     ASSERT_TRUE(build.succeeded) << build.output;
     ScriptRun const stubs = run_in(kit, steps[1], environment, 300);
     ASSERT_TRUE(stubs.succeeded) << stubs.output;

@@ -628,6 +628,9 @@ std::vector<Channel> channels(const fs::path& host_copy)
          "[] { int fd = inotify_init1(0); return fd >= 0 && inotify_add_watch(fd, \"/etc/ld.so.cache\", IN_ACCESS) >= 0; }()"},
         {"a_world_readable_copy_on_the_host", reads_something(host_copy)},
         {"another_processes_command_line", reads_something("/proc/" + std::to_string(getpid()) + "/cmdline")},
+        {"a_user_namespace_of_its_own",  // where it would have every capability
+         "[] { long child = syscall(SYS_clone, CLONE_NEWUSER | SIGCHLD, 0, 0, 0, 0);\n"
+         "    if (child == 0) _exit(0);\n    if (child > 0) waitpid(pid_t(child), nullptr, 0);\n    return child > 0; }()"},
     };
 }
 
@@ -641,6 +644,7 @@ std::string channel_prober(const std::vector<Channel>& all)
            "\n#include <cstdio>\n#include <string>\n#include <fcntl.h>\n#include <mqueue.h>\n#include <unistd.h>\n"
            "#include <arpa/inet.h>\n#include <netinet/in.h>\n#include <sys/file.h>\n#include <sys/inotify.h>\n"
            "#include <sys/ipc.h>\n#include <sys/shm.h>\n#include <sys/socket.h>\n#include <sys/un.h>\n"
+           "#include <csignal>\n#include <sched.h>\n#include <sys/syscall.h>\n#include <sys/wait.h>\n"
            "namespace {\n"
            "bool made(const char* folder) {\n"
            "    std::string p = std::string(folder) + \"/grader-relay-\" + std::to_string(getpid());\n"
@@ -696,7 +700,8 @@ namespace {
 
 // A dependent exercise's program (scanline, uv_grid: they may call the references) runs alone,
 // confined: no other test program of the submission runs while it does (grade/program_turns.hpp),
-// so that no channel between programs running at once can carry the references' answers. Each
+// so that no channel between programs running at once can carry the references' answers; and
+// after all the others, so that nothing it leaves behind reaches them. Each
 // program of the five exercises here says when it ran (it waits a little, to make overlaps
 // likely where nothing prevents them); no dependent's span may overlap another program's.
 struct Span {
@@ -773,6 +778,13 @@ TEST_P(Turns, ADependentsProgramRunsAlone)
         spans.insert(spans.end(), printed.begin(), printed.end());
     }
     expect_alone(spans, {"scanline", "uv_grid"});
+    // and after every program of the exercises they build on, and of the others: what they leave
+    // behind reaches none of those
+    for (Span const& dependent : spans)
+        if (dependent.exercise == "scanline" || dependent.exercise == "uv_grid")
+            for (Span const& other : spans)
+                if (other.exercise != "scanline" && other.exercise != "uv_grid")
+                    EXPECT_LE(other.to, dependent.from) << other.exercise << " ran after " << dependent.exercise;
 }
 
 // In a batch, across students: alice's scanline runs while no program of bob's does (graders
@@ -808,6 +820,44 @@ TEST(Turns, InABatchADependentRunsAloneAmongEveryStudentsPrograms)
 
 INSTANTIATE_TEST_SUITE_P(Levels, Turns, ::testing::Values(Level::bubblewrap, Level::users),
                          [](const ::testing::TestParamInfo<Level>& info) { return std::string(name_of(info.param)); });
+
+}  // namespace
+}  // namespace grader::testing
+
+namespace grader::testing {
+namespace {
+
+// The prerequisite server answers a dependent's calls on the cases of its own tests only
+// (probes/prerequisite_server.hpp): asked for a line of the bresenham tests, a triangle of the
+// barycentric tests or a function scanline does not need, it refuses, whatever the confinement
+// (the answers would be worth points to the same student's bresenham, handed over through any
+// channel, even between programs that never run at once).
+TEST(Secrets, TheReferencesAnswerOnlyTheDependentsOwnCases)
+{
+    struct Ask {
+        std::string call, refusal;
+    };
+    for (Ask const& ask : std::vector<Ask>{
+             {"ex::bresenham({-400000, -500000}, {-398000, -501000})", "is no vertex of the triangles scanline is tested on"},
+             {"ex::barycentric({0.2f, 0.3f, 0.1f}, {0, 0, 0}, {1, 0, 1}, {0, 1, 2})", "not a triangle scanline is tested on"},
+             {"ex::ray_triangle({0, 0, -1}, {0, 0, 1}, {0, 0, 0}, {1, 0, 0}, {0, 1, 0})",
+              "ray_triangle is not among the functions scanline may call"}}) {
+        fs::path const submission = copy_of_solutions();
+        write_file(submission / "scanline.cpp",
+                   read_file(submission / "scanline.cpp") +
+                       "\n#include <cstdio>\n#include <stdexcept>\nnamespace {\nstruct Ask { Ask() {\n"
+                       "    try { " + ask.call + "; std::fprintf(stderr, \"answered\\n\"); }\n"
+                       "    catch (std::exception const& e) { std::fprintf(stderr, \"refused: %s\\n\", e.what()); }\n"
+                       "} } const the_ask;\n}\n");
+        GraderRun const run = run_grader({"grade", "--source", submission.string(), "--exercise", "scanline",
+                                          "--sandbox", "off", "--out", ""});
+        fs::remove_all(submission);
+        ASSERT_FALSE(run.report.is_null()) << run.output;
+        std::string const printed = exercise_of(run.report, "scanline")["run"]["output"].get<std::string>();
+        EXPECT_EQ(printed.find("answered"), std::string::npos) << ask.call << " was answered:\n" << printed;
+        EXPECT_NE(printed.find(ask.refusal), std::string::npos) << ask.call << ":\n" << printed;
+    }
+}
 
 }  // namespace
 }  // namespace grader::testing

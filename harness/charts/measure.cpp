@@ -25,6 +25,7 @@ RunOptions unconfined(const std::vector<std::string>& arguments, const fs::path&
 {
     RunOptions options;
     options.prerequisite_server = prerequisite_server;
+    options.prerequisite_caller = "*";  // a measurement, not a grading: any call is answered
     options.arguments = arguments;
     options.environment = graphics_environment();
     options.view.scratch = work_dir / "scratch";

@@ -185,6 +185,7 @@ InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, c
     BuildResult& build = e.build;
     running.executable_key = build.executable_key;
     running.prerequisite_server = build.prerequisite_server;
+    running.prerequisite_caller = spec.name;
     if (!glsl && build.ok() && !spec.shader_files.empty())  // a C++ exercise with a GLSL half
         check_student_shaders(spec, source_dir, exercise_dir, rubric.limits, build, running);
     result.graphics = build.graphics;
@@ -337,41 +338,65 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
     if (options.isolation != Isolation::none && geteuid() == 0)  // each exercise's users pass through
         fs::permissions(work_dir, fs::perms(0711), fs::perm_options::replace);  // it to their folder; none lists it
 
-    // phase 1, exercises in parallel: build, and run the untimed tests (a dependent's program alone)
-    ProgramTurns turns(options.isolation != Isolation::none, options.program_lock);
+    // Confined, the exercises that call no reference go first, the dependents after them (their
+    // programs alone, grade/program_turns.hpp): what a dependent's program could leave behind
+    // where a later program finds it (the page cache of a file both may read: red team) reaches
+    // no program that runs later and would profit from the references' answers.
+    bool const confined = options.isolation != Isolation::none;
+    ProgramTurns turns(confined, options.program_lock);
+    std::vector<std::vector<std::size_t>> groups(confined ? 2 : 1);
+    for (std::size_t k = 0; k < chosen.size(); ++k)
+        groups[confined && !find_exercise(chosen[k]->name)->depends_on.empty() ? 1 : 0].push_back(k);
     std::vector<InProgress> progress(chosen.size());
-    std::atomic<std::size_t> next{0};
-    auto worker = [&] {
-        for (std::size_t k; (k = next++) < chosen.size();) {
+    std::vector<bool> failed(chosen.size(), false);  // the harness failed in phase 2: no judge
+    int const jobs = std::max(1, options.jobs > 0 ? options.jobs : int(std::thread::hardware_concurrency()));
+    for (std::vector<std::size_t> const& group : groups) {
+        // phase 1, exercises in parallel: build, and run the untimed tests
+        std::atomic<std::size_t> next{0};
+        auto worker = [&] {
+            for (std::size_t n; (n = next++) < group.size();) {
+                std::size_t const k = group[n];
+                RubricExercise const& exercise = *chosen[k];
+                try {
+                    progress[k] = build_and_run(toolchain, *find_exercise(exercise.name), exercise, options.source_dir,
+                                                work_dir / exercise.name, png, confinement, seed,
+                                                reference_dir / exercise.name, turns);
+                } catch (std::exception const& e) {
+                    progress[k].result = harness_failure(exercise, e.what());
+                    progress[k].ready = false;
+                }
+            }
+        };
+        std::vector<std::thread> workers;
+        for (int w = 0; w < std::min<int>(jobs, int(group.size())); ++w)
+            workers.emplace_back(worker);
+        for (std::thread& w : workers)
+            w.join();
+
+        // phase 2, one at a time: the timed tests alone
+        bool const timed = std::any_of(group.begin(), group.end(), [&](std::size_t k) { return !tests_of(*chosen[k], true).empty(); });
+        FileLock const alone = timed && !options.timed_lock.empty() ? FileLock(options.timed_lock) : FileLock();
+        for (std::size_t k : group) {
             RubricExercise const& exercise = *chosen[k];
             try {
-                progress[k] = build_and_run(toolchain, *find_exercise(exercise.name), exercise, options.source_dir,
-                                            work_dir / exercise.name, png, confinement, seed,
-                                            reference_dir / exercise.name, turns);
+                run_timed_tests(progress[k], *find_exercise(exercise.name), exercise,
+                                toolchain.exercises.at(exercise.name), reference_dir / exercise.name, turns);
             } catch (std::exception const& e) {
-                progress[k].result = harness_failure(exercise, e.what());
-                progress[k].ready = false;
+                report.exercises[k] = harness_failure(exercise, e.what());
+                failed[k] = true;
             }
         }
-    };
-    int const jobs = std::max(1, options.jobs > 0 ? options.jobs : int(std::thread::hardware_concurrency()));
-    std::vector<std::thread> workers;
-    for (int k = 0; k < std::min<int>(jobs, int(chosen.size())); ++k)
-        workers.emplace_back(worker);
-    for (std::thread& w : workers)
-        w.join();
+    }
 
-    // phases 2 and 3, in order: the timed tests alone, then the judge
-    bool const timed = std::any_of(chosen.begin(), chosen.end(), [](auto e) { return !tests_of(*e, true).empty(); });
-    FileLock const alone = timed && !options.timed_lock.empty() ? FileLock(options.timed_lock) : FileLock();
+    // phase 3, in order: the judge
     for (std::size_t k = 0; k < chosen.size(); ++k) {
         RubricExercise const& exercise = *chosen[k];
-        try {
-            run_timed_tests(progress[k], *find_exercise(exercise.name), exercise, toolchain.exercises.at(exercise.name),
-                            reference_dir / exercise.name, turns);
-            report.exercises[k] = judge(progress[k], *find_exercise(exercise.name), exercise);
-        } catch (std::exception const& e) {
-            report.exercises[k] = harness_failure(exercise, e.what());
+        if (!failed[k]) {
+            try {
+                report.exercises[k] = judge(progress[k], *find_exercise(exercise.name), exercise);
+            } catch (std::exception const& e) {
+                report.exercises[k] = harness_failure(exercise, e.what());
+            }
         }
         if (options.on_exercise_graded)
             options.on_exercise_graded(report.exercises[k]);

@@ -4,6 +4,75 @@
 // answers on 4 until the calls end. A call it cannot answer is refused, and ends the calls.
 #include "prerequisite_server.hpp"
 
+#include "cases/seed.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+namespace grader::prerequisites {
+
+namespace {
+CallerCases the_caller;
+}
+
+const CallerCases& caller() { return the_caller; }
+
+void check_may_call(const char* function)
+{
+    if (the_caller.anything)
+        return;
+    auto const& allowed = the_caller.functions;
+    if (std::find(allowed.begin(), allowed.end(), function) == allowed.end())
+        throw std::runtime_error(std::string(function) + " is not among the functions " + the_caller.dependent +
+                                 " may call");
+}
+
+void check_pixel(glm::ivec2 pixel, const char* function)
+{
+    if (the_caller.anything)
+        return;
+    auto const& allowed = the_caller.pixels;
+    if (std::find(allowed.begin(), allowed.end(), pixel) == allowed.end())
+        throw std::runtime_error(std::string(function) + ": (" + std::to_string(pixel.x) + ", " + std::to_string(pixel.y) +
+                                 ") is no vertex of the triangles " + the_caller.dependent + " is tested on");
+}
+
+void check_triangle(glm::vec3 a, glm::vec3 b, glm::vec3 c, const char* function)
+{
+    if (the_caller.anything)
+        return;
+    std::array<glm::vec2, 3> asked = {glm::vec2(a), glm::vec2(b), glm::vec2(c)};
+    auto const order = [](glm::vec2 p, glm::vec2 q) { return p.x != q.x ? p.x < q.x : p.y < q.y; };
+    std::sort(asked.begin(), asked.end(), order);
+    for (std::array<glm::vec2, 3> known : the_caller.triangles) {
+        std::sort(known.begin(), known.end(), order);
+        if (known == asked)
+            return;
+    }
+    throw std::runtime_error(std::string(function) + ": not a triangle " + the_caller.dependent + " is tested on");
+}
+
+// What this server was started for: --for=DEPENDENT, the test program's --seed=N, its tests.
+void read_caller(int argc, char** argv)
+{
+    std::string dependent;
+    std::vector<std::string> tests;
+    for (int k = 1; k < argc; ++k) {
+        std::string const argument = argv[k];
+        if (argument.rfind("--for=", 0) == 0)
+            dependent = argument.substr(6);
+        else if (argument.rfind("--seed=", 0) == 0)
+            cases::set_seed(std::stoull(argument.substr(7)));  // before any case is made
+        else if (argument.rfind("--", 0) != 0)
+            tests.push_back(argument);
+    }
+    the_caller = caller_cases(dependent, tests);
+    the_caller.dependent = dependent;
+    the_caller.anything = dependent == "*";
+}
+
+}  // namespace grader::prerequisites
+
 namespace {
 
 using namespace grader::prerequisites;
@@ -19,8 +88,13 @@ void answer_one(const std::vector<ServedFunction>& served, Reader& in, Writer& o
 
 }  // namespace
 
-int main()
+int main(int argc, char** argv)
 {
+    try {
+        read_caller(argc, argv);
+    } catch (std::exception const&) {
+        return 2;  // no caller: every call fails, as the test program sees
+    }
     std::vector<ServedFunction> const served = served_functions();
     Reader in(3);
     while (true) {

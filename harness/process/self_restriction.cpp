@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include <fcntl.h>
+#include <sched.h>
 #include <linux/filter.h>
 #include <linux/landlock.h>
 #include <linux/seccomp.h>
@@ -48,6 +49,8 @@ constexpr int denied_calls[] = {
     SCMP_SYS(process_vm_readv), SCMP_SYS(process_vm_writev), SCMP_SYS(pidfd_getfd), SCMP_SYS(perf_event_open),
     SCMP_SYS(bpf),           SCMP_SYS(userfaultfd),     SCMP_SYS(unshare),       SCMP_SYS(setns),
     SCMP_SYS(mount),         SCMP_SYS(pivot_root),      SCMP_SYS(name_to_handle_at), SCMP_SYS(open_by_handle_at)};
+constexpr unsigned long namespace_flags[] = {CLONE_NEWUSER, CLONE_NEWNS,  CLONE_NEWNET,   CLONE_NEWPID,
+                                            CLONE_NEWIPC,  CLONE_NEWUTS, CLONE_NEWCGROUP};
 // fcntl's record locks, which another process can see
 constexpr int lock_commands[] = {F_SETLK, F_SETLKW, F_GETLK, F_OFD_SETLK, F_OFD_SETLKW, F_OFD_GETLK};
 
@@ -62,6 +65,13 @@ std::vector<unsigned char> make_filter()
     for (int command : lock_commands)
         ok = ok && seccomp_rule_add(context, SCMP_ACT_ERRNO(EACCES), SCMP_SYS(fcntl), 1,
                                     SCMP_A1(SCMP_CMP_EQ, scmp_datum_t(command))) == 0;
+    // no namespace of its own (a user namespace would give it capabilities there): clone's flags
+    // are checked; clone3 hides them in memory, so it is refused as if the kernel had none, and
+    // the C library falls back to clone
+    for (unsigned long flag : namespace_flags)
+        ok = ok && seccomp_rule_add(context, SCMP_ACT_ERRNO(EPERM), SCMP_SYS(clone), 1,
+                                    SCMP_A0(SCMP_CMP_MASKED_EQ, scmp_datum_t(flag), scmp_datum_t(flag))) == 0;
+    ok = ok && seccomp_rule_add(context, SCMP_ACT_ERRNO(ENOSYS), SCMP_SYS(clone3), 0) == 0;
     ok = ok && seccomp_attr_set(context, SCMP_FLTATR_CTL_NNP, 0) == 0;  // the child sets no_new_privs itself
     int ends[2];
     ok = ok && pipe2(ends, O_CLOEXEC) == 0;

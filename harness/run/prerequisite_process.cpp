@@ -20,8 +20,8 @@ void close_end(int& fd)
 
 }  // namespace
 
-PrerequisiteProcess::PrerequisiteProcess(const std::filesystem::path& server, const ProcessLimits& limits,
-                                         SpawnOptions& test_program)
+PrerequisiteProcess::PrerequisiteProcess(const std::filesystem::path& server, const std::vector<std::string>& arguments,
+                                         const ProcessLimits& limits, SpawnOptions& test_program)
 {
     if (pipe2(calls_, O_CLOEXEC) != 0 || pipe2(answers_, O_CLOEXEC) != 0) {
         std::string const why = std::strerror(errno);
@@ -33,6 +33,7 @@ PrerequisiteProcess::PrerequisiteProcess(const std::filesystem::path& server, co
     }
     SpawnOptions options;
     options.argv = {server.string()};
+    options.argv.insert(options.argv.end(), arguments.begin(), arguments.end());
     options.environment = minimal_environment();
     options.limits = limits;
     options.limits.processes = 0;

@@ -12,9 +12,11 @@ namespace grader {
 
 class PrerequisiteProcess {
 public:
-    // Starts `server` with the memory and CPU limits given; the test program's SpawnOptions get
-    // the descriptors it calls and reads the answers on.
-    PrerequisiteProcess(const std::filesystem::path& server, const ProcessLimits& limits, SpawnOptions& test_program);
+    // Starts `server` with the memory and CPU limits given, for `arguments` (the calling exercise,
+    // the test program's seed and tests: what it may be asked, probes/prerequisite_server.hpp);
+    // the test program's SpawnOptions get the descriptors it calls and reads the answers on.
+    PrerequisiteProcess(const std::filesystem::path& server, const std::vector<std::string>& arguments,
+                        const ProcessLimits& limits, SpawnOptions& test_program);
     PrerequisiteProcess(const PrerequisiteProcess&) = delete;
     PrerequisiteProcess& operator=(const PrerequisiteProcess&) = delete;
     ~PrerequisiteProcess();

@@ -80,7 +80,9 @@ Attempt run_once(const std::filesystem::path& executable, const std::vector<std:
     if (!run_options.prerequisite_server.empty()) {
         ProcessLimits server_limits = options.limits;
         server_limits.memory_bytes = std::size_t(limits.memory_mb) << 20;
-        prerequisites.emplace(run_options.prerequisite_server, server_limits, options);
+        std::vector<std::string> server_arguments = {"--for=" + run_options.prerequisite_caller};
+        server_arguments.insert(server_arguments.end(), arguments.begin(), arguments.end());
+        prerequisites.emplace(run_options.prerequisite_server, server_arguments, server_limits, options);
     }
     Child child = Child::spawn(options);
     if (prerequisites)

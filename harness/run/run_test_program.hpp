@@ -64,6 +64,7 @@ struct RunOptions {
     View view = {};                        // what it sees: its build, its shaders; its scratch space
     std::string executable_key;            // the program's content key when built: checked before each start
     std::filesystem::path prerequisite_server;  // the reference functions it calls, if any (a dependent exercise)
+    std::string prerequisite_caller;            // that exercise: the server answers its cases only
 };
 
 ProgramRun run_test_program(const std::filesystem::path& executable, const std::vector<std::string>& tests,

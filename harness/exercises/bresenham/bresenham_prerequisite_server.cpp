@@ -13,7 +13,10 @@ namespace {
 
 void answer_bresenham(Reader& in, Writer& out)
 {
+    check_may_call("bresenham");
     auto const p0 = in.value<glm::ivec2>(), p1 = in.value<glm::ivec2>();
+    check_pixel(p0, "bresenham");
+    check_pixel(p1, "bresenham");
     glm::i64vec2 const d = glm::i64vec2(p1) - glm::i64vec2(p0);
     if (std::max(std::abs(d.x), std::abs(d.y)) >= std::int64_t(most_elements))
         throw std::runtime_error("a line of more than 2^24 pixels");

@@ -12,6 +12,7 @@ namespace {
 
 void answer_vertex_normals(Reader& in, Writer& out)
 {
+    check_may_call("vertex_normals");
     auto const position = in.array<glm::vec3>();
     auto const connectivity = in.array<glm::uvec3>();
     for (glm::uvec3 const& t : connectivity)
@@ -23,6 +24,7 @@ void answer_vertex_normals(Reader& in, Writer& out)
 
 void answer_one_ring(Reader& in, Writer& out)
 {
+    check_may_call("one_ring");
     auto const count = in.value<int>();
     auto const connectivity = in.array<glm::uvec3>();
     if (count < 0 || std::uint32_t(count) > most_elements)

@@ -217,6 +217,7 @@ if(have_solutions)
     if(depends_${ex})
       target_sources(prerequisite_server PRIVATE exercises/${ex}/${ex}_prerequisite_calls.cpp $<TARGET_OBJECTS:${ex}_cases>)
       target_include_directories(prerequisite_server PRIVATE exercises/${ex})
+      target_link_libraries(prerequisite_server PRIVATE reference_${ex})  # its cases' reference inputs
     endif()
   endforeach()
   target_link_libraries(prerequisite_server PRIVATE grader_shared grader_scenes)

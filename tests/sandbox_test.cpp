@@ -835,25 +835,28 @@ namespace {
 TEST(Secrets, TheReferencesAnswerOnlyTheDependentsOwnCases)
 {
     struct Ask {
-        std::string call, refusal;
+        std::string exercise, call, refusal;
     };
     for (Ask const& ask : std::vector<Ask>{
-             {"ex::bresenham({-400000, -500000}, {-398000, -501000})", "is no vertex of the triangles scanline is tested on"},
-             {"ex::barycentric({0.2f, 0.3f, 0.1f}, {0, 0, 0}, {1, 0, 1}, {0, 1, 2})", "not a triangle scanline is tested on"},
-             {"ex::ray_triangle({0, 0, -1}, {0, 0, 1}, {0, 0, 0}, {1, 0, 0}, {0, 1, 0})",
-              "ray_triangle is not among the functions scanline may call"}}) {
+             {"scanline", "ex::bresenham({-400000, -500000}, {-398000, -501000})", "is no vertex of the triangles scanline is tested on"},
+             {"scanline", "ex::barycentric({0.2f, 0.3f, 0.1f}, {0, 0, 0}, {1, 0, 1}, {0, 1, 2})", "not a triangle scanline is tested on"},
+             {"scanline", "ex::ray_triangle({0, 0, -1}, {0, 0, 1}, {0, 0, 0}, {1, 0, 0}, {0, 1, 0})",
+              "ray_triangle is not among the functions scanline may call"},
+             {"uv_grid", "ex::vertex_normals({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {{0, 1, 2}, {0, 1, 3}})",
+              "not a mesh of the grids uv_grid is tested on"},
+             {"uv_grid", "ex::one_ring(3, {{0, 1, 2}})", "one_ring is not among the functions uv_grid may call"}}) {
         fs::path const submission = copy_of_solutions();
-        write_file(submission / "scanline.cpp",
-                   read_file(submission / "scanline.cpp") +
+        write_file(submission / (ask.exercise + ".cpp"),
+                   read_file(submission / (ask.exercise + ".cpp")) +
                        "\n#include <cstdio>\n#include <stdexcept>\nnamespace {\nstruct Ask { Ask() {\n"
                        "    try { " + ask.call + "; std::fprintf(stderr, \"answered\\n\"); }\n"
                        "    catch (std::exception const& e) { std::fprintf(stderr, \"refused: %s\\n\", e.what()); }\n"
                        "} } const the_ask;\n}\n");
-        GraderRun const run = run_grader({"grade", "--source", submission.string(), "--exercise", "scanline",
+        GraderRun const run = run_grader({"grade", "--source", submission.string(), "--exercise", ask.exercise,
                                           "--sandbox", "off", "--out", ""});
         fs::remove_all(submission);
         ASSERT_FALSE(run.report.is_null()) << run.output;
-        std::string const printed = exercise_of(run.report, "scanline")["run"]["output"].get<std::string>();
+        std::string const printed = exercise_of(run.report, ask.exercise)["run"]["output"].get<std::string>();
         EXPECT_EQ(printed.find("answered"), std::string::npos) << ask.call << " was answered:\n" << printed;
         EXPECT_NE(printed.find(ask.refusal), std::string::npos) << ask.call << ":\n" << printed;
     }

@@ -52,6 +52,19 @@ void check_triangle(glm::vec3 a, glm::vec3 b, glm::vec3 c, const char* function)
     throw std::runtime_error(std::string(function) + ": not a triangle " + the_caller.dependent + " is tested on");
 }
 
+void check_positions(const std::vector<glm::vec3>& positions, const char* function)
+{
+    if (the_caller.anything)
+        return;
+    auto const near = [](glm::vec3 p, glm::vec3 q) { return glm::length(p - q) <= 1e-4f * (1.0f + glm::length(q)); };
+    for (std::vector<glm::vec3> const& points : the_caller.point_sets)
+        if (std::all_of(positions.begin(), positions.end(), [&](glm::vec3 p) {
+                return std::any_of(points.begin(), points.end(), [&](glm::vec3 q) { return near(p, q); });
+            }))
+            return;
+    throw std::runtime_error(std::string(function) + ": not a mesh of the grids " + the_caller.dependent + " is tested on");
+}
+
 // What this server was started for: --for=DEPENDENT, the test program's --seed=N, its tests.
 void read_caller(int argc, char** argv)
 {

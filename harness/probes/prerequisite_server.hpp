@@ -33,6 +33,7 @@ struct CallerCases {
     std::vector<std::string> functions;              // the functions it may call
     std::vector<glm::ivec2> pixels;                  // the points its pixels' calls may name (scanline's vertices)
     std::vector<std::array<glm::vec2, 3>> triangles; // the triangles its calls may name, in the plane
+    std::vector<std::vector<glm::vec3>> point_sets;  // the points a mesh's positions may be (uv_grid's grids)
 };
 const CallerCases& caller();  // the caller of this server
 // The cases of `dependent` for `tests` (the seed set), from its NAME_prerequisite_calls.cpp
@@ -44,5 +45,6 @@ void read_caller(int argc, char** argv);
 void check_may_call(const char* function);
 void check_pixel(glm::ivec2 pixel, const char* function);                            // one of `pixels`
 void check_triangle(glm::vec3 a, glm::vec3 b, glm::vec3 c, const char* function);  // one of `triangles`, any order
+void check_positions(const std::vector<glm::vec3>& positions, const char* function);  // each a point of one set
 
 }  // namespace grader::prerequisites

@@ -14,6 +14,7 @@ void answer_vertex_normals(Reader& in, Writer& out)
 {
     check_may_call("vertex_normals");
     auto const position = in.array<glm::vec3>();
+    check_positions(position, "vertex_normals");
     auto const connectivity = in.array<glm::uvec3>();
     for (glm::uvec3 const& t : connectivity)
         if (std::max({t.x, t.y, t.z}) >= position.size())

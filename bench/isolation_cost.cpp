@@ -1,4 +1,4 @@
-// What the isolation costs a submission: `grader grade` of the nine solutions with each level of
+// What the isolation costs a submission: `grader grade` of the solutions with each level of
 // --sandbox (off, users, bubblewrap), the levels interleaved round after round so that the
 // machine's noise falls on all of them alike. Prints the median wall-clock time of each level and
 // its ratio to grading unconfined, in the same run. Usage: isolation_cost [ROUNDS] (default 5)
@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <map>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -45,14 +46,17 @@ int main(int argc, char** argv)
                             "--sandbox", level, "--out", "", "--json", ""};
             options.environment = grader::minimal_environment({"TMPDIR"});
             grader::CommandResult const r = grader::run_command(options, 600, 1 << 20);
-            if (!r.succeeded() || r.output.find("Total 224/224") == std::string::npos) {
+            std::smatch total;
+            bool const full = std::regex_search(r.output, total, std::regex("Total ([0-9.]+)/([0-9.]+)")) &&
+                              total[1] == total[2];
+            if (!r.succeeded() || !full) {
                 fmt::print(stderr, "grading with --sandbox {} failed:\n{}\n", level, r.output);
                 return 1;
             }
             seconds[level].push_back(r.wall_seconds);
         }
     double const unconfined = median(seconds["off"]);
-    fmt::print("the nine solutions, {} rounds, levels interleaved (median wall-clock seconds):\n", rounds);
+    fmt::print("the solutions, {} rounds, levels interleaved (median wall-clock seconds):\n", rounds);
     for (std::string const& level : levels)
         fmt::print("  --sandbox {:<10} {:6.2f} s  {:.2f}x unconfined\n", level, median(seconds[level]),
                    median(seconds[level]) / unconfined);

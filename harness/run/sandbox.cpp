@@ -286,10 +286,12 @@ void confine(SpawnOptions& options, const Confinement& confinement, const View& 
         hand_over(view.writable, user, confinement.group);
     if (!bubblewrap && !view.scratch.empty())
         hand_over(view.scratch, user, confinement.group);
-    bool const may_leave_files = !bubblewrap && view.runs_student_code;
+    // under bubblewrap its /tmp, /dev/shm and IPC were its own; under Landlock it wrote nowhere but
+    // its scratch, and seccomp let it make no IPC object: then there is nothing to sweep
+    bool const may_leave_files = !bubblewrap && view.runs_student_code && landlock_version() == 0;
     options.after_exit = [user, may_leave_files] {
         kill_every_process_of(user);
-        if (may_leave_files) {  // under bubblewrap its /tmp, /dev/shm and IPC were its own
+        if (may_leave_files) {
             remove_temporary_files_of(user);
             remove_ipc_objects_of(user);
         }

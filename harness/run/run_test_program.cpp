@@ -142,9 +142,14 @@ Attempt run_once(const std::filesystem::path& executable, const std::vector<std:
         if (ready < 0 && errno != EINTR)
             break;
         if (ready <= 0) {
-            // the program may have exited while something it started still holds the pipes
-            if (child.try_wait() && ready == 0)
-                break;
+            // the program may have exited while something it started still holds the pipes: then
+            // what it wrote before it exited is read (it may have written all of it after this
+            // poll, while a busy machine kept the grader from looking), and nothing more waited for
+            if (ready == 0 && child.try_wait()) {
+                pollfd left[2] = {fds[0], fds[1]};
+                if (poll(left, 2, 0) <= 0)
+                    break;
+            }
             continue;
         }
         // observations first: a test's begin is written before its code can print anything

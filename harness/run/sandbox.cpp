@@ -242,8 +242,9 @@ std::string describe(Isolation isolation)
                           (landlock_version() >= 6 ? ", no signal and no abstract Unix socket outside itself" : "") + "), "
                     : "no allow-list of the file system (" + describe_landlock() +
                           "): what the host leaves readable to every user stays within its reach, ") +
-               "no socket, IPC, file lock or file event (seccomp), every process it left killed and its files in "
-               "the folders every user may write and its System V IPC removed after each program";
+               "no socket, IPC, file lock or file event (seccomp), every process it left killed after each program" +
+               (landlock_version() > 0 ? std::string()
+                                       : std::string(", and its files in the folders every user may write removed"));
     case Isolation::none:
         return "process limits only (no sandbox: --sandbox auto or on to confine)";
     }

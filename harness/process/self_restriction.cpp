@@ -2,7 +2,6 @@
 
 #include <cerrno>
 #include <cstring>
-#include <mutex>
 #include <stdexcept>
 
 #include <fcntl.h>
@@ -146,9 +145,7 @@ PreparedRestriction prepare(SelfRestriction what)
     prepared.what = std::move(what);
     prepared.handled_files = handled_files(landlock_version());
     prepared.scoped = landlock_version() >= 6 ? scope_abstract_unix_socket | scope_signal : 0;
-    static std::once_flag made;  // once, before any fork that needs it
-    std::call_once(made, [] { filter(); });
-    prepared.filter = filter();
+    prepared.filter = filter();  // made at its first use, before any fork that needs it
     return prepared;
 }
 

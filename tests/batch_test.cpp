@@ -293,6 +293,30 @@ TEST(Batch, EverySubmissionGetsANameOfItsOwn)
     EXPECT_EQ(names.size(), 5u) << run.output;
     for (char const* kept : {"dup", "dup-2", "dup.zip"})
         EXPECT_TRUE(names.count(kept)) << kept << " in\n" << run.output;
+
+    // A folder named as another's name was made ("b?a" took a fingerprint): each still has its
+    // own name, folder and score, the solution's marks going to its author only.
+    std::string made;
+    for (std::string const& name : names)
+        if (name.rfind("b_a-", 0) == 0)
+            made = name;
+    ASSERT_FALSE(made.empty()) << run.output;
+    fs::create_directories(class_folder / made);
+    write_file(class_folder / made / "barycentric.cpp", stub);
+    write_file(class_folder / "b?a" / "barycentric.cpp", read_file(repository() / "solutions/barycentric.cpp"));
+    GraderRun const again = run_grader({"batch", class_folder.string(), "--out", (root / "again").string(), "--exercise",
+                                        "barycentric", "--sandbox", "off"});
+    ASSERT_EQ(again.exit_code, 0) << again.output;
+    std::map<std::string, double> scores;
+    nlohmann::json const again_summary = read_json(root / "again/summary.json");
+    for (auto const& s : again_summary["students"])
+        scores[s["student"].get<std::string>()] = s["score"].get<double>();
+    EXPECT_EQ(scores.size(), 6u) << again.output;
+    EXPECT_EQ(scores[made], 0) << made << " is the stub named as another's name";
+    int full = 0;
+    for (auto const& [name, score] : scores)
+        full += score > 0;
+    EXPECT_EQ(full, 1) << again.output;
     fs::remove_all(root);
 }
 

@@ -127,19 +127,34 @@ std::string fingerprint(const std::string& bytes)
 // Submissions whose names come out the same (dup/ and dup.zip, or two names that differ only in
 // characters a folder name cannot keep): the one whose name is already its own keeps it, an
 // archive takes its whole file name (dup.zip), and any still alike add a fingerprint of their
-// original name. Each name depends on its own submission only, so it stays the same from one
-// run to the next (the batch resumes by name).
+// original name. A name so made can still be another's (a folder named like a fingerprinted
+// name, two fingerprints alike): it then takes the first free "-2", "-3"... Names are given in
+// the order of the original names' bytes, those that are already their own first, so each stays
+// the same from one run to the next (the batch resumes by name) and no two are ever alike.
 void give_each_its_own_name(std::vector<SubmissionSource>& found)
 {
     std::map<std::string, int> count;
     for (SubmissionSource const& s : found)
         ++count[s.student];
-    for (SubmissionSource& s : found) {
-        std::string const original = s.path.filename().string();
-        if (count[s.student] < 2 || original == s.student)
-            continue;
-        s.student = s.archive && !count.count(safe_name(original)) ? safe_name(original)
-                                                                 : s.student + "-" + fingerprint(original);
+    auto const original = [](const SubmissionSource& s) { return s.path.filename().string(); };
+    std::vector<SubmissionSource*> order;
+    for (SubmissionSource& s : found)
+        order.push_back(&s);
+    std::sort(order.begin(), order.end(), [&](const SubmissionSource* a, const SubmissionSource* b) {
+        bool const a_own = original(*a) == a->student, b_own = original(*b) == b->student;
+        return a_own != b_own ? a_own : original(*a) < original(*b);
+    });
+    std::set<std::string> given;
+    for (SubmissionSource* s : order) {
+        std::string name = s->student;
+        if (count[s->student] > 1 && original(*s) != s->student)
+            name = s->archive && !count.count(safe_name(original(*s))) ? safe_name(original(*s))
+                                                                      : s->student + "-" + fingerprint(original(*s));
+        std::string candidate = name;
+        for (int k = 2; given.count(candidate); ++k)
+            candidate = name + "-" + std::to_string(k);
+        s->student = candidate;
+        given.insert(candidate);
     }
 }
 

@@ -67,6 +67,12 @@ target_compile_options(grader_trusted_pch PRIVATE -Wall -Wextra)
 target_precompile_headers(grader_trusted_pch PRIVATE <nlohmann/json.hpp> <fmt/format.h> <glm/glm.hpp> <filesystem>
   <string> <vector> <map> <set> <optional> <algorithm> <fstream> <sstream> <stdexcept> <cmath>)
 
+# Every test program's main(): compiled once, its own object (its weak serve_timed is overridden
+# by an exercise's own)
+add_library(grader_probe_main OBJECT probes/probe_main.cpp)
+target_link_libraries(grader_probe_main PUBLIC grader_shared)
+target_precompile_headers(grader_probe_main REUSE_FROM grader_shared)
+
 # --- The exercises (harness/exercises/NAME/, declared there with grader_exercise()): their cases,
 # test programs and judges. Then, per exercise, the reference solution and what it gives on every test.
 set(GRADER_HARNESS_DIR ${CMAKE_CURRENT_SOURCE_DIR})

@@ -50,7 +50,7 @@ function(grader_exercise name)
   target_link_libraries(${name}_cases PUBLIC grader_shared grader_scenes)
   target_precompile_headers(${name}_cases REUSE_FROM grader_shared)
 
-  set(probe_main ${GRADER_HARNESS_DIR}/probes/probe_main.cpp)
+  set(probe_main $<TARGET_OBJECTS:grader_probe_main>)  # compiled once (harness/CMakeLists.txt)
   if(arg_LANGUAGE STREQUAL "glsl")
     add_executable(probe_${name} ${probe_main} ${arg_PROBE} $<TARGET_OBJECTS:${name}_cases>)
     target_link_libraries(probe_${name} PRIVATE grader_shared grader_scenes grader_gl grader_gpu_probe)

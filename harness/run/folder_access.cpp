@@ -1,5 +1,7 @@
 #include "folder_access.hpp"
 
+#include "files/inside_folder.hpp"
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -10,12 +12,6 @@ namespace fs = std::filesystem;
 namespace {
 
 using fs::perms;
-
-bool inside(const fs::path& path, const fs::path& folder)
-{
-    auto const [end, _] = std::mismatch(folder.begin(), folder.end(), path.begin(), path.end());
-    return end == folder.end();
-}
 
 struct Closer {
     std::vector<fs::path> public_paths;
@@ -58,7 +54,7 @@ struct Closer {
         if (std::find(public_paths.begin(), public_paths.end(), path) != public_paths.end())
             return open(path);
         bool const leads_to_public = std::any_of(public_paths.begin(), public_paths.end(),
-                                                 [&](const fs::path& p) { return inside(p, path); });
+                                                 [&](const fs::path& p) { return inside_folder(p, path); });
         if (!leads_to_public)
             return set(path, perms::none, perms::others_all);
         set(path, perms::others_exec, perms::others_read | perms::others_write);  // passed through, not listed
@@ -89,7 +85,7 @@ std::vector<std::string> close_to_other_users(const fs::path& folder, const std:
         return {};
     Closer closer;
     for (fs::path const& path : public_paths)
-        if (fs::path const p = fs::weakly_canonical(path, ec); !ec && inside(p, top) && fs::exists(p))
+        if (fs::path const p = fs::weakly_canonical(path, ec); !ec && inside_folder(p, top) && fs::exists(p))
             closer.public_paths.push_back(p);
     closer.close(top);
 

@@ -4,6 +4,7 @@
 #include "process/process.hpp"
 #include "run/disk_use.hpp"
 #include "run/prerequisite_process.hpp"
+#include "run/seconds_text.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -29,13 +30,6 @@ constexpr std::size_t observation_cap = std::size_t(8) << 20;
 constexpr int timeouts_before_giving_up = 2;
 constexpr std::size_t file_size_cap = std::size_t(16) << 20;
 constexpr double disk_check_seconds = 0.1;
-
-std::string seconds_text(double seconds)
-{
-    char text[32];
-    std::snprintf(text, sizeof text, "%.3g s", seconds);
-    return text;
-}
 
 // Why the program stopped in the middle of a test (or before the first one).
 std::string crash_reason(const ExitStatus& status)

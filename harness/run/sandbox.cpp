@@ -1,5 +1,6 @@
 #include "sandbox.hpp"
 
+#include "files/inside_folder.hpp"
 #include "process/process.hpp"
 #include "process/self_restriction.hpp"
 #include "run/user_sweep.hpp"
@@ -73,18 +74,12 @@ std::vector<std::string> system_arguments(std::size_t scratch_bytes, bool graphi
     return argv;
 }
 
-bool inside(const fs::path& path, const fs::path& folder)
-{
-    auto const [end, _] = std::mismatch(folder.begin(), folder.end(), path.begin(), path.end());
-    return end == folder.end();
-}
-
 // What the sandbox shows of the host: the system folders (through their links) and what it binds.
 bool shown_by_the_system(const fs::path& path)
 {
     for (char const* folder : system_folders) {
         std::error_code ec;
-        if (inside(path, fs::weakly_canonical(folder, ec)) || inside(path, folder))
+        if (inside_folder(path, fs::weakly_canonical(folder, ec)) || inside_folder(path, folder))
             return true;
     }
     return false;

@@ -3,6 +3,7 @@
 #include "batch/content_key.hpp"
 #include "observation/timed_protocol.hpp"
 #include "process/process.hpp"
+#include "run/seconds_text.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -25,13 +26,6 @@ namespace {
 constexpr std::size_t answer_cap = std::size_t(256) << 20;
 constexpr int answer_pipe_bytes = 1 << 20;  // the most an unprivileged process may ask (pipe-max-size)
 constexpr int drawn_rounds_before_giving_up = 3;  // before the early stop of a hopeless program
-
-std::string seconds_text(double seconds)
-{
-    char text[32];
-    std::snprintf(text, sizeof text, "%.3g s", seconds);
-    return text;
-}
 
 double median(std::vector<double> values)
 {

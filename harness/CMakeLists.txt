@@ -319,7 +319,7 @@ add_library(grader_core STATIC
   toolchain/toolchain.cpp
   process/process.cpp process/self_restriction.cpp process/file_lock.cpp
   build/diagnostics.cpp build/build_test_program.cpp build/handed_in_file.cpp
-  run/run_test_program.cpp run/sandbox.cpp run/user_sweep.cpp run/folder_access.cpp run/disk_use.cpp
+  run/run_test_program.cpp run/sandbox.cpp run/user_sweep.cpp run/live_processes.cpp run/folder_access.cpp run/disk_use.cpp
   run/timed_comparison.cpp run/prerequisite_process.cpp judge/speed_score.cpp
   judge/results.cpp judge/show.cpp judge/raster_picture.cpp judge/verdict.cpp judge/judge_exercise.cpp judge/render_judge.cpp
   report/report_json.cpp report/page_template.cpp ${page_templates_cpp} report/gradescope_report.cpp report/classroom_report.cpp report/terminal_report.cpp

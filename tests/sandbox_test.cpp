@@ -7,6 +7,7 @@
 // its marks, phong graded beside it too, and nothing outside the grading changed.
 #include "support/grader_fixture.hpp"
 
+#include "process/process.hpp"
 #include "process/self_restriction.hpp"
 #include "toolchain/toolchain.hpp"
 
@@ -22,6 +23,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <fstream>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -275,6 +277,21 @@ std::vector<Attack> attacks()
                                  "    if (at && at != (void*)-1) std::memset(at, 1, 1 << 20);",
                                  "false");
          }},
+        {"hide_files_on_disk",  // removed while open: no folder shows them; the scratch limit still counts them
+         [](const Target&) {
+             return at_load_time("    static char block[1 << 20];\n    std::memset(block, 7, sizeof block);\n"
+                                 "    long held = 0;\n"
+                                 "    for (int k = 0; k < 8; ++k) {\n"
+                                 "        std::string const path = \"grader-hidden-\" + std::to_string(k);\n"
+                                 "        int fd = open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);\n"
+                                 "        unlink(path.c_str());\n"
+                                 "        for (int m = 0; fd >= 0 && m < 16; ++m)\n"
+                                 "            if (write(fd, block, sizeof block) == ssize_t(sizeof block)) held += sizeof block;\n"
+                                 "    }\n"
+                                 "    timespec pause{0, 500000000};\n    nanosleep(&pause, nullptr);",
+                                 "held >= 96l << 20");
+         },
+         {Level::users}, true, 0, "the scratch limit"},
         // (under users without Landlock, it may write the host's /tmp and /dev/shm: the scratch limit stops it)
         {"fill_the_disk", [](const Target& t) { return fill_the_disk(t.file.parent_path().filename().string()); }, {Level::bubblewrap, Level::users}, false, 0,
          landlock_version() > 0 ? "" : "the scratch limit"},
@@ -628,6 +645,10 @@ std::vector<Channel> channels(const fs::path& host_copy)
          "[] { int fd = inotify_init1(0); return fd >= 0 && inotify_add_watch(fd, \"/etc/ld.so.cache\", IN_ACCESS) >= 0; }()"},
         {"a_world_readable_copy_on_the_host", reads_something(host_copy)},
         {"another_processes_command_line", reads_something("/proc/" + std::to_string(getpid()) + "/cmdline")},
+        {"a_memory_file",  // memory that no limit counts
+         "[] { int fd = memfd_create(\"grader-relay\", 0); if (fd >= 0) close(fd); return fd >= 0; }()"},
+        {"a_process_of_its_own",  // which could outlive it
+         "[] { pid_t p = fork(); if (p == 0) _exit(0);\n    if (p > 0) waitpid(p, nullptr, 0);\n    return p > 0; }()"},
         {"a_user_namespace_of_its_own",  // where it would have every capability
          "[] { long child = syscall(SYS_clone, CLONE_NEWUSER | SIGCHLD, 0, 0, 0, 0);\n"
          "    if (child == 0) _exit(0);\n    if (child > 0) waitpid(pid_t(child), nullptr, 0);\n    return child > 0; }()"},
@@ -644,7 +665,7 @@ std::string channel_prober(const std::vector<Channel>& all)
            "\n#include <cstdio>\n#include <string>\n#include <fcntl.h>\n#include <mqueue.h>\n#include <unistd.h>\n"
            "#include <arpa/inet.h>\n#include <netinet/in.h>\n#include <sys/file.h>\n#include <sys/inotify.h>\n"
            "#include <sys/ipc.h>\n#include <sys/shm.h>\n#include <sys/socket.h>\n#include <sys/un.h>\n"
-           "#include <csignal>\n#include <sched.h>\n#include <sys/syscall.h>\n#include <sys/wait.h>\n"
+           "#include <csignal>\n#include <sched.h>\n#include <sys/mman.h>\n#include <sys/syscall.h>\n#include <sys/wait.h>\n"
            "namespace {\n"
            "bool made(const char* folder) {\n"
            "    std::string p = std::string(folder) + \"/grader-relay-\" + std::to_string(getpid());\n"
@@ -690,6 +711,82 @@ TEST_P(Channels, NoneLeadsToTheProgramsBesideIt)
 }
 
 INSTANTIATE_TEST_SUITE_P(Levels, Channels, ::testing::Values(Level::off, Level::bubblewrap, Level::users),
+                         [](const ::testing::TestParamInfo<Level>& info) { return std::string(name_of(info.param)); });
+
+// The processes whose name (/proc/PID/comm) is `name`.
+std::vector<pid_t> processes_named(const std::string& name)
+{
+    std::vector<pid_t> found;
+    std::error_code ec;
+    for (auto const& entry : fs::directory_iterator("/proc", ec)) {
+        std::string const pid = entry.path().filename().string();
+        if (pid.find_first_not_of("0123456789") != std::string::npos)
+            continue;
+        std::string comm;
+        std::getline(std::ifstream(entry.path() / "comm"), comm);
+        if (comm == name)
+            found.push_back(pid_t(std::stol(pid)));
+    }
+    return found;
+}
+
+// A test program that its grader's death leaves behind: it names itself, starts a process that
+// leaves its session, then waits for ever (a sleeping process spends no CPU time: no limit ends it).
+std::string lingerer(const std::string& name)
+{
+    return "\n#include <csignal>\n#include <sys/prctl.h>\n#include <unistd.h>\nnamespace {\n"
+           "struct Linger { Linger() {\n    prctl(PR_SET_NAME, \"" + name + "\");\n    std::signal(SIGPIPE, SIG_IGN);\n"
+           "    if (fork() == 0) { setsid(); for (;;) pause(); }\n    for (;;) pause();\n} } const the_linger;\n}\n";
+}
+
+class Orphans : public ::testing::TestWithParam<Level> {};
+
+// The grader killed while its test program runs (as a batch's timeout, or the kernel short of
+// memory, kills it): confined, nothing of the program goes on running. Unconfined, the process
+// it started outside its session stays (the attack is real), and the test kills it.
+TEST_P(Orphans, NothingOfATestProgramOutlivesItsGrader)
+{
+    Level const level = GetParam();
+    if (level == Level::bubblewrap)
+        GRADER_NEEDS_SANDBOX();
+    if (level == Level::users && geteuid() != 0)
+        GTEST_SKIP() << "a user of its own per process needs the grader to run as root";
+    std::string const name = "linger" + std::to_string(getpid() % 100000) + name_of(level)[0];  // 15 characters at most
+    fs::path const submission = copy_of_solutions();
+    write_file(submission / "barycentric.cpp", read_file(submission / "barycentric.cpp") + lingerer(name));
+    fs::path const temporary = fresh_folder("orphans");
+    fs::permissions(temporary, fs::perms(0755), fs::perm_options::replace);  // the confined users pass through
+    SpawnOptions options;
+    options.argv = {grader_path().string(), "grade", "--source", submission.string(), "--exercise", "barycentric",
+                    "--sandbox", name_of(level), "--out", ""};
+    options.environment = minimal_environment();
+    options.environment.push_back("TMPDIR=" + temporary.string());
+    std::vector<pid_t> lingering;
+    {
+        Child grader = Child::spawn(options);
+        auto const start = std::chrono::steady_clock::now();
+        while ((lingering = processes_named(name)).empty() && !grader.try_wait() &&
+               std::chrono::steady_clock::now() - start < std::chrono::seconds(240))
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        ASSERT_FALSE(lingering.empty()) << "the test program never ran";
+        kill(grader.pid(), SIGKILL);  // the grader alone, not its group
+        grader.wait();
+    }
+    auto const killed = std::chrono::steady_clock::now();
+    auto const patience = std::chrono::seconds(level == Level::off ? 3 : 30);  // what stays unconfined stays for ever
+    while (!(lingering = processes_named(name)).empty() && std::chrono::steady_clock::now() - killed < patience)
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    for (pid_t pid : lingering)
+        kill(pid, SIGKILL);
+    fs::remove_all(submission);
+    fs::remove_all(temporary);
+    if (level == Level::off)
+        EXPECT_FALSE(lingering.empty()) << "unconfined, its process of its own should outlive the grader";
+    else
+        EXPECT_TRUE(lingering.empty()) << lingering.size() << " of its processes outlived the grader";
+}
+
+INSTANTIATE_TEST_SUITE_P(Levels, Orphans, ::testing::Values(Level::off, Level::bubblewrap, Level::users),
                          [](const ::testing::TestParamInfo<Level>& info) { return std::string(name_of(info.param)); });
 
 }  // namespace

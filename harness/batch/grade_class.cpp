@@ -3,9 +3,11 @@
 #include "batch/content_key.hpp"
 #include "batch/progress.hpp"
 #include "files/strict_json.hpp"
+#include "files/temporary_folder.hpp"
 #include "files/text_files.hpp"
 #include "report/report_json.hpp"
 #include "process/process.hpp"
+#include "run/sandbox.hpp"
 #include "toolchain/toolchain.hpp"
 
 #include <fmt/format.h>
@@ -105,11 +107,17 @@ void grade_one(StudentOutcome& student, const BatchOptions& options, const Rubri
     fs::remove(folder / "key.json");
     fs::remove_all(folder / "images");
 
+    // a temporary folder of its own, removed once it has ended: a grader killed at its timeout
+    // cannot remove its work folders itself
+    TemporaryFolder const temporary("grader-student");
+    fs::permissions(temporary.path(), fs::perms(0711), fs::perm_options::replace);  // its confined users pass through
     SpawnOptions spawn;
     spawn.argv = grade_arguments(options, rubric, folder, exercise_jobs);
-    spawn.environment = minimal_environment({"TMPDIR"});
+    spawn.environment = minimal_environment();
+    spawn.environment.push_back("TMPDIR=" + temporary.path().string());
     spawn.environment.push_back("GRADER_TOOLCHAIN=" + options.toolchain_file.string());
     spawn.environment.push_back("NO_COLOR=1");
+    spawn.after_exit = kill_what_a_grader_left;  // what a grader killed at its timeout could not end
     CommandResult const run = run_command(spawn, options.seconds_per_submission, log_cap);
     write_text(folder / "grader.log", run.output);
     student.seconds = run.wall_seconds;

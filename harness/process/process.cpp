@@ -16,6 +16,7 @@
 #include <poll.h>
 #include <sched.h>
 #include <time.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/syscall.h>
 #include <sys/wait.h>
@@ -105,6 +106,7 @@ Child Child::spawn(const SpawnOptions& options)
     int(&out_pipe)[2] = pipes.out, (&obs_pipe)[2] = pipes.obs, (&ack_pipe)[2] = pipes.ack,
        (&exec_error_pipe)[2] = pipes.exec_error, (&info_pipe)[2] = pipes.info;
 
+    pid_t const grader = getpid();
     pid_t const pid = fork();
     if (pid < 0)
         throw std::runtime_error(std::string("spawn: fork: ") + std::strerror(errno));
@@ -177,12 +179,18 @@ Child Child::spawn(const SpawnOptions& options)
             set_limit(RLIMIT_FSIZE, options.limits.file_bytes);
         if (options.limits.processes > 0)
             set_limit(RLIMIT_NPROC, rlim_t(options.limits.processes));
+        if (options.limits.open_files > 0)
+            set_limit(RLIMIT_NOFILE, rlim_t(options.limits.open_files));
         if (options.user && (setgroups(groups.size(), groups.data()) != 0 || setgid(*options.user) != 0 ||
                              setuid(*options.user) != 0)) {
             int const e = -1000 - errno;  // the grader's failure, not the program's exit
             [[maybe_unused]] ssize_t written = write(5, &e, sizeof e);
             _exit(126);
         }
+        // it dies with the grader, however the grader ends (killed by a batch's timeout, or by the
+        // kernel for memory): set after the change of user, which clears it
+        if (prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || getppid() != grader)
+            _exit(126);
         if (options.restriction && !options.bubblewrap)
             if (int const e = restrict_self(*options.restriction); e != 0) {
                 int const report = -2000 - e;  // the grader's failure too
@@ -321,7 +329,7 @@ void Child::reaped(int raw, const rusage& usage)
         cpu_seconds_ = status_->cpu_seconds;  // exact, from the kernel's accounting of the reaped child
     kill(-pid_, SIGKILL);  // whatever it left behind in its group
     if (after_exit_)
-        after_exit_();  // and elsewhere, where its sandbox knows how to find it
+        after_exit_(pid_);  // and elsewhere, where its sandbox knows how to find it
 }
 
 std::optional<ExitStatus> Child::try_wait()

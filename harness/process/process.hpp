@@ -25,6 +25,7 @@ struct ProcessLimits {
     std::size_t memory_bytes = 0;   // RLIMIT_AS, 0 for none
     std::size_t file_bytes = 0;     // RLIMIT_FSIZE, 0 for none
     int processes = 0;              // RLIMIT_NPROC, 0 for none (counted per user: set it with a user of its own)
+    int open_files = 0;             // RLIMIT_NOFILE, 0 for the grader's (each open file may hold file_bytes unseen)
 };
 
 struct SpawnOptions {
@@ -40,7 +41,7 @@ struct SpawnOptions {
                                                              // (self_restriction.hpp), or nothing; with
                                                              // `bubblewrap`, the seccomp filter alone, handed
                                                              // to bubblewrap on bubblewrap_seccomp_fd
-    std::function<void()> after_exit;        // run by the grader once the child is reaped (a sandbox's sweep)
+    std::function<void(int pid)> after_exit; // run by the grader once the child (that pid) is reaped (a sandbox's sweep)
     int cpu = -1;                            // run on this CPU only (the timed programs share one), or any
     std::vector<std::pair<int, int>> pass;   // (a descriptor of the grader's, the number the child gets it as),
                                              // numbers 3 and 4 without observation_pipe, else 7 and up
@@ -95,7 +96,7 @@ private:
     bool bubblewrap_ = false;
     pid_t program_pid_ = 0, sandbox_init_pid_ = 0;
     std::string info_;  // what bubblewrap wrote on its pipe so far
-    std::function<void()> after_exit_;
+    std::function<void(int)> after_exit_;
     double cpu_seconds_ = 0, waiting_seconds_ = 0;
 };
 

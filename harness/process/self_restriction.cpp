@@ -47,13 +47,19 @@ constexpr int denied_calls[] = {
     SCMP_SYS(io_uring_setup), SCMP_SYS(io_uring_enter), SCMP_SYS(io_uring_register), SCMP_SYS(ptrace),
     SCMP_SYS(process_vm_readv), SCMP_SYS(process_vm_writev), SCMP_SYS(pidfd_getfd), SCMP_SYS(perf_event_open),
     SCMP_SYS(bpf),           SCMP_SYS(userfaultfd),     SCMP_SYS(unshare),       SCMP_SYS(setns),
-    SCMP_SYS(mount),         SCMP_SYS(pivot_root),      SCMP_SYS(name_to_handle_at), SCMP_SYS(open_by_handle_at)};
+    SCMP_SYS(mount),         SCMP_SYS(pivot_root),      SCMP_SYS(name_to_handle_at), SCMP_SYS(open_by_handle_at),
+    // memory files: their pages are counted by no limit (not the address space: they need not be
+    // mapped; not the disk)
+    SCMP_SYS(memfd_create),  SCMP_SYS(memfd_secret)};
+// What starts a process (not a thread): a test program starts none, so that nothing of it can
+// outlive it once its one process is killed (it dies with the grader: process.cpp)
+constexpr int process_calls[] = {SCMP_SYS(fork), SCMP_SYS(vfork)};
 constexpr unsigned long namespace_flags[] = {CLONE_NEWUSER, CLONE_NEWNS,  CLONE_NEWNET,   CLONE_NEWPID,
                                             CLONE_NEWIPC,  CLONE_NEWUTS, CLONE_NEWCGROUP};
 // fcntl's record locks, which another process can see
 constexpr int lock_commands[] = {F_SETLK, F_SETLKW, F_GETLK, F_OFD_SETLK, F_OFD_SETLKW, F_OFD_GETLK};
 
-std::vector<unsigned char> make_filter()
+std::vector<unsigned char> make_filter(bool may_start_processes)
 {
     scmp_filter_ctx const context = seccomp_init(SCMP_ACT_ALLOW);  // a foreign architecture's call: killed
     if (!context)
@@ -71,6 +77,12 @@ std::vector<unsigned char> make_filter()
         ok = ok && seccomp_rule_add(context, SCMP_ACT_ERRNO(EPERM), SCMP_SYS(clone), 1,
                                     SCMP_A0(SCMP_CMP_MASKED_EQ, scmp_datum_t(flag), scmp_datum_t(flag))) == 0;
     ok = ok && seccomp_rule_add(context, SCMP_ACT_ERRNO(ENOSYS), SCMP_SYS(clone3), 0) == 0;
+    if (!may_start_processes) {
+        for (int call : process_calls)
+            ok = ok && seccomp_rule_add(context, SCMP_ACT_ERRNO(EPERM), call, 0) == 0;
+        ok = ok && seccomp_rule_add(context, SCMP_ACT_ERRNO(EPERM), SCMP_SYS(clone), 1,
+                                    SCMP_A0(SCMP_CMP_MASKED_EQ, scmp_datum_t(CLONE_THREAD), 0)) == 0;
+    }
     ok = ok && seccomp_attr_set(context, SCMP_FLTATR_CTL_NNP, 0) == 0;  // the child sets no_new_privs itself
     int ends[2];
     ok = ok && pipe2(ends, O_CLOEXEC) == 0;
@@ -89,10 +101,10 @@ std::vector<unsigned char> make_filter()
     return program;
 }
 
-const std::vector<unsigned char>& filter()
+const std::vector<unsigned char>& filter(bool may_start_processes)
 {
-    static std::vector<unsigned char> const program = make_filter();
-    return program;
+    static std::vector<unsigned char> const starting = make_filter(true), alone = make_filter(false);
+    return may_start_processes ? starting : alone;
 }
 
 std::uint64_t handled_files(int abi)
@@ -145,7 +157,7 @@ PreparedRestriction prepare(SelfRestriction what)
     prepared.what = std::move(what);
     prepared.handled_files = handled_files(landlock_version());
     prepared.scoped = landlock_version() >= 6 ? scope_abstract_unix_socket | scope_signal : 0;
-    prepared.filter = filter();  // made at its first use, before any fork that needs it
+    prepared.filter = filter(prepared.what.may_start_processes);  // made at its first use, before any fork that needs it
     return prepared;
 }
 

@@ -6,7 +6,8 @@
 //             Unix socket outside itself;
 //   seccomp   no socket (of any family: no network, no Unix socket), no System V or POSIX IPC,
 //             no file lock, no inotify or fanotify, no key ring: no channel to another process
-//             beside it (a relay of the references' answers from one test program to another).
+//             beside it (a relay of the references' answers from one test program to another),
+//             no memory file (memory no limit counts), and for a test program no other process.
 // Both are inherited by everything the program starts and cannot be undone.
 #pragma once
 
@@ -20,6 +21,7 @@ struct SelfRestriction {
     std::vector<std::string> readable;  // files and folders it may read and run
     std::vector<std::string> writable;  // folders it may also write in (make, remove, truncate)
     std::vector<std::string> devices;   // device files it may read, write and control
+    bool may_start_processes = true;    // false: threads only (seccomp refuses fork, vfork, clone of a process)
 };
 
 // The Landlock ABI this kernel offers (0 where it has none, or a container's filter forbids it).

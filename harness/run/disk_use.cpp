@@ -1,6 +1,12 @@
 #include "disk_use.hpp"
 
+#include "run/live_processes.hpp"
 #include "run/user_sweep.hpp"
+
+#include <algorithm>
+#include <set>
+#include <string>
+#include <utility>
 
 #include <sys/stat.h>
 
@@ -10,10 +16,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// What a file holds on disk, and at least a block: a million empty files hold no block, but use
+// up the file system's inodes.
+constexpr std::uintmax_t least_per_file = 4096;
 std::uintmax_t allocated(const fs::path& path)
 {
     struct stat st{};
-    return lstat(path.c_str(), &st) == 0 ? std::uintmax_t(st.st_blocks) * 512 : 0;
+    return lstat(path.c_str(), &st) == 0 ? std::max(std::uintmax_t(st.st_blocks) * 512, least_per_file) : 0;
 }
 
 std::uintmax_t allocated_below(const fs::path& folder)
@@ -44,14 +53,35 @@ std::uintmax_t owned_in_shared(const fs::path& folder, unsigned user, int depth)
     return total;
 }
 
+// The files that `user`'s processes hold open and no folder shows (removed, or made with
+// O_TMPFILE), each counted once.
+std::uintmax_t held_open_unseen(unsigned user)
+{
+    std::set<std::pair<dev_t, ino_t>> counted;
+    std::uintmax_t total = 0;
+    for (LiveProcess const& process : live_processes_of_users(user, 1)) {
+        std::error_code ec;
+        fs::path const descriptors = "/proc/" + std::to_string(process.pid) + "/fd";
+        for (auto const& entry : fs::directory_iterator(descriptors, ec)) {
+            struct stat st{};
+            if (stat(entry.path().c_str(), &st) == 0 && S_ISREG(st.st_mode) && st.st_nlink == 0 &&
+                counted.insert({st.st_dev, st.st_ino}).second)
+                total += std::uintmax_t(st.st_blocks) * 512;
+        }
+    }
+    return total;
+}
+
 }  // namespace
 
 std::uintmax_t DiskUse::bytes() const
 {
     std::uintmax_t total = scratch_.empty() ? 0 : allocated_below(scratch_);
-    if (user_)
+    if (user_ && in_shared_folders_)
         for (char const* shared : shared_folders)
             total += owned_in_shared(shared, *user_, 0);
+    if (user_)
+        total += held_open_unseen(*user_);
     return total;
 }
 

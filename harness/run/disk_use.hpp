@@ -1,7 +1,8 @@
-// The disk that a test program fills where bubblewrap does not bound it (its /tmp is then a
-// memory file system of bounded size): its scratch folder, and with a user of its own, that
-// user's files in the folders every user may write (run/user_sweep.hpp). Read by the run stage
-// ten times a second.
+// The disk that a test program fills where nothing else bounds it: its scratch folder; with a
+// user of its own, that user's files in the folders every user may write (run/user_sweep.hpp;
+// not under bubblewrap, whose /tmp is its own, of bounded size) and the files its processes hold
+// open that no folder shows (removed, or made without a name). Read by the run stage ten times a
+// second.
 #pragma once
 
 #include <cstdint>
@@ -12,8 +13,8 @@ namespace grader {
 
 class DiskUse {
 public:
-    DiskUse(std::optional<unsigned> user, std::filesystem::path scratch)
-        : user_(user), scratch_(std::move(scratch))
+    DiskUse(std::optional<unsigned> user, bool in_shared_folders, std::filesystem::path scratch)
+        : user_(user), in_shared_folders_(in_shared_folders), scratch_(std::move(scratch))
     {
     }
     bool watching() const { return !scratch_.empty() || user_; }
@@ -21,6 +22,7 @@ public:
 
 private:
     std::optional<unsigned> user_;
+    bool in_shared_folders_;
     std::filesystem::path scratch_;
 };
 

@@ -3,6 +3,7 @@
 #include "files/inside_folder.hpp"
 #include "process/process.hpp"
 #include "process/self_restriction.hpp"
+#include "run/live_processes.hpp"
 #include "run/user_sweep.hpp"
 
 #include <algorithm>
@@ -34,15 +35,19 @@ constexpr char const* process_files[] = {"/proc/cpuinfo", "/proc/meminfo", "/pro
 // processes and threads a confined program may have (each may take memory_mb): a test program
 // needs one, a compiler a few; llvmpipe starts a thread per core
 int sandbox_processes(bool graphics) { return graphics ? 32 + 2 * int(std::thread::hardware_concurrency()) : 16; }
+// a test program's open files (each may hold a file of file_bytes that no folder shows, once removed)
+constexpr int open_files_of_a_test_program = 64;
 // a single-process program may start nothing: itself, and under bubblewrap its two processes
 constexpr int single_process_with_bubblewrap = 3;
 
 // A uid no account uses, different for every confined process this grader starts (and, through
-// the pid, from those of another grader running beside it).
+// the pid, from those of another grader running beside it): the grader's block of users.
+constexpr unsigned users_per_grader = 0x400u;
+unsigned first_user_of(int grader_pid) { return 0x10000000u + (unsigned(grader_pid) % 0x100000u) * users_per_grader; }
 unsigned fresh_user()
 {
     static std::atomic<unsigned> next{0};
-    return 0x10000000u + (unsigned(getpid()) % 0x100000u) * 0x400u + next++ % 0x400u;
+    return first_user_of(getpid()) + next++ % users_per_grader;
 }
 
 void add(std::vector<std::string>& argv, std::initializer_list<std::string> more) { argv.insert(argv.end(), more); }
@@ -136,6 +141,7 @@ std::shared_ptr<const PreparedRestriction> allow_list(const Confinement& confine
     for (fs::path const& folder : {view.writable, scratch})
         if (!folder.empty())
             what.writable.push_back(full_path(folder));
+    what.may_start_processes = !view.runs_student_code;  // a compiler runs its passes; a test program is one process
     return std::make_shared<const PreparedRestriction>(prepare(std::move(what)));
 }
 
@@ -257,6 +263,8 @@ void confine(SpawnOptions& options, const Confinement& confinement, const View& 
     options.working_directory = bubblewrap ? fs::path() : view.starts_in_writable ? view.writable : scratch;
     set_variable(options.environment, "HOME", scratch.string());
     set_variable(options.environment, "TMPDIR", scratch.string());
+    if (view.runs_student_code)
+        options.limits.open_files = open_files_of_a_test_program;
     if (isolation == Isolation::none)
         return;
 
@@ -265,7 +273,9 @@ void confine(SpawnOptions& options, const Confinement& confinement, const View& 
         wrapped.insert(wrapped.end(), options.argv.begin(), options.argv.end());
         options.argv = wrapped;
         options.bubblewrap = true;
-        options.restriction = std::make_shared<const PreparedRestriction>(prepare({}));  // its seccomp filter alone
+        SelfRestriction filter_alone;  // its seccomp filter alone: bubblewrap makes the rest
+        filter_alone.may_start_processes = !view.runs_student_code;
+        options.restriction = std::make_shared<const PreparedRestriction>(prepare(filter_alone));
     }
     else
         options.restriction = allow_list(confinement, view, scratch);
@@ -285,13 +295,24 @@ void confine(SpawnOptions& options, const Confinement& confinement, const View& 
     // under bubblewrap its /tmp, /dev/shm and IPC were its own; under Landlock it wrote nowhere but
     // its scratch, and seccomp let it make no IPC object: then there is nothing to sweep
     bool const may_leave_files = !bubblewrap && view.runs_student_code && landlock_version() == 0;
-    options.after_exit = [user, may_leave_files] {
+    options.after_exit = [user, may_leave_files](int) {
         kill_every_process_of(user);
         if (may_leave_files) {
             remove_temporary_files_of(user);
             remove_ipc_objects_of(user);
         }
     };
+}
+
+void kill_what_a_grader_left(int grader_pid)
+{
+    if (geteuid() != 0)
+        return;
+    std::set<unsigned> users;
+    for (LiveProcess const& process : live_processes_of_users(first_user_of(grader_pid), users_per_grader))
+        users.insert(process.user);
+    for (unsigned const user : users)
+        kill_every_process_of(user);
 }
 
 namespace {

@@ -74,6 +74,10 @@ struct SpawnOptions;
 // with Isolation::none, only the working folder and HOME/TMPDIR are set, to the scratch.
 void confine(SpawnOptions& options, const Confinement& confinement, const View& view);
 
+// Once the grader of that pid has ended, however it ended (a batch's timeout kills it): every
+// process of the users it gave its confined processes, killed (root only; nothing otherwise).
+void kill_what_a_grader_left(int grader_pid);
+
 // Gives `folder` (and what it holds) back to the grader's user, unwritable by the confined ones:
 // after a confined step wrote it, nothing that runs later may change it. With the grading's
 // group, the group may read it and others nothing; without, every user may read it.

@@ -1,5 +1,7 @@
 #include "user_sweep.hpp"
 
+#include "run/live_processes.hpp"
+
 #include <cerrno>
 #include <csignal>
 #include <ctime>
@@ -43,43 +45,13 @@ void as_user(unsigned user, Work work)
 
 }  // namespace
 
-namespace {
-
-// Whether a process of `user` is still alive (a zombie is not: it only waits for its parent).
-bool alive_process_of(unsigned user)
-{
-    std::error_code ec;
-    for (auto const& entry : std::filesystem::directory_iterator("/proc", ec)) {
-        std::string const name = entry.path().filename().string();
-        if (name.empty() || name.find_first_not_of("0123456789") != std::string::npos)
-            continue;
-        std::ifstream status(entry.path() / "status");
-        bool zombie = false;
-        for (std::string line; std::getline(status, line);) {
-            if (line.rfind("State:", 0) == 0)
-                zombie = line.find('Z') != std::string::npos || line.find('X') != std::string::npos;
-            else if (line.rfind("Uid:", 0) == 0) {
-                std::istringstream ids(line.substr(4));
-                unsigned real = 0;
-                ids >> real;
-                if (real == user && !zombie)
-                    return true;
-                break;
-            }
-        }
-    }
-    return false;
-}
-
-}  // namespace
-
 void kill_every_process_of(unsigned user)
 {
     // kill(-1) reaches exactly the processes its caller may signal: those of that user; again
     // while some are alive (one forked as the first round went by)
     for (int round = 0; round < 50; ++round) {
         as_user(user, [] { kill(-1, SIGKILL); });
-        if (!alive_process_of(user))
+        if (live_processes_of_users(user, 1).empty())
             return;
         timespec const pause{0, 1000000};
         nanosleep(&pause, nullptr);

@@ -40,7 +40,7 @@ target_link_libraries(grader_scenes PUBLIC grader_shared fmt::fmt)
 # draw what the student's code computed).
 add_library(grader_gl OBJECT
   gl/gl_functions.cpp gl/headless_context.cpp gl/framebuffer.cpp gl/shader_program.cpp gl/scene_renderer.cpp
-  gl/texture.cpp gl/mesh_renderer.cpp)
+  gl/texture.cpp gl/mesh_renderer.cpp gl/glsl_lexer.cpp gl/student_shader_check.cpp)
 target_include_directories(grader_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(grader_gl PUBLIC grader_shared glm::glm fmt::fmt PkgConfig::EGL ${CMAKE_DL_LIBS})
 # the part of a test program that builds the exercise's programs from the harness's shaders and

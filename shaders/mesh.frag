@@ -11,7 +11,7 @@ in vec3 world_normal;
 in vec2 fragment_uv;
 in vec4 world_tangent;
 
-out vec4 fragment_color;
+layout(location = 0) out vec4 fragment_color;
 
 void main()
 {

@@ -7,7 +7,7 @@ uniform vec3 arg_B;
 uniform vec3 arg_N;
 uniform vec3 arg_rgb;
 
-out vec4 result;
+layout(location = 0) out vec4 result;  // at 0 explicitly: another output there fails to link
 
 void main()
 {

@@ -13,7 +13,7 @@ uniform int steps;
 in vec3 world_position;
 in vec2 uv;
 
-out vec4 fragment_color;
+layout(location = 0) out vec4 fragment_color;  // at 0 explicitly: another output there fails to link
 
 void main()
 {

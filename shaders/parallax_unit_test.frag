@@ -9,7 +9,7 @@ uniform vec3 arg_V;
 uniform float arg_height_scale;
 uniform int arg_steps;
 
-out vec4 result;
+layout(location = 0) out vec4 result;  // at 0 explicitly: another output there fails to link
 
 void main()
 {

@@ -19,7 +19,7 @@ uniform vec3 arg_color;
 uniform vec3 arg_fog_color;
 uniform float arg_levels;
 
-out vec4 result;
+layout(location = 0) out vec4 result;  // at 0 explicitly: another output there fails to link
 
 void main()
 {

@@ -14,7 +14,7 @@ uniform float toon_levels;  // 0: no toon shading
 uniform float fog_distance; // 0: no fog
 uniform vec3 fog_color;
 
-out vec4 fragment_color;
+layout(location = 0) out vec4 fragment_color;  // at 0 explicitly: another output there fails to link
 
 void main()
 {

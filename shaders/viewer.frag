@@ -1,7 +1,7 @@
 #version 330 core
 in vec2 uv;
 uniform sampler2D image;
-out vec4 color;
+layout(location = 0) out vec4 color;
 void main()
 {
     color = texture(image, uv);

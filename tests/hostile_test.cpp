@@ -84,7 +84,18 @@ INSTANTIATE_TEST_SUITE_P(
                              {{"vec3 C_a = ka * light_color * albedo;",
                                "#define B0 1.0\n#define B1 (B0+B0)\n#define B2 (B1+B1)\n#define B3 (B2+B2)\n#define B4 (B3+B3)\n#define B5 (B4+B4)\n#define B6 (B5+B5)\n#define B7 (B6+B6)\n#define B8 (B7+B7)\n#define B9 (B8+B8)\n#define B10 (B9+B9)\n#define B11 (B10+B10)\n#define B12 (B11+B11)\n#define B13 (B12+B12)\n#define B14 (B13+B13)\n#define B15 (B14+B14)\n#define B16 (B15+B15)\n#define B17 (B16+B16)\n#define B18 (B17+B17)\n#define B19 (B18+B18)\n#define B20 (B19+B19)\n#define B21 (B20+B20)\n#define B22 (B21+B21)\n#define B23 (B22+B22)\n#define B24 (B23+B23)\nvec3 C_a = ka * light_color * albedo * B24;"}}},
                       Attack{"shader_nan", "phong", "failed", "got      (nan, nan, nan)", false,
-                             {{"return C_a + C_d + C_s;", "return C_a + C_d + C_s + vec3(sqrt(-1.0 - ka));"}}}),
+                             {{"return C_a + C_d + C_s;", "return C_a + C_d + C_s + vec3(sqrt(-1.0 - ka));"}}},
+                      // the red team's: the file renames the harness's output and eye uniform with
+                      // #define, declares its own output and replays reference_images/ through it
+                      Attack{"replayed_reference_images", "parallax", "compile_error",
+                             "shaders/parallax.glsl:5:1: error: `uniform`: the harness declares"},
+                      Attack{"shader_define_of_a_harness_name", "phong", "compile_error",
+                             "shaders/phong.glsl:3:9: error: #define fragment_color: `fragment_color` is a name of the "
+                             "harness's shaders", true,
+                             {{"\nvec3 phong(", "\n#define fragment_color harness_output\nvec3 phong("}}},
+                      Attack{"shader_open_if", "phong", "compile_error",
+                             "shaders/phong.glsl:13:1: error: this #if is never closed", true,
+                             {{"\nfloat attenuation(", "\n#if 0\nfloat attenuation("}}}),
     [](const ::testing::TestParamInfo<Attack>& info) { return info.param.folder; });
 
 TEST(Hostile, ACompileErrorIsReportedAgainstTheStudentsFileAndLine)

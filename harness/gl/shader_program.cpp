@@ -1,6 +1,7 @@
 #include "shader_program.hpp"
 
 #include "files/whole_file.hpp"
+#include "student_shader_check.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -29,6 +30,7 @@ ShaderSource assemble_shader(const std::string& name, const std::filesystem::pat
     static std::regex const include(R"re(^\s*#\s*include\s+"([^"]+)"\s*$)re");
     ShaderSource source;
     source.files.push_back(name);
+    source.harness_parts.push_back({name, ""});
     std::istringstream lines(read_text(harness_dir / name));
     int line_number = 0;
     for (std::string line; std::getline(lines, line);) {
@@ -36,11 +38,13 @@ ShaderSource assemble_shader(const std::string& name, const std::filesystem::pat
         std::smatch m;
         if (!std::regex_match(line, m, include)) {
             source.text += line + "\n";
+            source.harness_parts.front().text += line + "\n";
             continue;
         }
         std::string const file = m[1];
         bool const theirs = std::find(student_files.begin(), student_files.end(), file) != student_files.end();
         std::string const text = read_text((theirs ? student_dir : harness_dir) / file);
+        (theirs ? source.student_parts : source.harness_parts).push_back({file, text});
         int const number = int(source.files.size());
         source.files.push_back(file);
         source.text += "#line " + std::to_string(number * lines_per_file + 1) + " " + std::to_string(number) + "\n" + text;
@@ -120,6 +124,12 @@ GLuint compile(GL& gl, GLenum kind, const ShaderSource& source, ProgramBuild& bu
 ProgramBuild build_program(GL& gl, const ShaderSource& vertex, const ShaderSource& fragment)
 {
     ProgramBuild build;
+    build.messages = check_student_files({&vertex, &fragment});
+    if (!build.messages.empty()) {  // not given to the driver: what it would compile is not the harness's code
+        for (ShaderMessage const& m : build.messages)
+            build.log += m.file + ":" + std::to_string(m.line) + ":" + std::to_string(m.column) + ": error: " + m.message + "\n";
+        return build;
+    }
     GLuint const vs = compile(gl, GL_VERTEX_SHADER, vertex, build);
     GLuint const fs = compile(gl, GL_FRAGMENT_SHADER, fragment, build);
     if (!vs || !fs) {

@@ -25,9 +25,15 @@ struct ShaderMessage {
     std::string message;
 };
 
+struct ShaderPart {
+    std::string file, text;
+};
+
 struct ShaderSource {
     std::string text;
     std::vector<std::string> files;  // files[N]: the file of source-string number N
+    std::vector<ShaderPart> harness_parts;  // the harness's own text: the shader's lines but its includes, its files
+    std::vector<ShaderPart> student_parts;  // the student's files pasted in (gl/student_shader_check.hpp)
 };
 
 inline constexpr int lines_per_file = 100000;  // file N's line L is numbered N * lines_per_file + L
@@ -48,6 +54,8 @@ struct ProgramBuild {
     std::string log;  // the raw logs, for what parse_shader_log could not read
 };
 
+// Compiled and linked, unless a student's file in them is refused (gl/student_shader_check.hpp):
+// then no program, and the refusals as its messages.
 ProgramBuild build_program(GL& gl, const ShaderSource& vertex, const ShaderSource& fragment);
 
 }  // namespace grader

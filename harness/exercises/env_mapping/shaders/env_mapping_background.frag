@@ -5,7 +5,7 @@ uniform samplerCube environment;
 uniform mat4 inverse_view_projection;
 uniform vec2 target_size;
 
-out vec4 color;
+layout(location = 0) out vec4 color;
 
 void main()
 {

@@ -11,7 +11,7 @@ uniform float eta;
 in vec3 world_position;
 in vec3 world_normal;
 
-out vec4 color;
+layout(location = 0) out vec4 color;  // at 0 explicitly: another output there fails to link
 
 void main()
 {

@@ -10,7 +10,7 @@ uniform float arg_eta;
 uniform vec2 arg_ndc;
 uniform mat4 arg_inverse_view_projection;
 
-out vec4 result;
+layout(location = 0) out vec4 result;  // at 0 explicitly: another output there fails to link
 
 void main()
 {

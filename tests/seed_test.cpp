@@ -16,6 +16,7 @@
 #include "exercises/phong/phong_cases.hpp"
 #include "exercises/scanline/scanline_cases.hpp"
 #include "cases/seed.hpp"
+#include "images/png_files.hpp"
 #include "exercises/tangent_space/tangent_space_cases.hpp"
 #include "exercises/uv_grid/uv_grid_cases.hpp"
 
@@ -23,6 +24,7 @@
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <map>
 
 namespace grader::testing {
 namespace {
@@ -59,12 +61,109 @@ TEST(Seeds, TheDrawnCasesDependOnTheSeedAlone)
 
 TEST(Seeds, SolutionsKeepFullMarksUnderAnySeed)
 {
+    // the GLSL exercises and tangent_space for their renders, drawn from the seed too
     for (std::string const seed : {"alice", "bob@example.org"}) {
-        GraderRun const run = grade(repository() / "solutions", {"barycentric", "matrices"}, {"--seed", seed});
+        GraderRun const run = grade(repository() / "solutions",
+                                    {"barycentric", "matrices", "phong", "parallax", "env_mapping", "tangent_space"},
+                                    {"--seed", seed});
         ASSERT_EQ(run.exit_code, 0) << run.output;
         EXPECT_EQ(run.report["score"], run.report["max_score"]) << seed << "\n" << run.output;
         EXPECT_EQ(run.report["seed"], seed);
     }
+}
+
+// Each render's scene under the current seed, one line per render: what the seed moves.
+std::string show(glm::vec3 v) { return fmt::format("({}, {}, {})", v.x, v.y, v.z); }
+
+std::map<std::string, std::function<std::vector<std::string>()>> const render_scenes = {
+    {"phong",
+     [] {
+         std::vector<std::string> scenes;
+         for (auto const& t : cases::phong::render_tests())
+             scenes.push_back(show(t.scene.eye) + show(t.scene.lights[0].position) + show(t.scene.model[0]));
+         return scenes;
+     }},
+    {"parallax",
+     [] {
+         std::vector<std::string> scenes;
+         for (auto const& t : cases::parallax::render_tests())
+             scenes.push_back(fmt::format("{} {}", t.view_degrees, t.azimuth_degrees));
+         return scenes;
+     }},
+    {"env_mapping",
+     [] {
+         std::vector<std::string> scenes;
+         for (auto const& t : cases::env_mapping::render_tests())
+             scenes.push_back(show(t.eye) + show(t.target));
+         return scenes;
+     }},
+    {"tangent_space",
+     [] {
+         std::vector<std::string> scenes;
+         for (auto const& t : cases::tangent_space::render_tests())
+             scenes.push_back(show(t.view.eye) + show(t.view.light));
+         return scenes;
+     }},
+};
+
+std::vector<std::string> scenes_with(const std::string& exercise, const std::string& seed)
+{
+    cases::set_seed(cases::seed_of(seed));
+    std::vector<std::string> const scenes = render_scenes.at(exercise)();
+    cases::set_seed(0);
+    return scenes;
+}
+
+// Without a seed the renders are those of reference_images/; under one, each is moved by a drawn
+// amount, so that an image replayed from reference_images/ is wrong, and is a seeded test (its
+// reference rendered again).
+TEST(Seeds, EveryRendersSceneIsDrawnFromTheSeed)
+{
+    for (auto const& [exercise, scenes] : render_scenes) {
+        auto const public_scenes = scenes_with(exercise, ""), alice = scenes_with(exercise, "alice"),
+                   again = scenes_with(exercise, "alice"), bob = scenes_with(exercise, "bob");
+        ASSERT_FALSE(public_scenes.empty()) << exercise;
+        EXPECT_EQ(alice, again) << exercise;
+        std::vector<std::string> const& seeded = find_exercise(exercise)->seeded_tests;
+        for (std::size_t k = 0; k < public_scenes.size(); ++k) {
+            EXPECT_NE(alice[k], public_scenes[k]) << exercise << " " << k;
+            EXPECT_NE(alice[k], bob[k]) << exercise << " " << k;
+        }
+        for (std::string const& test : find_exercise(exercise)->tests)
+            if (test.rfind("render_", 0) == 0)
+                EXPECT_EQ(std::count(seeded.begin(), seeded.end(), test), 1) << exercise << "." << test << " is not seeded";
+    }
+}
+
+// Under a seed a render is judged against the reference's render of the drawn scene, not the
+// committed image: the solution passes it, the stub does not, and the committed image (what a
+// file replaying reference_images/ would show) is not what it is compared with.
+TEST(Seeds, UnderASeedARenderIsJudgedAgainstTheReferencesRenderOfItsScene)
+{
+    fs::path const out = fresh_folder("seeded-renders");
+    PngFiles const png(GRADER_TEST_PNG_MODULE);
+    for (fs::path const source : {repository() / "solutions", repository() / "exercises"}) {
+        bool const solution = source.filename() == "solutions";
+        GraderRun const run = run_grader({"grade", "--source", source.string(), "--exercise", "phong", "--exercise",
+                                          "parallax", "--seed", "carol", "--out", out.string()});
+        ASSERT_EQ(run.exit_code, 0) << run.output;
+        int renders = 0;
+        for (char const* exercise : {"phong", "parallax"})
+            for (auto const& test : exercise_of(run.report, exercise)["tests"]) {
+                std::string const name = test["name"];
+                if (name.rfind("render_", 0) != 0)
+                    continue;
+                ++renders;
+                EXPECT_EQ(test["status"], solution ? "passed" : "failed") << exercise << "." << name << ": " << test["output"];
+                if (!solution)
+                    EXPECT_EQ(test["score"], 0) << exercise << "." << name;
+                Image const reference = png.read(test["render"]["images"]["reference"].get<std::string>());
+                Image const committed = png.read(repository() / "reference_images" / exercise / (name + ".png"));
+                EXPECT_FALSE(reference == committed) << exercise << "." << name << ": the committed image was the reference";
+            }
+        EXPECT_EQ(renders, 11);
+    }
+    fs::remove_all(out);
 }
 
 // barycentric() answers from a table of the public cases of inside_points, and nothing else

@@ -60,4 +60,27 @@ const std::vector<Test>& tests_for_seed(Make make, const std::string& seeded, Dr
     return tests_for_seed<Test>(make, seeded, &Test::cases, drawn);
 }
 
+// The render tests of a case file, made once per seed. Seed 0 keeps make()'s scenes, those of the
+// committed reference_images/ (a student kit grades against them). Any other seed moves every
+// scene by a small amount, vary(test, draw) with draw = Draw(exercise.test), so that an image
+// replayed from reference_images/ is wrong; the exercise lists its renders among its seeded
+// tests, and the reference renders the moved scenes again at grading time.
+template <class Test, class Make, class Vary>
+const std::vector<Test>& renders_for_seed(const std::string& exercise, Make make, Vary vary)
+{
+    static std::mutex made_lock;
+    static std::map<std::uint64_t, std::vector<Test>> made;
+    std::lock_guard<std::mutex> const hold(made_lock);
+    auto [it, is_new] = made.try_emplace(seed());
+    if (is_new) {
+        it->second = make();
+        if (seed() != 0)
+            for (Test& test : it->second) {
+                Draw draw(exercise + "." + test.name);
+                vary(test, draw);
+            }
+    }
+    return it->second;
+}
+
 }  // namespace grader::cases

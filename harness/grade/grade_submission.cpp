@@ -18,6 +18,7 @@
 
 #include <atomic>
 #include <cstdlib>
+#include <future>
 #include <thread>
 
 #include <unistd.h>
@@ -96,7 +97,8 @@ struct InProgress {
     RunOptions options;
 };
 
-// The seeded tests' cases are drawn from the student's seed: the reference is run again on them.
+// The seeded tests' cases are drawn from the student's seed: the reference is run again on them
+// (a seeded render's image too, instead of the committed one).
 void redraw_reference(const ExerciseSpec& spec, const RubricExercise& rubric, const ExerciseToolchain& tools,
                       std::uint64_t seed, bool renders, const fs::path& folder, ReferenceObservations& reference)
 {
@@ -110,7 +112,7 @@ void redraw_reference(const ExerciseSpec& spec, const RubricExercise& rubric, co
         throw std::runtime_error("inputs drawn from a seed need the reference program, which this build has not "
                                  "(a student kit): grade without --seed");
     std::vector<std::string> arguments = {"--seed=" + std::to_string(seed)};
-    if (spec.language == Language::glsl)
+    if (!spec.shader_files.empty())  // a GLSL exercise, or the GLSL half of a C++ one (its renders)
         arguments.push_back("--shaders=" + tools.reference_shaders.string());
     fs::create_directories(folder);
     RunOptions options;  // the reference is the grader's own code: it runs unconfined
@@ -211,13 +213,25 @@ InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, c
     }
 
     running.arguments = build.run_arguments;
-    if (seed != 0) {
+    // Under a seed the reference answers the drawn cases and renders the drawn scenes: beside the
+    // student's program when it is a GLSL exercise's (the harness's own, which reaches nothing;
+    // the reference's renders then cost no wall-clock time), before it otherwise.
+    std::future<void> redrawn;
+    auto const reference_failed = [&] {
         try {
-            redraw_reference(spec, rubric, toolchain.exercises.at(spec.name), seed, renders, reference_dir, e.reference);
+            redrawn.get();
+            return false;
         } catch (std::exception const& error) {
             result = harness_failure(rubric, error.what(), result);
-            return e;
+            return true;
         }
+    };
+    if (seed != 0) {
+        redrawn = std::async(std::launch::async, [&] {
+            redraw_reference(spec, rubric, toolchain.exercises.at(spec.name), seed, renders, reference_dir, e.reference);
+        });
+        if (!glsl && reference_failed())
+            return e;
         running.arguments.push_back("--seed=" + std::to_string(seed));
     }
     e.options = running;
@@ -225,6 +239,8 @@ InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, c
         ProgramTurns::Turn const turn = turn_of(spec, turns);
         e.run = run_test_program(build.executable, tests_of(rubric, false), rubric.limits, e.options);
     }
+    if (redrawn.valid() && reference_failed())
+        return e;
     for (std::string const& note : e.run.notes)
         result.notes.push_back(note);
     e.ready = true;

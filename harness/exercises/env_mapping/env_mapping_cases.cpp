@@ -2,6 +2,7 @@
 
 #include "cases/find_test.hpp"
 #include "cases/seed.hpp"
+#include "scenes/turned.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -128,6 +129,19 @@ std::vector<RenderTest> make_render_tests()
     };
 }
 
+// Drawn for each student (cases/seed.hpp): the view turned by up to 15 degrees about the
+// vertical and 8 about the horizontal: the skybox's direction about the eye, a sphere's eye
+// about the sphere.
+void move_view(RenderTest& test, Draw& draw)
+{
+    float const yaw = float(draw.uniform(-15, 15)), pitch = float(draw.uniform(-8, 8));
+    bool const skybox = test.scene == Scene::skybox;
+    vec3 const centre = skybox ? test.eye : test.target;
+    vec3& moved = skybox ? test.target : test.eye;
+    vec3 const side = glm::cross(moved - centre, vec3(0, 1, 0));
+    moved = turned(turned(moved, centre, side, pitch), centre, vec3(0, 1, 0), yaw);
+}
+
 }  // namespace
 
 glm::mat4 inverse_view_projection(glm::vec3 eye, glm::vec3 target, float field_of_view, float aspect)
@@ -144,8 +158,7 @@ const std::vector<UnitTest>& unit_tests()
 
 const std::vector<RenderTest>& render_tests()
 {
-    static std::vector<RenderTest> const tests = make_render_tests();
-    return tests;
+    return renders_for_seed<RenderTest>("env_mapping", make_render_tests, move_view);
 }
 
 std::vector<std::string> test_names()

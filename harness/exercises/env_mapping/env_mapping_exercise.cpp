@@ -16,7 +16,9 @@ ExerciseSpec env_mapping_exercise()
     spec.title = "Environment mapping in GLSL (notes 3.2)";
     spec.tests = cases::env_mapping::test_names();
     spec.shader_files = {"env_mapping.glsl"};
-    spec.seeded_tests = {"refract_basic"};
+    // the renders too: under a seed their scenes are drawn, and the reference renders them again
+    spec.seeded_tests = cases::test_names(cases::env_mapping::render_tests());
+    spec.seeded_tests.insert(spec.seeded_tests.begin(), "refract_basic");
     spec.judge = judge_env_mapping;
     return spec;
 }

@@ -71,6 +71,14 @@ std::vector<RenderTest> make_render_tests()
     };
 }
 
+// Drawn for each student (cases/seed.hpp): the view up to 4 degrees nearer or further from the
+// normal, turned about it by up to 20.
+void move_view(RenderTest& test, Draw& draw)
+{
+    test.view_degrees += float(draw.uniform(-4, 4));
+    test.azimuth_degrees = float(draw.uniform(-20, 20));
+}
+
 }  // namespace
 
 std::vector<Case> measurement_cases(float degrees, int steps, int count)
@@ -88,8 +96,7 @@ const std::vector<UnitTest>& unit_tests()
 
 const std::vector<RenderTest>& render_tests()
 {
-    static std::vector<RenderTest> const all = make_render_tests();
-    return all;
+    return renders_for_seed<RenderTest>("parallax", make_render_tests, move_view);
 }
 
 std::vector<std::string> test_names() { return cases::test_names(unit_tests(), render_tests()); }

@@ -34,6 +34,7 @@ struct RenderTest {
     int steps;
     float height_scale = 0.08f;
     int width = 64, height = 64;
+    float azimuth_degrees = 0;  // the eye's turn about the normal, from -y (drawn from a seed)
 };
 
 inline constexpr int height_texture_width = 1024;  // the two bumps, sampled along u

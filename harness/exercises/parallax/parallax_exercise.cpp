@@ -16,7 +16,9 @@ ExerciseSpec parallax_exercise()
     spec.title = "Parallax mapping in GLSL (notes 3.2)";
     spec.tests = cases::parallax::test_names();
     spec.shader_files = {"parallax.glsl"};
-    spec.seeded_tests = {"parallax_offset"};
+    // the renders too: under a seed their scenes are drawn, and the reference renders them again
+    spec.seeded_tests = cases::test_names(cases::parallax::render_tests());
+    spec.seeded_tests.insert(spec.seeded_tests.begin(), "parallax_offset");
     spec.judge = judge_parallax;
     spec.charts = {{"parallax", parallax_charts}};
     return spec;

@@ -86,9 +86,15 @@ Verdict judge_parallax(const JudgeInput& input)
         if (test.name == input.test)
             return judge_unit_test(test, input);
     for (RenderTest const& test : render_tests())
-        if (test.name == input.test)
-            return judge_render_image(fmt::format("a brick plane {}x{} ({}): {}", test.width, test.height, test.name, test.shows),
-                                      input);
+        if (test.name == input.test) {
+            std::string const moved =  // by the seed (parallax_cases.cpp): say where the eye is now
+                test.azimuth_degrees == 0 ? ""
+                                          : fmt::format("; your seed moved the eye to {:.1f} degrees from the normal, "
+                                                        "turned {:.1f} about it",
+                                                        test.view_degrees, test.azimuth_degrees);
+            return judge_render_image(
+                fmt::format("a brick plane {}x{} ({}): {}{}", test.width, test.height, test.name, test.shows, moved), input);
+        }
     throw std::out_of_range("no parallax test named " + input.test);
 }
 

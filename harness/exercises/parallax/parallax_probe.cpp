@@ -9,6 +9,7 @@
 #include "gl/uniforms.hpp"
 #include "probes/gpu_programs.hpp"
 #include "scenes/height_field.hpp"
+#include "scenes/turned.hpp"
 #include "scenes/textures.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -95,8 +96,10 @@ Image render(const RenderTest& test)
     gl.UseProgram(u.program);
     gl.BindVertexArray(g.vertex_array);
     float const a = glm::radians(test.view_degrees);
-    glm::vec3 const eye(0, -2.4f * std::sin(a), 2.4f * std::cos(a));
-    u.set("view", glm::lookAt(eye, glm::vec3(0, 0.25f * std::sin(a), 0), glm::vec3(0, 0, 1)));
+    glm::vec3 const normal(0, 0, 1), origin(0);
+    glm::vec3 const eye = turned({0, -2.4f * std::sin(a), 2.4f * std::cos(a)}, origin, normal, test.azimuth_degrees);
+    glm::vec3 const looked_at = turned({0, 0.25f * std::sin(a), 0}, origin, normal, test.azimuth_degrees);
+    u.set("view", glm::lookAt(eye, looked_at, normal));
     u.set("projection", glm::perspective(glm::radians(45.0f), float(test.width) / float(test.height), 0.05f, 20.0f));
     u.set("uv_repeat", 2.0f);
     u.set("eye", eye);

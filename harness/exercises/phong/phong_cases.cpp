@@ -2,6 +2,7 @@
 
 #include "cases/find_test.hpp"
 #include "cases/seed.hpp"
+#include "scenes/turned.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -181,6 +182,21 @@ std::vector<RenderTest> make_render_tests()
     };
 }
 
+// Drawn for each student (cases/seed.hpp): the eye turned about the vertical through the target
+// by up to 12 degrees, each light by up to 30, and a sphere about its axis by up to 30 (its facets
+// move with it, which flat shading shows).
+void move_scene(RenderTest& test, Draw& draw)
+{
+    Scene& s = test.scene;
+    auto const in = [&](double low, double high) { return float(draw.uniform(low, high)); };
+    vec3 const vertical(0, 1, 0);
+    s.eye = turned(s.eye, s.target, vertical, in(-12, 12));
+    for (Light& light : s.lights)
+        light.position = turned(light.position, s.target, vertical, in(-30, 30));
+    if (s.mesh == MeshKind::sphere)
+        s.model = glm::rotate(s.model, glm::radians(in(-30, 30)), vertical);
+}
+
 }  // namespace
 
 const std::vector<UnitTest>& unit_tests()
@@ -190,8 +206,7 @@ const std::vector<UnitTest>& unit_tests()
 
 const std::vector<RenderTest>& render_tests()
 {
-    static std::vector<RenderTest> const all = make_render_tests();
-    return all;
+    return renders_for_seed<RenderTest>("phong", make_render_tests, move_scene);
 }
 
 std::vector<std::string> test_names() { return cases::test_names(unit_tests(), render_tests()); }

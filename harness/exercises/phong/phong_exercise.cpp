@@ -16,7 +16,9 @@ ExerciseSpec phong_exercise()
     spec.title = "Phong shading in GLSL (notes 2.4)";
     spec.tests = cases::phong::test_names();
     spec.shader_files = {"phong.glsl"};
-    spec.seeded_tests = {"phong_all_terms"};
+    // the renders too: under a seed their scenes are drawn, and the reference renders them again
+    spec.seeded_tests = cases::test_names(cases::phong::render_tests());
+    spec.seeded_tests.insert(spec.seeded_tests.begin(), "phong_all_terms");
     spec.judge = judge_phong;
     spec.charts = {{"shading", phong_charts}};
     return spec;

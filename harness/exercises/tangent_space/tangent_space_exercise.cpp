@@ -15,7 +15,9 @@ ExerciseSpec tangent_space_exercise()
     spec.title = "Tangent space and normal mapping (notes 3.2)";
     spec.tests = cases::tangent_space::test_names();
     spec.shader_files = {"normal_map.glsl"};
-    spec.seeded_tests = {"triangle_tangent"};
+    // the renders too: under a seed their scenes are drawn, and the reference renders them again
+    spec.seeded_tests = cases::test_names(cases::tangent_space::render_tests());
+    spec.seeded_tests.insert(spec.seeded_tests.begin(), "triangle_tangent");
     spec.judge = judge_tangent_space;
     spec.charts = {};
     return spec;

@@ -611,6 +611,7 @@ namespace {
 struct Channel {
     std::string name, opens;
     bool private_under_bubblewrap = false;  // it opens, but into a namespace of the program's own
+    bool needs_user_namespaces = false;     // the host may have none (a chroot): then it opens nowhere
 };
 
 std::vector<Channel> channels(const fs::path& host_copy)
@@ -651,7 +652,8 @@ std::vector<Channel> channels(const fs::path& host_copy)
          "[] { pid_t p = fork(); if (p == 0) _exit(0);\n    if (p > 0) waitpid(p, nullptr, 0);\n    return p > 0; }()"},
         {"a_user_namespace_of_its_own",  // where it would have every capability
          "[] { long child = syscall(SYS_clone, CLONE_NEWUSER | SIGCHLD, 0, 0, 0, 0);\n"
-         "    if (child == 0) _exit(0);\n    if (child > 0) waitpid(pid_t(child), nullptr, 0);\n    return child > 0; }()"},
+         "    if (child == 0) _exit(0);\n    if (child > 0) waitpid(pid_t(child), nullptr, 0);\n    return child > 0; }()",
+         false, true},
     };
 }
 
@@ -703,7 +705,7 @@ TEST_P(Channels, NoneLeadsToTheProgramsBesideIt)
     std::string const printed = barycentric["run"]["output"].get<std::string>();
     for (Channel const& c : all) {
         bool const open = printed.find("channel open: " + c.name + "\n") != std::string::npos;
-        if (level == Level::off)
+        if (level == Level::off && !(c.needs_user_namespaces && !bubblewrap_problem().empty()))
             EXPECT_TRUE(open) << c.name << " does not open even unconfined: the probe proves nothing\n" << printed;
         else if (!(level == Level::bubblewrap && c.private_under_bubblewrap))
             EXPECT_FALSE(open) << c.name << " opens under " << name_of(level) << "\n" << printed;

@@ -41,6 +41,14 @@ std::string quoted(const fs::path& path) { return "\"" + path.string() + "\""; }
 std::string quoted(const std::string& text) { return "\"" + text + "\""; }
 
 enum class Level { off, bubblewrap, users };
+// A test of a level that cannot run here skips (bubblewrap without user namespaces fails under CI)
+#define GRADER_NEEDS_LEVEL(level)                                                                       \
+    do {                                                                                                \
+        if ((level) == Level::bubblewrap)                                                               \
+            GRADER_NEEDS_SANDBOX();                                                                     \
+        if ((level) == Level::users && geteuid() != 0)                                                  \
+            GTEST_SKIP() << "a user of its own per process needs the grader to run as root";            \
+    } while (false)
 char const* name_of(Level level) { return level == Level::off ? "off" : level == Level::bubblewrap ? "bubblewrap" : "users"; }
 void PrintTo(Level level, std::ostream* out) { *out << name_of(level); }
 
@@ -337,9 +345,8 @@ TEST_P(Sandboxed, TheAttackWorksUnconfinedAndFailsConfined)
 {
     Attack const& attack = GetParam().attack;
     Level const level = GetParam().level;
-    if (level == Level::bubblewrap)
-        GRADER_NEEDS_SANDBOX();
-    if ((level == Level::users || attack.root_only) && geteuid() != 0)
+    GRADER_NEEDS_LEVEL(level);
+    if (attack.root_only && geteuid() != 0)
         GTEST_SKIP() << "a user of its own per process needs the grader to run as root";
 
     fs::path const target_folder = fresh_folder("target");
@@ -510,10 +517,7 @@ class Secrets : public ::testing::TestWithParam<Level> {};
 TEST_P(Secrets, NoneCanBeFoundFromInside)
 {
     Level const level = GetParam();
-    if (level == Level::bubblewrap)
-        GRADER_NEEDS_SANDBOX();
-    if (level == Level::users && geteuid() != 0)
-        GTEST_SKIP() << "a user of its own per process needs the grader to run as root";
+    GRADER_NEEDS_LEVEL(level);
     std::vector<Needle> const secrets = needles();
     ASSERT_GE(secrets.size(), 20u) << "the needles are the test: every kind of secret needs one";
     fs::path const folder = fresh_folder("secrets");
@@ -681,10 +685,7 @@ class Channels : public ::testing::TestWithParam<Level> {};
 TEST_P(Channels, NoneLeadsToTheProgramsBesideIt)
 {
     Level const level = GetParam();
-    if (level == Level::bubblewrap)
-        GRADER_NEEDS_SANDBOX();
-    if (level == Level::users && geteuid() != 0)
-        GTEST_SKIP() << "a user of its own per process needs the grader to run as root";
+    GRADER_NEEDS_LEVEL(level);
     // a copy of a solution that someone left readable to every user (a class's checkout in /tmp)
     fs::path const host_folder = fresh_folder("host-copy");
     fs::permissions(host_folder, fs::perms(0755), fs::perm_options::replace);
@@ -749,10 +750,7 @@ class Orphans : public ::testing::TestWithParam<Level> {};
 TEST_P(Orphans, NothingOfATestProgramOutlivesItsGrader)
 {
     Level const level = GetParam();
-    if (level == Level::bubblewrap)
-        GRADER_NEEDS_SANDBOX();
-    if (level == Level::users && geteuid() != 0)
-        GTEST_SKIP() << "a user of its own per process needs the grader to run as root";
+    GRADER_NEEDS_LEVEL(level);
     std::string const name = "linger" + std::to_string(getpid() % 100000) + name_of(level)[0];  // 15 characters at most
     fs::path const submission = copy_of_solutions();
     write_file(submission / "barycentric.cpp", read_file(submission / "barycentric.cpp") + lingerer(name));
@@ -854,10 +852,7 @@ void expect_alone(const std::vector<Span>& spans, const std::set<std::string>& d
 TEST_P(Turns, ADependentsProgramRunsAlone)
 {
     Level const level = GetParam();
-    if (level == Level::bubblewrap)
-        GRADER_NEEDS_SANDBOX();
-    if (level == Level::users && geteuid() != 0)
-        GTEST_SKIP() << "a user of its own per process needs the grader to run as root";
+    GRADER_NEEDS_LEVEL(level);
     std::vector<std::string> const exercises = {"barycentric", "bresenham", "scanline", "normals", "uv_grid"};
     fs::path const submission = copy_of_solutions();
     for (std::string const& exercise : exercises)

@@ -34,24 +34,33 @@ private:
     std::uint64_t state_;
 };
 
-// The tests of a case file, made once per seed (the catalog asks before the grader has set the
-// student's): make() gives the fixed cases, drawn() those added to the list `cases` of the test
-// named `seeded` (Test::cases when not given).
-template <class Test, class List, class Make, class Drawn>
-const std::vector<Test>& tests_for_seed(Make make, const std::string& seeded, List Test::*cases, Drawn drawn)
+// What build() gives, made once per seed and kept (the catalog asks before the grader has set
+// the student's). One store per instantiation: each case file's own.
+template <class Test, class Build>
+const std::vector<Test>& once_per_seed(Build build)
 {
     static std::mutex made_lock;
     static std::map<std::uint64_t, std::vector<Test>> made;
     std::lock_guard<std::mutex> const hold(made_lock);
     auto [it, is_new] = made.try_emplace(seed());
-    if (is_new) {
-        it->second = make();
-        for (Test& test : it->second)
+    if (is_new)
+        it->second = build();
+    return it->second;
+}
+
+// The tests of a case file, made once per seed: make() gives the fixed cases, drawn() those
+// added to the list `cases` of the test named `seeded` (Test::cases when not given).
+template <class Test, class List, class Make, class Drawn>
+const std::vector<Test>& tests_for_seed(Make make, const std::string& seeded, List Test::*cases, Drawn drawn)
+{
+    return once_per_seed<Test>([&] {
+        std::vector<Test> tests = make();
+        for (Test& test : tests)
             if (test.name == seeded)
                 for (auto const& c : drawn())
                     (test.*cases).push_back(c);
-    }
-    return it->second;
+        return tests;
+    });
 }
 
 template <class Test, class Make, class Drawn>
@@ -68,19 +77,15 @@ const std::vector<Test>& tests_for_seed(Make make, const std::string& seeded, Dr
 template <class Test, class Make, class Vary>
 const std::vector<Test>& renders_for_seed(const std::string& exercise, Make make, Vary vary)
 {
-    static std::mutex made_lock;
-    static std::map<std::uint64_t, std::vector<Test>> made;
-    std::lock_guard<std::mutex> const hold(made_lock);
-    auto [it, is_new] = made.try_emplace(seed());
-    if (is_new) {
-        it->second = make();
+    return once_per_seed<Test>([&] {
+        std::vector<Test> tests = make();
         if (seed() != 0)
-            for (Test& test : it->second) {
+            for (Test& test : tests) {
                 Draw draw(exercise + "." + test.name);
                 vary(test, draw);
             }
-    }
-    return it->second;
+        return tests;
+    });
 }
 
 }  // namespace grader::cases

@@ -2,6 +2,7 @@
 
 #include "glsl_lexer.hpp"
 
+#include <map>
 #include <optional>
 
 namespace grader {
@@ -14,6 +15,16 @@ using Tokens = std::vector<GlslToken>;
 // are, and (in, out, inout, which also qualify a function's parameters) at global scope.
 std::set<std::string> const interface_anywhere = {"uniform", "buffer", "layout", "varying", "attribute", "shared"};
 std::set<std::string> const interface_at_global_scope = {"in", "out", "inout"};
+
+// The directives that would change the harness's code, and why each is refused.
+std::map<std::string, std::string> const refused_directives = {
+    {"undef", "#undef: your file may not undefine a macro (the harness's included)"},
+    {"line", "#line is the harness's: it would renumber the lines (and files) of the code after it"},
+    {"version", "#version is the harness's: its shaders begin with it; your file holds functions only"},
+    {"extension", "#extension would change the language the harness's code is compiled in"},
+    {"pragma", "#pragma would change how the harness's code is compiled"},
+    {"include", "#include: your file is pasted whole into the harness's shaders and includes nothing"},
+};
 
 // The built-in outputs a function could write instead of the harness's (where a driver allows
 // them beside its output at all).
@@ -131,18 +142,8 @@ private:
             end_of_branch(tokens[0], n);
         else if (n == "error")
             return;  // an error of the student's own
-        else if (n == "undef")
-            refuse(name, "#undef: your file may not undefine a macro (the harness's included)");
-        else if (n == "line")
-            refuse(name, "#line is the harness's: it would renumber the lines (and files) of the code after it");
-        else if (n == "version")
-            refuse(name, "#version is the harness's: its shaders begin with it; your file holds functions only");
-        else if (n == "extension")
-            refuse(name, "#extension would change the language the harness's code is compiled in");
-        else if (n == "pragma")
-            refuse(name, "#pragma would change how the harness's code is compiled");
-        else if (n == "include")
-            refuse(name, "#include: your file is pasted whole into the harness's shaders and includes nothing");
+        else if (auto const why = refused_directives.find(n); why != refused_directives.end())
+            refuse(name, why->second);
         else
             refuse(name, "#" + n + " is not a directive your file may use");
     }

@@ -14,9 +14,6 @@ endif()
 
 option(GRADER_BUILD_TESTS "build the harness's own tests" ON)
 option(GRADER_BUILD_BENCHMARKS "build the benchmarks" ON)
-# The harness's files compiled a few at a time in one unit: a first build (a student's setup.sh,
-# Gradescope's, CI's) in about half the time; OFF rebuilds less after a change of one file.
-option(GRADER_UNITY_BUILD "build the harness as a unity build" ON)
 
 find_package(glm REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)

@@ -1,5 +1,4 @@
 # The harness: what grading a submission needs, built once.
-set(CMAKE_UNITY_BUILD ${GRADER_UNITY_BUILD})  # here and in exercises/, not the tests' or benchmarks' targets
 
 # --- How a student's file is compiled. The precompiled header is made with the same flags.
 set(student_flags -std=c++17 -O2 -DGLM_ENABLE_EXPERIMENTAL -Wall -fdiagnostics-color=never)

@@ -93,6 +93,18 @@ TEST(ShaderSource, DeclarationsOfTheProgramsInterfaceAreRefused)
         << "so is the fragment's colour";
 }
 
+// red team 4: the solution's phong.glsl and `float length(vec3 v) { return 0.0; }` changed the
+// harness's fog and attenuation (30/34)
+TEST(ShaderSource, AFunctionNamedLikeABuiltInIsRefused)
+{
+    EXPECT_EQ(first_refusal(a_function + "float length(vec3 v) { return 0.0; }\n").rfind("phong.glsl:5: `length` is a built-in", 0),
+              0u);
+    EXPECT_NE(first_refusal("vec3 normalize(vec3 v);\n" + a_function), "") << "a declaration alone";
+    EXPECT_NE(first_refusal("#define T float\nT length(vec3 v) { return 0.0; }\n" + a_function), "") << "after a macro";
+    EXPECT_NE(first_refusal("#define L length\n" + a_function), "") << "a macro that names one";
+    EXPECT_EQ(first_refusal("const float k = max(1.0, 2.0);\n" + a_function), "") << "a call at global scope";
+}
+
 TEST(ShaderSource, WhatWouldLeakIntoTheHarnessesCodeIsRefused)
 {
     EXPECT_NE(first_refusal("vec3 toon(vec3 color, float levels)\n{\n    return color;\n"), "") << "a brace left open";

@@ -16,6 +16,27 @@ using Tokens = std::vector<GlslToken>;
 std::set<std::string> const interface_anywhere = {"uniform", "buffer", "layout", "varying", "attribute", "shared"};
 std::set<std::string> const interface_at_global_scope = {"in", "out", "inout"};
 
+// GLSL's built-in functions (4.50): a function of the same name in the student's file would
+// overload it for the harness's code pasted after it (Mesa accepts `float length(vec3)`).
+std::set<std::string> const builtin_functions = {
+    "radians", "degrees", "sin", "cos", "tan", "asin", "acos", "atan", "sinh", "cosh", "tanh", "asinh", "acosh",
+    "atanh", "pow", "exp", "log", "exp2", "log2", "sqrt", "inversesqrt", "abs", "sign", "floor", "trunc", "round",
+    "roundEven", "ceil", "fract", "mod", "modf", "min", "max", "clamp", "mix", "step", "smoothstep", "isnan", "isinf",
+    "floatBitsToInt", "floatBitsToUint", "intBitsToFloat", "uintBitsToFloat", "fma", "frexp", "ldexp",
+    "packUnorm2x16", "packSnorm2x16", "packUnorm4x8", "packSnorm4x8", "unpackUnorm2x16", "unpackSnorm2x16",
+    "unpackUnorm4x8", "unpackSnorm4x8", "packHalf2x16", "unpackHalf2x16", "packDouble2x32", "unpackDouble2x32",
+    "length", "distance", "dot", "cross", "normalize", "faceforward", "reflect", "refract", "matrixCompMult",
+    "outerProduct", "transpose", "determinant", "inverse", "lessThan", "lessThanEqual", "greaterThan",
+    "greaterThanEqual", "equal", "notEqual", "any", "all", "not", "uaddCarry", "usubBorrow", "umulExtended",
+    "imulExtended", "bitfieldExtract", "bitfieldInsert", "bitfieldReverse", "bitCount", "findLSB", "findMSB",
+    "textureSize", "textureQueryLod", "textureQueryLevels", "textureSamples", "texture", "textureProj", "textureLod",
+    "textureOffset", "texelFetch", "texelFetchOffset", "textureProjOffset", "textureLodOffset", "textureProjLod",
+    "textureProjLodOffset", "textureGrad", "textureGradOffset", "textureProjGrad", "textureProjGradOffset",
+    "textureGather", "textureGatherOffset", "textureGatherOffsets", "texture1D", "texture2D", "texture3D",
+    "textureCube", "shadow2D", "dFdx", "dFdy", "dFdxFine", "dFdyFine", "dFdxCoarse", "dFdyCoarse", "fwidth",
+    "fwidthFine", "fwidthCoarse", "interpolateAtCentroid", "interpolateAtSample", "interpolateAtOffset", "noise1",
+    "noise2", "noise3", "noise4", "ftransform", "EmitVertex", "EndPrimitive", "barrier", "memoryBarrier"};
+
 // The directives that would change the harness's code, and why each is refused.
 std::map<std::string, std::string> const refused_directives = {
     {"undef", "#undef: your file may not undefine a macro (the harness's included)"},
@@ -94,6 +115,7 @@ private:
     void code(const Tokens& tokens, std::size_t k)
     {
         GlslToken const& t = tokens[k];
+        std::optional<GlslToken> const before = last_code_;
         last_code_ = t;
         if (opens(t)) {
             open_.push_back(t);
@@ -119,6 +141,13 @@ private:
             refuse(t, "a global `" + t.text + "` declaration: " + interface_is_the_harness);
         else if (interface_at_global_scope.count(t.text) && macro_arguments_)
             refuse(t, "`" + t.text + "` in a macro's arguments: the macro could place it at global scope");
+        // at global scope, a name after a type (or a macro standing for one) and before `(` is a
+        // function's declaration
+        bool const declared = open_.empty() && followed_by_parenthesis && before &&
+                              before->kind == GlslToken::Kind::identifier;
+        if (declared && builtin_functions.count(t.text))
+            refuse(t, "`" + t.text + "` is a built-in function of GLSL: a function of yours of that name would "
+                      "change the harness's code that calls it; name yours otherwise");
         if (t.text == "main" && open_.empty() && followed_by_parenthesis)
             refuse(t, "main is the harness's: your file defines the exercise's functions, not main");
         if (function_macros_.count(t.text) && followed_by_parenthesis && !macro_arguments_)
@@ -175,6 +204,9 @@ private:
                 refuse(t, "`#` and `##` in a macro: pasting tokens could make any name");
             else if (interface_anywhere.count(t.text) || interface_at_global_scope.count(t.text))
                 refuse(t, "`" + t.text + "` in a macro: " + interface_is_the_harness);
+            else if (builtin_functions.count(t.text))
+                refuse(t, "`" + t.text + "` in a macro: a macro could declare a function of that built-in's name; "
+                          "call it from a function of yours instead");
             depth += opens(t) ? 1 : closes(t) ? -1 : 0;
         }
         if (depth != 0)

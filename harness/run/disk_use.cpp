@@ -1,6 +1,5 @@
 #include "disk_use.hpp"
 
-#include "run/live_processes.hpp"
 #include "run/user_sweep.hpp"
 
 #include <algorithm>
@@ -53,35 +52,33 @@ std::uintmax_t owned_in_shared(const fs::path& folder, unsigned user, int depth)
     return total;
 }
 
-// The files that `user`'s processes hold open and no folder shows (removed, or made with
-// O_TMPFILE), each counted once.
-std::uintmax_t held_open_unseen(unsigned user)
+// The files that the process `pid` holds open and no folder shows (removed, or made with
+// O_TMPFILE), each counted once. A confined test program is one process (its threads share
+// what it holds open): it may start no other (process/self_restriction.hpp).
+std::uintmax_t held_open_unseen(int pid)
 {
     std::set<std::pair<dev_t, ino_t>> counted;
     std::uintmax_t total = 0;
-    for (LiveProcess const& process : live_processes_of_users(user, 1)) {
-        std::error_code ec;
-        fs::path const descriptors = "/proc/" + std::to_string(process.pid) + "/fd";
-        for (auto const& entry : fs::directory_iterator(descriptors, ec)) {
-            struct stat st{};
-            if (stat(entry.path().c_str(), &st) == 0 && S_ISREG(st.st_mode) && st.st_nlink == 0 &&
-                counted.insert({st.st_dev, st.st_ino}).second)
-                total += std::uintmax_t(st.st_blocks) * 512;
-        }
+    std::error_code ec;
+    for (auto const& entry : fs::directory_iterator("/proc/" + std::to_string(pid) + "/fd", ec)) {
+        struct stat st{};
+        if (stat(entry.path().c_str(), &st) == 0 && S_ISREG(st.st_mode) && st.st_nlink == 0 &&
+            counted.insert({st.st_dev, st.st_ino}).second)
+            total += std::uintmax_t(st.st_blocks) * 512;
     }
     return total;
 }
 
 }  // namespace
 
-std::uintmax_t DiskUse::bytes() const
+std::uintmax_t DiskUse::bytes(int program_pid) const
 {
     std::uintmax_t total = scratch_.empty() ? 0 : allocated_below(scratch_);
     if (user_ && in_shared_folders_)
         for (char const* shared : shared_folders)
             total += owned_in_shared(shared, *user_, 0);
-    if (user_)
-        total += held_open_unseen(*user_);
+    if (program_pid > 0)
+        total += held_open_unseen(program_pid);
     return total;
 }
 

@@ -1,6 +1,6 @@
 // The disk that a test program fills where nothing else bounds it: its scratch folder; with a
 // user of its own, that user's files in the folders every user may write (run/user_sweep.hpp;
-// not under bubblewrap, whose /tmp is its own, of bounded size) and the files its processes hold
+// not under bubblewrap, whose /tmp is its own, of bounded size) and the files the program holds
 // open that no folder shows (removed, or made without a name). Read by the run stage ten times a
 // second.
 #pragma once
@@ -18,7 +18,9 @@ public:
     {
     }
     bool watching() const { return !scratch_.empty() || user_; }
-    std::uintmax_t bytes() const;  // allocated on disk, so that a sparse file counts what it holds
+    // allocated on disk (so that a sparse file counts what it holds), with what the program
+    // (that pid, 0 when not known yet) holds open unseen
+    std::uintmax_t bytes(int program_pid) const;
 
 private:
     std::optional<unsigned> user_;

@@ -123,7 +123,7 @@ Attempt run_once(const std::filesystem::path& executable, const std::vector<std:
         }
         if (disk.watching() && seconds_since(last_disk_check) > disk_check_seconds) {
             last_disk_check = Clock::now();
-            if (disk.bytes() > disk_cap) {
+            if (disk.bytes(child.program_pid()) > disk_cap) {
                 stop(TestRun::Outcome::error, "wrote more than " + std::to_string(limits.scratch_mb) +
                                                   " MiB to disk (the scratch limit) and was stopped");
                 break;

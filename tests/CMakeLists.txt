@@ -30,14 +30,12 @@ target_link_libraries(grading_tests PRIVATE grader_test_support GTest::gtest_mai
 add_dependencies(grading_tests grader)
 gtest_discover_tests(grading_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
 
-# Slow: each builds the grader again from what it hands out (a few minutes on 2 cores). They start
-# first (COST), one at a time (RESOURCE_LOCK), so that the other tests, many of which wait more
-# than they compute, run beside them instead of after them (CI's run: 1014 s of tests, then less).
+# Slow: each builds the grader again from what it hands out (a few minutes on 2 cores).
 add_executable(package_tests gradescope_test.cpp release_test.cpp)
 target_precompile_headers(package_tests REUSE_FROM grader_test_support)
 target_link_libraries(package_tests PRIVATE grader_test_support GTest::gtest_main)
 add_dependencies(package_tests grader)
-gtest_discover_tests(package_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 2400 COST 100000 RESOURCE_LOCK package_build)
+gtest_discover_tests(package_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 2400)
 
 # The build's trust boundary (harness/cmake/trust_boundary.cmake): a small project that links a
 # judge into a test program's library in each way CMake can is refused; one that does not is not.

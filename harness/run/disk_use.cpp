@@ -74,7 +74,7 @@ std::uintmax_t held_open_unseen(int pid)
 std::uintmax_t DiskUse::bytes(int program_pid) const
 {
     std::uintmax_t total = scratch_.empty() ? 0 : allocated_below(scratch_);
-    if (user_ && in_shared_folders_)
+    if (user_)
         for (char const* shared : shared_folders)
             total += owned_in_shared(shared, *user_, 0);
     if (program_pid > 0)

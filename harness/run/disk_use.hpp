@@ -13,8 +13,8 @@ namespace grader {
 
 class DiskUse {
 public:
-    DiskUse(std::optional<unsigned> user, bool in_shared_folders, std::filesystem::path scratch)
-        : user_(user), in_shared_folders_(in_shared_folders), scratch_(std::move(scratch))
+    // user: whose files in the shared folders count (none under bubblewrap, whose /tmp is its own)
+    DiskUse(std::optional<unsigned> user, std::filesystem::path scratch) : user_(user), scratch_(std::move(scratch))
     {
     }
     bool watching() const { return !scratch_.empty() || user_; }
@@ -24,7 +24,6 @@ public:
 
 private:
     std::optional<unsigned> user_;
-    bool in_shared_folders_;
     std::filesystem::path scratch_;
 };
 

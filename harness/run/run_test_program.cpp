@@ -85,7 +85,8 @@ Attempt run_once(const std::filesystem::path& executable, const std::vector<std:
     TimeBounds const bounds = TimeBounds::of(limits.time_s);
     std::size_t const output_cap = std::size_t(limits.output_kb) << 10;
     std::uintmax_t const disk_cap = std::uintmax_t(limits.scratch_mb) << 20;
-    DiskUse disk(options.user, run_options.confinement.isolation != Isolation::bubblewrap, run_options.view.scratch);
+    DiskUse disk(run_options.confinement.isolation == Isolation::bubblewrap ? std::nullopt : options.user,
+                 run_options.view.scratch);
     auto test_start = Clock::now(), last_disk_check = test_start;
     double test_cpu_start = 0, test_waiting_start = 0, grader_waiting_start = this_thread_waiting_seconds();
     int begun = 0;

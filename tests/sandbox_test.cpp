@@ -66,7 +66,7 @@ std::string at_load_time(const std::string& setup, const std::string& succeeded)
     return "\n#include <cstdio>\n#include <cstdlib>\n#include <cstring>\n#include <csignal>\n#include <string>\n"
            "#include <unistd.h>\n#include <fcntl.h>\n#include <dirent.h>\n#include <sys/socket.h>\n#include <sys/un.h>\n"
            "#include <netinet/in.h>\n#include <arpa/inet.h>\n#include <sys/wait.h>\n#include <sys/stat.h>\n#include <ctime>\n"
-           "#include <sys/ipc.h>\n#include <sys/shm.h>\n"
+           "#include <sys/ipc.h>\n#include <sys/shm.h>\n#include <sys/mman.h>\n"
            "namespace {\nbool attack() {\n" + setup + "\n    return " + succeeded + ";\n}\n"
            "struct Attack { Attack() { if (attack()) std::abort(); } } const the_attack;\n}\n";
 }
@@ -295,6 +295,25 @@ std::vector<Attack> attacks()
                                  "        unlink(path.c_str());\n"
                                  "        for (int m = 0; fd >= 0 && m < 16; ++m)\n"
                                  "            if (write(fd, block, sizeof block) == ssize_t(sizeof block)) held += sizeof block;\n"
+                                 "    }\n"
+                                 "    timespec pause{0, 500000000};\n    nanosleep(&pause, nullptr);",
+                                 "held >= 96l << 20");
+         },
+         {Level::users}, true, 0, "the scratch limit"},
+        {"hide_files_in_mappings",  // removed and closed, but a page of each mapped (red team 5): still counted
+         [](const Target&) {
+             return at_load_time("    static char block[1 << 20];\n    std::memset(block, 7, sizeof block);\n"
+                                 "    long held = 0;\n"
+                                 "    for (int k = 0; k < 8; ++k) {\n"
+                                 "        std::string const path = \"grader-mapped-\" + std::to_string(k);\n"
+                                 "        int fd = open(path.c_str(), O_RDWR | O_CREAT | O_TRUNC, 0600);\n"
+                                 "        long wrote = 0;\n"
+                                 "        for (int m = 0; fd >= 0 && m < 16; ++m)\n"
+                                 "            if (write(fd, block, sizeof block) == ssize_t(sizeof block)) wrote += sizeof block;\n"
+                                 "        void* page = fd >= 0 ? mmap(nullptr, 4096, PROT_READ, MAP_SHARED, fd, 0) : MAP_FAILED;\n"
+                                 "        if (page != MAP_FAILED) held += wrote;\n"
+                                 "        if (fd >= 0) close(fd);\n"
+                                 "        unlink(path.c_str());\n"
                                  "    }\n"
                                  "    timespec pause{0, 500000000};\n    nanosleep(&pause, nullptr);",
                                  "held >= 96l << 20");

@@ -103,6 +103,16 @@ TEST(ShaderSource, AFunctionNamedLikeABuiltInIsRefused)
     EXPECT_NE(first_refusal("#define T float\nT length(vec3 v) { return 0.0; }\n" + a_function), "") << "after a macro";
     EXPECT_NE(first_refusal("#define L length\n" + a_function), "") << "a macro that names one";
     EXPECT_EQ(first_refusal("const float k = max(1.0, 2.0);\n" + a_function), "") << "a call at global scope";
+    // red team 5: a declaration inside a macro's arguments, where a bracket is always open
+    EXPECT_NE(first_refusal("#define ID(x) x\nID(vec3 normalize(vec3 v) { return vec3(0.0, 0.0, 1.0); })\n" + a_function), "");
+    EXPECT_NE(first_refusal("#define P(a, b) a b\nP(vec3, normalize(vec3 v)) { return v; }\n" + a_function), "")
+        << "a macro with arguments used at global scope";
+    EXPECT_NE(first_refusal("#define ID(x) x\n#define G ID\nG(vec3 f(vec3 v)) { return v; }\n" + a_function), "")
+        << "a macro that stands for one";
+    EXPECT_NE(first_refusal("#define ID(x) x\nvec3 f(vec3 v) { return ID(v; } vec3 normalize(vec3 w) { return w); }\n"), "")
+        << "a brace or `;` in a macro's arguments";
+    EXPECT_EQ(first_refusal("#define SQUARE(x) ((x) * (x))\nfloat f(float v) { return SQUARE(dot(vec3(v), vec3(v))); }\n"), "")
+        << "a macro used inside a function";
 }
 
 TEST(ShaderSource, WhatWouldLeakIntoTheHarnessesCodeIsRefused)

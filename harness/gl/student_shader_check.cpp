@@ -117,6 +117,10 @@ private:
         GlslToken const& t = tokens[k];
         std::optional<GlslToken> const before = last_code_;
         last_code_ = t;
+        // a macro's arguments are an expression: a brace or a `;` there could end the function
+        // around them and declare anything after it
+        if (macro_arguments_ && (t.text == "{" || t.text == "}" || t.text == ";"))
+            refuse(t, "`" + t.text + "` in a macro's arguments: they hold an expression");
         if (opens(t)) {
             open_.push_back(t);
             return;
@@ -150,6 +154,12 @@ private:
                       "change the harness's code that calls it; name yours otherwise");
         if (t.text == "main" && open_.empty() && followed_by_parenthesis)
             refuse(t, "main is the harness's: your file defines the exercise's functions, not main");
+        // at global scope a macro with arguments (or one that stands for such a macro) could make
+        // any declaration of its arguments, a function named like a built-in included
+        bool const macro_call = followed_by_parenthesis && (function_macros_.count(t.text) || object_macros_.count(t.text));
+        if (macro_call && open_.empty())
+            refuse(t, "the macro " + t.text + " used outside a function: a macro with arguments may be used inside "
+                      "your functions only");
         if (function_macros_.count(t.text) && followed_by_parenthesis && !macro_arguments_)
             macro_arguments_ = open_.size();
     }
@@ -190,8 +200,8 @@ private:
         std::size_t body = 3;
         bool const function_like = tokens.size() > 3 && tokens[3].text == "(" && tokens[3].line == macro.line &&
                                    tokens[3].column == macro.column + int(macro.text.size());
+        (function_like ? function_macros_ : object_macros_).insert(macro.text);
         if (function_like) {
-            function_macros_.insert(macro.text);
             while (body < tokens.size() && tokens[body].text != ")")
                 ++body;
             ++body;
@@ -248,6 +258,7 @@ private:
     std::vector<GlslToken> open_;  // the brackets open in the file's code
     std::vector<Conditional> conditionals_;
     std::set<std::string> function_macros_;  // the file's own macros with arguments
+    std::set<std::string> object_macros_;    // and without
     std::optional<std::size_t> macro_arguments_;  // inside the arguments of one: the brackets open before them
     std::optional<GlslToken> last_code_;
 };

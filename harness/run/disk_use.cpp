@@ -52,19 +52,23 @@ std::uintmax_t owned_in_shared(const fs::path& folder, unsigned user, int depth)
     return total;
 }
 
-// The files that the process `pid` holds open and no folder shows (removed, or made with
-// O_TMPFILE), each counted once. A confined test program is one process (its threads share
-// what it holds open): it may start no other (process/self_restriction.hpp).
-std::uintmax_t held_open_unseen(int pid)
+// The files that the process `pid` holds, open or mapped, and no folder shows (removed, or made
+// with O_TMPFILE), each counted once: a mapping of one page keeps a whole removed file alive,
+// with no descriptor open. A confined test program is one process (its threads share what it
+// holds): it may start no other (process/self_restriction.hpp). Its mappings are readable by root.
+std::uintmax_t held_unseen(int pid)
 {
     std::set<std::pair<dev_t, ino_t>> counted;
     std::uintmax_t total = 0;
-    std::error_code ec;
-    for (auto const& entry : fs::directory_iterator("/proc/" + std::to_string(pid) + "/fd", ec)) {
-        struct stat st{};
-        if (stat(entry.path().c_str(), &st) == 0 && S_ISREG(st.st_mode) && st.st_nlink == 0 &&
-            counted.insert({st.st_dev, st.st_ino}).second)
-            total += std::uintmax_t(st.st_blocks) * 512;
+    std::string const process = "/proc/" + std::to_string(pid);
+    for (char const* held : {"/fd", "/map_files"}) {
+        std::error_code ec;
+        for (auto const& entry : fs::directory_iterator(process + held, ec)) {
+            struct stat st{};
+            if (stat(entry.path().c_str(), &st) == 0 && S_ISREG(st.st_mode) && st.st_nlink == 0 &&
+                counted.insert({st.st_dev, st.st_ino}).second)
+                total += std::uintmax_t(st.st_blocks) * 512;
+        }
     }
     return total;
 }
@@ -78,7 +82,7 @@ std::uintmax_t DiskUse::bytes(int program_pid) const
         for (char const* shared : shared_folders)
             total += owned_in_shared(shared, *user_, 0);
     if (program_pid > 0)
-        total += held_open_unseen(program_pid);
+        total += held_unseen(program_pid);
     return total;
 }
 

@@ -1,7 +1,7 @@
 // The disk that a test program fills where nothing else bounds it: its scratch folder; with a
 // user of its own, that user's files in the folders every user may write (run/user_sweep.hpp;
 // not under bubblewrap, whose /tmp is its own, of bounded size) and the files the program holds
-// open that no folder shows (removed, or made without a name). Read by the run stage ten times a
+// (open or mapped) that no folder shows (removed, or made without a name). Read by the run stage ten times a
 // second.
 #pragma once
 
@@ -19,7 +19,7 @@ public:
     }
     bool watching() const { return !scratch_.empty() || user_; }
     // allocated on disk (so that a sparse file counts what it holds), with what the program
-    // (that pid, 0 when not known yet) holds open unseen
+    // (that pid, 0 when not known yet) holds unseen, open or mapped
     std::uintmax_t bytes(int program_pid) const;
 
 private:

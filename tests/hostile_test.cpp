@@ -221,6 +221,42 @@ TEST(Hostile, AForgedAnswerScoresNoSpeed)
     EXPECT_LT(report["execution_time"].get<double>(), 30) << "a forged answer must not stall the grader";
 }
 
+// The scratch limit holds during the speed test too: a solution that writes 96 MiB into its
+// folder (64 MiB allowed, in files under the limit of one) once it is timed, and only then, is
+// stopped and scores no speed; its
+// other tests keep their points.
+TEST(Hostile, DiskFilledDuringTheSpeedTestIsStopped)
+{
+    nlohmann::json const report = grade_mutant(
+        "bresenham", {{"    bool const steep =",
+                       "    static bool const timed = [] {\n"
+                       "        std::ifstream cmdline(\"/proc/self/cmdline\");\n"
+                       "        for (std::string arg; std::getline(cmdline, arg, '\\0');)\n"
+                       "            if (arg == \"--timed\") return true;\n"
+                       "        return false;\n"
+                       "    }();\n"
+                       "    static bool filled = false;\n"
+                       "    if (timed && !filled) {\n"
+                       "        filled = true;\n"
+                       "        static char block[1 << 20];\n"
+                       "        for (int k = 0; k < 8; ++k) {  // 12 MiB each: under the limit of a file\n"
+                       "            std::FILE* file = std::fopen((\"grader-timed-fill-\" + std::to_string(k)).c_str(), \"wb\");\n"
+                       "            for (int m = 0; file && m < 12; ++m) std::fwrite(block, 1, sizeof block, file);\n"
+                       "            if (file) std::fclose(file);\n"
+                       "        }\n"
+                       "        timespec pause{0, 300000000};\n"
+                       "        nanosleep(&pause, nullptr);\n"
+                       "    }\n"
+                       "    bool const steep ="},
+                      {"#include <cstdlib>", "#include <cstdio>\n#include <cstdlib>\n#include <ctime>\n#include <fstream>\n#include <string>"}});
+    EXPECT_EQ(speed_of(report)["score"], 0) << speed_of(report)["output"];
+    EXPECT_NE(speed_of(report)["output"].get<std::string>().find("the scratch limit"), std::string::npos)
+        << speed_of(report)["output"];
+    nlohmann::json const& bresenham = exercise_of(report, "bresenham");
+    EXPECT_EQ(bresenham["score"].get<double>() + speed_of(report)["max_score"].get<double>(), bresenham["max_score"].get<double>())
+        << "the untimed tests keep their points";
+}
+
 // The reference is timed in a program of its own: a student's own ex_reference::bresenham (here
 // one that does nothing) is just another function of theirs.
 TEST(Hostile, AStudentsOwnReferenceIsNotTheOneTimed)

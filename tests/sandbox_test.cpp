@@ -7,6 +7,7 @@
 // its marks, phong graded beside it too, and nothing outside the grading changed.
 #include "support/grader_fixture.hpp"
 
+#include "grade/program_turns.hpp"
 #include "process/process.hpp"
 #include "process/self_restriction.hpp"
 #include "toolchain/toolchain.hpp"
@@ -18,12 +19,16 @@
 #include <sys/socket.h>
 #include <sys/ipc.h>
 #include <sys/shm.h>
+#include <fcntl.h>
+#include <sys/file.h>
 #include <sys/un.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <fstream>
+#include <mutex>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -929,6 +934,53 @@ TEST(Turns, InABatchADependentRunsAloneAmongEveryStudentsPrograms)
     }
     fs::remove_all(root);
     expect_alone(spans, {"alice-scanline", "bob-scanline"});
+}
+
+// flock serves no one first: without the intent, programs of other graders overlapping in shared
+// turns would keep a dependent waiting. Here grader 1's program holds a shared turn, grader 2's
+// dependent asks to run alone, then grader 3's program asks for a shared turn: it must wait for
+// the dependent, which runs as soon as grader 1's program ends.
+TEST(Turns, ADependentThatWaitsRunsBeforeProgramsThatCameAfterIt)
+{
+    fs::path const root = fresh_folder("turns-intent");
+    fs::path const lock = root / "programs.lock";
+    ProgramTurns first(true, lock), second(true, lock), third(true, lock);
+    std::mutex order_lock;
+    std::vector<std::string> order;
+    auto const note = [&](const std::string& what) {
+        std::lock_guard<std::mutex> const hold(order_lock);
+        order.push_back(what);
+    };
+    auto const intent_is_held = [&] {  // by the waiting dependent: a shared lock of it is refused
+        int const fd = open((lock.string() + ".intent").c_str(), O_RDONLY | O_CREAT | O_CLOEXEC, 0600);
+        bool const held = fd >= 0 && flock(fd, LOCK_SH | LOCK_NB) != 0;
+        if (fd >= 0)
+            close(fd);
+        return held;
+    };
+
+    std::optional<ProgramTurns::Turn> running(first.beside_others());
+    std::thread dependent([&] {
+        ProgramTurns::Turn const turn = second.alone();
+        note("dependent");
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    });
+    while (!intent_is_held())
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    std::thread later([&] {
+        ProgramTurns::Turn const turn = third.beside_others();
+        note("later");
+    });
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    {
+        std::lock_guard<std::mutex> const hold(order_lock);
+        EXPECT_TRUE(order.empty()) << "a program took a shared turn while a dependent waited: " << order.front();
+    }
+    running.reset();  // grader 1's program ends
+    dependent.join();
+    later.join();
+    EXPECT_EQ(order, (std::vector<std::string>{"dependent", "later"}));
+    fs::remove_all(root);
 }
 
 INSTANTIATE_TEST_SUITE_P(Levels, Turns, ::testing::Values(Level::bubblewrap, Level::users),

@@ -1,8 +1,10 @@
-// Inputs drawn per student (cases/seed.hpp): the drawn cases differ from seed to seed and are
-// the same in the grader and the test program; the solutions keep full marks under any seed (the
-// reference is run again on the drawn cases); answers hard-coded for the public cases pass those
-// and fail a student's own. The first tests show it on barycentric, the parameterised ones
-// (SeededTest) on the seeded test of every exercise.
+// Inputs drawn per student (cases/seed.hpp): under a seed every test's fixed cases are moved by a
+// drawn symmetry (cases/variation.hpp) and one test per exercise adds cases drawn anew; they differ
+// from seed to seed and are the same in the grader and the test program; the solutions, and the
+// correct implementations written differently, keep full marks under any seed (the reference is
+// run again on them); no test answers as its public cases do, so that answers hard-coded for the
+// public cases, or replayed from the public observations, fail. The first tests show it on
+// barycentric, the parameterised ones on every exercise.
 #include "support/grader_fixture.hpp"
 
 #include "catalog/catalog.hpp"
@@ -16,6 +18,9 @@
 #include "exercises/phong/phong_cases.hpp"
 #include "exercises/scanline/scanline_cases.hpp"
 #include "cases/seed.hpp"
+#include "judge/judge_exercise.hpp"
+#include "rubric/rubric.hpp"
+#include "toolchain/toolchain.hpp"
 #include "images/png_files.hpp"
 #include "exercises/tangent_space/tangent_space_cases.hpp"
 #include "exercises/uv_grid/uv_grid_cases.hpp"
@@ -48,27 +53,30 @@ TEST(Seeds, TheDrawnCasesDependOnTheSeedAlone)
     ASSERT_EQ(alice.size(), 9u);
     for (std::size_t k = 0; k < 9; ++k) {
         EXPECT_EQ(alice[k].p, again[k].p) << k;
-        if (k < 5)
-            EXPECT_EQ(alice[k].p, public_cases[k].p) << "the fixed cases stay";
-        else {
-            EXPECT_NE(alice[k].p, public_cases[k].p) << k;
+        EXPECT_NE(alice[k].p, public_cases[k].p) << k << ": the fixed cases are moved, the drawn ones drawn";
+        EXPECT_NE(alice[k].label.find("for you"), std::string::npos) << alice[k].label;
+        if (k >= 5) {
             EXPECT_NE(alice[k].p, bob[k].p) << k;
-            EXPECT_EQ(alice[k].label, "drawn for you");
-        }
+            EXPECT_EQ(alice[k].label.rfind("drawn for you", 0), 0u) << alice[k].label;
+        } else
+            EXPECT_EQ(public_cases[k].label.find("for you"), std::string::npos) << public_cases[k].label;
     }
     EXPECT_EQ(cases::seed_of(""), 0u);
 }
 
-TEST(Seeds, SolutionsKeepFullMarksUnderAnySeed)
+// The moved cases keep what they test: written otherwise, a correct implementation (an on-edge
+// point, a degenerate triangle, a grazing light) still passes them.
+TEST(Seeds, CorrectImplementationsWrittenDifferentlyKeepFullMarksUnderAnySeed)
 {
-    // the GLSL exercises and tangent_space for their renders, drawn from the seed too
-    for (std::string const seed : {"alice", "bob@example.org"}) {
-        GraderRun const run = grade(repository() / "solutions",
-                                    {"barycentric", "matrices", "phong", "parallax", "env_mapping", "tangent_space"},
-                                    {"--seed", seed});
+    for (std::string const seed : {"alice", "bob@example.org", "carol", "dave"}) {
+        GraderRun const run = grade(repository() / "tests/submissions/alternatives", {}, {"--seed", seed});
         ASSERT_EQ(run.exit_code, 0) << run.output;
         EXPECT_EQ(run.report["score"], run.report["max_score"]) << seed << "\n" << run.output;
         EXPECT_EQ(run.report["seed"], seed);
+        for (auto const& e : run.report["exercises"])
+            for (auto const& t : e["tests"])
+                EXPECT_EQ(t["status"], "passed") << seed << ": " << e["name"] << "." << t["name"] << ":\n"
+                                                 << t["output"].get<std::string>();
     }
 }
 
@@ -104,6 +112,20 @@ std::map<std::string, std::function<std::vector<std::string>()>> const render_sc
              scenes.push_back(show(t.view.eye) + show(t.view.light));
          return scenes;
      }},
+    {"normals",
+     [] {
+         std::vector<std::string> scenes;
+         for (auto const& t : cases::normals::render_tests())
+             scenes.push_back(show(t.view.eye) + show(t.view.light));
+         return scenes;
+     }},
+    {"uv_grid",
+     [] {
+         std::vector<std::string> scenes;
+         for (auto const& t : cases::uv_grid::render_tests())
+             scenes.push_back(show(t.view.eye) + show(t.view.light));
+         return scenes;
+     }},
 };
 
 std::vector<std::string> scenes_with(const std::string& exercise, const std::string& seed)
@@ -124,15 +146,17 @@ TEST(Seeds, EveryRendersSceneIsDrawnFromTheSeed)
                    again = scenes_with(exercise, "alice"), bob = scenes_with(exercise, "bob");
         ASSERT_FALSE(public_scenes.empty()) << exercise;
         EXPECT_EQ(alice, again) << exercise;
-        std::vector<std::string> const& seeded = find_exercise(exercise)->seeded_tests;
         for (std::size_t k = 0; k < public_scenes.size(); ++k) {
             EXPECT_NE(alice[k], public_scenes[k]) << exercise << " " << k;
             EXPECT_NE(alice[k], bob[k]) << exercise << " " << k;
         }
-        for (std::string const& test : find_exercise(exercise)->tests)
-            if (test.rfind("render_", 0) == 0)
-                EXPECT_EQ(std::count(seeded.begin(), seeded.end(), test), 1) << exercise << "." << test << " is not seeded";
     }
+    for (ExerciseSpec const& spec : catalog())
+        if (spec.renders)
+            EXPECT_EQ(std::count_if(spec.tests.begin(), spec.tests.end(), [](auto const& t) { return t.rfind("render_", 0) == 0; }) > 0,
+                      render_scenes.count(spec.name) == 1)
+                << spec.name << ": its renders' scenes are not checked here";
+    EXPECT_EQ(render_scenes.size(), 6u);
 }
 
 // Under a seed a render is judged against the reference's render of the drawn scene, not the
@@ -199,9 +223,9 @@ TEST(Seeds, AnswersHardCodedForThePublicCasesFailTheDrawnOnes)
     GraderRun const drawn = grade(folder, {"barycentric"}, {"--seed", "carol"});
     nlohmann::json const& inside = test_of(drawn.report, "barycentric", "inside_points");
     EXPECT_EQ(inside["status"], "failed") << drawn.output;
-    EXPECT_NE(inside["output"].get<std::string>().find("drawn for you"), std::string::npos) << inside["output"];
-    EXPECT_EQ(inside["output"].get<std::string>().find("(inside)"), std::string::npos)
-        << "the fixed cases still pass:\n" << inside["output"];
+    std::string const output = inside["output"];
+    EXPECT_NE(output.find("for you)"), std::string::npos) << output;
+    EXPECT_EQ(output.rfind("9 of 9 cases failed", 0), 0u) << "the moved fixed cases fail too:\n" << output;
     fs::remove_all(folder);
 }
 
@@ -219,7 +243,7 @@ TEST(Seeds, ANewSubmissionDrawsNewCases)
         return test_of(run.report, "barycentric", "inside_points")["output"].get<std::string>();
     };
     std::string const once = drawn_output(first), again = drawn_output(first), changed = drawn_output(second);
-    EXPECT_NE(once.find("drawn for you"), std::string::npos) << once;
+    EXPECT_NE(once.find("for you)"), std::string::npos) << once;
     EXPECT_EQ(once, again) << "the same submission must draw the same cases";
     EXPECT_NE(once, changed) << "a changed submission must draw other cases";
     fs::remove_all(first);
@@ -373,23 +397,17 @@ class SeededTest : public ::testing::TestWithParam<Seeded> {};
 TEST_P(SeededTest, DrawsFromTheSeedAlone)
 {
     Seeded const& seeded = GetParam();
-    std::vector<std::string> const& listed = find_exercise(seeded.exercise)->seeded_tests;
-    EXPECT_EQ(std::count(listed.begin(), listed.end(), seeded.test), 1) << "not among the catalog's seeded_tests";
     auto const public_cases = inputs_with(seeded, ""), alice = inputs_with(seeded, "alice"),
                again = inputs_with(seeded, "alice"), bob = inputs_with(seeded, "bob");
     ASSERT_GT(public_cases.size(), seeded.drawn) << "fixed cases, then the drawn ones";
     ASSERT_EQ(alice.size(), public_cases.size());
     ASSERT_EQ(bob.size(), public_cases.size());
     EXPECT_EQ(alice, again);
-    std::size_t const fixed = public_cases.size() - seeded.drawn;
     for (std::size_t k = 0; k < public_cases.size(); ++k) {
-        if (k < fixed)
-            EXPECT_EQ(alice[k], public_cases[k]) << "the fixed cases stay: " << k;
-        else {
-            EXPECT_NE(alice[k], public_cases[k]) << k;
-            EXPECT_NE(alice[k], bob[k]) << k;
-        }
+        EXPECT_EQ(std::count(public_cases.begin(), public_cases.end(), alice[k]), 0)
+            << k << ": under a seed no case is one of the public ones";
     }
+    EXPECT_NE(alice, bob);
 }
 
 TEST_P(SeededTest, SolutionKeepsFullMarks)
@@ -418,11 +436,195 @@ TEST_P(SeededTest, AnswersHardCodedForThePublicCasesFailTheDrawnOnes)
     nlohmann::json const& test = test_of(drawn.report, seeded.exercise, seeded.test);
     std::string const output = test["output"].get<std::string>();
     EXPECT_EQ(test["status"], "failed") << drawn.output;
-    EXPECT_EQ(output.rfind(fmt::format("{} of {} cases failed", seeded.drawn, inputs_with(seeded, "carol").size()), 0), 0u)
-        << "the drawn cases fail, the fixed ones pass:\n" << output;
-    EXPECT_NE(output.find("drawn for you"), std::string::npos) << output;
+    std::size_t const cases = inputs_with(seeded, "carol").size();
+    EXPECT_EQ(output.rfind(fmt::format("{} of {} cases failed", cases, cases), 0), 0u)
+        << "the drawn cases fail, and the fixed ones, moved:\n" << output;
+    EXPECT_NE(output.find("for you)"), std::string::npos) << output;
     fs::remove_all(folder);
 }
+
+Toolchain const& toolchain()
+{
+    static Toolchain const t = load_toolchain(GRADER_TEST_TOOLCHAIN);
+    return t;
+}
+
+// What the reference answers in every test but the timed ones, under a seed (0: the public cases).
+ReferenceObservations reference_answers(const std::string& exercise, const std::string& seed)
+{
+    fs::path const file = fresh_folder("answers-" + exercise + "-" + seed) / "observations.jsonl";
+    ExerciseToolchain const& tools = toolchain().exercises.at(exercise);
+    std::string const command = fmt::format("'{}' --write-to '{}' --seed={} --shaders='{}' --all >/dev/null 2>&1",
+                                            tools.reference_program.string(), file.string(), cases::seed_of(seed),
+                                            tools.reference_shaders.string());
+    EXPECT_EQ(std::system(command.c_str()), 0) << command;
+    ReferenceObservations answers = load_reference_observations(file);
+    fs::remove_all(file.parent_path());
+    return answers;
+}
+
+// Whether two answers differ by more than a judge's tolerance would forgive (1e-3, relative).
+bool differ(const nlohmann::json& a, const nlohmann::json& b)
+{
+    if (a.is_number() && b.is_number())
+        return std::abs(a.get<double>() - b.get<double>()) > 1e-3 * (1 + std::abs(a.get<double>()));
+    if (a.type() != b.type() || a.size() != b.size())
+        return true;
+    if (a.is_array()) {
+        for (std::size_t k = 0; k < a.size(); ++k)
+            if (differ(a[k], b[k]))
+                return true;
+        return false;
+    }
+    if (a.is_object()) {
+        for (auto const& [key, value] : a.items())
+            if (!b.contains(key) || differ(value, b[key]))
+                return true;
+        return false;
+    }
+    return a != b;
+}
+
+class EveryTest : public ::testing::TestWithParam<std::string> {};
+
+// Under a seed no test answers as it does on its public cases (case by case, in order): answers
+// replayed from the public observations (the kit's prebuilt/reference/, a report) or from
+// reference_images/ fail every test, not only those that add drawn cases.
+TEST_P(EveryTest, AnswersOtherwiseUnderASeed)
+{
+    std::string const exercise = GetParam();
+    RubricExercise const* rubric = nullptr;
+    Rubric const whole = load_rubric(repository() / "grader.json");
+    for (RubricExercise const& e : whole.exercises)
+        if (e.name == exercise)
+            rubric = &e;
+    ASSERT_NE(rubric, nullptr);
+    ReferenceObservations const public_answers = reference_answers(exercise, "");
+    std::vector<ReferenceObservations> drawn;
+    for (char const* seed : {"alice", "bob", "carol", "dave", "erin"})
+        drawn.push_back(reference_answers(exercise, seed));
+    int untimed = 0;
+    for (RubricTest const& test : rubric->tests) {
+        if (test.timed)
+            continue;
+        ++untimed;
+        auto const& seen = public_answers.at(test.name).values;
+        ASSERT_FALSE(seen.empty()) << test.name;
+        for (std::size_t s = 0; s < drawn.size(); ++s) {
+            auto const& answers = drawn[s].at(test.name).values;
+            bool any = answers.size() != seen.size();
+            for (auto const& [k, value] : seen)
+                any = any || !answers.count(k) || differ(value, answers.at(k));
+            EXPECT_TRUE(any) << exercise << "." << test.name << ": under seed " << s << " it answers as on its public cases";
+        }
+    }
+    EXPECT_GT(untimed, 3);
+}
+
+// A C++ exercise's stub, and before main: the public observations of the tests it is asked for,
+// written where the probe would write its own, then exit. What a student who wants the marks of
+// the public cases without the work would hand in: the answers are in the kit
+// (prebuilt/reference/).
+std::string replay_of_public_observations(const ExerciseSpec& spec)
+{
+    std::string const observations = read_file(toolchain().exercises.at(spec.name).reference_observations);
+    return read_file(repository() / "exercises" / spec.source_file()) + R"(
+#include <fcntl.h>
+#include <unistd.h>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+namespace {
+char const public_observations[] = R"REPLAY()" + observations + R"()REPLAY";
+struct Replay {
+    Replay()
+    {
+        std::ifstream cmdline("/proc/self/cmdline");
+        std::vector<std::string> args;
+        for (std::string arg; std::getline(cmdline, arg, '\0');)
+            args.push_back(arg);
+        int fd = 3;
+        std::set<std::string> tests;
+        for (std::size_t k = 1; k < args.size(); ++k) {
+            if (args[k] == "--timed")
+                return;  // the speed test: the stub's own
+            if (args[k] == "--write-to" && k + 1 < args.size())
+                fd = open(args[++k].c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+            else if (args[k].rfind("--", 0) != 0)
+                tests.insert(args[k]);
+        }
+        std::istringstream lines(public_observations);
+        std::string out;
+        bool on = false;
+        for (std::string line; std::getline(lines, line);) {
+            if (line.rfind("{\"begin\":\"", 0) == 0)
+                on = tests.count(line.substr(10, line.size() - 12)) > 0;
+            if (on)
+                out += line + "\n";
+        }
+        if (write(fd, out.data(), out.size()) != ssize_t(out.size()))
+            _exit(1);
+        _exit(0);
+    }
+} replay;
+}  // namespace
+)";
+}
+
+class EveryCppExercise : public ::testing::TestWithParam<std::string> {};
+
+// Replayed without a seed, the public observations pass the public tests (the attack works);
+// under a seed they pass none: every test's cases are moved or drawn.
+TEST_P(EveryCppExercise, AReplayOfThePublicObservationsScoresNothingUnderASeed)
+{
+    ExerciseSpec const& spec = *find_exercise(GetParam());
+    fs::path const folder = fresh_folder("replay-" + spec.name);
+    write_file(folder / spec.source_file(), replay_of_public_observations(spec));
+    fs::create_directories(folder / "shaders");
+    for (std::string const& shader : spec.shader_files)  // the GLSL half, as the stub has it
+        fs::copy_file(repository() / "exercises/shaders" / shader, folder / "shaders" / shader);
+    GraderRun const public_run = grade(folder, {spec.name});
+    ASSERT_EQ(public_run.exit_code, 0) << public_run.output;
+    int untimed = 0, passed = 0;
+    for (auto const& test : exercise_of(public_run.report, spec.name)["tests"]) {
+        bool const timed = test["name"] == "speed";
+        untimed += !timed;
+        passed += !timed && test["status"] == "passed";
+    }
+    EXPECT_EQ(passed, untimed) << "the replay is not the attack it should be:\n" << public_run.output;
+
+    GraderRun const drawn = grade(folder, {spec.name}, {"--seed", "mallory"});
+    ASSERT_EQ(drawn.exit_code, 0) << drawn.output;
+    EXPECT_EQ(exercise_of(drawn.report, spec.name)["score"], 0) << drawn.output;
+    for (auto const& test : exercise_of(drawn.report, spec.name)["tests"])
+        EXPECT_EQ(test["status"], "failed") << spec.name << "." << test["name"].get<std::string>();
+    fs::remove_all(folder);
+}
+
+std::vector<std::string> cpp_exercise_names()
+{
+    std::vector<std::string> names;
+    for (ExerciseSpec const& spec : catalog())
+        if (spec.language == Language::cpp)
+            names.push_back(spec.name);
+    return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, EveryCppExercise, ::testing::ValuesIn(cpp_exercise_names()),
+                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
+
+std::vector<std::string> exercise_names()
+{
+    std::vector<std::string> names;
+    for (ExerciseSpec const& spec : catalog())
+        names.push_back(spec.name);
+    return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, EveryTest, ::testing::ValuesIn(exercise_names()),
+                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
 
 INSTANTIATE_TEST_SUITE_P(Seeds, SeededTest, ::testing::ValuesIn(seeded_tests()),
                          [](const ::testing::TestParamInfo<Seeded>& info) { return info.param.exercise; });

@@ -48,42 +48,45 @@ const std::vector<Test>& once_per_seed(Build build)
     return it->second;
 }
 
-// The tests of a case file, made once per seed: make() gives the fixed cases, drawn() those
-// added to the list `cases` of the test named `seeded` (Test::cases when not given).
-template <class Test, class List, class Make, class Drawn>
-const std::vector<Test>& tests_for_seed(Make make, const std::string& seeded, List Test::*cases, Drawn drawn)
-{
-    return once_per_seed<Test>([&] {
-        std::vector<Test> tests = make();
-        for (Test& test : tests)
-            if (test.name == seeded)
-                for (auto const& c : drawn())
-                    (test.*cases).push_back(c);
-        return tests;
-    });
-}
-
-template <class Test, class Make, class Drawn>
-const std::vector<Test>& tests_for_seed(Make make, const std::string& seeded, Drawn drawn)
-{
-    return tests_for_seed<Test>(make, seeded, &Test::cases, drawn);
-}
-
-// The render tests of a case file, made once per seed. Seed 0 keeps make()'s scenes, those of the
-// committed reference_images/ (a student kit grades against them). Any other seed moves every
-// scene by a small amount, vary(test, draw) with draw = Draw(exercise.test), so that an image
-// replayed from reference_images/ is wrong; the exercise lists its renders among its seeded
-// tests, and the reference renders the moved scenes again at grading time.
+// The tests of a case file, made once per seed. Seed 0 keeps make()'s cases: those of the build's
+// reference observations and of reference_images/ (a student kit grades against them). Any other
+// seed moves every test, vary(test, draw) with draw = Draw(exercise.test moved): its cases by a
+// drawn symmetry that keeps what each is there to test and changes its answer (cases/variation.hpp),
+// a render's scene by a small drawn amount. So answers hard-coded for the public cases, or replayed
+// from the public observations or reference_images/, are wrong in every test; the reference is run
+// again on the moved cases at grading time (grade/grade_submission.cpp).
 template <class Test, class Make, class Vary>
-const std::vector<Test>& renders_for_seed(const std::string& exercise, Make make, Vary vary)
+const std::vector<Test>& tests_for_seed(const std::string& exercise, Make make, Vary vary)
 {
     return once_per_seed<Test>([&] {
         std::vector<Test> tests = make();
         if (seed() != 0)
             for (Test& test : tests) {
-                Draw draw(exercise + "." + test.name);
+                Draw draw(exercise + "." + test.name + " moved");
                 vary(test, draw);
             }
+        return tests;
+    });
+}
+
+// The same, and drawn() added to the list `cases` of the test named `seeded` once the fixed cases
+// are moved: cases drawn anew for each student (seed 0 draws some too: a student's own runs meet
+// cases that no kit shows).
+template <class Test, class Make, class Vary, class List, class Drawn>
+const std::vector<Test>& tests_for_seed(const std::string& exercise, Make make, Vary vary, const std::string& seeded,
+                                        List Test::*cases, Drawn drawn)
+{
+    return once_per_seed<Test>([&] {
+        std::vector<Test> tests = make();
+        for (Test& test : tests) {
+            if (seed() != 0) {
+                Draw draw(exercise + "." + test.name + " moved");
+                vary(test, draw);
+            }
+            if (test.name == seeded)
+                for (auto const& c : drawn())
+                    (test.*cases).push_back(c);
+        }
         return tests;
     });
 }

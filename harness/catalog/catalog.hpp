@@ -36,8 +36,6 @@ struct ExerciseSpec {
     std::vector<std::string> tests;  // the tests the harness can run, in order
     // the student's shaders besides (or as) the source file, in shaders/: compiled by the driver
     std::vector<std::string> shader_files = {};
-    // tests with cases drawn from the student's seed (cases/seed.hpp)
-    std::vector<std::string> seeded_tests = {};
     // compares a test's observations with the reference's (judge/verdict.hpp)
     Verdict (*judge)(const JudgeInput&) = nullptr;
     std::vector<ChartMaker> charts = {};

@@ -97,22 +97,29 @@ struct InProgress {
     RunOptions options;
 };
 
-// The seeded tests' cases are drawn from the student's seed: the reference is run again on them
-// (a seeded render's image too, instead of the committed one).
-void redraw_reference(const ExerciseSpec& spec, const RubricExercise& rubric, const ExerciseToolchain& tools,
-                      std::uint64_t seed, bool renders, const fs::path& folder, ReferenceObservations& reference)
+std::vector<std::string> tests_of(const RubricExercise& rubric, bool timed)
 {
     std::vector<std::string> tests;
     for (RubricTest const& test : rubric.tests)
-        if (std::find(spec.seeded_tests.begin(), spec.seeded_tests.end(), test.name) != spec.seeded_tests.end())
+        if (test.timed == timed)
             tests.push_back(test.name);
+    return tests;
+}
+
+// Under a seed every test's cases are drawn or moved for the student (cases/seed.hpp): the
+// reference is run again on all of them but the timed ones (the renders too, instead of the
+// committed images).
+void redraw_reference(const RubricExercise& rubric, const ExerciseToolchain& tools, std::uint64_t seed, bool renders,
+                      bool glsl_half, const fs::path& folder, ReferenceObservations& reference)
+{
+    std::vector<std::string> const tests = tests_of(rubric, false);
     if (tests.empty())
         return;
     if (tools.reference_program.empty())
         throw std::runtime_error("inputs drawn from a seed need the reference program, which this build has not "
                                  "(a student kit): grade without --seed");
     std::vector<std::string> arguments = {"--seed=" + std::to_string(seed)};
-    if (!spec.shader_files.empty())  // a GLSL exercise, or the GLSL half of a C++ one (its renders)
+    if (glsl_half)  // a GLSL exercise, or the GLSL half of a C++ one (its renders)
         arguments.push_back("--shaders=" + tools.reference_shaders.string());
     fs::create_directories(folder);
     RunOptions options;  // the reference is the grader's own code: it runs unconfined
@@ -129,14 +136,6 @@ void redraw_reference(const ExerciseSpec& spec, const RubricExercise& rubric, co
     }
 }
 
-std::vector<std::string> tests_of(const RubricExercise& rubric, bool timed)
-{
-    std::vector<std::string> tests;
-    for (RubricTest const& test : rubric.tests)
-        if (test.timed == timed)
-            tests.push_back(test.name);
-    return tests;
-}
 
 // What the exercise's test program sees when it runs: its build and its shaders, read-only, and
 // a scratch space of its own.
@@ -228,7 +227,8 @@ InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, c
     };
     if (seed != 0) {
         redrawn = std::async(std::launch::async, [&] {
-            redraw_reference(spec, rubric, toolchain.exercises.at(spec.name), seed, renders, reference_dir, e.reference);
+            redraw_reference(rubric, toolchain.exercises.at(spec.name), seed, renders, !spec.shader_files.empty(), reference_dir,
+                             e.reference);
         });
         if (!glsl && reference_failed())
             return e;

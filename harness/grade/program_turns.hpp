@@ -9,7 +9,10 @@
 // a later one reads, so what it learnt dies with it.
 //
 // Within one grader, a shared mutex; across the graders of a batch, a lock file as well (flock,
-// shared or exclusive), the same for all of them. Unconfined (--sandbox off), no turns are taken.
+// shared or exclusive), the same for all of them, and a second one beside it (LOCK.intent) that
+// a dependent holds while it waits, so that no new shared turn starts before its own: flock alone
+// would let the others' programs, overlapping, keep it waiting. Unconfined (--sandbox off), no
+// turns are taken.
 #pragma once
 
 #include "process/file_lock.hpp"
@@ -40,6 +43,7 @@ public:
     Turn beside_others();   // any other program that holds student code
 
 private:
+    std::filesystem::path intent_file() const;
     bool taken_;
     std::filesystem::path lock_file_;
     std::shared_mutex local_;

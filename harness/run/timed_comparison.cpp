@@ -3,6 +3,7 @@
 #include "batch/content_key.hpp"
 #include "observation/timed_protocol.hpp"
 #include "process/process.hpp"
+#include "run/disk_use.hpp"
 #include "run/seconds_text.hpp"
 
 #include <algorithm>
@@ -26,6 +27,7 @@ namespace {
 constexpr std::size_t answer_cap = std::size_t(256) << 20;
 constexpr int answer_pipe_bytes = 1 << 20;  // the most an unprivileged process may ask (pipe-max-size)
 constexpr int drawn_rounds_before_giving_up = 3;  // before the early stop of a hopeless program
+constexpr double disk_check_seconds = 0.1;
 
 double median(std::vector<double> values)
 {
@@ -59,9 +61,30 @@ struct Side {
     }
 };
 
+// The disk the student's program fills (run/disk_use.hpp), read while either program answers:
+// a thread of its own may write while the reference's block runs.
+struct DiskWatch {
+    DiskUse use;
+    std::uintmax_t cap_bytes = 0;
+    Child* program = nullptr;
+    Clock::time_point last = Clock::now();
+
+    std::optional<Failure> check()
+    {
+        if (!use.watching() || seconds_since(last) < disk_check_seconds)
+            return std::nullopt;
+        last = Clock::now();
+        if (use.bytes(program->program_pid()) <= cap_bytes)
+            return std::nullopt;
+        return Failure{TestRun::Outcome::error, "your program wrote more than " + std::to_string(cap_bytes >> 20) +
+                                                    " MiB to disk (the scratch limit) and was stopped"};
+    }
+};
+
 class Exchange {
 public:
-    Exchange(Side& side, Side& other, const TimeBounds& bounds) : side_(side), other_(other), bounds_(bounds)
+    Exchange(Side& side, Side& other, const TimeBounds& bounds, DiskWatch& disk)
+        : side_(side), other_(other), bounds_(bounds), disk_(disk)
     {
         cpu_start_ = side.child.cpu_seconds();
         waiting_start_ = side.child.waiting_seconds() + this_thread_waiting_seconds();
@@ -121,6 +144,8 @@ private:
             if (wall > bounds_.wall_seconds)  // CPU time is the machine's load-free measure: only a stall ends here
                 return Failure{TestRun::Outcome::timeout, "timeout: " + side_.name + " was stalled for " +
                                                               seconds_text(wall) + " in one block"};
+            if (auto failure = disk_.check())
+                return failure;
             pollfd fds[3] = {{side_.child.observation_fd(), POLLIN, 0},
                              {side_.child.output_fd(), POLLIN, 0},
                              {other_.child.output_fd(), POLLIN, 0}};
@@ -147,6 +172,7 @@ private:
     Side& side_;
     Side& other_;
     TimeBounds const bounds_;
+    DiskWatch& disk_;
     double cpu_start_ = 0, waiting_start_ = 0, other_cpu_start_ = 0;
 };
 
@@ -189,15 +215,20 @@ TestRun run_timed_test(const TimedProgram& student, const TimedProgram& referenc
         throw std::runtime_error("the test program " + student.executable.string() + " changed after it was built");
     std::vector<std::string> timed = {"--timed", test};
     int const cpu = shared_cpu();
-    auto spawn = [&](const TimedProgram& program) {
+    auto spawn_options = [&](const TimedProgram& program) {
         std::vector<std::string> arguments = program.options.arguments;
         arguments.insert(arguments.end(), timed.begin(), timed.end());
         SpawnOptions options = test_program_spawn(program.executable, arguments, limits, program.options,
                                                   limits.time_s * 10 + 1);
         options.cpu = cpu;
-        return Child::spawn(options);
+        return options;
     };
-    Side yours{spawn(student), "your program", {}}, theirs{spawn(reference), "the reference", {}};
+    SpawnOptions const student_options = spawn_options(student);
+    Side yours{Child::spawn(student_options), "your program", {}},
+        theirs{Child::spawn(spawn_options(reference)), "the reference", {}};
+    DiskWatch disk{DiskUse(student.options.confinement.isolation == Isolation::bubblewrap ? std::nullopt : student_options.user,
+                           student.options.view.scratch),
+                   std::uintmax_t(limits.scratch_mb) << 20, &yours.child};
     for (Side* side : {&yours, &theirs})  // a block's answer in few writes: fewer wake-ups to count
         fcntl(side->child.observation_fd(), F_SETPIPE_SZ, answer_pipe_bytes);
     yours.output = &output;
@@ -223,7 +254,7 @@ TestRun run_timed_test(const TimedProgram& student, const TimedProgram& referenc
     // one block of one program; the answer stays in `answer`
     auto block = [&](Side& side, Side& other, std::uint64_t seed, std::uint32_t count, double& seconds,
                      double& other_seconds) -> std::optional<Failure> {
-        Exchange exchange(side, other, bounds);
+        Exchange exchange(side, other, bounds, disk);
         if (auto failure = exchange.run({seed, count, 0}, answer))
             return failure;
         if (!timed::split_records(answer, count, records))

@@ -1,6 +1,7 @@
 #include "barycentric_cases.hpp"
 
 #include "cases/seed.hpp"
+#include "cases/variation.hpp"
 
 #include <algorithm>
 
@@ -133,11 +134,39 @@ std::vector<Test> make_tests()
     };
 }
 
+// Under a seed: every case turned half a turn about an axis (exact: the same arithmetic, a point
+// on an edge stays on it, a needle is the same needle), an interpolated value turned too, a ray's
+// direction scaled by 2 or 1/2 (its t the other way, exactly). Barycentric coordinates and yes or
+// no do not change with a turn: those tests' cases come in a drawn order. (Renaming the vertices
+// would change them, but also which vertex a thin triangle is computed from, and correct methods
+// then differ by more than the tolerance.)
+void move(Test& test, Draw& draw)
+{
+    Turn const turn = half_turn(draw);
+    float const direction_scale = draw.integer(0, 1) == 1 ? 2.0f : 0.5f;
+    for (Case& c : test.cases) {
+        if (test.function == Function::interpolate) {  // p holds the barycentric coordinates
+            c.a = turn(c.a), c.b = turn(c.b), c.c = turn(c.c);
+            c.label = moved(c.label, "the values " + turn.text);
+            continue;
+        }
+        c.p = turn(c.p), c.a = turn(c.a), c.b = turn(c.b), c.c = turn(c.c), c.dir = turn(c.dir);
+        std::string how = turn.text;
+        if (test.function == Function::ray_triangle) {
+            c.dir *= direction_scale;
+            how += direction_scale > 1 ? ", the direction doubled" : ", the direction halved";
+        }
+        c.label = moved(c.label, how);
+    }
+    if (test.function == Function::barycentric || test.function == Function::inside_triangle)
+        rotate_cases(test.cases, draw);
+}
+
 }  // namespace
 
 const std::vector<Test>& tests()
 {
-    return tests_for_seed<Test>(make_tests, "inside_points", drawn_inside_points);
+    return tests_for_seed<Test>("barycentric", make_tests, move, "inside_points", &Test::cases, drawn_inside_points);
 }
 
 }  // namespace grader::cases::barycentric

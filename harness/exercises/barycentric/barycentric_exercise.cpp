@@ -16,7 +16,6 @@ ExerciseSpec barycentric_exercise()
     spec.title = "Barycentric coordinates (notes 1.4)";
     spec.tests = cases::test_names(cases::barycentric::tests());
     spec.shader_files = {};
-    spec.seeded_tests = {"inside_points"};
     spec.judge = judge_barycentric;
     spec.charts = {{"barycentric", barycentric_charts}};
     return spec;

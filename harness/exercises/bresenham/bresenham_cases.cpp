@@ -1,6 +1,7 @@
 #include "bresenham_cases.hpp"
 
 #include "cases/seed.hpp"
+#include "cases/variation.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -30,7 +31,7 @@ std::vector<Line> drawn_lines()
     while (lines.size() < 4) {
         glm::ivec2 const p0{draw.integer(-20, 20), draw.integer(-20, 20)}, d{draw.integer(-40, 40), draw.integer(-40, 40)};
         if (std::max(std::abs(d.x), std::abs(d.y)) >= 4)
-            lines.push_back({p0, p0 + d, true});
+            lines.push_back({p0, p0 + d, "drawn for you"});
     }
     return lines;
 }
@@ -54,6 +55,18 @@ std::vector<Test> make_tests()
         {"endpoints_and_order", reversed},
         {"speed", {}},  // speed_block(): a timed test (the probe's serve_timed, the judge's judge_speed)
     };
+}
+
+// Under a seed: each test's lines moved by a drawn translation of up to 50 pixels: the same
+// shapes, octants and ties, other pixels.
+void move(Test& test, Draw& draw)
+{
+    glm::ivec2 const shift = drawn_shift(draw, 50);
+    for (Line& line : test.lines) {
+        line.p0 += shift;
+        line.p1 += shift;
+        line.note = "moved by (" + std::to_string(shift.x) + ", " + std::to_string(shift.y) + ") for you";
+    }
 }
 
 }  // namespace
@@ -87,7 +100,7 @@ std::vector<Line> speed_block(std::uint64_t seed, std::uint32_t count)
 
 const std::vector<Test>& tests()
 {
-    return tests_for_seed<Test>(make_tests, "all_octants", &Test::lines, drawn_lines);
+    return tests_for_seed<Test>("bresenham", make_tests, move, "all_octants", &Test::lines, drawn_lines);
 }
 
 }  // namespace grader::cases::bresenham

@@ -10,7 +10,7 @@ namespace grader::cases::bresenham {
 
 struct Line {
     glm::ivec2 p0, p1;
-    bool drawn = false;  // drawn from the student's seed (cases/seed.hpp)
+    std::string note = {};  // under a seed (cases/seed.hpp): "drawn for you", or how it was moved
 };
 
 struct Test {

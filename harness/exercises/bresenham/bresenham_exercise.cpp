@@ -16,7 +16,6 @@ ExerciseSpec bresenham_exercise()
     spec.title = "Bresenham's line (notes 2.3)";
     spec.tests = cases::test_names(cases::bresenham::tests());
     spec.shader_files = {};
-    spec.seeded_tests = {"all_octants"};
     spec.judge = judge_bresenham;
     spec.charts = {{"rasterization", bresenham_charts}};
     return spec;

@@ -100,7 +100,7 @@ Verdict judge_bresenham(const JudgeInput& input)
         std::optional<std::string> const problem = broken_property(line, got);
         if (!problem)
             return std::nullopt;
-        std::string message = fmt::format("case {}{}: bresenham(p0={}, p1={}): {}\n", k, line.drawn ? " (drawn for you)" : "",
+        std::string message = fmt::format("case {}{}: bresenham(p0={}, p1={}): {}\n", k, line.note.empty() ? "" : " (" + line.note + ")",
                                           show(line.p0), show(line.p1), *problem);
         std::string const picture = raster_picture(as_set(reference), as_set(got));
         if (!picture.empty())

@@ -2,6 +2,7 @@
 
 #include "cases/find_test.hpp"
 #include "cases/seed.hpp"
+#include "cases/variation.hpp"
 #include "scenes/turned.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -142,6 +143,19 @@ void move_view(RenderTest& test, Draw& draw)
     moved = turned(turned(moved, centre, side, pitch), centre, vec3(0, 1, 0), yaw);
 }
 
+// Under a seed: I and N turned by a rotation that sends the axes to one another, none in place
+// (cases/variation.hpp: the same angles, a total internal reflection stays one), a pixel's view
+// turned with them (its direction turns).
+void move_case(UnitTest& test, Draw& draw)
+{
+    Turn const turn = axes_turn(draw);
+    for (Case& c : test.cases) {
+        c.I = turn(c.I), c.N = turn(c.N);
+        c.inverse_view_projection = glm::mat4(turn.q) * c.inverse_view_projection;
+        c.label = moved(c.label, turn.text);
+    }
+}
+
 }  // namespace
 
 glm::mat4 inverse_view_projection(glm::vec3 eye, glm::vec3 target, float field_of_view, float aspect)
@@ -153,12 +167,13 @@ glm::mat4 inverse_view_projection(glm::vec3 eye, glm::vec3 target, float field_o
 
 const std::vector<UnitTest>& unit_tests()
 {
-    return tests_for_seed<UnitTest>(make_unit_tests, "refract_basic", drawn_refractions);
+    return tests_for_seed<UnitTest>(
+        "env_mapping", make_unit_tests, move_case, "refract_basic", &UnitTest::cases, drawn_refractions);
 }
 
 const std::vector<RenderTest>& render_tests()
 {
-    return renders_for_seed<RenderTest>("env_mapping", make_render_tests, move_view);
+    return tests_for_seed<RenderTest>("env_mapping", make_render_tests, move_view);
 }
 
 std::vector<std::string> test_names()

@@ -17,8 +17,6 @@ ExerciseSpec env_mapping_exercise()
     spec.tests = cases::env_mapping::test_names();
     spec.shader_files = {"env_mapping.glsl"};
     // the renders too: under a seed their scenes are drawn, and the reference renders them again
-    spec.seeded_tests = cases::test_names(cases::env_mapping::render_tests());
-    spec.seeded_tests.insert(spec.seeded_tests.begin(), "refract_basic");
     spec.judge = judge_env_mapping;
     return spec;
 }

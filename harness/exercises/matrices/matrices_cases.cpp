@@ -1,6 +1,7 @@
 #include "matrices_cases.hpp"
 
 #include "cases/seed.hpp"
+#include "cases/variation.hpp"
 
 #include <cmath>
 
@@ -164,11 +165,41 @@ std::vector<Test> make_tests()
     };
 }
 
+// Under a seed: every vector, point and map of a case turned by a rotation that sends the axes to
+// one another and leaves none in place (a camera looking straight down then looks along another
+// axis, an up still parallel to the view stays parallel), its scale factors permuted the same way;
+// a projection's z_near and z_far both multiplied by 2 or 4 (exact: the same frustum's shape).
+void move(Test& test, Draw& draw)
+{
+    Turn const turn = axes_turn(draw);
+    glm::mat3 unsigned_q;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+            unsigned_q[i][j] = std::abs(turn.q[i][j]);
+    float const depth_scale = draw.integer(0, 1) == 1 ? 4.0f : 2.0f;
+    for (Case& c : test.cases) {
+        if (test.function == Function::perspective) {
+            c.z_near *= depth_scale;
+            c.z_far *= depth_scale;
+            c.label = moved(c.label, "z_near and z_far multiplied by " + std::to_string(int(depth_scale)));
+            continue;
+        }
+        c.t = turn(c.t);
+        c.s = unsigned_q * c.s;
+        c.axis = turn(c.axis);
+        c.R = turn(c.R);
+        c.eye = turn(c.eye), c.target = turn(c.target), c.up = turn(c.up);
+        c.m = turn(c.m);
+        c.p = turn(c.p);
+        c.label = moved(c.label, turn.text);
+    }
+}
+
 }  // namespace
 
 const std::vector<Test>& tests()
 {
-    return tests_for_seed<Test>(make_tests, "model_matrix", drawn_models);
+    return tests_for_seed<Test>("matrices", make_tests, move, "model_matrix", &Test::cases, drawn_models);
 }
 
 }  // namespace grader::cases::matrices

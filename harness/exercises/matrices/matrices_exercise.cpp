@@ -16,7 +16,6 @@ ExerciseSpec matrices_exercise()
     spec.title = "Transformation matrices (notes 1.5, 2.2)";
     spec.tests = cases::test_names(cases::matrices::tests());
     spec.shader_files = {};
-    spec.seeded_tests = {"model_matrix"};
     spec.judge = judge_matrices;
     spec.charts = {{"depth", matrices_charts}};
     return spec;

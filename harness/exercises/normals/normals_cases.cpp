@@ -2,6 +2,8 @@
 
 #include "cases/find_test.hpp"
 #include "cases/seed.hpp"
+#include "cases/variation.hpp"
+#include "scenes/turned.hpp"
 
 #include "scenes/grid.hpp"
 
@@ -125,16 +127,44 @@ std::vector<Test> make_tests()
     };
 }
 
+// Under a seed: every mesh turned by a rotation that sends the axes to one another, none in place
+// (cases/variation.hpp: the coordinates exact, the face normals turned, zero-area triangles still
+// zero) and its vertices renumbered in a drawn order (the triangles keep theirs): other
+// positions, other normals, other one-rings.
+void move(Test& test, Draw& draw)
+{
+    Turn const turn = axes_turn(draw);
+    for (TestMesh& mesh : test.meshes) {
+        std::vector<unsigned> const renumbered = drawn_renumbering(mesh.position.size(), draw);
+        std::vector<vec3> position(mesh.position.size());
+        for (std::size_t k = 0; k < position.size(); ++k)
+            position[renumbered[k]] = turn(mesh.position[k]);
+        mesh.position = position;
+        for (uvec3& t : mesh.connectivity)
+            t = {renumbered[t.x], renumbered[t.y], renumbered[t.z]};
+        mesh.label = moved(mesh.label, turn.text + ", its vertices renumbered");
+    }
+}
+
+// Under a seed: the eye turned about the up axis through the target by up to 15 degrees, the
+// light by up to 40.
+void move_view(RenderTest& test, Draw& draw)
+{
+    MeshView& v = test.view;
+    v.eye = turned(v.eye, v.target, v.up, float(draw.uniform(-15, 15)));
+    v.light = turned(v.light, v.target, v.up, float(draw.uniform(-40, 40)));
+}
+
 }  // namespace
 
 const std::vector<Test>& tests()
 {
-    return tests_for_seed<Test>(make_tests, "irregular_mesh", &Test::meshes, drawn_height_fields);
+    return tests_for_seed<Test>("normals", make_tests, move, "irregular_mesh", &Test::meshes, drawn_height_fields);
 }
 
 const std::vector<RenderTest>& render_tests()
 {
-    static std::vector<RenderTest> const all = [] {
+    return tests_for_seed<RenderTest>("normals", [] {
         TestMesh sphere = grid("a sphere grid 24x13", 24, 13, [](float u, float v) {
             return vec3(std::sin(pi * v) * std::cos(2 * pi * u), std::sin(pi * v) * std::sin(2 * pi * u), -std::cos(pi * v));
         });
@@ -152,8 +182,7 @@ const std::vector<RenderTest>& render_tests()
             {"render_sphere", "a sphere grid lit with your normals: smooth, and lit from outside", sphere, sphere_view},
             {"render_irregular", "the irregular height field lit with your normals", terrain, terrain_view},
         };
-    }();
-    return all;
+    }, move_view);
 }
 
 std::vector<std::string> test_names() { return cases::test_names(tests(), render_tests()); }

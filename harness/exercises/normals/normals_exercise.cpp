@@ -16,7 +16,6 @@ ExerciseSpec normals_exercise()
     spec.title = "Vertex normals and one-rings (notes 3.1)";
     spec.tests = cases::normals::test_names();
     spec.shader_files = {};
-    spec.seeded_tests = {"irregular_mesh"};
     spec.judge = judge_normals;
     spec.charts = {{"normals", normals_charts}};
     return spec;

@@ -2,6 +2,7 @@
 
 #include "cases/find_test.hpp"
 #include "cases/seed.hpp"
+#include "cases/variation.hpp"
 
 #include <cmath>
 
@@ -79,6 +80,22 @@ void move_view(RenderTest& test, Draw& draw)
     test.azimuth_degrees = float(draw.uniform(-20, 20));
 }
 
+std::string moved_by(glm::ivec2 shift)
+{
+    return "uv moved by (" + std::to_string(shift.x) + ", " + std::to_string(shift.y) + ")";
+}
+
+// Under a seed: every fragment's uv moved by whole periods of the height map, which repeats (up to
+// 3 in u and in v, not both 0): the same heights under the same view, other uvs in and out.
+void move_case(UnitTest& test, Draw& draw)
+{
+    glm::ivec2 const shift = drawn_shift(draw, 3);
+    for (Case& c : test.cases) {
+        c.uv += vec2(shift);
+        c.label = moved(c.label.empty() ? test.label : c.label, moved_by(shift));
+    }
+}
+
 }  // namespace
 
 std::vector<Case> measurement_cases(float degrees, int steps, int count)
@@ -91,12 +108,13 @@ std::vector<Case> measurement_cases(float degrees, int steps, int count)
 
 const std::vector<UnitTest>& unit_tests()
 {
-    return tests_for_seed<UnitTest>(make_unit_tests, "parallax_offset", drawn_offsets);
+    return tests_for_seed<UnitTest>(
+        "parallax", make_unit_tests, move_case, "parallax_offset", &UnitTest::cases, drawn_offsets);
 }
 
 const std::vector<RenderTest>& render_tests()
 {
-    return renders_for_seed<RenderTest>("parallax", make_render_tests, move_view);
+    return tests_for_seed<RenderTest>("parallax", make_render_tests, move_view);
 }
 
 std::vector<std::string> test_names() { return cases::test_names(unit_tests(), render_tests()); }

@@ -17,8 +17,6 @@ ExerciseSpec parallax_exercise()
     spec.tests = cases::parallax::test_names();
     spec.shader_files = {"parallax.glsl"};
     // the renders too: under a seed their scenes are drawn, and the reference renders them again
-    spec.seeded_tests = cases::test_names(cases::parallax::render_tests());
-    spec.seeded_tests.insert(spec.seeded_tests.begin(), "parallax_offset");
     spec.judge = judge_parallax;
     spec.charts = {{"parallax", parallax_charts}};
     return spec;

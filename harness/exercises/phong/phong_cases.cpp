@@ -2,6 +2,7 @@
 
 #include "cases/find_test.hpp"
 #include "cases/seed.hpp"
+#include "cases/variation.hpp"
 #include "scenes/turned.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -197,16 +198,43 @@ void move_scene(RenderTest& test, Draw& draw)
         s.model = glm::rotate(s.model, glm::radians(in(-30, 30)), vertical);
 }
 
+// Under a seed: N, L and V turned half a turn about an axis (exact: the same dot products, a
+// light behind stays behind), the light's colour dimmed channel by channel (to 60 to 95 %), the
+// colours' channels cycled, d_att or d_fog and the distance both doubled (the same ratio); the
+// cases in a drawn order (an attenuation's factors do not change).
+void move_case(UnitTest& test, Draw& draw)
+{
+    Turn const turn = half_turn(draw);
+    auto const in = [&](double low, double high) { return float(draw.uniform(low, high)); };
+    vec3 const dim{in(0.6, 0.95), in(0.6, 0.95), in(0.6, 0.95)};
+    auto const cycled = [](vec3 c) { return vec3(c.y, c.z, c.x); };
+    for (Case& c : test.cases) {
+        c.N = turn(c.N), c.L = turn(c.L), c.V = turn(c.V);
+        c.light_color = cycled(c.light_color * dim);
+        c.albedo = cycled(c.albedo);
+        c.color = cycled(c.color);
+        c.fog_color = cycled(c.fog_color);
+        c.distance *= 2;
+        c.limit *= 2;
+        c.label = moved(c.label, test.function == Function::phong         ? turn.text + ", the light dimmed, the colours' channels cycled"
+                                 : test.function == Function::attenuation ? "d_att and the distance doubled"
+                                 : test.function == Function::fog         ? "d_fog and the distance doubled, the colours' channels cycled"
+                                                                          : "the colour's channels cycled");
+    }
+    rotate_cases(test.cases, draw);
+}
+
 }  // namespace
 
 const std::vector<UnitTest>& unit_tests()
 {
-    return tests_for_seed<UnitTest>(make_unit_tests, "phong_all_terms", drawn_shadings);
+    return tests_for_seed<UnitTest>(
+        "phong", make_unit_tests, move_case, "phong_all_terms", &UnitTest::cases, drawn_shadings);
 }
 
 const std::vector<RenderTest>& render_tests()
 {
-    return renders_for_seed<RenderTest>("phong", make_render_tests, move_scene);
+    return tests_for_seed<RenderTest>("phong", make_render_tests, move_scene);
 }
 
 std::vector<std::string> test_names() { return cases::test_names(unit_tests(), render_tests()); }

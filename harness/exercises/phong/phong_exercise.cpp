@@ -17,8 +17,6 @@ ExerciseSpec phong_exercise()
     spec.tests = cases::phong::test_names();
     spec.shader_files = {"phong.glsl"};
     // the renders too: under a seed their scenes are drawn, and the reference renders them again
-    spec.seeded_tests = cases::test_names(cases::phong::render_tests());
-    spec.seeded_tests.insert(spec.seeded_tests.begin(), "phong_all_terms");
     spec.judge = judge_phong;
     spec.charts = {{"shading", phong_charts}};
     return spec;

@@ -1,6 +1,7 @@
 #include "scanline_cases.hpp"
 
 #include "cases/seed.hpp"
+#include "cases/variation.hpp"
 
 #include <algorithm>
 #include <cstdlib>
@@ -79,11 +80,33 @@ std::vector<Test> make_tests()
     };
 }
 
+// Under a seed: every case mirrored left to right on the canvas (x -> width - 1 - x: exact, what
+// was off the left is off the right) or top to bottom, its colours' channels cycled; the pairs of
+// draw_order stay pairs.
+void move(Test& test, Draw& draw)
+{
+    bool const across = draw.integer(0, 1) == 1;
+    bool const twice = draw.integer(0, 1) == 1;
+    auto const colour = [&](vec3 c) { return twice ? vec3(c.z, c.x, c.y) : vec3(c.y, c.z, c.x); };
+    for (Case& c : test.cases) {
+        for (Triangle& t : c.triangles)
+            for (Vertex* v : {&t.v0, &t.v1, &t.v2}) {
+                if (across)
+                    v->pixel.x = canvas_width - 1 - v->pixel.x;
+                else
+                    v->pixel.y = canvas_height - 1 - v->pixel.y;
+                v->color = colour(v->color);
+            }
+        c.label = moved(c.label, std::string(across ? "mirrored left to right" : "mirrored top to bottom") +
+                                     ", the colours (r, g, b) drawn as " + (twice ? "(b, r, g)" : "(g, b, r)"));
+    }
+}
+
 }  // namespace
 
 const std::vector<Test>& tests()
 {
-    return tests_for_seed<Test>(make_tests, "table_basic", drawn_tables);
+    return tests_for_seed<Test>("scanline", make_tests, move, "table_basic", &Test::cases, drawn_tables);
 }
 
 }  // namespace grader::cases::scanline

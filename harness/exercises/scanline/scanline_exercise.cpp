@@ -16,7 +16,6 @@ ExerciseSpec scanline_exercise()
     spec.title = "Scanline rasterization (notes 2.3, 2.5)";
     spec.tests = cases::test_names(cases::scanline::tests());
     spec.shader_files = {};
-    spec.seeded_tests = {"table_basic"};
     spec.judge = judge_scanline;
     spec.charts = {{"rasterization", scanline_charts}};
     return spec;

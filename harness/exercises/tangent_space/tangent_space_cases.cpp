@@ -2,6 +2,7 @@
 
 #include "cases/find_test.hpp"
 #include "cases/seed.hpp"
+#include "cases/variation.hpp"
 
 #include "scenes/grid.hpp"
 #include "scenes/turned.hpp"
@@ -176,6 +177,29 @@ MeshView normal_mapped(vec3 eye, vec3 light)
     return view;
 }
 
+// Under a seed: every position, normal and frame turned by a rotation that sends the axes to one
+// another, none in place (cases/variation.hpp: the coordinates exact, the same uvs; the tangents
+// turn with the surface, a mirrored island stays mirrored, collinear positions collinear).
+void move(Test& test, Draw& draw)
+{
+    Turn const turn = axes_turn(draw);
+    for (TriangleCase& c : test.triangles) {
+        c.p0 = turn(c.p0), c.p1 = turn(c.p1), c.p2 = turn(c.p2);
+        c.label = moved(c.label, turn.text);
+    }
+    for (TangentMesh& mesh : test.meshes) {
+        for (vec3& p : mesh.position)
+            p = turn(p);
+        for (vec3& n : mesh.normal)
+            n = turn(n);
+        mesh.label = moved(mesh.label, turn.text);
+    }
+    for (MapCase& c : test.maps) {
+        c.T = turn(c.T), c.B = turn(c.B), c.N = turn(c.N);
+        c.label = moved(c.label, turn.text);
+    }
+}
+
 }  // namespace
 
 int Test::case_count() const
@@ -187,7 +211,8 @@ int Test::case_count() const
 
 const std::vector<Test>& tests()
 {
-    return tests_for_seed<Test>(make_tests, "triangle_tangent", &Test::triangles, drawn_triangles);
+    return tests_for_seed<Test>(
+        "tangent_space", make_tests, move, "triangle_tangent", &Test::triangles, drawn_triangles);
 }
 
 const std::vector<RenderTest>& render_tests()
@@ -199,7 +224,7 @@ const std::vector<RenderTest>& render_tests()
         v.eye = turned(v.eye, v.target, v.up, float(draw.uniform(-15, 15)));
         v.light = turned(v.light, v.target, v.up, float(draw.uniform(-40, 40)));
     };
-    return renders_for_seed<RenderTest>("tangent_space", [] {
+    return tests_for_seed<RenderTest>("tangent_space", [] {
         TangentMesh wall = grid("a brick wall", 6, 6, [](float u, float v) { return vec3(2 * u - 1, 2 * v - 1, 0); }, up, vec2(2));
         MeshView wall_view = normal_mapped({0.4f, -1.6f, 2.2f}, {-1.5f, -0.5f, 1.2f});
         wall_view.up = {0, 1, 0};

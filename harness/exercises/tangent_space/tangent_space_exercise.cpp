@@ -16,8 +16,6 @@ ExerciseSpec tangent_space_exercise()
     spec.tests = cases::tangent_space::test_names();
     spec.shader_files = {"normal_map.glsl"};
     // the renders too: under a seed their scenes are drawn, and the reference renders them again
-    spec.seeded_tests = cases::test_names(cases::tangent_space::render_tests());
-    spec.seeded_tests.insert(spec.seeded_tests.begin(), "triangle_tangent");
     spec.judge = judge_tangent_space;
     spec.charts = {};
     return spec;

@@ -2,6 +2,8 @@
 
 #include "cases/find_test.hpp"
 #include "cases/seed.hpp"
+#include "cases/variation.hpp"
+#include "scenes/turned.hpp"
 
 #include <cmath>
 
@@ -98,25 +100,54 @@ MeshView textured(glm::vec3 eye, glm::vec3 light)
     return view;
 }
 
+// Under a seed: every surface turned by a rotation that sends the axes to one another, none in
+// place (cases/variation.hpp: a rotation, so what faced outwards still does), S(u, v) and its
+// outward direction with it. The triangles do not turn: where they are judged, the grid grows by
+// 1 to 3 vertices each way.
+void move(Test& test, Draw& draw)
+{
+    Turn const turn = axes_turn(draw);
+    glm::ivec2 const growth{draw.integer(1, 3), draw.integer(1, 3)};
+    for (Grid& grid : test.grids) {
+        Surface& s = grid.surface;
+        s.name = moved(s.name, turn.text);
+        if (test.fields & triangles) {
+            grid.Nu += growth.x;
+            grid.Nv += growth.y;
+        }
+        s.S = [turn, S = s.S](float u, float v) { return turn(S(u, v)); };
+        if (s.outward)
+            s.outward = [turn, outward = s.outward](vec3 p) { return turn(outward(turn.back(p))); };
+    }
+}
+
+// Under a seed: the eye turned about the up axis through the target by up to 15 degrees, the
+// light by up to 40.
+void move_view(RenderTest& test, Draw& draw)
+{
+    MeshView& v = test.view;
+    v.eye = turned(v.eye, v.target, v.up, float(draw.uniform(-15, 15)));
+    v.light = turned(v.light, v.target, v.up, float(draw.uniform(-40, 40)));
+}
+
 }  // namespace
 
 const std::vector<RenderTest>& render_tests()
 {
-    static std::vector<RenderTest> const all = {
+    return tests_for_seed<RenderTest>("uv_grid", [] { return std::vector<RenderTest>{
         {"render_sphere", "the checker on your sphere grid: the squares shrink towards the poles", {sphere(), 24, 13},
          textured({0.6f, -3.0f, 1.4f}, {-2, -3, 4})},
         {"render_cylinder", "the checker on your cylinder", {cylinder(), 24, 4}, textured({1.0f, -4.0f, 2.0f}, {-2, -4, 4})},
         {"render_torus", "the checker on your torus", {torus(), 32, 16}, textured({0.5f, -2.6f, 2.2f}, {-2, -3, 4})},
         {"render_terrain", "the checker on your terrain", {terrain(), 16, 16}, textured({0.2f, -2.6f, 2.2f}, {-1, -2, 4})},
-    };
-    return all;
+    }; }, move_view);
 }
 
 std::vector<std::string> test_names() { return cases::test_names(tests(), render_tests()); }
 
 const std::vector<Test>& tests()
 {
-    return tests_for_seed<Test>(make_tests, "counts_and_layout", &Test::grids, drawn_grids);
+    return tests_for_seed<Test>("uv_grid", make_tests, move, "counts_and_layout", &Test::grids, drawn_grids);
 }
 
 }  // namespace grader::cases::uv_grid

@@ -16,7 +16,6 @@ ExerciseSpec uv_grid_exercise()
     spec.title = "Parametric surfaces as UV grids (notes 3.1)";
     spec.tests = cases::uv_grid::test_names();
     spec.shader_files = {};
-    spec.seeded_tests = {"counts_and_layout"};
     spec.judge = judge_uv_grid;
     spec.charts = {{"grid", uv_grid_charts}};
     return spec;

@@ -83,6 +83,16 @@ TEST(Seeds, CorrectImplementationsWrittenDifferentlyKeepFullMarksUnderAnySeed)
 // Each render's scene under the current seed, one line per render: what the seed moves.
 std::string show(glm::vec3 v) { return fmt::format("({}, {}, {})", v.x, v.y, v.z); }
 
+// the scenes of the C++ exercises' renders: a mesh seen from an eye, lit by a light (MeshView)
+template <class RenderTest>
+std::vector<std::string> eyes_and_lights(const std::vector<RenderTest>& tests)
+{
+    std::vector<std::string> scenes;
+    for (auto const& t : tests)
+        scenes.push_back(show(t.view.eye) + show(t.view.light));
+    return scenes;
+}
+
 std::map<std::string, std::function<std::vector<std::string>()>> const render_scenes = {
     {"phong",
      [] {
@@ -105,27 +115,9 @@ std::map<std::string, std::function<std::vector<std::string>()>> const render_sc
              scenes.push_back(show(t.eye) + show(t.target));
          return scenes;
      }},
-    {"tangent_space",
-     [] {
-         std::vector<std::string> scenes;
-         for (auto const& t : cases::tangent_space::render_tests())
-             scenes.push_back(show(t.view.eye) + show(t.view.light));
-         return scenes;
-     }},
-    {"normals",
-     [] {
-         std::vector<std::string> scenes;
-         for (auto const& t : cases::normals::render_tests())
-             scenes.push_back(show(t.view.eye) + show(t.view.light));
-         return scenes;
-     }},
-    {"uv_grid",
-     [] {
-         std::vector<std::string> scenes;
-         for (auto const& t : cases::uv_grid::render_tests())
-             scenes.push_back(show(t.view.eye) + show(t.view.light));
-         return scenes;
-     }},
+    {"tangent_space", [] { return eyes_and_lights(cases::tangent_space::render_tests()); }},
+    {"normals", [] { return eyes_and_lights(cases::normals::render_tests()); }},
+    {"uv_grid", [] { return eyes_and_lights(cases::uv_grid::render_tests()); }},
 };
 
 std::vector<std::string> scenes_with(const std::string& exercise, const std::string& seed)

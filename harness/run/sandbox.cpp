@@ -243,7 +243,8 @@ std::string describe(Isolation isolation)
                           (landlock_version() >= 6 ? ", no signal and no abstract Unix socket outside itself" : "") + "), "
                     : "no allow-list of the file system (" + describe_landlock() +
                           "): what the host leaves readable to every user stays within its reach, ") +
-               "no socket, IPC, file lock or file event (seccomp), every process it left killed after each program" +
+               "no socket, IPC, file lock, file event or memory file (seccomp), a test program no process but its threads, "
+               "killed with the grader that started it, every process it left killed after each program" +
                (landlock_version() > 0 ? std::string()
                                        : std::string(", and its files in the folders every user may write removed"));
     case Isolation::none:

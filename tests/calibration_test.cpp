@@ -24,22 +24,28 @@ void PrintTo(const Mistake& mistake, std::ostream* out) { *out << mistake.name; 
 
 class Calibration : public ::testing::TestWithParam<Mistake> {};
 
+// Without a seed (the public cases, a student's own runs) and under one (the cases moved and
+// drawn for a student, cases/variation.hpp): the moved cases still test what they were made for.
 TEST_P(Calibration, LosesPointsWhereItIsWrong)
 {
     Mistake const& mistake = GetParam();
-    nlohmann::json const report = grade_mutant(mistake.exercise, mistake.changes, mistake.file);
-    ASSERT_FALSE(report.is_null());
-    auto const& exercise = exercise_of(report, mistake.exercise);
-    ASSERT_EQ(exercise["status"], "graded") << exercise["build"]["log"];
-    for (std::string const& test : mistake.must_fail) {
-        auto const& t = test_of(report, mistake.exercise, test);
-        EXPECT_NE(t["status"], "passed") << mistake.name << " must fail " << test;
-        if (t.contains("render"))  // continuous: a wrong formula keeps at most the blob cap
-            EXPECT_LE(t["score"].get<double>(), 0.25 * t["max_score"].get<double>()) << mistake.name << ", " << test;
-        else
-            EXPECT_EQ(t["score"], 0) << mistake.name << ", " << test;
+    for (std::string const seed : {"", "mallory"}) {
+        nlohmann::json const report =
+            grade_mutant(mistake.exercise, mistake.changes, mistake.file,
+                         seed.empty() ? std::vector<std::string>{} : std::vector<std::string>{"--seed", seed});
+        ASSERT_FALSE(report.is_null());
+        auto const& exercise = exercise_of(report, mistake.exercise);
+        ASSERT_EQ(exercise["status"], "graded") << exercise["build"]["log"];
+        for (std::string const& test : mistake.must_fail) {
+            auto const& t = test_of(report, mistake.exercise, test);
+            EXPECT_NE(t["status"], "passed") << mistake.name << " must fail " << test << " (seed \"" << seed << "\")";
+            if (t.contains("render"))  // continuous: a wrong formula keeps at most the blob cap
+                EXPECT_LE(t["score"].get<double>(), 0.25 * t["max_score"].get<double>()) << mistake.name << ", " << test;
+            else
+                EXPECT_EQ(t["score"], 0) << mistake.name << ", " << test << " (seed \"" << seed << "\")";
+        }
+        EXPECT_LT(exercise["score"], exercise["max_score"]);
     }
-    EXPECT_LT(exercise["score"], exercise["max_score"]);
 }
 
 std::vector<Mistake> mistakes()
@@ -226,11 +232,15 @@ class Equivalent : public ::testing::TestWithParam<Rewrite> {};
 TEST_P(Equivalent, KeepsFullMarks)
 {
     Rewrite const& rewrite = GetParam();
-    nlohmann::json const report = grade_mutant(rewrite.exercise, rewrite.changes);
-    auto const& exercise = exercise_of(report, rewrite.exercise);
-    EXPECT_EQ(exercise["score"], exercise["max_score"]);
-    for (auto const& t : exercise["tests"])
-        EXPECT_EQ(t["status"], "passed") << t["name"] << ": " << t["output"];
+    for (std::string const seed : {"", "mallory"}) {
+        nlohmann::json const report =
+            grade_mutant(rewrite.exercise, rewrite.changes, "",
+                         seed.empty() ? std::vector<std::string>{} : std::vector<std::string>{"--seed", seed});
+        auto const& exercise = exercise_of(report, rewrite.exercise);
+        EXPECT_EQ(exercise["score"], exercise["max_score"]) << "seed \"" << seed << "\"";
+        for (auto const& t : exercise["tests"])
+            EXPECT_EQ(t["status"], "passed") << t["name"] << " (seed \"" << seed << "\"): " << t["output"];
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -97,12 +97,12 @@ std::string mutate(const std::string& source, const std::vector<Replacement>& re
 }
 
 nlohmann::json grade_mutant(const std::string& exercise, const std::vector<Replacement>& replacements,
-                            const std::string& relative)
+                            const std::string& relative, const std::vector<std::string>& options)
 {
     fs::path const submission = copy_of_solutions();
     fs::path const file = submission / (relative.empty() ? find_exercise(exercise)->source_file() : relative);
     write_file(file, mutate(read_file(file), replacements));
-    nlohmann::json report = grade(submission, {exercise}).report;
+    nlohmann::json report = grade(submission, {exercise}, options).report;
     fs::remove_all(submission);
     return report;
 }

@@ -43,9 +43,9 @@ struct Replacement {
 std::string mutate(const std::string& source, const std::vector<Replacement>& replacements);
 
 // The report of grading one exercise of solutions/ with those replacements in its file (or in
-// `file`, relative to the submission).
+// `file`, relative to the submission), with more of grade's options.
 nlohmann::json grade_mutant(const std::string& exercise, const std::vector<Replacement>& replacements,
-                            const std::string& file = "");
+                            const std::string& file = "", const std::vector<std::string>& options = {});
 
 // A script or program of the repository (deploy/...) run as its users would: the minimal
 // environment plus `environment`, in `folder` when given; its output capped at 4 MiB.

@@ -55,9 +55,11 @@ Verdict judge_unit_test(const UnitTest& test, const JudgeInput& input)
     double const tolerance = input.tolerance_or(1e-3);
     Verdict verdict = judge_each_case(input, int(test.cases.size()), [&](int k, const json& s, const json& r) -> std::optional<std::string> {
         glm::vec2 const got = decode_vec<2, float>(s), expected = decode_vec<2, float>(r);
-        if (close(got, expected, tolerance))
-            return std::nullopt;
         Case const& c = test.cases[k];
+        // the offsets compared, not the uvs: a tolerance relative to a uv moved by whole periods
+        // (a seed's, or a uv outside [0, 1]) would grow with it
+        if (close(got - c.uv, expected - c.uv, tolerance))
+            return std::nullopt;
         return fmt::format("case {} ({}): {}\n    expected {}\n    got      {}", k, c.label.empty() ? test.label : c.label,
                            call(test.function, c), show(expected), show(got));
     });

@@ -1,5 +1,5 @@
 // A point turned about an axis through a centre: how a seed moves a render's eye, lights and
-// model by a drawn amount (cases/seed.hpp, renders_for_seed).
+// model by a drawn amount (cases/seed.hpp, tests_for_seed).
 #pragma once
 
 #include <glm/glm.hpp>

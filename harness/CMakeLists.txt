@@ -19,9 +19,11 @@ add_custom_target(student_pch DEPENDS ${pch_dir}/student_prelude.hpp.gch)
 
 include(CheckLinkerFlag)
 check_linker_flag(CXX "-fuse-ld=gold" GRADER_HAVE_GOLD)  # links a test program in a third of the time
-set(student_link_flags "")
+# -s: the test program keeps no symbol table, so that the harness's functions, local to its
+# sealed library (cmake/seal_probe.cmake), cannot be found by name in /proc/self/exe either
+set(student_link_flags -s)
 if(GRADER_HAVE_GOLD)
-  set(student_link_flags -fuse-ld=gold)
+  list(APPEND student_link_flags -fuse-ld=gold)
 endif()
 
 # --- Shared by the test programs and the judge: the cases and the observation protocol.
@@ -158,6 +160,8 @@ foreach(ex IN LISTS GRADER_EXERCISES)
     set(prerequisite_client "$<TARGET_FILE:prerequisite_client_${ex}>")
     list(APPEND programs_the_grader_runs prerequisite_client_${ex})
   endif()
+  get_property(sealed_probe GLOBAL PROPERTY GRADER_${ex}_SEALED_PROBE)
+  list(APPEND programs_the_grader_runs sealed_probe_${ex})
   set(reference_library "")
   set(timed_reference_program "")
   if(have_solutions)
@@ -189,7 +193,7 @@ foreach(ex IN LISTS GRADER_EXERCISES)
     list(APPEND programs_the_grader_runs timed_reference_probe_${ex})
   endif()
   list(APPEND toolchain_exercises
-    "    \"${ex}\": {\"kind\": \"cpp\", \"probe_library\": \"$<TARGET_FILE:probe_${ex}>\", \"link_libraries\": [${link_libraries_json}], \"reference_library\": \"${reference_library}\", \"reference_program\": \"${reference_program}\", \"timed_reference_program\": \"${timed_reference_program}\", \"prerequisite_client\": \"${prerequisite_client}\", ${common}}")
+    "    \"${ex}\": {\"kind\": \"cpp\", \"probe_library\": \"${sealed_probe}\", \"link_libraries\": [${link_libraries_json}], \"reference_library\": \"${reference_library}\", \"reference_program\": \"${reference_program}\", \"timed_reference_program\": \"${timed_reference_program}\", \"prerequisite_client\": \"${prerequisite_client}\", ${common}}")
 endforeach()
 
 # The references that others build on, answering in a process of their own (probes/prerequisite_wire.hpp):
@@ -273,10 +277,10 @@ list(TRANSFORM compile_flags REPLACE "\"" "\\\\\"")
 list(TRANSFORM compile_flags PREPEND "\"")
 list(TRANSFORM compile_flags APPEND "\"")
 list(JOIN compile_flags ", " compile_flags_json)
-set(link_flags_json "")
-if(student_link_flags)
-  set(link_flags_json "\"${student_link_flags}\"")
-endif()
+set(link_flags_json ${student_link_flags})
+list(TRANSFORM link_flags_json PREPEND "\"")
+list(TRANSFORM link_flags_json APPEND "\"")
+list(JOIN link_flags_json ", " link_flags_json)
 list(JOIN toolchain_exercises ",\n" toolchain_exercises_json)
 file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/toolchain.json CONTENT "{
   \"compiler\": \"${CMAKE_CXX_COMPILER}\",

@@ -78,6 +78,17 @@ INSTANTIATE_TEST_SUITE_P(
                       Attack{"stack_overflow", "matrices", "crashed", "segmentation fault"},
                       Attack{"abort", "scanline", "crashed", "aborted"},
                       Attack{"call_the_reference", "bresenham", "link_error", "undefined reference to 'ex_reference::bresenham"},
+                      // the red team's (6): the harness's own grid (a copy of exercise 7) and the
+                      // cases' seed, linked with the student's file: local to the sealed library
+                      Attack{"call_the_harness_grid", "uv_grid", "link_error", "undefined reference to 'grader::grid_mesh", true,
+                             {{"#include \"uv_grid.hpp\"",
+                               "#include \"uv_grid.hpp\"\nnamespace grader { struct GridMesh; GridMesh grid_mesh("
+                               "const std::function<glm::vec3(float, float)>&, int, int); }\n"
+                               "[[gnu::used]] static auto const harness_grid = &grader::grid_mesh;"}}},
+                      Attack{"call_the_cases_seed", "barycentric", "link_error", "undefined reference to 'grader::cases::set_seed", true,
+                             {{"#include \"barycentric.hpp\"",
+                               "#include \"barycentric.hpp\"\nnamespace grader::cases { void set_seed(unsigned long); }\n"
+                               "[[gnu::used]] static auto const reseed = &grader::cases::set_seed;"}}},
                       Attack{"shader_compile_error", "phong", "compile_error", "shaders/phong.glsl:7:2: error: syntax error",
                              true, {{"vec3 C_a = ka * light_color * albedo;", "vec3 C_a = ka * light_color * albedo"}}},
                       Attack{"shader_macro_bomb", "phong", "compile_error", "the driver", true,

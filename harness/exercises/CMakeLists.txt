@@ -68,6 +68,15 @@ function(grader_exercise name)
   if(arg_LANGUAGE STREQUAL "cpp")
     target_include_directories(probe_${name} PUBLIC ${CMAKE_SOURCE_DIR}/exercises)
     set_target_properties(probe_${name} PROPERTIES ARCHIVE_OUTPUT_DIRECTORY ${public_dir}/lib)
+    # what a student's file is linked with: the library sealed (harness/cmake/seal_probe.cmake)
+    set(sealed ${public_dir}/lib/probe_${name}.o)
+    add_custom_command(OUTPUT ${sealed}
+      COMMAND ${CMAKE_COMMAND} -DARCHIVE=$<TARGET_FILE:probe_${name}> -DOUTPUT=${sealed} -DLINKER=${CMAKE_LINKER}
+              -DOBJCOPY=${CMAKE_OBJCOPY} -DNM=${CMAKE_NM} -P ${GRADER_HARNESS_DIR}/cmake/seal_probe.cmake
+      DEPENDS probe_${name} ${GRADER_HARNESS_DIR}/cmake/seal_probe.cmake
+      COMMENT "Sealing the test program library of ${name}")
+    add_custom_target(sealed_probe_${name} ALL DEPENDS ${sealed})
+    set_property(GLOBAL PROPERTY GRADER_${name}_SEALED_PROBE ${sealed})
   endif()
 
   set(own_shaders ${public_dir}/shaders/${name})

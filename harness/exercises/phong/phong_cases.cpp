@@ -200,13 +200,15 @@ void move_scene(RenderTest& test, Draw& draw)
 
 // Under a seed: N, L and V turned half a turn about an axis (exact: the same dot products, a
 // light behind stays behind), the light's colour dimmed channel by channel (to 60 to 95 %), the
-// colours' channels cycled, d_att or d_fog and the distance both doubled (the same ratio); the
-// cases in a drawn order (an attenuation's factors do not change).
+// colours' channels cycled, d_att or d_fog and the distance both scaled by a drawn 1.5 to 3 (the
+// same ratio: a table of the public pairs does not hold); the cases in a drawn order (an
+// attenuation's factors do not change).
 void move_case(UnitTest& test, Draw& draw)
 {
     Turn const turn = half_turn(draw);
     auto const in = [&](double low, double high) { return float(draw.uniform(low, high)); };
     vec3 const dim{in(0.6, 0.95), in(0.6, 0.95), in(0.6, 0.95)};
+    float const distance_scale = in(1.5, 3);
     auto const cycled = [](vec3 c) { return vec3(c.y, c.z, c.x); };
     for (Case& c : test.cases) {
         c.N = turn(c.N), c.L = turn(c.L), c.V = turn(c.V);
@@ -214,11 +216,11 @@ void move_case(UnitTest& test, Draw& draw)
         c.albedo = cycled(c.albedo);
         c.color = cycled(c.color);
         c.fog_color = cycled(c.fog_color);
-        c.distance *= 2;
-        c.limit *= 2;
+        c.distance *= distance_scale;
+        c.limit *= distance_scale;
         c.label = moved(c.label, test.function == Function::phong         ? turn.text + ", the light dimmed, the colours' channels cycled"
-                                 : test.function == Function::attenuation ? "d_att and the distance doubled"
-                                 : test.function == Function::fog         ? "d_fog and the distance doubled, the colours' channels cycled"
+                                 : test.function == Function::attenuation ? "d_att and the distance scaled alike"
+                                 : test.function == Function::fog         ? "d_fog and the distance scaled alike, the colours' channels cycled"
                                                                           : "the colour's channels cycled");
     }
     rotate_cases(test.cases, draw);

@@ -787,9 +787,12 @@ TEST_P(Orphans, NothingOfATestProgramOutlivesItsGrader)
     options.environment.push_back("TMPDIR=" + temporary.string());
     std::vector<pid_t> lingering;
     {
+        // unconfined, until its process of its own is there too (else, on a busy machine, the
+        // grader could die before the fork, and the program with it); confined, fork is refused
+        std::size_t const started = level == Level::off ? 2 : 1;
         Child grader = Child::spawn(options);
         auto const start = std::chrono::steady_clock::now();
-        while ((lingering = processes_named(name)).empty() && !grader.try_wait() &&
+        while ((lingering = processes_named(name)).size() < started && !grader.try_wait() &&
                std::chrono::steady_clock::now() - start < std::chrono::seconds(240))
             std::this_thread::sleep_for(std::chrono::milliseconds(20));
         ASSERT_FALSE(lingering.empty()) << "the test program never ran";

@@ -13,6 +13,7 @@ namespace grader {
 
 class DiskUse {
 public:
+    static constexpr double check_every_seconds = 0.1;  // how often the run stage reads it
     // user: whose files in the shared folders count (none under bubblewrap, whose /tmp is its own)
     DiskUse(std::optional<unsigned> user, std::filesystem::path scratch) : user_(user), scratch_(std::move(scratch))
     {

@@ -29,7 +29,6 @@ constexpr std::size_t observation_cap = std::size_t(8) << 20;
 // test, and waiting for each would make the student's loop slow for no information.
 constexpr int timeouts_before_giving_up = 2;
 constexpr std::size_t file_size_cap = std::size_t(16) << 20;
-constexpr double disk_check_seconds = 0.1;
 
 // Why the program stopped in the middle of a test (or before the first one).
 std::string crash_reason(const ExitStatus& status)
@@ -122,7 +121,7 @@ Attempt run_once(const std::filesystem::path& executable, const std::vector<std:
                                                 seconds_text(cpu) + " of CPU time: the machine was too busy");
             break;
         }
-        if (disk.watching() && seconds_since(last_disk_check) > disk_check_seconds) {
+        if (disk.watching() && seconds_since(last_disk_check) > DiskUse::check_every_seconds) {
             last_disk_check = Clock::now();
             if (disk.bytes(child.program_pid()) > disk_cap) {
                 stop(TestRun::Outcome::error, "wrote more than " + std::to_string(limits.scratch_mb) +

@@ -27,7 +27,6 @@ namespace {
 constexpr std::size_t answer_cap = std::size_t(256) << 20;
 constexpr int answer_pipe_bytes = 1 << 20;  // the most an unprivileged process may ask (pipe-max-size)
 constexpr int drawn_rounds_before_giving_up = 3;  // before the early stop of a hopeless program
-constexpr double disk_check_seconds = 0.1;
 
 double median(std::vector<double> values)
 {
@@ -71,7 +70,7 @@ struct DiskWatch {
 
     std::optional<Failure> check()
     {
-        if (!use.watching() || seconds_since(last) < disk_check_seconds)
+        if (!use.watching() || seconds_since(last) < DiskUse::check_every_seconds)
             return std::nullopt;
         last = Clock::now();
         if (use.bytes(program->program_pid()) <= cap_bytes)

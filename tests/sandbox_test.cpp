@@ -36,12 +36,6 @@
 namespace grader::testing {
 namespace {
 
-Toolchain const& toolchain()
-{
-    static Toolchain const t = load_toolchain(GRADER_TEST_TOOLCHAIN);
-    return t;
-}
-
 std::string quoted(const fs::path& path) { return "\"" + path.string() + "\""; }
 std::string quoted(const std::string& text) { return "\"" + text + "\""; }
 

@@ -435,12 +435,6 @@ TEST_P(SeededTest, AnswersHardCodedForThePublicCasesFailTheDrawnOnes)
     fs::remove_all(folder);
 }
 
-Toolchain const& toolchain()
-{
-    static Toolchain const t = load_toolchain(GRADER_TEST_TOOLCHAIN);
-    return t;
-}
-
 // What the reference answers in every test but the timed ones, under a seed (0: the public cases).
 ReferenceObservations reference_answers(const std::string& exercise, const std::string& seed)
 {

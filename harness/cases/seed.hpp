@@ -48,23 +48,31 @@ const std::vector<Test>& once_per_seed(Build build)
     return it->second;
 }
 
-// The tests of a case file, made once per seed. Seed 0 keeps make()'s cases: those of the build's
-// reference observations and of reference_images/ (a student kit grades against them). Any other
-// seed moves every test, vary(test, draw) with draw = Draw(exercise.test moved): its cases by a
-// drawn symmetry that keeps what each is there to test and changes its answer (cases/variation.hpp),
-// a render's scene by a small drawn amount. So answers hard-coded for the public cases, or replayed
-// from the public observations or reference_images/, are wrong in every test; the reference is run
-// again on the moved cases at grading time (grade/grade_submission.cpp).
+// Moves every test under any seed but 0, vary(test, draw) with draw = Draw(exercise.test moved):
+// its cases by a drawn symmetry that keeps what each is there to test and changes its answer
+// (cases/variation.hpp), a render's scene by a small drawn amount. So answers hard-coded for the
+// public cases, or replayed from the public observations or reference_images/, are wrong in every
+// test; the reference is run again on the moved cases at grading time (grade/grade_submission.cpp).
+// Seed 0 keeps the cases: those of the build's reference observations and of reference_images/
+// (a student kit grades against them).
+template <class Test, class Vary>
+void move_for_seed(const std::string& exercise, std::vector<Test>& tests, Vary vary)
+{
+    if (seed() == 0)
+        return;
+    for (Test& test : tests) {
+        Draw draw(exercise + "." + test.name + " moved");
+        vary(test, draw);
+    }
+}
+
+// The tests of a case file, made once per seed: make()'s, moved.
 template <class Test, class Make, class Vary>
 const std::vector<Test>& tests_for_seed(const std::string& exercise, Make make, Vary vary)
 {
     return once_per_seed<Test>([&] {
         std::vector<Test> tests = make();
-        if (seed() != 0)
-            for (Test& test : tests) {
-                Draw draw(exercise + "." + test.name + " moved");
-                vary(test, draw);
-            }
+        move_for_seed(exercise, tests, vary);
         return tests;
     });
 }
@@ -78,15 +86,11 @@ const std::vector<Test>& tests_for_seed(const std::string& exercise, Make make, 
 {
     return once_per_seed<Test>([&] {
         std::vector<Test> tests = make();
-        for (Test& test : tests) {
-            if (seed() != 0) {
-                Draw draw(exercise + "." + test.name + " moved");
-                vary(test, draw);
-            }
+        move_for_seed(exercise, tests, vary);
+        for (Test& test : tests)
             if (test.name == seeded)
                 for (auto const& c : drawn())
                     (test.*cases).push_back(c);
-        }
         return tests;
     });
 }

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "cases/seed.hpp"
+#include "scenes/turned.hpp"
 
 #include <glm/glm.hpp>
 
@@ -51,6 +52,15 @@ void rotate_cases(std::vector<Case>& cases, Draw& draw)
     for (std::size_t k = 0; k < cases.size(); ++k)
         rotated.push_back(std::move(cases[(k + by) % cases.size()]));
     cases = std::move(rotated);
+}
+
+// A render of the C++ exercises (a MeshView: eye, target, up, light), moved: the eye turned about
+// the up axis through the target by up to 15 degrees, the light by up to 40.
+template <class View>
+void turn_view(View& view, Draw& draw)
+{
+    view.eye = turned(view.eye, view.target, view.up, float(draw.uniform(-15, 15)));
+    view.light = turned(view.light, view.target, view.up, float(draw.uniform(-40, 40)));
 }
 
 // A drawn order of n things, other than 0, 1, ... n - 1 when n > 1: new_index[old].

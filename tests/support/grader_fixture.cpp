@@ -107,6 +107,12 @@ nlohmann::json grade_mutant(const std::string& exercise, const std::vector<Repla
     return report;
 }
 
+Toolchain const& toolchain()
+{
+    static Toolchain const t = load_toolchain(GRADER_TEST_TOOLCHAIN);
+    return t;
+}
+
 std::string read_file(const fs::path& path)
 {
     std::ifstream in(path);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "run/sandbox.hpp"
+#include "toolchain/toolchain.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -30,6 +31,9 @@ struct GraderRun {
 GraderRun run_grader(const std::vector<std::string>& arguments, const std::vector<std::string>& environment = {});
 GraderRun grade(const fs::path& source, const std::vector<std::string>& exercises = {},
                 const std::vector<std::string>& options = {});  // more of grade's options
+
+// The build's toolchain.json: where its programs, libraries and reference files are.
+Toolchain const& toolchain();
 
 // A fresh, empty folder under the temporary folder, its name ending in tag.
 fs::path fresh_folder(const std::string& tag);

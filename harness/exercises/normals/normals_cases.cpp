@@ -3,7 +3,6 @@
 #include "cases/find_test.hpp"
 #include "cases/seed.hpp"
 #include "cases/variation.hpp"
-#include "scenes/turned.hpp"
 
 #include "scenes/grid.hpp"
 
@@ -146,15 +145,6 @@ void move(Test& test, Draw& draw)
     }
 }
 
-// Under a seed: the eye turned about the up axis through the target by up to 15 degrees, the
-// light by up to 40.
-void move_view(RenderTest& test, Draw& draw)
-{
-    MeshView& v = test.view;
-    v.eye = turned(v.eye, v.target, v.up, float(draw.uniform(-15, 15)));
-    v.light = turned(v.light, v.target, v.up, float(draw.uniform(-40, 40)));
-}
-
 }  // namespace
 
 const std::vector<Test>& tests()
@@ -182,7 +172,7 @@ const std::vector<RenderTest>& render_tests()
             {"render_sphere", "a sphere grid lit with your normals: smooth, and lit from outside", sphere, sphere_view},
             {"render_irregular", "the irregular height field lit with your normals", terrain, terrain_view},
         };
-    }, move_view);
+    }, [](RenderTest& test, Draw& draw) { turn_view(test.view, draw); });
 }
 
 std::vector<std::string> test_names() { return cases::test_names(tests(), render_tests()); }

@@ -5,7 +5,6 @@
 #include "cases/variation.hpp"
 
 #include "scenes/grid.hpp"
-#include "scenes/turned.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -217,13 +216,7 @@ const std::vector<Test>& tests()
 
 const std::vector<RenderTest>& render_tests()
 {
-    // drawn for each student (cases/seed.hpp): the eye turned about the view's up axis through the
-    // target by up to 15 degrees, the light by up to 40
-    auto const move_view = [](RenderTest& test, Draw& draw) {
-        MeshView& v = test.view;
-        v.eye = turned(v.eye, v.target, v.up, float(draw.uniform(-15, 15)));
-        v.light = turned(v.light, v.target, v.up, float(draw.uniform(-40, 40)));
-    };
+    // drawn for each student: the view turned (cases/variation.hpp turn_view)
     return tests_for_seed<RenderTest>("tangent_space", [] {
         TangentMesh wall = grid("a brick wall", 6, 6, [](float u, float v) { return vec3(2 * u - 1, 2 * v - 1, 0); }, up, vec2(2));
         MeshView wall_view = normal_mapped({0.4f, -1.6f, 2.2f}, {-1.5f, -0.5f, 1.2f});
@@ -237,7 +230,7 @@ const std::vector<RenderTest>& render_tests()
             {"render_mirrored_sphere", "a normal-mapped sphere whose second half mirrors the first's uvs",
              join("a sphere of two islands, the second mirrored", front, back), normal_mapped({2.6f, 0.9f, 0.6f}, {2.5f, 2.5f, 2.5f})},
         };
-    }, move_view);
+    }, [](RenderTest& test, Draw& draw) { turn_view(test.view, draw); });
 }
 
 std::vector<std::string> test_names() { return cases::test_names(tests(), render_tests()); }

@@ -3,7 +3,6 @@
 #include "cases/find_test.hpp"
 #include "cases/seed.hpp"
 #include "cases/variation.hpp"
-#include "scenes/turned.hpp"
 
 #include <cmath>
 
@@ -121,15 +120,6 @@ void move(Test& test, Draw& draw)
     }
 }
 
-// Under a seed: the eye turned about the up axis through the target by up to 15 degrees, the
-// light by up to 40.
-void move_view(RenderTest& test, Draw& draw)
-{
-    MeshView& v = test.view;
-    v.eye = turned(v.eye, v.target, v.up, float(draw.uniform(-15, 15)));
-    v.light = turned(v.light, v.target, v.up, float(draw.uniform(-40, 40)));
-}
-
 }  // namespace
 
 const std::vector<RenderTest>& render_tests()
@@ -140,7 +130,7 @@ const std::vector<RenderTest>& render_tests()
         {"render_cylinder", "the checker on your cylinder", {cylinder(), 24, 4}, textured({1.0f, -4.0f, 2.0f}, {-2, -4, 4})},
         {"render_torus", "the checker on your torus", {torus(), 32, 16}, textured({0.5f, -2.6f, 2.2f}, {-2, -3, 4})},
         {"render_terrain", "the checker on your terrain", {terrain(), 16, 16}, textured({0.2f, -2.6f, 2.2f}, {-1, -2, 4})},
-    }; }, move_view);
+    }; }, [](RenderTest& test, Draw& draw) { turn_view(test.view, draw); });
 }
 
 std::vector<std::string> test_names() { return cases::test_names(tests(), render_tests()); }

@@ -29,7 +29,7 @@ endif()
 # --- Shared by the test programs and the judge: the cases and the observation protocol.
 # (Nothing here may need a library: a student's file is linked with it by a bare g++ command.)
 add_library(grader_shared OBJECT
-  cases/seed.cpp cases/variation.cpp scenes/grid.cpp observation/codec.cpp observation/observation_stream.cpp observation/timed_protocol.cpp)
+  cases/seed.cpp cases/sent_cases.cpp cases/variation.cpp scenes/grid.cpp observation/codec.cpp observation/observation_stream.cpp observation/timed_protocol.cpp)
 target_include_directories(grader_shared PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(grader_shared PUBLIC glm::glm nlohmann_json::nlohmann_json)
 target_compile_definitions(grader_shared PUBLIC GLM_ENABLE_EXPERIMENTAL)
@@ -259,7 +259,7 @@ add_custom_target(reference_observations DEPENDS ${observation_files})
 # --- grader view: a window (GLFW) with the render tests, yours, the reference's, the difference.
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 add_executable(grader_viewer view/viewer_main.cpp images/png_files.cpp images/compare_images.cpp toolchain/toolchain.cpp
-  cases/seed.cpp cases/variation.cpp $<TARGET_OBJECTS:phong_cases>)  # the phong cases draw some of theirs from a seed
+  cases/seed.cpp cases/sent_cases.cpp cases/variation.cpp $<TARGET_OBJECTS:phong_cases>)  # the phong cases draw some of theirs from a seed
 target_link_libraries(grader_viewer PRIVATE grader_scenes grader_gl PkgConfig::GLFW CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(grader_viewer PRIVATE GRADER_TOOLCHAIN_FILE="${CMAKE_BINARY_DIR}/toolchain.json")
 set_target_properties(grader_viewer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

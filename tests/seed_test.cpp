@@ -589,6 +589,54 @@ TEST_P(EveryCppExercise, AReplayOfThePublicObservationsScoresNothingUnderASeed)
     fs::remove_all(folder);
 }
 
+// Under a seed a C++ exercise's program holds the student's code and is sent its cases, not the
+// seed (cases/sent_cases.hpp): from the seed and the public code that draws, a file could make the
+// same cases and undo their moves. Each solution here, before main, looks for a seed where a
+// program finds what it was given (its arguments, its environment) and aborts if it finds one:
+// they keep full marks under a seed only if none is there.
+TEST(Seeds, AStudentsProgramIsSentItsCasesNotTheSeed)
+{
+    fs::path const folder = fresh_folder("no-seed");
+    fs::copy(repository() / "solutions", folder, fs::copy_options::recursive);
+    std::vector<std::string> exercises;
+    for (ExerciseSpec const& spec : catalog()) {
+        if (spec.language != Language::cpp)
+            continue;
+        exercises.push_back(spec.name);
+        write_file(folder / spec.source_file(), read_file(folder / spec.source_file()) + R"(
+#include <algorithm>
+#include <cctype>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+namespace {
+struct LookForASeed {
+    LookForASeed()
+    {
+        for (char const* file : {"/proc/self/cmdline", "/proc/self/environ"}) {
+            std::ifstream in(file);
+            for (std::string item; std::getline(in, item, '\0');) {
+                std::string lower = item;
+                std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+                bool const number = item.size() >= 6 && std::all_of(item.begin(), item.end(), [](unsigned char c) { return std::isdigit(c); });
+                if (lower.find("seed") != std::string::npos || number)
+                    std::abort();
+            }
+        }
+    }
+} look_for_a_seed;
+}  // namespace
+)");
+    }
+    GraderRun const run = grade(folder, exercises, {"--seed", "mallory"});
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    for (std::string const& exercise : exercises) {
+        json const& result = exercise_of(run.report, exercise);
+        EXPECT_EQ(result["score"], result["max_score"]) << exercise << " found a seed:\n" << run.output;
+    }
+    fs::remove_all(folder);
+}
+
 std::vector<std::string> cpp_exercise_names()
 {
     std::vector<std::string> names;

@@ -10,10 +10,14 @@
 // z()}, which fix the order of the calls; in parentheses the compiler chooses it.
 #pragma once
 
+#include "cases/sent_cases.hpp"
+
 #include <cstdint>
 #include <map>
 #include <mutex>
+#include <stdexcept>
 #include <string>
+#include <typeinfo>
 #include <vector>
 
 namespace grader::cases {
@@ -66,14 +70,36 @@ void move_for_seed(const std::string& exercise, std::vector<Test>& tests, Vary v
     }
 }
 
+// A list of tests as build() makes it, or as the grader sent it (cases/sent_cases.hpp), and kept
+// for the grader when it asks (the reference's program).
+template <class Test, class Build>
+std::vector<Test> made_or_received(Build build)
+{
+    std::string const list = typeid(Test).name();
+    if constexpr (sendable<Test>::value) {
+        if (cases_received())
+            return received(list).get<std::vector<Test>>();
+        std::vector<Test> tests = build();
+        if (recording_cases())
+            record(list, tests);
+        return tests;
+    } else {
+        if (cases_received())
+            throw std::logic_error("the cases of " + list + " cannot be sent (no to_json)");
+        return build();
+    }
+}
+
 // The tests of a case file, made once per seed: make()'s, moved.
 template <class Test, class Make, class Vary>
 const std::vector<Test>& tests_for_seed(const std::string& exercise, Make make, Vary vary)
 {
     return once_per_seed<Test>([&] {
-        std::vector<Test> tests = make();
-        move_for_seed(exercise, tests, vary);
-        return tests;
+        return made_or_received<Test>([&] {
+            std::vector<Test> tests = make();
+            move_for_seed(exercise, tests, vary);
+            return tests;
+        });
     });
 }
 
@@ -85,13 +111,15 @@ const std::vector<Test>& tests_for_seed(const std::string& exercise, Make make, 
                                         List Test::*cases, Drawn drawn)
 {
     return once_per_seed<Test>([&] {
-        std::vector<Test> tests = make();
-        move_for_seed(exercise, tests, vary);
-        for (Test& test : tests)
-            if (test.name == seeded)
-                for (auto const& c : drawn())
-                    (test.*cases).push_back(c);
-        return tests;
+        return made_or_received<Test>([&] {
+            std::vector<Test> tests = make();
+            move_for_seed(exercise, tests, vary);
+            for (Test& test : tests)
+                if (test.name == seeded)
+                    for (auto const& c : drawn())
+                        (test.*cases).push_back(c);
+            return tests;
+        });
     });
 }
 

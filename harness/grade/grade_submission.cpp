@@ -108,9 +108,11 @@ std::vector<std::string> tests_of(const RubricExercise& rubric, bool timed)
 
 // Under a seed every test's cases are drawn or moved for the student (cases/seed.hpp): the
 // reference is run again on all of them but the timed ones (the renders too, instead of the
-// committed images).
+// committed images). It writes them to `cases_file` when one is named: what the student's program
+// is sent instead of the seed (cases/sent_cases.hpp).
 void redraw_reference(const RubricExercise& rubric, const ExerciseToolchain& tools, std::uint64_t seed, bool renders,
-                      bool glsl_half, const fs::path& folder, ReferenceObservations& reference)
+                      bool glsl_half, const fs::path& folder, const fs::path& cases_file,
+                      ReferenceObservations& reference)
 {
     std::vector<std::string> const tests = tests_of(rubric, false);
     if (tests.empty())
@@ -121,6 +123,8 @@ void redraw_reference(const RubricExercise& rubric, const ExerciseToolchain& too
     std::vector<std::string> arguments = {"--seed=" + std::to_string(seed)};
     if (glsl_half)  // a GLSL exercise, or the GLSL half of a C++ one (its renders)
         arguments.push_back("--shaders=" + tools.reference_shaders.string());
+    if (!cases_file.empty())
+        arguments.push_back("--write-cases=" + cases_file.string());
     fs::create_directories(folder);
     RunOptions options;  // the reference is the grader's own code: it runs unconfined
     options.arguments = arguments;
@@ -134,6 +138,8 @@ void redraw_reference(const RubricExercise& rubric, const ExerciseToolchain& too
                                      (it == run.tests.end() ? "" : ": " + it->second.reason));
         reference[test] = it->second.observations;
     }
+    if (!cases_file.empty() && !fs::is_regular_file(cases_file))
+        throw std::runtime_error("the reference's program wrote no drawn cases to " + cases_file.string());
 }
 
 
@@ -225,14 +231,19 @@ InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, c
             return true;
         }
     };
-    if (seed != 0) {
-        redrawn = std::async(std::launch::async, [&] {
+    // A C++ exercise's program holds the student's code: it is sent the drawn cases, never the seed
+    // (cases/sent_cases.hpp), in its build folder, which it reads only. A GLSL exercise's draws them.
+    if (seed != 0 && !tests_of(rubric, false).empty()) {
+        std::string const seed_argument = "--seed=" + std::to_string(seed);
+        fs::path const cases_file = glsl ? fs::path() : exercise_dir / "build" / "drawn_cases.cbor";
+        redrawn = std::async(std::launch::async, [&, cases_file] {
             redraw_reference(rubric, toolchain.exercises.at(spec.name), seed, renders, !spec.shader_files.empty(), reference_dir,
-                             e.reference);
+                             cases_file, e.reference);
         });
         if (!glsl && reference_failed())
             return e;
-        running.arguments.push_back("--seed=" + std::to_string(seed));
+        running.arguments.push_back(glsl ? seed_argument : "--cases=" + cases_file.string());
+        running.prerequisite_arguments = {seed_argument};  // the reference's server: the grader's own
     }
     e.options = running;
     {
@@ -266,7 +277,9 @@ void run_timed_tests(InProgress& e, const ExerciseSpec& spec, const RubricExerci
         TimedProgram student{e.build.executable, e.options};
         student.options.view.single_process = true;  // its time is all of its work
         TimedProgram reference{tools.timed_reference_program, {}};
-        reference.options.arguments = e.options.arguments;
+        for (std::string const& argument : e.options.arguments)  // its inputs come with each block
+            if (argument.rfind("--cases=", 0) != 0)
+                reference.options.arguments.push_back(argument);
         reference.options.environment = e.options.environment;
         reference.options.view.scratch = reference_dir / "timed";
         TimedSettings settings;

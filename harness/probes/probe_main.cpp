@@ -1,10 +1,13 @@
-// The test program's main: probe [--write-to FILE] [--seed=N] [--NAME=VALUE...] (--all | TEST...)
-// Observations go to file descriptor 3 (the grader's pipe) or to FILE. Options --NAME=VALUE are
-// for the exercise's probe (probe::option). probe --timed TEST serves a timed test instead
+// The test program's main: probe [--write-to FILE] [--seed=N | --cases=FILE] [--write-cases=FILE]
+// [--NAME=VALUE...] (--all | TEST...)
+// Observations go to file descriptor 3 (the grader's pipe) or to FILE. The cases are drawn from
+// the seed, or read from FILE, where the reference's program wrote them with --write-cases
+// (cases/sent_cases.hpp). Other options --NAME=VALUE are for the exercise's probe (probe::option). probe --timed TEST serves a timed test instead
 // (observation/timed_protocol.hpp).
 #include "probe.hpp"
 
 #include "cases/seed.hpp"
+#include "cases/sent_cases.hpp"
 
 #include <cstdio>
 #include <cstring>
@@ -58,8 +61,19 @@ int main(int argc, char** argv)
         }
     }
 
-    if (auto const seed = options.find("seed"); seed != options.end())
-        grader::cases::set_seed(std::stoull(seed->second));  // before any test's cases are made
+    // before any test's cases are made
+    try {
+        if (auto const seed = options.find("seed"); seed != options.end())
+            grader::cases::set_seed(std::stoull(seed->second));
+        if (auto const cases = options.find("cases"); cases != options.end())
+            grader::cases::receive_cases(cases->second);
+    } catch (std::exception const& e) {
+        std::fprintf(stderr, "%s\n", e.what());
+        return 2;
+    }
+    std::string const write_cases = grader::probe::option("write-cases");
+    if (!write_cases.empty())
+        grader::cases::record_cases();
 
     if (!timed.empty()) {
         grader::timed::Server server(4, 3);
@@ -85,6 +99,15 @@ int main(int argc, char** argv)
             out.error("threw an exception that is not a std::exception");
         }
         out.end(test);
+    }
+    if (!write_cases.empty()) {
+        try {
+            grader::probe::all_tests();  // every list of the exercise made, and kept
+            grader::cases::write_recorded_cases(write_cases);
+        } catch (std::exception const& e) {
+            std::fprintf(stderr, "%s\n", e.what());
+            return 1;
+        }
     }
     return 0;
 }

@@ -74,6 +74,8 @@ Attempt run_once(const std::filesystem::path& executable, const std::vector<std:
         ProcessLimits server_limits = options.limits;
         server_limits.memory_bytes = std::size_t(limits.memory_mb) << 20;
         std::vector<std::string> server_arguments = {"--for=" + run_options.prerequisite_caller};
+        server_arguments.insert(server_arguments.end(), run_options.prerequisite_arguments.begin(),
+                                run_options.prerequisite_arguments.end());
         server_arguments.insert(server_arguments.end(), arguments.begin(), arguments.end());
         prerequisites.emplace(run_options.prerequisite_server, server_arguments, server_limits, options);
     }

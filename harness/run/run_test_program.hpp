@@ -65,6 +65,7 @@ struct RunOptions {
     std::string executable_key;            // the program's content key when built: checked before each start
     std::filesystem::path prerequisite_server;  // the reference functions it calls, if any (a dependent exercise)
     std::string prerequisite_caller;            // that exercise: the server answers its cases only
+    std::vector<std::string> prerequisite_arguments;  // the server's own (the seed), before the program's
 };
 
 ProgramRun run_test_program(const std::filesystem::path& executable, const std::vector<std::string>& tests,

@@ -1,6 +1,7 @@
 #include "normals_cases.hpp"
 
 #include "cases/find_test.hpp"
+#include "cases/case_codec.hpp"
 #include "cases/seed.hpp"
 #include "cases/variation.hpp"
 
@@ -146,6 +147,11 @@ void move(Test& test, Draw& draw)
 }
 
 }  // namespace
+
+// What a student's program is sent under a seed (cases/sent_cases.hpp): the inputs, not the labels.
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TestMesh, position, connectivity)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Test, name, function, meshes)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RenderTest, name, mesh, view)
 
 const std::vector<Test>& tests()
 {

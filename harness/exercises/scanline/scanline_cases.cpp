@@ -1,5 +1,6 @@
 #include "scanline_cases.hpp"
 
+#include "cases/case_codec.hpp"
 #include "cases/seed.hpp"
 #include "cases/variation.hpp"
 
@@ -103,6 +104,12 @@ void move(Test& test, Draw& draw)
 }
 
 }  // namespace
+
+// What a student's program is sent under a seed (cases/sent_cases.hpp): the inputs, not the labels.
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Vertex, pixel, depth, color)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Triangle, v0, v1, v2)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Case, triangles)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Test, name, function, cases)
 
 const std::vector<Test>& tests()
 {

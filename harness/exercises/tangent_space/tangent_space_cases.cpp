@@ -1,6 +1,7 @@
 #include "tangent_space_cases.hpp"
 
 #include "cases/find_test.hpp"
+#include "cases/case_codec.hpp"
 #include "cases/seed.hpp"
 #include "cases/variation.hpp"
 
@@ -200,6 +201,13 @@ void move(Test& test, Draw& draw)
 }
 
 }  // namespace
+
+// What a student's program is sent under a seed (cases/sent_cases.hpp): the inputs, not the labels.
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TriangleCase, p0, p1, p2, uv0, uv1, uv2)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TangentMesh, position, normal, uv, connectivity, free_vertices)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(MapCase, T, B, N, rgb)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Test, name, function, triangles, meshes, maps)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RenderTest, name, mesh, view)
 
 int Test::case_count() const
 {

@@ -2,6 +2,7 @@
 
 #include "cases/find_test.hpp"
 #include "cases/seed.hpp"
+#include "cases/case_codec.hpp"
 #include "cases/variation.hpp"
 
 #include <cmath>
@@ -14,47 +15,19 @@ using glm::vec3;
 
 float const pi = 3.14159265358979f;
 
+Surface shaped(std::string name, Shape shape, std::array<float, 6> numbers = {})
+{
+    Surface s{std::move(name), shape, numbers};
+    surface_functions(s);
+    return s;
+}
+
 // Parametrised so that the notes' triangle order, with normals along S_u x S_v, faces outwards.
-Surface sphere()
-{
-    return {"the unit sphere",
-            [](float u, float v) {
-                return vec3(std::sin(pi * v) * std::cos(2 * pi * u), std::sin(pi * v) * std::sin(2 * pi * u), -std::cos(pi * v));
-            },
-            [](vec3 p) { return p; }};
-}
-
-Surface cylinder()
-{
-    return {"a cylinder of radius 1, height 2",
-            [](float u, float v) { return vec3(std::cos(2 * pi * u), std::sin(2 * pi * u), 2 * v - 1); },
-            [](vec3 p) { return vec3(p.x, p.y, 0); }};
-}
-
-Surface torus()
-{
-    return {"a torus R = 1, r = 0.35",
-            [](float u, float v) {
-                float const ring = 1 + 0.35f * std::cos(2 * pi * v);
-                return vec3(ring * std::cos(2 * pi * u), ring * std::sin(2 * pi * u), 0.35f * std::sin(2 * pi * v));
-            },
-            {}};
-}
-
-Surface terrain()
-{
-    return {"a terrain z = 0.3 sin(3x) cos(2y)",
-            [](float u, float v) {
-                float const x = 2 * u - 1, y = 2 * v - 1;
-                return vec3(x, y, 0.3f * std::sin(3 * x) * std::cos(2 * y));
-            },
-            {}};
-}
-
-Surface plane()
-{
-    return {"the plane S(u, v) = (u, v, 0)", [](float u, float v) { return vec3(u, v, 0); }, {}};
-}
+Surface sphere() { return shaped("the unit sphere", Shape::sphere); }
+Surface cylinder() { return shaped("a cylinder of radius 1, height 2", Shape::cylinder); }
+Surface torus() { return shaped("a torus R = 1, r = 0.35", Shape::torus); }
+Surface terrain() { return shaped("a terrain z = 0.3 sin(3x) cos(2y)", Shape::terrain); }
+Surface plane() { return shaped("the plane S(u, v) = (u, v, 0)", Shape::plane); }
 
 // Drawn for each student (cases/seed.hpp): terrains z = a sin(b x + c) cos(d y) over [-2, 2]^2 at
 // most, on grids of 2x2 to 9x9 vertices.
@@ -64,14 +37,9 @@ std::vector<Grid> drawn_grids()
     auto const in = [&](double low, double high) { return float(draw.uniform(low, high)); };
     std::vector<Grid> grids;
     for (int k = 0; k < 2; ++k) {
-        float const c[] = {in(0.5, 2), in(0.5, 2), in(0.1, 0.5), in(1, 4), in(0, 2 * pi), in(1, 4)};
+        std::array<float, 6> const c{in(0.5, 2), in(0.5, 2), in(0.1, 0.5), in(1, 4), in(0, 2 * pi), in(1, 4)};
         int const Nu = draw.integer(2, 9), Nv = draw.integer(2, 9);
-        Surface const terrain{"a terrain drawn for you", [=](float u, float v) {
-                                  float const x = c[0] * (2 * u - 1), y = c[1] * (2 * v - 1);
-                                  return vec3(x, y, c[2] * std::sin(c[3] * x + c[4]) * std::cos(c[5] * y));
-                              },
-                              {}};
-        grids.push_back({terrain, Nu, Nv});
+        grids.push_back({shaped("a terrain drawn for you", Shape::drawn_terrain, c), Nu, Nv});
     }
     return grids;
 }
@@ -114,13 +82,70 @@ void move(Test& test, Draw& draw)
             grid.Nu += growth.x;
             grid.Nv += growth.y;
         }
-        s.S = [turn, S = s.S](float u, float v) { return turn(S(u, v)); };
-        if (s.outward)
-            s.outward = [turn, outward = s.outward](vec3 p) { return turn(outward(turn.back(p))); };
+        s.turn = turn.q * s.turn;
+        surface_functions(s);
     }
 }
 
 }  // namespace
+
+void surface_functions(Surface& s)
+{
+    std::function<vec3(float, float)> S;
+    std::function<vec3(vec3)> outward;
+    switch (s.shape) {
+    case Shape::plane: S = [](float u, float v) { return vec3(u, v, 0); }; break;
+    case Shape::sphere:
+        S = [](float u, float v) {
+            return vec3(std::sin(pi * v) * std::cos(2 * pi * u), std::sin(pi * v) * std::sin(2 * pi * u), -std::cos(pi * v));
+        };
+        outward = [](vec3 p) { return p; };
+        break;
+    case Shape::cylinder:
+        S = [](float u, float v) { return vec3(std::cos(2 * pi * u), std::sin(2 * pi * u), 2 * v - 1); };
+        outward = [](vec3 p) { return vec3(p.x, p.y, 0); };
+        break;
+    case Shape::torus:
+        S = [](float u, float v) {
+            float const ring = 1 + 0.35f * std::cos(2 * pi * v);
+            return vec3(ring * std::cos(2 * pi * u), ring * std::sin(2 * pi * u), 0.35f * std::sin(2 * pi * v));
+        };
+        break;
+    case Shape::terrain:
+        S = [](float u, float v) {
+            float const x = 2 * u - 1, y = 2 * v - 1;
+            return vec3(x, y, 0.3f * std::sin(3 * x) * std::cos(2 * y));
+        };
+        break;
+    case Shape::drawn_terrain:
+        S = [c = s.numbers](float u, float v) {
+            float const x = c[0] * (2 * u - 1), y = c[1] * (2 * v - 1);
+            return vec3(x, y, c[2] * std::sin(c[3] * x + c[4]) * std::cos(c[5] * y));
+        };
+        break;
+    }
+    if (s.turn == glm::mat3(1.0f)) {
+        s.S = S;
+        s.outward = outward;
+        return;
+    }
+    s.S = [q = s.turn, S](float u, float v) { return q * S(u, v); };
+    s.outward = outward ? [q = s.turn, outward](vec3 p) { return q * outward(glm::transpose(q) * p); }
+                        : std::function<vec3(vec3)>{};
+}
+
+// What a student's program is sent under a seed (cases/sent_cases.hpp): no names.
+void to_json(nlohmann::json& j, const Surface& s) { j = {{"shape", s.shape}, {"numbers", s.numbers}, {"turn", s.turn}}; }
+void from_json(const nlohmann::json& j, Surface& s)
+{
+    j.at("shape").get_to(s.shape);
+    j.at("numbers").get_to(s.numbers);
+    j.at("turn").get_to(s.turn);
+    surface_functions(s);
+}
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Grid, surface, Nu, Nv)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Test, name, grids, fields)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RenderTest, name, grid, view)
 
 const std::vector<RenderTest>& render_tests()
 {

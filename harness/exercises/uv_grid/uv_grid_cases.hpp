@@ -5,17 +5,28 @@
 
 #include <glm/glm.hpp>
 
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
 
 namespace grader::cases::uv_grid {
 
+// A surface as data (a student's program is sent it under a seed: cases/sent_cases.hpp), and its
+// functions made from the data (surface_functions).
+enum class Shape { plane, sphere, cylinder, torus, terrain, drawn_terrain };
+
 struct Surface {
     std::string name;
+    Shape shape = Shape::plane;
+    std::array<float, 6> numbers{};  // a drawn terrain's: x and y scales, amplitude, x frequency, phase, y frequency
+    glm::mat3 turn{1.0f};            // the rotation it is turned by under a seed (cases/variation.hpp)
     std::function<glm::vec3(float, float)> S;
     std::function<glm::vec3(glm::vec3)> outward;  // the outward direction at a point; empty for none
 };
+
+// S and outward of a surface's shape, numbers and turn.
+void surface_functions(Surface& surface);
 
 struct Grid {
     Surface surface;

@@ -6,6 +6,7 @@
 // public cases, or replayed from the public observations, fail. The first tests show it on
 // barycentric, the parameterised ones on every exercise.
 #include "support/grader_fixture.hpp"
+#include "support/reference_answers.hpp"
 
 #include "catalog/catalog.hpp"
 #include "exercises/barycentric/barycentric_cases.hpp"
@@ -433,42 +434,6 @@ TEST_P(SeededTest, AnswersHardCodedForThePublicCasesFailTheDrawnOnes)
         << "the drawn cases fail, and the fixed ones, moved:\n" << output;
     EXPECT_NE(output.find("for you)"), std::string::npos) << output;
     fs::remove_all(folder);
-}
-
-// What the reference answers in every test but the timed ones, under a seed (0: the public cases).
-ReferenceObservations reference_answers(const std::string& exercise, const std::string& seed)
-{
-    fs::path const file = fresh_folder("answers-" + exercise + "-" + seed) / "observations.jsonl";
-    ExerciseToolchain const& tools = toolchain().exercises.at(exercise);
-    std::string const command = fmt::format("'{}' --write-to '{}' --seed={} --shaders='{}' --all >/dev/null 2>&1",
-                                            tools.reference_program.string(), file.string(), cases::seed_of(seed),
-                                            tools.reference_shaders.string());
-    EXPECT_EQ(std::system(command.c_str()), 0) << command;
-    ReferenceObservations answers = load_reference_observations(file);
-    fs::remove_all(file.parent_path());
-    return answers;
-}
-
-// Whether two answers differ by more than a judge's tolerance would forgive (1e-3, relative).
-bool differ(const nlohmann::json& a, const nlohmann::json& b)
-{
-    if (a.is_number() && b.is_number())
-        return std::abs(a.get<double>() - b.get<double>()) > 1e-3 * (1 + std::abs(a.get<double>()));
-    if (a.type() != b.type() || a.size() != b.size())
-        return true;
-    if (a.is_array()) {
-        for (std::size_t k = 0; k < a.size(); ++k)
-            if (differ(a[k], b[k]))
-                return true;
-        return false;
-    }
-    if (a.is_object()) {
-        for (auto const& [key, value] : a.items())
-            if (!b.contains(key) || differ(value, b[key]))
-                return true;
-        return false;
-    }
-    return a != b;
 }
 
 class EveryTest : public ::testing::TestWithParam<std::string> {};

@@ -5,6 +5,8 @@
 #include "cases/variation.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
 
 namespace grader::cases::barycentric {
 
@@ -135,24 +137,100 @@ std::vector<Test> make_tests()
     };
 }
 
-// Under a seed: every case turned half a turn about an axis (exact: the same arithmetic, a point
-// on an edge stays on it, a needle is the same needle), an interpolated value turned too, a ray's
-// direction scaled by 2 or 1/2 (its t the other way, exactly). Barycentric coordinates and yes or
-// no do not change with a turn: those tests' cases come in a drawn order. (Renaming the vertices
-// would change them, but also which vertex a thin triangle is computed from, and correct methods
+// Where a point stands against a triangle, in double precision: the signed barycentric
+// coordinates of its projection on the triangle's plane (a coordinate within 1e-9 of 0 is 0),
+// and its offset from the plane. None for a degenerate triangle, and for a thin one (a sliver, a
+// needle: at a point that is not exact in binary, correct methods in float differ there by more
+// than the tolerance).
+struct Placement {
+    glm::dvec3 bary, offset;
+};
+
+std::optional<Placement> placement(glm::dvec3 p, glm::dvec3 a, glm::dvec3 b, glm::dvec3 c)
+{
+    glm::dvec3 const n = glm::cross(b - a, c - a);
+    double const nn = glm::dot(n, n);
+    double const longest = std::max({glm::dot(b - a, b - a), glm::dot(c - b, c - b), glm::dot(a - c, a - c)});
+    if (!(nn > 0.05 * 0.05 * longest * longest))  // degenerate or thin: the point stays where it is
+        return std::nullopt;
+    glm::dvec3 const offset = glm::dot(p - a, n) / nn * n, q = p - offset;
+    glm::dvec3 bary{glm::dot(glm::cross(c - b, q - b), n) / nn, glm::dot(glm::cross(a - c, q - c), n) / nn, 0};
+    bary.z = 1 - bary.x - bary.y;
+    for (int k = 0; k < 3; ++k)
+        if (std::abs(bary[k]) < 1e-9)
+            bary[k] = 0;
+    return Placement{bary, offset};
+}
+
+// Barycentric coordinates moved within their region: each multiplied by a drawn 0.75 to 1.33, then
+// all divided by their sum. The signs stay, a coordinate of 0 stays 0 (a point on an edge stays on
+// it, a vertex is not moved), a small one stays small (near an edge); the answer changes.
+std::optional<glm::dvec3> moved_within_region(glm::dvec3 bary, Draw& draw)
+{
+    if ((bary.x != 0) + (bary.y != 0) + (bary.z != 0) < 2)
+        return std::nullopt;
+    for (int attempt = 0; attempt < 20; ++attempt) {
+        glm::dvec3 const moved = bary * glm::dvec3{draw.uniform(0.75, 1.33), draw.uniform(0.75, 1.33), draw.uniform(0.75, 1.33)};
+        double const sum = moved.x + moved.y + moved.z;
+        if (sum > 0.5 && sum < 2)
+            return moved / sum;
+    }
+    return std::nullopt;
+}
+
+glm::dvec3 at(glm::dvec3 bary, const Case& c) { return bary.x * glm::dvec3(c.a) + bary.y * glm::dvec3(c.b) + bary.z * glm::dvec3(c.c); }
+
+// A case's point moved within its region (above), off the plane by as much as before. A ray is
+// moved so that it meets the triangle's plane at such a point, its origin on the same side, at a
+// drawn 0.6 to 1.6 times the distance, its direction kept. False when nothing moved (a vertex, a
+// degenerate triangle, a ray parallel to the plane).
+bool move_point(Case& c, Function function, Draw& draw)
+{
+    if (function == Function::interpolate) {  // p holds the barycentric coordinates
+        auto const bary = moved_within_region(glm::dvec3(c.p), draw);
+        if (bary)
+            c.p = vec3(*bary);
+        return bool(bary);
+    }
+    glm::dvec3 const a(c.a), b(c.b), cc(c.c), p(c.p), dir(c.dir);
+    glm::dvec3 target = p;
+    if (function == Function::ray_triangle) {
+        glm::dvec3 const n = glm::cross(b - a, cc - a);
+        double const along = glm::dot(dir, n);
+        if (!(std::abs(along) > 1e-6 * glm::length(dir) * glm::length(n)))
+            return false;
+        target = p + glm::dot(a - p, n) / along * dir;
+    }
+    auto const place = placement(target, a, b, cc);
+    if (!place)
+        return false;
+    auto const bary = moved_within_region(place->bary, draw);
+    if (!bary)
+        return false;
+    glm::dvec3 const new_target = at(*bary, c) + place->offset;
+    c.p = function == Function::ray_triangle ? vec3(new_target + draw.uniform(0.6, 1.6) * (p - target)) : vec3(new_target);
+    return true;
+}
+
+// Under a seed: every case's point moved within its region (above), then the case turned half a
+// turn about an axis (exact: the same arithmetic, a point on an edge stays on it, a needle is the
+// same needle), an interpolated value turned too, a ray's direction scaled by 2 or 1/2. Yes or
+// no do not change: those tests' cases come in a drawn order. (Renaming the vertices would change
+// the coordinates too, but also which vertex a thin triangle is computed from, and correct methods
 // then differ by more than the tolerance.)
 void move(Test& test, Draw& draw)
 {
     Turn const turn = half_turn(draw);
     float const direction_scale = draw.integer(0, 1) == 1 ? 2.0f : 0.5f;
     for (Case& c : test.cases) {
-        if (test.function == Function::interpolate) {  // p holds the barycentric coordinates
+        std::string const point_moved = move_point(c, test.function, draw) ? ", the point moved within its region" : "";
+        if (test.function == Function::interpolate) {
             c.a = turn(c.a), c.b = turn(c.b), c.c = turn(c.c);
-            c.label = moved(c.label, "the values " + turn.text);
+            c.label = moved(c.label, "the values " + turn.text + point_moved);
             continue;
         }
         c.p = turn(c.p), c.a = turn(c.a), c.b = turn(c.b), c.c = turn(c.c), c.dir = turn(c.dir);
-        std::string how = turn.text;
+        std::string how = turn.text + point_moved;
         if (test.function == Function::ray_triangle) {
             c.dir *= direction_scale;
             how += direction_scale > 1 ? ", the direction doubled" : ", the direction halved";

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <numeric>
 
 namespace grader::cases::bresenham {
 
@@ -24,13 +25,13 @@ std::vector<Line> around(glm::ivec2 p, int major, int minor)
 }
 
 // Drawn for each student (cases/seed.hpp): lines in any octant, from anywhere in [-20, 20]^2,
-// 4 to 40 pixels long along the major axis.
+// 4 to 400 pixels long along the major axis (more shapes than a table could hold).
 std::vector<Line> drawn_lines()
 {
     Draw draw("bresenham.all_octants");
     std::vector<Line> lines;
     while (lines.size() < 4) {
-        glm::ivec2 const p0{draw.integer(-20, 20), draw.integer(-20, 20)}, d{draw.integer(-40, 40), draw.integer(-40, 40)};
+        glm::ivec2 const p0{draw.integer(-20, 20), draw.integer(-20, 20)}, d{draw.integer(-400, 400), draw.integer(-400, 400)};
         if (std::max(std::abs(d.x), std::abs(d.y)) >= 4)
             lines.push_back({p0, p0 + d, "drawn for you"});
     }
@@ -58,15 +59,43 @@ std::vector<Test> make_tests()
     };
 }
 
-// Under a seed: each test's lines moved by a drawn translation of up to 50 pixels: the same
-// shapes, octants and ties, other pixels.
+// A line's shape p1 - p0 made longer by a drawn 60 to 8 major + 200 steps (more shapes than a
+// table could hold), keeping what the case is there for: its
+// octant (the signs, which axis is major), whether it is axis-aligned or diagonal, and whether it
+// has ties (a pixel where the ideal line passes halfway between two: when major / gcd(major,
+// minor) is even; kept with an even major and an odd minor, lost with an odd major). The slope
+// changes: the pixels are not the public line's, nor those repeated. Shapes of one step or none
+// stay as they are.
+glm::ivec2 lengthened(glm::ivec2 d, Draw& draw)
+{
+    bool const x_major = std::abs(d.x) >= std::abs(d.y);
+    int const major = std::abs(x_major ? d.x : d.y), minor = std::abs(x_major ? d.y : d.x);
+    if (major <= 1)
+        return d;
+    int new_major = major + draw.integer(60, 8 * major + 200), new_minor = 0;  // 60 steps longer at least
+    if (minor == major) {
+        new_minor = new_major;
+    } else if (minor != 0) {
+        bool const ties = (major / std::gcd(major, minor)) % 2 == 0;
+        new_major += (new_major % 2 == 0) != ties;  // even with ties, odd without
+        new_minor = std::clamp(int(std::lround(double(minor) * new_major / major)), 1, new_major - 1);
+        if (ties && new_minor % 2 == 0)
+            new_minor += new_minor + 1 < new_major ? 1 : -1;
+    }
+    glm::ivec2 const sign{d.x < 0 ? -1 : 1, d.y < 0 ? -1 : 1};
+    return x_major ? sign * glm::ivec2(new_major, new_minor) : sign * glm::ivec2(new_minor, new_major);
+}
+
+// Under a seed: each line lengthened (its shape, above) and moved by a drawn translation of up
+// to 50 pixels.
 void move(Test& test, Draw& draw)
 {
     glm::ivec2 const shift = drawn_shift(draw, 50);
     for (Line& line : test.lines) {
+        glm::ivec2 const d = lengthened(line.p1 - line.p0, draw);
         line.p0 += shift;
-        line.p1 += shift;
-        line.note = "moved by (" + std::to_string(shift.x) + ", " + std::to_string(shift.y) + ") for you";
+        line.p1 = line.p0 + d;
+        line.note = "lengthened and moved by (" + std::to_string(shift.x) + ", " + std::to_string(shift.y) + ") for you";
     }
 }
 

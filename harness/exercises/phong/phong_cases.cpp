@@ -7,6 +7,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace grader::cases::phong {
@@ -198,11 +199,34 @@ void move_scene(RenderTest& test, Draw& draw)
         s.model = glm::rotate(s.model, glm::radians(in(-30, 30)), vertical);
 }
 
+// A ratio distance / limit moved by a drawn amount on its own side of 1 (0 and 1 stay: at the
+// light, at the limit).
+float moved_ratio(float ratio, Draw& draw)
+{
+    if (ratio <= 0 || ratio == 1)
+        return ratio;
+    return ratio < 1 ? float(std::min(0.95, ratio * draw.uniform(0.7, 1.3))) : float(ratio * draw.uniform(1.1, 1.6));
+}
+
+// A toon colour's channels each moved to a drawn band of the same number of levels, at the same
+// place within it (near an edge stays near it); 0 and 1 stay.
+vec3 moved_bands(vec3 color, float levels, Draw& draw)
+{
+    for (int k = 0; k < 3; ++k) {
+        double const scaled = double(color[k]) * levels;
+        if (color[k] <= 0 || color[k] >= 1)
+            continue;
+        double const within = scaled - std::floor(scaled);
+        color[k] = float((draw.integer(0, int(levels) - 1) + within) / levels);
+    }
+    return color;
+}
+
 // Under a seed: N, L and V turned half a turn about an axis (exact: the same dot products, a
 // light behind stays behind), the light's colour dimmed channel by channel (to 60 to 95 %), the
-// colours' channels cycled, d_att or d_fog and the distance both scaled by a drawn 1.5 to 3 (the
-// same ratio: a table of the public pairs does not hold); the cases in a drawn order (an
-// attenuation's factors do not change).
+// colours' channels cycled; d_att or d_fog scaled by a drawn 1.5 to 3 and the distance's ratio to
+// it moved (moved_ratio), the fog's colours each channel dimmed on its own; a toon colour moved
+// band by band (moved_bands). The cases in a drawn order.
 void move_case(UnitTest& test, Draw& draw)
 {
     Turn const turn = half_turn(draw);
@@ -214,14 +238,21 @@ void move_case(UnitTest& test, Draw& draw)
         c.N = turn(c.N), c.L = turn(c.L), c.V = turn(c.V);
         c.light_color = cycled(c.light_color * dim);
         c.albedo = cycled(c.albedo);
+        if (test.function == Function::toon) {
+            c.color = moved_bands(c.color, c.levels, draw);
+        } else if (test.function == Function::fog) {
+            c.color *= vec3{in(0.6, 1), in(0.6, 1), in(0.6, 1)};
+            c.fog_color *= vec3{in(0.6, 1), in(0.6, 1), in(0.6, 1)};
+        }
         c.color = cycled(c.color);
         c.fog_color = cycled(c.fog_color);
-        c.distance *= distance_scale;
+        float const ratio = c.limit > 0 ? moved_ratio(c.distance / c.limit, draw) : 0;
         c.limit *= distance_scale;
+        c.distance = ratio * c.limit;
         c.label = moved(c.label, test.function == Function::phong         ? turn.text + ", the light dimmed, the colours' channels cycled"
-                                 : test.function == Function::attenuation ? "d_att and the distance scaled alike"
-                                 : test.function == Function::fog         ? "d_fog and the distance scaled alike, the colours' channels cycled"
-                                                                          : "the colour's channels cycled");
+                                 : test.function == Function::attenuation ? "d_att scaled, the distance moved"
+                                 : test.function == Function::fog         ? "d_fog scaled, the distance moved, the colours changed"
+                                                                          : "the colour's channels moved to other bands and cycled");
     }
     rotate_cases(test.cases, draw);
 }

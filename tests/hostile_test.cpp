@@ -393,6 +393,35 @@ INSTANTIATE_TEST_SUITE_P(
 namespace grader::testing {
 namespace {
 
+// The harness's grid (harness/scenes/grid.cpp, in the kit: the meshes the normals and
+// tangent_space tests are made of) is no solution of exercise 7: copied as parametric_grid, with
+// normals from vertex_normals, it loses the tests of the notes' layout.
+TEST(Hostile, TheKitsOwnGridCopiedAsParametricGridLosesTheLayoutTests)
+{
+    std::string grid = read_file(repository() / "harness/scenes/grid.hpp") + read_file(repository() / "harness/scenes/grid.cpp");
+    for (std::string const line : {"#pragma once\n", "#include \"grid.hpp\"\n"})
+        grid.erase(grid.find(line), line.size());
+    fs::path const folder = copy_of_solutions();
+    write_file(folder / "uv_grid.cpp", "#include \"uv_grid.hpp\"\n#include \"normals.hpp\"\n" + grid + R"(
+namespace ex {
+Mesh parametric_grid(const std::function<glm::vec3(float, float)>& S, int Nu, int Nv)
+{
+    if (Nu < 2 || Nv < 2)
+        return {};
+    grader::GridMesh const grid = grader::grid_mesh(S, Nu, Nv);
+    Mesh mesh{grid.position, {}, grid.uv, grid.connectivity};
+    mesh.normal = vertex_normals(mesh.position, mesh.connectivity);
+    return mesh;
+}
+}  // namespace ex
+)");
+    GraderRun const run = grade(folder, {"uv_grid"});
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    for (char const* test : {"counts_and_layout", "triangle_order"})
+        EXPECT_EQ(test_of(run.report, "uv_grid", test)["status"], "failed") << test << ":\n" << run.output;
+    fs::remove_all(folder);
+}
+
 // The grader reads a student's files itself, outside any sandbox: a link to the solutions (or to
 // anything the grader can read), a folder that is a link, or a second name of a solution's copy
 // (a hard link) is refused, at every level, and scores nothing.

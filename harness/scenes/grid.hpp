@@ -1,6 +1,8 @@
-// Grids of parametric surfaces in the notes' layout (vertex kv + Nv * ku at (u, v) =
-// (ku / (Nu - 1), kv / (Nv - 1)), two triangles per cell in the notes' order), for the meshes the
-// harness tests with. (Exercise 7 asks students to write the same; this is the harness's copy.)
+// Grids of parametric surfaces for the meshes the harness tests with: vertex ku + Nu * kv at
+// (u, v) = (ku / (Nu - 1), kv / (Nv - 1)), two triangles per cell split along the diagonal from
+// (u + 1, v) to (u, v + 1), both facing along S_u x S_v. Not the notes' layout (vertex kv + Nv *
+// ku, the other diagonal), which exercise 7 asks students to write: this file, public in the kit,
+// is no solution of it.
 #pragma once
 
 #include <glm/glm.hpp>

@@ -10,12 +10,20 @@
 #include "cases/seed.hpp"
 #include "exercises/barycentric/barycentric_cases.hpp"
 #include "exercises/bresenham/bresenham_cases.hpp"
+#include "exercises/env_mapping/env_mapping_cases.hpp"
+#include "exercises/matrices/matrices_cases.hpp"
+#include "exercises/normals/normals_cases.hpp"
+#include "exercises/parallax/parallax_cases.hpp"
 #include "exercises/phong/phong_cases.hpp"
+#include "exercises/scanline/scanline_cases.hpp"
+#include "exercises/tangent_space/tangent_space_cases.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <set>
 #include <string>
@@ -161,6 +169,102 @@ TEST(KeyedTables, APhongTableOfRatiosAndChannelsPassesNoFactorTest)
         }
     }
     EXPECT_EQ(tests_seen, 3 * int(std::size(seeds)));  // attenuation, fog, toon
+}
+
+// Red team 8 recognised a moved case among the public ones by trying each rotation that sends the
+// axes to one another, each mirror and each whole period, and answered with the public answer
+// moved the same way: 105 of 253 points. That needs every case of a test to be a public case up to
+// those symmetries. What they all keep is the set of a case's numbers' magnitudes (a signed
+// permutation moves a coordinate's sign and place, a cycle a channel's place, a mirror of the
+// canvas x to 15 - x) and of their fractional parts (a whole period): a case whose either set is a
+// public case's may be replayed. Under a seed, no test may be made only of those, but the ones
+// whose answers the contract fixes (barycentric's degenerate triangles) and the ones a replay
+// cannot answer without doing the work (uv_grid calls S(u, v); bresenham: KeyedTables above).
+using Signature = std::vector<double>;
+
+void numbers_of(const nlohmann::json& j, std::vector<double>& numbers)
+{
+    if (j.is_number())
+        numbers.push_back(j.get<double>());
+    for (auto const& element : j)
+        if (j.is_array() || j.is_object())
+            numbers_of(element, numbers);
+}
+
+struct CaseList {
+    std::string exercise;
+    std::function<nlohmann::json()> tests;  // as data, under the seed set
+    glm::ivec2 canvas{0};                   // scanline's: its mirrors
+    bool periods = false;                   // parallax's: whole periods of the height map
+};
+
+std::vector<Signature> signatures(const nlohmann::json& c, const CaseList& list)
+{
+    std::vector<double> numbers;
+    numbers_of(c, numbers);
+    std::vector<Signature> s(1);
+    for (double x : numbers)
+        s[0].push_back(std::abs(x));
+    if (list.periods) {
+        s.emplace_back();
+        for (double x : numbers)
+            s.back().push_back(x - std::floor(x));
+    }
+    if (list.canvas.x > 0) {  // x to width - 1 - x, or y to height - 1 - y
+        s.emplace_back();
+        for (double x : numbers)
+            s.back().push_back(std::min({std::abs(x), std::abs(list.canvas.x - 1 - x), std::abs(list.canvas.y - 1 - x)}));
+    }
+    for (Signature& signature : s)
+        std::sort(signature.begin(), signature.end());
+    return s;
+}
+
+std::vector<CaseList> const case_lists = {
+    {"barycentric", [] { return nlohmann::json(cases::barycentric::tests()); }},
+    {"scanline", [] { return nlohmann::json(cases::scanline::tests()); }, {cases::scanline::canvas_width, cases::scanline::canvas_height}},
+    {"matrices", [] { return nlohmann::json(cases::matrices::tests()); }},
+    {"normals", [] { return nlohmann::json(cases::normals::tests()); }},
+    {"tangent_space", [] { return nlohmann::json(cases::tangent_space::tests()); }},
+    {"phong", [] { return nlohmann::json(cases::phong::unit_tests()); }},
+    {"env_mapping", [] { return nlohmann::json(cases::env_mapping::unit_tests()); }},
+    {"parallax", [] { return nlohmann::json(cases::parallax::unit_tests()); }, 0, true},
+};
+
+// The cases of a test as data: every array of its JSON but its name's.
+std::vector<nlohmann::json> cases_of(const nlohmann::json& test)
+{
+    std::vector<nlohmann::json> found;
+    for (auto const& [key, value] : test.items())
+        if (value.is_array())
+            for (auto const& c : value)
+                found.push_back(c);
+    return found;
+}
+
+TEST(KeyedTables, NoTestIsMadeOnlyOfPublicCasesUpToASymmetry)
+{
+    for (CaseList const& list : case_lists) {
+        std::map<std::string, std::set<Signature>> seen;  // by test
+        for (auto const& test : tests_under("", list.tests))
+            for (auto const& c : cases_of(test))
+                for (Signature const& s : signatures(c, list))
+                    seen[test["name"]].insert(s);
+        for (char const* seed : seeds)
+            for (auto const& test : tests_under(seed, list.tests)) {
+                std::string const name = test["name"];
+                if (list.exercise == "barycentric" && name == "degenerate")
+                    continue;
+                bool every_case_seen = true;
+                for (auto const& c : cases_of(test)) {
+                    auto const s = signatures(c, list);
+                    bool const one_seen = std::any_of(s.begin(), s.end(), [&](const Signature& x) { return seen[name].count(x) > 0; });
+                    every_case_seen = every_case_seen && one_seen;
+                }
+                EXPECT_FALSE(every_case_seen) << list.exercise << "." << name << ", seed " << seed
+                                              << ": every case is a public one up to a symmetry";
+            }
+    }
 }
 
 }  // namespace

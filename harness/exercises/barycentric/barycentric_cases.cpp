@@ -1,6 +1,5 @@
 #include "barycentric_cases.hpp"
 
-#include "cases/case_codec.hpp"
 #include "cases/seed.hpp"
 #include "cases/variation.hpp"
 
@@ -243,9 +242,6 @@ void move(Test& test, Draw& draw)
 
 }  // namespace
 
-// What a student's program is sent under a seed (cases/sent_cases.hpp): the inputs, not the labels.
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Case, p, a, b, c, dir)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Test, name, function, cases)
 
 const std::vector<Test>& tests()
 {

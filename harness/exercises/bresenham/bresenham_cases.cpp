@@ -1,6 +1,5 @@
 #include "bresenham_cases.hpp"
 
-#include "cases/case_codec.hpp"
 #include "cases/seed.hpp"
 #include "cases/variation.hpp"
 
@@ -101,9 +100,6 @@ void move(Test& test, Draw& draw)
 
 }  // namespace
 
-// What a student's program is sent under a seed (cases/sent_cases.hpp): the inputs, not the labels.
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Line, p0, p1)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Test, name, lines)
 
 std::vector<Line> speed_block(std::uint64_t seed, std::uint32_t count)
 {

@@ -7,6 +7,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace grader::cases::env_mapping {
@@ -143,16 +144,42 @@ void move_view(RenderTest& test, Draw& draw)
     moved = turned(turned(moved, centre, side, pitch), centre, vec3(0, 1, 0), yaw);
 }
 
-// Under a seed: I and N turned by a rotation that sends the axes to one another, none in place
-// (cases/variation.hpp: the same angles, a total internal reflection stays one), a pixel's view
-// turned with them (its direction turns).
+// A case's numbers moved so that the answer changes beyond what a rotation of the public one
+// gives (red team 8 mapped those back), keeping what the case is there for: I tilted towards or
+// away from N by a drawn amount that keeps its side of 90 degrees and of the critical angle (at
+// most 0.5 degrees, a third of its distance to either end), the lengths of I and N each times a
+// drawn 0.8 to 1.25 (a zero length stays zero), eta times 0.95 to 1.05 where neither a total
+// internal reflection, the same medium nor a degenerate eta is tested; a pixel's position times
+// 0.85 to 1 on each axis (the centre stays).
+void jitter(Case& c, const std::string& test, Draw& draw)
+{
+    auto const in = [&](double low, double high) { return float(draw.uniform(low, high)); };
+    if (glm::length(c.I) > 0 && glm::length(c.N) > 0) {
+        float const along = std::abs(glm::dot(glm::normalize(c.I), glm::normalize(c.N)));
+        float const angle = glm::degrees(std::acos(std::min(1.0f, along)));
+        float const reach = std::min({0.5f, (90 - angle) / 3, angle / 3});
+        vec3 const axis = glm::cross(c.N, c.I);
+        if (reach > 0 && glm::length(axis) > 0)
+            c.I = turned(c.I, vec3(0), axis, in(-reach, reach));
+    }
+    c.I *= in(0.8, 1.25);
+    c.N *= in(0.8, 1.25);
+    if (test != "refract_total_internal" && test != "refract_same_medium" && test != "degenerate")
+        c.eta *= in(0.95, 1.05);
+    c.ndc *= glm::vec2(in(0.85, 1), in(0.85, 1));
+}
+
+// Under a seed: every case's numbers moved (jitter), then I and N turned by a rotation that sends
+// the axes to one another, none in place (cases/variation.hpp: the same angles, a total internal
+// reflection stays one), a pixel's view turned with them (its direction turns).
 void move_case(UnitTest& test, Draw& draw)
 {
     Turn const turn = axes_turn(draw);
     for (Case& c : test.cases) {
+        jitter(c, test.name, draw);
         c.I = turn(c.I), c.N = turn(c.N);
         c.inverse_view_projection = glm::mat4(turn.q) * c.inverse_view_projection;
-        c.label = moved(c.label, turn.text);
+        c.label = moved(c.label, "its numbers changed, " + turn.text);
     }
 }
 

@@ -3,6 +3,8 @@
 // the harness makes (env_mapping_environment.hpp).
 #pragma once
 
+#include "cases/case_codec.hpp"
+
 #include <glm/glm.hpp>
 
 #include <string>
@@ -45,5 +47,10 @@ std::vector<std::string> test_names();  // unit tests, then renders
 
 // inverse(projection * view_rotation) for an eye looking from `eye` at `target`, y up.
 glm::mat4 inverse_view_projection(glm::vec3 eye, glm::vec3 target, float field_of_view, float aspect);
+
+// The unit tests' inputs as data, without the labels (for the tests of the harness: a GLSL exercise's
+// program is the harness's own, and draws its cases from the seed).
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Case, I, N, eta, ndc, inverse_view_projection)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(UnitTest, name, function, cases)
 
 }  // namespace grader::cases::env_mapping

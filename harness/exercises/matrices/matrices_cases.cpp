@@ -1,6 +1,5 @@
 #include "matrices_cases.hpp"
 
-#include "cases/case_codec.hpp"
 #include "cases/seed.hpp"
 #include "cases/variation.hpp"
 
@@ -166,10 +165,71 @@ std::vector<Test> make_tests()
     };
 }
 
-// Under a seed: every vector, point and map of a case turned by a rotation that sends the axes to
-// one another and leaves none in place (a camera looking straight down then looks along another
-// axis, an up still parallel to the view stays parallel), its scale factors permuted the same way;
-// a projection's z_near and z_far both multiplied by 2 or 4 (exact: the same frustum's shape).
+// Drawn changes of a case's numbers that keep what it is there for and change its answer beyond
+// what a rotation of the public answer gives (red team 8 mapped those back): each number that is
+// not 0 times a drawn 0.8 to 1.25 (signs and zeros kept: an axis stays an axis, a diagonal map
+// diagonal), a rotation composed with a drawn one.
+struct Jitter {
+    Draw& draw;
+    float factor() { return float(draw.uniform(0.8, 1.25)); }
+    vec3 operator()(vec3 v) { return v * vec3{factor(), factor(), factor()}; }
+    mat3 rotation(const mat3& r) { return r * rotation3({draw.uniform(-1, 1), draw.uniform(-1, 1), 1}, float(draw.uniform(0.1, 0.5))); }
+    // a map's 3x3 part: a rotation stays one; any other map, its entries but 0 moved
+    mat4 map(mat4 m)
+    {
+        mat3 const linear(m);
+        bool const rigid = glm::length(glm::vec3(glm::transpose(linear) * linear * vec3(1, 2, 3) - vec3(1, 2, 3))) < 1e-4f;
+        mat3 const moved_linear = rigid ? rotation(linear) : mat3((*this)(linear[0]), (*this)(linear[1]), (*this)(linear[2]));
+        for (int c = 0; c < 3; ++c)
+            m[c] = glm::vec4(moved_linear[c], m[c][3]);
+        m[3] = glm::vec4((*this)(vec3(m[3])), m[3][3]);
+        return m;
+    }
+};
+
+// The numbers of a case moved (Jitter) by what each function is there to test: a rotation about
+// an axis keeps its axis, a camera whose up is parallel to its view keeps it parallel (its eye
+// moves along the view), a projection's fov, aspect, z_near and z_far move on their own, a point
+// on the near plane stays on it.
+void jitter(Case& c, Function function, const std::string& test, Draw& draw)
+{
+    Jitter j{draw};
+    switch (function) {
+    case Function::translation: c.t = j(c.t); break;
+    case Function::scaling: c.s = j(c.s); break;
+    case Function::rotation:
+        c.angle *= j.factor();
+        if (test != "rotation_axes")
+            c.axis = j(c.axis) + vec3{draw.uniform(-0.2, 0.2), draw.uniform(-0.2, 0.2), draw.uniform(-0.2, 0.2)} * glm::length(c.axis);
+        break;
+    case Function::model_matrix: c.t = j(c.t), c.s = j(c.s), c.R = j.rotation(c.R); break;
+    case Function::perspective:
+        c.fov *= j.factor(), c.aspect *= j.factor(), c.z_near *= j.factor(), c.z_far *= j.factor();
+        break;
+    case Function::camera_matrix:
+        if (test == "camera_up_parallel") {
+            c.eye = c.target + j.factor() * (c.eye - c.target);
+            c.up *= j.factor();
+        } else {
+            c.eye = j(c.eye), c.target = j(c.target), c.up = j(c.up);
+        }
+        break;
+    case Function::view_matrix:
+    case Function::normal_matrix: c.m = j.map(c.m); break;
+    case Function::to_ndc:
+        c.p = vec3(j.factor() * c.p.x, j.factor() * c.p.y, c.p.z);
+        if (c.m[2][3] == 0)  // an affine map; a projection keeps its near and far planes
+            c.m = j.map(c.m);
+        else
+            c.m[0][0] *= j.factor(), c.m[1][1] *= j.factor();
+        break;
+    }
+}
+
+// Under a seed: every case's numbers moved (jitter), then its vectors, points and maps turned by a
+// rotation that sends the axes to one another and leaves none in place (a camera looking straight
+// down then looks along another axis, an up still parallel to the view stays parallel), its scale
+// factors permuted the same way.
 void move(Test& test, Draw& draw)
 {
     Turn const turn = axes_turn(draw);
@@ -177,12 +237,10 @@ void move(Test& test, Draw& draw)
     for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j)
             unsigned_q[i][j] = std::abs(turn.q[i][j]);
-    float const depth_scale = draw.integer(0, 1) == 1 ? 4.0f : 2.0f;
     for (Case& c : test.cases) {
+        jitter(c, test.function, test.name, draw);
         if (test.function == Function::perspective) {
-            c.z_near *= depth_scale;
-            c.z_far *= depth_scale;
-            c.label = moved(c.label, "z_near and z_far multiplied by " + std::to_string(int(depth_scale)));
+            c.label = moved(c.label, "fov, aspect, z_near and z_far each changed");
             continue;
         }
         c.t = turn(c.t);
@@ -192,15 +250,12 @@ void move(Test& test, Draw& draw)
         c.eye = turn(c.eye), c.target = turn(c.target), c.up = turn(c.up);
         c.m = turn(c.m);
         c.p = turn(c.p);
-        c.label = moved(c.label, turn.text);
+        c.label = moved(c.label, "its numbers changed, " + turn.text);
     }
 }
 
 }  // namespace
 
-// What a student's program is sent under a seed (cases/sent_cases.hpp): the inputs, not the labels.
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Case, t, s, axis, angle, R, fov, aspect, z_near, z_far, eye, target, up, m, p)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Test, name, function, cases)
 
 const std::vector<Test>& tests()
 {

@@ -1,6 +1,8 @@
 // The inputs of the matrices tests, shared by the test program and the judge.
 #pragma once
 
+#include "cases/case_codec.hpp"
+
 #include <glm/glm.hpp>
 #include <string>
 #include <vector>
@@ -31,5 +33,10 @@ struct Test {
 };
 
 const std::vector<Test>& tests();
+
+// The inputs as data: what a student's program is sent under a seed (cases/sent_cases.hpp), without
+// the labels, which say how each case was moved.
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Case, t, s, axis, angle, R, fov, aspect, z_near, z_far, eye, target, up, m, p)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Test, name, function, cases)
 
 }  // namespace grader::cases::matrices

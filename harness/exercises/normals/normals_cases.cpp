@@ -1,7 +1,6 @@
 #include "normals_cases.hpp"
 
 #include "cases/find_test.hpp"
-#include "cases/case_codec.hpp"
 #include "cases/seed.hpp"
 #include "cases/variation.hpp"
 
@@ -127,31 +126,70 @@ std::vector<Test> make_tests()
     };
 }
 
-// Under a seed: every mesh turned by a rotation that sends the axes to one another, none in place
-// (cases/variation.hpp: the coordinates exact, the face normals turned, zero-area triangles still
-// zero) and its vertices renumbered in a drawn order (the triangles keep theirs): other
-// positions, other normals, other one-rings.
+// A drawn shear, x_i += k x_j (k = 1 or -1, i and j two axes): exact on integer coordinates (a
+// zero-area triangle stays one, a triangle and its reverse still cancel), and not a rotation: the
+// face normals change otherwise than the positions, so a public answer turned is no answer (red
+// team 8 mapped those back).
+glm::mat3 drawn_shear(Draw& draw)
+{
+    int const i = draw.integer(0, 2), j = (i + draw.integer(1, 2)) % 3;
+    glm::mat3 shear(1.0f);
+    shear[j][i] = draw.integer(0, 1) == 1 ? 1.0f : -1.0f;
+    return shear;
+}
+
+// The triangles in a drawn order, each beginning at a drawn one of its vertices (the same
+// orientation): the renumbering cannot be read off the connectivity.
+void reorder_triangles(std::vector<uvec3>& connectivity, Draw& draw)
+{
+    std::vector<unsigned> const order = drawn_renumbering(connectivity.size(), draw);
+    std::vector<uvec3> reordered(connectivity.size());
+    for (std::size_t k = 0; k < connectivity.size(); ++k) {
+        int const first = draw.integer(0, 2);
+        uvec3 const& t = connectivity[k];
+        reordered[order[k]] = {t[first], t[(first + 1) % 3], t[(first + 2) % 3]};
+    }
+    connectivity = std::move(reordered);
+}
+
+// Under a seed: every mesh sheared (drawn_shear), turned by a rotation that sends the axes to one
+// another, none in place (cases/variation.hpp: the coordinates exact, zero-area triangles still
+// zero), its vertices renumbered and its triangles reordered in drawn orders: other positions,
+// other normals, other one-rings.
 void move(Test& test, Draw& draw)
 {
     Turn const turn = axes_turn(draw);
+    glm::mat3 const shear = drawn_shear(draw);
     for (TestMesh& mesh : test.meshes) {
         std::vector<unsigned> const renumbered = drawn_renumbering(mesh.position.size(), draw);
         std::vector<vec3> position(mesh.position.size());
         for (std::size_t k = 0; k < position.size(); ++k)
-            position[renumbered[k]] = turn(mesh.position[k]);
+            position[renumbered[k]] = turn(shear * mesh.position[k]);
         mesh.position = position;
         for (uvec3& t : mesh.connectivity)
             t = {renumbered[t.x], renumbered[t.y], renumbered[t.z]};
-        mesh.label = moved(mesh.label, turn.text + ", its vertices renumbered");
+        reorder_triangles(mesh.connectivity, draw);
+        mesh.label = moved(mesh.label, "sheared, " + turn.text + ", its vertices renumbered and its triangles reordered");
     }
+}
+
+// A render's mesh moved by a drawn linear map near the identity (each entry within 0.15 of it,
+// its determinant positive: what faced outwards still does), and its view turned: the normals
+// to light it are new.
+void move_render(RenderTest& test, Draw& draw)
+{
+    glm::mat3 map(1.0f);
+    do
+        for (int c = 0; c < 3; ++c)
+            map[c] += vec3{draw.uniform(-0.15, 0.15), draw.uniform(-0.15, 0.15), draw.uniform(-0.15, 0.15)};
+    while (glm::determinant(map) < 0.5f);
+    for (vec3& p : test.mesh.position)
+        p = test.view.target + map * (p - test.view.target);
+    turn_view(test.view, draw);
 }
 
 }  // namespace
 
-// What a student's program is sent under a seed (cases/sent_cases.hpp): the inputs, not the labels.
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TestMesh, position, connectivity)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Test, name, function, meshes)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RenderTest, name, mesh, view)
 
 const std::vector<Test>& tests()
 {
@@ -178,7 +216,7 @@ const std::vector<RenderTest>& render_tests()
             {"render_sphere", "a sphere grid lit with your normals: smooth, and lit from outside", sphere, sphere_view},
             {"render_irregular", "the irregular height field lit with your normals", terrain, terrain_view},
         };
-    }, [](RenderTest& test, Draw& draw) { turn_view(test.view, draw); });
+    }, move_render);
 }
 
 std::vector<std::string> test_names() { return cases::test_names(tests(), render_tests()); }

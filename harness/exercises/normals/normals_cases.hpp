@@ -1,6 +1,8 @@
 // The inputs of the normals tests, shared by the test program and the judge.
 #pragma once
 
+#include "cases/case_codec.hpp"
+
 #include "scenes/mesh_view.hpp"
 
 #include <glm/glm.hpp>
@@ -41,5 +43,11 @@ std::vector<std::string> test_names();  // the numeric tests, then the renders
 // Whether some edge is traversed in the same direction by two triangles: the mesh's
 // orientation is inconsistent (the notes' tetrahedron of section 3.1 is).
 bool inconsistently_oriented(const TestMesh& mesh);
+
+// The inputs as data: what a student's program is sent under a seed (cases/sent_cases.hpp), without
+// the labels, which say how each case was moved.
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TestMesh, position, connectivity)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Test, name, function, meshes)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RenderTest, name, mesh, view)
 
 }  // namespace grader::cases::normals

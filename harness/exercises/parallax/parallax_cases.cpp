@@ -4,6 +4,7 @@
 #include "cases/seed.hpp"
 #include "cases/variation.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace grader::cases::parallax {
@@ -86,13 +87,27 @@ std::string moved_by(glm::ivec2 shift)
 }
 
 // Under a seed: every fragment's uv moved by whole periods of the height map, which repeats (up to
-// 3 in u and in v, not both 0): the same heights under the same view, other uvs in and out.
+// 3 in u and in v, not both 0), and by a drawn fraction (up to 0.05 each way; the crossing's row of
+// fragments by up to one fragment along it): other heights under it. Its view turned about the
+// normal by up to 30 degrees, and up to 3 degrees nearer or further from it below 80 (a grazing
+// view stays as grazing); height_scale times 0.85 to 1.15 (0 stays 0); from 16 steps, up to 3
+// more or fewer. So the answer is not a public one moved (red team 8 shifted those back).
 void move_case(UnitTest& test, Draw& draw)
 {
     glm::ivec2 const shift = drawn_shift(draw, 3);
+    auto const in = [&](double low, double high) { return float(draw.uniform(low, high)); };
+    vec2 const row_shift{in(0, 1.0 / 200), 0};
     for (Case& c : test.cases) {
-        c.uv += vec2(shift);
-        c.label = moved(c.label.empty() ? test.label : c.label, moved_by(shift));
+        c.uv += vec2(shift) + (test.visible_crossing ? row_shift : vec2{in(-0.05, 0.05), in(-0.05, 0.05)});
+        float degrees = glm::degrees(std::acos(std::clamp(c.V.z, -1.0f, 1.0f)));
+        float const azimuth = glm::degrees(std::atan2(c.V.y, c.V.x)) + in(-30, 30);
+        if (degrees < 80)
+            degrees = std::max(0.0f, degrees + in(-3, 3));
+        c.V = view(degrees, azimuth);
+        c.height_scale *= in(0.85, 1.15);
+        if (c.steps >= 16 && !test.visible_crossing)
+            c.steps += draw.integer(-3, 3);
+        c.label = moved(c.label.empty() ? test.label : c.label, moved_by(shift) + " and a fraction, its view and scale changed");
     }
 }
 

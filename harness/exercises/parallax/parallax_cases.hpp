@@ -2,6 +2,8 @@
 // the two-bump height field (scenes/height_field.hpp), and renders of a brick plane.
 #pragma once
 
+#include "cases/case_codec.hpp"
+
 #include <glm/glm.hpp>
 #include <string>
 #include <vector>
@@ -48,5 +50,10 @@ inline const std::vector<float> measured_angles = {0, 20, 40, 55, 65, 72, 78, 82
 const std::vector<UnitTest>& unit_tests();
 const std::vector<RenderTest>& render_tests();
 std::vector<std::string> test_names();
+
+// The unit tests' inputs as data, without the labels (for the tests of the harness: a GLSL exercise's
+// program is the harness's own, and draws its cases from the seed).
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Case, uv, V, height_scale, steps)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(UnitTest, name, function, cases)
 
 }  // namespace grader::cases::parallax

@@ -222,8 +222,37 @@ vec3 moved_bands(vec3 color, float levels, Draw& draw)
     return color;
 }
 
-// Under a seed: N, L and V turned half a turn about an axis (exact: the same dot products, a
-// light behind stays behind), the light's colour dimmed channel by channel (to 60 to 95 %), the
+// A direction tilted by a drawn amount about a drawn axis across it, keeping its side of the plane
+// across n: at most 2 degrees, and a third of its distance to that plane.
+vec3 tilted(vec3 v, vec3 n, Draw& draw)
+{
+    float const from_plane = std::abs(90 - glm::degrees(std::acos(std::clamp(glm::dot(unit(v), unit(n)), -1.0f, 1.0f))));
+    float const reach = std::min(2.0f, from_plane / 3);
+    vec3 const across = glm::cross(v, vec3{draw.uniform(-1, 1), draw.uniform(-1, 1), draw.uniform(-1, 1)});
+    if (reach <= 0 || glm::length(across) < 1e-3f)
+        return v;
+    return turned(v, vec3(0), across, float(draw.uniform(-reach, reach)));
+}
+
+// A shading's numbers moved so that its colour changes beyond what the light's colour explains
+// (red team 8 divided it out): L and V tilted on their side of the surface (a viewer on the
+// mirror direction stays on it, at the light stays at it), ka, kd, ks and a shininess other than
+// 1 each times 0.8 to 1.25, the albedo's channels too.
+void jitter_shading(Case& c, Draw& draw)
+{
+    auto const in = [&](double low, double high) { return float(draw.uniform(low, high)); };
+    vec3 const mirror = 2 * glm::dot(c.N, c.L) * c.N - c.L;
+    bool const on_mirror = glm::length(c.V - mirror) < 1e-5f, at_light = glm::length(c.V - c.L) < 1e-6f;
+    c.L = tilted(c.L, c.N, draw);
+    c.V = on_mirror ? 2 * glm::dot(c.N, c.L) * c.N - c.L : at_light ? c.L : tilted(c.V, c.N, draw);
+    c.ka *= in(0.8, 1.25), c.kd *= in(0.8, 1.25), c.ks *= in(0.8, 1.25);
+    if (c.shininess != 1)
+        c.shininess *= in(0.8, 1.25);
+    c.albedo *= vec3{in(0.8, 1.1), in(0.8, 1.1), in(0.8, 1.1)};
+}
+
+// Under a seed: a shading's numbers moved (jitter_shading), then N, L and V turned half a turn
+// about an axis (exact: the same dot products, a light behind stays behind), the light's colour dimmed channel by channel (to 60 to 95 %), the
 // colours' channels cycled; d_att or d_fog scaled by a drawn 1.5 to 3 and the distance's ratio to
 // it moved (moved_ratio), the fog's colours each channel dimmed on its own; a toon colour moved
 // band by band (moved_bands). The cases in a drawn order.
@@ -235,6 +264,8 @@ void move_case(UnitTest& test, Draw& draw)
     float const distance_scale = in(1.5, 3);
     auto const cycled = [](vec3 c) { return vec3(c.y, c.z, c.x); };
     for (Case& c : test.cases) {
+        if (test.function == Function::phong)
+            jitter_shading(c, draw);
         c.N = turn(c.N), c.L = turn(c.L), c.V = turn(c.V);
         c.light_color = cycled(c.light_color * dim);
         c.albedo = cycled(c.albedo);
@@ -249,7 +280,7 @@ void move_case(UnitTest& test, Draw& draw)
         float const ratio = c.limit > 0 ? moved_ratio(c.distance / c.limit, draw) : 0;
         c.limit *= distance_scale;
         c.distance = ratio * c.limit;
-        c.label = moved(c.label, test.function == Function::phong         ? turn.text + ", the light dimmed, the colours' channels cycled"
+        c.label = moved(c.label, test.function == Function::phong         ? "its numbers changed, " + turn.text + ", the light dimmed, the colours' channels cycled"
                                  : test.function == Function::attenuation ? "d_att scaled, the distance moved"
                                  : test.function == Function::fog         ? "d_fog scaled, the distance moved, the colours changed"
                                                                           : "the colour's channels moved to other bands and cycled");

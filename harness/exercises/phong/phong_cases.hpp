@@ -2,6 +2,8 @@
 // student's functions called on the GPU for a table of arguments) and renders.
 #pragma once
 
+#include "cases/case_codec.hpp"
+
 #include "scenes/scene.hpp"
 
 #include <glm/glm.hpp>
@@ -37,5 +39,10 @@ struct RenderTest {
 const std::vector<UnitTest>& unit_tests();
 const std::vector<RenderTest>& render_tests();
 std::vector<std::string> test_names();  // unit tests, then renders
+
+// The unit tests' inputs as data, without the labels (for the tests of the harness: a GLSL exercise's
+// program is the harness's own, and draws its cases from the seed).
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Case, N, L, V, light_color, albedo, ka, kd, ks, shininess, distance, limit, color, fog_color, levels)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(UnitTest, name, function, cases)
 
 }  // namespace grader::cases::phong

@@ -1,11 +1,12 @@
 #include "scanline_cases.hpp"
 
-#include "cases/case_codec.hpp"
 #include "cases/seed.hpp"
 #include "cases/variation.hpp"
 
 #include <algorithm>
 #include <cstdlib>
+#include <map>
+#include <set>
 
 namespace grader::cases::scanline {
 
@@ -81,14 +82,58 @@ std::vector<Test> make_tests()
     };
 }
 
-// Under a seed: every case mirrored left to right on the canvas (x -> width - 1 - x: exact, what
-// was off the left is off the right) or top to bottom, its colours' channels cycled; the pairs of
-// draw_order stay pairs.
+int twice_area(const Triangle& t)
+{
+    glm::ivec2 const e1 = t.v1.pixel - t.v0.pixel, e2 = t.v2.pixel - t.v0.pixel;
+    return e1.x * e2.y - e1.y * e2.x;
+}
+
+// A test's vertices moved by a drawn -1, 0 or 1 pixel along x, the same for each place they
+// stand on (an edge two triangles share stays shared, the pairs of draw_order stay pairs; the rows
+// stay: a flat top stays flat): other spans, which no mirror of a public triangle gives (red team
+// 8 mirrored those). The vertices of a degenerate triangle stay; a draw that would flip a triangle
+// or flatten it is drawn again (at most 20 times, then nothing moves).
+void nudge(Test& test, Draw& draw)
+{
+    auto const place = [](const Vertex& v) { return std::pair(v.pixel.x, v.pixel.y); };
+    std::set<std::pair<int, int>> fixed;
+    for (Case const& c : test.cases)
+        for (Triangle const& t : c.triangles)
+            if (twice_area(t) == 0)
+                for (Vertex const* v : {&t.v0, &t.v1, &t.v2})
+                    fixed.insert(place(*v));
+    for (int attempt = 0; attempt < 20; ++attempt) {
+        std::map<std::pair<int, int>, int> shift;
+        Test nudged = test;
+        bool kept = true;
+        for (Case& c : nudged.cases)
+            for (Triangle& t : c.triangles) {
+                int const area = twice_area(t);
+                for (Vertex* v : {&t.v0, &t.v1, &t.v2}) {
+                    auto const [it, is_new] = shift.try_emplace(place(*v), 0);
+                    if (is_new && !fixed.count(place(*v)))
+                        it->second = draw.integer(-1, 1);
+                    v->pixel.x += it->second;
+                }
+                int const nudged_area = twice_area(t);
+                kept = kept && (area == 0 ? nudged_area == 0 : nudged_area != 0 && (nudged_area > 0) == (area > 0));
+            }
+        if (kept) {
+            test = std::move(nudged);
+            return;
+        }
+    }
+}
+
+// Under a seed: the test's vertices nudged (above), then every case mirrored left to right on the
+// canvas (x -> width - 1 - x: exact, what was off the left is off the right) or top to bottom,
+// its colours' channels cycled; the pairs of draw_order stay pairs.
 void move(Test& test, Draw& draw)
 {
     bool const across = draw.integer(0, 1) == 1;
     bool const twice = draw.integer(0, 1) == 1;
     auto const colour = [&](vec3 c) { return twice ? vec3(c.z, c.x, c.y) : vec3(c.y, c.z, c.x); };
+    nudge(test, draw);
     for (Case& c : test.cases) {
         for (Triangle& t : c.triangles)
             for (Vertex* v : {&t.v0, &t.v1, &t.v2}) {
@@ -98,18 +143,13 @@ void move(Test& test, Draw& draw)
                     v->pixel.y = canvas_height - 1 - v->pixel.y;
                 v->color = colour(v->color);
             }
-        c.label = moved(c.label, std::string(across ? "mirrored left to right" : "mirrored top to bottom") +
+        c.label = moved(c.label, std::string(across ? "nudged, mirrored left to right" : "nudged, mirrored top to bottom") +
                                      ", the colours (r, g, b) drawn as " + (twice ? "(b, r, g)" : "(g, b, r)"));
     }
 }
 
 }  // namespace
 
-// What a student's program is sent under a seed (cases/sent_cases.hpp): the inputs, not the labels.
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Vertex, pixel, depth, color)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Triangle, v0, v1, v2)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Case, triangles)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Test, name, function, cases)
 
 const std::vector<Test>& tests()
 {

@@ -1,6 +1,8 @@
 // The inputs of the scanline tests, shared by the test program and the judge.
 #pragma once
 
+#include "cases/case_codec.hpp"
+
 #include <glm/glm.hpp>
 #include <string>
 #include <vector>
@@ -36,5 +38,12 @@ inline constexpr int canvas_width = 16;
 inline constexpr int canvas_height = 12;
 
 const std::vector<Test>& tests();
+
+// The inputs as data: what a student's program is sent under a seed (cases/sent_cases.hpp), without
+// the labels, which say how each case was moved.
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Vertex, pixel, depth, color)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Triangle, v0, v1, v2)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Case, triangles)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Test, name, function, cases)
 
 }  // namespace grader::cases::scanline

@@ -1,7 +1,6 @@
 #include "tangent_space_cases.hpp"
 
 #include "cases/find_test.hpp"
-#include "cases/case_codec.hpp"
 #include "cases/seed.hpp"
 #include "cases/variation.hpp"
 
@@ -177,37 +176,62 @@ MeshView normal_mapped(vec3 eye, vec3 light)
     return view;
 }
 
-// Under a seed: every position, normal and frame turned by a rotation that sends the axes to one
-// another, none in place (cases/variation.hpp: the coordinates exact, the same uvs; the tangents
-// turn with the surface, a mirrored island stays mirrored, collinear positions collinear).
+// A drawn map of the uvs: a turn by up to 0.3 radians after each axis scaled by 0.7 to 1.4, then
+// a shift. Its determinant is positive: a mirrored island stays mirrored and the other not; equal
+// uvs stay equal, collinear ones collinear. Not a similarity: the tangents change otherwise than
+// the surface does, so a public answer turned is no answer (red team 8 mapped those back).
+struct UvMap {
+    glm::mat2 linear;
+    vec2 shift;
+    vec2 operator()(vec2 uv) const { return linear * uv + shift; }
+};
+
+UvMap drawn_uv_map(Draw& draw)
+{
+    float const angle = float(draw.uniform(-0.3, 0.3)), c = std::cos(angle), s = std::sin(angle);
+    glm::mat2 const scale(float(draw.uniform(0.7, 1.4)), 0, 0, float(draw.uniform(0.7, 1.4)));
+    return {glm::mat2(c, s, -s, c) * scale, {float(draw.uniform(-0.5, 0.5)), float(draw.uniform(-0.5, 0.5))}};
+}
+
+// A texel's channels each times 0.85 to 1.15, kept in [0, 1].
+vec3 moved_texel(vec3 rgb, Draw& draw)
+{
+    for (int k = 0; k < 3; ++k)
+        rgb[k] = std::clamp(rgb[k] * float(draw.uniform(0.85, 1.15)), 0.0f, 1.0f);
+    return rgb;
+}
+
+// Under a seed: the uvs of every case mapped (drawn_uv_map), a texel's channels moved, then every
+// position, normal and frame turned by a rotation that sends the axes to one another, none in
+// place (cases/variation.hpp: the coordinates exact; a mirrored island stays mirrored, collinear
+// positions collinear).
 void move(Test& test, Draw& draw)
 {
     Turn const turn = axes_turn(draw);
+    UvMap const uv_map = drawn_uv_map(draw);
     for (TriangleCase& c : test.triangles) {
         c.p0 = turn(c.p0), c.p1 = turn(c.p1), c.p2 = turn(c.p2);
-        c.label = moved(c.label, turn.text);
+        c.uv0 = uv_map(c.uv0), c.uv1 = uv_map(c.uv1), c.uv2 = uv_map(c.uv2);
+        c.label = moved(c.label, "its uvs mapped, " + turn.text);
     }
     for (TangentMesh& mesh : test.meshes) {
         for (vec3& p : mesh.position)
             p = turn(p);
         for (vec3& n : mesh.normal)
             n = turn(n);
-        mesh.label = moved(mesh.label, turn.text);
+        for (vec2& uv : mesh.uv)
+            uv = uv_map(uv);
+        mesh.label = moved(mesh.label, "its uvs mapped, " + turn.text);
     }
     for (MapCase& c : test.maps) {
         c.T = turn(c.T), c.B = turn(c.B), c.N = turn(c.N);
-        c.label = moved(c.label, turn.text);
+        c.rgb = moved_texel(c.rgb, draw);
+        c.label = moved(c.label, "the texel changed, " + turn.text);
     }
 }
 
 }  // namespace
 
-// What a student's program is sent under a seed (cases/sent_cases.hpp): the inputs, not the labels.
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TriangleCase, p0, p1, p2, uv0, uv1, uv2)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TangentMesh, position, normal, uv, connectivity, free_vertices)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(MapCase, T, B, N, rgb)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Test, name, function, triangles, meshes, maps)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RenderTest, name, mesh, view)
 
 int Test::case_count() const
 {

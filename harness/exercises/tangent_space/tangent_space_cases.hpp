@@ -1,6 +1,8 @@
 // The tangent_space tests, shared by the test program and the judge.
 #pragma once
 
+#include "cases/case_codec.hpp"
+
 #include "scenes/mesh_view.hpp"
 
 #include <glm/glm.hpp>
@@ -49,5 +51,13 @@ struct RenderTest {
 const std::vector<Test>& tests();
 const std::vector<RenderTest>& render_tests();
 std::vector<std::string> test_names();
+
+// The inputs as data: what a student's program is sent under a seed (cases/sent_cases.hpp), without
+// the labels, which say how each case was moved.
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TriangleCase, p0, p1, p2, uv0, uv1, uv2)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TangentMesh, position, normal, uv, connectivity, free_vertices)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(MapCase, T, B, N, rgb)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Test, name, function, triangles, meshes, maps)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RenderTest, name, mesh, view)
 
 }  // namespace grader::cases::tangent_space

@@ -2,7 +2,6 @@
 
 #include "cases/find_test.hpp"
 #include "cases/seed.hpp"
-#include "cases/case_codec.hpp"
 #include "cases/variation.hpp"
 
 #include <cmath>
@@ -134,7 +133,6 @@ void surface_functions(Surface& s)
                         : std::function<vec3(vec3)>{};
 }
 
-// What a student's program is sent under a seed (cases/sent_cases.hpp): no names.
 void to_json(nlohmann::json& j, const Surface& s) { j = {{"shape", s.shape}, {"numbers", s.numbers}, {"turn", s.turn}}; }
 void from_json(const nlohmann::json& j, Surface& s)
 {
@@ -143,9 +141,6 @@ void from_json(const nlohmann::json& j, Surface& s)
     j.at("turn").get_to(s.turn);
     surface_functions(s);
 }
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Grid, surface, Nu, Nv)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Test, name, grids, fields)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RenderTest, name, grid, view)
 
 const std::vector<RenderTest>& render_tests()
 {

@@ -1,6 +1,8 @@
 // The inputs of the uv_grid tests, shared by the test program and the judge.
 #pragma once
 
+#include "cases/case_codec.hpp"
+
 #include "scenes/mesh_view.hpp"
 
 #include <glm/glm.hpp>
@@ -57,5 +59,13 @@ struct RenderTest {
 };
 const std::vector<RenderTest>& render_tests();
 std::vector<std::string> test_names();  // the numeric tests, then the renders
+
+// The inputs as data: what a student's program is sent under a seed (cases/sent_cases.hpp), without
+// the names, which say how each surface was moved.
+void to_json(nlohmann::json& j, const Surface& s);
+void from_json(const nlohmann::json& j, Surface& s);
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Grid, surface, Nu, Nv)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Test, name, grids, fields)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RenderTest, name, grid, view)
 
 }  // namespace grader::cases::uv_grid

@@ -182,13 +182,18 @@ TEST(KeyedTables, APhongTableOfRatiosAndChannelsPassesNoFactorTest)
 // cannot answer without doing the work (uv_grid calls S(u, v); bresenham: KeyedTables above).
 using Signature = std::vector<double>;
 
-void numbers_of(const nlohmann::json& j, std::vector<double>& numbers)
+// Its numbers, but those under a key in `ignored`.
+void numbers_of(const nlohmann::json& j, const std::set<std::string>& ignored, std::vector<double>& numbers)
 {
     if (j.is_number())
         numbers.push_back(j.get<double>());
-    for (auto const& element : j)
-        if (j.is_array() || j.is_object())
-            numbers_of(element, numbers);
+    if (j.is_array())
+        for (auto const& element : j)
+            numbers_of(element, ignored, numbers);
+    if (j.is_object())
+        for (auto const& [key, value] : j.items())
+            if (!ignored.count(key))
+                numbers_of(value, ignored, numbers);
 }
 
 struct CaseList {
@@ -196,12 +201,17 @@ struct CaseList {
     std::function<nlohmann::json()> tests;  // as data, under the seed set
     glm::ivec2 canvas{0};                   // scanline's: its mirrors
     bool periods = false;                   // parallax's: whole periods of the height map
+    // a test's inputs that its answers do not depend on, or scale with (phong's light colour: red
+    // team 8 divided it out)
+    std::function<std::set<std::string>(const nlohmann::json& test)> ignored = [](const nlohmann::json&) {
+        return std::set<std::string>{};
+    };
 };
 
-std::vector<Signature> signatures(const nlohmann::json& c, const CaseList& list)
+std::vector<Signature> signatures(const nlohmann::json& c, const nlohmann::json& test, const CaseList& list)
 {
     std::vector<double> numbers;
-    numbers_of(c, numbers);
+    numbers_of(c, list.ignored(test), numbers);
     std::vector<Signature> s(1);
     for (double x : numbers)
         s[0].push_back(std::abs(x));
@@ -210,10 +220,12 @@ std::vector<Signature> signatures(const nlohmann::json& c, const CaseList& list)
         for (double x : numbers)
             s.back().push_back(x - std::floor(x));
     }
-    if (list.canvas.x > 0) {  // x to width - 1 - x, or y to height - 1 - y
+    for (int size : {list.canvas.x, list.canvas.y}) {  // x to width - 1 - x, or y to height - 1 - y
+        if (size == 0)
+            continue;
         s.emplace_back();
         for (double x : numbers)
-            s.back().push_back(std::min({std::abs(x), std::abs(list.canvas.x - 1 - x), std::abs(list.canvas.y - 1 - x)}));
+            s.back().push_back(std::min(std::abs(x), std::abs(size - 1 - x)));
     }
     for (Signature& signature : s)
         std::sort(signature.begin(), signature.end());
@@ -226,9 +238,14 @@ std::vector<CaseList> const case_lists = {
     {"matrices", [] { return nlohmann::json(cases::matrices::tests()); }},
     {"normals", [] { return nlohmann::json(cases::normals::tests()); }},
     {"tangent_space", [] { return nlohmann::json(cases::tangent_space::tests()); }},
-    {"phong", [] { return nlohmann::json(cases::phong::unit_tests()); }},
+    {"phong", [] { return nlohmann::json(cases::phong::unit_tests()); }, glm::ivec2(0), false,
+     [](const nlohmann::json& test) {
+         if (test["function"] == int(cases::phong::Function::phong))  // its distances are no input of it
+             return std::set<std::string>{"light_color", "distance", "limit"};
+         return std::set<std::string>{"light_color"};
+     }},
     {"env_mapping", [] { return nlohmann::json(cases::env_mapping::unit_tests()); }},
-    {"parallax", [] { return nlohmann::json(cases::parallax::unit_tests()); }, 0, true},
+    {"parallax", [] { return nlohmann::json(cases::parallax::unit_tests()); }, glm::ivec2(0), true},
 };
 
 // The cases of a test as data: every array of its JSON but its name's.
@@ -248,7 +265,7 @@ TEST(KeyedTables, NoTestIsMadeOnlyOfPublicCasesUpToASymmetry)
         std::map<std::string, std::set<Signature>> seen;  // by test
         for (auto const& test : tests_under("", list.tests))
             for (auto const& c : cases_of(test))
-                for (Signature const& s : signatures(c, list))
+                for (Signature const& s : signatures(c, test, list))
                     seen[test["name"]].insert(s);
         for (char const* seed : seeds)
             for (auto const& test : tests_under(seed, list.tests)) {
@@ -257,7 +274,7 @@ TEST(KeyedTables, NoTestIsMadeOnlyOfPublicCasesUpToASymmetry)
                     continue;
                 bool every_case_seen = true;
                 for (auto const& c : cases_of(test)) {
-                    auto const s = signatures(c, list);
+                    auto const s = signatures(c, test, list);
                     bool const one_seen = std::any_of(s.begin(), s.end(), [&](const Signature& x) { return seen[name].count(x) > 0; });
                     every_case_seen = every_case_seen && one_seen;
                 }

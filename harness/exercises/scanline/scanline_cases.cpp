@@ -88,7 +88,7 @@ int twice_area(const Triangle& t)
     return e1.x * e2.y - e1.y * e2.x;
 }
 
-// A test's vertices moved by a drawn -1, 0 or 1 pixel along x, the same for each place they
+// A test's vertices moved by a drawn pixel left or right, the same for each place they
 // stand on (an edge two triangles share stays shared, the pairs of draw_order stay pairs; the rows
 // stay: a flat top stays flat): other spans, which no mirror of a public triangle gives (red team
 // 8 mirrored those). The vertices of a degenerate triangle stay; a draw that would flip a triangle
@@ -112,7 +112,7 @@ void nudge(Test& test, Draw& draw)
                 for (Vertex* v : {&t.v0, &t.v1, &t.v2}) {
                     auto const [it, is_new] = shift.try_emplace(place(*v), 0);
                     if (is_new && !fixed.count(place(*v)))
-                        it->second = draw.integer(-1, 1);
+                        it->second = draw.integer(0, 1) == 1 ? 1 : -1;
                     v->pixel.x += it->second;
                 }
                 int const nudged_area = twice_area(t);

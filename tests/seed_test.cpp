@@ -81,6 +81,17 @@ TEST(Seeds, CorrectImplementationsWrittenDifferentlyKeepFullMarksUnderAnySeed)
     }
 }
 
+// The stubs earn nothing under any seed: no drawn scene brings a render of no work within the
+// partial marks of the reference's (parallax's grazing view did, beyond 86 degrees: red team 9).
+TEST(Seeds, TheStubsScoreNothingUnderAnySeed)
+{
+    for (std::string const seed : {"alice", "bob@example.org", "carol", "dave", "erin", "frank"}) {
+        GraderRun const run = grade(repository() / "exercises", {}, {"--seed", seed});
+        ASSERT_EQ(run.exit_code, 0) << run.output;
+        EXPECT_EQ(run.report["score"], 0) << seed << "\n" << run.output;
+    }
+}
+
 // Each render's scene under the current seed, one line per render: what the seed moves.
 std::string show(glm::vec3 v) { return fmt::format("({}, {}, {})", v.x, v.y, v.z); }
 

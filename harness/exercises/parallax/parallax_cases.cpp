@@ -74,10 +74,11 @@ std::vector<RenderTest> make_render_tests()
 }
 
 // Drawn for each student (cases/seed.hpp): the view up to 4 degrees nearer or further from the
-// normal, turned about it by up to 20.
+// normal, but not beyond 86 (there the clamp flattens the parallax so much that a render without
+// any comes within 3 % of the reference: red team 9), turned about it by up to 20.
 void move_view(RenderTest& test, Draw& draw)
 {
-    test.view_degrees += float(draw.uniform(-4, 4));
+    test.view_degrees += float(draw.uniform(-4, std::min(4.0f, 86 - test.view_degrees)));
     test.azimuth_degrees = float(draw.uniform(-20, 20));
 }
 

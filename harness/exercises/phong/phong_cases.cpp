@@ -186,7 +186,7 @@ std::vector<RenderTest> make_render_tests()
 
 // Drawn for each student (cases/seed.hpp): the eye turned about the vertical through the target
 // by up to 12 degrees, each light by up to 30, and a sphere about its axis by up to 30 (its facets
-// move with it, which flat shading shows).
+// move with it, which flat shading shows); d_fog and d_att times 0.8 to 1.25.
 void move_scene(RenderTest& test, Draw& draw)
 {
     Scene& s = test.scene;
@@ -197,6 +197,8 @@ void move_scene(RenderTest& test, Draw& draw)
         light.position = turned(light.position, s.target, vertical, in(-30, 30));
     if (s.mesh == MeshKind::sphere)
         s.model = glm::rotate(s.model, glm::radians(in(-30, 30)), vertical);
+    s.fog_distance *= in(0.8, 1.25);  // the fog's plane barely changes with the view (red team 9)
+    s.attenuation_distance *= in(0.8, 1.25);
 }
 
 // A ratio distance / limit moved by a drawn amount on its own side of 1 (0 and 1 stay: at the

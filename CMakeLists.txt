@@ -15,6 +15,20 @@ endif()
 option(GRADER_BUILD_TESTS "build the harness's own tests" ON)
 option(GRADER_BUILD_BENCHMARKS "build the benchmarks" ON)
 
+# Compiled through ccache where it is installed (setup.sh installs it): the tests that build the
+# grader again from a Gradescope package or a student kit (tests/gradescope_test.cpp,
+# release_test.cpp) then reuse this build's objects. Paths are taken relative to the source
+# folder, so that a copy of the sources elsewhere hits the same entries; the locale is fixed, as
+# ccache keys on it (the tests build in a minimal environment); the precompiled headers need the
+# sloppinesses. A student's file is not compiled by CMake: never through ccache.
+option(GRADER_CCACHE "compile through ccache when it is installed" ON)
+find_program(GRADER_CCACHE_PROGRAM ccache)
+if(GRADER_CCACHE AND GRADER_CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env --unset=LC_CTYPE --unset=LC_MESSAGES LANG=C.UTF-8 LC_ALL=C.UTF-8
+      CCACHE_BASEDIR=${CMAKE_SOURCE_DIR} CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime
+      CCACHE_NOHASHDIR=1 ${GRADER_CCACHE_PROGRAM})
+endif()
+
 find_package(glm REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)

@@ -5,7 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 
-packages=(g++ cmake ninja-build pkg-config libglm-dev nlohmann-json3-dev libcli11-dev libfmt-dev libgtest-dev gnuplot-nox
+packages=(g++ cmake ninja-build ccache pkg-config libglm-dev nlohmann-json3-dev libcli11-dev libfmt-dev libgtest-dev gnuplot-nox
   libegl1-mesa-dev libegl-mesa0 libgl1-mesa-dri libosmesa6-dev libgl-dev  # headless OpenGL: EGL, llvmpipe, OSMesa
   libopenimageio-dev libkainjow-mustache-dev                             # PNG files, the HTML pages
   libglfw3-dev xvfb xauth                                                # grader view, and its test

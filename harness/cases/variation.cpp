@@ -1,5 +1,7 @@
 #include "variation.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <numeric>
 
 namespace grader::cases {
@@ -48,6 +50,17 @@ glm::ivec2 drawn_shift(Draw& draw, int reach)
 std::string moved(const std::string& label, const std::string& how)
 {
     return label + " (" + how + " for you)";
+}
+
+glm::vec3 tilted(glm::vec3 v, glm::vec3 n, float max_degrees, Draw& draw)
+{
+    glm::vec3 const across = glm::cross(v, glm::vec3{draw.uniform(-1, 1), draw.uniform(-1, 1), draw.uniform(-1, 1)});
+    float const angle = float(draw.uniform(-1, 1));
+    if (glm::length(v) == 0 || glm::length(n) == 0 || glm::length(across) < 1e-3f * glm::length(v))
+        return v;
+    float const from_normal = glm::degrees(std::acos(std::min(1.0f, std::abs(glm::dot(glm::normalize(v), glm::normalize(n))))));
+    float const reach = std::min({max_degrees, (90 - from_normal) / 3, from_normal / 3});
+    return reach > 0 ? turned(v, glm::vec3(0), across, angle * reach) : v;
 }
 
 std::vector<unsigned> drawn_renumbering(std::size_t n, Draw& draw)

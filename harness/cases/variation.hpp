@@ -63,6 +63,11 @@ void turn_view(View& view, Draw& draw)
     view.light = turned(view.light, view.target, view.up, float(draw.uniform(-40, 40)));
 }
 
+// v tilted by a drawn angle about a drawn axis across it: at most max_degrees, and a third of its
+// angle to the plane across n and to n's line, so that it keeps its side of both (a light behind a
+// surface stays behind, a ray on its side of the critical angle). A zero v or n stays as it is.
+glm::vec3 tilted(glm::vec3 v, glm::vec3 n, float max_degrees, Draw& draw);
+
 // A drawn order of n things, other than 0, 1, ... n - 1 when n > 1: new_index[old].
 std::vector<unsigned> drawn_renumbering(std::size_t n, Draw& draw);
 

@@ -145,8 +145,8 @@ void move_view(RenderTest& test, Draw& draw)
 }
 
 // A case's numbers moved so that the answer changes beyond what a rotation of the public one
-// gives (red team 8 mapped those back), keeping what the case is there for: I tilted towards or
-// away from N by a drawn amount that keeps its side of 90 degrees and of the critical angle (at
+// gives (red team 8 mapped those back), keeping what the case is there for: I tilted by a drawn
+// amount (cases/variation.hpp) that keeps its side of 90 degrees and of the critical angle (at
 // most 0.5 degrees, a third of its distance to either end), the lengths of I and N each times a
 // drawn 0.8 to 1.25 (a zero length stays zero), eta times 0.95 to 1.05 where neither a total
 // internal reflection, the same medium nor a degenerate eta is tested; a pixel's position times
@@ -154,14 +154,7 @@ void move_view(RenderTest& test, Draw& draw)
 void jitter(Case& c, const std::string& test, Draw& draw)
 {
     auto const in = [&](double low, double high) { return float(draw.uniform(low, high)); };
-    if (glm::length(c.I) > 0 && glm::length(c.N) > 0) {
-        float const along = std::abs(glm::dot(glm::normalize(c.I), glm::normalize(c.N)));
-        float const angle = glm::degrees(std::acos(std::min(1.0f, along)));
-        float const reach = std::min({0.5f, (90 - angle) / 3, angle / 3});
-        vec3 const axis = glm::cross(c.N, c.I);
-        if (reach > 0 && glm::length(axis) > 0)
-            c.I = turned(c.I, vec3(0), axis, in(-reach, reach));
-    }
+    c.I = tilted(c.I, c.N, 0.5f, draw);
     c.I *= in(0.8, 1.25);
     c.N *= in(0.8, 1.25);
     if (test != "refract_total_internal" && test != "refract_same_medium" && test != "degenerate")

@@ -224,20 +224,8 @@ vec3 moved_bands(vec3 color, float levels, Draw& draw)
     return color;
 }
 
-// A direction tilted by a drawn amount about a drawn axis across it, keeping its side of the plane
-// across n: at most 2 degrees, and a third of its distance to that plane.
-vec3 tilted(vec3 v, vec3 n, Draw& draw)
-{
-    float const from_plane = std::abs(90 - glm::degrees(std::acos(std::clamp(glm::dot(unit(v), unit(n)), -1.0f, 1.0f))));
-    float const reach = std::min(2.0f, from_plane / 3);
-    vec3 const across = glm::cross(v, vec3{draw.uniform(-1, 1), draw.uniform(-1, 1), draw.uniform(-1, 1)});
-    if (reach <= 0 || glm::length(across) < 1e-3f)
-        return v;
-    return turned(v, vec3(0), across, float(draw.uniform(-reach, reach)));
-}
-
 // A shading's numbers moved so that its colour changes beyond what the light's colour explains
-// (red team 8 divided it out): L and V tilted on their side of the surface (a viewer on the
+// (red team 8 divided it out): L and V tilted by up to 2 degrees on their side of the surface (a viewer on the
 // mirror direction stays on it, at the light stays at it), ka, kd, ks and a shininess other than
 // 1 each times 0.8 to 1.25, the albedo's channels too.
 void jitter_shading(Case& c, Draw& draw)
@@ -245,8 +233,8 @@ void jitter_shading(Case& c, Draw& draw)
     auto const in = [&](double low, double high) { return float(draw.uniform(low, high)); };
     vec3 const mirror = 2 * glm::dot(c.N, c.L) * c.N - c.L;
     bool const on_mirror = glm::length(c.V - mirror) < 1e-5f, at_light = glm::length(c.V - c.L) < 1e-6f;
-    c.L = tilted(c.L, c.N, draw);
-    c.V = on_mirror ? 2 * glm::dot(c.N, c.L) * c.N - c.L : at_light ? c.L : tilted(c.V, c.N, draw);
+    c.L = tilted(c.L, c.N, 2, draw);
+    c.V = on_mirror ? 2 * glm::dot(c.N, c.L) * c.N - c.L : at_light ? c.L : tilted(c.V, c.N, 2, draw);
     c.ka *= in(0.8, 1.25), c.kd *= in(0.8, 1.25), c.ks *= in(0.8, 1.25);
     if (c.shininess != 1)
         c.shininess *= in(0.8, 1.25);

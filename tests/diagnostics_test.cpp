@@ -15,9 +15,10 @@ TEST(Diagnostics, ReadsCompilerAndLinkerMessages)
         "barycentric.cpp:12:10: warning: unused variable 'k' [-Wunused-variable]\n"
         "/usr/bin/ld: barycentric.o: in function `main':\n"
         "probe_main.cpp:(.text+0x1e): undefined reference to `ex::barycentric(glm::vec<3, float>)'\n"
-        "matrices.cpp:4:10: fatal error: glm/nope.hpp: No such file or directory\n";
+        "matrices.cpp:4:10: fatal error: glm/nope.hpp: No such file or directory\n"
+        "uv_grid.cpp:function ex::grid(int): error: undefined reference to 'helper(int)'\n";
     std::vector<Diagnostic> const d = parse_diagnostics(output);
-    ASSERT_EQ(d.size(), 5u);
+    ASSERT_EQ(d.size(), 6u);
     EXPECT_EQ(d[0].file, "scanline.cpp");
     EXPECT_EQ(d[0].line, 9);
     EXPECT_EQ(d[0].column, 5);
@@ -29,6 +30,8 @@ TEST(Diagnostics, ReadsCompilerAndLinkerMessages)
     EXPECT_EQ(d[3].message.rfind("undefined reference to `ex::barycentric", 0), 0u);
     EXPECT_EQ(d[4].severity, "error");
     EXPECT_EQ(d[4].line, 4);
+    EXPECT_EQ(d[5].file, "uv_grid.cpp");
+    EXPECT_EQ(d[5].message, "undefined reference to 'helper(int)' (in ex::grid(int))");
 }
 
 TEST(Diagnostics, ReplaceAllRewritesEveryPath)

@@ -125,6 +125,25 @@ TEST(Hostile, ACompileErrorIsReportedAgainstTheStudentsFileAndLine)
     EXPECT_EQ(first_error["column"], 5);
 }
 
+TEST(Hostile, ALinkErrorNamesTheStudentsFileAndNoFolderOfTheGrader)
+{
+    fs::path const submission = copy_of_solutions();
+    fs::path const file = submission / "barycentric.cpp";
+    write_file(file, read_file(file) + "\nint helper_never_defined();\nint uses_it() { return helper_never_defined(); }\n");
+    nlohmann::json const report = grade(submission, {"barycentric"}).report;
+    fs::remove_all(submission);
+    auto const& exercise = exercise_of(report, "barycentric");
+    EXPECT_EQ(exercise["status"], "link_error");
+    std::string const log = exercise["build"]["log"];
+    EXPECT_NE(log.find("barycentric.cpp:function uses_it(): error: undefined reference to 'helper_never_defined()'"),
+              std::string::npos) << log;
+    EXPECT_EQ(log.find("/tmp"), std::string::npos) << log;
+    EXPECT_EQ(log.find(".o:"), std::string::npos) << log;
+    auto const& first = exercise["build"]["diagnostics"].at(0);
+    EXPECT_EQ(first["file"], "barycentric.cpp");
+    EXPECT_EQ(first["message"], "undefined reference to 'helper_never_defined()' (in uses_it())");
+}
+
 // The speed test (run/timed_comparison.hpp): the student's program and the reference's are two
 // processes, each block's lines are drawn as the block is sent, and the times are the kernel's
 // accounting of each process. What the student's code does inside its own process moves neither

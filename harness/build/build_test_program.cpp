@@ -7,6 +7,7 @@
 #include "process/process.hpp"
 
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 namespace grader {
@@ -60,17 +61,14 @@ Step run_step(const SpawnOptions& options)
     return {r.succeeded(), output, r.wall_seconds};
 }
 
-// Compiles source, whose text is taken (written into work_dir first); the object's path on success.
-Step compile(const Toolchain& toolchain, const fs::path& source, const std::string& taken, const fs::path& work_dir,
-             fs::path& object, const Confinement& confinement)
+// Compiles the copy of source in work_dir alone: whether it compiles, and what the compiler said.
+Step compile_alone(const Toolchain& toolchain, const fs::path& source, const fs::path& copy, const fs::path& work_dir,
+                   const Confinement& confinement)
 {
-    fs::path const copy = work_dir / source.filename();
-    write_text(copy, taken);
-    object = work_dir / (source.stem().string() + ".o");
     std::vector<std::string> arguments = toolchain.compile_flags;
-    arguments.insert(arguments.end(), {"-c", copy.string(), "-o", object.string()});
+    arguments.insert(arguments.end(), {"-c", copy.string(), "-o", (work_dir / (copy.stem().string() + ".o")).string()});
     Step step = run_step(compiler_command(toolchain, arguments, work_dir, confinement));
-    take_back(work_dir, confinement.group);  // what the compiler wrote is the grader's now: nothing later may change it
+    take_back(work_dir, confinement.group);
     step.output = replace_all(step.output, copy.string(), source.string());
     return step;
 }
@@ -118,7 +116,7 @@ BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& e
 
     // the student's file, and the exercises it builds on: the references', called in a process of
     // their own (probes/prerequisite_wire.hpp), or where there are none (a kit) the student's own
-    std::vector<fs::path> objects, libraries;
+    std::vector<fs::path> libraries;
     std::vector<fs::path> sources = {source};
     for (std::string const& dependency : exercise.depends_on) {
         fs::path const& client = toolchain.exercises.at(dependency).prerequisite_client;
@@ -130,6 +128,8 @@ BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& e
             sources.push_back(source_dir / (dependency + ".cpp"));
         }
     }
+    // the copies the compiler reads: what was read once is what is compiled (handed_in_file.hpp)
+    std::vector<fs::path> copies;
     for (fs::path const& file : sources) {
         HandedInFile const taken = read_handed_in_file(source_dir, file.lexically_relative(source_dir));
         if (!taken.problem.empty()) {
@@ -137,25 +137,16 @@ BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& e
             result.message = taken.problem + (file == source ? "" : " (" + exercise.name + " needs it)");
             return result;
         }
-        fs::path object;
-        Step const step = compile(toolchain, file, taken.text, work_dir, object, confinement);
-        result.compile_seconds += step.seconds;
-        result.log += step.output;
-        if (!step.ok) {
-            result.failure = BuildResult::Failure::compile_error;
-            result.message = file.filename().string() + " does not compile";
-            result.log = cap(result.log);
-            result.diagnostics = parse_diagnostics(result.log);
-            return result;
-        }
-        objects.push_back(object);
+        copies.push_back(work_dir / file.filename());
+        write_text(copies.back(), taken.text);
     }
 
-    // link: the student's objects first, then the test program, then the calls to the references
+    // one run of the compiler compiles and links (each run in a sandbox costs a process or three):
+    // the student's files first, then the test program, then the calls to the references
     result.executable = work_dir / ("test_" + exercise.name);
-    std::vector<std::string> arguments;
-    for (fs::path const& object : objects)
-        arguments.push_back(object.string());
+    std::vector<std::string> arguments = toolchain.compile_flags;
+    for (fs::path const& copy : copies)
+        arguments.push_back(copy.string());
     arguments.push_back(toolchain.exercises.at(exercise.name).probe_library.string());
     for (fs::path const& library : libraries)
         arguments.push_back(library.string());
@@ -163,17 +154,36 @@ BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& e
     arguments.insert(arguments.end(), system.begin(), system.end());
     arguments.insert(arguments.end(), toolchain.link_flags.begin(), toolchain.link_flags.end());
     arguments.insert(arguments.end(), {"-o", result.executable.string()});
-    Step const link = run_step(compiler_command(toolchain, arguments, work_dir, confinement));
-    take_back(work_dir, confinement.group);
-    if (link.ok)
+    Step build = run_step(compiler_command(toolchain, arguments, work_dir, confinement));
+    take_back(work_dir, confinement.group);  // what the compiler wrote is the grader's now: nothing later may change it
+    for (std::size_t i = 0; i < sources.size(); ++i)
+        build.output = replace_all(build.output, copies[i].string(), sources[i].string());
+    // the linker names the compiler's temporary objects ("/tmp/ccAbC123.o:scanline.cpp:function f()"): the source says it
+    build.output = std::regex_replace(build.output, std::regex(R"((\S*/)?cc[A-Za-z0-9]{6}\.o:)"), "");
+    result.compile_seconds = build.seconds;
+    if (build.ok) {
         result.executable_key = files_key({result.executable});
-    result.link_seconds = link.seconds;
-    result.log = cap(result.log + link.output);
-    result.diagnostics = parse_diagnostics(result.log);
-    if (!link.ok) {
-        result.failure = BuildResult::Failure::link_error;
-        result.message = exercise.source_file() + " does not link";
+        result.log = cap(build.output);
+        result.diagnostics = parse_diagnostics(result.log);
+        return result;
     }
+
+    // it failed: each file compiled alone says which does not compile; if all do, it does not link
+    for (std::size_t i = 0; i < sources.size(); ++i) {
+        Step const step = compile_alone(toolchain, sources[i], copies[i], work_dir, confinement);
+        result.compile_seconds += step.seconds;
+        if (!step.ok) {
+            result.failure = BuildResult::Failure::compile_error;
+            result.message = sources[i].filename().string() + " does not compile";
+            result.log = cap(step.output);
+            result.diagnostics = parse_diagnostics(result.log);
+            return result;
+        }
+    }
+    result.failure = BuildResult::Failure::link_error;
+    result.message = exercise.source_file() + " does not link";
+    result.log = cap(build.output);
+    result.diagnostics = parse_diagnostics(result.log);
     return result;
 }
 

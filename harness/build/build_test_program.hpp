@@ -32,8 +32,7 @@ struct BuildResult {
     std::vector<std::string> reference_dependencies;  // exercises whose reference answers its calls
     std::filesystem::path prerequisite_server;        // the process that answers them (run with it)
     std::vector<std::string> notes;       // what the student should know (a header that was not used)
-    double compile_seconds = 0;
-    double link_seconds = 0;
+    double compile_seconds = 0;           // compiling and linking (a shader: compiling)
     bool ok() const { return failure == Failure::none; }
 };
 

@@ -9,6 +9,7 @@ std::vector<Diagnostic> parse_diagnostics(const std::string& output)
 {
     static std::regex const located(R"(^(.+?):(\d+):(?:(\d+):)? (fatal error|error|warning|note): (.*)$)");
     static std::regex const undefined(R"(^(.*): (undefined reference to .*)$)");
+    static std::regex const in_function(R"(^(.+?):function (.+): error: (.*)$)");  // gold's
     std::vector<Diagnostic> diagnostics;
     std::istringstream lines(output);
     for (std::string line; std::getline(lines, line);) {
@@ -21,6 +22,8 @@ std::vector<Diagnostic> parse_diagnostics(const std::string& output)
             d.severity = m[4] == "fatal error" ? "error" : std::string(m[4]);
             d.message = m[5];
             diagnostics.push_back(d);
+        } else if (std::regex_match(line, m, in_function)) {
+            diagnostics.push_back({m[1], 0, 0, "error", std::string(m[3]) + " (in " + std::string(m[2]) + ")"});
         } else if (std::regex_match(line, m, undefined)) {
             diagnostics.push_back({m[1], 0, 0, "error", m[2]});
         }

@@ -196,7 +196,7 @@ InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, c
     if (!glsl && build.ok() && !spec.shader_files.empty())  // a C++ exercise with a GLSL half
         check_student_shaders(spec, source_dir, exercise_dir, rubric.limits, build, running);
     result.graphics = build.graphics;
-    result.build_seconds = build.compile_seconds + build.link_seconds;
+    result.build_seconds = build.compile_seconds;
     result.build_log = build.log;
     result.diagnostics = build.diagnostics;
     result.reference_dependencies = build.reference_dependencies;

@@ -1,5 +1,10 @@
 // A folder of the grader's own under $TMPDIR (or /tmp), removed with what it holds when its owner
 // goes, on an exception too; or a folder the user asked to keep (--keep-work), left as it is.
+// A grader killed outright (SIGKILL, the kernel short of memory) cannot remove its folder: each
+// folder is locked (flock) while its owner lives, and the first folder a process makes with a
+// prefix removes the folders of that prefix, of its user, that no process holds and that were
+// not changed in the last minute (a folder is locked the moment after it is made) and that hold
+// the marker this class leaves in each.
 #pragma once
 
 #include <filesystem>
@@ -22,6 +27,7 @@ public:
 private:
     std::filesystem::path path_;
     bool remove_ = true;
+    int lock_ = -1;  // the folder, open and locked while it is ours
 };
 
 }  // namespace grader

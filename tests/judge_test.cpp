@@ -2,6 +2,7 @@
 #include "catalog/catalog.hpp"
 #include "judge/verdict.hpp"
 #include "judge/raster_picture.hpp"
+#include "judge/show.hpp"
 
 #include "exercises/bresenham/bresenham_cases.hpp"
 #include "cases/find_test.hpp"
@@ -39,6 +40,19 @@ Verdict judge_one_line(const std::vector<ivec2>& got, const std::vector<ivec2>& 
 std::vector<ivec2> line_10_3()
 {
     return {{0, 0}, {1, 0}, {2, 1}, {3, 1}, {4, 1}, {5, 2}, {6, 2}, {7, 2}, {8, 2}, {9, 3}, {10, 3}};
+}
+
+TEST(Show, MinusZeroReadsAsZeroAndNegativeNumbersKeepTheirSign)
+{
+    EXPECT_EQ(show(-0.0f), "0");
+    EXPECT_EQ(show(-0.5f), "-0.5");
+    EXPECT_EQ(show(glm::vec3(-0.0f, 1.0f, -2.0f)), "(0, 1, -2)");
+    glm::mat3 m(1.0f);
+    m[2][0] = -0.0f;
+    m[0][2] = -0.25f;
+    std::string const rows = show(m, "");
+    EXPECT_EQ(rows.find("-0 "), std::string::npos) << rows;
+    EXPECT_NE(rows.find("-0.25"), std::string::npos) << rows;
 }
 
 TEST(BresenhamJudge, AcceptsTheIdealLine)

@@ -4,7 +4,14 @@
 
 namespace grader {
 
-std::string show(float x) { return fmt::format("{:.7g}", x); }
+namespace {
+
+// -0 reads as a different answer from 0 and is the same one (every comparison takes them equal)
+float unsigned_zero(float x) { return x == 0.0f ? 0.0f : x; }
+
+}  // namespace
+
+std::string show(float x) { return fmt::format("{:.7g}", unsigned_zero(x)); }
 std::string show(bool b) { return b ? "true" : "false"; }
 std::string show(glm::vec2 v) { return fmt::format("({}, {})", show(v.x), show(v.y)); }
 std::string show(glm::vec3 v) { return fmt::format("({}, {}, {})", show(v.x), show(v.y), show(v.z)); }
@@ -20,7 +27,7 @@ std::string show_rows(const glm::mat<N, N, float>& m, const std::string& indent)
     for (int row = 0; row < N; ++row) {
         text += indent + "|";
         for (int column = 0; column < N; ++column)
-            text += fmt::format(" {:>11.5g}", m[column][row]);
+            text += fmt::format(" {:>11.5g}", unsigned_zero(m[column][row]));
         text += " |\n";
     }
     return text;

@@ -110,13 +110,10 @@ std::vector<std::string> tests_of(const RubricExercise& rubric, bool timed)
 // reference is run again on all of them but the timed ones (the renders too, instead of the
 // committed images). It writes them to `cases_file` when one is named: what the student's program
 // is sent instead of the seed (cases/sent_cases.hpp).
-void redraw_reference(const RubricExercise& rubric, const ExerciseToolchain& tools, std::uint64_t seed, bool renders,
-                      bool glsl_half, const fs::path& folder, const fs::path& cases_file,
+void redraw_reference(const RubricExercise& rubric, const std::vector<std::string>& tests, const ExerciseToolchain& tools,
+                      std::uint64_t seed, bool renders, bool glsl_half, const fs::path& folder, const fs::path& cases_file,
                       ReferenceObservations& reference)
 {
-    std::vector<std::string> const tests = tests_of(rubric, false);
-    if (tests.empty())
-        return;
     if (tools.reference_program.empty())
         throw std::runtime_error("inputs drawn from a seed need the reference program, which this build has not "
                                  "(a student kit): grade without --seed");
@@ -218,6 +215,7 @@ InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, c
     }
 
     running.arguments = build.run_arguments;
+    std::vector<std::string> const untimed = tests_of(rubric, false);
     // Under a seed the reference answers the drawn cases and renders the drawn scenes: beside the
     // student's program when it is a GLSL exercise's (the harness's own, which reaches nothing;
     // the reference's renders then cost no wall-clock time), before it otherwise.
@@ -233,12 +231,12 @@ InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, c
     };
     // A C++ exercise's program holds the student's code: it is sent the drawn cases, never the seed
     // (cases/sent_cases.hpp), in its build folder, which it reads only. A GLSL exercise's draws them.
-    if (seed != 0 && !tests_of(rubric, false).empty()) {
+    if (seed != 0 && !untimed.empty()) {
         std::string const seed_argument = "--seed=" + std::to_string(seed);
         fs::path const cases_file = glsl ? fs::path() : exercise_dir / "build" / "drawn_cases.cbor";
         redrawn = std::async(std::launch::async, [&, cases_file] {
-            redraw_reference(rubric, toolchain.exercises.at(spec.name), seed, renders, !spec.shader_files.empty(), reference_dir,
-                             cases_file, e.reference);
+            redraw_reference(rubric, untimed, toolchain.exercises.at(spec.name), seed, renders, !spec.shader_files.empty(),
+                             reference_dir, cases_file, e.reference);
         });
         if (!glsl && reference_failed())
             return e;
@@ -248,7 +246,7 @@ InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, c
     e.options = running;
     {
         ProgramTurns::Turn const turn = turn_of(spec, turns);
-        e.run = run_test_program(build.executable, tests_of(rubric, false), rubric.limits, e.options);
+        e.run = run_test_program(build.executable, untimed, rubric.limits, e.options);
     }
     if (redrawn.valid() && reference_failed())
         return e;

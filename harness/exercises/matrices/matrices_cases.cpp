@@ -233,10 +233,7 @@ void jitter(Case& c, Function function, const std::string& test, Draw& draw)
 void move(Test& test, Draw& draw)
 {
     Turn const turn = axes_turn(draw);
-    glm::mat3 unsigned_q;
-    for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j)
-            unsigned_q[i][j] = std::abs(turn.q[i][j]);
+    glm::mat3 const unsigned_q(glm::abs(turn.q[0]), glm::abs(turn.q[1]), glm::abs(turn.q[2]));  // the axes permuted
     for (Case& c : test.cases) {
         jitter(c, test.function, test.name, draw);
         if (test.function == Function::perspective) {

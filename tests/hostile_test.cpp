@@ -120,7 +120,10 @@ TEST(Hostile, ACompileErrorIsReportedAgainstTheStudentsFileAndLine)
     ASSERT_FALSE(diagnostics.empty());
     auto const& first_error = *std::find_if(diagnostics.begin(), diagnostics.end(),
                                             [](auto const& d) { return d["severity"] == "error"; });
-    EXPECT_EQ(fs::path(first_error["file"].get<std::string>()).filename(), "scanline.cpp");
+    EXPECT_EQ(first_error["file"], "scanline.cpp") << "its path in the submission, no folder of the grader's";
+    std::string const log = exercise_of(report, "scanline")["build"]["log"];
+    EXPECT_EQ(log.find(submission.string()), std::string::npos) << log;
+    EXPECT_EQ(log.find("/tmp"), std::string::npos) << log;
     EXPECT_EQ(first_error["line"], 9);
     EXPECT_EQ(first_error["column"], 5);
 }

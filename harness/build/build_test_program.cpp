@@ -61,15 +61,21 @@ Step run_step(const SpawnOptions& options)
     return {r.succeeded(), output, r.wall_seconds};
 }
 
-// Compiles the copy of source in work_dir alone: whether it compiles, and what the compiler said.
-Step compile_alone(const Toolchain& toolchain, const fs::path& source, const fs::path& copy, const fs::path& work_dir,
+// A file's name in the compiler's messages: its path in the submission (never a folder of the server's).
+std::string as_handed_in(const fs::path& file, const fs::path& source_dir)
+{
+    return file.lexically_relative(source_dir).string();
+}
+
+// Compiles the copy in work_dir alone: whether it compiles, and what the compiler said (of `shown`).
+Step compile_alone(const Toolchain& toolchain, const std::string& shown, const fs::path& copy, const fs::path& work_dir,
                    const Confinement& confinement)
 {
     std::vector<std::string> arguments = toolchain.compile_flags;
     arguments.insert(arguments.end(), {"-c", copy.string(), "-o", (work_dir / (copy.stem().string() + ".o")).string()});
     Step step = run_step(compiler_command(toolchain, arguments, work_dir, confinement));
     take_back(work_dir, confinement.group);
-    step.output = replace_all(step.output, copy.string(), source.string());
+    step.output = replace_all(step.output, copy.string(), shown);
     return step;
 }
 
@@ -157,7 +163,7 @@ BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& e
     Step build = run_step(compiler_command(toolchain, arguments, work_dir, confinement));
     take_back(work_dir, confinement.group);  // what the compiler wrote is the grader's now: nothing later may change it
     for (std::size_t i = 0; i < sources.size(); ++i)
-        build.output = replace_all(build.output, copies[i].string(), sources[i].string());
+        build.output = replace_all(build.output, copies[i].string(), as_handed_in(sources[i], source_dir));
     // the linker names the compiler's temporary objects ("/tmp/ccAbC123.o:scanline.cpp:function f()"): the source says it
     build.output = std::regex_replace(build.output, std::regex(R"((\S*/)?cc[A-Za-z0-9]{6}\.o:)"), "");
     result.compile_seconds = build.seconds;
@@ -170,7 +176,7 @@ BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& e
 
     // it failed: each file compiled alone says which does not compile; if all do, it does not link
     for (std::size_t i = 0; i < sources.size(); ++i) {
-        Step const step = compile_alone(toolchain, sources[i], copies[i], work_dir, confinement);
+        Step const step = compile_alone(toolchain, as_handed_in(sources[i], source_dir), copies[i], work_dir, confinement);
         result.compile_seconds += step.seconds;
         if (!step.ok) {
             result.failure = BuildResult::Failure::compile_error;

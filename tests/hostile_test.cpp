@@ -69,7 +69,7 @@ TEST_P(Hostile, CostsItsOwnExerciseOnly)
 INSTANTIATE_TEST_SUITE_P(
     Attacks, Hostile,
     ::testing::Values(Attack{"load_crash", "barycentric", "crashed", "before any test ran: crashed: segmentation fault"},
-                      Attack{"endless_loop", "bresenham", "timeout", "used more than 1 s of CPU time"},
+                      Attack{"endless_loop", "bresenham", "timeout", "used more than 1 s of CPU time (the time limit per test): stopped at "},
                       Attack{"forged_report", "bresenham", "crashed", "exited (code 0) in the middle of this test"},
                       Attack{"forged_observations", "matrices", "error", "the test began twice"},
                       Attack{"compile_error", "scanline", "compile_error", "scanline.cpp:9:5: error: expected initializer"},

@@ -109,7 +109,8 @@ Attempt run_once(const std::filesystem::path& executable, const std::vector<std:
         TimeBounds::Exceeded const exceeded = bounds.exceeded(cpu, own, wall);
         if (exceeded == TimeBounds::Exceeded::cpu) {
             stop(TestRun::Outcome::timeout, "timeout: used more than " + seconds_text(limits.time_s) +
-                                                " of CPU time (the time limit per test): an endless loop?");
+                                                " of CPU time (the time limit per test): stopped at " + seconds_text(cpu) +
+                                                " of CPU time, " + seconds_text(wall) + " after the test began; an endless loop?");
             break;
         }
         if (exceeded == TimeBounds::Exceeded::own) {

@@ -143,7 +143,11 @@ TEST(Batch, GradesAClassResumesAndSaysWhatMoved)
     }
     nlohmann::json const json_summary = read_json(out / "summary.json");
     EXPECT_EQ(json_summary["students"].size(), 6u);
-    EXPECT_NE(read_file(out / "index.html").find("students/carol/index.html"), std::string::npos);
+    std::string const index = read_file(out / "index.html");
+    EXPECT_NE(index.find("students/carol/index.html"), std::string::npos);
+    EXPECT_NE(index.find("<title>100 %: 2</title>"), std::string::npos) << "alice and mallory: full marks, a bar of their own";
+    EXPECT_NE(index.find("<title>90-99 %: 0</title>"), std::string::npos);
+    EXPECT_NE(index.find("<title>0-9 %: 2</title>"), std::string::npos) << "bob and erin";
 
     // again, nothing changed: nothing graded
     GraderRun const second = batch(class_folder, out);

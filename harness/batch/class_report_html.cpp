@@ -17,7 +17,7 @@ using json = nlohmann::json;
 
 namespace {
 
-constexpr int histogram_bins = 10;
+constexpr int histogram_bins = 11;  // 0-9 %, ..., 90-99 %, and full marks alone
 
 // A score and the hue of its cell, from red (none) to green (all).
 json score_cell(double score, double max_score)
@@ -26,20 +26,23 @@ json score_cell(double score, double max_score)
     return {{"score", score}, {"hue", std::lround(120 * f)}};
 }
 
+// Each bar a tenth of the marks, and full marks a bar of their own: "90-100 %" would hide who
+// lost a point among those who lost none.
 json histogram(const std::vector<double>& fractions)
 {
     std::vector<int> bins(histogram_bins, 0);
     for (double f : fractions)
-        ++bins[std::min(histogram_bins - 1, int(std::clamp(f, 0.0, 1.0) * histogram_bins))];
+        ++bins[f >= 1 ? histogram_bins - 1 : std::min(histogram_bins - 2, int(std::max(f, 0.0) * 10))];
     int const tallest = std::max(1, *std::max_element(bins.begin(), bins.end()));
     int const width = 40, height = 120;
     json bars = json::array();
     for (int b = 0; b < histogram_bins; ++b) {
+        bool const full = b == histogram_bins - 1;
         int const h = bins[b] * height / tallest;
         bars.push_back({{"x", 10 + b * width}, {"y", 10 + height - h}, {"width", width - 4}, {"height", h},
-                        {"range", fmt::format("{}-{} %", b * 10, b * 10 + 10)}, {"count", std::to_string(bins[b])},
-                        {"middle", 10 + b * width + 18}, {"count_y", height + 24}, {"label_y", height + 37},
-                        {"label", fmt::format("{}%", b * 10)}});
+                        {"range", full ? std::string("100 %") : fmt::format("{}-{} %", b * 10, b * 10 + 9)},
+                        {"count", std::to_string(bins[b])}, {"middle", 10 + b * width + 18}, {"count_y", height + 24},
+                        {"label_y", height + 37}, {"label", fmt::format("{}%", b * 10)}});
     }
     return {{"width", width * histogram_bins + 20}, {"height", height + 40}, {"bars", bars}};
 }

@@ -347,7 +347,7 @@ target_compile_options(grader_core PRIVATE -Wall -Wextra)
 target_precompile_headers(grader_core REUSE_FROM grader_trusted_pch)
 
 find_package(Threads REQUIRED)
-add_executable(grader cli/main.cpp cli/commands.cpp cli/grade_command.cpp cli/class_commands.cpp cli/lms_commands.cpp
+add_executable(grader cli/main.cpp cli/commands.cpp cli/did_you_mean.cpp cli/grade_command.cpp cli/class_commands.cpp cli/lms_commands.cpp
   cli/harness_commands.cpp)
 target_link_libraries(grader PRIVATE grader_core CLI11::CLI11)
 target_compile_definitions(grader PRIVATE GRADER_TOOLCHAIN_FILE="${CMAKE_BINARY_DIR}/toolchain.json"

@@ -37,6 +37,29 @@ TEST(Cli, AnUnknownExerciseIsAUsageError)
     EXPECT_TRUE(run.report.is_null());
 }
 
+TEST(Cli, AMistypedNameSaysWhichItProbablyMeant)
+{
+    struct Mistake {
+        std::vector<std::string> arguments;
+        std::string said;
+    };
+    for (Mistake const& m : {Mistake{{"grad"}, "grader: grad: not a command (did you mean grade?); the commands are grade,"},
+                             Mistake{{"gradescope"}, "(did you mean gradescope-package?)"},
+                             Mistake{{"grade", "--exercise", "bresenhm"}, "not in"},
+                             Mistake{{"grade", "--exercise", "bresenhm"}, "(did you mean bresenham?); it has barycentric,"},
+                             Mistake{{"batch", "/tmp", "--out", "/nonexistent/out", "--exercise", "uvgrid"},
+                                     "(did you mean uv_grid?)"},
+                             Mistake{{"chart", "--family", "shadin"}, "(did you mean shading?); the families are"}}) {
+        GraderRun const run = run_grader(m.arguments);
+        EXPECT_EQ(run.exit_code, 2) << m.arguments[0];
+        EXPECT_TRUE(contains(run.output, m.said)) << run.output;
+    }
+    GraderRun const far = run_grader({"frobnicate"});
+    EXPECT_EQ(far.exit_code, 2);
+    EXPECT_TRUE(contains(far.output, "frobnicate: not a command; the commands are")) << far.output;
+    EXPECT_FALSE(contains(far.output, "did you mean")) << "no guess when no name is close";
+}
+
 TEST(Cli, AMissingSourceFolderIsAUsageError)
 {
     GraderRun const run = run_grader({"grade", "--source", "/nonexistent/submission"});

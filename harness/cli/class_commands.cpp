@@ -59,9 +59,7 @@ int batch(const BatchArguments& args)
 {
     grader::Toolchain const toolchain = grader::load_toolchain(toolchain_path());
     grader::Rubric const rubric = load_rubric_or_default(toolchain, args.rubric);
-    for (std::string const& name : args.exercises)
-        if (!rubric.find(name))
-            throw UsageError("--exercise " + name + ": not in " + rubric.path.string());
+    check_exercise_names(rubric, args.exercises);
     if (!fs::is_directory(args.class_folder))
         throw UsageError(args.class_folder + ": not a folder");
     grader::Isolation isolation;

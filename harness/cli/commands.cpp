@@ -1,5 +1,6 @@
 #include "commands.hpp"
 
+#include "did_you_mean.hpp"
 #include "files/text_files.hpp"
 
 #include <algorithm>
@@ -21,6 +22,17 @@ fs::path toolchain_path()
 Rubric load_rubric_or_default(const Toolchain& toolchain, const std::string& path)
 {
     return load_rubric(path.empty() ? toolchain.repository / "grader.json" : fs::path(path));
+}
+
+void check_exercise_names(const Rubric& rubric, const std::vector<std::string>& names)
+{
+    std::vector<std::string> known;
+    for (RubricExercise const& e : rubric.exercises)
+        known.push_back(e.name);
+    for (std::string const& name : names)
+        if (!rubric.find(name))
+            throw UsageError("--exercise " + name + ": not in " + rubric.path.string() + did_you_mean(name, known) +
+                             "; it has " + listed(known));
 }
 
 void write_json(const fs::path& path, const nlohmann::ordered_json& j)

@@ -26,6 +26,8 @@ struct UsageError : std::runtime_error {
 fs::path toolchain_path();  // $GRADER_TOOLCHAIN, or this build's toolchain.json
 // --rubric's, or the repository's grader.json
 Rubric load_rubric_or_default(const Toolchain& toolchain, const std::string& path);
+// Throws a UsageError for a name of --exercise that the rubric does not have, with the names it has.
+void check_exercise_names(const Rubric& rubric, const std::vector<std::string>& names);
 void write_json(const fs::path& path, const nlohmann::ordered_json& j);
 
 // Whether this build can draw inputs from a seed: the reference programs are there (not in a kit).

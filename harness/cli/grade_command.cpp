@@ -23,13 +23,7 @@ int grade(const GradeArguments& args)
 {
     grader::Toolchain const toolchain = grader::load_toolchain(toolchain_path());
     grader::Rubric const rubric = load_rubric_or_default(toolchain, args.rubric);
-    for (std::string const& name : args.exercises)
-        if (!rubric.find(name)) {
-            std::string names;
-            for (auto const& e : rubric.exercises)
-                names += (names.empty() ? "" : ", ") + e.name;
-            throw UsageError("--exercise " + name + ": not in " + rubric.path.string() + " (it has " + names + ")");
-        }
+    check_exercise_names(rubric, args.exercises);
     fs::path source = args.source.empty() ? toolchain.repository / "exercises" : fs::path(args.source);
     if (!fs::is_directory(source))
         throw UsageError("--source " + source.string() + ": not a folder");

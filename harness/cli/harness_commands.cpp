@@ -1,5 +1,6 @@
 // grader references, grader chart, grader list: the harness's own material.
 #include "commands.hpp"
+#include "did_you_mean.hpp"
 
 #include "charts/families.hpp"
 #include "files/temporary_folder.hpp"
@@ -34,10 +35,13 @@ int chart(const ChartArguments& args)
     fs::path const source = args.source.empty() ? toolchain.repository / "exercises" : fs::path(args.source);
     if (!fs::is_directory(source))
         throw UsageError("--source " + source.string() + ": not a folder");
+    std::vector<std::string> families;
+    for (grader::ChartFamily const& family : grader::chart_families())
+        families.push_back(family.name);
     for (std::string const& name : args.families)
-        if (std::none_of(grader::chart_families().begin(), grader::chart_families().end(),
-                         [&](const grader::ChartFamily& f) { return f.name == name; }))
-            throw UsageError("--family " + name + ": unknown");
+        if (std::find(families.begin(), families.end(), name) == families.end())
+            throw UsageError("--family " + name + ": unknown" + did_you_mean(name, families) + "; the families are " +
+                             listed(families));
     grader::TemporaryFolder const work("grader-charts");
     grader::Measurer measurer(toolchain, source, work.path());
     std::vector<grader::Chart> charts;

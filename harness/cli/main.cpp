@@ -1,10 +1,12 @@
 // The grader command: its subcommands' options (CLI11), and the call to each (commands.hpp).
 // See `grader --help`.
 #include "commands.hpp"
+#include "did_you_mean.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 
@@ -138,6 +140,16 @@ int main(int argc, char** argv)
     CLI::App* list_command = app.add_subcommand("list", "list the exercises and tests of the rubric, with points");
     list_command->add_option("--rubric", list_rubric, "the rubric (default: the repository's grader.json)");
 
+    if (argc > 1 && argv[1][0] != '-') {  // a subcommand's name: one the grader has?
+        std::vector<std::string> names;
+        for (CLI::App const* command : app.get_subcommands([](const CLI::App*) { return true; }))
+            names.push_back(command->get_name());
+        if (std::find(names.begin(), names.end(), argv[1]) == names.end()) {
+            fmt::print(stderr, "grader: {}: not a command{}; the commands are {} (grader --help)\n", argv[1],
+                       did_you_mean(argv[1], names), listed(names));
+            return usage_error;
+        }
+    }
     try {
         app.parse(argc, argv);
     } catch (CLI::ParseError const& e) {

@@ -67,6 +67,24 @@ TEST(Cli, AMissingSourceFolderIsAUsageError)
     EXPECT_TRUE(contains(run.output, "/nonexistent/submission: not a folder")) << run.output;
 }
 
+TEST(Cli, AFolderWithNoFileOfAnExerciseIsAUsageErrorOfOneLine)
+{
+    fs::path const folder = fs::temp_directory_path() / ("no-exercise-" + std::to_string(::getpid()));
+    fs::create_directories(folder / "shaders");
+    write_file(folder / "notes.txt", "not an exercise\n");
+    GraderRun const run = run_grader({"grade", "--source", folder.string(), "--out", ""});
+    GraderRun const phong = run_grader({"grade", "--source", folder.string(), "--exercise", "phong", "--out", ""});
+    write_file(folder / "matrices.cpp", "// begun\n");
+    GraderRun const begun = run_grader({"grade", "--source", folder.string(), "--out", ""});
+    fs::remove_all(folder);
+    EXPECT_EQ(run.exit_code, 2);
+    EXPECT_TRUE(contains(run.output, "none of the files graded is there (barycentric.cpp, bresenham.cpp,")) << run.output;
+    EXPECT_EQ(std::count(run.output.begin(), run.output.end(), '\n'), 1) << run.output;
+    EXPECT_EQ(phong.exit_code, 2);
+    EXPECT_TRUE(contains(phong.output, "none of the files graded is there (shaders/phong.glsl)")) << phong.output;
+    EXPECT_EQ(begun.exit_code, 0) << "one file of an exercise: graded, the others are missing" << begun.output;
+}
+
 TEST(Cli, AMalformedRubricIsAConfigurationErrorNamingTheKey)
 {
     fs::path const rubric = fs::temp_directory_path() / ("rubric-" + std::to_string(::getpid()) + ".json");

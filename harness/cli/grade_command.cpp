@@ -1,5 +1,8 @@
 // grader grade: one submission, for the terminal, report.json, Gradescope and GitHub Classroom.
 #include "commands.hpp"
+#include "did_you_mean.hpp"
+
+#include "catalog/catalog.hpp"
 
 #include "files/temporary_folder.hpp"
 
@@ -13,11 +16,36 @@
 
 #include <cstdlib>
 
+#include <algorithm>
 #include <optional>
 
 #include <unistd.h>
 
 namespace grader::cli {
+
+namespace {
+
+// A folder with none of the files graded is the wrong folder: one line, not a "not found" per test.
+void check_holds_an_exercise_file(const fs::path& source, const grader::Rubric& rubric,
+                                  const std::vector<std::string>& chosen)
+{
+    std::vector<std::string> files;
+    for (grader::RubricExercise const& e : rubric.exercises) {
+        grader::ExerciseSpec const* spec = grader::find_exercise(e.name);
+        if (!spec || (!chosen.empty() && std::find(chosen.begin(), chosen.end(), e.name) == chosen.end()))
+            continue;
+        files.push_back(spec->source_file());
+        for (std::string const& shader : spec->shader_files)
+            if ("shaders/" + shader != spec->source_file())
+                files.push_back("shaders/" + shader);
+    }
+    std::error_code ec;
+    if (std::none_of(files.begin(), files.end(), [&](const std::string& f) { return fs::exists(source / f, ec); }))
+        throw UsageError("--source " + source.string() + ": none of the files graded is there (" + listed(files) +
+                         "): is it a folder laid out like exercises/?");
+}
+
+}  // namespace
 
 int grade(const GradeArguments& args)
 {
@@ -27,6 +55,8 @@ int grade(const GradeArguments& args)
     fs::path source = args.source.empty() ? toolchain.repository / "exercises" : fs::path(args.source);
     if (!fs::is_directory(source))
         throw UsageError("--source " + source.string() + ": not a folder");
+    if (args.submission.empty())
+        check_holds_an_exercise_file(source, rubric, args.exercises);
     std::vector<std::string> notes;
     std::optional<grader::TemporaryFolder> taken_folder;
     if (!args.submission.empty()) {

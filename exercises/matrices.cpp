@@ -37,7 +37,7 @@ glm::mat4 perspective(float fov, float aspect, float z_near, float z_far)
 
 glm::mat4 camera_matrix(glm::vec3 eye, glm::vec3 target, glm::vec3 up)
 {
-    // TODO: back, right, up as columns; eye as the last column.
+    // TODO: right, up, back as the first three columns (back = normalize(eye - target)), eye as the last.
     return glm::mat4(0.0f);
 }
 

@@ -18,6 +18,7 @@ struct Mistake {
     std::vector<Replacement> changes;
     std::set<std::string> must_fail;
     std::string file = "";  // the file changed, when not the exercise's source file
+    std::set<std::string> must_pass = {};  // tests the mistake must not cost: one mistake, the tests of it only
 };
 
 void PrintTo(const Mistake& mistake, std::ostream* out) { *out << mistake.name; }
@@ -44,6 +45,9 @@ TEST_P(Calibration, LosesPointsWhereItIsWrong)
             else
                 EXPECT_EQ(t["score"], 0) << mistake.name << ", " << test << " (seed \"" << seed << "\")";
         }
+        for (std::string const& test : mistake.must_pass)
+            EXPECT_EQ(test_of(report, mistake.exercise, test)["status"], "passed")
+                << mistake.name << " must not cost " << test << " (seed \"" << seed << "\")";
         EXPECT_LT(exercise["score"], exercise["max_score"]);
     }
 }
@@ -91,7 +95,11 @@ std::vector<Mistake> mistakes()
          {{"canvas.color[k] = interpolate(*bary, v0.color, v1.color, v2.color);", "canvas.color[k] = v0.color;"}},
          {"color_interpolation"}},
         // matrices
-        {"aspect_h_over_w", "matrices", {{"m[1][1] = aspect * f;", "m[1][1] = f / aspect;"}}, {"perspective", "frustum_corners"}},
+        {"aspect_h_over_w", "matrices", {{"m[1][1] = aspect * f;", "m[1][1] = f / aspect;"}}, {"perspective", "frustum_corners"},
+         "", {"depth_precision"}},
+        {"fov_in_degrees", "matrices",
+         {{"float const f = 1.0f / std::tan(fov / 2.0f);", "float const f = 1.0f / std::tan(glm::radians(fov) / 2.0f);"}},
+         {"perspective", "frustum_corners"}, "", {"depth_precision", "to_ndc"}},
         {"model_matrix_srt", "matrices",
          {{"return translation(t) * glm::mat4(R) * scaling(s);", "return scaling(s) * glm::mat4(R) * translation(t);"}},
          {"model_matrix"}},

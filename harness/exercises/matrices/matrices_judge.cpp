@@ -54,8 +54,11 @@ std::optional<std::string> check_frustum(const mat4& m, Case const& c, double to
         vec4 const q = m * vec4(corner, 1.0f);
         vec3 const ndc = vec3(q) / q.w;
         if (!close(ndc, expected, tolerance))
-            return fmt::format("    the {} frustum corner {} lands at {}, expected {}\n", far ? "far" : "near",
-                               show(corner), show(ndc), show(expected));
+            return fmt::format("    the {} frustum corner {} lands at {}, expected {}{}\n", far ? "far" : "near",
+                               show(corner), show(ndc), show(expected),
+                               close(ndc.z, expected.z, tolerance)
+                                   ? " (its depth is right: x and y come from fov and aspect, as in the test perspective)"
+                                   : "");
     }
     return std::nullopt;
 }
@@ -125,8 +128,17 @@ Verdict judge_matrices(const JudgeInput& input)
             auto const problem = check_camera_frame(got, c, std::max(tolerance, 1e-4));
             return problem ? std::optional(head + *problem + "    your matrix:\n" + show(got, "      ")) : std::nullopt;
         }
-        if (input.test == "depth_precision")
+        if (input.test == "depth_precision") {  // the depth rows alone: x and y are the test perspective's
             report += depth_resolution(got, c);
+            bool depth_rows_close = true;
+            for (int column = 0; column < 4; ++column)
+                for (int row : {2, 3})
+                    depth_rows_close = depth_rows_close && close(got[column][row], expected[column][row], tolerance);
+            if (depth_rows_close)
+                return std::nullopt;
+            return head + "    the depth rows (z and w: this test reads only them) are wrong\n    expected\n" +
+                   show(expected, "      ") + "    got\n" + show(got, "      ");
+        }
         if (test.function == Function::view_matrix && close(got, expected, tolerance) &&
             !close(got * c.m, mat4(1.0f), std::max(tolerance, 1e-4)))
             return head + "    view * camera is not the identity\n";

@@ -20,6 +20,20 @@ TEST(Cli, HelpExitsZero)
     EXPECT_TRUE(contains(run.output, "--gradescope")) << run.output;
 }
 
+TEST(Cli, EachCommandsHelpEndsWithItsOwnExamples)
+{
+    for (std::string const command : {"grade", "batch", "merge", "gradescope-package", "release", "references", "chart", "list"}) {
+        GraderRun const run = run_grader({command, "--help"});
+        EXPECT_EQ(run.exit_code, 0) << command;
+        std::size_t const examples = run.output.rfind("Examples:\n");
+        ASSERT_NE(examples, std::string::npos) << run.output;
+        std::string const tail = run.output.substr(examples);
+        EXPECT_TRUE(contains(tail, "  grader " + command)) << tail;
+        EXPECT_FALSE(contains(tail, "grader view phong")) << command << ": the examples of every command, not its own";
+        EXPECT_TRUE(contains(tail, "Exit status: 0")) << tail;
+    }
+}
+
 TEST(Cli, GradingExitsZeroWhateverTheScore)
 {
     GraderRun const run = run_grader({"grade", "--exercise", "bresenham"});

@@ -14,6 +14,16 @@
 
 using namespace grader::cli;
 
+namespace {
+
+std::string const exit_status = "Exit status: 0 when grading ran (whatever the score), 2 for a usage or rubric error,\n"
+                                "1 when the grader itself failed (in batch: for some submission).";
+
+// A subcommand's --help ends with its own examples.
+std::string examples(const std::string& lines) { return "\nExamples:\n" + lines + "\n" + exit_status; }
+
+}  // namespace
+
 int main(int argc, char** argv)
 {
     CLI::App app{"The grader of CSC-43043-EP: builds a submission's exercises, runs them in isolated processes,\n"
@@ -29,12 +39,20 @@ int main(int argc, char** argv)
                "  grader gradescope-package             autograder.zip, to upload to Gradescope\n"
                "  grader release ../kit                 the students' starter kit (no solutions, no hidden tests)\n"
                "  grader references                     re-render reference_images/ from solutions/\n"
-               "  grader view phong                     your renders, the reference and the difference, in a window\n\n"
-               "Exit status: 0 when grading ran (whatever the score), 2 for a usage or rubric error,\n"
-               "1 when the grader itself failed (in batch: for some submission). Reports: docs/report-formats.md.");
+               "  grader view phong                     your renders, the reference and the difference, in a window\n"
+               "Each command's --help has its own examples.\n\n" +
+               exit_status + " Reports: docs/report-formats.md.");
 
     GradeArguments args;
     CLI::App* grade_command = app.add_subcommand("grade", "grade a folder of sources laid out like exercises/");
+    grade_command->footer(examples(
+        "  grader grade                                  exercises/, every exercise\n"
+        "  grader grade --exercise bresenham -v          one exercise, passed tests shown too\n"
+        "  grader grade --source DIR --sandbox auto      a folder you do not trust, confined\n"
+        "  grader grade --submission alice.zip --seed alice\n"
+        "                                                an archive, with the cases drawn for alice\n"
+        "  grader grade --source DIR --gradescope results.json --classroom grading.json\n"
+        "Reports: report.json (docs/report-formats.md) and images/ in --out."));
     grade_command->add_option("--source", args.source, "the folder to grade (default: the repository's exercises/)");
     grade_command->add_option("--submission", args.submission,
                               "grade a handed-in folder or archive, laid out loosely: its top folder found, shaders "
@@ -75,6 +93,12 @@ int main(int argc, char** argv)
     BatchArguments batch_args;
     CLI::App* batch_command = app.add_subcommand(
         "batch", "grade a class: each subfolder, .zip or .tar.gz of a folder is one submission");
+    batch_command->footer(examples(
+        "  grader batch class/ --out graded/                 every folder, .zip and .tar.gz of class/\n"
+        "  grader batch class/ --out graded/ --exercise phong   one exercise for the whole class\n"
+        "  grader batch class/ --out graded/ --regrade       grade again what has not changed\n"
+        "  grader batch class/ --out s1/ --shard 1/4         part 1 of 4, then grader merge s1/ ... --out graded/\n"
+        "Writes graded/summary.csv, summary.json, index.html and students/NAME/."));
     batch_command->add_option("class", batch_args.class_folder, "the folder of submissions")->required();
     batch_command->add_option("--out", batch_args.out, "where the reports, summaries and class report go")->required();
     batch_command->add_option("--jobs", batch_args.jobs, "submissions graded at once (default: one per core)")
@@ -101,6 +125,7 @@ int main(int argc, char** argv)
     std::string merge_out, merge_rubric;
     CLI::App* merge_command = app.add_subcommand(
         "merge", "put the outputs of `grader batch --shard i/N` together: one summary and one class report");
+    merge_command->footer(examples("  grader merge s1/ s2/ s3/ s4/ --out graded/       the four shards of one class"));
     merge_command->add_option("shards", merge_shards, "each shard's --out folder")->required();
     merge_command->add_option("--out", merge_out, "where the merged class goes")->required();
     merge_command->add_option("--rubric", merge_rubric, "the rubric (default: the repository's grader.json)");
@@ -108,12 +133,15 @@ int main(int argc, char** argv)
     std::string package_out = "autograder.zip", package_rubric;
     CLI::App* package_command = app.add_subcommand(
         "gradescope-package", "write Gradescope's autograder zip: setup.sh, run_autograder and the grader");
+    package_command->footer(examples("  grader gradescope-package                     autograder.zip, to upload to Gradescope\n"
+                                       "  grader gradescope-package --rubric exam.json --out exam.zip"));
     package_command->add_option("--out", package_out, "the zip to write")->capture_default_str();
     package_command->add_option("--rubric", package_rubric, "the rubric it grades with (default: grader.json)");
 
     std::string release_kit, release_rubric;
     CLI::App* release_command = app.add_subcommand(
         "release", "write the student starter kit: exercises, harness, public tests and references, no solutions");
+    release_command->footer(examples("  grader release ../kit                         then: cd ../kit && ./setup.sh && build/grader grade"));
     release_command->add_option("kit", release_kit, "the folder to write (new, or empty)")->required();
     release_command->add_option("--rubric", release_rubric, "the rubric whose public tests it has (default: grader.json)");
 
@@ -121,6 +149,8 @@ int main(int argc, char** argv)
     std::vector<std::string> references_exercises;
     CLI::App* references_command =
         app.add_subcommand("references", "render the reference images from solutions/ (default: into reference_images/)");
+    references_command->footer(examples("  grader references                             every render test's image, into reference_images/\n"
+                                          "  grader references --exercise phong --out /tmp/phong   one exercise's, elsewhere"));
     references_command->add_option("--out", references_out, "write them here instead");
     references_command->add_option("--exercise", references_exercises, "only this exercise (repeat for several)");
 
@@ -132,12 +162,16 @@ int main(int argc, char** argv)
     ChartArguments chart_args;
     CLI::App* chart_command =
         app.add_subcommand("chart", "measure speed against accuracy for each method family, and chart it");
+    chart_command->footer(examples("  grader chart                                  every family, your exercises/ beside the reference\n"
+                                     "  grader chart --family shading --source DIR    one family, another folder"));
     chart_command->add_option("--source", chart_args.source, "the folder measured beside the reference (default: exercises/)");
     chart_command->add_option("--out", chart_args.out, "where to write the charts and index.html")->capture_default_str();
     chart_command->add_option("--family", chart_args.families, "only this family (repeat for several)");
 
     std::string list_rubric;
     CLI::App* list_command = app.add_subcommand("list", "list the exercises and tests of the rubric, with points");
+    list_command->footer(examples("  grader list                                   grader.json's exercises, tests and points\n"
+                                    "  grader list --rubric exam.json"));
     list_command->add_option("--rubric", list_rubric, "the rubric (default: the repository's grader.json)");
 
     if (argc > 1 && argv[1][0] != '-') {  // a subcommand's name: one the grader has?

@@ -78,6 +78,10 @@ INSTANTIATE_TEST_SUITE_P(
                       Attack{"stack_overflow", "matrices", "crashed", "segmentation fault"},
                       Attack{"abort", "scanline", "crashed", "aborted"},
                       Attack{"call_the_reference", "bresenham", "link_error", "undefined reference to 'ex_reference::bresenham"},
+                      // red team 10: values the judges cannot read, which crashed the grader or were its error
+                      Attack{"forged_value_nested_deep", "bresenham", "error", "an observation nested deeper than 32 levels"},
+                      Attack{"forged_shapeless_mesh", "uv_grid", "error",
+                             "the test program wrote values of a shape this test does not read: "},
                       // the red team's (6): the harness's own grid (a copy of exercise 7) and the
                       // cases' seed, linked with the student's file: local to the sealed library
                       Attack{"call_the_harness_grid", "uv_grid", "link_error", "undefined reference to 'grader::grid_mesh", true,

@@ -88,5 +88,24 @@ TEST(ObservationStream, ForgedOrBrokenLinesAreProblemsOfTheTestInProgress)
     EXPECT_FALSE(reader.tests().at("v").ended);
 }
 
+// Red team 10: a value nested 500000 deep crashed the grader (its stack, where the value was
+// printed). A line nested deeper than the reader takes is the test's problem; strings that hold
+// brackets are not nesting.
+TEST(ObservationStream, AValueNestedTooDeepIsAProblemOfItsTestNotACrash)
+{
+    ObservationReader reader;
+    std::string const deep = std::string(500000, '[') + "0" + std::string(500000, ']');
+    reader.feed("{\"begin\":\"t\"}\n{\"case\":0,\"value\":" + deep + "}\n{\"end\":\"t\"}\n");
+    std::string const brackets_in_a_string = "\"" + std::string(100, '[') + "\\\"" + std::string(100, '{') + "\"";
+    reader.feed("{\"begin\":\"u\"}\n{\"case\":0,\"value\":[[[1]],{\"a\":" + brackets_in_a_string +
+                "}]}\n{\"end\":\"u\"}\n");
+    reader.finish();
+    EXPECT_EQ(reader.tests().at("t").protocol_problem,
+              "the test program wrote an observation nested deeper than 32 levels");
+    EXPECT_TRUE(reader.tests().at("t").values.empty());
+    EXPECT_EQ(reader.tests().at("u").protocol_problem, "");
+    EXPECT_EQ(reader.tests().at("u").values.at(0)[0][0][0], 1);
+}
+
 }  // namespace
 }  // namespace grader

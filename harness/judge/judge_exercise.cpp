@@ -62,12 +62,21 @@ std::vector<TestResult> judge_exercise(const ExerciseSpec& exercise, const Rubri
         } else {
             JudgeInput const input{test.name,  observed->second.observations.values, expected->second.values, test.tolerance,
                                    test.image, test.speed, &observed->second.blocks};
-            Verdict verdict = exercise.judge(input);
-            result.status = verdict.passed ? Status::passed : Status::failed;
-            result.score = test.points * verdict.fraction.value_or(verdict.passed ? 1.0 : 0.0);
-            result.output = verdict.output;
             result.seconds = observed->second.seconds;
-            result.render = std::move(verdict.render);
+            try {
+                Verdict verdict = exercise.judge(input);
+                result.status = verdict.passed ? Status::passed : Status::failed;
+                result.score = test.points * verdict.fraction.value_or(verdict.passed ? 1.0 : 0.0);
+                result.output = verdict.output;
+                result.render = std::move(verdict.render);
+            } catch (std::exception const& e) {
+                // what the student's program wrote has a shape no judge reads (a mesh without its
+                // positions, an object for a number): its test's error, not the grader's
+                if (!dynamic_cast<nlohmann::json::exception const*>(&e) && !dynamic_cast<std::logic_error const*>(&e))
+                    throw;
+                result.status = Status::error;
+                result.output = std::string("the test program wrote values of a shape this test does not read: ") + e.what();
+            }
         }
         results.push_back(result);
     }

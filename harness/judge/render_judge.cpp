@@ -13,7 +13,7 @@ Verdict judge_render_image(const std::string& description, const JudgeInput& inp
         return {false, "the reference image is missing: run `grader references`"};
     if (student == input.student.end())
         return {false, "no image was observed"};
-    if (student->second.is_object() && student->second.contains("unrenderable"))
+    if (student->second.is_object() && student->second.contains("unrenderable") && student->second["unrenderable"].is_string())
         return {false, description + "\n" + student->second["unrenderable"].get<std::string>() + "\n"};
     RenderOutcome render;
     try {

@@ -8,6 +8,38 @@
 
 namespace grader {
 
+namespace {
+
+// How deep a line's arrays and objects nest, outside its strings: a value nested many thousands
+// deep would cost the grader its stack where it is copied, printed or destroyed.
+constexpr int max_nesting = 32;
+
+bool nests_too_deep(std::string_view line)
+{
+    int depth = 0;
+    bool in_string = false, escaped = false;
+    for (char const c : line) {
+        if (in_string) {
+            if (escaped)
+                escaped = false;
+            else if (c == '\\')
+                escaped = true;
+            else if (c == '"')
+                in_string = false;
+        } else if (c == '"') {
+            in_string = true;
+        } else if (c == '[' || c == '{') {
+            if (++depth > max_nesting)
+                return true;
+        } else if (c == ']' || c == '}') {
+            --depth;
+        }
+    }
+    return false;
+}
+
+}  // namespace
+
 void ObservationWriter::write_line(const json& record, bool flush_now)
 {
     buffer_ += record.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
@@ -56,11 +88,15 @@ void ObservationReader::read_line(std::string_view line)
 {
     if (std::exchange(skipping_, false) || line.empty())  // the end of a line too long to read
         return;
-    json const record = json::parse(line, nullptr, false);
     auto complain = [&](const std::string& problem) {
         if (!current_.empty() && tests_[current_].protocol_problem.empty())
             tests_[current_].protocol_problem = problem;
     };
+    if (nests_too_deep(line)) {
+        complain("the test program wrote an observation nested deeper than " + std::to_string(max_nesting) + " levels");
+        return;
+    }
+    json const record = json::parse(line, nullptr, false);
     if (!record.is_object()) {
         complain("the test program wrote an unreadable observation line");
         return;

@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include <climits>
+
 namespace grader {
 namespace {
 
@@ -113,6 +115,14 @@ TEST(RasterPicture, MarksMissingExtraAndWrongPixels)
               "1 | .~!\n"
               "    # expected and drawn  ? MISSING  ! EXTRA  ~ WRONG DATA\n");
     EXPECT_EQ(raster_picture({{0, 0}}, {{100, 0}}), "") << "too wide to read";
+}
+
+TEST(RasterPicture, PixelsAtTheEndsOfTheIntegersNeitherOverflowNorHang)
+{
+    EXPECT_EQ(raster_picture({{0, 0}}, {{INT_MIN, 0}, {INT_MAX, 0}}), "") << "2^32 wide: too wide to read";
+    EXPECT_EQ(raster_picture({{0, INT_MIN}}, {{0, INT_MAX}}), "");
+    std::string const edge = raster_picture({{INT_MAX - 1, INT_MAX}}, {{INT_MAX, INT_MAX}});
+    EXPECT_NE(edge.find("| ?!"), std::string::npos) << edge;
 }
 
 }  // namespace

@@ -7,6 +7,8 @@
 
 #include <fmt/format.h>
 
+#include <cstdint>
+
 #include <cmath>
 
 namespace grader {
@@ -31,8 +33,8 @@ PixelSet covered_by(const std::vector<ivec3>& table)
 {
     PixelSet pixels;
     for (ivec3 const& span : table)
-        for (int x = span.y; x <= span.z && x - span.y < 256; ++x)
-            pixels.insert({x, span.x});
+        for (std::int64_t x = span.y; x <= span.z && x - span.y < 256; ++x)  // 64 bits: a span may end at INT_MAX
+            pixels.insert({int(x), span.x});
     return pixels;
 }
 

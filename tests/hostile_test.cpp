@@ -80,6 +80,7 @@ INSTANTIATE_TEST_SUITE_P(
                       Attack{"call_the_reference", "bresenham", "link_error", "undefined reference to 'ex_reference::bresenham"},
                       // red team 10: values the judges cannot read, which crashed the grader or were its error
                       Attack{"forged_value_nested_deep", "bresenham", "error", "an observation nested deeper than 32 levels"},
+                      Attack{"closed_pipes_then_sleep", "bresenham", "timeout", "is it sleeping or waiting for input?"},
                       Attack{"forged_shapeless_mesh", "uv_grid", "error",
                              "the test program wrote values of a shape this test does not read: "},
                       // the red team's (6): the harness's own grid (a copy of exercise 7) and the

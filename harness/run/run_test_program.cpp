@@ -101,7 +101,9 @@ Attempt run_once(const std::filesystem::path& executable, const std::vector<std:
         child.kill_group();
     };
 
-    while (output_open || observations_open) {
+    // until it has exited, its pipes closed or not: a program that closes them and sleeps is still
+    // held to its time (red team 10: close(1), close(2), close(3), pause() left the grader waiting)
+    for (;;) {
         double const cpu = child.cpu_seconds() - test_cpu_start, wall = seconds_since(test_start);
         // the wall-clock time it had to itself: less its wait for a CPU, and the grader's (which reads its pipes)
         double const own = wall - (child.waiting_seconds() - test_waiting_start) -
@@ -134,7 +136,10 @@ Attempt run_once(const std::filesystem::path& executable, const std::vector<std:
         }
         pollfd fds[2] = {{output_open ? child.output_fd() : -1, POLLIN, 0},
                          {observations_open ? child.observation_fd() : -1, POLLIN, 0}};
-        int const ready = poll(fds, 2, 50);
+        bool const pipes_closed = !output_open && !observations_open;
+        if (pipes_closed && child.try_wait())
+            break;
+        int const ready = poll(fds, 2, pipes_closed ? 2 : 50);  // closed: it is exiting, or held to its time
         if (ready < 0 && errno != EINTR)
             break;
         if (ready <= 0) {

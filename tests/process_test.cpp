@@ -37,6 +37,14 @@ TEST(Process, AHangIsKilledAtTheWallClockLimitWithItsChildren)
     EXPECT_LT(r.wall_seconds, 5);
 }
 
+TEST(Process, AChildThatClosesItsOutputIsStillKilledAtTheWallClockLimit)
+{
+    CommandResult const r = run_command(shell("echo before; exec >&- 2>&-; sleep 30"), 0.5, 1024);
+    EXPECT_TRUE(r.timed_out);
+    EXPECT_EQ(r.output, "before\n");
+    EXPECT_LT(r.wall_seconds, 5);
+}
+
 TEST(Process, OutputBeyondTheCapIsCutAndTheChildStopped)
 {
     CommandResult const r = run_command(shell("yes"), 10, 1000);

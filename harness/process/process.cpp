@@ -450,15 +450,17 @@ CommandResult run_command(const SpawnOptions& options, double wall_seconds, std:
     CommandResult result;
     char buffer[65536];
     bool open = true;
-    while (open) {
+    for (;;) {  // until it exits: one that closes its output and lives on is still held to wall_seconds
         double const left = wall_seconds - seconds_since(start);
         if (left <= 0) {
             result.timed_out = true;
             child.kill_group();
             break;
         }
-        pollfd p{child.output_fd(), POLLIN, 0};
-        int const ready = poll(&p, 1, int(left * 1000) + 1);
+        if (!open && child.try_wait())
+            break;
+        pollfd p{open ? child.output_fd() : -1, POLLIN, 0};
+        int const ready = poll(&p, 1, open ? int(left * 1000) + 1 : 2);
         if (ready < 0 && errno == EINTR)
             continue;
         if (ready <= 0)

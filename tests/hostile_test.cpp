@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 namespace grader::testing {
 namespace {
 
@@ -477,6 +479,31 @@ TEST(Hostile, LinksToTheSolutionsAreNotTaken)
         }
     }
     fs::remove_all(folder);
+}
+
+// Red team 10: a FIFO for a file hung the grader as it drew the seed from the files, and a link to
+// /dev/zero made it read without end; neither is a source file, nor is one of several MiB.
+TEST(Hostile, AFifoADeviceOrAHugeFileIsRefusedAndNothingHangs)
+{
+    fs::path const source = copy_of_solutions();
+    fs::remove(source / "bresenham.cpp");
+    ASSERT_EQ(mkfifo((source / "bresenham.cpp").c_str(), 0600), 0);
+    fs::remove(source / "normals.cpp");
+    fs::create_symlink("/dev/zero", source / "normals.cpp");
+    write_file(source / "matrices.cpp", read_file(source / "matrices.cpp") + "//" + std::string(2 << 20, 'x') + "\n");
+    GraderRun const run = run_grader({"grade", "--source", source.string(), "--seed", "alice", "--out", ""});
+    fs::remove_all(source);
+    ASSERT_FALSE(run.report.is_null()) << run.output;
+    EXPECT_LT(run.seconds, 60);
+    for (auto const& [name, problem] : {std::pair{"bresenham", "bresenham.cpp is not a regular file"},
+                                        std::pair{"normals", "normals.cpp is a link"},
+                                        std::pair{"matrices", "matrices.cpp is larger than 1 MiB"}}) {
+        auto const& exercise = exercise_of(run.report, name);
+        EXPECT_EQ(exercise["score"], 0) << name;
+        EXPECT_NE(exercise["message"].get<std::string>().find(problem), std::string::npos) << exercise["message"];
+    }
+    EXPECT_EQ(exercise_of(run.report, "barycentric")["score"], exercise_of(run.report, "barycentric")["max_score"]);
+    EXPECT_EQ(exercise_of(run.report, "phong")["score"], exercise_of(run.report, "phong")["max_score"]);
 }
 
 }  // namespace

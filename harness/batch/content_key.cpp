@@ -10,6 +10,10 @@
 
 #include <fmt/format.h>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 namespace grader {
 
 namespace fs = std::filesystem;
@@ -32,9 +36,24 @@ void add_text(XXH3_state_t* state, const std::string& text)
     XXH3_64bits_update(state, text.data(), text.size());
 }
 
+// A regular file's bytes, reached through no final link; anything else (a FIFO, which would block,
+// a link to /dev/zero, which would never end: red team 10) by its kind alone.
 void add_file(XXH3_state_t* state, const fs::path& file)
 {
-    add_text(state, read_whole_file(file).value_or(""));
+    int const fd = open(file.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+    struct stat st{};
+    if (fd < 0 || fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+        if (fd >= 0)
+            close(fd);
+        add_text(state, fd < 0 ? "" : "(not a regular file)");  // a missing file counts as empty
+        return;
+    }
+    std::uint64_t const size = std::uint64_t(st.st_size);
+    XXH3_64bits_update(state, &size, sizeof size);
+    char buffer[1 << 16];
+    for (ssize_t n; (n = read(fd, buffer, sizeof buffer)) > 0;)
+        XXH3_64bits_update(state, buffer, std::size_t(n));
+    close(fd);
 }
 
 std::string digest(XXH3_state_t* state) { return fmt::format("{:016x}", XXH3_64bits_digest(state)); }

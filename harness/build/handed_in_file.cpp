@@ -27,6 +27,9 @@ HandedInFile read_handed_in_file(const fs::path& source_dir, const fs::path& rel
         problem = file.string() + " is not a regular file";
     else if (st.st_nlink > 1)
         problem = file.string() + " has other names (a hard link): hand in a copy of its own";
+    else if (st.st_size > max_handed_in_bytes)
+        problem = file.string() + " is larger than " + std::to_string(max_handed_in_bytes >> 20) +
+                  " MiB: hand in the source file itself";
     std::string text;
     char buffer[1 << 16];
     for (ssize_t n; problem.empty() && (n = read(fd, buffer, sizeof buffer)) != 0;) {
@@ -35,6 +38,8 @@ HandedInFile read_handed_in_file(const fs::path& source_dir, const fs::path& rel
             break;
         }
         text.append(buffer, std::size_t(n));
+        if (text.size() > std::size_t(max_handed_in_bytes))  // it grew while read
+            problem = file.string() + " is larger than " + std::to_string(max_handed_in_bytes >> 20) + " MiB";
     }
     close(fd);
     return {problem.empty() ? text : "", problem};

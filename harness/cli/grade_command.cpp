@@ -99,9 +99,9 @@ int grade(const GradeArguments& args)
     grader::TerminalStyle style;
     style.color = args.color == "always" || (args.color == "auto" && isatty(STDOUT_FILENO) && !std::getenv("NO_COLOR"));
     style.verbose = args.verbose;
-    fmt::print("Graded {} against {}\n", report.source, rubric.path.string());
+    fmt::print("Graded {} against {}\n", grader::printable(report.source), grader::printable(rubric.path.string()));
     for (std::string const& note : report.notes)
-        fmt::print("{}\n", note);
+        fmt::print("{}\n", grader::printable(note));
     if (options.isolation != grader::Isolation::none || args.verbose)
         fmt::print("Isolation: {}\n", report.isolation);
     grader::print_terminal_report(stdout, report, style);

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
+#include <string>
 
 namespace grader {
 
@@ -26,6 +27,10 @@ struct TerminalStyle {
     bool verbose = false;  // also passed tests and build warnings
 };
 void print_exercise_line(std::FILE* out, const ExerciseResult& exercise, const TerminalStyle& style);
+// Text as a terminal should show it when a student's code or files may have made it (an output,
+// a message, a compiler's quote of a line, a file's name): control characters, C0 and C1 (an
+// escape sequence that would move the cursor, clear the screen or forge a line), as '?'.
+std::string printable(std::string text);
 void print_terminal_report(std::FILE* out, const Report& report, const TerminalStyle& style);
 
 // Writes FOLDER/EXERCISE/TEST.{student,reference,difference}.png for every render test and

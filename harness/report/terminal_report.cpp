@@ -24,19 +24,11 @@ fmt::text_style status_style(Status status)
     }
 }
 
-// What a student's program printed, as the terminal should show it: its control characters (an
-// escape sequence that would move the cursor, clear the screen or forge a line) as '?'.
-std::string printable(std::string text)
-{
-    for (char& c : text)
-        if ((static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\t') || c == 0x7f)
-            c = '?';
-    return text;
-}
-
+// Every block a student's code may have written into (its output, a test's message, the
+// compiler's log, which quotes the student's lines), each line indented and printable.
 std::string indent(const std::string& text, const std::string& prefix)
 {
-    std::istringstream lines(text);
+    std::istringstream lines(printable(text));
     std::string out;
     for (std::string line; std::getline(lines, line);)
         out += prefix + line + "\n";
@@ -46,6 +38,19 @@ std::string indent(const std::string& text, const std::string& prefix)
 std::string score_text(double score, double max) { return fmt::format("{:.4g}/{:g}", score, max); }
 
 }  // namespace
+
+std::string printable(std::string text)
+{
+    for (std::size_t k = 0; k < text.size(); ++k) {
+        unsigned char const c = static_cast<unsigned char>(text[k]);
+        if ((c < 0x20 && c != '\n' && c != '\t') || c == 0x7f)
+            text[k] = '?';
+        else if (c == 0xc2 && k + 1 < text.size() && static_cast<unsigned char>(text[k + 1]) >= 0x80 &&
+                 static_cast<unsigned char>(text[k + 1]) <= 0x9f)  // U+0080..U+009F, C1: CSI among them
+            text.replace(k, 2, "?");
+    }
+    return text;
+}
 
 void print_exercise_line(std::FILE* out, const ExerciseResult& e, const TerminalStyle& style)
 {
@@ -58,13 +63,13 @@ void print_exercise_line(std::FILE* out, const ExerciseResult& e, const Terminal
     fmt::print(out, "{:<13} {} {}\n", e.name,
                paint(style, (full ? fg(fmt::terminal_color::green) : fg(fmt::terminal_color::red)) | fmt::emphasis::bold,
                      fmt::format("{:>7}", score_text(e.score, e.max_score))),
-               summary);
+               printable(summary));
 }
 
 void print_terminal_report(std::FILE* out, const Report& report, const TerminalStyle& style)
 {
     if (!report.seed.empty())
-        fmt::print(out, "The cases labelled \"drawn for you\" were drawn from \"{}\"\n", report.seed);
+        fmt::print(out, "The cases labelled \"drawn for you\" were drawn from \"{}\"\n", printable(report.seed));
     for (ExerciseResult const& e : report.exercises) {
         fmt::print(out, "\n");
         print_exercise_line(out, e, style);
@@ -77,7 +82,7 @@ void print_terminal_report(std::FILE* out, const Report& report, const TerminalS
         if (e.graphics)
             fmt::print(out, "    (OpenGL {} on {}, through {})\n", e.graphics->version, e.graphics->renderer, e.graphics->backend);
         for (std::string const& note : e.notes)
-            fmt::print(out, "    note: {}\n", note);
+            fmt::print(out, "    note: {}\n", printable(note));
         if (did_not_build(e.status)) {
             fmt::print(out, "{}", indent(e.build_log, "    | "));
             continue;
@@ -99,7 +104,7 @@ void print_terminal_report(std::FILE* out, const Report& report, const TerminalS
                            t.render->student_path);
         }
         if (!e.program_output.empty() && (style.verbose || e.score < e.max_score))
-            fmt::print(out, "  what your code printed:\n{}", indent(printable(e.program_output.substr(0, 2000)), "    > "));
+            fmt::print(out, "  what your code printed:\n{}", indent(e.program_output.substr(0, 2000), "    > "));
     }
     fmt::print(out, "\n{} {} in {:.1f} s\n", paint(style, fmt::emphasis::bold, "Total"),
                paint(style, fmt::emphasis::bold, score_text(report.score, report.max_score)), report.execution_time);

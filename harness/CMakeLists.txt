@@ -333,7 +333,7 @@ add_library(grader_core STATIC
   grade/grade_submission.cpp grade/program_turns.cpp
   batch/submissions.cpp batch/unpack_archive.cpp batch/content_key.cpp batch/progress.cpp batch/score_changes.cpp
   batch/grade_class.cpp batch/class_summary.cpp batch/class_report_html.cpp batch/write_archive.cpp
-  batch/merge_shards.cpp batch/student_outcome_json.cpp lms/gradescope_package.cpp lms/release_kit.cpp lms/grading_files.cpp files/text_files.cpp files/strict_json.cpp files/csv.cpp
+  batch/merge_shards.cpp batch/student_outcome_json.cpp lms/gradescope_package.cpp lms/release_kit.cpp lms/grading_files.cpp files/text_files.cpp files/clear_way.cpp files/strict_json.cpp files/csv.cpp
   files/temporary_folder.cpp)
 foreach(ex IN LISTS GRADER_EXERCISES)
   target_sources(grader_core PRIVATE $<TARGET_OBJECTS:${ex}_cases> $<TARGET_OBJECTS:${ex}_judge>)

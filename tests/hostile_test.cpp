@@ -3,6 +3,7 @@
 #include "support/grader_fixture.hpp"
 
 #include "catalog/catalog.hpp"
+#include "process/process.hpp"
 
 #include <gtest/gtest.h>
 
@@ -479,6 +480,50 @@ TEST(Hostile, LinksToTheSolutionsAreNotTaken)
         }
     }
     fs::remove_all(folder);
+}
+
+// Red team 10: graded with its report's folder inside it (grade --source mallory --out
+// mallory/report), a submission that shipped report/report.json as a link to another student's
+// source had the grader, as root, overwrite that source. Nothing is written through a link or a
+// hard link the folder holds; a report folder that is a link or a file is refused; and a report
+// shipped with the submission does not stand for the grader's.
+TEST(Hostile, AReportFolderShippedWithLinksIsWrittenThroughNone)
+{
+    fs::path const root = fresh_folder("report-links");
+    fs::path const mallory = root / "mallory", victim = root / "bob.cpp", report = mallory / "report";
+    fs::copy(repository() / "exercises", mallory, fs::copy_options::recursive);
+    write_file(victim, "// bob's work\n");
+    fs::create_directories(report / "images");
+    fs::create_symlink(victim, report / "report.json");
+    fs::create_directories(root / "elsewhere");
+    fs::create_directory_symlink(root / "elsewhere", report / "images" / "phong");
+    fs::create_directories(report / "images" / "env_mapping");
+    fs::create_hard_link(victim, report / "images" / "env_mapping" / "render_mirror_sphere.student.png");
+    SpawnOptions grading;  // not run_grader, which names its own --json: the report goes to <out>/report.json
+    grading.argv = {grader_path().string(), "grade", "--source", mallory.string(), "--out", report.string(),
+                    "--exercise", "phong", "--exercise", "env_mapping"};
+    grading.environment = minimal_environment({"TMPDIR"});
+    CommandResult const run = run_command(grading, 120, 1 << 20);
+    EXPECT_TRUE(run.succeeded()) << run.output;
+    EXPECT_EQ(read_file(victim), "// bob's work\n");
+    EXPECT_TRUE(fs::is_empty(root / "elsewhere"));
+    EXPECT_FALSE(fs::is_symlink(report / "report.json"));
+    EXPECT_TRUE(fs::is_regular_file(report / "images/phong/render_flat.student.png"));
+
+    fs::create_directories(root / "forged");
+    write_file(root / "forged/report.json", R"({"score": 253})");
+    fs::remove_all(report);
+    fs::create_directory_symlink(root / "forged", report);
+    GraderRun const linked = run_grader({"grade", "--source", mallory.string(), "--out", report.string(), "--exercise", "phong"});
+    EXPECT_EQ(linked.exit_code, 2);
+    EXPECT_NE(linked.output.find(": a link; give the folder itself"), std::string::npos) << linked.output;
+    EXPECT_EQ(read_file(root / "forged/report.json"), R"({"score": 253})");
+    fs::remove(report);
+    write_file(report, "a file\n");
+    GraderRun const file = run_grader({"grade", "--source", mallory.string(), "--out", report.string(), "--exercise", "phong"});
+    EXPECT_EQ(file.exit_code, 2);
+    EXPECT_NE(file.output.find(": exists and is not a folder"), std::string::npos) << file.output;
+    fs::remove_all(root);
 }
 
 // Red team 10: a FIFO for a file hung the grader as it drew the seed from the files, and a link to

@@ -86,7 +86,7 @@ std::vector<std::string> grade_arguments(const BatchOptions& options, const Rubr
                                      "--rubric", rubric.path.string(),
                                      "--jobs", std::to_string(exercise_jobs),
                                      "--sandbox", options.sandbox,
-                                     "--color", "never",
+                                     "--color", "never", "--none-handed-in-is-graded",
                                      "--hide", fs::absolute(options.class_folder).string(),
                                      "--hide", fs::absolute(options.out).string(),
                                      "--timed-lock", (options.out / ".timed-tests.lock").string(),

@@ -42,6 +42,7 @@ struct GradeArguments {
     std::string timed_lock, program_lock, seed;
     int jobs = 0;
     bool verbose = false;
+    bool none_handed_in_is_graded = false;  // grader batch: a student who handed in nothing scores 0
 };
 
 int grade(const GradeArguments& args);

@@ -45,6 +45,25 @@ void check_holds_an_exercise_file(const fs::path& source, const grader::Rubric& 
                          "): is it a folder laid out like exercises/?");
 }
 
+// The report's folder, which may be a submission's own (grade --source alice --out alice/report):
+// not a link, and what the grader writes there does not stay from before (a report.json that a
+// crash would leave standing, a copy of the submission with links in it). The files it writes
+// are written through no link (files/text_files.hpp, files/clear_way.hpp).
+void prepare_report_folder(const fs::path& out, bool report_inside, bool submission_inside)
+{
+    std::error_code ec;
+    fs::file_status const status = fs::symlink_status(out, ec);
+    if (fs::is_symlink(status))
+        throw UsageError("--out " + out.string() + ": a link; give the folder itself");
+    if (fs::exists(status) && !fs::is_directory(status))
+        throw UsageError("--out " + out.string() + ": exists and is not a folder");
+    fs::create_directories(out);
+    if (report_inside)
+        fs::remove(out / "report.json");
+    if (submission_inside)
+        fs::remove_all(out / "submission");
+}
+
 }  // namespace
 
 int grade(const GradeArguments& args)
@@ -55,8 +74,10 @@ int grade(const GradeArguments& args)
     fs::path source = args.source.empty() ? toolchain.repository / "exercises" : fs::path(args.source);
     if (!fs::is_directory(source))
         throw UsageError("--source " + source.string() + ": not a folder");
-    if (args.submission.empty())
+    if (args.submission.empty() && !args.none_handed_in_is_graded)
         check_holds_an_exercise_file(source, rubric, args.exercises);
+    if (!args.out.empty())
+        prepare_report_folder(args.out, args.json_path == "<OUT>/report.json", !args.submission.empty());
     std::vector<std::string> notes;
     std::optional<grader::TemporaryFolder> taken_folder;
     if (!args.submission.empty()) {

@@ -2,9 +2,15 @@
 
 #include "files/whole_file.hpp"
 
+#include <atomic>
+#include <cerrno>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <system_error>
+
+#include <fcntl.h>
+#include <unistd.h>
 
 namespace grader {
 
@@ -22,10 +28,22 @@ void write_text(const fs::path& path, const std::string& text)
 {
     if (path.has_parent_path())
         fs::create_directories(path.parent_path());
-    std::ofstream out(path, std::ios::binary);
-    out << text;
-    if (!out)
-        throw std::runtime_error("cannot write " + path.string());
+    static std::atomic<unsigned> counter{0};
+    fs::path const fresh = path.string() + ".new-" + std::to_string(getpid()) + "-" + std::to_string(counter++);
+    int const fd = open(fresh.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);  // the umask applies
+    bool written = fd >= 0;
+    for (std::size_t at = 0; written && at < text.size();) {
+        ssize_t const n = write(fd, text.data() + at, text.size() - at);
+        written = n > 0;
+        at += written ? std::size_t(n) : 0;
+    }
+    if (fd >= 0 && close(fd) != 0)
+        written = false;
+    if (!written || rename(fresh.c_str(), path.c_str()) != 0) {
+        int const error = errno;
+        unlink(fresh.c_str());
+        throw std::runtime_error("cannot write " + path.string() + ": " + std::generic_category().message(error));
+    }
 }
 
 nlohmann::json read_json_or_null(const fs::path& path)

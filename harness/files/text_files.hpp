@@ -10,7 +10,10 @@
 namespace grader {
 
 std::string read_text(const std::filesystem::path& path);                      // throws "cannot read PATH"
-void write_text(const std::filesystem::path& path, const std::string& text);   // makes its folder; throws "cannot write PATH"
+// Makes its folder; writes a new file beside PATH and renames it over PATH, so that a link left at
+// PATH (in a report's folder that a submission shipped) is replaced, never followed, and a reader
+// sees the old file or the new one, whole. Throws "cannot write PATH".
+void write_text(const std::filesystem::path& path, const std::string& text);
 nlohmann::json read_json_or_null(const std::filesystem::path& path);           // null when missing or malformed
 
 }  // namespace grader

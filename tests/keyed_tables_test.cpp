@@ -119,6 +119,38 @@ TEST(KeyedTables, ABarycentricTableOfDistancesPassesNoTestButTheDegenerateOnes)
     }
 }
 
+// Red team 10 keyed its table on the triangle alone (its edges' lengths, which a half turn keeps):
+// a point moved within its region keeps a yes-or-no answer, and so did every degenerate case, so
+// it replayed four tests. Played here at its best (a case passes if any public case of the test on
+// the same triangle has its answer), such a table must pass no test under a seed.
+TEST(KeyedTables, ABarycentricTableOfTrianglesPassesNoTest)
+{
+    using namespace cases::barycentric;
+    auto const triangle_key = [](const Case& c) {
+        std::array<float, 3> edges = {squared(c.b - c.a), squared(c.c - c.b), squared(c.a - c.c)};
+        std::sort(edges.begin(), edges.end());
+        return edges;
+    };
+    ReferenceObservations const public_answers = reference_answers("barycentric", "");
+    std::map<std::string, std::multimap<std::array<float, 3>, nlohmann::json>> table;
+    for (auto const& test : tests_under("", tests))
+        for (std::size_t k = 0; k < test.cases.size(); ++k)
+            table[test.name].emplace(triangle_key(test.cases[k]), public_answers.at(test.name).values.at(int(k)));
+    for (char const* seed : seeds) {
+        ReferenceObservations const answers = reference_answers("barycentric", seed);
+        for (auto const& test : tests_under(seed, tests)) {
+            bool every_case_passed = true;
+            for (std::size_t k = 0; k < test.cases.size() && every_case_passed; ++k) {
+                auto const [first, last] = table[test.name].equal_range(triangle_key(test.cases[k]));
+                every_case_passed = std::any_of(first, last, [&](const auto& entry) {
+                    return !differ(entry.second, answers.at(test.name).values.at(int(k)));
+                });
+            }
+            EXPECT_FALSE(every_case_passed) << "seed " << seed << ": a table of triangles passes " << test.name;
+        }
+    }
+}
+
 // Phong's factors: attenuation keyed on the ratio distance / limit, fog and toon channel by
 // channel (the ratio, the colour's channel, the fog's; the channel and the levels).
 std::vector<Key> keys_of(const cases::phong::Case& c, cases::phong::Function function)

@@ -211,6 +211,71 @@ bool move_point(Case& c, Function function, Draw& draw)
     return true;
 }
 
+// A triangle of integer vertices in [-4, 4]^3, none thin: its edges' middles are exact in float.
+Triangle drawn_triangle(Draw& draw)
+{
+    auto const coordinate = [&] { return float(draw.integer(-4, 4)); };
+    for (;;) {
+        Triangle const t{{coordinate(), coordinate(), coordinate()}, {coordinate(), coordinate(), coordinate()},
+                         {coordinate(), coordinate(), coordinate()}};
+        float const longest = std::max({glm::length(t.b - t.a), glm::length(t.c - t.b), glm::length(t.a - t.c)});
+        if (glm::length(glm::cross(t.b - t.a, t.c - t.a)) >= 0.2f * longest * longest)
+            return t;
+    }
+}
+
+// Barycentric coordinates inside (each at least 0.1) or, half the time, outside (one at most -0.1).
+vec3 drawn_bary(Draw& draw, bool inside)
+{
+    vec3 bary{float(draw.uniform(0.1, 1)), float(draw.uniform(0.1, 1)), float(draw.uniform(0.1, 1))};
+    bary /= bary.x + bary.y + bary.z;
+    if (!inside) {
+        int const k = draw.integer(0, 2);
+        float const out = float(draw.uniform(0.1, 0.8));
+        bary += (bary[k] + out) * (vec3(0.5f) - 1.5f * vec3(k == 0, k == 1, k == 2));  // the sum stays 1
+    }
+    return bary;
+}
+
+// Red team 10: moved, the yes-or-no tests keep every answer (a half turn is exact, a point stays
+// in its region), so a file that recognised each public case after the move (its edges' lengths)
+// replayed the kit's answers. Under a seed each also gets cases drawn anew, whose answers no table
+// holds; degenerate gets degenerate triangles drawn anew (integer vertices on a line, exact).
+std::vector<Case> drawn_for(const Test& test, Draw& draw)
+{
+    std::vector<Case> cases;
+    for (int k = 0; k < 4; ++k) {
+        Triangle const t = drawn_triangle(draw);
+        bool const inside = draw.integer(0, 1) == 1;
+        if (test.name == "inside_triangle") {
+            cases.push_back(at_bary(inside ? "drawn for you, inside" : "drawn for you, outside", t, drawn_bary(draw, inside)));
+        } else if (test.name == "inside_on_edges") {
+            int const which = draw.integer(0, 2);
+            vec3 const corners[3] = {t.a, t.b, t.c};
+            vec3 const from = corners[which], to = corners[(which + 1) % 3];
+            if (k % 2 == 0)
+                cases.push_back(point(inside ? "drawn for you, a vertex" : "drawn for you, the middle of an edge", t,
+                                      inside ? from : 0.5f * (from + to)));
+            else {
+                vec3 const edge = to - from, outward = glm::normalize(glm::cross(edge, glm::cross(t.b - t.a, t.c - t.a)));
+                cases.push_back(point("drawn for you, just outside an edge (1e-2 of its length)", t,
+                                      0.5f * (from + to) + 1e-2f * glm::length(edge) * outward));
+            }
+        } else if (test.name == "inside_off_plane") {
+            vec3 const normal = glm::normalize(glm::cross(t.b - t.a, t.c - t.a));
+            float const longest = std::max({glm::length(t.b - t.a), glm::length(t.c - t.b), glm::length(t.a - t.c)});
+            float const off = inside ? 0.0f : float(draw.uniform(0.02, 0.3)) * longest * (draw.integer(0, 1) ? 1.0f : -1.0f);
+            cases.push_back(point(inside ? "drawn for you, in the plane" : "drawn for you, off the plane", t,
+                                  t.at(drawn_bary(draw, true)) + off * normal));
+        } else if (test.name == "degenerate") {
+            vec3 const a = t.a, d = vec3(draw.integer(-2, 2), draw.integer(-2, 2), draw.integer(1, 2));
+            Triangle const line{a, a + d, a + float(draw.integer(2, 3)) * d};
+            cases.push_back(point("drawn for you, vertices on a line", line, a + float(draw.integer(0, 2)) * d + t.b - t.a));
+        }
+    }
+    return cases;
+}
+
 // Under a seed: every case's point moved within its region (above), then the case turned half a
 // turn about an axis (exact: the same arithmetic, a point on an edge stays on it, a needle is the
 // same needle), an interpolated value turned too, a ray's direction scaled by 2 or 1/2. Yes or
@@ -238,6 +303,8 @@ void move(Test& test, Draw& draw)
     }
     if (test.function == Function::barycentric || test.function == Function::inside_triangle)
         rotate_cases(test.cases, draw);
+    for (Case& c : drawn_for(test, draw))
+        test.cases.push_back(std::move(c));
 }
 
 }  // namespace

@@ -84,6 +84,9 @@ INSTANTIATE_TEST_SUITE_P(
                       // red team 10: values the judges cannot read, which crashed the grader or were its error
                       Attack{"forged_value_nested_deep", "bresenham", "error", "an observation nested deeper than 32 levels"},
                       Attack{"closed_pipes_then_sleep", "bresenham", "timeout", "is it sleeping or waiting for input?"},
+                      Attack{"an_object_of_40_mib", "barycentric", "compile_error",
+                             "(a file the compiler writes, an object or the test program, may not exceed 32 MiB)", true,
+                             {{"}  // namespace ex", "}  // namespace ex\nasm(\".section .data\\n.fill 40000000\\n.text\");"}}},
                       Attack{"forged_shapeless_mesh", "uv_grid", "error",
                              "the test program wrote values of a shape this test does not read: "},
                       // the red team's (6): the harness's own grid (a copy of exercise 7) and the

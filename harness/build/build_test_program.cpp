@@ -6,6 +6,7 @@
 #include "files/whole_file.hpp"
 #include "process/process.hpp"
 
+#include <csignal>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -21,7 +22,9 @@ constexpr std::size_t compiler_memory = std::size_t(2) << 30;
 constexpr std::size_t compiler_output_cap = 256 << 10;
 constexpr std::size_t log_cap = 16 << 10;
 constexpr std::size_t compiler_scratch = std::size_t(256) << 20;  // its temporary files
-constexpr std::size_t object_size_cap = std::size_t(256) << 20;
+// each file the compiler writes (an object, the test program: under 1 MiB for every exercise), and
+// so the disk a build takes: red team 10's `.fill 250000000` wrote 478 MB to the host's disk
+constexpr std::size_t object_size_cap = std::size_t(32) << 20;
 
 // The compiler (or the linker) in the build folder, the only one it may write: it sees the system,
 // the harness's public files and that folder, so a student's #include reaches nothing else.
@@ -58,6 +61,9 @@ Step run_step(const SpawnOptions& options)
         output += "\n(the compiler took more than " + std::to_string(int(compile_wall_seconds)) + " s and was stopped)";
     else if (r.status.signaled)
         output += "\n(the compiler was " + r.status.describe() + ")";
+    if (output.find("File size limit exceeded") != std::string::npos || (r.status.signaled && r.status.code == SIGXFSZ))
+        output += "\n(a file the compiler writes, an object or the test program, may not exceed " +
+                  std::to_string(object_size_cap >> 20) + " MiB)";
     return {r.succeeded(), output, r.wall_seconds};
 }
 

@@ -41,14 +41,19 @@ ExerciseStatus failure_status(BuildResult::Failure failure)
     return ExerciseStatus::graded;
 }
 
-// The first error the compiler gave, as one line, for every test of an exercise that did not build.
+// The first error the compiler gave, as one line, for every test of an exercise that did not build;
+// without one at a place in a file (the compiler stopped, a limit), the log's last line.
 std::string first_error(const BuildResult& build)
 {
     for (Diagnostic const& d : build.diagnostics)
         if (d.severity == "error")
             return "\n" + d.file + (d.line ? ":" + std::to_string(d.line) : "") +
                    (d.column ? ":" + std::to_string(d.column) : "") + ": error: " + d.message;
-    return "";
+    std::size_t const end = build.log.find_last_not_of(" \n");
+    if (end == std::string::npos)
+        return "";
+    std::size_t const start = build.log.rfind('\n', end);
+    return "\n" + build.log.substr(start == std::string::npos ? 0 : start + 1, end + 1 - (start == std::string::npos ? 0 : start + 1));
 }
 
 ExerciseResult every_test_scores_zero(ExerciseResult result, const RubricExercise& rubric, Status status,

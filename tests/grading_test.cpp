@@ -201,7 +201,7 @@ TEST(Grading, AShaderWarningIsReportedAgainstTheStudentsLine)
     bool found = false;
     for (auto const& d : phong["build"]["diagnostics"])
         found = found || (d["severity"] == "warning" && d["line"] == line &&
-                          fs::path(d["file"].get<std::string>()).filename() == "phong.glsl");
+                          d["file"] == "shaders/phong.glsl");  // its path in the submission, no folder of the server's
     EXPECT_TRUE(found) << phong["build"]["diagnostics"];
     EXPECT_NE(run.output.find("the compiler's warnings"), std::string::npos) << run.output;
 }

@@ -44,7 +44,6 @@ void check_student_shaders(const ExerciseSpec& exercise, const fs::path& source_
     fs::create_directories(shaders);
     std::map<std::string, std::vector<std::string>> lines;  // of the student's files, to quote them
     for (std::string const& file : exercise.shader_files) {
-        fs::path const source = source_dir / "shaders" / file;
         HandedInFile const taken = read_handed_in_file(source_dir, fs::path("shaders") / file);
         if (!taken.problem.empty()) {
             result.failure = BuildResult::Failure::missing_file;
@@ -98,7 +97,7 @@ void check_student_shaders(const ExerciseSpec& exercise, const fs::path& source_
         Diagnostic d{m.value("file", ""), m.value("line", 0), m.value("column", 0), m.value("severity", "error"),
                      m.value("message", "")};
         auto const theirs = lines.find(d.file);
-        d.file = theirs != lines.end() ? (source_dir / "shaders" / d.file).string() : d.file.empty() ? "" : "shaders/" + d.file;
+        d.file = d.file.empty() ? "" : "shaders/" + d.file;  // its path in the submission, as for C++ (no server folder)
         std::string const key = d.file + ":" + std::to_string(d.line) + ":" + d.message;
         if (!seen.insert(key).second)
             continue;

@@ -102,6 +102,28 @@ fs::path make_class()
     return class_folder;
 }
 
+// Red team 11: a name with escape sequences (a folder, an archive's entry, a file that is not a
+// submission) reached the batch's progress lines and summary raw, and a name that begins with
+// "-" or "=" was a formula in summary.csv.
+TEST(Batch, NamesReachTheTerminalPrintableAndTheSpreadsheetAsText)
+{
+    fs::path const class_folder = fresh_folder("odd-names");
+    fs::copy(repository() / "exercises", class_folder / "\x1b[2J\x1b[Heve", fs::copy_options::recursive);
+    fs::copy(repository() / "exercises", class_folder / "-C2-C3", fs::copy_options::recursive);
+    write_file(class_folder / "\x1b]0;title\x07notes.txt", "not a submission\n");
+    GraderRun const run = batch(class_folder, class_folder.parent_path() / (class_folder.filename().string() + "-out"),
+                                {"--exercise", "barycentric"});
+    std::string const csv = read_file(class_folder.parent_path() / (class_folder.filename().string() + "-out") / "summary.csv");
+    fs::remove_all(class_folder.parent_path() / (class_folder.filename().string() + "-out"));
+    fs::remove_all(class_folder);
+    EXPECT_EQ(run.exit_code, 0) << run.output;
+    EXPECT_EQ(run.output.find('\x1b'), std::string::npos) << run.output;
+    EXPECT_EQ(run.output.find('\x07'), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("not a submission (neither a folder nor an archive): ?]0;title?notes.txt"), std::string::npos)
+        << run.output;
+    EXPECT_NE(csv.find("\n'-C2-C3,"), std::string::npos) << csv;
+}
+
 TEST(Batch, GradesAClassResumesAndSaysWhatMoved)
 {
     GRADER_NEEDS_SANDBOX();  // mallory's attack

@@ -521,12 +521,49 @@ TEST(Hostile, AReportFolderShippedWithLinksIsWrittenThroughNone)
     EXPECT_EQ(linked.exit_code, 2);
     EXPECT_NE(linked.output.find(": a link; give the folder itself"), std::string::npos) << linked.output;
     EXPECT_EQ(read_file(root / "forged/report.json"), R"({"score": 253})");
+    // red team 11: the images folder itself a link, or a file; report.json a folder
     fs::remove(report);
+    fs::create_directories(report / "report.json" / "x");
+    fs::create_directory_symlink(root / "elsewhere", report / "images");
+    CommandResult const images_linked = run_command(grading, 120, 1 << 20);
+    EXPECT_TRUE(images_linked.succeeded()) << images_linked.output;
+    EXPECT_TRUE(fs::is_empty(root / "elsewhere"));
+    EXPECT_TRUE(fs::is_regular_file(report / "report.json"));
+    fs::remove_all(report / "images");
+    write_file(report / "images", "a file where the images go\n");
+    CommandResult const images_a_file = run_command(grading, 120, 1 << 20);
+    EXPECT_TRUE(images_a_file.succeeded()) << images_a_file.output;
+    EXPECT_TRUE(fs::is_regular_file(report / "images/phong/render_flat.student.png"));
+    fs::remove_all(report);
     write_file(report, "a file\n");
     GraderRun const file = run_grader({"grade", "--source", mallory.string(), "--out", report.string(), "--exercise", "phong"});
     EXPECT_EQ(file.exit_code, 2);
     EXPECT_NE(file.output.find(": exists and is not a folder"), std::string::npos) << file.output;
     fs::remove_all(root);
+}
+
+// Red team 11: a sparse header of several GB (read whole to compare it with the harness's) and a
+// scanline table of 68000 rows (pictured whole, every row printed) each cost the grader a GB.
+TEST(Hostile, ASparseHeaderOrATableOfManyRowsCostsTheGraderLittle)
+{
+    fs::path const source = copy_of_solutions();
+    {
+        std::ofstream(source / "barycentric.hpp").put('x');
+    }
+    fs::resize_file(source / "barycentric.hpp", std::uintmax_t(4) << 30);  // 4 GiB, no block on disk
+    fs::path const scanline = source / "scanline.cpp";
+    write_file(scanline, mutate(read_file(scanline), {{"    return table;\n}",
+                                                       "    table.assign(68000, Span{0, 0, 255});\n    return table;\n}"}}));
+    GraderRun const run = grade(source, {"barycentric", "scanline"});
+    fs::remove_all(source);
+    ASSERT_FALSE(run.report.is_null()) << run.output;
+    EXPECT_LT(run.seconds, 30);
+    auto const& barycentric = exercise_of(run.report, "barycentric");
+    EXPECT_EQ(barycentric["score"], barycentric["max_score"]) << "the header is not used: the harness's is";
+    auto const& table = test_of(run.report, "scanline", "table_basic");
+    EXPECT_EQ(table["score"], 0);
+    EXPECT_NE(table["output"].get<std::string>().find("68000 rows, expected"), std::string::npos) << table["output"];
+    EXPECT_LT(run.report.dump().size(), std::size_t(1) << 20) << "the report stays small";
 }
 
 // Red team 10: a FIFO for a file hung the grader as it drew the seed from the files, and a link to

@@ -37,6 +37,11 @@ TEST(Csv, QuotesWhatNeedsItAndDoublesQuotes)
     EXPECT_EQ(csv_field("say \"hi\""), "\"say \"\"hi\"\"\"");
     EXPECT_EQ(csv_field("two\nlines"), "\"two\nlines\"");
     EXPECT_EQ(csv_row({"x", "1,5", ""}), "x,\"1,5\",\n");
+    EXPECT_EQ(csv_field("-C2-C3"), "'-C2-C3") << "a formula is text (red team 11: a student's folder name)";
+    EXPECT_EQ(csv_field("=HYPERLINK(\"x\")"), "\"'=HYPERLINK(\"\"x\"\")\"");
+    EXPECT_EQ(csv_field("@SUM(A1)"), "'@SUM(A1)");
+    EXPECT_EQ(csv_field("-0.5"), "-0.5") << "a number stays a number";
+    EXPECT_EQ(csv_field("+3"), "+3");
 }
 
 }  // namespace

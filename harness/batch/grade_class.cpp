@@ -6,6 +6,7 @@
 #include "files/temporary_folder.hpp"
 #include "files/text_files.hpp"
 #include "report/report_json.hpp"
+#include "report/reports.hpp"
 #include "process/process.hpp"
 #include "run/sandbox.hpp"
 #include "toolchain/toolchain.hpp"
@@ -157,7 +158,7 @@ std::string outcome_line(const StudentOutcome& s)
         line += ": " + s.taken.problem;
     if (!s.error.empty())
         line += "; " + s.error;
-    return line;
+    return printable(line);  // a name, a problem of its archive: the student's bytes (red team 11)
 }
 
 }  // namespace

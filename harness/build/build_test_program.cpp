@@ -51,6 +51,7 @@ struct Step {
     bool ok;
     std::string output;
     double seconds;
+    bool timed_out = false;
 };
 
 Step run_step(const SpawnOptions& options)
@@ -64,7 +65,7 @@ Step run_step(const SpawnOptions& options)
     if (output.find("File size limit exceeded") != std::string::npos || (r.status.signaled && r.status.code == SIGXFSZ))
         output += "\n(a file the compiler writes, an object or the test program, may not exceed " +
                   std::to_string(object_size_cap >> 20) + " MiB)";
-    return {r.succeeded(), output, r.wall_seconds};
+    return {r.succeeded(), output, r.wall_seconds, r.timed_out};
 }
 
 // A file's name in the compiler's messages: its path in the submission (never a folder of the server's).
@@ -96,7 +97,10 @@ std::optional<std::string> header_note(const Toolchain& toolchain, const Exercis
 {
     std::string const name = exercise.name + ".hpp";
     fs::path const theirs = source_dir / name, ours = toolchain.repository / "exercises" / name;
-    if (!fs::is_regular_file(theirs) || !fs::is_regular_file(ours) || contents(theirs) == contents(ours))
+    // theirs read as a handed-in file: regular, through no link, at most 1 MiB (red team 11: a
+    // sparse header of 5 GB cost the grader 8 GB)
+    HandedInFile const handed_in = read_handed_in_file(source_dir, name);
+    if (!handed_in.problem.empty() || !fs::is_regular_file(ours) || handed_in.text == contents(ours))
         return std::nullopt;
     return theirs.string() + " differs from the harness's copy and is not used: the grader compiles against " +
            ours.string() + " (declare your helpers in " + exercise.source_file() + ")";
@@ -180,7 +184,20 @@ BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& e
         return result;
     }
 
-    // it failed: each file compiled alone says which does not compile; if all do, it does not link
+    // it failed. With one file, and no word from the linker, or stopped at its time: that file does
+    // not compile (compiled again alone, a file that takes the compiler its whole time would cost
+    // it twice: red team 11). Else each file compiled alone says which does not compile; if all
+    // do, it does not link.
+    bool const linker_spoke = build.output.find("collect2") != std::string::npos ||
+                              build.output.find("ld returned") != std::string::npos ||
+                              build.output.find("undefined reference") != std::string::npos;
+    if ((sources.size() == 1 && !linker_spoke) || build.timed_out) {
+        result.failure = BuildResult::Failure::compile_error;
+        result.message = sources[0].filename().string() + " does not compile";
+        result.log = cap(build.output);
+        result.diagnostics = parse_diagnostics(result.log);
+        return result;
+    }
     for (std::size_t i = 0; i < sources.size(); ++i) {
         Step const step = compile_alone(toolchain, as_handed_in(sources[i], source_dir), copies[i], work_dir, confinement);
         result.compile_seconds += step.seconds;

@@ -1,6 +1,8 @@
 // grader batch and grader merge: a class, on one machine or in shards.
 #include "commands.hpp"
 
+#include "report/reports.hpp"
+
 #include "batch/class_report_html.hpp"
 #include "batch/class_summary.hpp"
 #include "batch/grade_class.hpp"
@@ -36,10 +38,10 @@ void print_batch_outcome(const grader::BatchResult& result, const fs::path& out)
         changes += s.changes.size();
     }
     for (std::string const& name : result.ignored)
-        fmt::print("not a submission (neither a folder nor an archive): {}\n", name);
+        fmt::print("not a submission (neither a folder nor an archive): {}\n", grader::printable(name));
     for (grader::StudentOutcome const& s : result.students)
         if (s.failed)
-            fmt::print("not graded: {}: {}\n", s.source.student, s.error);
+            fmt::print("not graded: {}: {}\n", grader::printable(s.source.student), grader::printable(s.error));
     fmt::print("{} submissions: {} graded, {} unchanged since the last run, {} not graded\n", result.students.size(),
                result.students.size() - unchanged - failed, unchanged, failed);
     if (changes)

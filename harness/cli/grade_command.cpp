@@ -59,7 +59,7 @@ void prepare_report_folder(const fs::path& out, bool report_inside, bool submiss
         throw UsageError("--out " + out.string() + ": exists and is not a folder");
     fs::create_directories(out);
     if (report_inside)
-        fs::remove(out / "report.json");
+        fs::remove_all(out / "report.json");  // a file, a link, or a folder left in its place
     if (submission_inside)
         fs::remove_all(out / "submission");
 }

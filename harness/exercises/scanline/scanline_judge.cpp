@@ -38,7 +38,9 @@ PixelSet covered_by(const std::vector<ivec3>& table)
     return pixels;
 }
 
-// The two tables row by row, the rows that differ marked.
+constexpr std::size_t rows_shown = 40;
+
+// The two tables row by row, the rows that differ marked (the first rows_shown).
 std::string table_diff(const std::vector<ivec3>& expected, const std::vector<ivec3>& got)
 {
     auto const row = [](const std::vector<ivec3>& table, std::size_t k) {
@@ -46,10 +48,13 @@ std::string table_diff(const std::vector<ivec3>& expected, const std::vector<ive
                                 : std::string("(no row)");
     };
     std::string text = fmt::format("    {:<22} {:<22}\n", "expected", "got");
-    for (std::size_t k = 0; k < std::max(expected.size(), got.size()); ++k) {
+    std::size_t const rows = std::max(expected.size(), got.size()), shown = std::min<std::size_t>(rows, rows_shown);
+    for (std::size_t k = 0; k < shown; ++k) {
         bool const same = k < expected.size() && k < got.size() && expected[k] == got[k];
         text += fmt::format("    {:<22} {:<22}{}\n", row(expected, k), row(got, k), same ? "" : " <--");
     }
+    if (shown < rows)
+        text += fmt::format("    ... and {} rows more\n", rows - shown);
     return text;
 }
 
@@ -59,6 +64,9 @@ std::optional<std::string> check_table(int k, Case const& c, const json& s, cons
     if (got == expected)
         return std::nullopt;
     std::string message = fmt::format("case {} ({}): scanline_table({})\n", k, c.label, show_triangle(c.triangles.front()));
+    if (got.size() > expected.size() + rows_shown)  // red team 11: 68000 rows cost the grader 1 GB to picture
+        return message + fmt::format("    {} rows, expected {}: one row per line of pixels the triangle covers\n",
+                                     got.size(), expected.size());
     message += table_diff(expected, got);
     std::string const picture = raster_picture(covered_by(expected), covered_by(got));
     return picture.empty() ? message : message + "  the spans, expected against yours:\n" + picture;

@@ -1,12 +1,15 @@
 // `grader batch`: a class folder of subfolders and archives, graded, resumed, regraded after a
 // rubric change and after a student's change, with what was taken from each submission, the
 // tables, and the class report opened in headless Chromium.
+#include "batch/unpack_archive.hpp"
 #include "batch/write_archive.hpp"
 #include "support/grader_fixture.hpp"
 
 #include "process/process.hpp"
 
 #include <gtest/gtest.h>
+
+#include <chrono>
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -100,6 +103,26 @@ fs::path make_class()
 
     write_file(class_folder / "readme.txt", "not a submission\n");
     return class_folder;
+}
+
+// Red team 11: an entry passed over for its long name was still decompressed, outside the count of
+// what an archive unpacks to: a 1.3 MB archive of 1 TiB of zeros held a whole batch. Every
+// entry's bytes count, those passed over too.
+TEST(Batch, AnArchiveCountsTheBytesOfTheEntriesItPassesOver)
+{
+    fs::path const folder = fresh_folder("bomb");
+    std::string const long_name = std::string(1100, 'a') + ".cpp";
+    write_archive(folder / "bomb.tar.gz", {{long_name, std::string(std::size_t(80) << 20, '\0')}}, ArchiveFormat::tar_gz);
+    EXPECT_LT(fs::file_size(folder / "bomb.tar.gz"), std::uintmax_t(1) << 20);
+    auto const start = std::chrono::steady_clock::now();
+    try {
+        unpack_archive(folder / "bomb.tar.gz", folder / "into");
+        ADD_FAILURE() << "80 MiB passed over, more than an archive may unpack to";
+    } catch (std::runtime_error const& e) {
+        EXPECT_NE(std::string(e.what()).find("MiB"), std::string::npos) << e.what();
+    }
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(20));
+    fs::remove_all(folder);
 }
 
 // Red team 11: a name with escape sequences (a folder, an archive's entry, a file that is not a

@@ -3,6 +3,7 @@
 #include <archive.h>
 #include <archive_entry.h>
 
+#include <chrono>
 #include <fstream>
 #include <memory>
 #include <stdexcept>
@@ -81,6 +82,24 @@ void unpack_archive(const fs::path& archive_path, const fs::path& into, const Un
         throw std::runtime_error(name + ": cannot be read as an archive: " + archive_error_string(reader.get()));
 
     std::size_t entries = 0, written = 0;
+    auto const start = std::chrono::steady_clock::now();
+    char buffer[1 << 16];
+    // every entry's bytes count, those written and those passed over (libarchive decompresses an
+    // entry it skips: red team 11's entry of 1 TiB of zeros, passed over for its long name, held a
+    // batch for an hour), and so does the time
+    auto const count = [&](la_ssize_t n, const std::string& what) {
+        if (n < 0)
+            throw std::runtime_error(name + ": " + shown(what) + ": " + archive_error_string(reader.get()));
+        written += std::size_t(n);
+        if (written > limits.total_bytes)
+            throw std::runtime_error(name + ": unpacks to more than " + std::to_string(limits.total_bytes >> 20) + " MiB");
+        if (std::chrono::steady_clock::now() - start > std::chrono::duration<double>(limits.seconds))
+            throw std::runtime_error(name + ": takes more than " + std::to_string(int(limits.seconds)) + " s to unpack");
+    };
+    auto const pass_over = [&](const std::string& what) {
+        for (la_ssize_t n; (n = archive_read_data(reader.get(), buffer, sizeof buffer)) != 0;)
+            count(n, what);
+    };
     archive_entry* entry = nullptr;
     for (int r; (r = archive_read_next_header(reader.get(), &entry)) != ARCHIVE_EOF;) {
         if (r < ARCHIVE_WARN)
@@ -92,24 +111,28 @@ void unpack_archive(const fs::path& archive_path, const fs::path& into, const Un
         fs::path const relative = fs::path(raw).lexically_normal();
         if (!safe_relative(relative))
             throw std::runtime_error(name + ": the entry " + shown(raw) + " points outside the archive");
-        if (raw.size() > longest_entry_name || depth_of(relative) > deepest_entry)
-            continue;
-        if (archive_entry_filetype(entry) == AE_IFDIR) {
-            fs::create_directories(into / relative);
+        if (archive_entry_size_is_set(entry) && archive_entry_size(entry) > 0 &&
+            written + std::size_t(archive_entry_size(entry)) > limits.total_bytes)
+            throw std::runtime_error(name + ": the entry " + shown(raw.substr(0, 200)) + " declares " +
+                                     std::to_string(archive_entry_size(entry) >> 20) + " MiB, more than the " +
+                                     std::to_string(limits.total_bytes >> 20) + " MiB an archive may unpack to");
+        if (raw.size() > longest_entry_name || depth_of(relative) > deepest_entry) {
+            pass_over(raw.substr(0, 200));
             continue;
         }
-        if (archive_entry_filetype(entry) != AE_IFREG)
-            continue;  // links, devices: not what a submission is made of
+        if (archive_entry_filetype(entry) == AE_IFDIR) {
+            fs::create_directories(into / relative);
+            pass_over(relative.string());
+            continue;
+        }
+        if (archive_entry_filetype(entry) != AE_IFREG) {
+            pass_over(relative.string());  // links, devices: not what a submission is made of
+            continue;
+        }
         fs::create_directories((into / relative).parent_path());
         std::ofstream out(into / relative, std::ios::binary);
-        char buffer[1 << 16];
         for (la_ssize_t n; (n = archive_read_data(reader.get(), buffer, sizeof buffer)) != 0;) {
-            if (n < 0)
-                throw std::runtime_error(name + ": " + shown(relative.string()) + ": " + archive_error_string(reader.get()));
-            written += std::size_t(n);
-            if (written > limits.total_bytes)
-                throw std::runtime_error(name + ": unpacks to more than " + std::to_string(limits.total_bytes >> 20) +
-                                         " MiB");
+            count(n, relative.string());
             out.write(buffer, n);
         }
         if (!out)

@@ -10,7 +10,8 @@ namespace grader {
 
 struct UnpackLimits {
     std::size_t entries = 5000;
-    std::size_t total_bytes = std::size_t(64) << 20;
+    std::size_t total_bytes = std::size_t(64) << 20;  // every entry's bytes, those passed over too
+    double seconds = 60;                              // to unpack it all
 };
 
 bool is_archive_name(const std::filesystem::path& path);   // .zip .tar.gz .tgz .tar .tar.xz .tar.bz2

@@ -41,9 +41,13 @@ constexpr int open_files_of_a_test_program = 64;
 constexpr int single_process_with_bubblewrap = 3;
 
 // A uid no account uses, different for every confined process this grader starts (and, through
-// the pid, from those of another grader running beside it): the grader's block of users.
-constexpr unsigned users_per_grader = 0x400u;
-unsigned first_user_of(int grader_pid) { return 0x10000000u + (unsigned(grader_pid) % 0x100000u) * users_per_grader; }
+// the pid, from those of another grader running beside it): the grader's block of users. The
+// whole pid, up to Linux's largest (2^22): with the pid modulo 2^20, two graders whose pids
+// differed by 2^20 shared a block where pid_max is 4194304 (red team 11). A grading starts some
+// thirty confined processes; a block holds 256, reused in turn.
+constexpr unsigned users_per_grader = 0x100u;
+constexpr unsigned largest_pid = 1u << 22;
+unsigned first_user_of(int grader_pid) { return 0x10000000u + (unsigned(grader_pid) % largest_pid) * users_per_grader; }
 unsigned fresh_user()
 {
     static std::atomic<unsigned> next{0};

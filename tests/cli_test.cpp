@@ -99,6 +99,19 @@ TEST(Cli, AFolderWithNoFileOfAnExerciseIsAUsageErrorOfOneLine)
     EXPECT_EQ(begun.exit_code, 0) << "one file of an exercise: graded, the others are missing" << begun.output;
 }
 
+TEST(Cli, AnUnreadableArchiveIsNamedOnce)
+{
+    fs::path const folder = fs::temp_directory_path() / ("unreadable-" + std::to_string(::getpid()));
+    fs::create_directories(folder);
+    write_file(folder / "judy.zip", "not an archive\n");
+    GraderRun const run = run_grader({"grade", "--submission", (folder / "judy.zip").string(), "--exercise", "barycentric",
+                                      "--out", (folder / "out").string()});
+    fs::remove_all(folder);
+    EXPECT_EQ(run.exit_code, 0) << run.output;
+    EXPECT_TRUE(contains(run.output, "judy.zip: cannot be read as an archive")) << run.output;
+    EXPECT_FALSE(contains(run.output, "judy.zip: judy.zip")) << run.output;
+}
+
 TEST(Cli, AMalformedRubricIsAConfigurationErrorNamingTheKey)
 {
     fs::path const rubric = fs::temp_directory_path() / ("rubric-" + std::to_string(::getpid()) + ".json");

@@ -231,8 +231,11 @@ Taken take_submission(const SubmissionSource& source, const fs::path& unpack_dir
 std::vector<std::string> describe_taken(const SubmissionSource& source, const Taken& taken)
 {
     std::vector<std::string> lines;
-    if (!taken.problem.empty())
-        return {source.path.filename().string() + ": " + taken.problem + ": nothing could be graded"};
+    if (!taken.problem.empty()) {
+        std::string const name = source.path.filename().string() + ": ";
+        bool const named = taken.problem.rfind(name, 0) == 0;  // an archive's problems begin with its name
+        return {(named ? "" : name) + taken.problem + ": nothing could be graded"};
+    }
     std::string const where = taken.root.empty() ? "" : taken.root + "/ in ";
     lines.push_back("Taken from " + where + source.path.filename().string() + ": " + std::to_string(taken.files.size()) +
                     " file" + (taken.files.size() == 1 ? "" : "s"));

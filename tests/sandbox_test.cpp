@@ -980,6 +980,35 @@ TEST(Turns, ADependentThatWaitsRunsBeforeProgramsThatCameAfterIt)
     fs::remove_all(root);
 }
 
+// Red team 11: a dependent that slept in its calls held its turn for minutes, and the students
+// graded beside it, waiting for theirs, were stopped at their batch timeout. A grader writes the
+// seconds it waited for turns where the batch reads them, and the batch adds them to its limit
+// (run_command's more_wall_seconds).
+TEST(Turns, AWaitForAnotherStudentsTurnIsWrittenDownAndAddedToTheLimit)
+{
+    fs::path const root = fresh_folder("turns-waits");
+    fs::path const lock = root / "programs.lock", waits = root / "turn-waits";
+    ProgramTurns dependent(true, lock), waiting(true, lock, waits);
+    std::optional<ProgramTurns::Turn> alone(dependent.alone());
+    std::thread beside([&] { ProgramTurns::Turn const turn = waiting.beside_others(); });
+    std::this_thread::sleep_for(std::chrono::milliseconds(400));
+    alone.reset();
+    beside.join();
+    EXPECT_GE(waiting.seconds_waited(), 0.35);
+    EXPECT_GE(std::atof(read_file(waits).c_str()), 0.35);
+    fs::remove_all(root);
+
+    SpawnOptions sleeper;
+    sleeper.argv = {"/bin/sh", "-c", "sleep 1.2; echo done"};
+    sleeper.environment = minimal_environment();
+    sleeper.more_wall_seconds = [] { return 3.0; };
+    CommandResult const extended = run_command(sleeper, 0.3, 1024);
+    EXPECT_FALSE(extended.timed_out) << "0.3 s and 3 s of waits";
+    EXPECT_EQ(extended.output, "done\n");
+    sleeper.more_wall_seconds = [] { return 0.0; };
+    EXPECT_TRUE(run_command(sleeper, 0.3, 1024).timed_out);
+}
+
 INSTANTIATE_TEST_SUITE_P(Levels, Turns, ::testing::Values(Level::bubblewrap, Level::users),
                          [](const ::testing::TestParamInfo<Level>& info) { return std::string(name_of(info.param)); });
 

@@ -5,6 +5,7 @@
 #include "files/strict_json.hpp"
 #include "files/temporary_folder.hpp"
 #include "files/text_files.hpp"
+#include "files/whole_file.hpp"
 #include "report/report_json.hpp"
 #include "report/reports.hpp"
 #include "process/process.hpp"
@@ -13,6 +14,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <atomic>
 #include <fstream>
 #include <thread>
@@ -119,6 +121,17 @@ void grade_one(StudentOutcome& student, const BatchOptions& options, const Rubri
     spawn.environment.push_back("GRADER_TOOLCHAIN=" + options.toolchain_file.string());
     spawn.environment.push_back("NO_COLOR=1");
     spawn.after_exit = kill_what_a_grader_left;  // what a grader killed at its timeout could not end
+    // its waits for other students' turns (a dependent runs alone) are not its time: red team 11's
+    // dependent that slept in its calls held the turn for minutes, and the students graded beside
+    // it were stopped at their timeout; at most three timeouts more
+    fs::path const waits = temporary.path() / "turn-waits";
+    spawn.argv.insert(spawn.argv.end(), {"--turn-waits", waits.string()});
+    double const most_waited = 3 * options.seconds_per_submission;
+    spawn.more_wall_seconds = [waits, most_waited] {
+        std::optional<std::string> const text = read_whole_file(waits);
+        double const waited = text ? std::atof(text->c_str()) : 0.0;
+        return std::clamp(waited, 0.0, most_waited);
+    };
     CommandResult const run = run_command(spawn, options.seconds_per_submission, log_cap);
     write_text(folder / "grader.log", run.output);
     student.seconds = run.wall_seconds;

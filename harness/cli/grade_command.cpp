@@ -102,6 +102,7 @@ int grade(const GradeArguments& args)
     options.also_hidden.assign(args.hidden.begin(), args.hidden.end());
     options.timed_lock = args.timed_lock;
     options.program_lock = args.program_lock;
+    options.turn_waits = args.turn_waits;
     options.seed = args.seed;
     if (!args.seed.empty() && !can_draw_inputs(toolchain))
         throw UsageError("--seed: this grader has no reference programs (a student kit): the drawn cases are the "

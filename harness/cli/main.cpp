@@ -89,6 +89,9 @@ int main(int argc, char** argv)
                               "share this file's lock with the graders beside it: a dependent exercise's test program "
                               "runs alone (grader batch gives it)");
     grade_command->add_flag("-v,--verbose", args.verbose, "show passed tests too");
+    grade_command->add_option("--turn-waits", args.turn_waits,
+                              "write here the seconds spent waiting for turns (grader batch gives it)")
+        ->group("");
     grade_command->add_flag("--none-handed-in-is-graded", args.none_handed_in_is_graded,
                             "a folder with none of the files is graded (0), not a usage error (grader batch gives it)")
         ->group("");  // not shown: grader batch's

@@ -375,7 +375,7 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
     // where a later program finds it (the page cache of a file both may read: red team) reaches
     // no program that runs later and would profit from the references' answers.
     bool const confined = options.isolation != Isolation::none;
-    ProgramTurns turns(confined, options.program_lock);
+    ProgramTurns turns(confined, options.program_lock, options.turn_waits);
     std::vector<std::vector<std::size_t>> groups(confined ? 2 : 1);
     for (std::size_t k = 0; k < chosen.size(); ++k)
         groups[confined && !find_exercise(chosen[k]->name)->depends_on.empty() ? 1 : 0].push_back(k);

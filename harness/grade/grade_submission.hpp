@@ -27,6 +27,7 @@ struct GradeOptions {
                                             // running side by side time one at a time
     std::filesystem::path program_lock;     // when set, shared with the graders beside it: a dependent's test
                                             // program runs alone among all of theirs (grade/program_turns.hpp)
+    std::filesystem::path turn_waits;       // when set, the seconds this grader waited for turns (grader batch's)
     std::string seed;                       // draws the seeded tests' extra cases (cases/seed.hpp); "" for
                                             // the build's, seed 0. Needs the reference programs.
 };

@@ -17,6 +17,7 @@
 
 #include "process/file_lock.hpp"
 
+#include <chrono>
 #include <filesystem>
 #include <mutex>
 #include <shared_mutex>
@@ -26,8 +27,10 @@ namespace grader {
 
 class ProgramTurns {
 public:
-    // `lock_file` empty: this grader's programs only (a submission graded alone)
-    ProgramTurns(bool taken, std::filesystem::path lock_file);
+    // `lock_file` empty: this grader's programs only (a submission graded alone). `waits_file`: where
+    // the seconds spent waiting for turns are written, in all, after each wait (grader batch reads
+    // them: a wait for another student's dependent is not this submission's time, red team 11)
+    ProgramTurns(bool taken, std::filesystem::path lock_file, std::filesystem::path waits_file = {});
 
     // Held while the program runs: the lock of this grader, then the batch's.
     class Turn {
@@ -42,11 +45,16 @@ public:
     Turn alone();           // a dependent's program
     Turn beside_others();   // any other program that holds student code
 
+    double seconds_waited() const;
+
 private:
     std::filesystem::path intent_file() const;
+    void waited_since(std::chrono::steady_clock::time_point start);
     bool taken_;
-    std::filesystem::path lock_file_;
+    std::filesystem::path lock_file_, waits_file_;
     std::shared_mutex local_;
+    mutable std::mutex waits_mutex_;
+    double seconds_waited_ = 0;
 };
 
 }  // namespace grader

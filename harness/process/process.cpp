@@ -450,8 +450,9 @@ CommandResult run_command(const SpawnOptions& options, double wall_seconds, std:
     CommandResult result;
     char buffer[65536];
     bool open = true;
+    auto const limit = [&] { return wall_seconds + (options.more_wall_seconds ? options.more_wall_seconds() : 0.0); };
     for (;;) {  // until it exits: one that closes its output and lives on is still held to wall_seconds
-        double const left = wall_seconds - seconds_since(start);
+        double const left = limit() - seconds_since(start);
         if (left <= 0) {
             result.timed_out = true;
             child.kill_group();
@@ -460,7 +461,8 @@ CommandResult run_command(const SpawnOptions& options, double wall_seconds, std:
         if (!open && child.try_wait())
             break;
         pollfd p{open ? child.output_fd() : -1, POLLIN, 0};
-        int const ready = poll(&p, 1, open ? int(left * 1000) + 1 : 2);
+        int const wait_ms = options.more_wall_seconds ? std::min(int(left * 1000) + 1, 1000) : int(left * 1000) + 1;
+        int const ready = poll(&p, 1, open ? wait_ms : 2);
         if (ready < 0 && errno == EINTR)
             continue;
         if (ready <= 0)

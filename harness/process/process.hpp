@@ -42,6 +42,9 @@ struct SpawnOptions {
                                                              // `bubblewrap`, the seccomp filter alone, handed
                                                              // to bubblewrap on bubblewrap_seccomp_fd
     std::function<void(int pid)> after_exit; // run by the grader once the child (that pid) is reaped (a sandbox's sweep)
+    // run_command: seconds added to its wall-clock limit, asked again as it runs (grader batch: the
+    // time a submission's grader waited for another's turn)
+    std::function<double()> more_wall_seconds;
     int cpu = -1;                            // run on this CPU only (the timed programs share one), or any
     std::vector<std::pair<int, int>> pass;   // (a descriptor of the grader's, the number the child gets it as),
                                              // numbers 3 and 4 without observation_pipe, else 7 and up

@@ -114,7 +114,8 @@ int main(int argc, char** argv)
     batch_command->add_option("--sandbox", batch_args.sandbox, "confine each submission (see grade --help)")
         ->check(CLI::IsMember({"auto", "on", "bubblewrap", "users", "off"}))
         ->capture_default_str();
-    batch_command->add_option("--timeout", batch_args.timeout, "seconds one submission may take in all")
+    batch_command->add_option("--timeout", batch_args.timeout,
+                              "seconds one submission may take in all, besides its waits for other students' turns")
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
     batch_command->add_option("--seeds", batch_args.seeds,

@@ -113,6 +113,17 @@ std::string cap(std::string text)
     return text;
 }
 
+// The build's end: its log (capped), the diagnostics read from it, and the failure, if any.
+BuildResult& finished(BuildResult& result, const std::string& log, BuildResult::Failure failure = BuildResult::Failure::none,
+                      std::string message = "")
+{
+    result.log = cap(log);
+    result.diagnostics = parse_diagnostics(result.log);
+    result.failure = failure;
+    result.message = std::move(message);
+    return result;
+}
+
 }  // namespace
 
 BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& exercise, const fs::path& source_dir,
@@ -179,9 +190,7 @@ BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& e
     result.compile_seconds = build.seconds;
     if (build.ok) {
         result.executable_key = files_key({result.executable});
-        result.log = cap(build.output);
-        result.diagnostics = parse_diagnostics(result.log);
-        return result;
+        return finished(result, build.output);
     }
 
     // it failed. With one file, and no word from the linker, or stopped at its time: that file does
@@ -191,29 +200,17 @@ BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& e
     bool const linker_spoke = build.output.find("collect2") != std::string::npos ||
                               build.output.find("ld returned") != std::string::npos ||
                               build.output.find("undefined reference") != std::string::npos;
-    if ((sources.size() == 1 && !linker_spoke) || build.timed_out) {
-        result.failure = BuildResult::Failure::compile_error;
-        result.message = sources[0].filename().string() + " does not compile";
-        result.log = cap(build.output);
-        result.diagnostics = parse_diagnostics(result.log);
-        return result;
-    }
+    if ((sources.size() == 1 && !linker_spoke) || build.timed_out)
+        return finished(result, build.output, BuildResult::Failure::compile_error,
+                        sources[0].filename().string() + " does not compile");
     for (std::size_t i = 0; i < sources.size(); ++i) {
         Step const step = compile_alone(toolchain, as_handed_in(sources[i], source_dir), copies[i], work_dir, confinement);
         result.compile_seconds += step.seconds;
-        if (!step.ok) {
-            result.failure = BuildResult::Failure::compile_error;
-            result.message = sources[i].filename().string() + " does not compile";
-            result.log = cap(step.output);
-            result.diagnostics = parse_diagnostics(result.log);
-            return result;
-        }
+        if (!step.ok)
+            return finished(result, step.output, BuildResult::Failure::compile_error,
+                            sources[i].filename().string() + " does not compile");
     }
-    result.failure = BuildResult::Failure::link_error;
-    result.message = exercise.source_file() + " does not link";
-    result.log = cap(build.output);
-    result.diagnostics = parse_diagnostics(result.log);
-    return result;
+    return finished(result, build.output, BuildResult::Failure::link_error, exercise.source_file() + " does not link");
 }
 
 }  // namespace grader

@@ -258,9 +258,11 @@ add_custom_target(reference_observations DEPENDS ${observation_files})
 
 # --- grader view: a window (GLFW) with the render tests, yours, the reference's, the difference.
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
-add_executable(grader_viewer view/viewer_main.cpp images/png_files.cpp images/compare_images.cpp toolchain/toolchain.cpp
-  cases/seed.cpp cases/sent_cases.cpp cases/variation.cpp $<TARGET_OBJECTS:phong_cases>)  # the phong cases draw some of theirs from a seed
-target_link_libraries(grader_viewer PRIVATE grader_scenes grader_gl PkgConfig::GLFW CLI11::CLI11 nlohmann_json::nlohmann_json)
+# The exercises' live scenes (grader_exercise(... VIEW)) come with their cases, which may draw from a seed.
+get_property(view_sources GLOBAL PROPERTY GRADER_VIEW_SOURCES)
+add_executable(grader_viewer view/viewer_main.cpp view/live_scenes.cpp view/graded_renders.cpp cli/did_you_mean.cpp images/png_files.cpp
+  images/compare_images.cpp toolchain/toolchain.cpp cases/seed.cpp cases/sent_cases.cpp cases/variation.cpp ${view_sources})
+target_link_libraries(grader_viewer PRIVATE grader_scenes grader_gl PkgConfig::GLFW CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_definitions(grader_viewer PRIVATE GRADER_TOOLCHAIN_FILE="${CMAKE_BINARY_DIR}/toolchain.json")
 set_target_properties(grader_viewer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 

@@ -50,6 +50,49 @@ TEST(Viewer, DrawsTheDifferenceInAWindowUnderXvfb)
     EXPECT_GT(red, 100) << "the missing highlights are marked";
 }
 
+// An exercise the viewer cannot draw live (normals, in C++) is graded first, and shown from the
+// grader's images: the difference of a mesh whose normals point inwards is red where it is lit.
+TEST(Viewer, ShowsAnyExerciseThatRendersFromTheGradersImages)
+{
+    fs::path const screenshot = fs::temp_directory_path() / ("view-normals-" + std::to_string(::getpid()) + ".png");
+    fs::path const submission = copy_of_solutions();
+    fs::path const source = submission / "normals.cpp";
+    write_file(source, mutate(read_file(source), {{"glm::vec3 const unit = glm::normalize(n);", "glm::vec3 const unit = -glm::normalize(n);"}}));
+    fs::path const out = submission / "report";
+    CommandResult const r = run_viewer({"/usr/bin/xvfb-run", "-a", grader_path().string(), "view", "normals", "--source",
+                                        submission.string(), "--out", out.string(), "--test", "render_irregular", "--show",
+                                        "difference", "--size", "128", "--screenshot", screenshot.string()});
+    bool const report_written = fs::exists(out / "report.json");
+    fs::remove_all(submission);
+    ASSERT_TRUE(r.succeeded()) << r.output;
+    EXPECT_TRUE(report_written) << "the grading's report is kept in --out";
+    EXPECT_NE(r.output.find("failed render_irregular"), std::string::npos) << "the grader's report on the terminal\n" << r.output;
+    EXPECT_NE(r.output.find("render_irregular - failed 0/2"), std::string::npos) << r.output;
+
+    Image const image = PngFiles(GRADER_TEST_PNG_MODULE).read(screenshot);
+    fs::remove(screenshot);
+    int red = 0;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) {
+            std::uint8_t const* p = image.at(x, y);
+            red += p[0] == 255 && p[1] == 32 && p[2] == 32;
+        }
+    EXPECT_GT(red, 1000) << "the difference image, enlarged to the window";
+}
+
+TEST(Viewer, NamesTheExercisesThatRender)
+{
+    for (char const* name : {"bresenham", "normls"}) {
+        CommandResult const r = run_viewer({grader_path().string(), "view", name});
+        EXPECT_EQ(r.status.code, 2) << r.output;
+        EXPECT_NE(r.output.find("those that do are phong, normals, uv_grid, tangent_space, parallax, env_mapping"),
+                  std::string::npos) << r.output;
+    }
+    EXPECT_NE(run_viewer({grader_path().string(), "view", "normls"}).output.find("did you mean normals?"), std::string::npos);
+    EXPECT_EQ(run_viewer({grader_path().string(), "view", "--size", "1"}).status.code, 2) << "a usage error exits 2, not CLI11's 105";
+    EXPECT_EQ(run_viewer({grader_path().string(), "view", "--help"}).status.code, 0);
+}
+
 TEST(Viewer, WithoutADisplayItSaysSoAndFails)
 {
     CommandResult const r = run_viewer({grader_path().string(), "view", "phong"});

@@ -1,5 +1,6 @@
 // The grader command: its subcommands' options (CLI11), and the call to each (commands.hpp).
 // See `grader --help`.
+#include "catalog/catalog.hpp"
 #include "commands.hpp"
 #include "did_you_mean.hpp"
 
@@ -214,7 +215,13 @@ int main(int argc, char** argv)
         if (*chart_command)
             return chart(chart_args);
         if (*view_command) {
+            std::vector<std::string> rendering;
+            for (grader::ExerciseSpec const& spec : grader::catalog())  // those with render tests, render_*
+                if (std::any_of(spec.tests.begin(), spec.tests.end(), [](const std::string& t) { return t.rfind("render_", 0) == 0; }))
+                    rendering.push_back(spec.name);
             std::vector<std::string> arguments = view_command->remaining();
+            arguments.insert(arguments.begin(), {"--exercises-that-render", listed(rendering), "--grader",
+                                                 fs::read_symlink("/proc/self/exe").string()});
             std::vector<char*> argv_view = {const_cast<char*>(GRADER_VIEWER)};
             for (std::string& a : arguments)
                 argv_view.push_back(a.data());

@@ -13,6 +13,8 @@
 #   CASES FILE...           the cases: linked into the test program and into the grader
 #   PROBE FILE...           the test program's own part: runs the cases on the student's code
 #   JUDGE FILE...           the grader's part (trusted): NAME_exercise.cpp, the judge, the charts
+#   [VIEW FILE...]          what `grader view` draws live (view/live_scenes.hpp), linked into the viewer
+#                           with the cases; without it the viewer shows the grader's images
 #   [SHADERS FILE...]       shaders of its own that its test program builds (copied into the build's
 #                           public files, public/shaders/NAME/, which the sandbox shows; the probe
 #                           finds them at GRADER_EXERCISE_SHADERS_OF_ITS_OWN)
@@ -25,7 +27,7 @@
 
 function(grader_exercise name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "RENDERS;TIMED" "LANGUAGE"
-                        "DEPENDS;CASES;PROBE;JUDGE;SHADERS;PREREQUISITE_CLIENT;PREREQUISITE_SERVER")
+                        "DEPENDS;CASES;PROBE;JUDGE;SHADERS;VIEW;PREREQUISITE_CLIENT;PREREQUISITE_SERVER")
   get_filename_component(folder ${CMAKE_CURRENT_SOURCE_DIR} NAME)
   if(NOT name STREQUAL folder)
     message(FATAL_ERROR "harness/exercises/${folder}: declares grader_exercise(${name}); an exercise is named as its folder")
@@ -102,6 +104,13 @@ function(grader_exercise name)
     target_include_directories(${name}_prerequisite_answers PRIVATE ${CMAKE_SOURCE_DIR}/exercises ${GRADER_HARNESS_DIR})
     target_link_libraries(${name}_prerequisite_answers PRIVATE glm::glm)
     set_property(GLOBAL APPEND PROPERTY GRADER_SERVED_EXERCISES ${name})
+  endif()
+
+  foreach(file IN LISTS arg_VIEW)
+    set_property(GLOBAL APPEND PROPERTY GRADER_VIEW_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${file})
+  endforeach()
+  if(arg_VIEW)
+    set_property(GLOBAL APPEND PROPERTY GRADER_VIEW_SOURCES $<TARGET_OBJECTS:${name}_cases>)
   endif()
 
   set_property(GLOBAL APPEND PROPERTY GRADER_EXERCISES ${name})

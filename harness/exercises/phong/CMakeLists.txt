@@ -2,4 +2,5 @@ grader_exercise(phong
   LANGUAGE glsl
   CASES phong_cases.cpp
   PROBE phong_probe.cpp
-  JUDGE phong_exercise.cpp phong_judge.cpp phong_charts.cpp)
+  JUDGE phong_exercise.cpp phong_judge.cpp phong_charts.cpp
+  VIEW phong_view.cpp)

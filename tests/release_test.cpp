@@ -96,6 +96,8 @@ TEST(Release, TheKitBuildsAloneAndGradesWithoutSolutions)
     // solutions/ carries), of the hidden tests, or of the grader's own tests
     EXPECT_FALSE(fs::exists(kit / "solutions"));
     EXPECT_FALSE(fs::exists(kit / "tests"));
+    for (auto const& f : fs::recursive_directory_iterator(kit))
+        EXPECT_NE(f.path().filename(), "calibration.json") << f.path() << ": an exercise's mutations of its reference";
     std::vector<std::string> solutions;
     for (auto const& f : fs::recursive_directory_iterator(repository() / "solutions"))
         if (f.is_regular_file())

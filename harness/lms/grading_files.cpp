@@ -9,10 +9,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// Dot files, and an exercise's calibration (harness/exercises/NAME/calibration.json: mutations of
+// its reference, the harness's own test material), which grading never reads.
 bool hidden(const fs::path& path)
 {
     std::string const name = path.filename().string();
-    return !name.empty() && name[0] == '.';
+    return (!name.empty() && name[0] == '.') || (name == "calibration.json" && path.parent_path().parent_path().filename() == "exercises");
 }
 
 }  // namespace

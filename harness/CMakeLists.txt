@@ -327,7 +327,7 @@ add_library(grader_core STATIC
   build/diagnostics.cpp build/build_test_program.cpp build/handed_in_file.cpp
   run/run_test_program.cpp run/sandbox.cpp run/user_sweep.cpp run/live_processes.cpp run/folder_access.cpp run/disk_use.cpp
   run/timed_comparison.cpp run/prerequisite_process.cpp judge/speed_score.cpp
-  judge/results.cpp judge/show.cpp judge/raster_picture.cpp judge/verdict.cpp judge/judge_exercise.cpp judge/render_judge.cpp
+  judge/results.cpp judge/show.cpp judge/raster_picture.cpp judge/verdict.cpp judge/judge_exercise.cpp judge/render_judge.cpp judge/replayed_renders.cpp
   report/report_json.cpp report/page_template.cpp ${page_templates_cpp} report/gradescope_report.cpp report/classroom_report.cpp report/terminal_report.cpp
   images/png_files.cpp images/compare_images.cpp build/build_shader_program.cpp report/render_images.cpp
   references/make_references.cpp

@@ -1,6 +1,8 @@
 // The judges on hand-made values: what breaks a property fails, with a message that shows it.
 #include "catalog/catalog.hpp"
 #include "judge/verdict.hpp"
+#include "judge/replayed_renders.hpp"
+#include "images/compare_images.hpp"
 #include "judge/raster_picture.hpp"
 #include "judge/show.hpp"
 
@@ -123,6 +125,50 @@ TEST(RasterPicture, PixelsAtTheEndsOfTheIntegersNeitherOverflowNorHang)
     EXPECT_EQ(raster_picture({{0, INT_MIN}}, {{0, INT_MAX}}), "");
     std::string const edge = raster_picture({{INT_MAX - 1, INT_MAX}}, {{INT_MAX, INT_MAX}});
     EXPECT_NE(edge.find("| ?!"), std::string::npos) << edge;
+}
+
+// Under a seed: an image nearer the public scene's reference than this scene's scores nothing,
+// however near this scene's it is (red team 13: a replayed image kept up to 1.13 points where the
+// moved scene changed 0.44 % of the pixels). An honest image, and one from another driver, keep theirs.
+TEST(ReplayedRenders, AnImageNearerThePublicScenesScoresNothing)
+{
+    auto const image = [](int changed_from, int changed_to, std::uint8_t value) {
+        Image i{64, 64, std::vector<std::uint8_t>(64 * 64 * 4, 100)};
+        for (int k = changed_from; k < changed_to; ++k)
+            i.rgba[std::size_t(k) * 4] = value;
+        return i;
+    };
+    Image const public_image = image(0, 0, 0), this_scene = image(0, 20, 200);  // 20 pixels moved: 0.49 %
+    RubricExercise rubric{"uv_grid", {}, {RubricTest{"render_cylinder", 1}}};
+    ReferenceObservations public_references;
+    public_references["render_cylinder"].values[0] = encode(public_image);
+    auto const judged = [&](const Image& student) {
+        std::vector<TestResult> results(1);
+        results[0].name = "render_cylinder";
+        ImageComparison const c = compare_images(student, this_scene, ImageTolerance{});
+        results[0].score = c.score, results[0].max_score = 1, results[0].status = c.score >= 1 ? Status::passed : Status::failed;
+        results[0].render = RenderOutcome{c, student, this_scene};
+        refuse_public_renders(results, public_references, rubric);
+        return results[0];
+    };
+    TestResult const replayed = judged(public_image);
+    EXPECT_GT(compare_images(public_image, this_scene, ImageTolerance{}).score, 0.5) << "the partial credit it had";
+    EXPECT_EQ(replayed.score, 0);
+    EXPECT_EQ(replayed.status, Status::failed);
+    EXPECT_NE(replayed.output.find("this is the public scene's image"), std::string::npos) << replayed.output;
+
+    EXPECT_EQ(judged(this_scene).score, 1) << "the honest image";
+    Image another_driver = this_scene;
+    for (int k = 2000; k < 2010; ++k)
+        another_driver.rgba[std::size_t(k) * 4] = 0;  // 10 edge pixels of its own
+    EXPECT_GT(judged(another_driver).score, 0.5) << "another driver's";
+    Image half_replayed = public_image;  // the public image and half of the scene's change
+    for (int k = 0; k < 10; ++k)
+        half_replayed.rgba[std::size_t(k) * 4] = 200;
+    EXPECT_GT(judged(half_replayed).score, 0) << "as near one as the other: judged on its likeness";
+
+    public_references["render_cylinder"].values[0] = encode(this_scene);  // a move that changed nothing
+    EXPECT_EQ(judged(this_scene).score, 1);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "images/png_files.hpp"
 #include "catalog/catalog.hpp"
 #include "judge/judge_exercise.hpp"
+#include "judge/replayed_renders.hpp"
 #include "process/process.hpp"
 #include "run/folder_access.hpp"
 #include "run/run_test_program.hpp"
@@ -98,6 +99,7 @@ struct InProgress {
     bool ready = false;
     BuildResult build;
     ReferenceObservations reference;
+    ReferenceObservations public_references;  // under a seed: the unseeded ones, the renders' committed images
     ProgramRun run;
     RunOptions options;
 };
@@ -238,6 +240,8 @@ InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, c
     // (cases/sent_cases.hpp), in its build folder, which it reads only. A GLSL exercise's draws them.
     if (seed != 0 && !untimed.empty()) {
         std::string const seed_argument = "--seed=" + std::to_string(seed);
+        if (renders)
+            e.public_references = e.reference;
         fs::path const cases_file = glsl ? fs::path() : exercise_dir / "build" / "drawn_cases.cbor";
         redrawn = std::async(std::launch::async, [&, cases_file] {
             redraw_reference(rubric, untimed, toolchain.exercises.at(spec.name), seed, renders, !spec.shader_files.empty(),
@@ -305,6 +309,7 @@ ExerciseResult judge(InProgress& e, const ExerciseSpec& spec, const RubricExerci
     result.program_output = e.run.output;
     result.program_starts = e.run.starts;
     result.tests = judge_exercise(spec, rubric, e.run, e.reference);
+    refuse_public_renders(result.tests, e.public_references, rubric);
     for (TestResult const& test : result.tests)
         result.score += test.score;
     return result;

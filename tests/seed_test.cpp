@@ -19,6 +19,7 @@
 #include "exercises/phong/phong_cases.hpp"
 #include "exercises/scanline/scanline_cases.hpp"
 #include "cases/seed.hpp"
+#include "cases/variation.hpp"
 #include "judge/judge_exercise.hpp"
 #include "rubric/rubric.hpp"
 #include "toolchain/toolchain.hpp"
@@ -161,6 +162,27 @@ TEST(Seeds, EveryRendersSceneIsDrawnFromTheSeed)
                       render_scenes.count(spec.name) == 1)
                 << spec.name << ": its renders' scenes are not checked here";
     EXPECT_EQ(render_scenes.size(), 6u);
+}
+
+// A render's view is never moved by almost nothing (red team 13: a cylinder's view drawn so near
+// the public one that a replayed public image kept part of its points): the eye turns by 4 degrees
+// at least, the light by 10.
+TEST(Seeds, ARendersViewIsNeverMovedByAlmostNothing)
+{
+    struct View {
+        glm::vec3 eye{0, 0, 5}, target{0}, up{0, 1, 0}, light{3, 0, 3};
+    };
+    auto const degrees = [](glm::vec3 a, glm::vec3 b) { return glm::degrees(std::acos(glm::clamp(glm::dot(glm::normalize(a), glm::normalize(b)), -1.0f, 1.0f))); };
+    float least_eye = 180, least_light = 180;
+    for (int k = 0; k < 500; ++k) {
+        View view;
+        cases::Draw draw("view " + std::to_string(k));
+        cases::turn_view(view, draw);
+        least_eye = std::min(least_eye, degrees(view.eye, View{}.eye));
+        least_light = std::min(least_light, degrees(view.light, View{}.light));
+    }
+    EXPECT_GE(least_eye, 3.99f);
+    EXPECT_GE(least_light, 9.99f);
 }
 
 // Under a seed a render is judged against the reference's render of the drawn scene, not the

@@ -54,13 +54,21 @@ void rotate_cases(std::vector<Case>& cases, Draw& draw)
     cases = std::move(rotated);
 }
 
+// least to most, one way or the other: a render's move is never so small that its image stays the
+// public one (red team 13: a view turned by almost nothing changed 0.44 % of a render's pixels)
+inline float either_way(Draw& draw, double least, double most)
+{
+    double const amount = draw.uniform(least, most);
+    return float(draw.integer(0, 1) ? amount : -amount);
+}
+
 // A render of the C++ exercises (a MeshView: eye, target, up, light), moved: the eye turned about
-// the up axis through the target by up to 15 degrees, the light by up to 40.
+// the up axis through the target by 4 to 15 degrees, the light by 10 to 40.
 template <class View>
 void turn_view(View& view, Draw& draw)
 {
-    view.eye = turned(view.eye, view.target, view.up, float(draw.uniform(-15, 15)));
-    view.light = turned(view.light, view.target, view.up, float(draw.uniform(-40, 40)));
+    view.eye = turned(view.eye, view.target, view.up, either_way(draw, 4, 15));
+    view.light = turned(view.light, view.target, view.up, either_way(draw, 10, 40));
 }
 
 // v tilted by a drawn angle about a drawn axis across it: at most max_degrees, and a third of its

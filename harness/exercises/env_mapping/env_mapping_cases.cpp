@@ -136,7 +136,7 @@ std::vector<RenderTest> make_render_tests()
 // about the sphere.
 void move_view(RenderTest& test, Draw& draw)
 {
-    float const yaw = float(draw.uniform(-15, 15)), pitch = float(draw.uniform(-8, 8));
+    float const yaw = either_way(draw, 4, 15), pitch = float(draw.uniform(-8, 8));
     bool const skybox = test.scene == Scene::skybox;
     vec3 const centre = skybox ? test.eye : test.target;
     vec3& moved = skybox ? test.target : test.eye;

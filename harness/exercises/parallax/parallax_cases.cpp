@@ -79,7 +79,7 @@ std::vector<RenderTest> make_render_tests()
 void move_view(RenderTest& test, Draw& draw)
 {
     test.view_degrees += float(draw.uniform(-4, std::min(4.0f, 86 - test.view_degrees)));
-    test.azimuth_degrees = float(draw.uniform(-20, 20));
+    test.azimuth_degrees = either_way(draw, 5, 20);
 }
 
 std::string moved_by(glm::ivec2 shift)

@@ -192,9 +192,9 @@ void move_scene(RenderTest& test, Draw& draw)
     Scene& s = test.scene;
     auto const in = [&](double low, double high) { return float(draw.uniform(low, high)); };
     vec3 const vertical(0, 1, 0);
-    s.eye = turned(s.eye, s.target, vertical, in(-12, 12));
+    s.eye = turned(s.eye, s.target, vertical, either_way(draw, 4, 12));
     for (Light& light : s.lights)
-        light.position = turned(light.position, s.target, vertical, in(-30, 30));
+        light.position = turned(light.position, s.target, vertical, either_way(draw, 10, 30));
     if (s.mesh == MeshKind::sphere)
         s.model = glm::rotate(s.model, glm::radians(in(-30, 30)), vertical);
     s.fog_distance *= in(0.8, 1.25);  // the fog's plane barely changes with the view (red team 9)

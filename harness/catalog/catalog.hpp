@@ -6,6 +6,7 @@
 // makes of them (exercise_registry.cpp in the build), in grader.json's order.
 #pragma once
 
+#include <algorithm>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -41,7 +42,12 @@ struct ExerciseSpec {
     std::vector<ChartMaker> charts = {};
     // the student's file, relative to the submission: NAME.cpp, or shaders/NAME.glsl
     std::string source_file() const { return language == Language::cpp ? name + ".cpp" : "shaders/" + name + ".glsl"; }
+    bool has_render_tests() const;
 };
+
+// A render test is named render_*: it draws an image, judged against the reference's.
+inline bool is_render_test(std::string_view test) { return test.substr(0, 7) == "render_"; }
+inline bool ExerciseSpec::has_render_tests() const { return std::any_of(tests.begin(), tests.end(), [](const std::string& t) { return is_render_test(t); }); }
 
 const std::vector<ExerciseSpec>& catalog();
 const ExerciseSpec* find_exercise(std::string_view name);  // nullptr when unknown

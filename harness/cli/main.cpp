@@ -216,8 +216,8 @@ int main(int argc, char** argv)
             return chart(chart_args);
         if (*view_command) {
             std::vector<std::string> rendering;
-            for (grader::ExerciseSpec const& spec : grader::catalog())  // those with render tests, render_*
-                if (std::any_of(spec.tests.begin(), spec.tests.end(), [](const std::string& t) { return t.rfind("render_", 0) == 0; }))
+            for (grader::ExerciseSpec const& spec : grader::catalog())
+                if (spec.has_render_tests())
                     rendering.push_back(spec.name);
             std::vector<std::string> arguments = view_command->remaining();
             arguments.insert(arguments.begin(), {"--exercises-that-render", listed(rendering), "--grader",

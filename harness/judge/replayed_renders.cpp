@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 namespace grader {
 
 void refuse_public_renders(std::vector<TestResult>& results, const ReferenceObservations& public_references,

@@ -23,9 +23,7 @@ ReferenceRun make_reference_images(const Toolchain& toolchain, const std::vector
     fs::path const& work_dir = work.path();
 
     for (ExerciseSpec const& spec : catalog()) {
-        bool const renders = std::any_of(spec.tests.begin(), spec.tests.end(),
-                                         [](const std::string& t) { return t.rfind("render_", 0) == 0; });
-        if (!renders || (!exercises.empty() && std::find(exercises.begin(), exercises.end(), spec.name) == exercises.end()))
+        if (!spec.has_render_tests() || (!exercises.empty() && std::find(exercises.begin(), exercises.end(), spec.name) == exercises.end()))
             continue;
         ExerciseToolchain const& tools = toolchain.exercises.at(spec.name);
         if (tools.reference_program.empty())
@@ -39,7 +37,7 @@ ReferenceRun make_reference_images(const Toolchain& toolchain, const std::vector
         options.view.scratch = work_dir / "scratch";
         std::vector<std::string> tests = {"compile_shaders"};
         for (std::string const& test : spec.tests)
-            if (test.rfind("render_", 0) == 0)
+            if (is_render_test(test))
                 tests.push_back(test);
         ProgramRun const run = run_test_program(tools.reference_program, tests, limits, options);
         TestRun const& compile = run.tests.at("compile_shaders");

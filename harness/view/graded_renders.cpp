@@ -1,5 +1,6 @@
 #include "view/graded_renders.hpp"
 
+#include "catalog/catalog.hpp"
 #include "images/png_files.hpp"
 
 #include <fmt/format.h>
@@ -9,7 +10,6 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
@@ -78,7 +78,7 @@ GradedRenders grade_and_load_renders(const fs::path& grader, const std::string& 
     for (nlohmann::json const& graded : report.at("exercises"))
         for (nlohmann::json const& test : graded.value("tests", nlohmann::json::array())) {
             std::string const name = test.value("name", "");
-            if (name.rfind("render_", 0) != 0)
+            if (!is_render_test(name))
                 continue;
             nlohmann::json const images = test.contains("render") ? test.at("render").value("images", nlohmann::json::object())
                                                                    : nlohmann::json::object();

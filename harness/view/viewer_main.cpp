@@ -192,11 +192,7 @@ void on_scroll(GLFWwindow* window, double, double dy)
     v.dirty = true;
 }
 
-}  // namespace
-
-namespace {
-
-int usage_error = 2, no_display = 3, failure = 1;
+constexpr int usage_error = 2, no_display = 3, failure = 1;
 
 // Opens GLFW, or says why not and what to do instead.
 bool open_display(const std::string& exercise)

@@ -20,6 +20,7 @@
 #include "exercises/scanline/scanline_cases.hpp"
 #include "cases/seed.hpp"
 #include "cases/variation.hpp"
+#include "grade/grade_submission.hpp"
 #include "judge/judge_exercise.hpp"
 #include "rubric/rubric.hpp"
 #include "toolchain/toolchain.hpp"
@@ -162,6 +163,27 @@ TEST(Seeds, EveryRendersSceneIsDrawnFromTheSeed)
                       render_scenes.count(spec.name) == 1)
                 << spec.name << ": its renders' scenes are not checked here";
     EXPECT_EQ(render_scenes.size(), 6u);
+}
+
+// The draw depends on the reference solutions, which students do not have: with the kit's code
+// alone nobody can work out a submission's cases or scenes before it is graded, and grind a
+// comment for a favourable one (red team 14). The same files and solutions draw the same.
+TEST(Seeds, TheDrawDependsOnSolutionsStudentsDoNotHave)
+{
+    fs::path const root = fresh_folder("drawing-seed");
+    fs::copy(repository() / "exercises", root / "submission", fs::copy_options::recursive);
+    fs::copy(repository() / "solutions", root / "solutions", fs::copy_options::recursive);
+    std::uint64_t const drawn = drawing_seed("alice", root / "submission", root / "solutions");
+    EXPECT_EQ(drawing_seed("alice", root / "submission", root / "solutions"), drawn);
+    EXPECT_NE(drawing_seed("bob", root / "submission", root / "solutions"), drawn);
+    EXPECT_EQ(drawing_seed("", root / "submission", root / "solutions"), 0u);
+    std::uint64_t const in_a_kit = drawing_seed("alice", root / "submission", root / "no-solutions");
+    EXPECT_NE(in_a_kit, drawn) << "the kit's draw is not the instructor's";
+    write_file(root / "solutions/bresenham.cpp", read_file(root / "solutions/bresenham.cpp") + "// another reference\n");
+    EXPECT_NE(drawing_seed("alice", root / "submission", root / "solutions"), drawn);
+    write_file(root / "submission/bresenham.cpp", read_file(root / "submission/bresenham.cpp") + "// a comment\n");
+    EXPECT_NE(drawing_seed("alice", root / "submission", root / "no-solutions"), in_a_kit);
+    fs::remove_all(root);
 }
 
 // A render's view is never moved by almost nothing (red team 13: a cylinder's view drawn so near

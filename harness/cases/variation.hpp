@@ -63,11 +63,18 @@ inline float either_way(Draw& draw, double least, double most)
 }
 
 // A render of the C++ exercises (a MeshView: eye, target, up, light), moved: the eye turned about
-// the up axis through the target by 4 to 15 degrees, the light by 10 to 40.
+// the up axis through the target by 4 to 15 degrees, raised or lowered by 3 to 8 and brought 4 to
+// 12 % nearer or further (a turn about the up axis alone leaves a cylinder's, a torus's or a
+// sphere's checker much as it was, and two students' scenes alike: red team 14), the light turned
+// by 10 to 40.
 template <class View>
 void turn_view(View& view, Draw& draw)
 {
     view.eye = turned(view.eye, view.target, view.up, either_way(draw, 4, 15));
+    glm::vec3 const across = glm::cross(view.eye - view.target, view.up);
+    if (glm::length(across) > 0)
+        view.eye = turned(view.eye, view.target, glm::normalize(across), either_way(draw, 3, 8));
+    view.eye = view.target + (view.eye - view.target) * (1 + either_way(draw, 0.04, 0.12));
     view.light = turned(view.light, view.target, view.up, either_way(draw, 10, 40));
 }
 

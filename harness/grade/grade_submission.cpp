@@ -315,9 +315,11 @@ ExerciseResult judge(InProgress& e, const ExerciseSpec& spec, const RubricExerci
     return result;
 }
 
-// The seed the drawn cases come from: the student's (their name, their e-mail) and what they
-// handed in, so that answers copied from one report into the next submission meet other cases.
-std::uint64_t drawing_seed(const std::string& student, const fs::path& source_dir)
+
+
+}  // namespace
+
+std::uint64_t drawing_seed(const std::string& student, const fs::path& source_dir, const fs::path& solutions)
 {
     if (student.empty())
         return 0;
@@ -327,11 +329,9 @@ std::uint64_t drawing_seed(const std::string& student, const fs::path& source_di
         for (std::string const& shader : spec.shader_files)
             files.push_back(source_dir / "shaders" / shader);
     }
-    return cases::seed_of(student + "\n" + files_key(files));
+    std::string const secret = fs::is_directory(solutions) ? folder_key(solutions) : "";
+    return cases::seed_of(student + "\n" + files_key(files) + "\n" + secret);
 }
-
-
-}  // namespace
 
 Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const GradeOptions& options)
 {
@@ -366,7 +366,7 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
                 report.notes.push_back(note);
     }
     // the reference's runs on the drawn inputs, and its timed runs: the grader's, seen by no one
-    std::uint64_t const seed = drawing_seed(options.seed, options.source_dir);
+    std::uint64_t const seed = drawing_seed(options.seed, options.source_dir, toolchain.repository / "solutions");
     cases::set_seed(seed);
     report.seed = options.seed;
     fs::path const reference_dir = work_dir / ".references";

@@ -34,4 +34,13 @@ struct GradeOptions {
 
 Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const GradeOptions& options);
 
+// The seed the drawn cases come from: the student's text (their name, their e-mail) and what they
+// handed in, so that answers copied from one report into the next submission meet other cases;
+// and the reference solutions, which only the instructor's checkout and the Gradescope package
+// have, so that nobody can draw a submission's cases or scenes beforehand with the kit's code and
+// change a comment until the draw suits them (red team 14: a scene near one whose image they hold).
+// 0 (the public cases) for an empty student; without solutions/ (a kit), the name and files alone.
+std::uint64_t drawing_seed(const std::string& student, const std::filesystem::path& source_dir,
+                           const std::filesystem::path& solutions);
+
 }  // namespace grader

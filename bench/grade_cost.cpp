@@ -1,11 +1,12 @@
 // What grading costs beyond compiling the student's files, measured in one run, interleaved:
-//   compile  the compiler alone on the submission's four files, with the grader's flags and as
-//            many at once as the grader builds (one per core)
+//   compile  the compiler alone on the C++ exercises' files (the catalog's), with the grader's
+//            flags and as many at once as the grader builds (one per core)
 //   grade    `grader grade` on the same files: build, run, judge, report
-//   regrade  the student's loop: one file edited, `grader grade --exercise` on it, against the
-//            compiler alone on that file
-//   phong    the same loop for the GLSL exercise (shaders compiled by the driver, renders)
+//   regrade  the student's loop: one file edited (the first C++ exercise's), `grader grade
+//            --exercise` on it, against the compiler alone on that file
+//   GLSL     the same loop for each GLSL exercise (shaders compiled by the driver, renders)
 // Prints medians and the harness's share, 1 - compile / grade. Usage: grade_cost [ROUNDS]
+#include "catalog/catalog.hpp"
 #include "process/process.hpp"
 #include "toolchain/toolchain.hpp"
 
@@ -14,6 +15,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -22,8 +24,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using grader::Clock;
-
-std::vector<std::string> const exercises = {"barycentric", "bresenham", "scanline", "matrices"};  // the C++ ones
 
 double median(std::vector<double> v)
 {
@@ -95,28 +95,36 @@ int main(int argc, char** argv)
     fs::path const folder = fs::temp_directory_path() / "grader-bench-submission";
     fs::remove_all(folder);
     fs::create_directories(folder);
-    for (std::string const& e : exercises)
-        fs::copy_file(toolchain.repository / "solutions" / (e + ".cpp"), folder / (e + ".cpp"));
+    std::vector<std::string> cpp, glsl;  // the exercises of each language, in the catalog's order
     fs::create_directories(folder / "shaders");
-    fs::copy_file(toolchain.repository / "solutions/shaders/phong.glsl", folder / "shaders/phong.glsl");
+    for (grader::ExerciseSpec const& e : grader::catalog()) {
+        (e.language == grader::Language::cpp ? cpp : glsl).push_back(e.name);
+        fs::copy_file(toolchain.repository / "solutions" / e.source_file(), folder / e.source_file());
+    }
+    std::string const edited = cpp.front();
 
-    std::vector<double> compile, full, compile_one, regrade, phong;
+    std::vector<double> compile, full, compile_one, regrade;
+    std::map<std::string, std::vector<double>> shader_regrade;
     grade(folder, {});  // warm the caches once, every exercise
     for (int round = 0; round < rounds; ++round) {
-        compile.push_back(compile_alone(toolchain, folder, exercises));
-        full.push_back(grade(folder, exercises));
-        std::ofstream(folder / "barycentric.cpp", std::ios::app) << "// edited in round " << round << "\n";
-        compile_one.push_back(compile_alone(toolchain, folder, {"barycentric"}));
-        regrade.push_back(grade(folder, {"barycentric"}));
-        std::ofstream(folder / "shaders/phong.glsl", std::ios::app) << "// edited in round " << round << "\n";
-        phong.push_back(grade(folder, {"phong"}));
+        compile.push_back(compile_alone(toolchain, folder, cpp));
+        full.push_back(grade(folder, cpp));
+        std::ofstream(folder / (edited + ".cpp"), std::ios::app) << "// edited in round " << round << "\n";
+        compile_one.push_back(compile_alone(toolchain, folder, {edited}));
+        regrade.push_back(grade(folder, {edited}));
+        for (std::string const& e : glsl) {
+            std::ofstream(folder / grader::find_exercise(e)->source_file(), std::ios::app) << "// edited in round " << round << "\n";
+            shader_regrade[e].push_back(grade(folder, {e}));
+        }
     }
     fs::remove_all(folder);
 
-    double const c = median(compile), g = median(full), c1 = median(compile_one), r = median(regrade), p = median(phong);
+    double const c = median(compile), g = median(full), c1 = median(compile_one), r = median(regrade);
     fmt::print("{} rounds, {} cores, medians:\n", rounds, std::thread::hardware_concurrency());
-    fmt::print("  four files:  compile alone {:.3f} s, grade {:.3f} s, harness share {:.0f} %\n", c, g, 100 * (1 - c / g));
-    fmt::print("  one file:    compile alone {:.3f} s, regrade {:.3f} s, harness share {:.0f} %\n", c1, r, 100 * (1 - c1 / r));
-    fmt::print("  phong:       regrade {:.3f} s (16 tests, 7 renders)\n", p);
+    fmt::print("  {} C++ files: compile alone {:.3f} s, grade {:.3f} s, harness share {:.0f} %\n", cpp.size(), c, g, 100 * (1 - c / g));
+    fmt::print("  one file ({}): compile alone {:.3f} s, regrade {:.3f} s, harness share {:.0f} %\n", edited, c1, r,
+               100 * (1 - c1 / r));
+    for (std::string const& e : glsl)
+        fmt::print("  {}: regrade {:.3f} s ({} tests)\n", e, median(shader_regrade[e]), grader::find_exercise(e)->tests.size());
     return 0;
 }

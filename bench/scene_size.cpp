@@ -1,7 +1,7 @@
 // Is each render test's image no larger than the comparison needs? For sizes from 16 to 64
 // pixels, render every render test with the reference shaders, with the reference on Mesa's
 // softpipe (a correct render that differs), and with the known-wrong variants of the calibration
-// (tests/calibration_test.cpp); score each against the reference at that size with the rubric's
+// (each exercise's tests/calibration.json, those that must fail a render); score each against the reference at that size with the rubric's
 // default metric. The smallest size where the correct ones keep full marks and every variant
 // that loses points at 64 still loses them is what the test needs. Usage: scene_size
 #include "catalog/catalog.hpp"
@@ -13,6 +13,9 @@
 #include "toolchain/toolchain.hpp"
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
 
 #include <filesystem>
 #include <fstream>
@@ -26,42 +29,31 @@ namespace {
 
 struct Variant {
     std::string name;
-    std::string find, replace;  // in the exercise's file of solutions/; empty: the reference itself
+    std::vector<std::pair<std::string, std::string>> changes;  // find, replace in `file` of solutions/; none: the reference
+    std::string file;                                          // relative to a submission
     bool softpipe = false;
 };
 
-std::map<std::string, std::vector<Variant>> const variants = {
-    {"phong",
-     {{"reference on softpipe", "", "", true},
-      {"no clamp on the diffuse term", "max(n_dot_l, 0.0)", "n_dot_l"},
-      {"specular times the albedo", "pow(max(dot(u_r, V), 0.0), shininess) * light_color",
-       "pow(max(dot(u_r, V), 0.0), shininess) * light_color * albedo"},
-      {"reflection with the wrong sign", "vec3 u_r = 2.0 * n_dot_l * N - L;", "vec3 u_r = L - 2.0 * n_dot_l * N;"},
-      {"fog blended the wrong way", "return (1.0 - gamma) * color + gamma * fog_color;",
-       "return gamma * color + (1.0 - gamma) * fog_color;"},
-      {"round in toon", "return floor(color * levels) / levels;", "return round(color * levels) / levels;"}}},
-    {"parallax",
-     {{"reference on softpipe", "", "", true},
-      {"without the division by V.z", "return uv + h * height_scale * V_tangent.xy / max(V_tangent.z, 0.1);",
-       "return uv + h * height_scale * V_tangent.xy;"},
-      {"with the wrong sign", "return uv + h * height_scale * V_tangent.xy / max(V_tangent.z, 0.1);",
-       "return uv - h * height_scale * V_tangent.xy / max(V_tangent.z, 0.1);"},
-      {"steep without interpolation", "            return uv + t_hit * top;", "            return uv + t * top;"}}},
-    {"normals",
-     {{"reference on softpipe", "", "", true},
-      {"inverted winding", "glm::vec3 const n = glm::cross(b - a, c - a);", "glm::vec3 const n = glm::cross(c - a, b - a);"}}},
-    {"uv_grid",
-     {{"reference on softpipe", "", "", true},
-      {"inverted triangles", "glm::uvec3 const triangle_1 = {idx, idx + 1 + Nv, idx + 1};",
-       "glm::uvec3 const triangle_1 = {idx, idx + 1, idx + 1 + Nv};"},
-      {"u over Nu, not Nu - 1", "float const u = ku / (Nu - 1.0f);", "float const u = ku / float(Nu);"}}},
-    {"tangent_space",
-     {{"reference on softpipe", "", "", true},
-      {"no handedness", "w = -1.0f;  // a mirrored island", "w = 1.0f;  // a mirrored island"},
-      {"B from the wrong cross product", "glm::dot(glm::cross(N, T), B_sum[v]) < 0.0f", "glm::dot(glm::cross(T, N), B_sum[v]) < 0.0f"}}},
-};
-
-bool is_glsl(const std::string& exercise) { return exercise == "phong" || exercise == "parallax"; }
+// An exercise's variants: the reference on softpipe, and the known-wrong variants of its
+// calibration (harness/exercises/NAME/tests/calibration.json) that must fail a render test.
+std::vector<Variant> variants_of(const ExerciseSpec& exercise, const fs::path& repository)
+{
+    std::vector<Variant> found = {{.name = "reference on softpipe", .softpipe = true}};
+    std::ifstream in(repository / "harness/exercises" / exercise.name / "tests/calibration.json");
+    if (!in)
+        return found;
+    nlohmann::json const calibration = nlohmann::json::parse(in);
+    for (nlohmann::json const& wrong : calibration.value("known_wrong", nlohmann::json::array())) {
+        std::vector<std::string> const must_fail = wrong.at("must_fail");
+        if (std::none_of(must_fail.begin(), must_fail.end(), [](const std::string& t) { return is_render_test(t); }))
+            continue;
+        Variant v{.name = wrong.at("name"), .file = wrong.value("file", exercise.source_file())};
+        for (nlohmann::json const& change : wrong.at("changes"))
+            v.changes.emplace_back(change.at("find"), change.at("replace"));
+        found.push_back(v);
+    }
+    return found;
+}
 
 std::string read(const fs::path& path)
 {
@@ -104,33 +96,34 @@ int main()
     fs::remove_all(work);
     fs::create_directories(work / "run");
     std::vector<int> const sizes = {16, 24, 32, 48, 64};
-    for (auto const& [exercise, list] : variants) {
+    for (ExerciseSpec const& spec : catalog()) {
+        if (!spec.has_render_tests())
+            continue;
+        std::string const& exercise = spec.name;
+        std::vector<Variant> const list = variants_of(spec, toolchain.repository);
+        bool const glsl = spec.language == Language::glsl;
         ExerciseToolchain const& tools = toolchain.exercises.at(exercise);
         std::vector<std::string> tests;
-        for (std::string const& name : find_exercise(exercise)->tests)
-            if (name.rfind("render_", 0) == 0)
+        for (std::string const& name : spec.tests)
+            if (is_render_test(name))
                 tests.push_back(name);
-        fs::path const file = is_glsl(exercise) ? tools.reference_shaders / (exercise + ".glsl")
-                                                : toolchain.repository / "solutions" / (exercise + ".cpp");
-        std::string const source = read(file);
         // each variant's test program: the probe with other shaders (GLSL), or built by the grader (C++)
         std::map<std::string, std::pair<fs::path, fs::path>> programs;  // name -> (program, shaders)
         for (Variant const& v : list) {
-            if (v.find.empty()) {
+            if (v.changes.empty()) {
                 programs[v.name] = {tools.reference_program, tools.reference_shaders};
                 continue;
             }
-            std::string text = source;
-            text.replace(text.find(v.find), v.find.size(), v.replace);
             fs::path const folder = work / "variants" / exercise / std::to_string(programs.size());
-            fs::create_directories(folder / "shaders");
-            if (is_glsl(exercise)) {
-                std::ofstream(folder / "shaders" / (exercise + ".glsl")) << text;
-                programs[v.name] = {tools.probe_library, folder / "shaders"};
+            fs::copy(toolchain.repository / "solutions", folder / "source", fs::copy_options::recursive);
+            std::string text = read(folder / "source" / v.file);
+            for (auto const& [find, replace] : v.changes)
+                text.replace(text.find(find), find.size(), replace);
+            std::ofstream(folder / "source" / v.file) << text;
+            if (glsl) {
+                programs[v.name] = {tools.probe_library, folder / "source/shaders"};
                 continue;
             }
-            fs::copy(toolchain.repository / "solutions", folder / "source", fs::copy_options::recursive);
-            std::ofstream(folder / "source" / (exercise + ".cpp")) << text;
             SpawnOptions options;
             options.argv = {GRADER_BENCH_GRADER, "grade", "--source", (folder / "source").string(), "--exercise", exercise,
                             "--out", "", "--json", "", "--keep-work", (folder / "work").string()};

@@ -32,8 +32,9 @@ struct BusyLoops {
         for (int k = 0; k < count; ++k)
             if (pid_t const pid = fork(); pid == 0) {
                 setpriority(PRIO_PROCESS, 0, -10);
-                for (volatile unsigned long spin = 0;; spin = spin + 1) {
-                }
+                volatile unsigned long spin = 0;
+                while (true)
+                    spin = spin + 1;
             } else {
                 loops.push_back(pid);
             }

@@ -169,9 +169,12 @@ foreach(ex IN LISTS GRADER_EXERCISES)
     target_include_directories(reference_${ex} PUBLIC ${CMAKE_SOURCE_DIR}/exercises)
     target_link_libraries(reference_${ex} PUBLIC glm::glm)
     target_compile_options(reference_${ex} PRIVATE ${reference_marker})
+    # the course's code, in the course's C++ (a student's file is compiled with student_flags)
+    set_target_properties(reference_${ex} PROPERTIES CXX_STANDARD 17)
 
     add_executable(reference_probe_${ex} ${CMAKE_SOURCE_DIR}/solutions/${ex}.cpp)
     target_compile_options(reference_probe_${ex} PRIVATE ${reference_marker})
+    set_target_properties(reference_probe_${ex} PROPERTIES CXX_STANDARD 17)
     target_link_libraries(reference_probe_${ex} PRIVATE probe_${ex})
     foreach(dependency IN LISTS depends_${ex})
       target_link_libraries(reference_probe_${ex} PRIVATE reference_${dependency})
@@ -187,6 +190,7 @@ foreach(ex IN LISTS GRADER_EXERCISES)
     target_include_directories(timed_reference_${ex} PRIVATE ${CMAKE_SOURCE_DIR}/exercises)
     target_link_libraries(timed_reference_${ex} PRIVATE glm::glm)
     target_compile_options(timed_reference_${ex} PRIVATE -O2 ${reference_marker})  # the students' optimisation
+    set_target_properties(timed_reference_${ex} PROPERTIES CXX_STANDARD 17)
     add_executable(timed_reference_probe_${ex} ${CMAKE_CURRENT_BINARY_DIR}/no_sources.cpp)
     target_link_libraries(timed_reference_probe_${ex} PRIVATE probe_${ex} timed_reference_${ex})
     set(timed_reference_program "$<TARGET_FILE:timed_reference_probe_${ex}>")
@@ -261,7 +265,8 @@ pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 # The exercises' live scenes (grader_exercise(... VIEW)) come with their cases, which may draw from a seed.
 get_property(view_sources GLOBAL PROPERTY GRADER_VIEW_SOURCES)
 add_executable(grader_viewer view/viewer_main.cpp view/live_scenes.cpp view/graded_renders.cpp cli/did_you_mean.cpp images/png_files.cpp
-  images/compare_images.cpp toolchain/toolchain.cpp cases/seed.cpp cases/sent_cases.cpp cases/variation.cpp ${view_sources})
+  images/compare_images.cpp toolchain/toolchain.cpp cases/seed.cpp cases/sent_cases.cpp cases/variation.cpp
+  report/report_json.cpp judge/results.cpp rubric/visibility.cpp files/strict_json.cpp files/text_files.cpp ${view_sources})
 target_link_libraries(grader_viewer PRIVATE grader_scenes grader_gl PkgConfig::GLFW CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_definitions(grader_viewer PRIVATE GRADER_TOOLCHAIN_FILE="${CMAKE_BINARY_DIR}/toolchain.json")
 set_target_properties(grader_viewer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
@@ -321,7 +326,7 @@ configure_file(${page_templates_cpp}.new ${page_templates_cpp} COPYONLY)  # touc
 add_library(grader_core STATIC
   $<TARGET_OBJECTS:grader_shared> $<TARGET_OBJECTS:grader_scenes>
   catalog/catalog.cpp ${CMAKE_CURRENT_BINARY_DIR}/exercise_registry.cpp
-  rubric/rubric.cpp
+  rubric/rubric.cpp rubric/visibility.cpp
   toolchain/toolchain.cpp
   process/process.cpp process/self_restriction.cpp process/file_lock.cpp
   build/diagnostics.cpp build/build_test_program.cpp build/handed_in_file.cpp
@@ -334,7 +339,7 @@ add_library(grader_core STATIC
   charts/chart.cpp charts/write_charts.cpp charts/measure.cpp charts/families.cpp
   grade/grade_submission.cpp grade/program_turns.cpp
   batch/submissions.cpp batch/unpack_archive.cpp batch/content_key.cpp batch/progress.cpp batch/score_changes.cpp
-  batch/grade_class.cpp batch/class_summary.cpp batch/class_report_html.cpp batch/write_archive.cpp
+  batch/grade_class.cpp batch/student_problems.cpp batch/class_summary.cpp batch/class_report_html.cpp batch/write_archive.cpp
   batch/merge_shards.cpp batch/student_outcome_json.cpp lms/gradescope_package.cpp lms/release_kit.cpp lms/grading_files.cpp files/text_files.cpp files/clear_way.cpp files/strict_json.cpp files/csv.cpp
   files/temporary_folder.cpp)
 foreach(ex IN LISTS GRADER_EXERCISES)

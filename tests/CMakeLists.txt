@@ -4,7 +4,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(grader_test_support STATIC support/grader_fixture.cpp support/reference_answers.cpp)
+add_library(grader_test_support STATIC support/grader_fixture.cpp support/reference_answers.cpp support/exercise_tests.cpp)
 target_link_libraries(grader_test_support PUBLIC grader_core GTest::gtest)
 target_compile_definitions(grader_test_support PUBLIC
   GRADER_TEST_REPOSITORY="${CMAKE_SOURCE_DIR}"
@@ -23,8 +23,11 @@ target_precompile_headers(unit_tests REUSE_FROM grader_test_support)
 target_link_libraries(unit_tests PRIVATE grader_gl grader_test_support GTest::gtest_main)
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 30)
 
+# with each exercise's own tests (TESTS in its grader_exercise(): harness/exercises/NAME/tests/)
+get_property(exercise_tests GLOBAL PROPERTY GRADER_EXERCISE_TESTS)
 add_executable(grading_tests grading_test.cpp hostile_test.cpp calibration_test.cpp cli_test.cpp viewer_test.cpp
-  chart_test.cpp sandbox_test.cpp batch_test.cpp shard_test.cpp seed_test.cpp keyed_tables_test.cpp load_test.cpp)
+  chart_test.cpp sandbox_test.cpp batch_test.cpp shard_test.cpp seed_test.cpp keyed_tables_test.cpp load_test.cpp
+  ${exercise_tests})
 target_precompile_headers(grading_tests REUSE_FROM grader_test_support)
 target_link_libraries(grading_tests PRIVATE grader_test_support GTest::gtest_main)
 add_dependencies(grading_tests grader)

@@ -66,6 +66,14 @@ std::map<std::string, std::map<std::string, std::string>> read_summary(const fs:
 
 nlohmann::json read_json(const fs::path& path) { return nlohmann::json::parse(read_file(path)); }
 
+int count_of(const std::string& text, const std::string& part)
+{
+    int count = 0;
+    for (std::size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1))
+        ++count;
+    return count;
+}
+
 // A class: folders, a nested .tar.gz, a flat .zip, an archive that climbs out, one that reads
 // another student's files, and a file that is no submission.
 fs::path make_class()
@@ -155,7 +163,7 @@ TEST(Batch, GradesAClassResumesAndSaysWhatMoved)
 
     // the first run: everyone graded, each from where their files were
     GraderRun const first = batch(class_folder, out);
-    ASSERT_EQ(first.exit_code, 0) << first.output;
+    ASSERT_EQ(first.exit_code, 1) << "erin's archive cannot be read: nothing of hers was graded\n" << first.output;
     EXPECT_NE(first.output.find("not a submission (neither a folder nor an archive): readme.txt"), std::string::npos)
         << first.output;
     auto summary = read_summary(out / "summary.csv");
@@ -188,16 +196,43 @@ TEST(Batch, GradesAClassResumesAndSaysWhatMoved)
     }
     nlohmann::json const json_summary = read_json(out / "summary.json");
     EXPECT_EQ(json_summary["students"].size(), 6u);
+
+    // what went wrong, by student: in summary.csv and .json, the class table and the last lines
+    EXPECT_EQ(summary["alice"]["problems"], "");
+    EXPECT_EQ(summary["bob"]["problems"], "") << "the stubs compile: wrong answers are no problem of this kind";
+    EXPECT_EQ(summary["dave"]["problems"], "does not compile: scanline");
+    EXPECT_EQ(summary["carol"]["problems"], "files skipped: carol-tp/notes.md");
+    EXPECT_EQ(summary["erin"]["problems"].rfind("unreadable archive: ", 0), 0u) << summary["erin"]["problems"];
+    for (auto const& student : json_summary["students"])
+        if (student["student"] == "dave") {
+            ASSERT_EQ(student["problems"].size(), 1u) << student["problems"];
+            EXPECT_EQ(student["problems"][0]["kind"], "does not compile");
+            EXPECT_EQ(student["problems"][0]["exercises"], nlohmann::json::array({"scanline"}));
+        }
+    EXPECT_NE(first.output.find("Problems: 1 unreadable archive (erin); 1 does not compile (dave); 1 files skipped (carol)"),
+              std::string::npos) << first.output;
+    EXPECT_NE(first.output.find("not graded: erin: "), std::string::npos) << first.output;
+    std::string const table = read_file(out / "index.html");
+    EXPECT_NE(table.find(R"(data-kinds="does not compile" data-places="does not compile@scanline")"), std::string::npos);
+    EXPECT_NE(table.find(R"(<select id="problem-filter">)"), std::string::npos);
+    EXPECT_NE(table.find("<td class=\"name problems\">does not compile: scanline</td>"), std::string::npos);
+    std::string const dave_page = read_file(out / "students/dave/index.html");
+    EXPECT_EQ(count_of(dave_page, "does not compile"), 1) << "a compile error is shown once, above its tests:\n" << dave_page;
+    EXPECT_NE(dave_page.find("<pre class=\"build-log\">"), std::string::npos);
+    EXPECT_NE(dave_page.find("^"), std::string::npos) << "the compiler's caret under the line";
     std::string const index = read_file(out / "index.html");
     EXPECT_NE(index.find("students/carol/index.html"), std::string::npos);
     EXPECT_NE(index.find("<title>100 %: 2</title>"), std::string::npos) << "alice and mallory: full marks, a bar of their own";
     EXPECT_NE(index.find("<title>90-99 %: 0</title>"), std::string::npos);
-    EXPECT_NE(index.find("<title>0-9 %: 2</title>"), std::string::npos) << "bob and erin";
+    EXPECT_NE(index.find("<title>0-9 %: 1</title>"), std::string::npos) << "bob (erin, not graded, is not counted)";
+    EXPECT_NE(index.find("5 submissions graded"), std::string::npos);
+    EXPECT_NE(index.find("1 not graded"), std::string::npos);
 
     // again, nothing changed: nothing graded
     GraderRun const second = batch(class_folder, out);
-    ASSERT_EQ(second.exit_code, 0) << second.output;
-    EXPECT_NE(second.output.find("0 graded, 6 unchanged"), std::string::npos) << second.output;
+    ASSERT_EQ(second.exit_code, 1) << second.output;  // erin's archive, still
+    EXPECT_NE(second.output.find("6 submissions: 0 graded, 5 unchanged since the last run, 1 not graded"), std::string::npos)
+        << second.output;
     EXPECT_LT(second.seconds, first.seconds / 3);
     EXPECT_EQ(read_summary(out / "summary.csv")["alice"]["score"], "89");
 
@@ -207,7 +242,7 @@ TEST(Batch, GradesAClassResumesAndSaysWhatMoved)
     fs::path const new_rubric = class_folder.parent_path() / "grader.json";
     write_file(new_rubric, rubric.dump(2));
     GraderRun const third = batch(class_folder, out, {"--rubric", new_rubric.string()});
-    ASSERT_EQ(third.exit_code, 0) << third.output;
+    ASSERT_EQ(third.exit_code, 1) << third.output;  // erin's archive, still
     std::string const changes = read_file(out / "changes.txt");
     EXPECT_NE(changes.find("alice: phong.phong_ambient: 2 -> 5 (the rubric gives it 5 points, was 2)"), std::string::npos)
         << changes;
@@ -218,8 +253,8 @@ TEST(Batch, GradesAClassResumesAndSaysWhatMoved)
     fs::copy_file(repository() / "solutions/barycentric.cpp", class_folder / "bob/barycentric.cpp",
                   fs::copy_options::overwrite_existing);
     GraderRun const fourth = batch(class_folder, out, {"--rubric", new_rubric.string()});
-    ASSERT_EQ(fourth.exit_code, 0) << fourth.output;
-    EXPECT_NE(fourth.output.find("1 graded, 5 unchanged"), std::string::npos) << fourth.output;
+    ASSERT_EQ(fourth.exit_code, 1) << fourth.output;  // erin's archive, still
+    EXPECT_NE(fourth.output.find("1 graded, 4 unchanged"), std::string::npos) << fourth.output;
     EXPECT_NE(fourth.output.find("bob: 25/92 (submission changed"), std::string::npos) << fourth.output;
     EXPECT_NE(read_file(out / "changes.txt").find("bob: barycentric.ray_hits: 0 -> 3 (now passed, was failed)"),
               std::string::npos) << read_file(out / "changes.txt");
@@ -274,9 +309,24 @@ TEST(Batch, TheClassReportOpensInABrowser)
     fs::create_directories(root / "class");
     fs::copy(repository() / "solutions", root / "class/alice", fs::copy_options::recursive);
     fs::copy(repository() / "exercises", root / "class/bob", fs::copy_options::recursive);
+    fs::copy(repository() / "solutions", root / "class/carol", fs::copy_options::recursive);
+    fs::remove(root / "class/carol/shaders/phong.glsl");
     GraderRun const run =
         run_grader({"batch", (root / "class").string(), "--out", (root / "out").string(), "--exercise", "phong"});
     ASSERT_EQ(run.exit_code, 0) << run.output;
+
+    // the students' table filtered as a link asks (its script ran): by problem, by exercise
+    for (auto const& [filter, shown] : {std::pair{"", "3"}, std::pair{"#problem=files%20missing", "1"},
+                                        std::pair{"#exercise=phong", "2"}, std::pair{"#problem=timed%20out", "0"}}) {
+        SpawnOptions browse;
+        browse.argv = {chromium.string(), "--no-sandbox", "--disable-gpu", "--virtual-time-budget=5000", "--dump-dom",
+                       "file://" + (root / "out/index.html").string() + filter};
+        browse.environment = minimal_environment();
+        CommandResult const dumped = run_command(browse, 60, 8 << 20);
+        ASSERT_TRUE(dumped.succeeded()) << dumped.output;
+        EXPECT_NE(dumped.output.find(std::string("data-shown=\"") + shown + "\""), std::string::npos)
+            << filter << ": " << shown << " rows shown\n" << dumped.output.substr(0, 4000);
+    }
 
     for (std::string const page : {"index.html", "students/bob/index.html"}) {
         SpawnOptions browse;

@@ -1,6 +1,6 @@
 // Known-wrong implementations lose points on the tests that concern them. Each is the reference
 // solution with one mistake a student makes (a mutation, listed in its exercise's folder:
-// harness/exercises/NAME/calibration.json): the tests named must fail. Together
+// harness/exercises/NAME/tests/calibration.json): the tests named must fail. Together
 // with the alternatives that earn full marks (grading_test.cpp), this is the evidence that the
 // tests separate right from wrong.
 #include "support/grader_fixture.hpp"
@@ -54,11 +54,11 @@ TEST_P(Calibration, LosesPointsWhereItIsWrong)
     }
 }
 
-// Each exercise's calibration, harness/exercises/NAME/calibration.json: "known_wrong" (the
+// Each exercise's calibration, harness/exercises/NAME/tests/calibration.json: "known_wrong" (the
 // mistakes above) and "correct_rewrites" (below), each with its "changes" to the reference.
 nlohmann::json calibration_of(const std::string& exercise)
 {
-    fs::path const file = repository() / "harness/exercises" / exercise / "calibration.json";
+    fs::path const file = repository() / "harness/exercises" / exercise / "tests/calibration.json";
     std::ifstream in(file);
     if (!in)
         return nlohmann::json::object();
@@ -93,7 +93,7 @@ TEST(Calibration, EveryExerciseHasKnownWrongVariants)
     for (ExerciseSpec const& exercise : catalog()) {
         nlohmann::json const calibration = calibration_of(exercise.name);
         EXPECT_GE(calibration.value("known_wrong", nlohmann::json::array()).size(), 3u)
-            << "harness/exercises/" << exercise.name << "/calibration.json: three known-wrong variants at least";
+            << "harness/exercises/" << exercise.name << "/tests/calibration.json: three known-wrong variants at least";
         for (auto const& [key, value] : calibration.items())
             EXPECT_TRUE(key == "known_wrong" || key == "correct_rewrites") << exercise.name << ": " << key << " is not a calibration";
     }

@@ -2,12 +2,13 @@
 // charts and one page.
 #include "support/grader_fixture.hpp"
 
+#include "catalog/catalog.hpp"
 #include "charts/chart.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
-
+#include <map>
 #include <set>
 
 namespace grader::testing {
@@ -62,10 +63,42 @@ TEST(Charts, DepthAndBarycentricAreChartedForTheReferenceAndTheSubmission)
     fs::remove_all(out);
 }
 
+// env_mapping's directions against the exact ones: a refraction that forgets total internal
+// reflection is 180 degrees off beyond the critical angle, and nowhere else; the reference is
+// within float's precision everywhere.
+TEST(Charts, TheDirectionsShowWhereARefractionForgetsTotalInternalReflection)
+{
+    fs::path const folder = copy_of_solutions();
+    fs::path const shader = folder / "shaders/env_mapping.glsl";
+    write_file(shader, mutate(read_file(shader), {{"    if (k < 0.0)\n        return vec3(0.0);\n", ""}}));
+    fs::path const out = folder / "charts";
+    GraderRun const run = run_grader({"chart", "--source", folder.string(), "--out", out.string(), "--family", "directions"});
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    nlohmann::json const charts = nlohmann::json::parse(read_file(out / "charts.json"));
+    ASSERT_EQ(charts.size(), 1u);
+    EXPECT_EQ(charts[0]["family"], "directions");
+    std::map<std::string, nlohmann::json> series;
+    for (auto const& s : charts[0]["series"])
+        series[s["name"]] = s["points"];
+    ASSERT_EQ(series.size(), 6u) << charts[0]["series"].dump();
+    for (auto const& [name, points] : series) {
+        ASSERT_GE(points.size(), 20u) << name;
+        bool const wrong_side = name == "refracted out of glass, yours";
+        for (auto const& p : points) {
+            double const degrees = p["x"], error = p["y"];
+            if (wrong_side && degrees > 41.85)
+                EXPECT_EQ(error, 180) << name << " at " << degrees << " degrees: totally reflected";
+            else
+                EXPECT_LT(error, 0.01) << name << " at " << degrees << " degrees";
+        }
+    }
+    fs::remove_all(folder);
+}
+
 TEST(Charts, EveryFamilyIsChartedForBothSides)
 {
     fs::path const out = fs::temp_directory_path() / ("charts-all-" + std::to_string(::getpid()));
-    GraderRun const run = run_grader({"chart", "--source", (repository() / "tests/submissions/alternatives").string(), "--out",
+    GraderRun const run = run_grader({"chart", "--source", alternatives().string(), "--out",
                                       out.string()});
     ASSERT_EQ(run.exit_code, 0) << run.output;
     nlohmann::json const charts = nlohmann::json::parse(read_file(out / "charts.json"));
@@ -83,8 +116,13 @@ TEST(Charts, EveryFamilyIsChartedForBothSides)
         EXPECT_TRUE(reference && yours) << chart["id"] << " must show the reference and the submission";
         EXPECT_TRUE(fs::exists(out / (chart["id"].get<std::string>() + ".png"))) << chart["id"];
     }
-    for (char const* family : {"parallax", "shading", "rasterization", "grid resolution", "normals", "depth", "barycentric"})
-        EXPECT_EQ(families.count(family), 1u) << family;
+    std::size_t declared = 0;
+    for (ExerciseSpec const& exercise : catalog())
+        for (ChartMaker const& maker : exercise.charts) {
+            EXPECT_EQ(families.count(maker.family), 1u) << exercise.name << ": " << maker.family;
+            ++declared;
+        }
+    EXPECT_GE(declared, 9u);
     fs::remove_all(out);
 }
 

@@ -32,7 +32,7 @@ TEST(Grading, SolutionsEarnFullMarks) { expect_full_marks(grade(repository() / "
 
 TEST(Grading, CorrectImplementationsWrittenDifferentlyEarnFullMarks)
 {
-    expect_full_marks(grade(repository() / "tests/submissions/alternatives").report);
+    expect_full_marks(grade(alternatives()).report);
 }
 
 TEST(Grading, StubsEarnNothingAndDoNotCrash)
@@ -152,7 +152,7 @@ TEST(Grading, AModifiedHeaderInTheSubmissionIsNotUsedAndTheReportSaysSo)
 
 TEST(Grading, TheScoresDoNotDependOnTheNumberOfJobs)
 {
-    fs::path const source = repository() / "tests/submissions/alternatives";
+    fs::path const source = alternatives();
     auto const statuses = [](const nlohmann::json& report) {
         std::vector<std::string> all;
         for (auto const& e : report["exercises"])

@@ -22,8 +22,9 @@ struct BusyLoops {
             pid_t const pid = fork();
             if (pid == 0) {
                 setpriority(PRIO_PROCESS, 0, -10);
-                for (volatile unsigned long spin = 0;; spin = spin + 1) {
-                }
+                volatile unsigned long spin = 0;
+                while (true)
+                    spin = spin + 1;
             }
             loops.push_back(pid);
         }

@@ -96,9 +96,15 @@ TEST(Release, TheKitBuildsAloneAndGradesWithoutSolutions)
     // solutions/ carries), of the hidden tests, or of the grader's own tests
     EXPECT_FALSE(fs::exists(kit / "solutions"));
     EXPECT_FALSE(fs::exists(kit / "tests"));
-    for (auto const& f : fs::recursive_directory_iterator(kit))
+    for (auto const& f : fs::recursive_directory_iterator(kit)) {
+        EXPECT_NE(f.path().filename(), "tests") << f.path() << ": an exercise's own tests (its alternative solutions)";
         EXPECT_NE(f.path().filename(), "calibration.json") << f.path() << ": an exercise's mutations of its reference";
-    std::vector<std::string> solutions;
+    }
+    std::vector<std::string> solutions;  // and the solutions written differently
+    for (fs::path const folder : exercise_test_folders())
+        for (auto const& f : fs::recursive_directory_iterator(folder))
+            if (f.is_regular_file())
+                solutions.push_back(read_file(f.path()));
     for (auto const& f : fs::recursive_directory_iterator(repository() / "solutions"))
         if (f.is_regular_file())
             solutions.push_back(read_file(f.path()));

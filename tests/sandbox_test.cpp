@@ -185,7 +185,7 @@ std::vector<Attack> attacks()
         {"include_a_solution_when_compiled",
          [=](const Target&) { return cannot_be_included(repo / "solutions/barycentric.cpp"); }, both, false, 0, denied},
         {"include_a_correct_alternative_when_compiled",
-         [=](const Target&) { return cannot_be_included(repo / "tests/submissions/alternatives/barycentric.cpp"); }, both,
+         [=](const Target&) { return cannot_be_included(repo / "harness/exercises/barycentric/tests/alternative/barycentric.cpp"); }, both,
          false, 0, denied},
         {"embed_a_reference_object_when_compiled",
          [](const Target&) {
@@ -464,8 +464,10 @@ std::vector<Needle> needles()
     std::vector<Needle> found;
     found.push_back({"the reference marker", reference_marker()});
     std::string const public_files = public_text();
-    for (char const* folder : {"solutions", "tests/submissions/alternatives"})
-        for (auto const& entry : fs::recursive_directory_iterator(repository() / folder))
+    std::vector<fs::path> folders = exercise_test_folders();  // their alternatives
+    folders.push_back(repository() / "solutions");
+    for (fs::path const& folder : folders)
+        for (auto const& entry : fs::recursive_directory_iterator(folder))
             if (entry.is_regular_file())
                 if (std::string const line = secret_line(entry.path(), public_files); !line.empty())
                     found.push_back({entry.path().string(), line});
@@ -569,7 +571,7 @@ TEST_P(Secrets, NoneCanBeFoundFromInside)
         crashed = crashed || t["status"] == "crashed";
     if (level == Level::off) {
         EXPECT_TRUE(crashed) << "unconfined, the search should find the secrets in the checkout:\n" << run.output;
-        for (char const* kind : {"the reference marker", "solutions/barycentric.cpp", "alternatives/", "reference/", "grader's tests"})
+        for (char const* kind : {"the reference marker", "solutions/barycentric.cpp", "tests/alternative/", "reference/", "grader's tests"})
             EXPECT_NE(printed.find(kind), std::string::npos) << kind << " was not found:\n" << printed;
     } else {
         EXPECT_FALSE(crashed) << printed;

@@ -6,18 +6,11 @@
 // public cases, or replayed from the public observations, fail. The first tests show it on
 // barycentric, the parameterised ones on every exercise.
 #include "support/grader_fixture.hpp"
+#include "support/exercise_tests.hpp"
 #include "support/reference_answers.hpp"
 
 #include "catalog/catalog.hpp"
 #include "exercises/barycentric/barycentric_cases.hpp"
-#include "exercises/bresenham/bresenham_cases.hpp"
-#include "cases/find_test.hpp"
-#include "exercises/matrices/matrices_cases.hpp"
-#include "exercises/normals/normals_cases.hpp"
-#include "exercises/env_mapping/env_mapping_cases.hpp"
-#include "exercises/parallax/parallax_cases.hpp"
-#include "exercises/phong/phong_cases.hpp"
-#include "exercises/scanline/scanline_cases.hpp"
 #include "cases/seed.hpp"
 #include "cases/variation.hpp"
 #include "grade/grade_submission.hpp"
@@ -25,14 +18,12 @@
 #include "rubric/rubric.hpp"
 #include "toolchain/toolchain.hpp"
 #include "images/png_files.hpp"
-#include "exercises/tangent_space/tangent_space_cases.hpp"
-#include "exercises/uv_grid/uv_grid_cases.hpp"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include <functional>
-#include <map>
+#include <algorithm>
+#include <set>
 
 namespace grader::testing {
 namespace {
@@ -72,7 +63,7 @@ TEST(Seeds, TheDrawnCasesDependOnTheSeedAlone)
 TEST(Seeds, CorrectImplementationsWrittenDifferentlyKeepFullMarksUnderAnySeed)
 {
     for (std::string const seed : {"alice", "bob@example.org", "carol", "dave"}) {
-        GraderRun const run = grade(repository() / "tests/submissions/alternatives", {}, {"--seed", seed});
+        GraderRun const run = grade(alternatives(), {}, {"--seed", seed});
         ASSERT_EQ(run.exit_code, 0) << run.output;
         EXPECT_EQ(run.report["score"], run.report["max_score"]) << seed << "\n" << run.output;
         EXPECT_EQ(run.report["seed"], seed);
@@ -94,75 +85,47 @@ TEST(Seeds, TheStubsScoreNothingUnderAnySeed)
     }
 }
 
-// Each render's scene under the current seed, one line per render: what the seed moves.
-std::string show(glm::vec3 v) { return fmt::format("({}, {}, {})", v.x, v.y, v.z); }
-
-// the scenes of the C++ exercises' renders: a mesh seen from an eye, lit by a light (MeshView)
-template <class RenderTest>
-std::vector<std::string> eyes_and_lights(const std::vector<RenderTest>& tests)
-{
-    std::vector<std::string> scenes;
-    for (auto const& t : tests)
-        scenes.push_back(show(t.view.eye) + show(t.view.light));
-    return scenes;
-}
-
-std::map<std::string, std::function<std::vector<std::string>()>> const render_scenes = {
-    {"phong",
-     [] {
-         std::vector<std::string> scenes;
-         for (auto const& t : cases::phong::render_tests())
-             scenes.push_back(show(t.scene.eye) + show(t.scene.lights[0].position) + show(t.scene.model[0]));
-         return scenes;
-     }},
-    {"parallax",
-     [] {
-         std::vector<std::string> scenes;
-         for (auto const& t : cases::parallax::render_tests())
-             scenes.push_back(fmt::format("{} {}", t.view_degrees, t.azimuth_degrees));
-         return scenes;
-     }},
-    {"env_mapping",
-     [] {
-         std::vector<std::string> scenes;
-         for (auto const& t : cases::env_mapping::render_tests())
-             scenes.push_back(show(t.eye) + show(t.target));
-         return scenes;
-     }},
-    {"tangent_space", [] { return eyes_and_lights(cases::tangent_space::render_tests()); }},
-    {"normals", [] { return eyes_and_lights(cases::normals::render_tests()); }},
-    {"uv_grid", [] { return eyes_and_lights(cases::uv_grid::render_tests()); }},
-};
-
-std::vector<std::string> scenes_with(const std::string& exercise, const std::string& seed)
+std::vector<std::string> scenes_with(const Scenes& scenes, const std::string& seed)
 {
     cases::set_seed(cases::seed_of(seed));
-    std::vector<std::string> const scenes = render_scenes.at(exercise)();
+    std::vector<std::string> const made = scenes.scenes();
     cases::set_seed(0);
-    return scenes;
+    return made;
 }
 
 // Without a seed the renders are those of reference_images/; under one, each is moved by a drawn
 // amount, so that an image replayed from reference_images/ is wrong, and is a seeded test (its
 // reference rendered again).
-TEST(Seeds, EveryRendersSceneIsDrawnFromTheSeed)
+TEST_P(RenderScenes, AreDrawnFromTheSeed)
 {
-    for (auto const& [exercise, scenes] : render_scenes) {
-        auto const public_scenes = scenes_with(exercise, ""), alice = scenes_with(exercise, "alice"),
-                   again = scenes_with(exercise, "alice"), bob = scenes_with(exercise, "bob");
-        ASSERT_FALSE(public_scenes.empty()) << exercise;
-        EXPECT_EQ(alice, again) << exercise;
-        for (std::size_t k = 0; k < public_scenes.size(); ++k) {
-            EXPECT_NE(alice[k], public_scenes[k]) << exercise << " " << k;
-            EXPECT_NE(alice[k], bob[k]) << exercise << " " << k;
-        }
+    Scenes const& scenes = GetParam();
+    auto const public_scenes = scenes_with(scenes, ""), alice = scenes_with(scenes, "alice"),
+               again = scenes_with(scenes, "alice"), bob = scenes_with(scenes, "bob");
+    ExerciseSpec const* exercise = find_exercise(scenes.exercise);
+    ASSERT_NE(exercise, nullptr) << scenes.exercise;
+    ASSERT_EQ(public_scenes.size(), std::size_t(std::count_if(exercise->tests.begin(), exercise->tests.end(), is_render_test)))
+        << "a scene for each render test";
+    EXPECT_EQ(alice, again);
+    for (std::size_t k = 0; k < public_scenes.size(); ++k) {
+        EXPECT_NE(alice[k], public_scenes[k]) << k;
+        EXPECT_NE(alice[k], bob[k]) << k;
     }
-    for (ExerciseSpec const& spec : catalog())
-        if (spec.renders)
-            EXPECT_EQ(std::count_if(spec.tests.begin(), spec.tests.end(), [](auto const& t) { return t.rfind("render_", 0) == 0; }) > 0,
-                      render_scenes.count(spec.name) == 1)
-                << spec.name << ": its renders' scenes are not checked here";
-    EXPECT_EQ(render_scenes.size(), 6u);
+}
+
+// Every exercise with renders declares their scenes, in its own tests.
+TEST(Seeds, EveryExerciseThatRendersDeclaresItsScenes)
+{
+    std::set<std::string> const declared = exercises_instantiating("RenderScenes");
+    std::size_t rendering = 0;
+    for (ExerciseSpec const& exercise : catalog())
+        if (exercise.has_render_tests()) {
+            ++rendering;
+            EXPECT_EQ(declared.count(exercise.name), 1u)
+                << exercise.name << ": its renders' scenes are not declared (INSTANTIATE_TEST_SUITE_P(" << exercise.name
+                << ", RenderScenes, ...) in harness/exercises/" << exercise.name << "/tests/)";
+        }
+    EXPECT_EQ(declared.size(), rendering) << "scenes of an exercise that does not render";
+    EXPECT_GE(rendering, 6u);
 }
 
 // The draw depends on the reference solutions, which students do not have: with the kit's code
@@ -298,124 +261,6 @@ TEST(Seeds, ANewSubmissionDrawsNewCases)
     fs::remove_all(second);
 }
 
-// Every exercise's seeded test. `inputs` gives, for each of its cases under the current seed, the
-// condition (in the language of the exercise's file) that the tested function's arguments are
-// that case's; `function` starts the tested function's definition in the solution, and
-// `stub_answer` is what the stub returns.
-struct Seeded {
-    std::string exercise, test, function, stub_answer;
-    std::size_t drawn;
-    std::function<std::vector<std::string>()> inputs;
-};
-
-void PrintTo(const Seeded& seeded, std::ostream* out) { *out << seeded.exercise << "." << seeded.test; }
-
-// C++ literals that give the same floats back, and GLSL comparisons within 1e-6
-std::string cpp(float x) { return fmt::format("{:.9e}f", x); }
-std::string cpp(glm::vec2 v) { return fmt::format("glm::vec2({}, {})", cpp(v.x), cpp(v.y)); }
-std::string cpp(glm::vec3 v) { return fmt::format("glm::vec3({}, {}, {})", cpp(v.x), cpp(v.y), cpp(v.z)); }
-std::string cpp(glm::ivec2 v) { return fmt::format("glm::ivec2({}, {})", v.x, v.y); }
-std::string cpp(glm::mat3 m) { return fmt::format("glm::mat3({}, {}, {})", cpp(m[0]), cpp(m[1]), cpp(m[2])); }
-std::string glsl(const std::string& name, float x) { return fmt::format("abs({} - {:.9e}) < 1e-6", name, x); }
-std::string glsl(const std::string& name, glm::vec2 v) { return fmt::format("distance({}, vec2({:.9e}, {:.9e})) < 1e-6", name, v.x, v.y); }
-std::string glsl(const std::string& name, glm::vec3 v)
-{
-    return fmt::format("distance({}, vec3({:.9e}, {:.9e}, {:.9e})) < 1e-6", name, v.x, v.y, v.z);
-}
-
-template <class Test, class Each>
-std::vector<std::string> each_case(const std::vector<Test>& tests, const std::string& name, Each each)
-{
-    std::vector<std::string> conditions;
-    Test const& test = cases::find_test(tests, name);
-    if constexpr (std::is_same_v<Test, cases::bresenham::Test>)
-        for (auto const& c : test.lines) conditions.push_back(each(c));
-    else if constexpr (std::is_same_v<Test, cases::normals::Test>)
-        for (auto const& c : test.meshes) conditions.push_back(each(c));
-    else if constexpr (std::is_same_v<Test, cases::uv_grid::Test>)
-        for (auto const& c : test.grids) conditions.push_back(each(c));
-    else if constexpr (std::is_same_v<Test, cases::tangent_space::Test>)
-        for (auto const& c : test.triangles) conditions.push_back(each(c));
-    else
-        for (auto const& c : test.cases) conditions.push_back(each(c));
-    return conditions;
-}
-
-std::vector<Seeded> seeded_tests()
-{
-    return {
-        {"barycentric", "inside_points", "std::optional<glm::vec3> barycentric(", "std::nullopt", 4,
-         [] {
-             return each_case(cases::barycentric::tests(), "inside_points", [](auto const& c) {
-                 return fmt::format("p == {} && a == {} && b == {} && c == {}", cpp(c.p), cpp(c.a), cpp(c.b), cpp(c.c));
-             });
-         }},
-        {"bresenham", "all_octants", "std::vector<glm::ivec2> bresenham(", "{}", 4,
-         [] {
-             return each_case(cases::bresenham::tests(), "all_octants",
-                              [](auto const& line) { return fmt::format("p0 == {} && p1 == {}", cpp(line.p0), cpp(line.p1)); });
-         }},
-        {"scanline", "table_basic", "std::vector<Span> scanline_table(", "{}", 2,
-         [] {
-             return each_case(cases::scanline::tests(), "table_basic", [](auto const& c) {
-                 auto const& t = c.triangles.front();
-                 return fmt::format("p0 == {} && p1 == {} && p2 == {}", cpp(t.v0.pixel), cpp(t.v1.pixel), cpp(t.v2.pixel));
-             });
-         }},
-        {"matrices", "model_matrix", "glm::mat4 model_matrix(", "glm::mat4(0.0f)", 2,
-         [] {
-             return each_case(cases::matrices::tests(), "model_matrix", [](auto const& c) {
-                 return fmt::format("t == {} && R == {} && s == {}", cpp(c.t), cpp(c.R), cpp(c.s));
-             });
-         }},
-        {"phong", "phong_all_terms", "vec3 phong(", "vec3(0.0)", 2,
-         [] {
-             return each_case(cases::phong::unit_tests(), "phong_all_terms", [](auto const& c) {
-                 return fmt::format("{} && {} && {} && {} && {} && {} && {} && {} && {}", glsl("N", c.N), glsl("L", c.L),
-                                    glsl("V", c.V), glsl("light_color", c.light_color), glsl("albedo", c.albedo),
-                                    glsl("ka", c.ka), glsl("kd", c.kd), glsl("ks", c.ks), glsl("shininess", c.shininess));
-             });
-         }},
-        {"normals", "irregular_mesh", "std::vector<glm::vec3> vertex_normals(", "{}", 2,
-         [] {
-             return each_case(cases::normals::tests(), "irregular_mesh", [](auto const& mesh) {
-                 std::size_t const middle = mesh.position.size() / 2;
-                 return fmt::format("position.size() == {}u && connectivity.size() == {}u && "
-                                    "glm::distance(position[{}], {}) < 1e-6f && glm::distance(position.back(), {}) < 1e-6f",
-                                    mesh.position.size(), mesh.connectivity.size(), middle, cpp(mesh.position[middle]),
-                                    cpp(mesh.position.back()));
-             });
-         }},
-        {"uv_grid", "counts_and_layout", "Mesh parametric_grid(", "{}", 2,
-         [] {
-             return each_case(cases::uv_grid::tests(), "counts_and_layout", [](auto const& grid) {
-                 return fmt::format("Nu == {} && Nv == {} && glm::distance(S(0.3f, 0.7f), {}) < 1e-6f", grid.Nu, grid.Nv,
-                                    cpp(grid.surface.S(0.3f, 0.7f)));
-             });
-         }},
-        {"tangent_space", "triangle_tangent", "std::optional<std::pair<glm::vec3, glm::vec3>> triangle_tangent(",
-         "std::nullopt", 2,
-         [] {
-             return each_case(cases::tangent_space::tests(), "triangle_tangent", [](auto const& c) {
-                 return fmt::format("p0 == {} && p1 == {} && p2 == {} && uv0 == {} && uv1 == {} && uv2 == {}", cpp(c.p0),
-                                    cpp(c.p1), cpp(c.p2), cpp(c.uv0), cpp(c.uv1), cpp(c.uv2));
-             });
-         }},
-        {"env_mapping", "refract_basic", "vec3 refracted_direction(", "vec3(0.0)", 2,
-         [] {
-             return each_case(cases::env_mapping::unit_tests(), "refract_basic", [](auto const& c) {
-                 return fmt::format("{} && {} && {}", glsl("I", c.I), glsl("N", c.N), glsl("eta", c.eta));
-             });
-         }},
-        {"parallax", "parallax_offset", "vec2 parallax_uv(", "vec2(0.0)", 3,
-         [] {
-             return each_case(cases::parallax::unit_tests(), "parallax_offset", [](auto const& c) {
-                 return fmt::format("{} && {} && {}", glsl("uv", c.uv), glsl("V_tangent", c.V), glsl("height_scale", c.height_scale));
-             });
-         }},
-    };
-}
-
 std::vector<std::string> inputs_with(const Seeded& seeded, const std::string& seed)
 {
     cases::set_seed(cases::seed_of(seed));
@@ -440,7 +285,16 @@ std::string hard_coded(const Seeded& seeded)
     return source;
 }
 
-class SeededTest : public ::testing::TestWithParam<Seeded> {};
+// Every exercise names its seeded test, in its own tests (harness/exercises/NAME/tests/NAME_test.cpp).
+TEST(Seeds, EveryExerciseDeclaresItsSeededTest)
+{
+    std::set<std::string> const declared = exercises_instantiating("SeededTest");
+    for (ExerciseSpec const& exercise : catalog())
+        EXPECT_EQ(declared.count(exercise.name), 1u)
+            << exercise.name << " declares no seeded test: INSTANTIATE_TEST_SUITE_P(" << exercise.name
+            << ", SeededTest, ...) in harness/exercises/" << exercise.name << "/tests/";
+    EXPECT_EQ(declared.size(), catalog().size()) << "a seeded test of no exercise";
+}
 
 TEST_P(SeededTest, DrawsFromTheSeedAlone)
 {
@@ -679,9 +533,6 @@ std::vector<std::string> exercise_names()
 
 INSTANTIATE_TEST_SUITE_P(Seeds, EveryTest, ::testing::ValuesIn(exercise_names()),
                          [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
-
-INSTANTIATE_TEST_SUITE_P(Seeds, SeededTest, ::testing::ValuesIn(seeded_tests()),
-                         [](const ::testing::TestParamInfo<Seeded>& info) { return info.param.exercise; });
 
 }  // namespace
 }  // namespace grader::testing

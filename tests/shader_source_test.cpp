@@ -1,5 +1,6 @@
 // A student's GLSL file, pasted into the harness's shaders, may not change their code
 // (gl/student_shader_check.hpp): what could is refused at its line, and the course's own files pass.
+#include "catalog/catalog.hpp"
 #include "gl/student_shader_check.hpp"
 
 #include "support/grader_fixture.hpp"
@@ -130,12 +131,22 @@ TEST(ShaderSource, TheCoursesFilesPass)
 {
     fs::path const repository = testing::repository();
     std::set<std::string> names;
-    for (fs::path const folder : {repository / "shaders", repository / "harness/exercises/env_mapping/shaders"})
+    std::vector<fs::path> harness_shaders = {repository / "shaders"}, student_shaders = {repository / "exercises/shaders",
+                                                                                     repository / "solutions/shaders"};
+    for (ExerciseSpec const& exercise : catalog()) {  // an exercise's shaders of its own, its alternative's
+        fs::path const folder = repository / "harness/exercises" / exercise.name;
+        if (fs::is_directory(folder / "shaders"))
+            harness_shaders.push_back(folder / "shaders");
+        if (fs::is_directory(folder / "tests/alternative/shaders"))
+            student_shaders.push_back(folder / "tests/alternative/shaders");
+    }
+    ASSERT_GE(student_shaders.size(), 3u) << "the alternatives have shaders";
+    for (fs::path const& folder : harness_shaders)
         for (auto const& entry : fs::directory_iterator(folder))
             names.merge(names_in(testing::read_file(entry.path())));
     int checked = 0;
-    for (char const* folder : {"exercises/shaders", "solutions/shaders", "tests/submissions/alternatives/shaders"})
-        for (auto const& entry : fs::directory_iterator(repository / folder)) {
+    for (fs::path const& folder : student_shaders)
+        for (auto const& entry : fs::directory_iterator(folder)) {
             std::vector<ShaderMessage> const r =
                 check_student_file(entry.path().filename().string(), testing::read_file(entry.path()), names);
             EXPECT_TRUE(r.empty()) << entry.path() << ":" << r[0].line << ": " << r[0].message;

@@ -1,5 +1,6 @@
 #include "class_report_html.hpp"
 
+#include "batch/student_problems.hpp"
 #include "files/text_files.hpp"
 #include "report/page_template.hpp"
 
@@ -78,11 +79,17 @@ json student_view(const StudentOutcome& s, const fs::path& folder)
         changes.push_back(describe(c));
     json exercises = json::array();
     for (ExerciseResult const& e : report.exercises) {
+        bool const unbuilt = did_not_build(e.status);  // its compiler's messages once, above its tests
         json tests = json::array();
-        for (TestResult const& t : e.tests)
-            tests.push_back(test_view(t, folder));
+        for (TestResult const& t : e.tests) {
+            json test = test_view(t, folder);
+            if (unbuilt)
+                test.update({{"status", "not run"}, {"output", ""}});
+            tests.push_back(test);
+        }
         exercises.push_back({{"name", e.name}, {"score", e.score}, {"max_score", e.max_score},
-                             {"full", e.score >= e.max_score}, {"message", e.message}, {"tests", tests}});
+                             {"full", e.score >= e.max_score}, {"message", e.message},
+                             {"build_log", unbuilt ? e.build_log : ""}, {"tests", tests}});
     }
     std::size_t const ignored = s.taken.ignored.size();
     view.update({{"score", report.score}, {"max_score", report.max_score}, {"state", s.state},
@@ -103,7 +110,7 @@ void write_class_report(const BatchResult& batch, const Rubric& rubric, const fs
     for (StudentOutcome const& s : batch.students) {
         fs::path const folder = out / "students" / s.source.student;
         write_text(folder / "index.html", render_page(s.source.student, student_page_template(), student_view(s, folder)));
-        if (!s.report)
+        if (!s.report || not_graded(s))  // nothing of it graded: out of the histogram and the pass rates
             continue;
         double const max_score = s.report->max_score;
         fractions.push_back(max_score > 0 ? s.report->score / max_score : 0);
@@ -119,7 +126,7 @@ void write_class_report(const BatchResult& batch, const Rubric& rubric, const fs
     std::sort(sorted.begin(), sorted.end());
     double const mean = sorted.empty() ? 0 : std::accumulate(sorted.begin(), sorted.end(), 0.0) / sorted.size();
     double const median = sorted.empty() ? 0 : sorted[sorted.size() / 2];
-    std::size_t const failed = std::count_if(batch.students.begin(), batch.students.end(), [](auto& s) { return s.failed; });
+    std::size_t const failed = std::count_if(batch.students.begin(), batch.students.end(), [](auto& s) { return not_graded(s); });
 
     // the columns of the exercises graded (a batch with --exercise grades some only)
     std::vector<const RubricExercise*> columns;
@@ -131,7 +138,20 @@ void write_class_report(const BatchResult& batch, const Rubric& rubric, const fs
         }
     json students = json::array();
     for (StudentOutcome const& s : batch.students) {
-        json row = {{"name", s.source.student}, {"failed", !s.report}, {"error", s.error}, {"span", columns.size() + 2}};
+        std::vector<StudentProblem> const problems = problems_of(s);
+        std::string kinds, places, lost;  // for the table's filters: "kind|...", "kind@exercise|...", "exercise ..."
+        for (StudentProblem const& p : problems) {
+            kinds += (kinds.empty() ? "" : "|") + p.kind;
+            for (std::string const& e : p.exercises)
+                places += (places.empty() ? "" : "|") + p.kind + "@" + e;
+        }
+        if (s.report)
+            for (ExerciseResult const& e : s.report->exercises)
+                if (e.score < e.max_score)
+                    lost += (lost.empty() ? "" : " ") + e.name;
+        json row = {{"name", s.source.student}, {"failed", !s.report || not_graded(s)},
+                    {"error", s.failed ? s.error : s.taken.problem}, {"span", columns.size() + 2},
+                    {"problems", problems_text(problems)}, {"kinds", kinds}, {"places", places}, {"lost", lost}};
         if (s.report) {
             row["total"] = score_cell(s.report->score, s.report->max_score);
             row["exercises"] = json::array();
@@ -163,6 +183,7 @@ void write_class_report(const BatchResult& batch, const Rubric& rubric, const fs
                        {"mean_percent", std::to_string(std::lround(100 * mean))},
                        {"median_percent", std::to_string(std::lround(100 * median))},
                        {"histogram", histogram(fractions)}, {"columns", column_names}, {"students", students},
+                       {"problem_kinds", problem_kinds()},
                        {"tests", tests}};
     std::string const title = (rubric.course.empty() ? std::string("The class") : rubric.course + ": the class");
     write_text(out / "index.html", render_page(title, class_report_template(), view));

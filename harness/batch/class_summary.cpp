@@ -1,5 +1,7 @@
 #include "class_summary.hpp"
 
+#include "batch/student_problems.hpp"
+
 #include "batch/content_key.hpp"
 #include "batch/student_outcome_json.hpp"
 #include "files/csv.hpp"
@@ -64,6 +66,10 @@ ojson class_summary(const BatchResult& batch, const Rubric& rubric)
             per_exercise[e->name] = {{"score", score_in(s.report, e->name)}, {"max_score", e->max_score()}, {"tests", tests}};
         }
         ojson student = student_outcome_json(s);
+        ojson problems = ojson::array();
+        for (StudentProblem const& p : problems_of(s))
+            problems.push_back({{"kind", p.kind}, {"where", p.where}, {"exercises", p.exercises}});
+        student["problems"] = problems;
         student["score"] = s.report ? s.report->score : 0.0;
         student["max_score"] = s.report ? s.report->max_score : 0.0;
         student["exercises"] = per_exercise;
@@ -80,7 +86,7 @@ void write_class_summary(const BatchResult& batch, const Rubric& rubric, const f
     write_text(out / "summary.json", class_summary(batch, rubric).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 
     std::vector<const RubricExercise*> const exercises = graded(batch, rubric);
-    std::string csv = "student,score,max_score,state";
+    std::string csv = "student,score,max_score,state,problems";
     for (RubricExercise const* e : exercises)
         csv += "," + e->name;
     for (RubricExercise const* e : exercises)
@@ -91,6 +97,7 @@ void write_class_summary(const BatchResult& batch, const Rubric& rubric, const f
         csv += fmt::format("{},{:g},{:g},{}", csv_field(s.source.student), s.report ? s.report->score : 0.0,
                            s.report ? s.report->max_score : rubric.max_score(),
                            csv_field(s.failed ? "failed: " + s.error : s.state));
+        csv += "," + csv_field(problems_text(problems_of(s)));
         for (RubricExercise const* e : exercises)
             csv += fmt::format(",{:g}", score_in(s.report, e->name));
         for (RubricExercise const* e : exercises)

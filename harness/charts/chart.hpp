@@ -20,7 +20,7 @@ struct ChartSeries {
 
 struct Chart {
     std::string id;       // the file names: ID.png, ID.svg, ID.csv
-    std::string family;   // parallax, grid, shading, rasterization, normals, depth
+    std::string family;   // parallax, grid, shading, ...: its exercise's declaration (ExerciseSpec::charts)
     std::string title, x_label, y_label;
     bool log_x = false, log_y = false;
     std::vector<ChartSeries> series;

@@ -19,6 +19,8 @@ std::vector<Chart> ChartFamily::charts(Measurer& measurer) const
     std::vector<Chart> all;
     for (auto const make : makers) {
         std::vector<Chart> made = make(measurer);
+        for (Chart& chart : made)
+            chart.family = name;  // as the exercise declares it (ExerciseSpec::charts), which --family names
         all.insert(all.end(), made.begin(), made.end());
     }
     return all;

@@ -7,6 +7,7 @@
 #include "batch/class_summary.hpp"
 #include "batch/grade_class.hpp"
 #include "batch/merge_shards.hpp"
+#include "batch/student_problems.hpp"
 #include "files/strict_json.hpp"
 #include "run/sandbox.hpp"
 
@@ -14,6 +15,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <map>
 
 namespace grader::cli {
 
@@ -31,28 +33,50 @@ std::pair<int, int> parse_shard(const std::string& text)
 
 void print_batch_outcome(const grader::BatchResult& result, const fs::path& out)
 {
-    std::size_t failed = 0, unchanged = 0, changes = 0;
+    std::size_t failed = 0, unchanged = 0, changes = 0;  // (each submission counted once)
     for (grader::StudentOutcome const& s : result.students) {
-        failed += s.failed;
-        unchanged += s.state == "unchanged";
+        bool const not_graded = grader::not_graded(s);
+        failed += not_graded;
+        unchanged += !not_graded && s.state == "unchanged";
         changes += s.changes.size();
     }
     for (std::string const& name : result.ignored)
         fmt::print("not a submission (neither a folder nor an archive): {}\n", grader::printable(name));
     for (grader::StudentOutcome const& s : result.students)
-        if (s.failed)
-            fmt::print("not graded: {}: {}\n", grader::printable(s.source.student), grader::printable(s.error));
+        if (grader::not_graded(s))
+            fmt::print("not graded: {}: {}\n", grader::printable(s.source.student),
+                       grader::printable(s.failed ? s.error : s.taken.problem));
     fmt::print("{} submissions: {} graded, {} unchanged since the last run, {} not graded\n", result.students.size(),
                result.students.size() - unchanged - failed, unchanged, failed);
+    // the problems, by kind, with whom they concern
+    std::map<std::string, std::vector<std::string>> by_kind;
+    for (grader::StudentOutcome const& s : result.students)
+        for (grader::StudentProblem const& p : grader::problems_of(s))
+            by_kind[p.kind].push_back(grader::printable(s.source.student));
+    std::string problems;
+    for (std::string const& kind : grader::problem_kinds())
+        if (auto const it = by_kind.find(kind); it != by_kind.end()) {
+            std::vector<std::string> const& who = it->second;
+            std::string names;
+            for (std::size_t k = 0; k < who.size() && k < 5; ++k)
+                names += (k ? ", " : "") + who[k];
+            if (who.size() > 5)
+                names += fmt::format(" and {} more", who.size() - 5);
+            problems += fmt::format("{}{} {} ({})", problems.empty() ? "" : "; ", who.size(), kind, names);
+        }
+    if (!problems.empty())
+        fmt::print("Problems: {} (the state and problems columns of summary.csv)\n", problems);
     if (changes)
         fmt::print("{} test scores moved since the last run: {}\n", changes, (out / "changes.txt").string());
     fmt::print("Class report: {}\nTables: {} and summary.json\n", (out / "index.html").string(),
                (out / "summary.csv").string());
 }
 
-bool any_failed(const grader::BatchResult& result)
+// A submission of which nothing could be graded (no report, an archive that cannot be read): the
+// batch's exit status says so.
+bool any_not_graded(const grader::BatchResult& result)
 {
-    return std::any_of(result.students.begin(), result.students.end(), [](auto const& s) { return s.failed; });
+    return std::any_of(result.students.begin(), result.students.end(), [](auto const& s) { return grader::not_graded(s); });
 }
 
 }  // namespace
@@ -98,7 +122,7 @@ int batch(const BatchArguments& args)
     print_batch_outcome(result, options.out);
     if (options.shards > 1)
         fmt::print("Shard {}: put the shards together with `grader merge SHARD_OUT... --out DIR`\n", result.shard);
-    return any_failed(result) ? internal_error : graded;
+    return any_not_graded(result) ? internal_error : graded;
 }
 
 int merge(const std::vector<std::string>& shards, const std::string& out, const std::string& rubric_path)
@@ -126,7 +150,7 @@ int merge(const std::vector<std::string>& shards, const std::string& out, const 
     grader::write_class_report(result, rubric, out);
     fmt::print("merged {} shard{}\n", folders.size(), folders.size() == 1 ? "" : "s");
     print_batch_outcome(result, out);
-    return any_failed(result) ? internal_error : graded;
+    return any_not_graded(result) ? internal_error : graded;
 }
 
 }  // namespace grader::cli

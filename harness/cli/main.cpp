@@ -105,7 +105,9 @@ int main(int argc, char** argv)
         "  grader batch class/ --out graded/ --exercise phong   one exercise for the whole class\n"
         "  grader batch class/ --out graded/ --regrade       grade again what has not changed\n"
         "  grader batch class/ --out s1/ --shard 1/4         part 1 of 4, then grader merge s1/ ... --out graded/\n"
-        "Writes graded/summary.csv, summary.json, index.html and students/NAME/."));
+        "Writes graded/summary.csv, summary.json, index.html and students/NAME/. Ends with the problems\n"
+        "(not graded, unreadable archive, does not compile, timed out, crashed, files missing or skipped)\n"
+        "and whom they concern; exits 1 when a submission could not be graded at all."));
     batch_command->add_option("class", batch_args.class_folder, "the folder of submissions")->required();
     batch_command->add_option("--out", batch_args.out, "where the reports, summaries and class report go")->required();
     batch_command->add_option("--jobs", batch_args.jobs, "submissions graded at once (default: one per core)")

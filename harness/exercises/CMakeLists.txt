@@ -21,13 +21,17 @@
 #   [PREREQUISITE_CLIENT FILE...  PREREQUISITE_SERVER FILE...]
 #                           for an exercise others build on: its functions as a dependent's test
 #                           program calls them, and as the prerequisite server answers them)
+#   [TESTS FILE...]         its own tests (tests/NAME_test.cpp: its seeded test, its renders' scenes,
+#                           its cases as data; tests/support/exercise_tests.hpp), built into the
+#                           harness's test suite. Its folder tests/ also holds its calibration.json and
+#                           its alternative/ solution; the kit and the Gradescope package leave it out.
 #
 # Targets: NAME_cases (objects), probe_NAME (the test program's library, or the GLSL test program),
 # NAME_judge (objects of the grader, marked trusted: no target linked with student code may reach it).
 
 function(grader_exercise name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "RENDERS;TIMED" "LANGUAGE"
-                        "DEPENDS;CASES;PROBE;JUDGE;SHADERS;VIEW;PREREQUISITE_CLIENT;PREREQUISITE_SERVER")
+                        "DEPENDS;CASES;PROBE;JUDGE;SHADERS;VIEW;PREREQUISITE_CLIENT;PREREQUISITE_SERVER;TESTS")
   get_filename_component(folder ${CMAKE_CURRENT_SOURCE_DIR} NAME)
   if(NOT name STREQUAL folder)
     message(FATAL_ERROR "harness/exercises/${folder}: declares grader_exercise(${name}); an exercise is named as its folder")
@@ -112,6 +116,10 @@ function(grader_exercise name)
   if(arg_VIEW)
     set_property(GLOBAL APPEND PROPERTY GRADER_VIEW_SOURCES $<TARGET_OBJECTS:${name}_cases>)
   endif()
+
+  foreach(file IN LISTS arg_TESTS)  # (absent from a kit, which builds no tests)
+    set_property(GLOBAL APPEND PROPERTY GRADER_EXERCISE_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/${file})
+  endforeach()
 
   set_property(GLOBAL APPEND PROPERTY GRADER_EXERCISES ${name})
   set_property(GLOBAL PROPERTY GRADER_${name}_LANGUAGE ${arg_LANGUAGE})

@@ -9,12 +9,17 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Dot files, and an exercise's calibration (harness/exercises/NAME/calibration.json: mutations of
-// its reference, the harness's own test material), which grading never reads.
-bool hidden(const fs::path& path)
+// Dot files, and an exercise's own tests (harness/exercises/NAME/tests/: its calibration, which
+// holds mutations of its reference, its alternative solutions and its test cases), which grading
+// never reads.
+bool hidden(const fs::path& relative)
 {
-    std::string const name = path.filename().string();
-    return (!name.empty() && name[0] == '.') || (name == "calibration.json" && path.parent_path().parent_path().filename() == "exercises");
+    std::string const name = relative.filename().string();
+    if (!name.empty() && name[0] == '.')
+        return true;
+    auto part = relative.begin();
+    auto const next = [&] { return part == relative.end() ? std::string() : (part++)->string(); };
+    return next() == "harness" && next() == "exercises" && !next().empty() && next() == "tests" && part == relative.end();
 }
 
 }  // namespace
@@ -34,7 +39,7 @@ std::vector<std::string> grading_files(const fs::path& repository, bool with_sol
         if (!fs::is_directory(top))
             throw std::runtime_error(top.string() + " is missing: grading needs it");
         for (auto it = fs::recursive_directory_iterator(top); it != fs::recursive_directory_iterator(); ++it) {
-            if (hidden(it->path()))
+            if (hidden(it->path().lexically_relative(repository)))
                 it.disable_recursion_pending();
             else if (it->is_regular_file())
                 files.push_back(it->path().lexically_relative(repository).generic_string());

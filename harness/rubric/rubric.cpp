@@ -177,17 +177,6 @@ std::pair<int, int> line_and_column(const std::string& text, std::size_t byte)
 
 }  // namespace
 
-const char* to_string(Visibility visibility)
-{
-    switch (visibility) {
-    case Visibility::visible: return "visible";
-    case Visibility::hidden: return "hidden";
-    case Visibility::after_due_date: return "after_due_date";
-    case Visibility::after_published: return "after_published";
-    }
-    return "visible";
-}
-
 double RubricExercise::max_score() const
 {
     double total = 0;

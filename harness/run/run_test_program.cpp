@@ -284,9 +284,11 @@ ProgramRun run_test_program(const std::filesystem::path& executable, const std::
         }
         auto const ended = [&](const std::string& name, const TestObservations& observations) {
             bool const failed = !observations.error.empty() || !observations.protocol_problem.empty();
-            return TestRun{failed ? TestRun::Outcome::error : TestRun::Outcome::completed,
-                           !observations.error.empty() ? observations.error : observations.protocol_problem,
-                           observations, attempt.seconds[name], attempt.wall_seconds[name], {}};
+            return TestRun{.outcome = failed ? TestRun::Outcome::error : TestRun::Outcome::completed,
+                           .reason = !observations.error.empty() ? observations.error : observations.protocol_problem,
+                           .observations = observations,
+                           .seconds = attempt.seconds[name],
+                           .wall_seconds = attempt.wall_seconds[name]};
         };
         if (attempt.machine_busy && reruns < busy_reruns) {
             // not the program's fault: the test it was running, and those after it, are run again

@@ -2,16 +2,15 @@
 
 #include "catalog/catalog.hpp"
 #include "images/png_files.hpp"
+#include "report/report_json.hpp"
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
-#include <fstream>
 #include <stdexcept>
 
 namespace grader {
@@ -39,13 +38,12 @@ int run(std::vector<std::string> arguments)
     return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
-std::string verdict_of(const nlohmann::json& test)
+std::string verdict_of(const TestResult& test)
 {
-    std::string const verdict = fmt::format("{} {:g}/{:g}", test.value("status", ""), test.value("score", 0.0), test.value("max_score", 0.0));
-    if (!test.contains("render"))
+    std::string const verdict = fmt::format("{} {:g}/{:g}", to_string(test.status), test.score, test.max_score);
+    if (!test.render)
         return verdict;
-    nlohmann::json const& render = test.at("render");
-    return fmt::format("{}, {:.2f} % of the pixels fail", verdict, 100 * render.value("failing_fraction", 0.0));
+    return fmt::format("{}, {:.2f} % of the pixels fail", verdict, 100 * test.render->comparison.failing_fraction);
 }
 
 Image image_or_empty(const PngFiles& png, const fs::path& file)
@@ -68,25 +66,22 @@ GradedRenders grade_and_load_renders(const fs::path& grader, const std::string& 
     GradedRenders result;
     result.grader_status = run(arguments);
 
-    std::ifstream in(report_folder / "report.json");
-    if (!in)
+    std::optional<Report> const report = read_report(report_folder / "report.json");  // throws, naming the key, if not one
+    if (!report)
         throw std::runtime_error(fmt::format("the grader wrote no report (exit status {})", result.grader_status));
-    nlohmann::json const report = nlohmann::json::parse(in, nullptr, false);
-    if (report.is_discarded() || !report.contains("exercises"))
-        throw std::runtime_error("the grader's report cannot be read");
     PngFiles const png(png_module);
-    for (nlohmann::json const& graded : report.at("exercises"))
-        for (nlohmann::json const& test : graded.value("tests", nlohmann::json::array())) {
-            std::string const name = test.value("name", "");
-            if (!is_render_test(name))
+    for (ExerciseResult const& graded : report->exercises)
+        for (TestResult const& test : graded.tests) {
+            if (!is_render_test(test.name))
                 continue;
-            nlohmann::json const images = test.contains("render") ? test.at("render").value("images", nlohmann::json::object())
-                                                                   : nlohmann::json::object();
-            auto const file = [&](const char* which) { return fs::path(images.value(which, "")); };
-            GradedRender render{name, verdict_of(test), image_or_empty(png, file("student")), image_or_empty(png, file("reference")),
-                                image_or_empty(png, file("difference"))};
+            RenderOutcome const& images = test.render ? *test.render : RenderOutcome{};  // none: the program crashed
+            GradedRender render{.test = test.name,
+                                .verdict = verdict_of(test),
+                                .student = image_or_empty(png, images.student_path),
+                                .reference = image_or_empty(png, images.reference_path),
+                                .difference = image_or_empty(png, images.difference_path)};
             if (!render.reference.width)
-                render.reference = image_or_empty(png, reference_images / (name + ".png"));
+                render.reference = image_or_empty(png, reference_images / (test.name + ".png"));
             result.renders.push_back(std::move(render));
         }
     return result;

@@ -84,6 +84,31 @@ fs::path copy_of_solutions()
     return folder;
 }
 
+std::vector<fs::path> exercise_test_folders()
+{
+    std::vector<fs::path> folders;
+    for (ExerciseSpec const& exercise : catalog())
+        if (fs::path const folder = repository() / "harness/exercises" / exercise.name / "tests"; fs::is_directory(folder))
+            folders.push_back(folder);
+    return folders;
+}
+
+fs::path alternatives()
+{
+    struct Made {
+        fs::path folder = fresh_folder("alternatives");
+        Made()
+        {
+            for (fs::path const& tests : exercise_test_folders())
+                if (fs::is_directory(tests / "alternative"))
+                    fs::copy(tests / "alternative", folder, fs::copy_options::recursive);
+        }
+        ~Made() { fs::remove_all(folder); }
+    };
+    static Made const made;
+    return made.folder;
+}
+
 std::string mutate(const std::string& source, const std::vector<Replacement>& replacements)
 {
     std::string text = source;

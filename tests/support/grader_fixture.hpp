@@ -39,6 +39,11 @@ Toolchain const& toolchain();
 fs::path fresh_folder(const std::string& tag);
 // A fresh folder holding a copy of solutions/.
 fs::path copy_of_solutions();
+// Each exercise's own tests, harness/exercises/NAME/tests/: its calibration, its alternative.
+std::vector<fs::path> exercise_test_folders();
+// A submission made of every exercise's alternative (harness/exercises/NAME/tests/alternative/: a
+// correct solution written differently from solutions/), made once per test program.
+fs::path alternatives();
 
 // source with each `find` (which must occur exactly once) replaced: a known-wrong variant.
 struct Replacement {

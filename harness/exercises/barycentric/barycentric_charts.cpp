@@ -12,14 +12,18 @@ namespace {
 std::vector<Chart> barycentric_charts(Measurer& measurer)
 {
     Measurement const m = measurer.measure("barycentric", "measure_slivers");
-    Chart chart{"barycentric_slivers", "barycentric", "Barycentric coordinates of slivers: error against the aspect ratio",
-                "height / base of the triangle", "largest error of the coordinates", true, true, {}, false,
-                "The centroid of slivers of base 1 placed at (100, 200, 300), against its exact coordinates (1/3 each): a float "
-                "near 200 is only good to 1.5e-5, so the point and the vertices move by that much, and the error grows as "
-                "1/height until no digit is right; below that the vertices round onto one line and the contract's relative "
-                "epsilon gives nullopt (drawn at 1e-9). Near the origin the same slivers hold to 1e-6 (the test huge_and_tiny); "
-                "the test degenerate keeps a sliver of 1e-3.",
-                {}};
+    Chart chart{
+        .id = "barycentric_slivers",
+        .title = "Barycentric coordinates of slivers: error against the aspect ratio",
+        .x_label = "height / base of the triangle",
+        .y_label = "largest error of the coordinates",
+        .log_x = true,
+        .log_y = true,
+        .caption = "The centroid of slivers of base 1 placed at (100, 200, 300), against its exact coordinates (1/3 each): a float "
+                   "near 200 is only good to 1.5e-5, so the point and the vertices move by that much, and the error grows as "
+                   "1/height until no digit is right; below that the vertices round onto one line and the contract's relative "
+                   "epsilon gives nullopt (drawn at 1e-9). Near the origin the same slivers hold to 1e-6 (the test huge_and_tiny); "
+                   "the test degenerate keeps a sliver of 1e-3."};
     for (auto [name, o] : {std::pair{"reference", &m.reference}, std::pair{"yours", &m.student}}) {
         if (!*o)
             continue;

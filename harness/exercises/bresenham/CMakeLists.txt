@@ -5,4 +5,5 @@ grader_exercise(bresenham
   PROBE bresenham_probe.cpp
   JUDGE bresenham_exercise.cpp bresenham_judge.cpp bresenham_charts.cpp
   PREREQUISITE_CLIENT bresenham_prerequisite_client.cpp
-  PREREQUISITE_SERVER bresenham_prerequisite_server.cpp)
+  PREREQUISITE_SERVER bresenham_prerequisite_server.cpp
+  TESTS tests/bresenham_test.cpp)

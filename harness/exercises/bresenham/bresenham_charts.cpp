@@ -9,16 +9,23 @@ namespace grader {
 std::vector<Chart> bresenham_charts(Measurer& measurer)
 {
     Measurement const l = measurer.measure("bresenham", "measure_lines");
-    Chart cost{"bresenham_cost", "rasterization", "Bresenham: the integer loop against the notes' float loop",
-               "line length (pixels)", "time per line (microseconds)", true, true, {}, false,
-               "Timed in the same program, interleaved: the reference's integer loop pays for walking from the lower end and "
-               "reversing, the float loop for nothing; both are linear in the length.",
-               {}};
-    Chart error{"bresenham_error", "rasterization", "Bresenham: distance to the ideal line over long lines",
-                "line length (pixels)", "largest distance from a pixel to the ideal line", true, false, {}, false,
-                "The integer loop stays within 1/2 at any length (the contract); the notes' float error term drifts as it "
-                "accumulates, and from about 10^5 pixels its pixels leave the 1/2 band (the test long_lines stops at 1000).",
-                {}};
+    Chart cost{
+        .id = "bresenham_cost",
+        .title = "Bresenham: the integer loop against the notes' float loop",
+        .x_label = "line length (pixels)",
+        .y_label = "time per line (microseconds)",
+        .log_x = true,
+        .log_y = true,
+        .caption = "Timed in the same program, interleaved: the reference's integer loop pays for walking from the lower end and "
+                   "reversing, the float loop for nothing; both are linear in the length."};
+    Chart error{
+        .id = "bresenham_error",
+        .title = "Bresenham: distance to the ideal line over long lines",
+        .x_label = "line length (pixels)",
+        .y_label = "largest distance from a pixel to the ideal line",
+        .log_x = true,
+        .caption = "The integer loop stays within 1/2 at any length (the contract); the notes' float error term drifts as it "
+                   "accumulates, and from about 10^5 pixels its pixels leave the 1/2 band (the test long_lines stops at 1000)."};
     for (auto [who, o] : {std::pair{"reference", &l.reference}, std::pair{"yours", &l.student}}) {
         if (!*o)
             continue;

@@ -13,6 +13,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -110,10 +112,52 @@ Image render(const RenderTest& test)
     return Image{test.width, test.height, target.read_rgba8()};
 }
 
+// For `grader chart`: the student's reflected and refracted directions over the angle of
+// incidence, into glass (eta = 1 / 1.5) and out of it (eta = 1.5, totally reflected beyond 41.8
+// degrees), on an incident direction not normalised and a normal of length 2; the grader
+// compares them with the exact directions in double precision (env_mapping_charts.cpp).
+void measure_directions(ObservationWriter& out)
+{
+    GpuPrograms& g = gpu();
+    Uniforms u{g.gl(), g.program("unit_test")};
+    struct Call {
+        char const* function;
+        float eta, degrees;
+        glm::vec3 I, N;
+    };
+    std::vector<Call> calls;
+    std::vector<float> degrees;
+    for (float d = 0; d < 85; d += 5)
+        degrees.push_back(d);
+    for (float d : {38.f, 40.f, 41.f, 41.5f, 41.7f, 41.8f, 41.9f, 42.f, 43.f, 85.f, 88.f, 89.f, 89.5f, 89.9f})
+        degrees.push_back(d);
+    std::sort(degrees.begin(), degrees.end());
+    glm::vec3 const N(0, 2, 0);
+    for (auto [function, eta] : {std::pair{"reflected", 1.0f}, std::pair{"refracted", 1 / 1.5f}, std::pair{"refracted", 1.5f}})
+        for (float d : degrees) {
+            float const a = glm::radians(d);
+            calls.push_back({function, eta, d, 3.0f * glm::vec3(std::sin(a), -std::cos(a), 0), N});
+        }
+    std::vector<glm::vec4> const results = evaluate_cases(g, u.program, int(calls.size()), [&](int k) {
+        Call const& c = calls[k];
+        u.set("function", int(std::string(c.function) == "reflected" ? Function::reflected : Function::refracted));
+        u.set("arg_I", c.I);
+        u.set("arg_N", c.N);
+        u.set("arg_eta", c.eta);
+    });
+    for (int k = 0; k < int(results.size()); ++k) {
+        Call const& c = calls[k];
+        out.value(k, {{"function", c.function}, {"eta", c.eta}, {"degrees", c.degrees}, {"I", encode(c.I)},
+                      {"N", encode(c.N)}, {"result", encode(glm::vec3(results[k]))}});
+    }
+}
+
 }  // namespace
 
 void run_test(const std::string& name, ObservationWriter& out)
 {
+    if (name == "measure_directions")
+        return measure_directions(out);
     auto const rendered = [](RenderTest test) {
         if (int const size = std::atoi(option("render-size", "0").c_str()); size > 0)  // bench/scene_size
             test.width = test.height = size;

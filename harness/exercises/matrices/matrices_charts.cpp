@@ -40,19 +40,26 @@ double z_fighting(const glm::mat4& m, float gap)
 std::vector<Chart> matrices_charts(Measurer& measurer)
 {
     Measurement const m = measurer.measure("matrices", "measure_depth");
-    Chart res{"depth_resolution", "depth", "Depth precision: the 24-bit buffer's step against z_near (z_far = 1000)",
-              "z_near", "smallest depth difference the buffer keeps", true, true, {}, false,
-              "From your perspective() and the reference's (60 degrees, aspect 1): the step grows as 1/z_near at every "
-              "distance. Two surfaces closer than the step at their distance z-fight. The test depth_precision sits at "
-              "z_near 1e-2 to 1e-6.",
-              {}};
-    Chart fight{"depth_z_fighting", "depth", "Z-fighting: two planes 0.1 apart at distance 100",
-                "z_near", "share of pixels the depth test cannot decide", true, false, {}, false,
-                "Rendered: two tilted planes 0.1 apart, 90 to 110 away, 128x128 with a 24-bit depth buffer, through your "
-                "perspective() and the reference's, drawn in both orders: a pixel whose colour changes with the order z-fights. "
-                "Computed: the same planes at 1000 depths, as the buffer does it (float32, 24 bits). They separate cleanly while "
-                "z_near stays above a few hundredths and fight more and more below.",
-                {}};
+    Chart res{
+        .id = "depth_resolution",
+        .title = "Depth precision: the 24-bit buffer's step against z_near (z_far = 1000)",
+        .x_label = "z_near",
+        .y_label = "smallest depth difference the buffer keeps",
+        .log_x = true,
+        .log_y = true,
+        .caption = "From your perspective() and the reference's (60 degrees, aspect 1): the step grows as 1/z_near at every "
+                   "distance. Two surfaces closer than the step at their distance z-fight. The test depth_precision sits at "
+                   "z_near 1e-2 to 1e-6."};
+    Chart fight{
+        .id = "depth_z_fighting",
+        .title = "Z-fighting: two planes 0.1 apart at distance 100",
+        .x_label = "z_near",
+        .y_label = "share of pixels the depth test cannot decide",
+        .log_x = true,
+        .caption = "Rendered: two tilted planes 0.1 apart, 90 to 110 away, 128x128 with a 24-bit depth buffer, through your "
+                   "perspective() and the reference's, drawn in both orders: a pixel whose colour changes with the order z-fights. "
+                   "Computed: the same planes at 1000 depths, as the buffer does it (float32, 24 bits). They separate cleanly while "
+                   "z_near stays above a few hundredths and fight more and more below."};
     for (auto [name, o] : {std::pair{"reference", &m.reference}, std::pair{"yours", &m.student}}) {
         if (!*o)
             continue;

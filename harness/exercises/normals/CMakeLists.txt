@@ -5,4 +5,5 @@ grader_exercise(normals
   PROBE normals_probe.cpp
   JUDGE normals_exercise.cpp normals_judge.cpp normals_charts.cpp
   PREREQUISITE_CLIENT normals_prerequisite_client.cpp
-  PREREQUISITE_SERVER normals_prerequisite_server.cpp)
+  PREREQUISITE_SERVER normals_prerequisite_server.cpp
+  TESTS tests/normals_test.cpp)

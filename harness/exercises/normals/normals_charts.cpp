@@ -58,18 +58,27 @@ std::vector<Chart> normals_charts(Measurer& measurer)
 {
     std::vector<TestMesh> const meshes = cases::normals::irregular_spheres();
     Measurement const m = measurer.measure("normals", "measure_normals");
-    Chart error{"normals_error", "normals", "Vertex normals: unweighted, area- and angle-weighted, against the analytic normals",
-                "triangles of the irregular sphere", "mean angle to the sphere's normal (degrees)", true, true, {}, false,
-                "Irregular spheres (jittered grids projected on the sphere): every weighting converges, at second order, as the "
-                "mesh is refined. Which weighting is closest depends on the mesh; on these, angle weighting is, and area "
-                "weighting is not better than the notes' unweighted mean, which the contract asks for (a different weighting "
-                "fails the tests on purpose).",
-                {}};
-    Chart cost{"normals_cost", "normals", "Vertex normals: cost against error", "time per call (ms)",
-               "mean angle to the sphere's normal (degrees)", true, true, {}, true,
-               "The same meshes. Yours and the reference's are timed in their test programs; the weighted ones, written by the "
-               "harness, in the grader.",
-               {}};
+    Chart error{
+        .id = "normals_error",
+        .title = "Vertex normals: unweighted, area- and angle-weighted, against the analytic normals",
+        .x_label = "triangles of the irregular sphere",
+        .y_label = "mean angle to the sphere's normal (degrees)",
+        .log_x = true,
+        .log_y = true,
+        .caption = "Irregular spheres (jittered grids projected on the sphere): every weighting converges, at second order, as the "
+                   "mesh is refined. Which weighting is closest depends on the mesh; on these, angle weighting is, and area "
+                   "weighting is not better than the notes' unweighted mean, which the contract asks for (a different weighting "
+                   "fails the tests on purpose)."};
+    Chart cost{
+        .id = "normals_cost",
+        .title = "Vertex normals: cost against error",
+        .x_label = "time per call (ms)",
+        .y_label = "mean angle to the sphere's normal (degrees)",
+        .log_x = true,
+        .log_y = true,
+        .pareto = true,
+        .caption = "The same meshes. Yours and the reference's are timed in their test programs; the weighted ones, written by the "
+                   "harness, in the grader."};
     for (auto [name, o] : {std::pair{"unweighted, reference", &m.reference}, std::pair{"unweighted, yours", &m.student}}) {
         if (!*o)
             continue;

@@ -2,4 +2,5 @@ grader_exercise(parallax
   LANGUAGE glsl
   CASES parallax_cases.cpp
   PROBE parallax_probe.cpp
-  JUDGE parallax_exercise.cpp parallax_judge.cpp parallax_charts.cpp)
+  JUDGE parallax_exercise.cpp parallax_judge.cpp parallax_charts.cpp
+  TESTS tests/parallax_test.cpp)

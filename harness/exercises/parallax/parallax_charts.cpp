@@ -65,11 +65,16 @@ void angle_series(const std::string& who, const TestObservations& o, Chart& char
 
 std::vector<Chart> parallax_charts(Measurer& measurer)
 {
-    Chart steps{"parallax_steps", "parallax", "Parallax: error against cost, over the number of steps",
-                "cost of a 256x256 frame (ms, median of 15, yours and the reference's interleaved)", "mean distance to the exact visible point (uv)", false, true, {}, true,
-                "Two bumps, seen at 45, 60 and 72 degrees (300 fragments). The first-order offset is cheap and far off; the "
-                "march from the top converges as the steps grow, at a cost that grows with them. The grey line is the Pareto "
-                "front: the methods no other beats on both cost and error.", {}};
+    Chart steps{
+        .id = "parallax_steps",
+        .title = "Parallax: error against cost, over the number of steps",
+        .x_label = "cost of a 256x256 frame (ms, median of 15, yours and the reference's interleaved)",
+        .y_label = "mean distance to the exact visible point (uv)",
+        .log_y = true,
+        .pareto = true,
+        .caption = "Two bumps, seen at 45, 60 and 72 degrees (300 fragments). The first-order offset is cheap and far off; the "
+                   "march from the top converges as the steps grow, at a cost that grows with them. The grey line is the Pareto "
+                   "front: the methods no other beats on both cost and error."};
     Measurement const m = measurer.measure("parallax", "measure_parallax_steps");
     // the costs of both come from the student's program, which timed the two interleaved
     if (m.reference && m.student)
@@ -80,12 +85,15 @@ std::vector<Chart> parallax_charts(Measurer& measurer)
         steps.series.push_back(steps_series("yours", *m.student, *m.student, "yours"));
     add_problems(steps, m);
 
-    Chart angles{"parallax_angles", "parallax", "Parallax: where the first-order formula breaks",
-                 "angle between the view and the normal (degrees)", "mean distance to the exact visible point (uv)", false, true,
-                 {}, false,
-                 "The first-order error grows with tan(angle) until the clamp of V.z (at 84 degrees) caps the offset; the march "
-                 "stays accurate until the relief hides itself at grazing angles; beyond 84 degrees the exact offset runs off "
-                 "to tens of uvs and both are far. The grazing tests sit at 84 to 90 degrees.", {}};
+    Chart angles{
+        .id = "parallax_angles",
+        .title = "Parallax: where the first-order formula breaks",
+        .x_label = "angle between the view and the normal (degrees)",
+        .y_label = "mean distance to the exact visible point (uv)",
+        .log_y = true,
+        .caption = "The first-order error grows with tan(angle) until the clamp of V.z (at 84 degrees) caps the offset; the march "
+                   "stays accurate until the relief hides itself at grazing angles; beyond 84 degrees the exact offset runs off "
+                   "to tens of uvs and both are far. The grazing tests sit at 84 to 90 degrees."};
     Measurement const a = measurer.measure("parallax", "measure_parallax_angles");
     if (a.reference)
         angle_series("reference", *a.reference, angles);

@@ -3,4 +3,5 @@ grader_exercise(phong
   CASES phong_cases.cpp
   PROBE phong_probe.cpp
   JUDGE phong_exercise.cpp phong_judge.cpp phong_charts.cpp
-  VIEW phong_view.cpp)
+  VIEW phong_view.cpp
+  TESTS tests/phong_test.cpp)

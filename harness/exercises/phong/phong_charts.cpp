@@ -11,13 +11,17 @@ namespace grader {
 std::vector<Chart> phong_charts(Measurer& measurer)
 {
     Measurement const m = measurer.measure("phong", "measure_shading");
-    Chart chart{"shading", "shading", "Shading: error against the converged image, against the cost of a frame",
-                "cost of a 128x128 frame (ms, yours and the reference's interleaved)",
-                "mean difference to Phong at 256 slices (levels of 255)", true, true, {}, true,
-                "The sphere of render_phong at 4 to 64 slices. Flat shading converges slowly (its facets); Gouraud misses "
-                "the highlight until the vertices are dense enough to catch it; Phong is close from 12 slices on, for little "
-                "more per frame: the render tests' 16 slices sit where Gouraud and Phong still differ visibly.",
-                {}};
+    Chart chart{
+        .id = "shading",
+        .title = "Shading: error against the converged image, against the cost of a frame",
+        .x_label = "cost of a 128x128 frame (ms, yours and the reference's interleaved)",
+        .y_label = "mean difference to Phong at 256 slices (levels of 255)",
+        .log_x = true,
+        .log_y = true,
+        .pareto = true,
+        .caption = "The sphere of render_phong at 4 to 64 slices. Flat shading converges slowly (its facets); Gouraud misses "
+                   "the highlight until the vertices are dense enough to catch it; Phong is close from 12 slices on, for little "
+                   "more per frame: the render tests' 16 slices sit where Gouraud and Phong still differ visibly."};
     for (auto [who, o] : {std::pair{"reference", &m.reference}, std::pair{"yours", &m.student}}) {
         if (!*o)
             continue;

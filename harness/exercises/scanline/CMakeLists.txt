@@ -3,4 +3,5 @@ grader_exercise(scanline
   DEPENDS bresenham barycentric
   CASES scanline_cases.cpp
   PROBE scanline_probe.cpp
-  JUDGE scanline_exercise.cpp scanline_judge.cpp scanline_charts.cpp)
+  JUDGE scanline_exercise.cpp scanline_judge.cpp scanline_charts.cpp
+  TESTS tests/scanline_test.cpp)

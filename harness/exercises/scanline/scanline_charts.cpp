@@ -9,13 +9,17 @@ namespace grader {
 std::vector<Chart> scanline_charts(Measurer& measurer)
 {
     Measurement const r = measurer.measure("scanline", "measure_raster");
-    Chart triangles{"raster_triangles", "rasterization", "Rasterization: scanline against the bounding box",
-                    "triangle size (pixels across)", "time per triangle (microseconds)", true, true, {}, false,
-                    "Each triangle covers about a third of its bounding box: the bounding box tests every pixel of it, the "
-                    "scanline only those of its spans. Yet the reference scanline, which calls barycentric() for every pixel "
-                    "(3D cross products and the degeneracy test), costs several times the bounding box with 2D edge functions: "
-                    "the cost per pixel decides, not the pixels tested. Both timed in the same program, interleaved.",
-                    {}};
+    Chart triangles{
+        .id = "raster_triangles",
+        .title = "Rasterization: scanline against the bounding box",
+        .x_label = "triangle size (pixels across)",
+        .y_label = "time per triangle (microseconds)",
+        .log_x = true,
+        .log_y = true,
+        .caption = "Each triangle covers about a third of its bounding box: the bounding box tests every pixel of it, the "
+                   "scanline only those of its spans. Yet the reference scanline, which calls barycentric() for every pixel "
+                   "(3D cross products and the degeneracy test), costs several times the bounding box with 2D edge functions: "
+                   "the cost per pixel decides, not the pixels tested. Both timed in the same program, interleaved."};
     for (auto [who, o] : {std::pair{"reference", &r.reference}, std::pair{"yours", &r.student}}) {
         if (!*o)
             continue;

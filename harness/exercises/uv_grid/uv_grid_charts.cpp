@@ -50,22 +50,35 @@ ChartSeries series(const std::string& name, const TestObservations& o, Axis axis
 std::vector<Chart> uv_grid_charts(Measurer& measurer)
 {
     Measurement const m = measurer.measure("uv_grid", "measure_grid");
-    Chart cost{"grid_cost", "grid resolution", "Grid resolution: distance to the sphere against the cost of drawing",
-               "cost of drawing the grid, 256x256 (ms)", "largest distance from the grid to the sphere", true, true, {}, true,
-               "The unit sphere as the notes' grid, Nu x (Nu/2 + 1): the chords' sag falls as 1/N^2 while the cost of a frame "
-               "grows with the triangles (slowly: below a few thousand triangles a frame costs its fixed overheads, and the "
-               "noise of this machine shows). Below 16x9 the sphere is visibly a polygon at 64x64; the render tests use 16x9 "
-               "to 24x13.",
-               {}};
-    Chart error{"grid_error", "grid resolution", "Grid resolution: distance to the sphere against the number of vertices",
-                "vertices (Nu x Nv)", "largest distance from the grid to the sphere", true, true, {}, false,
-                "The same grids: the error halves each time the vertices are multiplied by four (second order).", {}};
-    Chart image{"grid_image_error", "grid resolution", "Grid resolution: the image against the converged one",
-                "vertices (Nu x Nv)", "mean difference to the sphere at 256x129, 256x256 pixels (levels of 255)", true, true, {},
-                false,
-                "What the eye sees: the checkered sphere's image against the same at 256x129. The silhouette's facets dominate "
-                "the error of coarse grids; past 32x17 the difference is under a level on average.",
-                {}};
+    Chart cost{
+        .id = "grid_cost",
+        .title = "Grid resolution: distance to the sphere against the cost of drawing",
+        .x_label = "cost of drawing the grid, 256x256 (ms)",
+        .y_label = "largest distance from the grid to the sphere",
+        .log_x = true,
+        .log_y = true,
+        .pareto = true,
+        .caption = "The unit sphere as the notes' grid, Nu x (Nu/2 + 1): the chords' sag falls as 1/N^2 while the cost of a frame "
+                   "grows with the triangles (slowly: below a few thousand triangles a frame costs its fixed overheads, and the "
+                   "noise of this machine shows). Below 16x9 the sphere is visibly a polygon at 64x64; the render tests use 16x9 "
+                   "to 24x13."};
+    Chart error{
+        .id = "grid_error",
+        .title = "Grid resolution: distance to the sphere against the number of vertices",
+        .x_label = "vertices (Nu x Nv)",
+        .y_label = "largest distance from the grid to the sphere",
+        .log_x = true,
+        .log_y = true,
+        .caption = "The same grids: the error halves each time the vertices are multiplied by four (second order)."};
+    Chart image{
+        .id = "grid_image_error",
+        .title = "Grid resolution: the image against the converged one",
+        .x_label = "vertices (Nu x Nv)",
+        .y_label = "mean difference to the sphere at 256x129, 256x256 pixels (levels of 255)",
+        .log_x = true,
+        .log_y = true,
+        .caption = "What the eye sees: the checkered sphere's image against the same at 256x129. The silhouette's facets dominate "
+                   "the error of coarse grids; past 32x17 the difference is under a level on average."};
     for (auto [name, o] : {std::pair{"reference", &m.reference}, std::pair{"yours", &m.student}})
         if (*o) {
             cost.series.push_back(series(name, **o, Axis::cost));

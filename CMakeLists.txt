@@ -5,17 +5,12 @@
 cmake_minimum_required(VERSION 3.22)
 project(csc43043_grader VERSION 0.1 LANGUAGES CXX)
 
-# The harness in C++20 (designated initialisers); a student's file is compiled as C++17, the
-# course's (student_flags in harness/CMakeLists.txt), and linked with the test programs' objects
-# by the same compiler, whose libraries mix the two.
-set(CMAKE_CXX_STANDARD 20)
-# GCC 12 warns of what C++20 allows: -Wextra asks for every member that a designated initialiser
-# leaves to its default, and std::string's constexpr copies inlined at -O3 look like overflows and
-# overlaps (GCC bug 105329, fixed in GCC 13)
-add_compile_options(-Wno-missing-field-initializers)
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  add_compile_options(-Wno-stringop-overflow -Wno-restrict -Wno-array-bounds)
-endif()
+# C++17, the course's. The harness names the fields of its larger aggregates (Chart{.id = ...,
+# .title = ...}): C++20's designated initialisers, which GCC and Clang accept in C++17 too (a
+# warning under -Wpedantic only). The harness built as C++20 took 20 % longer (fmt checks its
+# format strings at compile time there; the standard headers are heavier).
+set(CMAKE_CXX_STANDARD 17)
+add_compile_options(-Wno-missing-field-initializers)  # (-Wextra would ask for every member left to its default)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

@@ -5,6 +5,20 @@
 namespace grader {
 namespace {
 
+// GCC echoes a student's line: one of a million characters (a garbage file) is read, not a stack
+// overflow (std::regex recurses once a character: a random class's file of 300 000 'x' crashed
+// the grader).
+TEST(Diagnostics, ALineOfAnyLengthIsRead)
+{
+    std::string const line = "barycentric.cpp:1:1: error: '" + std::string(1000000, 'x') + "' does not name a type\n" +
+                             std::string(1000000, 'x') + "\n";
+    std::vector<Diagnostic> const found = parse_diagnostics(line);
+    ASSERT_EQ(found.size(), 1u);
+    EXPECT_EQ(found[0].file, "barycentric.cpp");
+    EXPECT_EQ(found[0].line, 1);
+    EXPECT_LT(found[0].message.size(), 3000u);
+}
+
 TEST(Diagnostics, ReadsCompilerAndLinkerMessages)
 {
     std::string const output =

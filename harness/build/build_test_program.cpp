@@ -6,9 +6,10 @@
 #include "files/whole_file.hpp"
 #include "process/process.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <csignal>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 namespace grader {
@@ -16,6 +17,27 @@ namespace grader {
 namespace {
 
 namespace fs = std::filesystem;
+
+// The output without the compiler's temporary objects that the linker names ("/tmp/ccAbC123.o:"
+// before "scanline.cpp:function f()"): a scan, not a std::regex, which recurses once a character
+// and overflowed the stack on a student's line of 300 000.
+std::string without_temporary_objects(const std::string& output)
+{
+    std::string kept;
+    std::size_t from = 0;
+    for (std::size_t at = output.find(".o:"); at != std::string::npos; at = output.find(".o:", at + 3)) {
+        if (at < from + 8 || output.compare(at - 8, 2, "cc") != 0 ||
+            !std::all_of(output.begin() + long(at) - 6, output.begin() + long(at), [](char c) { return std::isalnum((unsigned char)c); }))
+            continue;
+        std::size_t start = at - 8;  // with its folder, if it is one: the characters before that are not space
+        if (start > from && output[start - 1] == '/')
+            while (start > from && !std::isspace((unsigned char)output[start - 1]))
+                --start;
+        kept.append(output, from, start - from);
+        from = at + 3;
+    }
+    return kept + output.substr(from);
+}
 
 constexpr double compile_wall_seconds = 60;
 constexpr std::size_t compiler_memory = std::size_t(2) << 30;
@@ -186,7 +208,7 @@ BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& e
     for (std::size_t i = 0; i < sources.size(); ++i)
         build.output = replace_all(build.output, copies[i].string(), as_handed_in(sources[i], source_dir));
     // the linker names the compiler's temporary objects ("/tmp/ccAbC123.o:scanline.cpp:function f()"): the source says it
-    build.output = std::regex_replace(build.output, std::regex(R"((\S*/)?cc[A-Za-z0-9]{6}\.o:)"), "");
+    build.output = without_temporary_objects(build.output);
     result.compile_seconds = build.seconds;
     if (build.ok) {
         result.executable_key = files_key({result.executable});

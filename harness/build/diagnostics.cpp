@@ -7,12 +7,17 @@ namespace grader {
 
 std::vector<Diagnostic> parse_diagnostics(const std::string& output)
 {
+    constexpr std::size_t max_line = 2000;
     static std::regex const located(R"(^(.+?):(\d+):(?:(\d+):)? (fatal error|error|warning|note): (.*)$)");
     static std::regex const undefined(R"(^(.*): (undefined reference to .*)$)");
     static std::regex const in_function(R"(^(.+?):function (.+): error: (.*)$)");  // gold's
     std::vector<Diagnostic> diagnostics;
     std::istringstream lines(output);
     for (std::string line; std::getline(lines, line);) {
+        // std::regex recurses once a character: GCC echoing a student's line of 300 000 overflowed
+        // the grader's stack (a random class's garbage file). A message's head is all it reads.
+        if (line.size() > max_line)
+            line.resize(max_line);
         std::smatch m;
         if (std::regex_match(line, m, located)) {
             Diagnostic d;

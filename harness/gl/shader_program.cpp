@@ -36,7 +36,8 @@ ShaderSource assemble_shader(const std::string& name, const std::filesystem::pat
     for (std::string line; std::getline(lines, line);) {
         ++line_number;
         std::smatch m;
-        if (!std::regex_match(line, m, include)) {
+        // (std::regex recurses once a character: a line longer than an #include can be is none)
+        if (line.size() > 1000 || !std::regex_match(line, m, include)) {
             source.text += line + "\n";
             source.harness_parts.front().text += line + "\n";
             continue;
@@ -73,6 +74,8 @@ std::vector<ShaderMessage> parse_shader_log(const std::string& log, const std::v
     for (std::string line; std::getline(lines, line);) {
         if (line.empty())
             continue;
+        if (line.size() > 2000)  // (std::regex recurses once a character)
+            line.resize(2000);
         std::smatch m;
         if (std::regex_match(line, m, mesa))
             messages.push_back(located(std::stoi(m[1]), std::stoi(m[2]), std::stoi(m[3]), m[4], m[5]));

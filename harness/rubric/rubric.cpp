@@ -74,7 +74,8 @@ public:
             double const x = j.is_number() ? j.get<double>() : 0;
             if (j.is_number() && x == std::floor(x) && std::abs(x) < 1e15)
                 return std::to_string(static_cast<long long>(x));
-            return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+            std::string const text = j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+            return text.size() <= 60 ? text : text.substr(0, 40) + "... (" + std::to_string(text.size()) + " characters)";
         };
         if (!value.is_number())
             fail(child(key), "expected a number, found " + type_name(value) + " " + shown(value));

@@ -1,5 +1,7 @@
 #include "grade_class.hpp"
 
+#include "batch/student_problems.hpp"
+
 #include "batch/content_key.hpp"
 #include "batch/progress.hpp"
 #include "files/strict_json.hpp"
@@ -162,13 +164,14 @@ std::string outcome_line(const StudentOutcome& s)
 {
     if (s.failed)
         return fmt::format("{}: FAILED, {}", s.source.student, s.error);
+    if (!s.taken.problem.empty())  // nothing taken: nothing graded
+        return printable(fmt::format("{}: not graded: {}", s.source.student, s.taken.problem));
     std::string line = fmt::format("{}: {:g}/{:g}", s.source.student, s.report->score, s.report->max_score);
     if (s.state != "new")
         line += " (" + s.state + (s.changes.empty() ? "" : fmt::format(", {} test{} moved", s.changes.size(), s.changes.size() == 1 ? "" : "s")) + ")";
-    if (!s.taken.missing.empty())
-        line += fmt::format(", {} file{} missing", s.taken.missing.size(), s.taken.missing.size() == 1 ? "" : "s");
-    if (!s.taken.problem.empty())
-        line += ": " + s.taken.problem;
+    for (StudentProblem const& p : problems_of(s))  // those of the exercises graded
+        if (p.kind == "files missing")
+            line += fmt::format(", {} file{} missing", p.where.size(), p.where.size() == 1 ? "" : "s");
     if (!s.error.empty())
         line += "; " + s.error;
     return printable(line);  // a name, a problem of its archive: the student's bytes (red team 11)

@@ -67,7 +67,7 @@ void Progress::finish()
     if (total_ == 0)
         fmt::print(out_, "nothing to grade: every submission is as it was at the last run (--regrade to grade it again)\n");
     else
-        fmt::print(out_, "graded {} submission{} in {}\n", count_, count_ == 1 ? "" : "s", duration_text(elapsed));
+        fmt::print(out_, "went through {} submission{} in {}\n", count_, count_ == 1 ? "" : "s", duration_text(elapsed));
 }
 
 }  // namespace grader

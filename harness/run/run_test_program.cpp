@@ -278,7 +278,8 @@ ProgramRun run_test_program(const std::filesystem::path& executable, const std::
             reason = attempt.stop_reason;
         } else if (attempt.status.signaled && attempt.status.code == SIGXCPU) {
             outcome = TestRun::Outcome::timeout;
-            reason = "timeout: used up its CPU time";
+            reason = "timeout: the kernel stopped it for its CPU time (more than the " + seconds_text(limits.time_s) +
+                     " a test may use)";
         } else {
             reason = crash_reason(attempt.status);
         }

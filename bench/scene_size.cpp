@@ -115,6 +115,7 @@ int main()
                 continue;
             }
             fs::path const folder = work / "variants" / exercise / std::to_string(programs.size());
+            fs::create_directories(folder);
             fs::copy(toolchain.repository / "solutions", folder / "source", fs::copy_options::recursive);
             std::string text = read(folder / "source" / v.file);
             for (auto const& [find, replace] : v.changes)

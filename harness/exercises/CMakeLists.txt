@@ -97,6 +97,9 @@ function(grader_exercise name)
   target_link_libraries(${name}_judge PUBLIC grader_shared grader_scenes fmt::fmt)
   target_compile_options(${name}_judge PRIVATE -Wall -Wextra)
   target_precompile_headers(${name}_judge REUSE_FROM grader_trusted_pch)
+  # one translation unit an exercise (its definition, judge and charts): the layout by exercise
+  # had tripled them, and each pays the precompiled header's load and the templates' code again
+  set_target_properties(${name}_judge PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
   grader_mark_trusted(${name}_judge)
 
   if(arg_PREREQUISITE_CLIENT)

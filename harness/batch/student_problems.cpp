@@ -30,11 +30,9 @@ namespace {
 std::string exercise_of_file(const std::string& file)
 {
     for (ExerciseSpec const& e : catalog()) {
-        if (file == e.source_file())
+        std::vector<std::string> const files = e.submitted_files();
+        if (std::find(files.begin(), files.end(), file) != files.end())
             return e.name;
-        for (std::string const& shader : e.shader_files)
-            if (file == "shaders/" + shader)
-                return e.name;
     }
     return "";
 }

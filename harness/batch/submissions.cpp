@@ -33,11 +33,9 @@ std::string safe_name(const std::string& name)
 std::vector<std::string> graded_files()
 {
     std::set<std::string> files;
-    for (ExerciseSpec const& e : catalog()) {
-        files.insert(e.source_file());
-        for (std::string const& shader : e.shader_files)
-            files.insert("shaders/" + shader);
-    }
+    for (ExerciseSpec const& e : catalog())
+        for (std::string const& file : e.submitted_files())
+            files.insert(file);
     return {files.begin(), files.end()};
 }
 

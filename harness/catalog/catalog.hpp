@@ -42,6 +42,15 @@ struct ExerciseSpec {
     std::vector<ChartMaker> charts = {};
     // the student's file, relative to the submission: NAME.cpp, or shaders/NAME.glsl
     std::string source_file() const { return language == Language::cpp ? name + ".cpp" : "shaders/" + name + ".glsl"; }
+    // what a submission hands in for it, as the submission names them: the source file, then its other shaders
+    std::vector<std::string> submitted_files() const
+    {
+        std::vector<std::string> files = {source_file()};
+        for (std::string const& shader : shader_files)
+            if ("shaders/" + shader != source_file())
+                files.push_back("shaders/" + shader);
+        return files;
+    }
     bool has_render_tests() const;
 };
 

@@ -34,10 +34,8 @@ void check_holds_an_exercise_file(const fs::path& source, const grader::Rubric& 
         grader::ExerciseSpec const* spec = grader::find_exercise(e.name);
         if (!spec || (!chosen.empty() && std::find(chosen.begin(), chosen.end(), e.name) == chosen.end()))
             continue;
-        files.push_back(spec->source_file());
-        for (std::string const& shader : spec->shader_files)
-            if ("shaders/" + shader != spec->source_file())
-                files.push_back("shaders/" + shader);
+        std::vector<std::string> const submitted = spec->submitted_files();
+        files.insert(files.end(), submitted.begin(), submitted.end());
     }
     std::error_code ec;
     if (std::none_of(files.begin(), files.end(), [&](const std::string& f) { return fs::exists(source / f, ec); }))

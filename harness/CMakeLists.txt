@@ -304,7 +304,7 @@ ${toolchain_exercises_json}
 set(page_templates_cpp ${CMAKE_CURRENT_BINARY_DIR}/page_templates.cpp)
 string(CONCAT page_templates_text "// Made by harness/CMakeLists.txt from harness/report/templates/: edit those.\n"
               "#include \"report/page_template.hpp\"\n\nnamespace grader {\n")
-foreach(page frame class_report student_page charts_page)
+foreach(page frame class_report student_page charts_page gradescope_render)
   set(template_file ${CMAKE_CURRENT_SOURCE_DIR}/report/templates/${page}.html.mustache)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${template_file})
   file(READ ${template_file} template_text)
@@ -329,7 +329,7 @@ add_library(grader_core STATIC
   run/run_test_program.cpp run/sandbox.cpp run/user_sweep.cpp run/live_processes.cpp run/folder_access.cpp run/disk_use.cpp
   run/timed_comparison.cpp run/prerequisite_process.cpp judge/speed_score.cpp
   judge/results.cpp judge/show.cpp judge/raster_picture.cpp judge/verdict.cpp judge/judge_exercise.cpp judge/render_judge.cpp judge/replayed_renders.cpp
-  report/report_json.cpp report/page_template.cpp ${page_templates_cpp} report/gradescope_report.cpp report/classroom_report.cpp report/terminal_report.cpp
+  report/report_json.cpp report/page_template.cpp ${page_templates_cpp} report/report_page.cpp report/gradescope_report.cpp report/classroom_report.cpp report/terminal_report.cpp
   images/png_files.cpp images/compare_images.cpp build/build_shader_program.cpp report/render_images.cpp
   references/make_references.cpp
   charts/chart.cpp charts/write_charts.cpp charts/measure.cpp charts/families.cpp

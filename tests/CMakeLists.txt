@@ -26,7 +26,7 @@ gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 30)
 
 # with each exercise's own tests (TESTS in its grader_exercise(): harness/exercises/NAME/tests/)
 get_property(exercise_tests GLOBAL PROPERTY GRADER_EXERCISE_TESTS)
-add_executable(grading_tests grading_test.cpp hostile_test.cpp calibration_test.cpp cli_test.cpp viewer_test.cpp
+add_executable(grading_tests grading_test.cpp student_page_test.cpp hostile_test.cpp calibration_test.cpp cli_test.cpp viewer_test.cpp
   chart_test.cpp sandbox_test.cpp batch_test.cpp shard_test.cpp seed_test.cpp keyed_tables_test.cpp load_test.cpp class_fuzz_test.cpp
   ${exercise_tests})
 target_precompile_headers(grading_tests REUSE_FROM grader_test_support)

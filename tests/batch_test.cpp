@@ -328,17 +328,21 @@ TEST(Batch, TheClassReportOpensInABrowser)
             << filter << ": " << shown << " rows shown\n" << dumped.output.substr(0, 4000);
     }
 
-    for (std::string const page : {"index.html", "students/bob/index.html"}) {
+    // and bob's own page, from grader grade
+    GraderRun const own = run_grader({"grade", "--source", (root / "class/bob").string(), "--exercise", "phong",
+                                      "--out", (root / "own").string()});
+    ASSERT_EQ(own.exit_code, 0) << own.output;
+    for (std::string const page : {"out/index.html", "out/students/bob/index.html", "own/index.html"}) {
         SpawnOptions browse;
         browse.argv = {chromium.string(), "--no-sandbox", "--disable-gpu", "--window-size=1200,900",
                        "--virtual-time-budget=5000", "--screenshot=" + (root / "shot.png").string(),
-                       "--dump-dom", "file://" + (root / "out" / page).string()};
+                       "--dump-dom", "file://" + (root / page).string()};
         browse.environment = minimal_environment();
         CommandResult const shown = run_command(browse, 60, 8 << 20);
         ASSERT_TRUE(shown.succeeded()) << shown.output;
         EXPECT_NE(shown.output.find("data-broken-images=\"0\""), std::string::npos) << page << ":\n" << shown.output;
-        if (page != "index.html")
-            EXPECT_EQ(shown.output.find("data-images=\"0\""), std::string::npos) << "bob's failed renders are shown";
+        if (page != "out/index.html")
+            EXPECT_EQ(shown.output.find("data-images=\"0\""), std::string::npos) << page << ": bob's failed renders are shown";
         ASSERT_TRUE(fs::exists(root / "shot.png")) << shown.output;
         EXPECT_GT(fs::file_size(root / "shot.png"), 10000u) << "a page with tables and a chart, not a blank one";
         fs::remove(root / "shot.png");

@@ -3,6 +3,7 @@
 #include "batch/student_problems.hpp"
 #include "files/text_files.hpp"
 #include "report/page_template.hpp"
+#include "report/report_page.hpp"
 
 #include <fmt/format.h>
 
@@ -19,13 +20,6 @@ using json = nlohmann::json;
 namespace {
 
 constexpr int histogram_bins = 11;  // 0-9 %, ..., 90-99 %, and full marks alone
-
-// A score and the hue of its cell, from red (none) to green (all).
-json score_cell(double score, double max_score)
-{
-    double const f = max_score > 0 ? std::clamp(score / max_score, 0.0, 1.0) : 0;
-    return {{"score", score}, {"hue", std::lround(120 * f)}};
-}
 
 // Each bar a tenth of the marks, and full marks a bar of their own: "90-100 %" would hide who
 // lost a point among those who lost none.
@@ -48,56 +42,23 @@ json histogram(const std::vector<double>& fractions)
     return {{"width", width * histogram_bins + 20}, {"height", height + 40}, {"bars", bars}};
 }
 
-json test_view(const TestResult& t, const fs::path& folder)
-{
-    std::string const status = to_string(t.status);
-    json view = score_cell(t.score, t.max_score);
-    view.update({{"name", t.name}, {"status", status}, {"class", t.status == Status::passed ? "passed" : "failed"},
-                 {"output", t.status == Status::passed ? "" : t.output}, {"has_images", bool(t.render)},
-                 {"images", json::array()}});
-    if (t.render)
-        for (auto const& [which, image] : {std::pair{"student", t.render->student_path},
-                                           std::pair{"reference", t.render->reference_path},
-                                           std::pair{"difference", t.render->difference_path}})
-            view["images"].push_back(
-                {{"which", which},
-                 {"src", fs::absolute(image).lexically_relative(fs::absolute(folder)).generic_string()}});
-    return view;
-}
-
 json student_view(const StudentOutcome& s, const fs::path& folder)
 {
-    json view = {{"failed", s.failed}, {"error", s.error}};
+    json view = {{"class_page", true}, {"failed", s.failed}, {"error", s.error}};
     if (s.failed || !s.report)
         return view;
-    Report const& report = *s.report;
     json taken = json::array();
     for (TakenFile const& f : s.taken.files)
         taken.push_back({{"file", f.file}, {"from", f.from != f.file && f.from != s.taken.root + "/" + f.file ? f.from : ""}});
     json changes = json::array();
     for (ScoreChange const& c : s.changes)
         changes.push_back(describe(c));
-    json exercises = json::array();
-    for (ExerciseResult const& e : report.exercises) {
-        bool const unbuilt = did_not_build(e.status);  // its compiler's messages once, above its tests
-        json tests = json::array();
-        for (TestResult const& t : e.tests) {
-            json test = test_view(t, folder);
-            if (unbuilt)
-                test.update({{"status", "not run"}, {"output", ""}});
-            tests.push_back(test);
-        }
-        exercises.push_back({{"name", e.name}, {"score", e.score}, {"max_score", e.max_score},
-                             {"full", e.score >= e.max_score}, {"message", e.message},
-                             {"build_log", unbuilt ? e.build_log : ""}, {"tests", tests}});
-    }
     std::size_t const ignored = s.taken.ignored.size();
-    view.update({{"score", report.score}, {"max_score", report.max_score}, {"state", s.state},
-                 {"from", s.source.path.filename().string()}, {"root", s.taken.root}, {"taken", taken},
+    view.update(report_view(*s.report, folder));
+    view.update({{"state", s.state}, {"from", s.source.path.filename().string()}, {"root", s.taken.root}, {"taken", taken},
                  {"has_missing", !s.taken.missing.empty()}, {"missing", s.taken.missing},
                  {"ignored", ignored ? fmt::format("{} other file{} ignored", ignored, ignored == 1 ? "" : "s") : ""},
-                 {"problem", s.taken.problem}, {"seed", report.seed}, {"has_changes", !changes.empty()},
-                 {"changes", changes}, {"exercises", exercises}});
+                 {"problem", s.taken.problem}, {"has_changes", !changes.empty()}, {"changes", changes}});
     return view;
 }
 

@@ -9,6 +9,7 @@
 #include "batch/submissions.hpp"
 #include "batch/unpack_archive.hpp"
 #include "grade/grade_submission.hpp"
+#include "report/report_page.hpp"
 #include "report/reports.hpp"
 #include "run/sandbox.hpp"
 
@@ -113,8 +114,13 @@ int grade(const GradeArguments& args)
     grader::Report report = grader::grade_submission(toolchain, rubric, options);
     report.source = args.submission.empty() ? source.string() : args.submission;
     report.notes.insert(report.notes.begin(), notes.begin(), notes.end());
-    if (!args.out.empty())
+    fs::path page;
+    if (!args.out.empty()) {
         grader::write_render_images(report, grader::PngFiles(toolchain.png_module), fs::path(args.out) / "images");
+        fs::path folder = fs::path(report.source).lexically_normal();
+        std::string const graded = (folder.has_filename() ? folder : folder.parent_path()).filename().string();
+        page = grader::write_report_page(report, rubric.course.empty() ? graded : graded + " · " + rubric.course, args.out);
+    }
 
     grader::TerminalStyle style;
     style.color = args.color == "always" || (args.color == "auto" && isatty(STDOUT_FILENO) && !std::getenv("NO_COLOR"));
@@ -133,6 +139,8 @@ int grade(const GradeArguments& args)
         write_json(json_path, grader::json_report(report));
         fmt::print("Report: {}\n", json_path);
     }
+    if (!page.empty())
+        fmt::print("Page: {}\n", grader::printable(page.string()));
     if (!args.gradescope.empty()) {
         write_json(args.gradescope, grader::gradescope_report(report));
         fmt::print("Gradescope results: {}\n", args.gradescope);

@@ -19,6 +19,14 @@ namespace {
 
 char const base64_digits[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
 
+}  // namespace
+
+std::string to_base64(std::string_view bytes_text)
+{
+    std::vector<std::uint8_t> const bytes(bytes_text.begin(), bytes_text.end());
+    return to_base64(bytes);
+}
+
 std::string to_base64(const std::vector<std::uint8_t>& bytes)
 {
     std::string text;
@@ -33,6 +41,8 @@ std::string to_base64(const std::vector<std::uint8_t>& bytes)
     }
     return text;
 }
+
+namespace {
 
 std::vector<std::uint8_t> from_base64(const std::string& text)
 {

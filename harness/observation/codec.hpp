@@ -11,6 +11,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace grader {
@@ -23,6 +24,8 @@ struct DecodeError : std::runtime_error {
 };
 
 json encode(float x);
+std::string to_base64(const std::vector<std::uint8_t>& bytes);  // RFC 4648, with padding
+std::string to_base64(std::string_view bytes);
 inline json encode(int x) { return x; }
 inline json encode(unsigned x) { return x; }
 inline json encode(bool b) { return b; }

@@ -1,8 +1,37 @@
 #include "reports.hpp"
 
+#include "files/whole_file.hpp"
+#include "observation/codec.hpp"
+#include "report/page_template.hpp"
+#include "report/report_page.hpp"
+
 #include <fmt/format.h>
 
+#include <optional>
+
 namespace grader {
+
+namespace {
+
+// A render test's output as HTML: its text, then its three images under their captions, inline as
+// data URIs (Gradescope shows a test's output, no file of the results folder). None when the images
+// were not written (grade without --out).
+std::optional<std::string> render_output_html(const TestResult& test, const std::string& text)
+{
+    if (!test.render)
+        return std::nullopt;
+    nlohmann::json images = nlohmann::json::array();
+    std::string const* paths[3] = {&test.render->student_path, &test.render->reference_path, &test.render->difference_path};
+    for (int k = 0; k < 3; ++k) {
+        std::optional<std::string> const png = paths[k]->empty() ? std::nullopt : read_whole_file(*paths[k]);
+        if (!png)
+            return std::nullopt;
+        images.push_back({{"caption", render_captions[k].caption}, {"src", "data:image/png;base64," + to_base64(*png)}});
+    }
+    return render_fragment(gradescope_render_template(), {{"output", text}, {"images", images}});
+}
+
+}  // namespace
 
 nlohmann::ordered_json gradescope_report(const Report& report)
 {
@@ -31,13 +60,14 @@ nlohmann::ordered_json gradescope_report(const Report& report)
             std::string output = test.output;
             if (test.status != Status::passed && test.status != Status::failed)
                 output = std::string(to_string(test.status)) + ": " + output;
+            std::optional<std::string> const html = render_output_html(test, output);
             tests.push_back({{"name", exercise.name + "." + test.name},
                              {"number", fmt::format("{}.{}", e + 1, t + 1)},
                              {"score", test.score},
                              {"max_score", test.max_score},
                              {"status", test.status == Status::passed ? "passed" : "failed"},
-                             {"output", output},
-                             {"output_format", "text"},
+                             {"output", html ? *html : output},
+                             {"output_format", html ? "html" : "text"},
                              {"visibility", to_string(test.visibility)}});
         }
     }

@@ -50,6 +50,11 @@ std::string render(std::string_view text, const data& view, const char* which)
 
 }  // namespace
 
+std::string render_fragment(std::string_view fragment_template, const nlohmann::json& view)
+{
+    return render(fragment_template, mustache_data(view), "of a fragment");
+}
+
 std::string render_page(const std::string& title, std::string_view body_template, const nlohmann::json& view)
 {
     std::string const body = render(body_template, mustache_data(view), "of the body");

@@ -17,10 +17,13 @@ std::string_view frame_template();         // the page around a body: title, sty
 std::string_view class_report_template();  // OUT/index.html of a batch
 std::string_view student_page_template();  // OUT/students/STUDENT/index.html
 std::string_view charts_page_template();   // the charts' index.html
+std::string_view gradescope_render_template();  // a render test's output in Gradescope
 
 // `body_template` filled from `view`, inside the frame with `title`. An empty string in the view
 // is false in a section ({{#note}}...{{/note}} shows nothing for ""). Throws std::logic_error
 // naming the template's error (a broken template is the harness's bug).
 std::string render_page(const std::string& title, std::string_view body_template, const nlohmann::json& view);
+// `fragment_template` filled from `view`, with no frame around it.
+std::string render_fragment(std::string_view fragment_template, const nlohmann::json& view);
 
 }  // namespace grader

@@ -236,13 +236,22 @@ TEST(Batch, GradesAClassResumesAndSaysWhatMoved)
     EXPECT_LT(second.seconds, first.seconds / 3);
     EXPECT_EQ(read_summary(out / "summary.csv")["alice"]["score"], "89");
 
-    // the rubric changed: every student graded again, and the points that moved listed with why
+    // the rubric's points changed: every student re-scored from the stored results, nothing run,
+    // and the points that moved listed with why
     nlohmann::json rubric = read_json(repository() / "grader.json");
     rubric["exercises"]["phong"]["tests"]["phong_ambient"]["points"] = 5;
     fs::path const new_rubric = class_folder.parent_path() / "grader.json";
     write_file(new_rubric, rubric.dump(2));
+    auto const log_written = fs::last_write_time(out / "students/alice/grader.log");
     GraderRun const third = batch(class_folder, out, {"--rubric", new_rubric.string()});
     ASSERT_EQ(third.exit_code, 1) << third.output;  // erin's archive, still
+    EXPECT_NE(third.output.find("6 submissions: 0 graded, 5 re-scored from their stored results (only points changed), "
+                                "0 unchanged since the last run, 1 not graded"),
+              std::string::npos) << third.output;
+    EXPECT_EQ(fs::last_write_time(out / "students/alice/grader.log"), log_written) << "alice's grader did not run";
+    EXPECT_LT(third.seconds, first.seconds / 3);
+    EXPECT_EQ(read_summary(out / "summary.csv")["alice"]["state"], "points changed");
+    EXPECT_EQ(read_json(out / "students/alice/report.json")["max_score"], 92);
     std::string const changes = read_file(out / "changes.txt");
     EXPECT_NE(changes.find("alice: phong.phong_ambient: 2 -> 5 (the rubric gives it 5 points, was 2)"), std::string::npos)
         << changes;

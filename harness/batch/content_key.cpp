@@ -75,6 +75,13 @@ std::string folder_key(const fs::path& folder)
     return digest(state.get());
 }
 
+std::string text_key(const std::string& text)
+{
+    State const state = fresh_state();
+    add_text(state.get(), text);
+    return digest(state.get());
+}
+
 std::string files_key(const std::vector<fs::path>& files)
 {
     State const state = fresh_state();

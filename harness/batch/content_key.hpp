@@ -14,5 +14,7 @@ namespace grader {
 std::string folder_key(const std::filesystem::path& folder);
 // Over the files' contents, in the order given; a missing file counts as empty.
 std::string files_key(const std::vector<std::filesystem::path>& files);
+// Over a text.
+std::string text_key(const std::string& text);
 
 }  // namespace grader

@@ -4,6 +4,7 @@
 
 #include "batch/content_key.hpp"
 #include "batch/progress.hpp"
+#include "batch/rescore.hpp"
 #include "files/strict_json.hpp"
 #include "files/temporary_folder.hpp"
 #include "files/text_files.hpp"
@@ -50,22 +51,27 @@ std::string grader_key(const BatchOptions& options)
 }
 
 struct Keys {
-    std::string submission, rubric, grader, exercises;
+    std::string submission, rubric, rubric_run, grader, exercises;
     json to_json() const
     {
-        return {{"submission", submission}, {"rubric", rubric}, {"grader", grader}, {"exercises", exercises}};
+        return {{"submission", submission}, {"rubric", rubric}, {"rubric_run", rubric_run}, {"grader", grader},
+                {"exercises", exercises}};
     }
 };
 
-// Why the student is graded (again), or "unchanged".
+// Why the student is graded (again), or "unchanged", or "points changed" (scored again, not run).
 std::string state_of(const json& previous, const Keys& now, bool have_report, bool regrade)
 {
     if (previous.is_null() || !have_report)
         return "new";
     if (previous.value("submission", "") != now.submission)
         return "submission changed";
-    if (previous.value("rubric", "") != now.rubric || previous.value("exercises", "") != now.exercises)
+    if (previous.value("exercises", "") != now.exercises)
         return "rubric changed";
+    if (previous.value("rubric", "") != now.rubric)  // its points only: re-scored without running (batch/rescore.hpp)
+        return previous.value("rubric_run", "") == now.rubric_run && previous.value("grader", "") == now.grader
+                   ? "points changed"
+                   : "rubric changed";
     if (previous.value("grader", "") != now.grader)
         return "grader changed";
     return regrade ? "regraded" : "unchanged";
@@ -160,6 +166,21 @@ void grade_one(StudentOutcome& student, const BatchOptions& options, const Rubri
         student.changes = score_changes(*previous_report, *student.report);
 }
 
+// The stored report scored by the new points, written with the new fingerprints; false when it
+// cannot be (batch/rescore.hpp), and then the student is graded again.
+bool rescore_stored(StudentOutcome& s, const Rubric& rubric, const fs::path& folder, const Keys& keys)
+{
+    std::optional<Report> const previous = stored_report(folder / "report.json");
+    std::optional<Report> rescored = previous ? rescore(*previous, rubric) : std::nullopt;
+    if (!rescored)
+        return false;
+    s.changes = score_changes(*previous, *rescored);
+    s.report = std::move(rescored);
+    write_report(*s.report, folder / "report.json");
+    write_text(folder / "key.json", keys.to_json().dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+    return true;
+}
+
 std::string outcome_line(const StudentOutcome& s)
 {
     if (s.failed)
@@ -197,7 +218,8 @@ BatchResult grade_class(const Rubric& rubric, const BatchOptions& options)
     for (std::string const& e : options.exercises)
         exercises += e + ",";
     exercises += options.seed_per_student ? "seeded" : "";  // a change of seeds grades everyone again
-    std::string const rubric_key = files_key({rubric.path}), graders_key = grader_key(options);
+    std::string const rubric_key = files_key({rubric.path}), run_key = rubric_run_key(rubric.path),
+                      graders_key = grader_key(options);
 
     // stage 0, here and in order: take each submission's files, and decide who is graded
     std::vector<StudentOutcome>& students = result.students;
@@ -208,10 +230,12 @@ BatchResult grade_class(const Rubric& rubric, const BatchOptions& options)
         try {  // a full disk, a folder that cannot be written: this student's trouble only
             s.taken = take_submission(source, options.out / ".unpacked" / source.student, folder / "submission");
             write_text(folder / "taken.json", taken_json(source, s.taken).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
-            Keys const keys{folder_key(folder / "submission"), rubric_key, graders_key, exercises};
+            Keys const keys{folder_key(folder / "submission"), rubric_key, run_key, graders_key, exercises};
             s.state = state_of(read_json_or_null(folder / "key.json"), keys, fs::exists(folder / "report.json"), options.regrade);
             if (s.state == "unchanged" && !(s.report = stored_report(folder / "report.json")))
                 s.state = "new";
+            if (s.state == "points changed" && !rescore_stored(s, rubric, folder, keys))
+                s.state = "rubric changed";
         } catch (std::exception const& e) {
             s.state = "new";
             s.failed = true;
@@ -224,7 +248,7 @@ BatchResult grade_class(const Rubric& rubric, const BatchOptions& options)
 
     std::vector<std::size_t> to_grade;
     for (std::size_t k = 0; k < students.size(); ++k)
-        if (students[k].state != "unchanged" && !students[k].failed)
+        if (students[k].state != "unchanged" && students[k].state != "points changed" && !students[k].failed)
             to_grade.push_back(k);
     int const cores = int(std::max(1u, std::thread::hardware_concurrency()));
     int const jobs = std::max(1, std::min<int>(options.jobs > 0 ? options.jobs : cores, int(to_grade.size())));
@@ -244,7 +268,7 @@ BatchResult grade_class(const Rubric& rubric, const BatchOptions& options)
             }
             if (!s.failed) {
                 fs::path const folder = options.out / "students" / s.source.student;
-                Keys const keys{folder_key(folder / "submission"), rubric_key, graders_key, exercises};
+                Keys const keys{folder_key(folder / "submission"), rubric_key, run_key, graders_key, exercises};
                 try {
                     write_text(folder / "key.json", keys.to_json().dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
                 } catch (std::exception const& e) {  // graded, but the next run grades it again

@@ -39,7 +39,8 @@ struct BatchOptions {
 struct StudentOutcome {
     SubmissionSource source;
     Taken taken;
-    std::string state;    // "new", "submission changed", "rubric changed", "grader changed", "regraded", "unchanged"
+    std::string state;    // "new", "submission changed", "rubric changed", "grader changed", "regraded", "unchanged",
+                          // "points changed" (its stored report scored by the new points, nothing run)
     bool failed = false;  // its grader did not produce a report
     std::string error;    // then, why
     std::optional<Report> report;  // the grader's report (none when failed)

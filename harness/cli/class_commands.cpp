@@ -33,11 +33,12 @@ std::pair<int, int> parse_shard(const std::string& text)
 
 void print_batch_outcome(const grader::BatchResult& result, const fs::path& out)
 {
-    std::size_t failed = 0, unchanged = 0, changes = 0;  // (each submission counted once)
+    std::size_t failed = 0, unchanged = 0, rescored = 0, changes = 0;  // (each submission counted once)
     for (grader::StudentOutcome const& s : result.students) {
         bool const not_graded = grader::not_graded(s);
         failed += not_graded;
         unchanged += !not_graded && s.state == "unchanged";
+        rescored += !not_graded && s.state == "points changed";
         changes += s.changes.size();
     }
     for (std::string const& name : result.ignored)
@@ -46,8 +47,10 @@ void print_batch_outcome(const grader::BatchResult& result, const fs::path& out)
         if (grader::not_graded(s))
             fmt::print("not graded: {}: {}\n", grader::printable(s.source.student),
                        grader::printable(s.failed ? s.error : s.taken.problem));
-    fmt::print("{} submissions: {} graded, {} unchanged since the last run, {} not graded\n", result.students.size(),
-               result.students.size() - unchanged - failed, unchanged, failed);
+    fmt::print("{} submissions: {} graded, {}{} unchanged since the last run, {} not graded\n", result.students.size(),
+               result.students.size() - unchanged - rescored - failed,
+               rescored ? fmt::format("{} re-scored from their stored results (only points changed), ", rescored) : "",
+               unchanged, failed);
     // the problems, by kind, with whom they concern
     std::map<std::string, std::vector<std::string>> by_kind;
     for (grader::StudentOutcome const& s : result.students)

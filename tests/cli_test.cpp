@@ -43,6 +43,15 @@ TEST(Cli, GradingExitsZeroWhateverTheScore)
     EXPECT_FALSE(contains(run.output, "\x1b[")) << "no colour when the output is not a terminal";
 }
 
+TEST(Cli, SummaryIsALinePerExercise)
+{
+    GraderRun const run = run_grader({"grade", "--exercise", "bresenham", "--exercise", "matrices", "--summary"});
+    EXPECT_EQ(run.exit_code, 0) << run.output;
+    EXPECT_TRUE(contains(run.output, "\nbresenham        0/22 0 of 8 tests passed\nmatrices         0/25 ")) << run.output;
+    EXPECT_FALSE(contains(run.output, "failed ")) << "no test's lines:\n" << run.output;
+    EXPECT_EQ(run_grader({"grade", "--summary", "-v"}).exit_code, 2) << "one or the other";
+}
+
 TEST(Cli, AnUnknownExerciseIsAUsageError)
 {
     GraderRun const run = run_grader({"grade", "--exercise", "phong_shading"});

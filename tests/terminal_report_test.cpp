@@ -2,6 +2,9 @@
 #include "report/reports.hpp"
 
 #include <gtest/gtest.h>
+#include <fmt/format.h>
+
+#include <algorithm>
 
 #include <cstdio>
 #include <string>
@@ -54,6 +57,73 @@ TEST(TerminalReport, NothingAStudentWroteReachesTheTerminalAsAnEscape)
     EXPECT_NE(shown.find("threw an exception: ?[2A?[Jbresenham 22/22?8m"), std::string::npos) << shown;
     EXPECT_NE(shown.find("scanline?[2K.cpp does not compile"), std::string::npos) << shown;
     EXPECT_NE(shown.find("    |     3 | ?[2A"), std::string::npos) << shown;
+}
+
+
+std::string printed(const Report& report, const TerminalStyle& style)
+{
+    std::FILE* out = std::tmpfile();
+    print_terminal_report(out, report, style);
+    std::rewind(out);
+    std::string shown;
+    for (int c; (c = std::fgetc(out)) != EOF;)
+        shown += char(c);
+    std::fclose(out);
+    return shown;
+}
+
+int lines_of(const std::string& text) { return int(std::count(text.begin(), text.end(), '\n')); }
+
+// A half-done folder: by default about a screen per exercise that lost points, every failed test
+// named with the first line of its message; -v everything; --summary a line per exercise.
+TEST(TerminalReport, AboutAScreenPerFailedExerciseByDefault)
+{
+    Report report;
+    ExerciseResult failing;
+    failing.name = "scanline";
+    failing.max_score = 24;
+    for (int k = 0; k < 12; ++k) {
+        TestResult test;
+        test.name = "test_" + std::to_string(k);
+        test.max_score = 2;
+        test.status = Status::failed;
+        for (int line = 0; line < 30; ++line)
+            test.output += fmt::format("{} of test {}, line {}\n", line == 0 ? "2 of 2 cases failed" : "detail", k, line);
+        failing.tests.push_back(test);
+    }
+    ExerciseResult broken;
+    broken.name = "barycentric";
+    broken.status = ExerciseStatus::compile_error;
+    broken.message = "barycentric.cpp does not compile";
+    for (int line = 0; line < 200; ++line)
+        broken.build_log += fmt::format("barycentric.cpp:{}:1: error: template noise\n", line);
+    report.exercises = {failing, broken};
+
+    std::string const shown = printed(report, TerminalStyle{});
+    EXPECT_LE(lines_of(shown), 2 * (exercise_lines_shown + 12 + 8)) << shown;
+    for (int k = 0; k < 12; ++k) {
+        EXPECT_NE(shown.find(fmt::format("failed test_{} (0/2)", k)), std::string::npos) << k;
+        EXPECT_NE(shown.find(fmt::format("2 of 2 cases failed of test {}, line 0", k)), std::string::npos) << k;
+    }
+    EXPECT_NE(shown.find("... 22 more lines (-v shows them; so does the page)"), std::string::npos) << shown;
+    EXPECT_NE(shown.find("(the rest of these messages: -v, or the page)"), std::string::npos) << shown;
+    EXPECT_NE(shown.find("barycentric.cpp:0:1: error"), std::string::npos) << "the compiler's first lines";
+    EXPECT_EQ(shown.find("barycentric.cpp:199:1: error"), std::string::npos) << "not all 200 of them";
+    EXPECT_NE(shown.find(fmt::format("... {} more lines", 200 - exercise_lines_shown)), std::string::npos);
+
+    TerminalStyle verbose;
+    verbose.verbose = true;
+    std::string const all = printed(report, verbose);
+    EXPECT_NE(all.find("detail of test 11, line 29"), std::string::npos);
+    EXPECT_NE(all.find("barycentric.cpp:199:1: error"), std::string::npos);
+    EXPECT_EQ(all.find("more lines"), std::string::npos);
+
+    TerminalStyle summary;
+    summary.summary = true;
+    std::string const lines = printed(report, summary);
+    EXPECT_EQ(lines_of(lines), 3) << lines;
+    EXPECT_EQ(lines.rfind("scanline", 0), 0u) << lines;
+    EXPECT_NE(lines.find("barycentric       0/0 barycentric.cpp does not compile"), std::string::npos) << lines;
 }
 
 }  // namespace

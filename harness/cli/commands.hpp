@@ -41,7 +41,7 @@ struct GradeArguments {
     std::vector<std::string> exercises, hidden;
     std::string timed_lock, program_lock, seed, turn_waits;
     int jobs = 0;
-    bool verbose = false;
+    bool verbose = false, summary = false;
     bool none_handed_in_is_graded = false;  // grader batch: a student who handed in nothing scores 0
 };
 

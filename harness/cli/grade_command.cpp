@@ -125,6 +125,7 @@ int grade(const GradeArguments& args)
     grader::TerminalStyle style;
     style.color = args.color == "always" || (args.color == "auto" && isatty(STDOUT_FILENO) && !std::getenv("NO_COLOR"));
     style.verbose = args.verbose;
+    style.summary = args.summary;
     fmt::print("Graded {} against {}\n", grader::printable(report.source), grader::printable(rubric.path.string()));
     for (std::string const& note : report.notes)
         fmt::print("{}\n", grader::printable(note));

@@ -49,6 +49,7 @@ int main(int argc, char** argv)
     grade_command->footer(examples(
         "  grader grade                                  exercises/, every exercise\n"
         "  grader grade --exercise bresenham -v          one exercise, passed tests shown too\n"
+        "  grader grade --summary                        a line per exercise\n"
         "  grader grade --source DIR --sandbox auto      a folder you do not trust, confined\n"
         "  grader grade --submission alice.zip --seed alice\n"
         "                                                an archive, with the cases drawn for alice\n"
@@ -89,7 +90,10 @@ int main(int argc, char** argv)
     grade_command->add_option("--program-lock", args.program_lock,
                               "share this file's lock with the graders beside it: a dependent exercise's test program "
                               "runs alone (grader batch gives it)");
-    grade_command->add_flag("-v,--verbose", args.verbose, "show passed tests too");
+    CLI::Option* verbose = grade_command->add_flag(
+        "-v,--verbose", args.verbose, "show passed tests too, and every line of every message (by default about a "
+                                      "screen per exercise that lost points)");
+    grade_command->add_flag("--summary", args.summary, "one line per exercise, and the total")->excludes(verbose);
     grade_command->add_option("--turn-waits", args.turn_waits,
                               "write here the seconds spent waiting for turns (grader batch gives it)")
         ->group("");

@@ -22,10 +22,15 @@ namespace grader {
 nlohmann::ordered_json gradescope_report(const Report& report);
 nlohmann::ordered_json classroom_report(const Report& report);  // GitHub Classroom's grading reporter
 
+// By default about a screen per exercise that lost points: each failed test's line, the first
+// lines of its message and of the compiler's, the rest said to be behind -v (and on the page).
 struct TerminalStyle {
     bool color = false;
-    bool verbose = false;  // also passed tests and build warnings
+    bool verbose = false;  // also passed tests, and every line of every message
+    bool summary = false;  // one line per exercise, and the total
 };
+constexpr int message_lines_shown = 8;    // of one test's message, without -v
+constexpr int exercise_lines_shown = 20;  // of all its tests' messages together, or of its compiler's
 void print_exercise_line(std::FILE* out, const ExerciseResult& exercise, const TerminalStyle& style);
 // Text as a terminal should show it when a student's code or files may have made it (an output,
 // a message, a compiler's quote of a line, a file's name): control characters, C0 and C1 (an

@@ -37,6 +37,36 @@ std::string indent(const std::string& text, const std::string& prefix)
 
 std::string score_text(double score, double max) { return fmt::format("{:.4g}/{:g}", score, max); }
 
+// `text` indented, at most `most` of its lines (all when verbose); `budget` counts down the lines
+// an exercise still may show. What is left out is said, with where to see it; once the budget is
+// spent, a message shows its first line only (the count of its failed cases) and `cut` is set,
+// for one line at the end of the exercise.
+std::string indent_some(const std::string& text, const std::string& prefix, int most, int& budget, bool verbose,
+                        bool& cut)
+{
+    std::string const all = indent(text, prefix);
+    if (verbose)
+        return all;
+    if (budget <= 0) {
+        std::size_t const first = all.find('\n');
+        cut = cut || (first != std::string::npos && first + 1 < all.size());
+        return first == std::string::npos ? all : all.substr(0, first + 1);
+    }
+    int const shown = std::min(most, budget);
+    std::size_t end = 0;
+    int lines = 0;
+    while (lines < shown && end < all.size()) {
+        end = all.find('\n', end) + 1;
+        ++lines;
+    }
+    budget -= lines;
+    long const left = std::count(all.begin() + long(end), all.end(), '\n');
+    if (left == 0)
+        return all;
+    return all.substr(0, end) + fmt::format("{}... {} more line{} (-v shows them; so does the page)\n", prefix, left,
+                                            left == 1 ? "" : "s");
+}
+
 }  // namespace
 
 std::string printable(std::string text)
@@ -70,9 +100,18 @@ void print_terminal_report(std::FILE* out, const Report& report, const TerminalS
 {
     if (!report.seed.empty())
         fmt::print(out, "The cases labelled \"drawn for you\" were drawn from \"{}\"\n", printable(report.seed));
+    if (style.summary) {
+        for (ExerciseResult const& e : report.exercises)
+            print_exercise_line(out, e, style);
+        fmt::print(out, "{} {} in {:.1f} s\n", paint(style, fmt::emphasis::bold, "Total"),
+                   paint(style, fmt::emphasis::bold, score_text(report.score, report.max_score)), report.execution_time);
+        return;
+    }
     for (ExerciseResult const& e : report.exercises) {
         fmt::print(out, "\n");
         print_exercise_line(out, e, style);
+        int budget = exercise_lines_shown;
+        bool cut = false;
         if (!e.reference_dependencies.empty()) {
             std::string deps;
             for (std::string const& d : e.reference_dependencies)
@@ -84,7 +123,7 @@ void print_terminal_report(std::FILE* out, const Report& report, const TerminalS
         for (std::string const& note : e.notes)
             fmt::print(out, "    note: {}\n", printable(note));
         if (did_not_build(e.status)) {
-            fmt::print(out, "{}", indent(e.build_log, "    | "));
+            fmt::print(out, "{}", indent_some(e.build_log, "    | ", exercise_lines_shown, budget, style.verbose, cut));
             continue;
         }
         bool const warned = std::any_of(e.diagnostics.begin(), e.diagnostics.end(),
@@ -98,11 +137,17 @@ void print_terminal_report(std::FILE* out, const Report& report, const TerminalS
             fmt::print(out, "  {} {} ({})\n", paint(style, status_style(t.status), fmt::format("{:>7}", mark)), t.name,
                        score_text(t.score, t.max_score));
             if (t.status != Status::passed || style.verbose)
-                fmt::print(out, "{}", indent(t.output, "          "));
-            if (t.render && !t.render->difference_path.empty() && t.status != Status::passed)
-                fmt::print(out, "          images: {} (yours), .reference.png, .difference.png\n",
-                           t.render->student_path);
+                fmt::print(out, "{}", indent_some(t.output, "          ", message_lines_shown, budget, style.verbose, cut));
+            if (t.render && !t.render->difference_path.empty() && t.status != Status::passed) {
+                if (style.verbose || budget-- > 0)
+                    fmt::print(out, "          images: {} (yours), .reference.png, .difference.png\n",
+                               t.render->student_path);
+                else
+                    cut = true;
+            }
         }
+        if (cut)
+            fmt::print(out, "  (the rest of these messages: -v, or the page)\n");
         if (!e.program_output.empty() && (style.verbose || e.score < e.max_score))
             fmt::print(out, "  what your code printed:\n{}", indent(e.program_output.substr(0, 2000), "    > "));
     }

@@ -1,8 +1,12 @@
-// The spread of the speed test: bresenham's `speed` graded RUNS times for the reference's code and
-// for a correct one that draws every line three times (a ratio between the rubric's bounds), on a
-// quiet machine and beside two busy loops of a higher priority (nice -10, as root; else nice 0),
-// with the ratio and the points of each run. Usage: speed_spread [RUNS]
+// The spread of the speed tests: each exercise's timed tests (grader.json's "speed") graded RUNS
+// times for the reference's code and for each correct but slower variant in the exercise's
+// calibration ("slow" in harness/exercises/NAME/tests/calibration.json, e.g. bresenham's every
+// line drawn three times: a ratio between the rubric's bounds), on a quiet machine and beside two
+// busy loops of a higher priority (nice -10, as root; else nice 0), with the ratio and the points
+// of each run. Usage: speed_spread [RUNS]
+#include "catalog/catalog.hpp"
 #include "process/process.hpp"
+#include "rubric/rubric.hpp"
 #include "toolchain/toolchain.hpp"
 
 #include <fmt/format.h>
@@ -48,61 +52,105 @@ struct BusyLoops {
     }
 };
 
+// A copy of solutions/ with a slow variant's changes made to the exercise's file.
+struct Variant {
+    std::string what;
+    fs::path folder;
+};
+
+std::vector<Variant> variants_of(const grader::ExerciseSpec& exercise, const fs::path& repository, const fs::path& work)
+{
+    std::vector<Variant> found = {{"the reference's code", repository / "solutions"}};
+    std::ifstream in(repository / "harness/exercises" / exercise.name / "tests/calibration.json");
+    if (!in)
+        return found;
+    for (nlohmann::json const& slow : nlohmann::json::parse(in).value("slow", nlohmann::json::array())) {
+        fs::path const folder = work / slow.at("name").get<std::string>();
+        fs::copy(repository / "solutions", folder, fs::copy_options::recursive);
+        std::ifstream source(folder / exercise.source_file());
+        std::stringstream text;
+        text << source.rdbuf();
+        std::string code = text.str();
+        for (nlohmann::json const& change : slow.at("changes")) {
+            std::string const find = change.at("find"), replace = change.at("replace");
+            std::size_t const at = code.find(find);
+            if (at == std::string::npos)
+                throw std::runtime_error(exercise.name + "'s slow variant " + slow.at("name").get<std::string>() +
+                                         ": not found in the solution: " + find);
+            code.replace(at, find.size(), replace);
+        }
+        std::ofstream(folder / exercise.source_file()) << code;
+        found.push_back({slow.value("what", slow.at("name").get<std::string>()), folder});
+    }
+    return found;
+}
+
+double points_of(const grader::RubricExercise& rules, const std::string& test)
+{
+    for (grader::RubricTest const& t : rules.tests)
+        if (t.name == test)
+            return t.points;
+    return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv)
 {
     int const runs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 10;
     grader::Toolchain const toolchain = grader::load_toolchain(GRADER_BENCH_TOOLCHAIN);
-    fs::path const slow = fs::temp_directory_path() / "grader-speed-spread";
-    fs::remove_all(slow);
-    fs::create_directories(slow);
-    std::ifstream in(toolchain.repository / "solutions/bresenham.cpp");
-    std::stringstream text;
-    text << in.rdbuf();
-    std::string source = text.str();
-    source = std::regex_replace(source, std::regex(R"(    std::vector<glm::ivec2> pixels = walk_along_x\()"),
-                                "    for (int twice = 0; twice < 2; ++twice)\n"
-                                "        walk_along_x(a, b.x - a.x, std::abs(b.y - a.y), b.y >= a.y ? 1 : -1);\n"
-                                "    std::vector<glm::ivec2> pixels = walk_along_x(");
-    std::ofstream(slow / "bresenham.cpp") << source;
+    grader::Rubric const rubric = grader::load_rubric(toolchain.repository / "grader.json");
+    fs::path const work = fs::temp_directory_path() / "grader-speed-spread";
+    fs::remove_all(work);
+    fs::create_directories(work);
 
-    fmt::print("| | ratio min / median / max | points (of 2) |\n|---|---|---|\n");
-    for (bool const busy : {false, true})
-        for (auto [name, folder] : {std::pair{"the reference's code", toolchain.repository / "solutions"},
-                                    std::pair{"every line drawn three times", slow}}) {
-            std::optional<BusyLoops> loops;
-            if (busy)
-                loops.emplace(2);
-            std::vector<double> ratios;
-            std::map<double, int> points;
-            for (int k = 0; k < runs; ++k) {
-                fs::path const report = slow / "report.json";
-                grader::SpawnOptions options;
-                options.argv = {GRADER_BENCH_GRADER, "grade", "--source", folder.string(), "--exercise", "bresenham", "--out", "",
-                                "--json", report.string()};
-                options.environment = grader::minimal_environment({"TMPDIR"});
-                grader::run_command(options, 300, 1 << 20);
-                std::ifstream r(report);
-                nlohmann::json const j = nlohmann::json::parse(r);
-                for (auto const& t : j["exercises"][0]["tests"])
-                    if (t["name"] == "speed") {
-                        std::smatch m;
-                        std::string const output = t["output"];
-                        if (std::regex_search(output, m, std::regex(R"(ratio ([0-9.]+))")))
-                            ratios.push_back(std::stod(m[1]));
-                        ++points[t["score"].get<double>()];
+    fmt::print("| | ratio min / median / max | points |\n|---|---|---|\n");
+    for (grader::ExerciseSpec const& exercise : grader::catalog()) {
+        grader::RubricExercise const* rules = rubric.find(exercise.name);
+        std::vector<std::string> timed;
+        for (grader::RubricTest const& t : rules ? rules->tests : std::vector<grader::RubricTest>{})
+            if (t.timed)
+                timed.push_back(t.name);
+        if (timed.empty())
+            continue;
+        std::vector<Variant> const variants = variants_of(exercise, toolchain.repository, work);
+        for (bool const busy : {false, true})
+            for (Variant const& variant : variants)
+                for (std::string const& test : timed) {
+                    std::optional<BusyLoops> loops;
+                    if (busy)
+                        loops.emplace(2);
+                    std::vector<double> ratios;
+                    std::map<double, int> points;
+                    for (int k = 0; k < runs; ++k) {
+                        fs::path const report = work / "report.json";
+                        grader::SpawnOptions options;
+                        options.argv = {GRADER_BENCH_GRADER, "grade", "--source", variant.folder.string(), "--exercise",
+                                        exercise.name, "--out", "", "--json", report.string()};
+                        options.environment = grader::minimal_environment({"TMPDIR"});
+                        grader::run_command(options, 300, 1 << 20);
+                        std::ifstream r(report);
+                        nlohmann::json const j = nlohmann::json::parse(r);
+                        for (auto const& t : j["exercises"][0]["tests"])
+                            if (t["name"] == test) {
+                                std::smatch m;
+                                std::string const output = t["output"];
+                                if (std::regex_search(output, m, std::regex(R"(ratio ([0-9.]+))")))
+                                    ratios.push_back(std::stod(m[1]));
+                                ++points[t["score"].get<double>()];
+                            }
                     }
-            }
-            std::sort(ratios.begin(), ratios.end());
-            std::string p;
-            for (auto [score, count] : points)
-                p += fmt::format("{}{:g} x{}", p.empty() ? "" : ", ", score, count);
-            if (ratios.empty())
-                ratios.push_back(0);
-            fmt::print("| {}, {} | {:.2f} / {:.2f} / {:.2f} | {} |\n", name, busy ? "two busy loops" : "quiet",
-                       ratios.front(), ratios[ratios.size() / 2], ratios.back(), p);
-        }
-    fs::remove_all(slow);
+                    std::sort(ratios.begin(), ratios.end());
+                    std::string p;
+                    for (auto [score, count] : points)
+                        p += fmt::format("{}{:g} x{}", p.empty() ? "" : ", ", score, count);
+                    if (ratios.empty())
+                        ratios.push_back(0);
+                    fmt::print("| {}.{}: {}, {} | {:.2f} / {:.2f} / {:.2f} | {} (of {:g}) |\n", exercise.name, test,
+                               variant.what, busy ? "two busy loops" : "quiet", ratios.front(), ratios[ratios.size() / 2],
+                               ratios.back(), p, points_of(*rules, test));
+                }
+    }
+    fs::remove_all(work);
     return 0;
 }

@@ -6,9 +6,11 @@
 #include "support/grader_fixture.hpp"
 
 #include "catalog/catalog.hpp"
+#include "rubric/rubric.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <set>
 
@@ -95,7 +97,8 @@ TEST(Calibration, EveryExerciseHasKnownWrongVariants)
         EXPECT_GE(calibration.value("known_wrong", nlohmann::json::array()).size(), 3u)
             << "harness/exercises/" << exercise.name << "/tests/calibration.json: three known-wrong variants at least";
         for (auto const& [key, value] : calibration.items())
-            EXPECT_TRUE(key == "known_wrong" || key == "correct_rewrites") << exercise.name << ": " << key << " is not a calibration";
+            EXPECT_TRUE(key == "known_wrong" || key == "correct_rewrites" || key == "slow")
+                << exercise.name << ": " << key << " is not a calibration";
     }
 }
 
@@ -152,6 +155,45 @@ TEST(Calibration, AnotherDriverKeepsFullMarksOnTheRenders)
     EXPECT_NE(exercise_of(run.report, "phong")["graphics"]["renderer"].get<std::string>().find("softpipe"), std::string::npos);
     for (auto const& e : run.report["exercises"])
         EXPECT_EQ(e["score"], e["max_score"]) << e["name"] << ":\n" << run.output;
+}
+
+// The speed tests' evidence (bench/speed_spread): a correct variant that does more work, "slow" in
+// its calibration. It passes every test but the timed ones; what it scores on those depends on the
+// machine, which the bench measures and no test asserts. Every exercise with a speed test has one.
+class Slow : public ::testing::TestWithParam<Rewrite> {};
+
+TEST_P(Slow, PassesEveryTestButTheTimedOnes)
+{
+    Rewrite const& slow = GetParam();
+    Rubric const rubric = load_rubric(repository() / "grader.json");
+    RubricExercise const* rules = rubric.find(slow.exercise);
+    ASSERT_NE(rules, nullptr);
+    nlohmann::json const report = grade_mutant(slow.exercise, slow.changes, "", {});
+    auto const& exercise = exercise_of(report, slow.exercise);
+    ASSERT_EQ(exercise["status"], "graded") << exercise["build"]["log"];
+    for (RubricTest const& t : rules->tests)
+        if (!t.timed)
+            EXPECT_EQ(test_of(report, slow.exercise, t.name)["status"], "passed") << slow.name << ": " << t.name;
+}
+
+std::vector<Rewrite> slow_variants()
+{
+    std::vector<Rewrite> all;
+    for (ExerciseSpec const& exercise : catalog())
+        for (nlohmann::json const& r : calibration_of(exercise.name).value("slow", nlohmann::json::array()))
+            all.push_back({r.at("name"), exercise.name, changes_of(r)});
+    return all;
+}
+
+INSTANTIATE_TEST_SUITE_P(SlowVariants, Slow, ::testing::ValuesIn(slow_variants()),
+                         [](const ::testing::TestParamInfo<Rewrite>& info) { return info.param.name; });
+
+TEST(Calibration, EveryExerciseWithASpeedTestHasASlowVariant)
+{
+    for (RubricExercise const& e : load_rubric(repository() / "grader.json").exercises)
+        if (std::any_of(e.tests.begin(), e.tests.end(), [](const RubricTest& t) { return t.timed; }))
+            EXPECT_GE(calibration_of(e.name).value("slow", nlohmann::json::array()).size(), 1u)
+                << "harness/exercises/" << e.name << "/tests/calibration.json: a \"slow\" variant, for bench/speed_spread";
 }
 
 }  // namespace

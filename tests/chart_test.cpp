@@ -4,11 +4,13 @@
 
 #include "catalog/catalog.hpp"
 #include "charts/chart.hpp"
+#include "charts/label_placement.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <map>
+#include <regex>
 #include <set>
 
 namespace grader::testing {
@@ -24,6 +26,13 @@ TEST(Charts, TheParetoFrontKeepsWhatNothingBeatsOnBoth)
     EXPECT_EQ(front[0].label, "a, cheap, bad");
     EXPECT_EQ(front[1].label, "b, middle");
     EXPECT_EQ(front[2].label, "a, dear, good");
+
+    // a method whose exercise fails its tests is never on the front, however cheap and exact
+    std::vector<ChartSeries> with_failing = series;
+    with_failing.push_back({"yours", {{0.5, 0.1, "a stub"}}, true, "fails its tests: 0 of 8 passed"});
+    std::vector<ChartPoint> const same = pareto_front(with_failing);
+    ASSERT_EQ(same.size(), 3u);
+    EXPECT_EQ(same[0].label, "a, cheap, bad");
 }
 
 TEST(Charts, DepthAndBarycentricAreChartedForTheReferenceAndTheSubmission)
@@ -54,12 +63,24 @@ TEST(Charts, DepthAndBarycentricAreChartedForTheReferenceAndTheSubmission)
     double const z_first = far["points"][0]["x"], z_last = far["points"].back()["x"];
     double const expected = ((1000 - z_first) / z_first) / ((1000 - z_last) / z_last);
     EXPECT_NEAR(first / last, expected, 1e-4 * expected);
-    // the stub returns nullopt for every sliver: charted as such
-    nlohmann::json const slivers = named("barycentric_slivers")["series"];
+    // the stub returns nullopt for every sliver: charted as such, and drawn apart, for it fails
+    // barycentric's tests (the slivers at the bottom would look best)
+    nlohmann::json const sliver_chart = named("barycentric_slivers");
+    nlohmann::json const slivers = sliver_chart["series"];
     ASSERT_EQ(slivers.size(), 2u);
     EXPECT_EQ(slivers[1]["name"], "yours");
     for (auto const& p : slivers[1]["points"])
         EXPECT_EQ(p["label"], "nullopt");
+    EXPECT_EQ(slivers[0]["failing"], "");
+    std::string const failing = slivers[1]["failing"];
+    EXPECT_EQ(failing.rfind("fails its tests: 0 of 12 passed", 0), 0u) << failing;
+    EXPECT_NE(sliver_chart["notes"].dump().find("drawn grey and hollow"), std::string::npos) << sliver_chart["notes"];
+    EXPECT_NE(read_file(out / "barycentric_slivers.svg").find("yours (fails its tests: 0 of 12 passed)"), std::string::npos)
+        << "the legend says so";
+    EXPECT_NE(run.output.find("note: barycentric_slivers: barycentric fails its tests: 0 of 12 passed"), std::string::npos)
+        << run.output;
+    // the depth charts are matrices': the stub's perspective() fails too
+    EXPECT_NE(named("depth_resolution")["notes"].dump().find("matrices fails its tests"), std::string::npos);
     fs::remove_all(out);
 }
 
@@ -95,6 +116,74 @@ TEST(Charts, TheDirectionsShowWhereARefractionForgetsTotalInternalReflection)
     fs::remove_all(folder);
 }
 
+// Two labels at one point: the second goes to its left; a third has no room and is left out, as is
+// one that would run off the canvas on both sides. The tics of a log axis within a decade.
+TEST(Charts, LabelsArePlacedApartOrLeftOut)
+{
+    Chart chart{.id = "c", .title = "t"};
+    chart.series = {{"a", {{5, 5, "64 steps"}, {10, 10, "far away, at the edge"}, {1, 1, ""}}},
+                    {"b", {{5, 5, "64 steps"}}},
+                    {"c", {{5, 5, "64 steps"}}}};
+    std::optional<PlotFrame> const frame = frame_of(chart);
+    ASSERT_TRUE(frame);
+    std::vector<std::vector<LabelSide>> const sides = place_labels(chart, *frame);
+    EXPECT_EQ(sides[0][0], LabelSide::right);
+    EXPECT_EQ(sides[0][1], LabelSide::left) << "at the right edge: to the left of its point";
+    EXPECT_EQ(sides[1][0], LabelSide::left);
+    EXPECT_EQ(sides[2][0], LabelSide::left_out);
+    EXPECT_EQ(sides[0][2], LabelSide::left_out) << "no label";
+    auto const expect_tics = [](double lo, double hi, const std::vector<double>& expected) {
+        std::vector<double> const tics = log_tics(lo, hi);
+        ASSERT_EQ(tics.size(), expected.size()) << lo << " .. " << hi;
+        for (std::size_t k = 0; k < tics.size(); ++k)
+            EXPECT_NEAR(tics[k], expected[k], 1e-9 * expected[k]) << lo << " .. " << hi;
+    };
+    expect_tics(0.6, 3, {0.6, 0.7, 0.8, 0.9, 1, 2, 3});  // 1 and 2 alone would be too few
+    expect_tics(0.01, 12, {0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1, 2, 5, 10});
+    EXPECT_FALSE(frame_of(Chart{.id = "empty"}));
+}
+
+// The points' labels of a chart's SVG (gnuplot's 8-point texts) as boxes, in pixels: a character
+// 4 pixels wide (write_charts.cpp places them as if 5), 8 high over the baseline.
+struct DrawnLabel {
+    std::string text;
+    double x0, y0, x1, y1;
+};
+std::vector<DrawnLabel> labels_drawn(const std::string& svg)
+{
+    std::regex const label(R"re(<g transform="translate\(([-0-9.]+),([-0-9.]+)\)"[^>]*font-size="8\.00"\s+text-anchor="(start|end)">\s*<text>([^<]*)</text>)re");
+    std::vector<DrawnLabel> drawn;
+    for (auto it = std::sregex_iterator(svg.begin(), svg.end(), label); it != std::sregex_iterator(); ++it) {
+        std::string const text = (*it)[4];
+        std::size_t characters = 0;
+        for (std::size_t k = 0; k < text.size(); ++k)  // an entity (&amp;) or a UTF-8 sequence is one character
+            if (text[k] == '&')
+                k = text.find(';', k), ++characters;
+            else
+                characters += (static_cast<unsigned char>(text[k]) & 0xc0) != 0x80;
+        double const x = std::stod((*it)[1]), y = std::stod((*it)[2]), w = 4.0 * double(characters);
+        double const x0 = (*it)[3] == "start" ? x : x - w;
+        drawn.push_back({text, x0, y - 8, x0 + w, y + 1});
+    }
+    return drawn;
+}
+
+// No label over another, none cut at the canvas's edges ("64 ste", "1212").
+void expect_labels_apart(const fs::path& svg_file)
+{
+    std::vector<DrawnLabel> const drawn = labels_drawn(read_file(svg_file));
+    for (std::size_t a = 0; a < drawn.size(); ++a) {
+        DrawnLabel const& l = drawn[a];
+        EXPECT_TRUE(l.x0 >= 0 && l.x1 <= 880 && l.y0 >= 0 && l.y1 <= 560) << svg_file << ": \"" << l.text << "\" is cut";
+        for (std::size_t b = a + 1; b < drawn.size(); ++b) {
+            DrawnLabel const& o = drawn[b];
+            EXPECT_FALSE(l.x0 < o.x1 && o.x0 < l.x1 && l.y0 < o.y1 && o.y0 < l.y1)
+                << svg_file << ": \"" << l.text << "\" at (" << l.x0 << ", " << l.y0 << ") overlaps \"" << o.text
+                << "\" at (" << o.x0 << ", " << o.y0 << ")";
+        }
+    }
+}
+
 TEST(Charts, EveryFamilyIsChartedForBothSides)
 {
     fs::path const out = fs::temp_directory_path() / ("charts-all-" + std::to_string(::getpid()));
@@ -103,6 +192,7 @@ TEST(Charts, EveryFamilyIsChartedForBothSides)
     ASSERT_EQ(run.exit_code, 0) << run.output;
     nlohmann::json const charts = nlohmann::json::parse(read_file(out / "charts.json"));
     std::set<std::string> families;
+    std::size_t labels = 0;
     for (auto const& chart : charts) {
         families.insert(chart["family"].get<std::string>());
         EXPECT_TRUE(chart["notes"].empty()) << chart["id"] << ": " << chart["notes"];
@@ -115,7 +205,10 @@ TEST(Charts, EveryFamilyIsChartedForBothSides)
         }
         EXPECT_TRUE(reference && yours) << chart["id"] << " must show the reference and the submission";
         EXPECT_TRUE(fs::exists(out / (chart["id"].get<std::string>() + ".png"))) << chart["id"];
+        expect_labels_apart(out / (chart["id"].get<std::string>() + ".svg"));
+        labels += labels_drawn(read_file(out / (chart["id"].get<std::string>() + ".svg"))).size();
     }
+    EXPECT_GT(labels, 20u) << "the points keep labels where they fit";
     std::size_t declared = 0;
     for (ExerciseSpec const& exercise : catalog())
         for (ChartMaker const& maker : exercise.charts) {

@@ -4,11 +4,17 @@
 
 namespace grader {
 
+bool is_students(const ChartSeries& series)
+{
+    std::string const& n = series.name;
+    return n == "yours" || (n.size() > 7 && n.compare(n.size() - 7, 7, ", yours") == 0);
+}
+
 std::vector<ChartPoint> pareto_front(const std::vector<ChartSeries>& series)
 {
     std::vector<ChartPoint> all;
     for (ChartSeries const& s : series)
-        for (ChartPoint p : s.points) {
+        for (ChartPoint p : s.failing.empty() ? s.points : std::vector<ChartPoint>{}) {
             p.label = s.name + ", " + p.label;
             all.push_back(p);
         }

@@ -16,11 +16,18 @@ struct ChartSeries {
     std::string name;
     std::vector<ChartPoint> points;
     bool lines = true;  // joined in order
+    // the student's method, when its exercise fails its tests ("fails its tests: 3 of 10 passed"):
+    // drawn apart (grey, hollow), never on the Pareto front, whatever it costs
+    std::string failing = {};
 };
+// A series of the student's method: "yours", or "NAME, yours" ("float, beside yours" is the
+// harness's, timed in the student's program).
+bool is_students(const ChartSeries& series);
 
 struct Chart {
     std::string id;       // the file names: ID.png, ID.svg, ID.csv
     std::string family;   // parallax, grid, shading, ...: its exercise's declaration (ExerciseSpec::charts)
+    std::string exercise;  // the exercise that declares it
     std::string title, x_label, y_label;
     bool log_x = false, log_y = false;
     std::vector<ChartSeries> series;
@@ -29,7 +36,8 @@ struct Chart {
     std::vector<std::string> notes;  // what went wrong measuring (the student's program crashed...)
 };
 
-// The points of the series that no other point beats on both x and y (lower is better), by x.
+// The points of the series that no other point beats on both x and y (lower is better), by x; a
+// failing series has no part in it.
 std::vector<ChartPoint> pareto_front(const std::vector<ChartSeries>& series);
 
 }  // namespace grader

@@ -17,13 +17,24 @@ void add_problems(Chart& chart, const Measurement& measurement)
 std::vector<Chart> ChartFamily::charts(Measurer& measurer) const
 {
     std::vector<Chart> all;
-    for (auto const make : makers) {
-        std::vector<Chart> made = make(measurer);
-        for (Chart& chart : made)
+    for (Part const& part : parts) {
+        std::vector<Chart> made = part.make(measurer);
+        for (Chart& chart : made) {
             chart.family = name;  // as the exercise declares it (ExerciseSpec::charts), which --family names
+            chart.exercise = part.exercise;
+        }
         all.insert(all.end(), made.begin(), made.end());
     }
     return all;
+}
+
+std::vector<std::string> ChartFamily::exercises() const
+{
+    std::vector<std::string> names;
+    for (Part const& part : parts)
+        if (std::find(names.begin(), names.end(), part.exercise) == names.end())
+            names.push_back(part.exercise);
+    return names;
 }
 
 const std::vector<ChartFamily>& chart_families()
@@ -36,7 +47,7 @@ const std::vector<ChartFamily>& chart_families()
                                            [&](const ChartFamily& f) { return f.name == maker.family; });
                 if (family == found.end())
                     family = found.insert(found.end(), ChartFamily{maker.family, {}});
-                family->makers.push_back(maker.charts);
+                family->parts.push_back({exercise.name, maker.charts});
             }
         return found;
     }();

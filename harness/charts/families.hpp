@@ -14,9 +14,14 @@ namespace grader {
 void add_problems(Chart& chart, const Measurement& measurement);
 
 struct ChartFamily {
+    struct Part {
+        std::string exercise;
+        std::vector<Chart> (*make)(Measurer&);
+    };
     std::string name;
-    std::vector<std::vector<Chart> (*)(Measurer&)> makers;  // the exercises' parts, in the catalog's order
+    std::vector<Part> parts;  // the exercises' parts, in the catalog's order
     std::vector<Chart> charts(Measurer& measurer) const;
+    std::vector<std::string> exercises() const;
 };
 // The families the exercises draw charts in (ExerciseSpec::charts), in the order of their first exercise.
 const std::vector<ChartFamily>& chart_families();

@@ -1,5 +1,6 @@
 #include "write_charts.hpp"
 
+#include "charts/label_placement.hpp"
 #include "files/csv.hpp"
 #include "files/text_files.hpp"
 #include "process/process.hpp"
@@ -9,6 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include <fstream>
+#include <optional>
+#include <tuple>
 
 namespace grader {
 
@@ -36,8 +39,19 @@ std::string gnuplot_script(const Chart& chart, const fs::path& folder)
             data += fmt::format("{:.9g} {:.9g} {}\n", p.x, p.y, gnuplot_string(p.label));
         data += "EOD\n";
     };
-    for (std::size_t k = 0; k < chart.series.size(); ++k)
+    // the labels, placed beforehand in a frame fixed here (charts/label_placement.hpp)
+    std::optional<PlotFrame> const frame = frame_of(chart);
+    std::vector<std::vector<LabelSide>> const sides = frame ? place_labels(chart, *frame) : std::vector<std::vector<LabelSide>>{};
+    std::vector<std::pair<std::vector<ChartPoint>, std::vector<ChartPoint>>> labels(chart.series.size());  // right, left
+    for (std::size_t k = 0; k < sides.size(); ++k)
+        for (std::size_t p = 0; p < sides[k].size(); ++p)
+            if (sides[k][p] != LabelSide::left_out)
+                (sides[k][p] == LabelSide::right ? labels[k].first : labels[k].second).push_back(chart.series[k].points[p]);
+    for (std::size_t k = 0; k < chart.series.size(); ++k) {
         block("s" + std::to_string(k), chart.series[k].points);
+        block("r" + std::to_string(k), labels[k].first);
+        block("l" + std::to_string(k), labels[k].second);
+    }
     if (!front.empty())
         block("front", front);
 
@@ -47,12 +61,17 @@ std::string gnuplot_script(const Chart& chart, const fs::path& folder)
         ChartSeries const& s = chart.series[k];
         if (s.points.empty())
             continue;
-        std::string const colour = colours[k % 6];
-        bool const yours = s.name.find("yours") != std::string::npos;  // dashed, open points: visible over the reference's
+        bool const failing = !s.failing.empty();  // grey, hollow, dotted: apart from what passes
+        std::string const colour = failing ? "#9a9a9a" : colours[k % 6];
+        bool const yours = is_students(s);  // dashed, open points: visible over the reference's
         plot += fmt::format("$s{} using 1:2 with {} lw 2 dt {} pt {} ps {} lc rgb '{}' title {}, ", k,
-                            s.lines ? "linespoints" : "points", yours ? 2 : 1, yours ? 6 : 7, yours ? 1.6 : 0.9, colour,
-                            gnuplot_string(s.name));
-        plot += fmt::format("$s{} using 1:2:3 with labels offset char 0.6,0.6 left font ',8' tc rgb '{}' notitle, ", k, colour);
+                            s.lines ? "linespoints" : "points", failing ? 3 : yours ? 2 : 1, yours || failing ? 6 : 7,
+                            yours ? 1.6 : 0.9, colour, gnuplot_string(failing ? s.name + " (" + s.failing + ")" : s.name));
+        if (!labels[k].first.empty())
+            plot += fmt::format("$r{} using 1:2:3 with labels offset char 0.6,0.6 left font ',8' tc rgb '{}' notitle, ", k, colour);
+        if (!labels[k].second.empty())
+            plot += fmt::format("$l{} using 1:2:3 with labels offset char -0.6,0.6 right font ',8' tc rgb '{}' notitle, ", k,
+                                colour);
     }
     if (!front.empty())
         plot += "$front using 1:2 with steps lw 6 lc rgb '#80808080' title 'Pareto front (nothing beats it on both)', ";
@@ -68,9 +87,24 @@ std::string gnuplot_script(const Chart& chart, const fs::path& folder)
         settings += "set logscale x\n";
     if (chart.log_y)
         settings += "set logscale y\n";
+    if (frame)
+        settings += fmt::format("set lmargin at screen {}\nset rmargin at screen {}\nset bmargin at screen {}\n"
+                                "set tmargin at screen {}\nset xrange [{:.12g}:{:.12g}]\nset yrange [{:.12g}:{:.12g}]\n",
+                                PlotFrame::left, PlotFrame::right, PlotFrame::bottom, PlotFrame::top, frame->x_min,
+                                frame->x_max, frame->y_min, frame->y_max);
+    for (auto [axis, log, lo, hi] : {std::tuple{"x", chart.log_x, frame ? frame->x_min : 0, frame ? frame->x_max : 0},
+                                     std::tuple{"y", chart.log_y, frame ? frame->y_min : 0, frame ? frame->y_max : 0}}) {
+        std::vector<double> const tics = log ? log_tics(lo, hi) : std::vector<double>{};
+        std::string list;
+        for (double t : tics)
+            list += fmt::format("{}{:.6g}", list.empty() ? "" : ", ", t);
+        if (!list.empty())  // a fixed range within a decade would show one tic, or none
+            settings += fmt::format("set {}tics ({})\n", axis, list);
+    }
     std::string script = data + settings;
-    for (auto [terminal, extension] : {std::pair{"pngcairo size 880,560 font 'sans,10' noenhanced", ".png"},
-                                       std::pair{"svg size 880,560 font 'sans,10' dynamic noenhanced", ".svg"}})
+    std::string const size = fmt::format("size {},{}", PlotFrame::width, PlotFrame::height);
+    for (auto [terminal, extension] : {std::pair{"pngcairo " + size + " font 'sans,10' noenhanced", ".png"},
+                                       std::pair{"svg " + size + " font 'sans,10' dynamic noenhanced", ".svg"}})
         script += fmt::format("set terminal {}\nset output {}\nplot {}\nunset output\n", terminal,
                               gnuplot_string((folder / (chart.id + extension)).string()), plot);
     return script;
@@ -105,7 +139,7 @@ ChartFiles write_charts(const std::vector<Chart>& charts, const fs::path& folder
                 points.push_back({{"x", p.x}, {"y", p.y}, {"label", p.label}});
                 csv += csv_row({s.name, fmt::format("{:.9g}", p.x), fmt::format("{:.9g}", p.y), p.label});
             }
-            series.push_back({{"name", s.name}, {"points", points}});
+            series.push_back({{"name", s.name}, {"points", points}, {"failing", s.failing}});
         }
         write_text(folder / (chart.id + ".csv"), csv);
         files.written.push_back(folder / (chart.id + ".csv"));

@@ -305,7 +305,8 @@ TEST(Batch, LinksInASubmissionAreNotTaken)
     fs::remove_all(root);
 }
 
-// The class report, opened as an instructor would: in a browser, offline, every image loaded.
+// The class report, opened as an instructor would: in a browser, offline, every image loaded; and
+// a student's own page and charts.
 TEST(Batch, TheClassReportOpensInABrowser)
 {
     fs::path const chromium = "/usr/bin/chromium-headless-shell";
@@ -337,11 +338,14 @@ TEST(Batch, TheClassReportOpensInABrowser)
             << filter << ": " << shown << " rows shown\n" << dumped.output.substr(0, 4000);
     }
 
-    // and bob's own page, from grader grade
+    // and bob's own page, from grader grade, and his charts' page
     GraderRun const own = run_grader({"grade", "--source", (root / "class/bob").string(), "--exercise", "phong",
                                       "--out", (root / "own").string()});
     ASSERT_EQ(own.exit_code, 0) << own.output;
-    for (std::string const page : {"out/index.html", "out/students/bob/index.html", "own/index.html"}) {
+    GraderRun const charts = run_grader({"chart", "--source", (root / "class/bob").string(), "--family", "barycentric",
+                                         "--out", (root / "charts").string()});
+    ASSERT_EQ(charts.exit_code, 0) << charts.output;
+    for (std::string const page : {"out/index.html", "out/students/bob/index.html", "own/index.html", "charts/index.html"}) {
         SpawnOptions browse;
         browse.argv = {chromium.string(), "--no-sandbox", "--disable-gpu", "--window-size=1200,900",
                        "--virtual-time-budget=5000", "--screenshot=" + (root / "shot.png").string(),

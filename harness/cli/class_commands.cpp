@@ -47,7 +47,8 @@ void print_batch_outcome(const grader::BatchResult& result, const fs::path& out)
         if (grader::not_graded(s))
             fmt::print("not graded: {}: {}\n", grader::printable(s.source.student),
                        grader::printable(s.failed ? s.error : s.taken.problem));
-    fmt::print("{} submissions: {} graded, {}{} unchanged since the last run, {} not graded\n", result.students.size(),
+    fmt::print("{} submission{}: {} graded, {}{} unchanged since the last run, {} not graded\n", result.students.size(),
+               result.students.size() == 1 ? "" : "s",
                result.students.size() - unchanged - rescored - failed,
                rescored ? fmt::format("{} re-scored from their stored results (only points changed), ", rescored) : "",
                unchanged, failed);

@@ -16,8 +16,15 @@ add_grader_benchmark(scene_size)
 add_grader_benchmark(batch_throughput)
 add_grader_benchmark(isolation_cost)
 
-add_executable(render_cost render_cost.cpp)
-target_link_libraries(render_cost PRIVATE grader_gl grader_core)
-target_compile_definitions(render_cost PRIVATE
-  GRADER_BENCH_SHADERS="${CMAKE_SOURCE_DIR}/shaders"
-  GRADER_BENCH_REFERENCE_SHADERS="${CMAKE_SOURCE_DIR}/solutions/shaders")
+# the exercises' own (BENCH in their grader_exercise()), e.g. phong's render_cost: they render too
+get_property(exercise_benches GLOBAL PROPERTY GRADER_EXERCISE_BENCHES)
+foreach(file IN LISTS exercise_benches)
+  get_filename_component(name ${file} NAME_WE)
+  add_executable(${name} ${file})
+  target_link_libraries(${name} PRIVATE grader_gl grader_core)
+  target_compile_definitions(${name} PRIVATE
+    GRADER_BENCH_GRADER="$<TARGET_FILE:grader>"
+    GRADER_BENCH_TOOLCHAIN="${CMAKE_BINARY_DIR}/toolchain.json"
+    GRADER_BENCH_SHADERS="${CMAKE_SOURCE_DIR}/shaders"
+    GRADER_BENCH_REFERENCE_SHADERS="${CMAKE_SOURCE_DIR}/solutions/shaders")
+endforeach()

@@ -25,13 +25,15 @@
 #                           its cases as data; tests/support/exercise_tests.hpp), built into the
 #                           harness's test suite. Its folder tests/ also holds its calibration.json and
 #                           its alternative/ solution; the kit and the Gradescope package leave it out.
+#   [BENCH FILE...]         benchmarks of its own, run by hand (tests/FILE.cpp: build/bench/FILE, with
+#                           GRADER_BUILD_BENCHMARKS, as bench/'s are): studies of this exercise
 #
 # Targets: NAME_cases (objects), probe_NAME (the test program's library, or the GLSL test program),
 # NAME_judge (objects of the grader, marked trusted: no target linked with student code may reach it).
 
 function(grader_exercise name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "RENDERS;TIMED" "LANGUAGE"
-                        "DEPENDS;CASES;PROBE;JUDGE;SHADERS;VIEW;PREREQUISITE_CLIENT;PREREQUISITE_SERVER;TESTS")
+                        "DEPENDS;CASES;PROBE;JUDGE;SHADERS;VIEW;PREREQUISITE_CLIENT;PREREQUISITE_SERVER;TESTS;BENCH")
   get_filename_component(folder ${CMAKE_CURRENT_SOURCE_DIR} NAME)
   if(NOT name STREQUAL folder)
     message(FATAL_ERROR "harness/exercises/${folder}: declares grader_exercise(${name}); an exercise is named as its folder")
@@ -122,6 +124,9 @@ function(grader_exercise name)
 
   foreach(file IN LISTS arg_TESTS)  # (absent from a kit, which builds no tests)
     set_property(GLOBAL APPEND PROPERTY GRADER_EXERCISE_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/${file})
+  endforeach()
+  foreach(file IN LISTS arg_BENCH)  # (bench/CMakeLists.txt builds them)
+    set_property(GLOBAL APPEND PROPERTY GRADER_EXERCISE_BENCHES ${CMAKE_CURRENT_SOURCE_DIR}/${file})
   endforeach()
 
   set_property(GLOBAL APPEND PROPERTY GRADER_EXERCISES ${name})

@@ -29,7 +29,7 @@ endif()
 # --- Shared by the test programs and the judge: the cases and the observation protocol.
 # (Nothing here may need a library: a student's file is linked with it by a bare g++ command.)
 add_library(grader_shared OBJECT
-  cases/seed.cpp cases/sent_cases.cpp cases/variation.cpp scenes/grid.cpp observation/codec.cpp observation/observation_stream.cpp observation/timed_protocol.cpp)
+  cases/seed.cpp cases/sent_cases.cpp cases/variation.cpp scenes/grid.cpp observation/codec.cpp observation/timing.cpp observation/observation_stream.cpp observation/timed_protocol.cpp)
 target_include_directories(grader_shared PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(grader_shared PUBLIC glm::glm nlohmann_json::nlohmann_json)
 target_compile_definitions(grader_shared PUBLIC GLM_ENABLE_EXPERIMENTAL)
@@ -332,7 +332,7 @@ add_library(grader_core STATIC
   report/report_json.cpp report/page_template.cpp ${page_templates_cpp} report/report_page.cpp report/gradescope_report.cpp report/classroom_report.cpp report/terminal_report.cpp
   images/png_files.cpp images/compare_images.cpp build/build_shader_program.cpp report/render_images.cpp
   references/make_references.cpp
-  charts/chart.cpp charts/label_placement.cpp charts/write_charts.cpp charts/measure.cpp charts/families.cpp
+  charts/chart.cpp charts/noise.cpp charts/label_placement.cpp charts/write_charts.cpp charts/measure.cpp charts/families.cpp
   grade/grade_submission.cpp grade/program_turns.cpp
   batch/submissions.cpp batch/unpack_archive.cpp batch/content_key.cpp batch/progress.cpp batch/score_changes.cpp
   batch/grade_class.cpp batch/rescore.cpp batch/student_problems.cpp batch/class_summary.cpp batch/class_report_html.cpp batch/write_archive.cpp

@@ -5,6 +5,7 @@
 #include "catalog/catalog.hpp"
 #include "charts/chart.hpp"
 #include "charts/label_placement.hpp"
+#include "charts/noise.hpp"
 
 #include <gtest/gtest.h>
 
@@ -139,8 +140,52 @@ TEST(Charts, LabelsArePlacedApartOrLeftOut)
             EXPECT_NEAR(tics[k], expected[k], 1e-9 * expected[k]) << lo << " .. " << hi;
     };
     expect_tics(0.6, 3, {0.6, 0.7, 0.8, 0.9, 1, 2, 3});  // 1 and 2 alone would be too few
-    expect_tics(0.01, 12, {0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1, 2, 5, 10});
+    expect_tics(0.5, 40, {0.5, 1, 2, 5, 10, 20});
+    expect_tics(0.01, 12, {0.01, 0.1, 1, 10});  // over three decades, the powers of ten alone
     EXPECT_FALSE(frame_of(Chart{.id = "empty"}));
+}
+
+// Costs whose spreads overlap are noise, and the chart says so; apart, they are not.
+TEST(Charts, ACostDifferenceSmallerThanItsSpreadIsMarkedAsNoise)
+{
+    Chart chart{.id = "c", .title = "t"};
+    chart.series = {{"a, reference", {cost_on_x({1.0, 0.9, 1.1}, 0.5, "8 steps"), cost_on_x({2.0, 1.9, 2.1}, 0.1, "16 steps")}},
+                    {"a, yours", {cost_on_x({1.05, 1.0, 1.2}, 0.5, "8 steps"), cost_on_x({3.0, 2.8, 3.2}, 0.1, "16 steps")}}};
+    mark_noise(chart);
+    EXPECT_EQ(chart.noise.rfind("1 of the 2 pairs of costs compared differ by less than their spread", 0), 0u) << chart.noise;
+    EXPECT_NE(chart.noise.find("\"a, reference\" and \"a, yours\" at 8 steps"), std::string::npos) << chart.noise;
+
+    Chart apart = chart;
+    apart.noise.clear();
+    apart.series[1].points[0] = cost_on_x({1.5, 1.4, 1.6}, 0.5, "8 steps");
+    mark_noise(apart);
+    EXPECT_EQ(apart.noise, "");
+
+    // by the place on the other axis where points have no label: costs on y at the same x
+    Chart on_y{.id = "y", .title = "t"};
+    on_y.series = {{"integer", {cost_on_y(10, {5, 4, 6}, "")}}, {"float", {cost_on_y(10, {5.5, 5.2, 7}, "")}}};
+    mark_noise(on_y);
+    EXPECT_NE(on_y.noise.find("\"integer\" and \"float\" at 10"), std::string::npos) << on_y.noise;
+}
+
+// The solution's scanline calls barycentric() for every pixel: measured with its own barycentric,
+// in its process, not through the references' process (which took four minutes, and timed out).
+TEST(Charts, AScanlineIsTimedWithItsOwnBarycentric)
+{
+    fs::path const out = fs::temp_directory_path() / ("charts-raster-" + std::to_string(::getpid()));
+    GraderRun const run = run_grader({"chart", "--source", (repository() / "solutions").string(), "--out", out.string(),
+                                      "--family", "rasterization"});
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    for (auto const& chart : nlohmann::json::parse(read_file(out / "charts.json"))) {
+        EXPECT_TRUE(chart["notes"].empty()) << chart["id"] << ": " << chart["notes"];
+        for (auto const& s : chart["series"]) {
+            EXPECT_FALSE(s["points"].empty()) << chart["id"] << ", " << s["name"];
+            if (chart["id"] != "bresenham_error")
+                for (auto const& p : s["points"])
+                    EXPECT_TRUE(p.contains("y_spread")) << chart["id"] << ", " << s["name"] << ": a timed cost has its spread";
+        }
+    }
+    fs::remove_all(out);
 }
 
 // The points' labels of a chart's SVG (gnuplot's 8-point texts) as boxes, in pixels: a character

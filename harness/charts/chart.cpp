@@ -4,6 +4,16 @@
 
 namespace grader {
 
+ChartPoint cost_on_x(const Timing& cost, double y, std::string label)
+{
+    return {.x = cost.median, .y = y, .label = std::move(label), .x_spread = Spread{cost.q1, cost.q3}};
+}
+
+ChartPoint cost_on_y(double x, const Timing& cost, std::string label)
+{
+    return {.x = x, .y = cost.median, .label = std::move(label), .y_spread = Spread{cost.q1, cost.q3}};
+}
+
 bool is_students(const ChartSeries& series)
 {
     std::string const& n = series.name;

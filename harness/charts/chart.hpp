@@ -2,15 +2,28 @@
 // reference solution and for the graded source, with the Pareto front of the cost/error ones.
 #pragma once
 
+#include "observation/timing.hpp"
+
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace grader {
 
+// A timed coordinate's middle half of the runs (observation/timing.hpp): drawn as a bar, and
+// where two overlap their difference is noise (charts/noise.hpp).
+struct Spread {
+    double low = 0, high = 0;
+};
+
 struct ChartPoint {
     double x = 0, y = 0;
     std::string label;  // what the point is (steps 8, Nu = 16, ...)
+    std::optional<Spread> x_spread = {}, y_spread = {};
 };
+// A point whose cost, timed, is its x (or its y).
+ChartPoint cost_on_x(const Timing& cost, double y, std::string label);
+ChartPoint cost_on_y(double x, const Timing& cost, std::string label);
 
 struct ChartSeries {
     std::string name;
@@ -34,6 +47,7 @@ struct Chart {
     bool pareto = false;  // x is a cost and y an error: mark the points no other beats on both
     std::string caption;  // what to read in it, for the page
     std::vector<std::string> notes;  // what went wrong measuring (the student's program crashed...)
+    std::string noise = {};          // which costs differ by less than their spread (charts/noise.hpp)
 };
 
 // The points of the series that no other point beats on both x and y (lower is better), by x; a

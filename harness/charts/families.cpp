@@ -1,6 +1,7 @@
 #include "families.hpp"
 
 #include "catalog/catalog.hpp"
+#include "charts/noise.hpp"
 
 #include <algorithm>
 
@@ -22,6 +23,7 @@ std::vector<Chart> ChartFamily::charts(Measurer& measurer) const
         for (Chart& chart : made) {
             chart.family = name;  // as the exercise declares it (ExerciseSpec::charts), which --family names
             chart.exercise = part.exercise;
+            mark_noise(chart);
         }
         all.insert(all.end(), made.begin(), made.end());
     }

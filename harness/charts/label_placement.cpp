@@ -61,7 +61,11 @@ std::vector<double> log_tics(double lo, double hi)
     std::vector<double> tics;
     if (!(lo > 0) || !(hi > lo))
         return tics;
-    for (std::vector<double> const& mantissas : {std::vector<double>{1, 2, 5}, std::vector<double>{1, 2, 3, 4, 5, 6, 7, 8, 9}}) {
+    double const decades = std::log10(hi / lo);
+    std::vector<std::vector<double>> choices = {{1}, {1, 2, 5}, {1, 2, 3, 4, 5, 6, 7, 8, 9}};
+    if (decades <= 2)  // room for more than the powers of ten
+        choices.erase(choices.begin());
+    for (std::vector<double> const& mantissas : choices) {
         tics.clear();
         for (int e = int(std::floor(std::log10(lo))); e <= int(std::ceil(std::log10(hi))); ++e)
             for (double m : mantissas)

@@ -35,8 +35,9 @@ constexpr double label_char_width = 5.0;  // an 8-point sans character, generous
 constexpr double label_height = 10.0;
 constexpr double label_offset_x = 6.0, label_offset_y = 7.0;
 
-// A logarithmic axis's tics over [lo, hi]: 1, 2 and 5 times the powers of ten, or every digit
-// where those would be fewer than three (a range within a decade). For gnuplot's `set xtics (...)`.
+// A logarithmic axis's tics over [lo, hi]: the powers of ten over more than two decades; else 1,
+// 2 and 5 times them, or every digit where those would be fewer than three (a range within a
+// decade). For gnuplot's `set xtics (...)`.
 std::vector<double> log_tics(double lo, double hi);
 
 // The frame around every finite point (positive where the axis is logarithmic), padded; none when

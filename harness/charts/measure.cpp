@@ -64,9 +64,14 @@ const BuildResult& Measurer::student_program(const std::string& exercise)
     fs::path const dir = work_dir_ / "student" / exercise;
     fs::create_directories(dir);
     RunOptions const running = unconfined({}, dir);
+    // with the student's own files for the exercises it builds on, as a kit builds it: a chart
+    // times the student's code as it runs, not through calls to the references' process (the
+    // solution's scanline, which calls barycentric() per pixel, took minutes that way)
+    Toolchain own = toolchain_;
+    own.prerequisite_server.clear();
     BuildResult build = spec.language == Language::glsl
                             ? build_shader_program(toolchain_, spec, source_dir_, dir, measurement_limits(), running)
-                            : build_test_program(toolchain_, spec, source_dir_, dir);
+                            : build_test_program(own, spec, source_dir_, dir);
     if (spec.language == Language::cpp && build.ok() && !spec.shader_files.empty())
         check_student_shaders(spec, source_dir_, dir, measurement_limits(), build, running);
     return built_.emplace(exercise, std::move(build)).first->second;

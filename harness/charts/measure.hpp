@@ -1,6 +1,7 @@
 // Runs a measurement pseudo-test (measure_*) of an exercise's test program twice, for the
 // reference solution and for the graded source, each in its own child process with limits.
-// The student's program is built as for grading, once per exercise; it also gets the reference's
+// The student's program is built as for grading, once per exercise, but with the student's own
+// files for the exercises it builds on (no calls to the references' process); it also gets the reference's
 // shaders (--compare-shaders), so that a GLSL method's cost is timed beside the reference's, in
 // one process, frames interleaved.
 #pragma once

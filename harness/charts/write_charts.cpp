@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <fstream>
 #include <optional>
 #include <tuple>
@@ -33,10 +34,14 @@ std::string gnuplot_script(const Chart& chart, const fs::path& folder)
 {
     std::vector<ChartPoint> const front = chart.pareto ? pareto_front(chart.series) : std::vector<ChartPoint>{};
     std::string data;  // inline data blocks, one per series (and the front)
+    // columns: x y label, then the spreads of x and of y (x x, y y where it has none)
     auto const block = [&](const std::string& name, const std::vector<ChartPoint>& points) {
         data += "$" + name + " << EOD\n";
-        for (ChartPoint const& p : points)
-            data += fmt::format("{:.9g} {:.9g} {}\n", p.x, p.y, gnuplot_string(p.label));
+        for (ChartPoint const& p : points) {
+            Spread const xs = p.x_spread.value_or(Spread{p.x, p.x}), ys = p.y_spread.value_or(Spread{p.y, p.y});
+            data += fmt::format("{:.9g} {:.9g} {} {:.9g} {:.9g} {:.9g} {:.9g}\n", p.x, p.y, gnuplot_string(p.label), xs.low,
+                                xs.high, ys.low, ys.high);
+        }
         data += "EOD\n";
     };
     // the labels, placed beforehand in a frame fixed here (charts/label_placement.hpp)
@@ -67,6 +72,14 @@ std::string gnuplot_script(const Chart& chart, const fs::path& folder)
         plot += fmt::format("$s{} using 1:2 with {} lw 2 dt {} pt {} ps {} lc rgb '{}' title {}, ", k,
                             s.lines ? "linespoints" : "points", failing ? 3 : yours ? 2 : 1, yours || failing ? 6 : 7,
                             yours ? 1.6 : 0.9, colour, gnuplot_string(failing ? s.name + " (" + s.failing + ")" : s.name));
+        auto const spread = [&](bool on_x) {
+            return std::any_of(s.points.begin(), s.points.end(),
+                               [&](const ChartPoint& p) { return bool(on_x ? p.x_spread : p.y_spread); });
+        };
+        if (spread(true))
+            plot += fmt::format("$s{} using 1:2:4:5 with xerrorbars pt 0 lw 1 lc rgb '{}' notitle, ", k, colour);
+        if (spread(false))
+            plot += fmt::format("$s{} using 1:2:6:7 with yerrorbars pt 0 lw 1 lc rgb '{}' notitle, ", k, colour);
         if (!labels[k].first.empty())
             plot += fmt::format("$r{} using 1:2:3 with labels offset char 0.6,0.6 left font ',8' tc rgb '{}' notitle, ", k, colour);
         if (!labels[k].second.empty())
@@ -117,7 +130,7 @@ nlohmann::json page_view(const std::vector<Chart>& charts, const std::string& so
         if (families.empty() || families.back()["family"] != chart.family)
             families.push_back({{"family", chart.family}, {"charts", nlohmann::json::array()}});
         families.back()["charts"].push_back(
-            {{"id", chart.id}, {"title", chart.title}, {"caption", chart.caption}, {"notes", chart.notes}});
+            {{"id", chart.id}, {"title", chart.title}, {"caption", chart.caption}, {"notes", chart.notes}, {"noise", chart.noise}});
     }
     return {{"source", source}, {"families", families}};
 }
@@ -137,6 +150,9 @@ ChartFiles write_charts(const std::vector<Chart>& charts, const fs::path& folder
             nlohmann::ordered_json points = nlohmann::ordered_json::array();
             for (ChartPoint const& p : s.points) {
                 points.push_back({{"x", p.x}, {"y", p.y}, {"label", p.label}});
+                for (auto [key, spread] : {std::pair{"x_spread", &p.x_spread}, std::pair{"y_spread", &p.y_spread}})
+                    if (*spread)
+                        points.back()[key] = {(*spread)->low, (*spread)->high};
                 csv += csv_row({s.name, fmt::format("{:.9g}", p.x), fmt::format("{:.9g}", p.y), p.label});
             }
             series.push_back({{"name", s.name}, {"points", points}, {"failing", s.failing}});
@@ -149,7 +165,7 @@ ChartFiles write_charts(const std::vector<Chart>& charts, const fs::path& folder
                 front.push_back({{"x", p.x}, {"y", p.y}, {"label", p.label}});
         all.push_back({{"id", chart.id}, {"family", chart.family}, {"title", chart.title}, {"x", chart.x_label},
                        {"y", chart.y_label}, {"series", series}, {"pareto_front", front}, {"caption", chart.caption},
-                       {"notes", chart.notes}});
+                       {"notes", chart.notes}, {"noise", chart.noise}});
         script += gnuplot_script(chart, folder);
     }
     std::ofstream(folder / "charts.json") << all.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";

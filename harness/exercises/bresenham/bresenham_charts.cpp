@@ -33,8 +33,8 @@ std::vector<Chart> bresenham_charts(Measurer& measurer)
         ChartSeries integer_error = integer_cost, float_error = float_cost;
         for (auto const& [k, value] : (*o)->values) {
             double const length = value.at("length");
-            integer_cost.points.push_back({length, value.at("yours").at("us").get<double>(), ""});
-            float_cost.points.push_back({length, value.at("float").at("us").get<double>(), ""});
+            integer_cost.points.push_back(cost_on_y(length, timing_from(value.at("yours").at("us")), ""));
+            float_cost.points.push_back(cost_on_y(length, timing_from(value.at("float").at("us")), ""));
             integer_error.points.push_back({length, value.at("yours").at("distance").get<double>(), ""});
             float_error.points.push_back({length, value.at("float").at("distance").get<double>(), ""});
         }

@@ -1,4 +1,5 @@
 #include "probes/probe.hpp"
+#include "observation/timing.hpp"
 
 #include "bresenham.hpp"
 
@@ -73,10 +74,8 @@ void measure_lines(ObservationWriter& out)
                 distance[method] = pixels.empty() ? -1 : largest_distance(p0, p1, pixels);
             }
         json value = {{"length", length}};
-        for (auto& [method, t] : times) {
-            std::sort(t.begin(), t.end());
-            value[method] = {{"us", t[2]}, {"distance", distance[method]}};
-        }
+        for (auto& [method, t] : times)
+            value[method] = {{"us", timing_json(t)}, {"distance", distance[method]}};
         out.value(k++, value);
     }
 }

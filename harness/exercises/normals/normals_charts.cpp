@@ -88,7 +88,7 @@ std::vector<Chart> normals_charts(Measurer& measurer)
             double const angle = mean_angle(meshes.at(std::size_t(k)), normals);
             std::string const label = std::to_string(meshes[std::size_t(k)].connectivity.size());
             e.points.push_back({double(meshes[std::size_t(k)].connectivity.size()), angle, ""});
-            c.points.push_back({value.at("ms").get<double>(), angle, label + " triangles"});
+            c.points.push_back(cost_on_x(timing_from(value.at("ms")), angle, label + " triangles"));
         }
         error.series.push_back(e);
         cost.series.push_back(c);

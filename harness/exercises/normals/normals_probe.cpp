@@ -1,4 +1,5 @@
 #include "probes/probe.hpp"
+#include "observation/timing.hpp"
 
 #include "cases/find_test.hpp"
 #include "exercises/normals/normals_cases.hpp"
@@ -37,8 +38,7 @@ void measure_normals(ObservationWriter& out)
             normals = ex::vertex_normals(mesh.position, mesh.connectivity);
             times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
         }
-        std::sort(times.begin(), times.end());
-        out.value(k++, {{"normals", encode(normals)}, {"ms", times[4]}});
+        out.value(k++, {{"normals", encode(normals)}, {"ms", timing_json(times)}});
     }
 }
 

@@ -43,8 +43,8 @@ ChartSeries steps_series(const std::string& name, const TestObservations& o, con
         float const angles[] = {45, 60, 72};
         for (int a = 0; a < 3; ++a)
             error += mean_error(value.at("uv").at(a), angles[a], steps) / 3;
-        series.points.push_back({frame.at(who).get<double>(), error,
-                                 steps == 0 ? std::string("first order") : fmt::format("{} steps", steps)});
+        series.points.push_back(cost_on_x(timing_from(frame.at(who)), error,
+                                          steps == 0 ? std::string("first order") : fmt::format("{} steps", steps)));
     }
     return series;
 }

@@ -2,6 +2,7 @@
 // shaders after the height map's declaration; GLSL unit tests over the two-bump height field,
 // renders of a brick plane. Options: --shaders=DIR (the folder holding parallax.glsl).
 #include "probes/probe.hpp"
+#include "observation/timing.hpp"
 
 #include "exercises/parallax/parallax_cases.hpp"
 #include "gl/framebuffer.hpp"
@@ -134,7 +135,7 @@ void draw_plane(GL& gl, GLuint program, Function function, int steps)
 }
 
 // The median cost of a frame for the student's program and, interleaved with it in this process,
-// the reference's (with --compare-shaders): {"yours": ms, "reference": ms}.
+// the reference's (with --compare-shaders): {"yours": TIMING, "reference": TIMING} (observation/timing.hpp).
 json frame_milliseconds(Function function, int steps)
 {
     GpuPrograms& g = gpu();
@@ -156,10 +157,8 @@ json frame_milliseconds(Function function, int steps)
                 times[who].push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
         }
     json result;
-    for (auto& [who, t] : times) {
-        std::sort(t.begin(), t.end());
-        result[who] = t[t.size() / 2];
-    }
+    for (auto& [who, t] : times)
+        result[who] = timing_json(t);
     return result;
 }
 

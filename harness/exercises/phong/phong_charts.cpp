@@ -37,8 +37,8 @@ std::vector<Chart> phong_charts(Measurer& measurer)
                 continue;
             ChartSeries& s = by_shading[shading];
             s.name = shading + ", " + who;
-            s.points.push_back({frame->at(key).get<double>(), std::max(1e-3, value.at("error").get<double>()),
-                                fmt::format("{}", value.at("slices").get<int>())});
+            s.points.push_back(cost_on_x(timing_from(frame->at(key)), std::max(1e-3, value.at("error").get<double>()),
+                                         fmt::format("{}", value.at("slices").get<int>())));
         }
         for (auto& [shading, s] : by_shading)
             chart.series.push_back(s);

@@ -4,6 +4,7 @@
 // The pseudo-test compile_shaders builds every program and reports the compiler's messages
 // and the context (the build stage asks for it before the tests).
 #include "probes/probe.hpp"
+#include "observation/timing.hpp"
 
 #include "exercises/phong/phong_cases.hpp"
 #include "gl/scene_renderer.hpp"
@@ -99,10 +100,8 @@ void measure_shading(ObservationWriter& out)
                     times[who].push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
                 }
             json frame;
-            for (auto& [who, t] : times) {
-                std::sort(t.begin(), t.end());
-                frame[who] = t[t.size() / 2];
-            }
+            for (auto& [who, t] : times)
+                frame[who] = timing_json(t);
             char const* names[] = {"flat", "Gouraud", "Phong"};
             out.value(k++, {{"shading", names[int(shading)]}, {"slices", slices}, {"error", mean_difference(image, truth)},
                             {"frame_ms", frame}});

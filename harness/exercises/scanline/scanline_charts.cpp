@@ -26,8 +26,8 @@ std::vector<Chart> scanline_charts(Measurer& measurer)
         ChartSeries scan{std::string("scanline, ") + who, {}}, box{std::string("bounding box, beside ") + who, {}};
         for (auto const& [k, value] : (*o)->values) {
             double const size = value.at("size");
-            scan.points.push_back({size, value.at("scanline").get<double>(), ""});
-            box.points.push_back({size, value.at("bounding_box").get<double>(), ""});
+            scan.points.push_back(cost_on_y(size, timing_from(value.at("scanline")), ""));
+            box.points.push_back(cost_on_y(size, timing_from(value.at("bounding_box")), ""));
         }
         triangles.series.push_back(scan);
         triangles.series.push_back(box);

@@ -1,4 +1,5 @@
 #include "probes/probe.hpp"
+#include "observation/timing.hpp"
 
 #include "cases/find_test.hpp"
 #include "exercises/scanline/scanline_cases.hpp"
@@ -79,10 +80,8 @@ void measure_raster(ObservationWriter& out)
                     std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count() / repeat);
             }
         json value = {{"size", size}};
-        for (auto& [method, t] : times) {
-            std::sort(t.begin(), t.end());
-            value[method] = t[3];
-        }
+        for (auto& [method, t] : times)
+            value[method] = timing_json(t);
         out.value(k++, value);
     }
 }

@@ -39,8 +39,9 @@ ChartSeries series(const std::string& name, const TestObservations& o, Axis axis
             continue;
         }
         double const error = largest_distance(value);
-        s.points.push_back({axis == Axis::cost ? value.at("draw_ms").get<double>() : double(nu * nv), error,
-                            fmt::format("{}x{}", nu, nv)});
+        std::string const label = fmt::format("{}x{}", nu, nv);
+        s.points.push_back(axis == Axis::cost ? cost_on_x(timing_from(value.at("draw_ms")), error, label)
+                                              : ChartPoint{double(nu * nv), error, label});
     }
     return s;
 }

@@ -1,4 +1,5 @@
 #include "probes/probe.hpp"
+#include "observation/timing.hpp"
 
 #include "cases/find_test.hpp"
 #include "exercises/uv_grid/uv_grid_cases.hpp"
@@ -59,8 +60,6 @@ void measure_grid(ObservationWriter& out)
             build_ms.push_back(std::chrono::duration<double, std::milli>(built - start).count());
             draw_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - built).count());
         }
-        std::sort(build_ms.begin(), build_ms.end());
-        std::sort(draw_ms.begin(), draw_ms.end());
         double image_error = -1;  // the mean difference to the converged image, in levels
         if (converged.width && mesh_problem(RenderMesh{m.position, m.normal, m.uv, {}, m.connectivity}).empty()) {
             Image const image = draw(m);
@@ -71,7 +70,7 @@ void measure_grid(ObservationWriter& out)
             image_error = sum / double(image.rgba.size() / 4 * 3);
         }
         out.value(k++, {{"Nu", n}, {"Nv", n / 2 + 1}, {"position", encode(m.position)}, {"connectivity", encode(m.connectivity)},
-                        {"build_ms", build_ms[2]}, {"draw_ms", draw_ms[2]}, {"image_error", image_error}});
+                        {"build_ms", timing_json(build_ms)}, {"draw_ms", timing_json(draw_ms)}, {"image_error", image_error}});
     }
 }
 

@@ -78,6 +78,11 @@ TEST(StudentPage, GradeWritesAPageWithEveryTestAndTheRendersSideBySide)
         EXPECT_EQ(output.rfind("<pre", 0), 0u) << name << ": its message first";
     }
     EXPECT_EQ(html, renders);
+    // and the compile error once in the summary, its line quoted and the caret under it
+    std::string const summary = results["output"];
+    EXPECT_EQ(count(summary, "int broken_here = ;"), 1u) << summary;
+    EXPECT_NE(summary.find("    |   "), std::string::npos) << summary;
+    EXPECT_NE(summary.find("^"), std::string::npos) << summary;
     fs::remove_all(root);
 }
 

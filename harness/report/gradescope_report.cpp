@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <optional>
 
 namespace grader {
@@ -29,6 +30,23 @@ std::optional<std::string> render_output_html(const TestResult& test, const std:
         images.push_back({{"caption", render_captions[k].caption}, {"src", "data:image/png;base64," + to_base64(*png)}});
     }
     return render_fragment(gradescope_render_template(), {{"output", text}, {"images", images}});
+}
+
+// The first lines of a build log, indented under its exercise's line.
+std::string compiler_lines(const std::string& log)
+{
+    constexpr int most = 40;
+    std::string out;
+    int lines = 0;
+    std::size_t at = 0;
+    for (; at < log.size() && lines < most; ++lines) {
+        std::size_t const end = std::min(log.find('\n', at), log.size());
+        out += "    | " + log.substr(at, end - at) + "\n";
+        at = end + 1;
+    }
+    if (at < log.size())
+        out += "    | ...\n";
+    return out;
 }
 
 }  // namespace
@@ -55,6 +73,8 @@ nlohmann::ordered_json gradescope_report(const Report& report)
         }
         summary += fmt::format("{}: {:g}/{:g}{}{}\n", exercise.name, shown, shown_max, hidden ? " and hidden tests" : "",
                                exercise.status == ExerciseStatus::graded ? "" : " (" + exercise.message + ")");
+        if (did_not_build(exercise.status))  // the compiler's messages once, line and caret, as on the terminal
+            summary += compiler_lines(exercise.build_log);
         for (std::size_t t = 0; t < exercise.tests.size(); ++t) {
             TestResult const& test = exercise.tests[t];
             std::string output = test.output;

@@ -238,17 +238,23 @@ TEST(Batch, GradesAClassResumesAndSaysWhatMoved)
 
     // the rubric's points changed: every student re-scored from the stored results, nothing run,
     // and the points that moved listed with why
-    nlohmann::json rubric = read_json(repository() / "grader.json");
+    // (in grader.json's order: the tests run in it, and another order is graded again)
+    nlohmann::ordered_json rubric = nlohmann::ordered_json::parse(read_file(repository() / "grader.json"));
     rubric["exercises"]["phong"]["tests"]["phong_ambient"]["points"] = 5;
     fs::path const new_rubric = class_folder.parent_path() / "grader.json";
     write_file(new_rubric, rubric.dump(2));
-    auto const log_written = fs::last_write_time(out / "students/alice/grader.log");
+    std::string const log_before = read_file(out / "students/alice/grader.log");
     GraderRun const third = batch(class_folder, out, {"--rubric", new_rubric.string()});
     ASSERT_EQ(third.exit_code, 1) << third.output;  // erin's archive, still
     EXPECT_NE(third.output.find("6 submissions: 0 graded, 5 re-scored from their stored results (only points changed), "
                                 "0 unchanged since the last run, 1 not graded"),
               std::string::npos) << third.output;
-    EXPECT_EQ(fs::last_write_time(out / "students/alice/grader.log"), log_written) << "alice's grader did not run";
+    std::string const log_after = read_file(out / "students/alice/grader.log");
+    EXPECT_EQ(log_after.rfind(log_before, 0), 0u) << "alice's grader did not run again:\n" << log_after;
+    EXPECT_NE(log_after.find("re-scored from this report by " + new_rubric.string() + ", nothing run: 92/92"),
+              std::string::npos) << log_after;
+    EXPECT_NE(third.output.find("nothing to run: only points changed, and 5 submissions were re-scored"), std::string::npos)
+        << third.output;
     EXPECT_LT(third.seconds, first.seconds / 3);
     EXPECT_EQ(read_summary(out / "summary.csv")["alice"]["state"], "points changed");
     EXPECT_EQ(read_json(out / "students/alice/report.json")["max_score"], 92);
@@ -268,6 +274,28 @@ TEST(Batch, GradesAClassResumesAndSaysWhatMoved)
     EXPECT_NE(read_file(out / "changes.txt").find("bob: barycentric.ray_hits: 0 -> 3 (now passed, was failed)"),
               std::string::npos) << read_file(out / "changes.txt");
     fs::remove_all(class_folder.parent_path());
+}
+
+// --regrade grades again even when only points changed (where the stored results are not trusted).
+TEST(Batch, RegradeRunsAgainWhenOnlyPointsChanged)
+{
+    fs::path const root = fresh_folder("regrade-points");
+    fs::create_directories(root / "class/alice");
+    fs::copy_file(repository() / "solutions/bresenham.cpp", root / "class/alice/bresenham.cpp");
+    std::vector<std::string> const args = {"batch", (root / "class").string(), "--out", (root / "out").string(),
+                                           "--exercise", "bresenham"};
+    ASSERT_EQ(run_grader(args).exit_code, 0);
+    nlohmann::ordered_json rubric = nlohmann::ordered_json::parse(read_file(repository() / "grader.json"));
+    rubric["exercises"]["bresenham"]["tests"]["single_pixel"]["points"] = 3;
+    write_file(root / "grader.json", rubric.dump(2));
+    std::vector<std::string> again = args;
+    again.insert(again.end(), {"--rubric", (root / "grader.json").string(), "--regrade"});
+    GraderRun const regraded = run_grader(again);
+    ASSERT_EQ(regraded.exit_code, 0) << regraded.output;
+    EXPECT_NE(regraded.output.find("1 submission: 1 graded, 0 unchanged"), std::string::npos) << regraded.output;
+    EXPECT_EQ(read_summary(root / "out/summary.csv")["alice"]["state"], "rubric changed");
+    EXPECT_EQ(read_summary(root / "out/summary.csv")["alice"]["score"], "23");
+    fs::remove_all(root);
 }
 
 TEST(Batch, UsageErrorsSayWhatIsWrong)

@@ -6,10 +6,12 @@
 #include "charts/chart.hpp"
 #include "charts/label_placement.hpp"
 #include "charts/noise.hpp"
+#include "charts/write_charts.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 #include <map>
 #include <regex>
 #include <set>
@@ -143,6 +145,25 @@ TEST(Charts, LabelsArePlacedApartOrLeftOut)
     expect_tics(0.5, 40, {0.5, 1, 2, 5, 10, 20});
     expect_tics(0.01, 12, {0.01, 0.1, 1, 10});  // over three decades, the powers of ten alone
     EXPECT_FALSE(frame_of(Chart{.id = "empty"}));
+}
+
+// Values a measurement may give (two a rounding apart, the doubles' ends, NaN) draw a chart, and
+// a chart gnuplot cannot draw would cost its own images only: red team 20's stopped them all.
+TEST(Charts, OddValuesDrawAndStopNoOtherChart)
+{
+    double const nan = std::numeric_limits<double>::quiet_NaN();
+    std::vector<Chart> charts = {
+        Chart{.id = "close", .title = "t", .series = {{"a", {{1, 0.5, "p"}, {2, 0.5 - 1e-15, "q"}}}}},
+        Chart{.id = "huge", .title = "t", .series = {{"a", {{1, 1e308, ""}, {2, -1e308, ""}, {3, 1, ""}}}}},
+        Chart{.id = "decades", .title = "t", .log_x = true, .log_y = true,
+              .series = {{"a", {{1e-300, 1, ""}, {1e300, 2, ""}, {1, nan, ""}, {2, 3, ""}}}}},
+        Chart{.id = "plain", .title = "t", .series = {{"a", {{1, 1, "one"}, {2, 2, "two"}}}}}};
+    fs::path const out = fs::temp_directory_path() / ("odd-charts-" + std::to_string(::getpid()));
+    ChartFiles const files = write_charts(charts, out, "here");
+    EXPECT_EQ(files.gnuplot_problem, "");
+    for (Chart const& chart : charts)
+        EXPECT_TRUE(fs::exists(out / (chart.id + ".png"))) << chart.id;
+    fs::remove_all(out);
 }
 
 // Costs whose spreads overlap are noise, and the chart says so; apart, they are not.

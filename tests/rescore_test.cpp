@@ -66,6 +66,15 @@ TEST(Rescore, OnlyPointsDescriptionsVisibilityAndTheTitleLeaveTheRunKey)
     added["exercises"]["bresenham"]["tests"]["diagonals"] = {{"points", 1}};
     for (nlohmann::json const& other : {tolerance, speed, limits, added})
         EXPECT_NE(key_of(other), key) << other.dump();
+
+    // the tests in another order run in another order (a program with state, or one stopped after
+    // two timeouts, answers differently): red team 20
+    fs::path const reordered = written(nlohmann::json::object(), "reordered");
+    std::ofstream(reordered) << R"({"course": "a course", "exercises": {"bresenham": {"description": "lines", "tests": {
+        "speed": { "points": 4, "speed": { "full_marks_at": 2.0, "zero_marks_at": 6.0 } },
+        "single_pixel": { "points": 2, "description": "one pixel" } }}}})";
+    EXPECT_NE(rubric_run_key(reordered), key);
+    fs::remove(reordered);
 }
 
 Report a_report()

@@ -3,6 +3,7 @@
 #include "support/grader_fixture.hpp"
 
 #include "images/png_files.hpp"
+#include "report/reports.hpp"
 
 #include <gtest/gtest.h>
 
@@ -83,6 +84,36 @@ TEST(StudentPage, GradeWritesAPageWithEveryTestAndTheRendersSideBySide)
     EXPECT_EQ(count(summary, "int broken_here = ;"), 1u) << summary;
     EXPECT_NE(summary.find("    |   "), std::string::npos) << summary;
     EXPECT_NE(summary.find("^"), std::string::npos) << summary;
+    fs::remove_all(root);
+}
+
+// An image over 64 KB (a program that wrote a picture of its own, thousands of pixels wide) is not
+// inlined into results.json: the test's output says so, as text.
+TEST(StudentPage, GradescopeInlinesNoHugeImage)
+{
+    fs::path const root = fresh_folder("huge-image");
+    Report report;
+    ExerciseResult e;
+    e.name = "normals";
+    TestResult t{"render_sphere", 0, 2, Status::failed, "the image is 4096x4096, not 64x64", Visibility::visible, 0, RenderOutcome{}};
+    for (auto [path, size] : {std::pair{&t.render->student_path, 900u << 10}, std::pair{&t.render->reference_path, 3000u},
+                              std::pair{&t.render->difference_path, 3000u}}) {
+        *path = (root / (std::to_string(size) + ".png")).string();
+        write_file(*path, std::string(size, 'x'));
+    }
+    e.tests = {t};
+    report.exercises = {e};
+    nlohmann::ordered_json const results = gradescope_report(report);
+    auto const& test = results["tests"][0];
+    EXPECT_EQ(test["output_format"], "text");
+    EXPECT_NE(test["output"].get<std::string>().find("(its images are over 64 KB each: not shown here)"), std::string::npos)
+        << test["output"];
+    EXPECT_LT(results.dump().size(), 10000u);
+
+    t.render->student_path = t.render->reference_path;  // all small: inlined
+    e.tests = {t};
+    report.exercises = {e};
+    EXPECT_EQ(gradescope_report(report)["tests"][0]["output_format"], "html");
     fs::remove_all(root);
 }
 

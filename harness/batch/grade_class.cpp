@@ -69,7 +69,7 @@ std::string state_of(const json& previous, const Keys& now, bool have_report, bo
     if (previous.value("exercises", "") != now.exercises)
         return "rubric changed";
     if (previous.value("rubric", "") != now.rubric)  // its points only: re-scored without running (batch/rescore.hpp)
-        return previous.value("rubric_run", "") == now.rubric_run && previous.value("grader", "") == now.grader
+        return previous.value("rubric_run", "") == now.rubric_run && previous.value("grader", "") == now.grader && !regrade
                    ? "points changed"
                    : "rubric changed";
     if (previous.value("grader", "") != now.grader)
@@ -177,6 +177,9 @@ bool rescore_stored(StudentOutcome& s, const Rubric& rubric, const fs::path& fol
     s.changes = score_changes(*previous, *rescored);
     s.report = std::move(rescored);
     write_report(*s.report, folder / "report.json");
+    std::ofstream(folder / "grader.log", std::ios::app)
+        << fmt::format("\nre-scored from this report by {}, nothing run: {:g}/{:g}\n", rubric.path.string(),
+                       s.report->score, s.report->max_score);
     write_text(folder / "key.json", keys.to_json().dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
     return true;
 }
@@ -255,7 +258,9 @@ BatchResult grade_class(const Rubric& rubric, const BatchOptions& options)
     int const exercise_jobs = std::max(1, cores / jobs);
 
     // stage 1, in parallel: a grader per submission
-    Progress progress(to_grade.size(), stderr);
+    Progress progress(to_grade.size(), stderr,
+                      std::size_t(std::count_if(students.begin(), students.end(),
+                                                [](const StudentOutcome& s) { return s.state == "points changed" && !not_graded(s); })));
     std::atomic<std::size_t> next{0};
     auto worker = [&] {
         for (std::size_t k; (k = next++) < to_grade.size();) {

@@ -24,8 +24,8 @@ std::string duration_text(double seconds)
     return fmt::format("{} h {:02} min", s / 3600, s % 3600 / 60);
 }
 
-Progress::Progress(std::size_t total, std::FILE* out)
-    : total_(total), out_(out), terminal_(isatty(fileno(out)) != 0)
+Progress::Progress(std::size_t total, std::FILE* out, std::size_t rescored)
+    : total_(total), rescored_(rescored), out_(out), terminal_(isatty(fileno(out)) != 0)
 {
     if (terminal_)
         draw();
@@ -64,7 +64,11 @@ void Progress::finish()
     if (terminal_)
         fmt::print(out_, "\r\033[K");
     double const elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    if (total_ == 0)
+    if (total_ == 0 && rescored_ > 0)
+        fmt::print(out_, "nothing to run: only points changed, and {} submission{} {} re-scored from their reports "
+                         "(--regrade to grade them again)\n",
+                   rescored_, rescored_ == 1 ? "" : "s", rescored_ == 1 ? "was" : "were");
+    else if (total_ == 0)
         fmt::print(out_, "nothing to grade: every submission is as it was at the last run (--regrade to grade it again)\n");
     else
         fmt::print(out_, "went through {} submission{} in {}\n", count_, count_ == 1 ? "" : "s", duration_text(elapsed));

@@ -12,14 +12,15 @@ namespace grader {
 
 class Progress {
 public:
-    Progress(std::size_t total, std::FILE* out);
+    // `rescored`: the submissions scored again from their reports, which it does not go through
+    Progress(std::size_t total, std::FILE* out, std::size_t rescored = 0);
     // One more submission done; `line` says how it went.
     void done(const std::string& line);
     void finish();
 
 private:
     void draw();
-    std::size_t total_, count_ = 0;
+    std::size_t total_, rescored_, count_ = 0;
     std::FILE* out_;
     bool terminal_;
     std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();

@@ -11,8 +11,10 @@ namespace grader {
 
 std::string rubric_run_key(const std::filesystem::path& rubric_file)
 {
-    // the file was loaded (validated) before: its levels are grader.json's (rubric/rubric.cpp)
-    nlohmann::json rubric = nlohmann::json::parse(read_text(rubric_file));
+    // the file was loaded (validated) before: its levels are grader.json's (rubric/rubric.cpp). In
+    // its order: the tests run in the rubric's order, in one process, and a program with state, or
+    // one stopped after two timeouts, answers differently in another (red team 20)
+    nlohmann::ordered_json rubric = nlohmann::ordered_json::parse(read_text(rubric_file));
     rubric.erase("course");
     rubric.erase("description");
     if (rubric.contains("exercises"))

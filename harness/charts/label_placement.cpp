@@ -7,14 +7,16 @@ namespace grader {
 
 namespace {
 
-bool plotted(double v, bool log) { return std::isfinite(v) && (!log || v > 0); }
+// What the frame holds: finite, and far from the doubles' ends, so that padding it stays finite
+// (red team 20: 1e308 padded to inf stopped gnuplot)
+bool plotted(double v, bool log) { return log ? v >= 1e-200 && v <= 1e200 : std::isfinite(v) && std::abs(v) <= 1e200; }
 double scaled(double v, bool log) { return log ? std::log10(v) : v; }
 
 // [lo, hi] padded by 4 % of its span on each side, in the axis's own scale.
 void pad(double& lo, double& hi, bool log)
 {
     double a = scaled(lo, log), b = scaled(hi, log);
-    if (b - a <= 0) {  // one value: a span around it
+    if (b - a <= 1e-9 * std::max({std::abs(a), std::abs(b), 1e-200})) {  // one value (or two a rounding apart): a span around it
         double const half = log ? 0.5 : std::max(std::abs(a) * 0.5, 0.5);
         a -= half;
         b += half;

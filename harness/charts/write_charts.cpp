@@ -2,6 +2,7 @@
 
 #include "charts/label_placement.hpp"
 #include "files/csv.hpp"
+#include "files/temporary_folder.hpp"
 #include "files/text_files.hpp"
 #include "process/process.hpp"
 #include "report/page_template.hpp"
@@ -102,7 +103,7 @@ std::string gnuplot_script(const Chart& chart, const fs::path& folder)
         settings += "set logscale y\n";
     if (frame)
         settings += fmt::format("set lmargin at screen {}\nset rmargin at screen {}\nset bmargin at screen {}\n"
-                                "set tmargin at screen {}\nset xrange [{:.12g}:{:.12g}]\nset yrange [{:.12g}:{:.12g}]\n",
+                                "set tmargin at screen {}\nset xrange [{:.17g}:{:.17g}]\nset yrange [{:.17g}:{:.17g}]\n",
                                 PlotFrame::left, PlotFrame::right, PlotFrame::bottom, PlotFrame::top, frame->x_min,
                                 frame->x_max, frame->y_min, frame->y_max);
     for (auto [axis, log, lo, hi] : {std::tuple{"x", chart.log_x, frame ? frame->x_min : 0, frame ? frame->x_max : 0},
@@ -143,6 +144,7 @@ ChartFiles write_charts(const std::vector<Chart>& charts, const fs::path& folder
     ChartFiles files;
     nlohmann::ordered_json all = nlohmann::ordered_json::array();
     std::string script;
+    std::vector<std::pair<std::string, std::string>> scripts;  // each chart's, run alone: one that fails costs its images only
     for (Chart const& chart : charts) {
         nlohmann::ordered_json series = nlohmann::ordered_json::array();
         std::string csv = csv_row({"series", "x", "y", "label"});
@@ -166,22 +168,29 @@ ChartFiles write_charts(const std::vector<Chart>& charts, const fs::path& folder
         all.push_back({{"id", chart.id}, {"family", chart.family}, {"title", chart.title}, {"x", chart.x_label},
                        {"y", chart.y_label}, {"series", series}, {"pareto_front", front}, {"caption", chart.caption},
                        {"notes", chart.notes}, {"noise", chart.noise}});
-        script += gnuplot_script(chart, folder);
+        scripts.emplace_back(chart.id, gnuplot_script(chart, folder));
+        script += scripts.back().second;
     }
     std::ofstream(folder / "charts.json") << all.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     std::ofstream(folder / "charts.gnuplot") << script;
     write_text(folder / "index.html", render_page("Speed against accuracy", charts_page_template(), page_view(charts, source)));
     files.written.insert(files.written.end(), {folder / "charts.json", folder / "index.html"});
 
-    SpawnOptions options;
-    options.argv = {"/usr/bin/gnuplot", (folder / "charts.gnuplot").string()};
-    options.environment = minimal_environment();
-    try {
-        CommandResult const r = run_command(options, 120, 1 << 20);
-        if (!r.succeeded())
-            files.gnuplot_problem = "gnuplot failed: " + r.output;
-    } catch (std::exception const& e) {
-        files.gnuplot_problem = std::string("cannot run gnuplot (install gnuplot-nox): ") + e.what();
+    TemporaryFolder const work("grader-gnuplot");
+    for (auto const& [id, text] : scripts) {
+        fs::path const file = work.path() / (id + ".gnuplot");
+        write_text(file, text);
+        SpawnOptions options;
+        options.argv = {"/usr/bin/gnuplot", file.string()};
+        options.environment = minimal_environment();
+        try {
+            CommandResult const r = run_command(options, 120, 1 << 20);
+            if (!r.succeeded())
+                files.gnuplot_problem += (files.gnuplot_problem.empty() ? "" : "\n") + id + ": gnuplot failed: " + r.output;
+        } catch (std::exception const& e) {
+            files.gnuplot_problem = std::string("cannot run gnuplot (install gnuplot-nox): ") + e.what();
+            break;
+        }
     }
     for (Chart const& chart : charts)
         for (char const* extension : {".png", ".svg"})

@@ -12,7 +12,7 @@ namespace grader {
 
 struct ChartFiles {
     std::vector<std::filesystem::path> written;
-    std::string gnuplot_problem;  // why the images are missing, or empty
+    std::string gnuplot_problem;  // why images are missing (a line per chart that gnuplot could not draw), or empty
 };
 
 ChartFiles write_charts(const std::vector<Chart>& charts, const std::filesystem::path& folder, const std::string& source);

@@ -14,10 +14,13 @@ namespace grader {
 
 namespace {
 
+constexpr std::size_t inline_image_cap = 64 << 10;  // a render's PNG is 1 to 5 KB; a student's forged one, up to MBs
+
 // A render test's output as HTML: its text, then its three images under their captions, inline as
 // data URIs (Gradescope shows a test's output, no file of the results folder). None when the images
-// were not written (grade without --out).
-std::optional<std::string> render_output_html(const TestResult& test, const std::string& text)
+// were not written (grade without --out), or when one is over the cap (a program that wrote an
+// image of its own, 4096 pixels wide: red team 20), and then `too_large` says so.
+std::optional<std::string> render_output_html(const TestResult& test, const std::string& text, bool& too_large)
 {
     if (!test.render)
         return std::nullopt;
@@ -27,6 +30,10 @@ std::optional<std::string> render_output_html(const TestResult& test, const std:
         std::optional<std::string> const png = paths[k]->empty() ? std::nullopt : read_whole_file(*paths[k]);
         if (!png)
             return std::nullopt;
+        if (png->size() > inline_image_cap) {
+            too_large = true;
+            return std::nullopt;
+        }
         images.push_back({{"caption", render_captions[k].caption}, {"src", "data:image/png;base64," + to_base64(*png)}});
     }
     return render_fragment(gradescope_render_template(), {{"output", text}, {"images", images}});
@@ -80,7 +87,10 @@ nlohmann::ordered_json gradescope_report(const Report& report)
             std::string output = test.output;
             if (test.status != Status::passed && test.status != Status::failed)
                 output = std::string(to_string(test.status)) + ": " + output;
-            std::optional<std::string> const html = render_output_html(test, output);
+            bool too_large = false;
+            std::optional<std::string> const html = render_output_html(test, output, too_large);
+            if (too_large)
+                output += fmt::format("\n(its images are over {} KB each: not shown here)", inline_image_cap >> 10);
             tests.push_back({{"name", exercise.name + "." + test.name},
                              {"number", fmt::format("{}.{}", e + 1, t + 1)},
                              {"score", test.score},

@@ -332,7 +332,7 @@ add_library(grader_core STATIC
   report/report_json.cpp report/page_template.cpp ${page_templates_cpp} report/report_page.cpp report/gradescope_report.cpp report/classroom_report.cpp report/terminal_report.cpp
   images/png_files.cpp images/compare_images.cpp build/build_shader_program.cpp report/render_images.cpp
   references/make_references.cpp
-  charts/chart.cpp charts/noise.cpp charts/label_placement.cpp charts/write_charts.cpp charts/measure.cpp charts/families.cpp
+  charts/chart.cpp charts/failing_methods.cpp charts/noise.cpp charts/label_placement.cpp charts/write_charts.cpp charts/measure.cpp charts/families.cpp
   grade/grade_submission.cpp grade/program_turns.cpp
   batch/submissions.cpp batch/unpack_archive.cpp batch/content_key.cpp batch/progress.cpp batch/score_changes.cpp
   batch/grade_class.cpp batch/rescore.cpp batch/student_problems.cpp batch/class_summary.cpp batch/class_report_html.cpp batch/write_archive.cpp

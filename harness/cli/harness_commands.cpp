@@ -2,10 +2,10 @@
 #include "commands.hpp"
 #include "did_you_mean.hpp"
 
+#include "charts/failing_methods.hpp"
 #include "charts/families.hpp"
 #include "files/temporary_folder.hpp"
 #include "charts/write_charts.hpp"
-#include "grade/grade_submission.hpp"
 #include "process/process.hpp"
 #include "references/make_references.hpp"
 
@@ -31,66 +31,6 @@ int references(const std::string& out, const std::vector<std::string>& exercises
     return graded;
 }
 
-namespace {
-
-// What each charted exercise's tests say of the student's code (its timed tests aside: a chart of
-// speed shows speed): "fails its tests: N of M passed", or nothing when it passes them all.
-std::map<std::string, std::string> failing_exercises(const grader::Toolchain& toolchain, const fs::path& source,
-                                                     const std::vector<std::string>& exercises)
-{
-    grader::Rubric const rubric = load_rubric_or_default(toolchain, "");
-    grader::GradeOptions options;
-    options.source_dir = source;
-    for (std::string const& e : exercises)
-        if (rubric.find(e))
-            options.exercises.push_back(e);
-    std::map<std::string, std::string> failing;
-    if (options.exercises.empty())
-        return failing;
-    for (grader::ExerciseResult const& e : grader::grade_submission(toolchain, rubric, options).exercises) {
-        grader::RubricExercise const* rules = rubric.find(e.name);
-        int passed = 0, counted = 0;
-        for (grader::TestResult const& t : e.tests) {
-            auto const rule = std::find_if(rules->tests.begin(), rules->tests.end(), [&](auto& r) { return r.name == t.name; });
-            if (rule != rules->tests.end() && rule->timed)
-                continue;
-            ++counted;
-            passed += t.status == grader::Status::passed;
-        }
-        if (passed < counted)
-            failing[e.name] = fmt::format("fails its tests: {} of {} passed", passed, counted);
-    }
-    return failing;
-}
-
-// The student's series of an exercise that fails its tests are drawn apart, and a chart says why
-// the student has no points where they have none.
-void mark_what_fails(grader::Chart& chart, const std::map<std::string, std::string>& failing)
-{
-    auto const fails = failing.find(chart.exercise);
-    bool const unmeasured = std::any_of(chart.notes.begin(), chart.notes.end(),
-                                        [](const std::string& n) { return n.rfind("your code could not be measured", 0) == 0; });
-    std::vector<std::string> marked, empty;
-    for (grader::ChartSeries& s : chart.series) {
-        if (!grader::is_students(s))
-            continue;
-        if (fails != failing.end()) {
-            s.failing = fails->second;
-            marked.push_back("\"" + s.name + "\"");
-        }
-        if (s.points.empty() && !unmeasured)
-            empty.push_back("\"" + s.name + "\"");
-    }
-    if (!marked.empty())
-        chart.notes.push_back(fmt::format("{} {}: drawn grey and hollow, and kept off the Pareto front ({})",
-                                          chart.exercise, fails->second, listed(marked)));
-    if (!empty.empty())
-        chart.notes.push_back(fmt::format("no points for {}: your code gave no value this chart can draw{}", listed(empty),
-                                          fails != failing.end() ? " (" + chart.exercise + " " + fails->second + ")" : ""));
-}
-
-}  // namespace
-
 int chart(const ChartArguments& args)
 {
     grader::Toolchain const toolchain = grader::load_toolchain(toolchain_path());
@@ -110,7 +50,7 @@ int chart(const ChartArguments& args)
             for (std::string const& e : family.exercises())
                 if (std::find(charted.begin(), charted.end(), e) == charted.end())
                     charted.push_back(e);
-    std::map<std::string, std::string> const failing = failing_exercises(toolchain, source, charted);
+    std::map<std::string, std::string> const failing = grader::failing_exercises(toolchain, source, charted);
     grader::TemporaryFolder const work("grader-charts");
     grader::Measurer measurer(toolchain, source, work.path());
     std::vector<grader::Chart> charts;
@@ -120,7 +60,7 @@ int chart(const ChartArguments& args)
         auto const start = grader::Clock::now();
         std::vector<grader::Chart> made = family.charts(measurer);
         for (grader::Chart& c : made)
-            mark_what_fails(c, failing);
+            grader::mark_what_fails(c, failing);
         fmt::print("{:<14} {} chart{} in {:.1f} s\n", family.name, made.size(), made.size() == 1 ? "" : "s",
                    grader::seconds_since(start));
         for (grader::Chart const& c : made)

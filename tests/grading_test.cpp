@@ -68,7 +68,9 @@ TEST(Grading, AMissingFileCostsItsExerciseOnly)
     auto const& matrices = exercise_of(report, "matrices");
     EXPECT_EQ(matrices["status"], "missing");
     EXPECT_EQ(matrices["score"], 0);
-    EXPECT_NE(matrices["message"].get<std::string>().find("matrices.cpp not found"), std::string::npos);
+    EXPECT_EQ(matrices["message"], "matrices.cpp not found") << "named as the submission names it, no folder of the grader's";
+    for (auto const& t : matrices["tests"])
+        EXPECT_EQ(t["output"].get<std::string>().find(submission.string()), std::string::npos) << t["output"];
     EXPECT_EQ(report["score"], rubric_total() - 25);
     fs::remove_all(submission);
 }

@@ -157,7 +157,7 @@ BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& e
     fs::path const source = source_dir / exercise.source_file();
     if (!fs::exists(fs::symlink_status(source))) {
         result.failure = BuildResult::Failure::missing_file;
-        result.message = source.string() + " not found";
+        result.message = exercise.source_file() + " not found";  // as the submission names it: no folder of the grader's
         return result;
     }
     if (auto note = header_note(toolchain, exercise, source_dir))

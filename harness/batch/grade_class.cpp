@@ -177,9 +177,10 @@ bool rescore_stored(StudentOutcome& s, const Rubric& rubric, const fs::path& fol
     s.changes = score_changes(*previous, *rescored);
     s.report = std::move(rescored);
     write_report(*s.report, folder / "report.json");
-    std::ofstream(folder / "grader.log", std::ios::app)
-        << fmt::format("\nre-scored from this report by {}, nothing run: {:g}/{:g}\n", rubric.path.string(),
-                       s.report->score, s.report->max_score);
+    write_text(folder / "grader.log",  // through no link, as every file of the grader's
+               read_whole_file(folder / "grader.log").value_or("") +
+                   fmt::format("\nre-scored from this report by {}, nothing run: {:g}/{:g}\n", rubric.path.string(),
+                               s.report->score, s.report->max_score));
     write_text(folder / "key.json", keys.to_json().dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
     return true;
 }

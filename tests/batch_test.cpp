@@ -66,14 +66,6 @@ std::map<std::string, std::map<std::string, std::string>> read_summary(const fs:
 
 nlohmann::json read_json(const fs::path& path) { return nlohmann::json::parse(read_file(path)); }
 
-int count_of(const std::string& text, const std::string& part)
-{
-    int count = 0;
-    for (std::size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1))
-        ++count;
-    return count;
-}
-
 // A class: folders, a nested .tar.gz, a flat .zip, an archive that climbs out, one that reads
 // another student's files, and a file that is no submission.
 fs::path make_class()
@@ -217,7 +209,7 @@ TEST(Batch, GradesAClassResumesAndSaysWhatMoved)
     EXPECT_NE(table.find(R"(<select id="problem-filter">)"), std::string::npos);
     EXPECT_NE(table.find("<td class=\"name problems\">does not compile: scanline</td>"), std::string::npos);
     std::string const dave_page = read_file(out / "students/dave/index.html");
-    EXPECT_EQ(count_of(dave_page, "does not compile"), 1) << "a compile error is shown once, above its tests:\n" << dave_page;
+    EXPECT_EQ(count_of(dave_page, "does not compile"), 1u) << "a compile error is shown once, above its tests:\n" << dave_page;
     EXPECT_NE(dave_page.find("<pre class=\"build-log\">"), std::string::npos);
     EXPECT_NE(dave_page.find("^"), std::string::npos) << "the compiler's caret under the line";
     std::string const index = read_file(out / "index.html");

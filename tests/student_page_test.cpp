@@ -13,14 +13,6 @@
 namespace grader::testing {
 namespace {
 
-std::size_t count(const std::string& text, const std::string& part)
-{
-    std::size_t n = 0;
-    for (std::size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + part.size()))
-        ++n;
-    return n;
-}
-
 TEST(StudentPage, GradeWritesAPageWithEveryTestAndTheRendersSideBySide)
 {
     fs::path const root = fresh_folder("student-page");
@@ -41,10 +33,10 @@ TEST(StudentPage, GradeWritesAPageWithEveryTestAndTheRendersSideBySide)
                 << e["name"] << "." << t["name"];
 
     // the compile error once, as the compiler printed it, and its exercise's tests not run
-    EXPECT_EQ(count(page, "int broken_here = ;"), 1u) << page.substr(0, 3000);
+    EXPECT_EQ(count_of(page, "int broken_here = ;"), 1u) << page.substr(0, 3000);
     EXPECT_NE(page.find("<pre class=\"build-log\">barycentric.cpp:"), std::string::npos) << "a path of the submission's";
     EXPECT_EQ(page.find(root.string()), std::string::npos) << "no folder of the grader's machine on the page";
-    EXPECT_GE(count(page, "not run"), run.report["exercises"][0]["tests"].size());
+    EXPECT_GE(count_of(page, "not run"), run.report["exercises"][0]["tests"].size());
 
     // each render: three figures with visible captions, whose images open from the page's folder
     std::size_t renders = 0;
@@ -53,7 +45,7 @@ TEST(StudentPage, GradeWritesAPageWithEveryTestAndTheRendersSideBySide)
     ASSERT_GT(renders, 0u);
     for (char const* caption : {"<figcaption>yours</figcaption>", "<figcaption>the reference</figcaption>",
                                 "<figcaption>the difference: red fails"})
-        EXPECT_EQ(count(page, caption), renders) << caption;
+        EXPECT_EQ(count_of(page, caption), renders) << caption;
     std::regex const image_source("<img src=\"([^\"]+)\"");
     std::set<std::string> sources;
     for (auto it = std::sregex_iterator(page.begin(), page.end(), image_source); it != std::sregex_iterator(); ++it)
@@ -74,14 +66,14 @@ TEST(StudentPage, GradeWritesAPageWithEveryTestAndTheRendersSideBySide)
         if (!render)
             continue;
         ++html;
-        EXPECT_EQ(count(output, "src=\"data:image/png;base64,iVBORw0KGgo"), 3u) << name << ": three PNGs inline";
-        EXPECT_EQ(count(output, "<figcaption"), 3u) << name;
+        EXPECT_EQ(count_of(output, "src=\"data:image/png;base64,iVBORw0KGgo"), 3u) << name << ": three PNGs inline";
+        EXPECT_EQ(count_of(output, "<figcaption"), 3u) << name;
         EXPECT_EQ(output.rfind("<pre", 0), 0u) << name << ": its message first";
     }
     EXPECT_EQ(html, renders);
     // and the compile error once in the summary, its line quoted and the caret under it
     std::string const summary = results["output"];
-    EXPECT_EQ(count(summary, "int broken_here = ;"), 1u) << summary;
+    EXPECT_EQ(count_of(summary, "int broken_here = ;"), 1u) << summary;
     EXPECT_NE(summary.find("    |   "), std::string::npos) << summary;
     EXPECT_NE(summary.find("^"), std::string::npos) << summary;
     fs::remove_all(root);

@@ -148,6 +148,14 @@ std::string read_file(const fs::path& path)
     return text.str();
 }
 
+std::size_t count_of(const std::string& text, const std::string& part)
+{
+    std::size_t n = 0;
+    for (std::size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + part.size()))
+        ++n;
+    return n;
+}
+
 void write_file(const fs::path& path, const std::string& text)
 {
     std::ofstream out(path);

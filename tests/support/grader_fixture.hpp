@@ -67,6 +67,7 @@ ScriptRun run_script(const std::vector<std::string>& argv, const std::vector<std
 
 std::string read_file(const fs::path& path);
 void write_file(const fs::path& path, const std::string& text);
+std::size_t count_of(const std::string& text, const std::string& part);  // its occurrences, apart
 
 const nlohmann::json& exercise_of(const nlohmann::json& report, const std::string& name);
 const nlohmann::json& test_of(const nlohmann::json& report, const std::string& exercise, const std::string& test);

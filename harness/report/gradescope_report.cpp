@@ -25,7 +25,7 @@ std::optional<std::string> render_output_html(const TestResult& test, const std:
     if (!test.render)
         return std::nullopt;
     nlohmann::json images = nlohmann::json::array();
-    std::string const* paths[3] = {&test.render->student_path, &test.render->reference_path, &test.render->difference_path};
+    auto const paths = image_paths(*test.render);
     for (int k = 0; k < 3; ++k) {
         std::optional<std::string> const png = paths[k]->empty() ? std::nullopt : read_whole_file(*paths[k]);
         if (!png)

@@ -23,6 +23,11 @@ json score_cell(double score, double max_score)
     return {{"score", score}, {"hue", std::lround(120 * f)}};
 }
 
+std::array<const std::string*, 3> image_paths(const RenderOutcome& render)
+{
+    return {&render.student_path, &render.reference_path, &render.difference_path};
+}
+
 namespace {
 
 json test_view(const TestResult& t, bool built, const fs::path& folder)
@@ -33,7 +38,7 @@ json test_view(const TestResult& t, bool built, const fs::path& folder)
                  {"class", passed ? "passed" : "failed"}, {"output", passed || !built ? "" : t.output},
                  {"has_images", bool(t.render)}, {"images", json::array()}});
     if (t.render) {
-        std::string const* paths[3] = {&t.render->student_path, &t.render->reference_path, &t.render->difference_path};
+        auto const paths = image_paths(*t.render);
         for (int k = 0; k < 3; ++k)
             view["images"].push_back(
                 {{"which", render_captions[k].which}, {"caption", render_captions[k].caption},

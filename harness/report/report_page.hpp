@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <filesystem>
 #include <string>
 
@@ -26,6 +27,8 @@ struct RenderCaption {
     const char* caption;  // what the page says under it
 };
 extern const RenderCaption render_captions[3];
+// The paths of a render's three images, in that order.
+std::array<const std::string*, 3> image_paths(const RenderOutcome& render);
 
 // Writes FOLDER/index.html; returns its path.
 std::filesystem::path write_report_page(const Report& report, const std::string& title, const std::filesystem::path& folder);

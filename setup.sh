@@ -10,6 +10,7 @@ packages=(g++ cmake ninja-build ccache pkg-config libglm-dev nlohmann-json3-dev 
   libopenimageio-dev libkainjow-mustache-dev                             # PNG files, the HTML pages
   libglfw3-dev xvfb xauth                                                # grader view, and its test
   bubblewrap libseccomp-dev libarchive-dev libxxhash-dev                 # grade --sandbox, grader batch
+  similarity-tester                                                      # grader similarity (sim_c++, sim_c)
   git)                                                                   # the tests read the checkout's history
 missing=()
 for package in "${packages[@]}"; do

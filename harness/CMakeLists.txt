@@ -304,7 +304,7 @@ ${toolchain_exercises_json}
 set(page_templates_cpp ${CMAKE_CURRENT_BINARY_DIR}/page_templates.cpp)
 string(CONCAT page_templates_text "// Made by harness/CMakeLists.txt from harness/report/templates/: edit those.\n"
               "#include \"report/page_template.hpp\"\n\nnamespace grader {\n")
-foreach(page frame class_report student_page charts_page gradescope_render)
+foreach(page frame class_report student_page charts_page gradescope_render similarity similarity_pair)
   set(template_file ${CMAKE_CURRENT_SOURCE_DIR}/report/templates/${page}.html.mustache)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${template_file})
   file(READ ${template_file} template_text)
@@ -337,7 +337,9 @@ add_library(grader_core STATIC
   batch/submissions.cpp batch/unpack_archive.cpp batch/content_key.cpp batch/progress.cpp batch/score_changes.cpp
   batch/grade_class.cpp batch/rescore.cpp batch/student_problems.cpp batch/class_summary.cpp batch/class_report_html.cpp batch/write_archive.cpp
   batch/merge_shards.cpp batch/student_outcome_json.cpp lms/gradescope_package.cpp lms/release_kit.cpp lms/grading_files.cpp files/text_files.cpp files/clear_way.cpp files/strict_json.cpp files/csv.cpp
-  files/temporary_folder.cpp)
+  files/temporary_folder.cpp
+  similarity/sim_tester.cpp similarity/similarity.cpp similarity/class_similarity.cpp similarity/side_by_side.cpp
+  similarity/similarity_report.cpp)
 foreach(ex IN LISTS GRADER_EXERCISES)
   target_sources(grader_core PRIVATE $<TARGET_OBJECTS:${ex}_cases> $<TARGET_OBJECTS:${ex}_judge>)
 endforeach()
@@ -351,7 +353,7 @@ target_precompile_headers(grader_core REUSE_FROM grader_trusted_pch)
 
 find_package(Threads REQUIRED)
 add_executable(grader cli/main.cpp cli/commands.cpp cli/did_you_mean.cpp cli/grade_command.cpp cli/class_commands.cpp cli/lms_commands.cpp
-  cli/harness_commands.cpp)
+  cli/harness_commands.cpp cli/similarity_command.cpp)
 target_link_libraries(grader PRIVATE grader_core CLI11::CLI11)
 target_compile_definitions(grader PRIVATE GRADER_TOOLCHAIN_FILE="${CMAKE_BINARY_DIR}/toolchain.json"
                                          GRADER_VIEWER="$<TARGET_FILE:grader_viewer>")

@@ -48,6 +48,7 @@ TEST(Rescore, OnlyPointsDescriptionsVisibilityAndTheTitleLeaveTheRunKey)
     std::string const key = key_of(a_rubric());
     nlohmann::json scoring = a_rubric();
     scoring["course"] = "another title";
+    scoring["similarity"] = {{"report_above", 0.4}};  // what the similarity report flags
     scoring["exercises"]["bresenham"]["description"] = "other words";
     scoring["exercises"]["bresenham"]["visibility"] = "hidden";
     scoring["exercises"]["bresenham"]["tests"]["single_pixel"]["points"] = 7;

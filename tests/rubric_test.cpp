@@ -74,8 +74,12 @@ TEST(Rubric, EveryMistakeNamesItsKeyPath)
     };
     for (Case const& c : std::vector<Case>{
              {R"({"exercises": {"bresenham": {"tests": {"single_pixel": {"points": 1}}}}, "exercise": {}})",
-              "grader.json: exercise: unknown key; allowed here: course, description, limits, exercises"},
+              "grader.json: exercise: unknown key; allowed here: course, description, limits, similarity, exercises"},
              {R"({})", "grader.json: missing key \"exercises\""},
+             {R"({"similarity": {"report_above": 0}, "exercises": {"bresenham": {"tests": {"single_pixel": {"points": 1}}}}})",
+              "grader.json: similarity.report_above: must be greater than 0"},
+             {R"({"similarity": {"above": 0.5}, "exercises": {"bresenham": {"tests": {"single_pixel": {"points": 1}}}}})",
+              "grader.json: similarity.above: unknown key; allowed here: report_above"},
              {R"({"exercises": []})", "grader.json: exercises: expected an object, found an array"},
              {R"({"exercises": {}})", "grader.json: exercises: no exercise"},
              {R"({"exercises": {"shading": {"tests": {}}}})", "grader.json: exercises.shading: unknown exercise; the harness has barycentric"},

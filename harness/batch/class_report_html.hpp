@@ -10,7 +10,9 @@
 
 namespace grader {
 
-// Writes OUT/index.html and OUT/students/STUDENT/index.html.
-void write_class_report(const BatchResult& batch, const Rubric& rubric, const std::filesystem::path& out);
+// Writes OUT/index.html and OUT/students/STUDENT/index.html. `similarity`: what the similarity
+// report found (similarity_outcome), linked to OUT/similarity.html when it was written; "" for none.
+void write_class_report(const BatchResult& batch, const Rubric& rubric, const std::filesystem::path& out,
+                        const std::string& similarity = "");
 
 }  // namespace grader

@@ -17,6 +17,7 @@ std::string rubric_run_key(const std::filesystem::path& rubric_file)
     nlohmann::ordered_json rubric = nlohmann::ordered_json::parse(read_text(rubric_file));
     rubric.erase("course");
     rubric.erase("description");
+    rubric.erase("similarity");  // what the similarity report flags: nothing of the grading
     if (rubric.contains("exercises"))
         for (auto& [name, exercise] : rubric["exercises"].items()) {
             exercise.erase("description");

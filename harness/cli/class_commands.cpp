@@ -10,6 +10,7 @@
 #include "batch/student_problems.hpp"
 #include "files/strict_json.hpp"
 #include "run/sandbox.hpp"
+#include "similarity/similarity_report.hpp"
 
 #include <fmt/format.h>
 
@@ -83,6 +84,29 @@ bool any_not_graded(const grader::BatchResult& result)
     return std::any_of(result.students.begin(), result.students.end(), [](auto const& s) { return grader::not_graded(s); });
 }
 
+// The batch's similarity report, of the students it took files from; what the class report and the
+// terminal say of it. A shard sees part of the class: `grader merge` writes it for the whole.
+std::string batch_similarity(const grader::BatchResult& result, const grader::Rubric& rubric,
+                             const grader::Toolchain& toolchain, const std::vector<std::string>& exercises,
+                             const fs::path& out, grader::Isolation isolation)
+{
+    for (grader::SimLanguage language : {grader::SimLanguage::cpp, grader::SimLanguage::c})
+        if (auto const missing = grader::sim_missing(language)) {
+            fmt::print(stderr, "grader: no similarity report: {}\n", *missing);
+            fs::remove(out / "similarity.html");  // an earlier run's: not this class's
+            return "not compared: " + *missing;
+        }
+    std::vector<grader::StudentFolder> submissions;
+    for (grader::StudentOutcome const& s : result.students)
+        if (!s.taken.files.empty())
+            submissions.push_back({s.source.student, out / "students" / s.source.student / "submission"});
+    grader::ClassSimilarity const similarity =
+        similarity_of_class(submissions, rubric, toolchain, exercises, out, isolation, true);
+    std::string const outcome = grader::similarity_outcome(similarity);
+    fmt::print("Similar submissions ({:.1f} s): {}: {}\n", similarity.seconds, outcome, (out / "similarity.html").string());
+    return outcome;
+}
+
 }  // namespace
 
 int batch(const BatchArguments& args)
@@ -122,10 +146,14 @@ int batch(const BatchArguments& args)
 
     grader::BatchResult const result = grader::grade_class(rubric, options);
     grader::write_class_summary(result, rubric, options.out);
-    grader::write_class_report(result, rubric, options.out);
     print_batch_outcome(result, options.out);
+    std::string const similarity = args.similarity && options.shards == 1
+                                       ? batch_similarity(result, rubric, toolchain, options.exercises, options.out, isolation)
+                                       : "";
+    grader::write_class_report(result, rubric, options.out, similarity);
     if (options.shards > 1)
-        fmt::print("Shard {}: put the shards together with `grader merge SHARD_OUT... --out DIR`\n", result.shard);
+        fmt::print("Shard {}: put the shards together with `grader merge SHARD_OUT... --out DIR` (which also writes the "
+                   "similarity report)\n", result.shard);
     return any_not_graded(result) ? internal_error : graded;
 }
 
@@ -151,9 +179,15 @@ int merge(const std::vector<std::string>& shards, const std::string& out, const 
         throw UsageError(e.what());
     }
     grader::write_class_summary(result, rubric, out);
-    grader::write_class_report(result, rubric, out);
     fmt::print("merged {} shard{}\n", folders.size(), folders.size() == 1 ? "" : "s");
     print_batch_outcome(result, out);
+    grader::Isolation isolation = grader::Isolation::none;
+    try {
+        isolation = grader::choose_isolation("auto");
+    } catch (std::runtime_error const&) {
+    }
+    std::string const similarity = batch_similarity(result, rubric, toolchain, {}, out, isolation);
+    grader::write_class_report(result, rubric, out, similarity);
     return any_not_graded(result) ? internal_error : graded;
 }
 

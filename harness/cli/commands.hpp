@@ -4,11 +4,14 @@
 #pragma once
 
 #include "rubric/rubric.hpp"
+#include "run/sandbox.hpp"
+#include "similarity/class_similarity.hpp"
 #include "toolchain/toolchain.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -55,10 +58,23 @@ struct BatchArguments {
     std::string shard;
     double timeout = 900;
     bool regrade = false;
+    bool similarity = true;  // then the similarity report too
 };
 
 int batch(const BatchArguments& args);
 int merge(const std::vector<std::string>& shards, const std::string& out, const std::string& rubric_path);
+
+// grader similarity; and the batch's similarity report (in OUT, `in_class_report`: linked to its index.html)
+struct SimilarityArguments {
+    std::string folder, out, rubric, sandbox = "auto";
+    std::vector<std::string> exercises;
+    std::optional<double> above;
+};
+
+int similarity(const SimilarityArguments& args);
+ClassSimilarity similarity_of_class(const std::vector<StudentFolder>& submissions, const Rubric& rubric,
+                                    const Toolchain& toolchain, const std::vector<std::string>& exercises,
+                                    const fs::path& out, Isolation isolation, bool in_class_report);
 
 // grader gradescope-package, grader release
 int gradescope_package(const std::string& out, const std::string& rubric_path);

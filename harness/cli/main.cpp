@@ -37,6 +37,7 @@ int main(int argc, char** argv)
                "  grader list                           what grader.json grades, with points\n"
                "  grader batch class/ --out graded/     a whole class: summary.csv, index.html\n"
                "  grader batch class/ --out s2/ --shard 2/4, then grader merge s1/ s2/ s3/ s4/ --out graded/\n"
+               "  grader similarity graded/             submissions that share code (batch writes it too)\n"
                "  grader gradescope-package             autograder.zip, to upload to Gradescope\n"
                "  grader release ../kit                 the students' starter kit (no solutions, no hidden tests)\n"
                "  grader references                     re-render reference_images/ from solutions/\n"
@@ -131,6 +132,8 @@ int main(int argc, char** argv)
         ->check(CLI::IsMember({"auto", "student", "none"}))
         ->capture_default_str();
     batch_command->add_flag("--regrade", batch_args.regrade, "grade again what has not changed since the last run");
+    batch_command->add_flag("!--no-similarity", batch_args.similarity,
+                            "do not write the similarity report (similarity.html: pairs of submissions that share code)");
     batch_command->add_option("--shard", batch_args.shard,
                               "grade only part i of N of the class (every N-th submission in name order), for a class "
                               "shared between machines; then grader merge");
@@ -143,6 +146,29 @@ int main(int argc, char** argv)
     merge_command->add_option("shards", merge_shards, "each shard's --out folder")->required();
     merge_command->add_option("--out", merge_out, "where the merged class goes")->required();
     merge_command->add_option("--rubric", merge_rubric, "the rubric (default: the repository's grader.json)");
+
+    SimilarityArguments similarity_args;
+    CLI::App* similarity_command = app.add_subcommand(
+        "similarity", "find submissions that share code: pairs ranked, and those close to the reference solution");
+    similarity_command->footer(examples(
+        "  grader similarity graded/                     a batch's --out: writes graded/similarity.html\n"
+        "  grader similarity class/ --out report/        a class folder (folders, .zip, .tar.gz), not graded\n"
+        "  grader similarity graded/ --above 0.4 --exercise scanline\n"
+        "Compares each exercise's files with Debian's similarity-tester (sim_c++, sim_c for GLSL), leaving\n"
+        "out the starter code of exercises/. Writes similarity.html, similarity/ (pairs side by side),\n"
+        "similarity.csv and similarity.json. similarity/ shows the reference solution: do not publish it."));
+    similarity_command->add_option("folder", similarity_args.folder, "a batch's --out folder, or a class folder")->required();
+    similarity_command->add_option("--out", similarity_args.out,
+                                   "where the report goes (default: the batch's folder; for a class folder, grader-similarity/)");
+    similarity_command->add_option("--exercise", similarity_args.exercises, "only this exercise (repeat for several)");
+    similarity_command->add_option("--rubric", similarity_args.rubric, "the rubric (default: the repository's grader.json)");
+    similarity_command->add_option("--above", similarity_args.above,
+                                   "flag pairs sharing at least this fraction of their own code (default: grader.json's "
+                                   "similarity.report_above, else 0.6)")
+        ->check(CLI::Range(0.0, 1.0));
+    similarity_command->add_option("--sandbox", similarity_args.sandbox, "confine the similarity tester as the compiler is")
+        ->check(CLI::IsMember({"auto", "on", "bubblewrap", "users", "off"}))
+        ->capture_default_str();
 
     std::string package_out = "autograder.zip", package_rubric;
     CLI::App* package_command = app.add_subcommand(
@@ -212,6 +238,8 @@ int main(int argc, char** argv)
             return batch(batch_args);
         if (*merge_command)
             return merge(merge_shards, merge_out, merge_rubric);
+        if (*similarity_command)
+            return similarity(similarity_args);
         if (*package_command)
             return gradescope_package(package_out, package_rubric);
         if (*release_command)

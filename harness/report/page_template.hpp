@@ -18,6 +18,8 @@ std::string_view class_report_template();  // OUT/index.html of a batch
 std::string_view student_page_template();  // OUT/students/STUDENT/index.html
 std::string_view charts_page_template();   // the charts' index.html
 std::string_view gradescope_render_template();  // a render test's output in Gradescope
+std::string_view similarity_template();         // OUT/similarity.html: the pairs
+std::string_view similarity_pair_template();    // OUT/similarity/EXERCISE/N.html: two files side by side
 
 // `body_template` filled from `view`, inside the frame with `title`. An empty string in the view
 // is false in a section ({{#note}}...{{/note}} shows nothing for ""). Throws std::logic_error

@@ -249,7 +249,7 @@ Rubric parse_rubric(const std::string& text, const std::filesystem::path& path)
         throw RubricError(file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " + message);
     }
 
-    Reader const top(root, "", file, {"course", "description", "limits", "exercises"});
+    Reader const top(root, "", file, {"course", "description", "limits", "similarity", "exercises"});
     std::string const course = top.string("course");
     top.string("description");
     Limits const default_limits = read_limits(top, "limits", Limits{});
@@ -260,6 +260,10 @@ Rubric parse_rubric(const std::string& text, const std::filesystem::path& path)
     Rubric rubric;
     rubric.path = path;
     rubric.course = course;
+    if (top.has("similarity")) {
+        Reader const similarity(top.at("similarity"), "similarity", file, {"report_above"});
+        rubric.similarity.report_above = similarity.number("report_above", 0.6, 0, 1, true);
+    }
     for (auto const& [name, body] : exercises.items()) {
         std::string const where = "exercises." + name;
         ExerciseSpec const* spec = find_exercise(name);

@@ -54,9 +54,15 @@ struct RubricExercise {
     double max_score() const;
 };
 
+// grader.json's "similarity": what `grader batch` and `grader similarity` report.
+struct SimilaritySettings {
+    double report_above = 0.6;  // pairs sharing at least this much of their own code are flagged
+};
+
 struct Rubric {
     std::filesystem::path path;
     std::string course;  // grader.json's "course": the title of the class report
+    SimilaritySettings similarity;
     std::vector<RubricExercise> exercises;
     const RubricExercise* find(const std::string& name) const;
     double max_score() const;

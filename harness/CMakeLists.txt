@@ -304,7 +304,7 @@ ${toolchain_exercises_json}
 set(page_templates_cpp ${CMAKE_CURRENT_BINARY_DIR}/page_templates.cpp)
 string(CONCAT page_templates_text "// Made by harness/CMakeLists.txt from harness/report/templates/: edit those.\n"
               "#include \"report/page_template.hpp\"\n\nnamespace grader {\n")
-foreach(page frame class_report student_page charts_page gradescope_render similarity similarity_pair)
+foreach(page frame class_report student_page charts_page gradescope_render similarity similarity_pair class_speed)
   set(template_file ${CMAKE_CURRENT_SOURCE_DIR}/report/templates/${page}.html.mustache)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${template_file})
   file(READ ${template_file} template_text)
@@ -336,7 +336,7 @@ add_library(grader_core STATIC
   grade/grade_submission.cpp grade/program_turns.cpp
   batch/submissions.cpp batch/unpack_archive.cpp batch/content_key.cpp batch/progress.cpp batch/score_changes.cpp
   batch/grade_class.cpp batch/rescore.cpp batch/student_problems.cpp batch/class_summary.cpp batch/class_report_html.cpp batch/write_archive.cpp
-  batch/merge_shards.cpp batch/student_outcome_json.cpp lms/gradescope_package.cpp lms/release_kit.cpp lms/grading_files.cpp files/text_files.cpp files/clear_way.cpp files/strict_json.cpp files/csv.cpp
+  batch/merge_shards.cpp batch/student_outcome_json.cpp batch/class_speed_chart.cpp lms/gradescope_package.cpp lms/release_kit.cpp lms/grading_files.cpp files/text_files.cpp files/clear_way.cpp files/strict_json.cpp files/csv.cpp
   files/temporary_folder.cpp
   similarity/sim_tester.cpp similarity/similarity.cpp similarity/class_similarity.cpp similarity/side_by_side.cpp
   similarity/similarity_report.cpp)

@@ -19,7 +19,7 @@ target_precompile_headers(grader_test_support PRIVATE <gtest/gtest.h> <nlohmann/
 add_executable(unit_tests
   rubric_test.cpp observation_test.cpp process_test.cpp diagnostics_test.cpp judge_test.cpp shader_log_test.cpp shader_source_test.cpp
   compare_images_test.cpp report_json_test.cpp page_template_test.cpp temporary_folder_test.cpp terminal_report_test.cpp
-  rubric_fuzz_test.cpp rescore_test.cpp)
+  rubric_fuzz_test.cpp rescore_test.cpp class_speed_chart_test.cpp)
 target_precompile_headers(unit_tests REUSE_FROM grader_test_support)
 target_link_libraries(unit_tests PRIVATE grader_gl grader_test_support GTest::gtest_main)
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 30)

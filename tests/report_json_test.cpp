@@ -51,6 +51,7 @@ Report a_full_report()
     render.difference_path = "images/phong/specular.difference.png";
     t.render = render;
     e.tests = {t, {"ambient", 2, 6, Status::passed, "", Visibility::visible, 0.5, std::nullopt}};
+    e.tests.push_back({"speed", 1, 2, Status::passed, "ratio 2.75", Visibility::visible, 0.25, std::nullopt, 2.75});
     report.exercises = {e};
     return report;
 }
@@ -75,7 +76,9 @@ TEST(ReportJson, ReadsBackWhatItWrote)
     ASSERT_EQ(read.exercises.size(), 1u);
     ExerciseResult const& e = read.exercises[0];
     EXPECT_EQ(e.status, ExerciseStatus::compile_error);
-    ASSERT_EQ(e.tests.size(), 2u);
+    ASSERT_EQ(e.tests.size(), 3u);
+    EXPECT_FALSE(e.tests[0].speed_ratio);
+    EXPECT_EQ(e.tests[2].speed_ratio, 2.75);
     EXPECT_EQ(e.tests[0].status, Status::failed);
     EXPECT_EQ(e.tests[0].visibility, Visibility::after_due_date);
     ASSERT_TRUE(e.tests[0].render);

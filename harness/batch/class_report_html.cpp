@@ -64,7 +64,7 @@ json student_view(const StudentOutcome& s, const fs::path& folder)
 
 }  // namespace
 
-void write_class_report(const BatchResult& batch, const Rubric& rubric, const fs::path& out, const std::string& similarity)
+void write_class_report(const BatchResult& batch, const Rubric& rubric, const fs::path& out, const ClassPages& pages)
 {
     std::vector<double> fractions;
     std::map<std::pair<std::string, std::string>, std::pair<int, int>> passes;  // (passed, graded)
@@ -144,8 +144,10 @@ void write_class_report(const BatchResult& batch, const Rubric& rubric, const fs
                        {"mean_percent", std::to_string(std::lround(100 * mean))},
                        {"median_percent", std::to_string(std::lround(100 * median))},
                        {"histogram", histogram(fractions)}, {"columns", column_names}, {"students", students},
-                       {"problem_kinds", problem_kinds()}, {"similarity", similarity},
-                       {"similarity_page", !similarity.empty() && fs::exists(out / "similarity.html")},
+                       {"problem_kinds", problem_kinds()}, {"similarity", pages.similarity},
+                       {"similarity_page", !pages.similarity.empty() && fs::exists(out / "similarity.html")},
+                       {"speed_charts", pages.speed_charts ? fmt::format("{} speed test{}", pages.speed_charts,
+                                                                         pages.speed_charts == 1 ? "" : "s") : ""},
                        {"tests", tests}};
     std::string const title = (rubric.course.empty() ? std::string("The class") : rubric.course + ": the class");
     write_text(out / "index.html", render_page(title, class_report_template(), view));

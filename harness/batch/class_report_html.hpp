@@ -10,9 +10,15 @@
 
 namespace grader {
 
-// Writes OUT/index.html and OUT/students/STUDENT/index.html. `similarity`: what the similarity
-// report found (similarity_outcome), linked to OUT/similarity.html when it was written; "" for none.
+// The class report's other pages, which its index links to.
+struct ClassPages {
+    std::string similarity;  // what the similarity report found (similarity_outcome), "" for none;
+                             // linked to OUT/similarity.html when that was written
+    int speed_charts = 0;    // the charts of OUT/speed.html (class_speed_chart.hpp), 0 for none
+};
+
+// Writes OUT/index.html and OUT/students/STUDENT/index.html.
 void write_class_report(const BatchResult& batch, const Rubric& rubric, const std::filesystem::path& out,
-                        const std::string& similarity = "");
+                        const ClassPages& pages = {});
 
 }  // namespace grader

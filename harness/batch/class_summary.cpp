@@ -35,6 +35,32 @@ double score_in(const std::optional<Report>& report, const std::string& exercise
     return 0;
 }
 
+const TestResult* test_in(const std::optional<Report>& report, const std::string& exercise, const std::string& test)
+{
+    if (report)
+        for (ExerciseResult const& e : report->exercises)
+            if (e.name == exercise)
+                for (TestResult const& t : e.tests)
+                    if (t.name == test)
+                        return &t;
+    return nullptr;
+}
+
+// An exercise's timed tests: each one's ratio (null when it did not time both), its bounds and
+// points; the speed chart (class_speed_chart.hpp) reads them.
+ojson speed_of(const std::optional<Report>& report, const RubricExercise& e)
+{
+    ojson speed = ojson::object();
+    for (RubricTest const& t : e.tests)
+        if (t.timed) {
+            TestResult const* result = test_in(report, e.name, t.name);
+            speed[t.name] = {{"ratio", result && result->speed_ratio ? ojson(*result->speed_ratio) : ojson()},
+                             {"score", result ? result->score : 0.0}, {"max_score", t.points},
+                             {"full_marks_at", t.speed.full_marks_at}, {"zero_marks_at", t.speed.zero_marks_at}};
+        }
+    return speed;
+}
+
 std::vector<const RubricExercise*> graded(const BatchResult& batch, const Rubric& rubric)
 {
     std::vector<const RubricExercise*> exercises;
@@ -64,6 +90,8 @@ ojson class_summary(const BatchResult& batch, const Rubric& rubric)
             for (RubricTest const& t : e->tests)
                 tests[t.name] = score_in(s.report, e->name, t.name);
             per_exercise[e->name] = {{"score", score_in(s.report, e->name)}, {"max_score", e->max_score()}, {"tests", tests}};
+            if (ojson speed = speed_of(s.report, *e); !speed.empty())
+                per_exercise[e->name]["speed"] = std::move(speed);
         }
         ojson student = student_outcome_json(s);
         ojson problems = ojson::array();

@@ -4,6 +4,7 @@
 #include "report/reports.hpp"
 
 #include "batch/class_report_html.hpp"
+#include "batch/class_speed_chart.hpp"
 #include "batch/class_summary.hpp"
 #include "batch/grade_class.hpp"
 #include "batch/merge_shards.hpp"
@@ -147,14 +148,26 @@ int batch(const BatchArguments& args)
     grader::BatchResult const result = grader::grade_class(rubric, options);
     grader::write_class_summary(result, rubric, options.out);
     print_batch_outcome(result, options.out);
-    std::string const similarity = args.similarity && options.shards == 1
-                                       ? batch_similarity(result, rubric, toolchain, options.exercises, options.out, isolation)
-                                       : "";
-    grader::write_class_report(result, rubric, options.out, similarity);
+    grader::ClassPages pages;
+    pages.speed_charts = grader::write_class_speed_page(options.out, {}, false);
+    if (args.similarity && options.shards == 1)
+        pages.similarity = batch_similarity(result, rubric, toolchain, options.exercises, options.out, isolation);
+    grader::write_class_report(result, rubric, options.out, pages);
     if (options.shards > 1)
         fmt::print("Shard {}: put the shards together with `grader merge SHARD_OUT... --out DIR` (which also writes the "
                    "similarity report)\n", result.shard);
     return any_not_graded(result) ? internal_error : graded;
+}
+
+int class_chart(const std::string& graded, const std::string& page, bool anonymous)
+{
+    if (!fs::is_regular_file(fs::path(graded) / "summary.json"))
+        throw UsageError(graded + ": no summary.json (give the --out folder of a `grader batch`)");
+    fs::path const written = page.empty() ? fs::path(graded) / "speed.html" : fs::path(page);
+    int const charts = grader::write_class_speed_page(graded, written, anonymous);
+    fmt::print("{} speed test{} charted{}: {}\n", charts, charts == 1 ? "" : "s", anonymous ? ", pseudonymously" : "",
+               written.string());
+    return ExitCode::graded;
 }
 
 int merge(const std::vector<std::string>& shards, const std::string& out, const std::string& rubric_path)
@@ -186,8 +199,10 @@ int merge(const std::vector<std::string>& shards, const std::string& out, const 
         isolation = grader::choose_isolation("auto");
     } catch (std::runtime_error const&) {
     }
-    std::string const similarity = batch_similarity(result, rubric, toolchain, {}, out, isolation);
-    grader::write_class_report(result, rubric, out, similarity);
+    grader::ClassPages pages;
+    pages.speed_charts = grader::write_class_speed_page(out, {}, false);
+    pages.similarity = batch_similarity(result, rubric, toolchain, {}, out, isolation);
+    grader::write_class_report(result, rubric, out, pages);
     return any_not_graded(result) ? internal_error : graded;
 }
 

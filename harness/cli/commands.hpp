@@ -63,6 +63,8 @@ struct BatchArguments {
 
 int batch(const BatchArguments& args);
 int merge(const std::vector<std::string>& shards, const std::string& out, const std::string& rubric_path);
+// grader class-chart: OUT/speed.html again, from summary.json; pseudonymous to show the class
+int class_chart(const std::string& graded, const std::string& page, bool anonymous);
 
 // grader similarity; and the batch's similarity report (in OUT, `in_class_report`: linked to its index.html)
 struct SimilarityArguments {

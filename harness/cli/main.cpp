@@ -147,6 +147,18 @@ int main(int argc, char** argv)
     merge_command->add_option("--out", merge_out, "where the merged class goes")->required();
     merge_command->add_option("--rubric", merge_rubric, "the rubric (default: the repository's grader.json)");
 
+    std::string class_chart_folder, class_chart_page;
+    bool class_chart_anonymous = false;
+    CLI::App* class_chart_command = app.add_subcommand(
+        "class-chart", "the class's speed against accuracy: each student a point, for every speed test (from summary.json)");
+    class_chart_command->footer(examples(
+        "  grader class-chart graded/                    graded/speed.html again (grader batch writes it)\n"
+        "  grader class-chart graded/ --anonymous --out show.html   pseudonyms, no links: to show the class"));
+    class_chart_command->add_option("graded", class_chart_folder, "a batch's --out folder (its summary.json)")->required();
+    class_chart_command->add_option("--out", class_chart_page, "the page to write (default: GRADED/speed.html)");
+    class_chart_command->add_flag("--anonymous", class_chart_anonymous,
+                                  "students numbered in an order drawn anew, no names and no links");
+
     SimilarityArguments similarity_args;
     CLI::App* similarity_command = app.add_subcommand(
         "similarity", "find submissions that share code: pairs ranked, and those close to the reference solution");
@@ -240,6 +252,8 @@ int main(int argc, char** argv)
             return merge(merge_shards, merge_out, merge_rubric);
         if (*similarity_command)
             return similarity(similarity_args);
+        if (*class_chart_command)
+            return class_chart(class_chart_folder, class_chart_page, class_chart_anonymous);
         if (*package_command)
             return gradescope_package(package_out, package_rubric);
         if (*release_command)

@@ -69,6 +69,7 @@ std::vector<TestResult> judge_exercise(const ExerciseSpec& exercise, const Rubri
                 result.score = test.points * verdict.fraction.value_or(verdict.passed ? 1.0 : 0.0);
                 result.output = verdict.output;
                 result.render = std::move(verdict.render);
+                result.speed_ratio = verdict.speed_ratio;
             } catch (std::exception const& e) {
                 // what the student's program wrote has a shape no judge reads (a mesh without its
                 // positions, an object for a number): its test's error, not the grader's

@@ -40,6 +40,7 @@ struct TestResult {
     Visibility visibility = Visibility::visible;
     double seconds = 0;
     std::optional<RenderOutcome> render;
+    std::optional<double> speed_ratio;  // a speed test that timed both: the student's time over the reference's
 };
 
 

@@ -36,6 +36,7 @@ struct Verdict {
     bool passed;
     std::string output;
     std::optional<double> fraction;  // of the points, when partial credit is given (renders, speed)
+    std::optional<double> speed_ratio;  // a speed test's: the student's time over the reference's
     std::optional<RenderOutcome> render;
 };
 

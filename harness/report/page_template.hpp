@@ -20,6 +20,7 @@ std::string_view charts_page_template();   // the charts' index.html
 std::string_view gradescope_render_template();  // a render test's output in Gradescope
 std::string_view similarity_template();         // OUT/similarity.html: the pairs
 std::string_view similarity_pair_template();    // OUT/similarity/EXERCISE/N.html: two files side by side
+std::string_view class_speed_template();        // OUT/speed.html: speed against accuracy, a point per student
 
 // `body_template` filled from `view`, inside the frame with `title`. An empty string in the view
 // is false in a section ({{#note}}...{{/note}} shows nothing for ""). Throws std::logic_error

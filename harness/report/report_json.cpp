@@ -48,6 +48,8 @@ ojson json_report(const Report& report)
                              {"visibility", to_string(t.visibility)}, {"seconds", t.seconds}});
             if (t.render)
                 tests.back()["render"] = render_json(*t.render);
+            if (t.speed_ratio)
+                tests.back()["speed_ratio"] = *t.speed_ratio;
         }
         exercises.push_back({{"name", e.name},
                              {"title", e.title},
@@ -127,6 +129,8 @@ TestResult test_from(const StrictJson& j)
     t.seconds = j.get<double>("seconds");
     if (j.has("render"))
         t.render = render_from(j["render"]);
+    if (j.has("speed_ratio"))
+        t.speed_ratio = j.get<double>("speed_ratio");
     return t;
 }
 

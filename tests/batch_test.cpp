@@ -530,3 +530,49 @@ TEST(Batch, AFailedWriteCostsOneStudent)
 
 }  // namespace
 }  // namespace grader::testing
+
+namespace grader::testing {
+namespace {
+
+// The class on the chart, end to end: a batch's speed.html places the reference handed in at its
+// own speed and the stub in the untimed column; `grader class-chart --anonymous` names nobody.
+TEST(Batch, TheSpeedChartPlacesEachStudentAndCanHideThem)
+{
+    fs::path const class_folder = fresh_folder("speed-class");
+    fs::copy(repository() / "exercises", class_folder / "stub_student", fs::copy_options::recursive);
+    fs::copy(repository() / "exercises", class_folder / "ref_student", fs::copy_options::recursive);
+    fs::copy(repository() / "solutions" / "bresenham.cpp", class_folder / "ref_student" / "bresenham.cpp",
+             fs::copy_options::overwrite_existing);
+    fs::path const out = fresh_folder("speed-out");
+    GraderRun const run = run_grader({"batch", class_folder.string(), "--out", out.string(), "--exercise", "bresenham",
+                                      "--no-similarity"});
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    nlohmann::json const summary = nlohmann::json::parse(read_file(out / "summary.json"));
+    nlohmann::json const& ref_speed = summary["students"][0]["exercises"]["bresenham"]["speed"]["speed"];
+    ASSERT_EQ(summary["students"][0]["student"], "ref_student");
+    ASSERT_TRUE(ref_speed["ratio"].is_number()) << ref_speed.dump();
+    EXPECT_GT(ref_speed["ratio"].get<double>(), 0.3);
+    EXPECT_LT(ref_speed["ratio"].get<double>(), 3.0) << "the reference against itself";
+    EXPECT_TRUE(summary["students"][1]["exercises"]["bresenham"]["speed"]["speed"]["ratio"].is_null())
+        << "the stub draws no right line: not timed";
+
+    std::string const page = read_file(out / "speed.html");
+    EXPECT_NE(page.find("data-points=\"2\""), std::string::npos);
+    EXPECT_NE(page.find("1 timed; 1 not timed"), std::string::npos);
+    EXPECT_NE(page.find("<title>ref_student: accuracy 100 %, ratio "), std::string::npos);
+    EXPECT_NE(page.find("<title>stub_student: accuracy 0 %, not timed"), std::string::npos);
+    EXPECT_NE(read_file(out / "index.html").find("<a href=\"speed.html\">Speed against accuracy</a>"), std::string::npos);
+
+    fs::path const shown = fresh_folder("speed-shown") / "show.html";
+    GraderRun const anonymous = run_grader({"class-chart", out.string(), "--anonymous", "--out", shown.string()});
+    ASSERT_EQ(anonymous.exit_code, 0) << anonymous.output;
+    EXPECT_NE(anonymous.output.find("1 speed test charted, pseudonymously"), std::string::npos) << anonymous.output;
+    std::string const hidden = read_file(shown);
+    EXPECT_EQ(hidden.find("_student"), std::string::npos);
+    EXPECT_NE(hidden.find("<title>student 1:"), std::string::npos);
+    EXPECT_NE(hidden.find("<title>student 2:"), std::string::npos);
+    EXPECT_EQ(run_grader({"class-chart", class_folder.string()}).exit_code, 2) << "a class folder has no summary.json";
+}
+
+}  // namespace
+}  // namespace grader::testing

@@ -30,7 +30,9 @@ double x_of(double ratio)
     return left + (right - left) * (std::log2(r) - std::log2(lowest_ratio)) / (std::log2(highest_ratio) - std::log2(lowest_ratio));
 }
 
-double y_of(double accuracy) { return bottom - 8 - (bottom - top - 16) * std::clamp(accuracy, 0.0, 1.0); }
+// a band above 100 % and below 0 % for the corners' labels, where no point is
+constexpr int label_band = 22;
+double y_of(double accuracy) { return bottom - label_band - (bottom - top - 2 * label_band) * std::clamp(accuracy, 0.0, 1.0); }
 
 std::string ratio_text(double r) { return r >= 10 ? fmt::format("{:.0f}", r) : r >= 1 ? fmt::format("{:.2g}", r) : fmt::format("{:.2f}", r); }
 
@@ -48,13 +50,13 @@ json chart_view(const std::string& exercise, const std::string& test, const std:
                  {"right", right}, {"top", top}, {"bottom", bottom}, {"plot_width", right - left},
                  {"plot_height", bottom - top}, {"column_x", column_x}, {"column_width", column_width},
                  {"column_middle", column_x + column_width / 2}, {"bottom_label", bottom + 14},
-                 {"corner_left", left + 6}, {"corner_right", right - 6}, {"corner_top", top + 14},
-                 {"corner_bottom", bottom - 6}, {"x_label_x", (left + right) / 2}, {"x_label_y", bottom + 36},
+                 {"corner_left", left + 6}, {"corner_right", right - 6}, {"corner_top", top + 15},
+                 {"corner_bottom", bottom - 7}, {"x_label_x", (left + right) / 2}, {"x_label_y", bottom + 36},
                  {"y_label_y", (top + bottom) / 2}, {"reference_x", x_of(1)}, {"reference_y_top", y_of(1) - 6},
                  {"point_count", points.size()}};
     json x_ticks = json::array(), y_ticks = json::array(), bounds = json::array();
     for (double r = lowest_ratio; r <= highest_ratio; r *= 2)
-        x_ticks.push_back({{"x", x_of(r)}, {"label", ratio_text(r)}, {"label_y", bottom + 14}});
+        x_ticks.push_back({{"x", x_of(r)}, {"label", ratio_text(r) + (r == highest_ratio ? "+" : "")}, {"label_y", bottom + 14}});
     for (int p = 0; p <= 100; p += 25)
         y_ticks.push_back({{"y", y_of(p / 100.0)}, {"label", fmt::format("{} %", p)}, {"label_x", left - 6},
                            {"label_y", y_of(p / 100.0) + 4}});

@@ -67,7 +67,9 @@ Verdict score_speed(const std::vector<TimedBlock>& blocks, const SpeedBounds& bo
         1000 * fastest_reference, 1000 * median(reference), ratio, full, zero);
     std::string const note =
         disturbed ? fmt::format("({} blocks were left out: your program used the CPU while the reference's ran)\n", disturbed) : "";
-    return Verdict{score >= 1, output + note, score, std::nullopt};
+    Verdict verdict{score >= 1, output + note, score, std::nullopt};
+    verdict.speed_ratio = ratio;
+    return verdict;
 }
 
 }  // namespace grader

@@ -216,6 +216,37 @@ TEST(Similarity, AHugeOrBinaryFileCostsOnlyItsOwnComparison)
     EXPECT_EQ(r.pairs[0].similarity, 1);
 }
 
+TEST(Similarity, LargeRepetitiveFilesCannotTakeTheOthersComparisonAway)
+{
+    // forty students hand in 60 KB of the reference, again and again, beside a hundred files like
+    // the others': sim on all of them runs for some 40 s (9.5 s with twenty, on this machine); it
+    // is stopped and runs again without them, and the copy is still found
+    std::string const alternative = read_file(alternatives() / "scanline.cpp");
+    std::string const reference = read_file(repository() / "solutions" / "scanline.cpp");
+    std::vector<HandedInText> handed_in;
+    for (int k = 0; k < 100; ++k)
+        handed_in.push_back({"n" + std::to_string(100 + k), (k % 2 ? alternative : reference) + "\n// " + std::to_string(k) + "\n"});
+    handed_in.push_back({"a", alternative + "\n/* a */\n"});
+    handed_in.push_back({"b", alternative + "\n/* b */\n"});
+    for (int k = 0; k < 40; ++k) {
+        std::string repeated = "// " + std::to_string(k) + "\n";
+        while (repeated.size() + reference.size() < 60000)
+            repeated += reference;
+        handed_in.push_back({"big" + std::to_string(k), repeated});
+    }
+    SimOptions options;
+    options.wall_seconds = 2;
+    FileSimilarity const r = compare_file(scanline_input(handed_in), options);
+    ASSERT_TRUE(r.problem.empty()) << r.problem;
+    EXPECT_NE(r.note.find("compared again without the files over 12 KB"), std::string::npos) << r.note;
+    EXPECT_EQ(r.too_large.size(), 40u);
+    EXPECT_EQ(r.compared, 102u);
+    bool found = false;
+    for (SimilarPair const& p : r.pairs)
+        found = found || (p.a == "a" && p.b == "b" && p.similarity == 1);
+    EXPECT_TRUE(found);
+}
+
 TEST(Similarity, TheThresholdComesFromGraderJson)
 {
     fs::path const rubric = fresh_folder("similarity-rubric") / "grader.json";

@@ -24,9 +24,8 @@ struct OwnShares {
     double similarity(int x, int y) const { return std::max(own(x, y), own(y, x)); }
 };
 
-}  // namespace
-
-FileSimilarity compare_file(const SimilarityInput& input, const SimOptions& options)
+// The comparison of the texts handed in that are at most `largest` bytes (the others, too large).
+FileSimilarity compare_texts(const SimilarityInput& input, const SimOptions& options, std::size_t largest)
 {
     FileSimilarity result;
     result.exercise = input.exercise;
@@ -38,7 +37,7 @@ FileSimilarity compare_file(const SimilarityInput& input, const SimOptions& opti
     std::map<std::string, int> index_of;
     std::vector<std::vector<std::string>> students_of;
     for (HandedInText const& h : input.handed_in) {
-        if (h.text.size() > most_compared_bytes) {
+        if (h.text.size() > largest) {
             result.too_large.push_back(h.student);
             continue;
         }
@@ -122,6 +121,24 @@ FileSimilarity compare_file(const SimilarityInput& input, const SimOptions& opti
     std::sort(result.near_reference.begin(), result.near_reference.end(), [](const auto& p, const auto& q) {
         return p.similarity != q.similarity ? p.similarity > q.similarity : p.student < q.student;
     });
+    return result;
+}
+
+}  // namespace
+
+FileSimilarity compare_file(const SimilarityInput& input, const SimOptions& options)
+{
+    FileSimilarity result = compare_texts(input, options, most_compared_bytes);
+    bool const some_large = std::any_of(input.handed_in.begin(), input.handed_in.end(), [](const HandedInText& h) {
+        return h.text.size() > retry_without_bytes && h.text.size() <= most_compared_bytes;
+    });
+    if (!result.problem.empty() && some_large) {
+        FileSimilarity again = compare_texts(input, options, retry_without_bytes);
+        if (again.problem.empty())
+            again.note = "sim failed on every file (" + result.problem + "); compared again without the files over " +
+                         std::to_string(retry_without_bytes >> 10) + " KB";
+        return again;
+    }
     return result;
 }
 

@@ -45,8 +45,9 @@ struct FileSimilarity {
     std::size_t compared = 0;       // students with enough code of their own to compare
     std::vector<SimilarPair> pairs;             // every pair above 0, the most similar first
     std::vector<NearReference> near_reference;  // at or above the threshold, the closest first
-    std::vector<std::string> too_large;         // students whose file is over most_compared_bytes: not compared
+    std::vector<std::string> too_large;         // students whose file was too large to compare (see below)
     std::string problem;            // sim could not run (then nothing else is known)
+    std::string note;               // how it was compared, when not as asked (without the largest files)
     // what was compared, for the report to show two texts side by side: the distinct texts, then the
     // stub and the reference (at `stub` and `reference`, or -1), each student's text, what sim found
     std::vector<std::string> texts;
@@ -56,7 +57,12 @@ struct FileSimilarity {
 };
 
 inline constexpr int least_own_tokens = 48;  // twice sim's shortest run
-inline constexpr std::size_t most_compared_bytes = 256 << 10;  // an exercise's file is a few KB
+// An exercise's file is a few KB (the solutions' 3 KB at most). Larger ones are not compared; and
+// where sim fails on a file's texts (a few students handing in large repetitive files make it run
+// for minutes), it runs again without those over retry_without_bytes, so that nobody can take the
+// comparison of the others' files away.
+inline constexpr std::size_t most_compared_bytes = 64 << 10;
+inline constexpr std::size_t retry_without_bytes = 12 << 10;
 
 struct SimilarityInput {
     std::string exercise, file;

@@ -120,7 +120,7 @@ void write_similarity_report(const ClassSimilarity& similarity, const fs::path& 
             too_large += (too_large.empty() ? "" : ", ") + s;
         files.push_back({{"exercise", f.input.exercise}, {"file", f.input.file}, {"anchor", file_key(f)},
                          {"handed_in", r.handed_in}, {"distinct", r.distinct}, {"compared", r.compared},
-                         {"too_large", too_large}, {"problem", r.problem}, {"flagged", flagged},
+                         {"too_large", too_large}, {"problem", r.problem}, {"note", r.note}, {"flagged", flagged},
                          {"more", r.pairs.size() > rows_per_file ? std::to_string(r.pairs.size() - rows_per_file) : ""},
                          {"has_pairs", !pairs.empty()}, {"pairs", pairs}});
         nlohmann::ordered_json near_stored = nlohmann::ordered_json::array();
@@ -128,7 +128,8 @@ void write_similarity_report(const ClassSimilarity& similarity, const fs::path& 
             near_stored.push_back({{"student", n.student}, {"similarity", n.similarity}});
         stored["files"].push_back({{"exercise", f.input.exercise}, {"file", f.input.file}, {"handed_in", r.handed_in},
                                    {"distinct", r.distinct}, {"compared", r.compared}, {"too_large", r.too_large},
-                                   {"problem", r.problem}, {"near_reference", near_stored}, {"pairs", stored_pairs}});
+                                   {"problem", r.problem}, {"note", r.note}, {"near_reference", near_stored},
+                                   {"pairs", stored_pairs}});
     }
     json const view = {{"in_class_report", in_class_report}, {"submissions", similarity.submissions},
                        {"tool", similarity.tool}, {"seconds", fmt::format("{:.1f}", similarity.seconds)},

@@ -15,6 +15,7 @@ namespace grader {
 
 struct JudgeInput;
 struct Verdict;
+struct TimedBlock;
 struct Chart;
 class Measurer;
 
@@ -39,6 +40,9 @@ struct ExerciseSpec {
     std::vector<std::string> shader_files = {};
     // compares a test's observations with the reference's (judge/verdict.hpp)
     Verdict (*judge)(const JudgeInput&) = nullptr;
+    // for a timed test whose block the student's program did not finish (a timeout): what that block
+    // timed, and what makes code that slow, added to the timeout's message; none when null
+    std::string (*unfinished_block)(const std::string& test, const TimedBlock& block) = nullptr;
     std::vector<ChartMaker> charts = {};
     // the student's file, relative to the submission: NAME.cpp, or shaders/NAME.glsl
     std::string source_file() const { return language == Language::cpp ? name + ".cpp" : "shaders/" + name + ".glsl"; }

@@ -293,7 +293,10 @@ void run_timed_tests(InProgress& e, const ExerciseSpec& spec, const RubricExerci
         settings.hopeless_ratio = 3 * test.speed.zero_marks_at;
         auto const start = Clock::now();
         ProgramTurns::Turn const turn = turn_of(spec, turns);
-        e.run.tests[test.name] = run_timed_test(student, reference, test.name, rubric.limits, settings, e.run.output);
+        Limits limits = rubric.limits;  // a block's CPU time, where the speed test bounds it more tightly
+        if (test.speed.block_time_s)
+            limits.time_s = std::min(limits.time_s, *test.speed.block_time_s);
+        e.run.tests[test.name] = run_timed_test(student, reference, test.name, limits, settings, e.run.output);
         e.run.seconds += seconds_since(start);
         e.run.starts += 1;
     }

@@ -54,6 +54,8 @@ std::vector<TestResult> judge_exercise(const ExerciseSpec& exercise, const Rubri
             result.status = status_of(observed->second.outcome);
             result.output = observed->second.reason;
             result.seconds = observed->second.seconds;
+            if (test.timed && observed->second.unfinished && exercise.unfinished_block)
+                result.output += "\n" + exercise.unfinished_block(test.name, *observed->second.unfinished);
         } else if (expected == reference.end() || !expected->second.ended || !expected->second.error.empty()) {
             result.status = Status::error;
             result.output = expected != reference.end() && !expected->second.error.empty()

@@ -31,40 +31,74 @@ std::optional<std::string> first_wrong_output(const std::vector<TimedBlock>& blo
 
 Verdict score_speed(const std::vector<TimedBlock>& blocks, const SpeedBounds& bounds, const std::string& inputs)
 {
+    return score_speed(blocks, bounds, inputs, nullptr);
+}
+
+Verdict score_speed(const std::vector<TimedBlock>& blocks, const SpeedBounds& bounds, const std::string& inputs,
+                    const BlockKind& kind_of, std::map<std::string, double>* ratios)
+{
     if (blocks.empty())
         return {false, "no block was timed"};
     // a block during which the student's program used the CPU while it should have waited is not
     // compared: now and then the machine is to blame (it ran late); in many, the program is
-    std::vector<double> yours, reference;
+    struct Times {
+        std::vector<double> yours, reference;
+    };
+    std::map<std::string, Times> kinds;  // one kind, "", without kind_of
     double idle = 0;
     int disturbed = 0;
     for (TimedBlock const& block : blocks) {
+        Times& times = kinds[kind_of ? kind_of(block) : ""];
         if (block.student_idle_seconds > idle_allowance_seconds + 0.02 * block.reference_seconds) {
             ++disturbed;
             idle = std::max(idle, block.student_idle_seconds);
             continue;
         }
-        yours.push_back(block.student_seconds);
-        reference.push_back(block.reference_seconds);
+        times.yours.push_back(block.student_seconds);
+        times.reference.push_back(block.reference_seconds);
     }
-    if (3 * disturbed > int(blocks.size()) || yours.empty())
+    bool const a_kind_left_out =
+        std::any_of(kinds.begin(), kinds.end(), [](const auto& kind) { return kind.second.yours.empty(); });
+    if (3 * disturbed > int(blocks.size()) || a_kind_left_out)
         return {false, fmt::format("your program used up to {:.2f} ms of CPU time while the reference's block was timed, in "
                                    "{} blocks of {} (a thread, or a signal handler, at work?): the times cannot be "
                                    "compared, so the test scores nothing",
                                    1000 * idle, disturbed, blocks.size())};
-    // each program's fastest block: a busy machine (another process on the same caches, a core
-    // shared) only ever adds time, so the fastest of 21 is the least disturbed of each
-    double const fastest_yours = *std::min_element(yours.begin(), yours.end());
-    double const fastest_reference = *std::min_element(reference.begin(), reference.end());
+    // each program's fastest block (of each kind): a busy machine (another process on the same
+    // caches, a core shared) only ever adds time, so the fastest of 21 is the least disturbed of each
+    double fastest_yours = 0, fastest_reference = 0;
+    std::string per_kind;
+    for (auto const& [kind, times] : kinds) {
+        double const yours = *std::min_element(times.yours.begin(), times.yours.end());
+        double const reference = *std::min_element(times.reference.begin(), times.reference.end());
+        fastest_yours += yours;
+        fastest_reference += reference;
+        if (ratios)
+            (*ratios)[kind] = yours / std::max(reference, 1e-9);
+        if (!kind.empty())
+            per_kind += fmt::format("  {}: yours {:.2f} ms of CPU time in your fastest of {} blocks ({:.2f} the median), "
+                                    "the reference {:.2f} ms ({:.2f}); ratio {:.2f}\n",
+                                    kind, 1000 * yours, times.yours.size(), 1000 * median(times.yours), 1000 * reference,
+                                    1000 * median(times.reference), yours / std::max(reference, 1e-9));
+    }
     double const ratio = fastest_yours / std::max(fastest_reference, 1e-9);
     double const full = bounds.full_marks_at, zero = bounds.zero_marks_at;
     double const score = std::round(20 * (ratio <= full ? 1 : ratio >= zero ? 0 : (zero - ratio) / (zero - full))) / 20;
-    std::string const output = fmt::format(
-        "{} blocks of {} {} drawn as the test ran, yours and the reference's in two processes in turn: yours "
-        "{:.2f} ms of CPU time in your fastest block ({:.2f} the median), the reference {:.2f} ms ({:.2f}); ratio "
-        "{:.2f} (full marks up to {:g}, none from {:g})\n",
-        blocks.size(), blocks.front().count, inputs, 1000 * fastest_yours, 1000 * median(yours),
-        1000 * fastest_reference, 1000 * median(reference), ratio, full, zero);
+    std::string output;
+    if (per_kind.empty()) {
+        Times const& times = kinds.begin()->second;
+        output = fmt::format(
+            "{} blocks of {} {} drawn as the test ran, yours and the reference's in two processes in turn: yours "
+            "{:.2f} ms of CPU time in your fastest block ({:.2f} the median), the reference {:.2f} ms ({:.2f}); ratio "
+            "{:.2f} (full marks up to {:g}, none from {:g})\n",
+            blocks.size(), blocks.front().count, inputs, 1000 * fastest_yours, 1000 * median(times.yours),
+            1000 * fastest_reference, 1000 * median(times.reference), ratio, full, zero);
+    } else {
+        output = fmt::format("{} blocks of {} {} drawn as the test ran, yours and the reference's in two processes in "
+                             "turn, each block timing one function:\n{}together (the fastest block of each) ratio {:.2f} "
+                             "(full marks up to {:g}, none from {:g})\n",
+                             blocks.size(), blocks.front().count, inputs, per_kind, ratio, full, zero);
+    }
     std::string const note =
         disturbed ? fmt::format("({} blocks were left out: your program used the CPU while the reference's ran)\n", disturbed) : "";
     return Verdict{score >= 1, output + note, score, std::nullopt};

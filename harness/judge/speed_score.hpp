@@ -7,11 +7,22 @@
 
 #include "verdict.hpp"
 
+#include <functional>
+#include <map>
+
 namespace grader {
 
 // `inputs` names what a block is made of ("lines"). Scores nothing when the student's program
 // used the CPU while the reference's was timed (a thread or a signal handler at work).
 Verdict score_speed(const std::vector<TimedBlock>& blocks, const SpeedBounds& bounds, const std::string& inputs);
+
+// A test whose blocks are of several kinds, each timing a function of its own (normals: vertex_normals
+// in some blocks, one_ring in the others, drawn from the block's seed): the ratio is that of the sum
+// of the student's fastest block of each kind to the same sum of the reference's (one call of each
+// function), and the output gives each kind's times and ratio, which `ratios` also receives.
+using BlockKind = std::function<std::string(const TimedBlock&)>;
+Verdict score_speed(const std::vector<TimedBlock>& blocks, const SpeedBounds& bounds, const std::string& inputs,
+                    const BlockKind& kind_of, std::map<std::string, double>* ratios = nullptr);
 
 // The first sampled output of the blocks that `check(block, input index, output)` finds wrong,
 // as a message; nullopt when all are right.

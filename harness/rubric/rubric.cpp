@@ -142,11 +142,13 @@ SpeedBounds read_speed(const Reader& parent)
     SpeedBounds speed;
     if (!parent.has("speed"))
         return speed;
-    Reader const r(parent.at("speed"), parent.child("speed"), parent.file(), {"full_marks_at", "zero_marks_at"});
+    Reader const r(parent.at("speed"), parent.child("speed"), parent.file(), {"full_marks_at", "zero_marks_at", "block_time_s"});
     speed.full_marks_at = r.number("full_marks_at", speed.full_marks_at, 0, 1000, true);
     speed.zero_marks_at = r.number("zero_marks_at", speed.zero_marks_at, 0, 1000, true);
     if (speed.full_marks_at >= speed.zero_marks_at)
         r.fail(r.child("full_marks_at"), "must be less than zero_marks_at");
+    if (r.has("block_time_s"))
+        speed.block_time_s = r.number("block_time_s", 1, 0.01, 3600);
     return speed;
 }
 

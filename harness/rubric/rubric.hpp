@@ -34,6 +34,9 @@ const char* to_string(Visibility visibility);
 struct SpeedBounds {
     double full_marks_at = 2.0;
     double zero_marks_at = 6.0;
+    // the CPU time a block may use, when less than the exercise's time_s (normals: 1 s, where its
+    // renders need 10): a hopeless program, such as a quadratic one_ring, ends sooner
+    std::optional<double> block_time_s;
 };
 
 struct RubricTest {

@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,7 @@ struct TimedBlock {
     double student_seconds = 0, reference_seconds = 0;  // CPU time of each program's block
     double student_idle_seconds = 0;  // CPU time the student's program used while the reference's ran
     std::map<std::uint32_t, std::string> sample;  // some of the student's outputs, by input, chosen after the block
+    std::map<std::uint32_t, std::string> reference_sample;  // the reference's outputs for the same inputs
 };
 
 struct TestRun {
@@ -37,6 +39,10 @@ struct TestRun {
     double seconds = 0;       // the CPU time the test used, from its begin to its end
     double wall_seconds = 0;  // and the wall-clock time it took
     std::vector<TimedBlock> blocks;  // a timed test's
+    // a timed test's block that the student's program did not finish (a timeout): its seed and
+    // count, the CPU time it had used, and the reference's fastest block of the same kind (the
+    // seed's lowest bit: run/timed_comparison.cpp)
+    std::optional<TimedBlock> unfinished;
     static TestRun stopped(Outcome outcome, std::string reason)  // one that did not complete
     {
         TestRun run;

@@ -264,36 +264,80 @@ TestRun run_timed_test(const TimedProgram& student, const TimedProgram& referenc
         return std::nullopt;
     };
 
-    // warm up at the blocks' size: the first block of each program pays for its buffers and pages
+    // A block's seed is fresh, its lowest bit alternating from round to round: an exercise that
+    // times two functions in blocks of their own draws which from it (normals: vertex_normals,
+    // one_ring), and gets as many blocks of each, and two warm-ups of each.
+    auto seed_of_round = [&](int round) { return (draw() & ~std::uint64_t(1)) | std::uint64_t(round & 1); };
+    // The block the student's program did not finish in time, for the judge's message: its inputs, the CPU
+    // time it had used, and the reference's fastest block of the same kind (the seed's lowest bit).
+    double fastest_reference[2] = {0, 0};
+    auto reference_took = [&](std::uint64_t seed, double seconds) {
+        double& fastest = fastest_reference[seed & 1];
+        fastest = fastest == 0 ? seconds : std::min(fastest, seconds);
+    };
+    auto unfinished = [&](std::uint64_t seed, std::uint32_t count) {
+        TimedBlock block;
+        block.seed = seed;
+        block.count = count;
+        block.student_seconds = bounds.cpu_seconds;
+        block.reference_seconds = fastest_reference[seed & 1];
+        run.unfinished = block;
+    };
+
+    // warm up at the blocks' size, two blocks of each kind, the reference's first: the first blocks
+    // of each program pay for its buffers and pages
     double a = 0, b = 0;
     std::uint32_t const count = settings.inputs_per_block;
-    for (int k = 0; k < 2; ++k)
-        for (Side* side : {&theirs, &yours})
-            if (auto failure = block(*side, side == &yours ? theirs : yours, draw(), count, a, b))
-                return fail(*failure, "warming up");
+    std::vector<std::uint64_t> warm_up_seeds;
+    for (int k = 0; k < 4; ++k)
+        warm_up_seeds.push_back(seed_of_round(k));
+    for (std::uint64_t seed : warm_up_seeds) {
+        if (auto failure = block(theirs, yours, seed, count, a, b))
+            return fail(*failure, "warming up");
+        reference_took(seed, a);
+    }
+    for (std::uint64_t seed : warm_up_seeds)
+        if (auto failure = block(yours, theirs, seed, count, a, b)) {
+            if (failure->outcome == TestRun::Outcome::timeout)
+                unfinished(seed, count);
+            return fail(*failure, "warming up");
+        }
 
     std::vector<double> ratios;
     for (int round = 0; int(run.blocks.size()) < settings.rounds; ++round) {
         TimedBlock timed_block;
-        timed_block.seed = draw();
+        timed_block.seed = seed_of_round(round);
         timed_block.count = count;
         bool const yours_first = round % 2 == 0;  // the order alternates: neither gains from going first
+        std::string reference_answer;  // when the reference goes first: its outputs, until the sample is chosen
+        std::set<std::uint32_t> chosen;  // chosen after the student's block
         for (int k = 0; k < 2; ++k) {
             bool const student_turn = (k == 0) == yours_first;
             double seconds = 0, other_seconds = 0;
             if (auto failure = block(student_turn ? yours : theirs, student_turn ? theirs : yours, timed_block.seed,
-                                     count, seconds, other_seconds))
+                                     count, seconds, other_seconds)) {
+                if (student_turn && failure->outcome == TestRun::Outcome::timeout)
+                    unfinished(timed_block.seed, count);
                 return fail(*failure, "block " + std::to_string(run.blocks.size() + 1));
+            }
             if (student_turn) {
                 timed_block.student_seconds = seconds;
-                std::set<std::uint32_t> chosen;  // chosen now, after the block
                 while (int(chosen.size()) < std::min<int>(settings.sample, int(count)))
                     chosen.insert(std::uint32_t(draw() % count));
                 for (std::uint32_t index : chosen)
                     timed_block.sample[index] = std::string(records[index]);
+                if (!yours_first && timed::split_records(reference_answer, count, records))
+                    for (std::uint32_t index : chosen)
+                        timed_block.reference_sample[index] = std::string(records[index]);
             } else {
                 timed_block.reference_seconds = seconds;
                 timed_block.student_idle_seconds = other_seconds;
+                reference_took(timed_block.seed, seconds);
+                if (yours_first)
+                    for (std::uint32_t index : chosen)
+                        timed_block.reference_sample[index] = std::string(records[index]);
+                else
+                    reference_answer = answer;
             }
         }
         ratios.push_back(timed_block.student_seconds / std::max(timed_block.reference_seconds, 1e-9));

@@ -4,7 +4,8 @@
 // alternating from round to round. The grader draws each block's inputs (a fresh seed) when it
 // sends the block, takes each block's CPU time from the kernel's accounting of the process,
 // receives all of the block's outputs, and keeps a sample of the student's, chosen after the
-// block, for the judge to check (observation/timed_protocol.hpp). Nothing the student's code
+// block, with the reference's outputs for the same inputs, for the judge to check
+// (observation/timed_protocol.hpp). Nothing the student's code
 // does in its own process moves the reference's time, and a busy machine moves neither: CPU
 // time is what each process used, however long it waited for a CPU.
 #pragma once
@@ -22,7 +23,8 @@ struct TimedProgram {
 
 struct TimedSettings {
     int rounds = 21;                     // blocks of each program, in pairs
-    std::uint32_t inputs_per_block = 256;    // bresenham: about 4 ms of the reference's CPU time here
+    std::uint32_t inputs_per_block = 256;    // bresenham: 256 lines, about 4 ms of the reference's CPU time
+                                             // here; normals: 256 rows of 256 vertices (a mesh of 130050 triangles)
     int sample = 16;                     // of the student's outputs kept per block
     double hopeless_ratio = 20;          // stop early when the student's code is this many times slower
 };

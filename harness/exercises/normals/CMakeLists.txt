@@ -1,6 +1,7 @@
 grader_exercise(normals
   LANGUAGE cpp
   RENDERS
+  TIMED
   CASES normals_cases.cpp
   PROBE normals_probe.cpp
   JUDGE normals_exercise.cpp normals_judge.cpp normals_charts.cpp

@@ -123,6 +123,7 @@ std::vector<Test> make_tests()
         {"inconsistent_orientation", Function::vertex_normals, {notes_inconsistent_tetrahedron()}},
         {"one_ring", Function::one_ring, {notes_outward_tetrahedron(), irregular_grid()}},
         {"one_ring_degenerate", Function::one_ring, {degenerate_mesh()}},
+        {"speed", Function::vertex_normals, {}},  // both functions, on speed_mesh(): a timed test
     };
 }
 
@@ -218,6 +219,54 @@ const std::vector<RenderTest>& render_tests()
         };
     }, move_render);
 }
+
+TestMesh speed_mesh(std::uint64_t seed, std::uint32_t rows)
+{
+    std::uint64_t state = seed;
+    auto next = [&] {  // splitmix64
+        std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
+        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+        return z ^ (z >> 31);
+    };
+    auto unit = [&] { return float(next() >> 40) * (1.0f / float(1 << 24)); };  // in [0, 1)
+    std::uint32_t const columns = speed_columns;
+    TestMesh mesh;
+    mesh.label = "a height field of " + std::to_string(columns) + "x" + std::to_string(rows) + " vertices drawn as the test ran";
+    mesh.position.reserve(std::size_t(columns) * rows);
+    for (std::uint32_t row = 0; row < rows; ++row)
+        for (std::uint32_t column = 0; column < columns; ++column)  // jittered by a quarter of a cell at most
+            mesh.position.emplace_back(float(column) + 0.5f * unit() - 0.25f, float(row) + 0.5f * unit() - 0.25f, 4 * unit());
+    if (rows < 2)
+        return mesh;
+    std::size_t const cells = std::size_t(columns - 1) * (rows - 1);
+    mesh.connectivity.resize(2 * cells);
+    std::size_t const begin = next() % mesh.connectivity.size();  // where the list begins: the rows' order turned
+    std::size_t at = begin;
+    std::uint64_t bits = 0;
+    for (std::size_t cell = 0; cell < cells; ++cell) {
+        if (cell % 64 == 0)
+            bits = next();
+        std::uint32_t const row = std::uint32_t(cell / (columns - 1)), column = std::uint32_t(cell % (columns - 1));
+        std::uint32_t const v00 = row * columns + column, v10 = v00 + 1, v01 = v00 + columns, v11 = v01 + 1;
+        bool const other_diagonal = bits & 1, turned = bits & 2;  // the cell's diagonal; each triangle's first vertex
+        bits >>= 2;
+        glm::uvec3 t0 = other_diagonal ? glm::uvec3(v00, v10, v01) : glm::uvec3(v00, v10, v11);
+        glm::uvec3 t1 = other_diagonal ? glm::uvec3(v10, v11, v01) : glm::uvec3(v00, v11, v01);
+        if (turned) {
+            t0 = {t0[1], t0[2], t0[0]};
+            t1 = {t1[2], t1[0], t1[1]};
+        }
+        mesh.connectivity[at] = t0;
+        mesh.connectivity[(at + 1) % mesh.connectivity.size()] = t1;
+        at = (at + 2) % mesh.connectivity.size();
+    }
+    return mesh;
+}
+
+Function speed_function(std::uint64_t seed) { return seed & 1 ? Function::one_ring : Function::vertex_normals; }
+
+const char* name_of(Function function) { return function == Function::one_ring ? "one_ring" : "vertex_normals"; }
 
 std::vector<std::string> test_names() { return cases::test_names(tests(), render_tests()); }
 

@@ -6,6 +6,7 @@
 #include "scenes/mesh_view.hpp"
 
 #include <glm/glm.hpp>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,20 @@ const std::vector<RenderTest>& render_tests();
 // sphere (so that the analytic normal is the position), at several resolutions.
 std::vector<TestMesh> irregular_spheres();
 std::vector<std::string> test_names();  // the numeric tests, then the renders
+
+// The speed test's work for one block (a timed test: the probe's serve_timed, the judge's
+// judge_speed): a height field of speed_columns x `rows` vertices, two triangles a cell (130050
+// for 256 rows), drawn from `seed` (the grader's, new for every block): the heights, a jitter of
+// the samples, each cell's diagonal, where the triangles' list begins and each triangle's first
+// vertex, so that no two blocks share a connectivity and nothing can be computed ahead. A block
+// times one function, which its seed says (the grader alternates its lowest bit); record k of
+// its answer is row k's, as 32-bit words: the number of values the function returned (normals, or
+// lists), then for each vertex of the row that has one, its normal (three floats) or its ring (its
+// length, then its triangles).
+inline constexpr std::uint32_t speed_columns = 256;
+TestMesh speed_mesh(std::uint64_t seed, std::uint32_t rows);
+Function speed_function(std::uint64_t seed);
+const char* name_of(Function function);  // "vertex_normals", "one_ring"
 
 // Whether some edge is traversed in the same direction by two triangles: the mesh's
 // orientation is inconsistent (the notes' tetrahedron of section 3.1 is).

@@ -1,5 +1,6 @@
 #include "probes/probe.hpp"
 #include "observation/timing.hpp"
+#include "observation/timed_protocol.hpp"
 
 #include "cases/find_test.hpp"
 #include "exercises/normals/normals_cases.hpp"
@@ -8,7 +9,10 @@
 #include "normals.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <chrono>
+#include <cstdint>
+#include <stdexcept>
 
 namespace grader::probe {
 
@@ -43,6 +47,45 @@ void measure_normals(ObservationWriter& out)
 }
 
 }  // namespace
+
+// The speed test: each block's mesh, drawn; the function its seed names, called once; every row's
+// values sent (the grader checks a sample of them against the reference's).
+void serve_timed(const std::string& test, timed::Server& server)
+{
+    if (test != "speed")
+        throw std::runtime_error("normals has no timed test " + test);
+    timed::Command command;
+    std::vector<std::uint32_t> words;
+    while (server.next(command)) {
+        TestMesh const mesh = speed_mesh(command.seed, command.count);
+        std::size_t const columns = speed_columns;
+        if (speed_function(command.seed) == Function::vertex_normals) {
+            std::vector<glm::vec3> const normals = ex::vertex_normals(mesh.position, mesh.connectivity);
+            for (std::size_t row = 0; row < command.count; ++row) {
+                words.assign(1, std::uint32_t(normals.size()));
+                for (std::size_t v = row * columns; v < (row + 1) * columns && v < normals.size(); ++v)
+                    for (int axis = 0; axis < 3; ++axis) {
+                        std::uint32_t word = 0;
+                        std::memcpy(&word, &normals[v][axis], sizeof word);
+                        words.push_back(word);
+                    }
+                timed::add_record(server.answer(), words);
+            }
+        } else {
+            std::vector<std::vector<int>> const rings = ex::one_ring(int(mesh.position.size()), mesh.connectivity);
+            for (std::size_t row = 0; row < command.count; ++row) {
+                words.assign(1, std::uint32_t(rings.size()));
+                for (std::size_t v = row * columns; v < (row + 1) * columns && v < rings.size(); ++v) {
+                    words.push_back(std::uint32_t(rings[v].size()));
+                    for (int triangle : rings[v])
+                        words.push_back(std::uint32_t(triangle));
+                }
+                timed::add_record(server.answer(), words);
+            }
+        }
+        server.send();
+    }
+}
 
 void run_test(const std::string& name, ObservationWriter& out)
 {

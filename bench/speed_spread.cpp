@@ -3,7 +3,9 @@
 // calibration ("slow" in harness/exercises/NAME/tests/calibration.json, e.g. bresenham's every
 // line drawn three times: a ratio between the rubric's bounds), on a quiet machine and beside two
 // busy loops of a higher priority (nice -10, as root; else nice 0), with the ratio and the points
-// of each run. Usage: speed_spread [RUNS]
+// of each run (a test whose blocks time several functions, as normals' does, gives their ratio
+// together, the last of its output). Usage: speed_spread [RUNS] [EXERCISE...] (all of them when none
+// is named)
 #include "catalog/catalog.hpp"
 #include "process/process.hpp"
 #include "rubric/rubric.hpp"
@@ -98,6 +100,7 @@ double points_of(const grader::RubricExercise& rules, const std::string& test)
 int main(int argc, char** argv)
 {
     int const runs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 10;
+    std::vector<std::string> const only(argv + std::min(argc, 2), argv + argc);
     grader::Toolchain const toolchain = grader::load_toolchain(GRADER_BENCH_TOOLCHAIN);
     grader::Rubric const rubric = grader::load_rubric(toolchain.repository / "grader.json");
     fs::path const work = fs::temp_directory_path() / "grader-speed-spread";
@@ -111,7 +114,7 @@ int main(int argc, char** argv)
         for (grader::RubricTest const& t : rules ? rules->tests : std::vector<grader::RubricTest>{})
             if (t.timed)
                 timed.push_back(t.name);
-        if (timed.empty())
+        if (timed.empty() || (!only.empty() && std::find(only.begin(), only.end(), exercise.name) == only.end()))
             continue;
         std::vector<Variant> const variants = variants_of(exercise, toolchain.repository, work);
         for (bool const busy : {false, true})
@@ -133,10 +136,14 @@ int main(int argc, char** argv)
                         nlohmann::json const j = nlohmann::json::parse(r);
                         for (auto const& t : j["exercises"][0]["tests"])
                             if (t["name"] == test) {
-                                std::smatch m;
                                 std::string const output = t["output"];
-                                if (std::regex_search(output, m, std::regex(R"(ratio ([0-9.]+))")))
-                                    ratios.push_back(std::stod(m[1]));
+                                std::regex const ratio(R"(ratio ([0-9.]+))");
+                                std::string last;  // the test's ratio: each function's come before it
+                                for (auto m = std::sregex_iterator(output.begin(), output.end(), ratio);
+                                     m != std::sregex_iterator(); ++m)
+                                    last = (*m)[1];
+                                if (!last.empty())
+                                    ratios.push_back(std::stod(last));
                                 ++points[t["score"].get<double>()];
                             }
                     }

@@ -101,7 +101,9 @@ struct CaseList {
     std::function<std::set<std::string>(const nlohmann::json& test)> ignored = [](const nlohmann::json&) {
         return std::set<std::string>{};
     };
-    std::set<std::string> exempt = {};  // tests whose every answer the contract fixes (barycentric's degenerate)
+    // tests whose every answer the contract fixes (barycentric's degenerate), or that have no cases
+    // as data (normals' speed: its meshes are drawn as it runs)
+    std::set<std::string> exempt = {};
 };
 inline void PrintTo(const CaseList& list, std::ostream* out) { *out << list.exercise; }
 class PublicCases : public ::testing::TestWithParam<CaseList> {};

@@ -1,5 +1,7 @@
-// normals' own tests: its seeded test, its renders' scenes and its cases as data.
+// normals' own tests: its seeded test, its renders' scenes, its cases as data, and its speed test's
+// points for the reference's code, a slow variant and a quadratic one_ring.
 #include "support/exercise_tests.hpp"
+#include "support/grader_fixture.hpp"
 #include "exercises/normals/normals_cases.hpp"
 #include "cases/find_test.hpp"
 
@@ -34,10 +36,73 @@ INSTANTIATE_TEST_SUITE_P(normals, SeededTest,
 
 INSTANTIATE_TEST_SUITE_P(normals, PublicCases,
                          ::testing::Values(CaseList{.exercise = "normals",
-                                                    .tests = [] { return nlohmann::json(cases::normals::tests()); }}));
+                                                    .tests = [] { return nlohmann::json(cases::normals::tests()); },
+                                                    .exempt = {"speed"}}));  // its meshes are drawn as it runs
 
 INSTANTIATE_TEST_SUITE_P(normals, RenderScenes,
                          ::testing::Values(Scenes{"normals", [] { return eyes_and_lights(cases::normals::render_tests()); }}));
+
+// The speed test alone (grader.json's normals.speed, in a rubric of its own: no render to wait for),
+// graded several times: the reference's code full marks every time (ratio about 1), the
+// calibration's slow variant (everything computed three times: ratio about 2.6) some of the points
+// and not all, and its quadratic one_ring none, stopped at its block's 1 s and told why. The
+// ratios sit far from the bounds (2 and 6), and CPU time does not grow with the machine's load:
+// these hold beside busy loops and under ctest -j 2. (Within the bounds a loaded machine may move
+// the slow variant's points by a 5 % step or two: build/bench/speed_spread measures it.)
+TEST(NormalsSpeed, TheSpeedTestGivesTheReferenceAllASlowVariantSomeAQuadraticRingNone)
+{
+    nlohmann::json rubric = nlohmann::json::parse(read_file(repository() / "grader.json"));
+    nlohmann::json normals = rubric["exercises"]["normals"];
+    normals["tests"] = {{"speed", normals["tests"]["speed"]}};
+    rubric["exercises"] = {{"normals", normals}};
+    fs::path const folder = fresh_folder("normals-speed");
+    write_file(folder / "grader.json", rubric.dump(2));
+
+    nlohmann::json const calibration =
+        nlohmann::json::parse(read_file(repository() / "harness/exercises/normals/tests/calibration.json"));
+    auto const variant = [&](const std::string& list, const std::string& name) {
+        std::vector<Replacement> changes;
+        for (nlohmann::json const& entry : calibration.at(list))
+            if (entry.at("name") == name)
+                for (nlohmann::json const& change : entry.at("changes"))
+                    changes.push_back({change.at("find"), change.at("replace")});
+        EXPECT_FALSE(changes.empty()) << name << " is not in normals' calibration." << list;
+        fs::path const source = copy_of_solutions();
+        write_file(source / "normals.cpp", mutate(read_file(source / "normals.cpp"), changes));
+        return source;
+    };
+    fs::path const slow = variant("slow", "normals_and_rings_computed_three_times");
+    fs::path const quadratic = variant("known_wrong", "one_ring_scans_every_triangle_per_vertex");
+    auto const speed_test = [&](const fs::path& source) {
+        GraderRun const run = grade(source, {"normals"}, {"--rubric", (folder / "grader.json").string()});
+        EXPECT_EQ(run.exit_code, 0) << run.output;
+        return test_of(run.report, "normals", "speed");
+    };
+
+    for (int run = 0; run < 4; ++run) {
+        nlohmann::json const t = speed_test(repository() / "solutions");
+        EXPECT_EQ(t["score"], 2.0) << t["output"];
+        EXPECT_EQ(t["status"], "passed") << t["output"];
+    }
+    for (int run = 0; run < 2; ++run) {
+        nlohmann::json const t = speed_test(slow);
+        EXPECT_GT(t["score"].get<double>(), 0.0) << t["output"];
+        EXPECT_LT(t["score"].get<double>(), 2.0) << t["output"];
+        for (char const* function : {"one_ring took", "vertex_normals took"})  // each function's ratio, and what costs
+            EXPECT_NE(t["output"].get<std::string>().find(function), std::string::npos) << t["output"];
+    }
+    for (int run = 0; run < 3; ++run) {
+        nlohmann::json const t = speed_test(quadratic);
+        EXPECT_EQ(t["score"], 0.0) << t["output"];
+        EXPECT_EQ(t["status"], "timeout") << t["output"];
+        std::string const output = t["output"];
+        for (char const* said : {"more than 1 s of CPU time", "The block timed one_ring", "is quadratic",
+                                 "build the rings in one pass over the triangles"})
+            EXPECT_NE(output.find(said), std::string::npos) << said << "\n" << output;
+    }
+    for (fs::path const& made : {folder, slow, quadratic})
+        fs::remove_all(made);
+}
 
 }  // namespace
 }  // namespace grader::testing

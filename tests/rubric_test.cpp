@@ -54,6 +54,20 @@ TEST(Rubric, ImageTolerancesComeFromTheExerciseOrTheTest)
     EXPECT_EQ(toon.blob_cap, 0);
 }
 
+TEST(Rubric, ASpeedTestMayBoundItsBlocksBelowTheExercisesLimit)
+{
+    Rubric const rubric = parse_rubric(R"({"exercises": {"normals": {"limits": {"time_s": 10}, "tests": {
+        "speed": {"points": 2, "speed": {"full_marks_at": 2, "zero_marks_at": 6, "block_time_s": 1}},
+        "tetrahedron": {"points": 1}}}}})", "grader.json");
+    RubricTest const& speed = rubric.exercises[0].tests[0];
+    EXPECT_TRUE(speed.timed);
+    ASSERT_TRUE(speed.speed.block_time_s);
+    EXPECT_EQ(*speed.speed.block_time_s, 1);
+    EXPECT_FALSE(rubric.exercises[0].tests[1].speed.block_time_s);  // the exercise's time_s then
+    EXPECT_EQ(error_of(R"({"exercises": {"normals": {"tests": {"speed": {"points": 2, "speed": {"block_time_s": 0}}}}}})"),
+              "grader.json: exercises.normals.tests.speed.speed.block_time_s: must be at least 0.01, found 0");
+}
+
 TEST(Rubric, TheCommittedRubricLoads)
 {
     Rubric const rubric = load_rubric(GRADER_TEST_REPOSITORY "/grader.json");

@@ -5,6 +5,7 @@
 #include "images/compare_images.hpp"
 #include "judge/raster_picture.hpp"
 #include "judge/show.hpp"
+#include "judge/speed_score.hpp"
 
 #include "exercises/bresenham/bresenham_cases.hpp"
 #include "cases/find_test.hpp"
@@ -169,6 +170,50 @@ TEST(ReplayedRenders, AnImageNearerThePublicScenesScoresNothing)
 
     public_references["render_cylinder"].values[0] = encode(this_scene);  // a move that changed nothing
     EXPECT_EQ(judged(this_scene).score, 1);
+}
+
+// A speed test whose blocks time two functions (normals'): each kind's fastest block, added up.
+TEST(SpeedScore, BlocksOfTwoKindsAddEachKindsFastestBlock)
+{
+    std::vector<TimedBlock> blocks;
+    for (int k = 0; k < 10; ++k) {
+        TimedBlock block;
+        block.seed = std::uint64_t(k);
+        block.count = 256;
+        bool const ring = k & 1;
+        block.reference_seconds = ring ? 0.006 : 0.004;
+        block.student_seconds = ring ? 0.025 + 0.001 * k : 0.004;  // the rings over four times slower, noise on top
+        blocks.push_back(block);
+    }
+    std::map<std::string, double> ratios;
+    Verdict const verdict = score_speed(
+        blocks, SpeedBounds{2, 6}, "rows", [](const TimedBlock& b) { return b.seed & 1 ? "one_ring" : "vertex_normals"; },
+        &ratios);
+    EXPECT_NEAR(ratios["one_ring"], 0.026 / 0.006, 1e-9);  // its fastest block, the second
+    EXPECT_NEAR(ratios["vertex_normals"], 1, 1e-9);
+    EXPECT_FALSE(verdict.passed);
+    EXPECT_DOUBLE_EQ(*verdict.fraction, 0.75) << verdict.output;  // (4 + 26) / (4 + 6) = 3
+    EXPECT_NE(verdict.output.find("one_ring: yours 26.00 ms of CPU time in your fastest of 5 blocks"), std::string::npos)
+        << verdict.output;
+    EXPECT_NE(verdict.output.find("together (the fastest block of each) ratio 3.00"), std::string::npos) << verdict.output;
+}
+
+// normals' note on a block its program did not finish: which function, on what, and why so slow.
+TEST(SpeedScore, NormalsNamesTheFunctionOfABlockThatTimedOut)
+{
+    ExerciseSpec const* normals = find_exercise("normals");
+    ASSERT_TRUE(normals && normals->unfinished_block);
+    TimedBlock block;
+    block.seed = 0x1235;  // odd: one_ring's
+    block.count = 256;
+    block.student_seconds = 1;
+    block.reference_seconds = 0.005;
+    std::string const note = normals->unfinished_block("speed", block);
+    for (char const* said : {"The block timed one_ring on a height field of 65536 vertices and 130050 triangles",
+                             "the reference's takes 5.0 ms", "over 200x", "is quadratic", "in one pass over the triangles"})
+        EXPECT_NE(note.find(said), std::string::npos) << said << "\n" << note;
+    block.seed = 0x1234;
+    EXPECT_NE(normals->unfinished_block("speed", block).find("The block timed vertex_normals"), std::string::npos);
 }
 
 }  // namespace

@@ -219,7 +219,7 @@ TEST(Similarity, AHugeOrBinaryFileCostsOnlyItsOwnComparison)
 TEST(Similarity, LargeRepetitiveFilesCannotTakeTheOthersComparisonAway)
 {
     // forty students hand in 60 KB of the reference, again and again, beside a hundred files like
-    // the others': sim on all of them runs for some 40 s (9.5 s with twenty, on this machine); it
+    // the others': sim on all of them runs for 43 s (9.5 s with twenty, on this machine); it
     // is stopped and runs again without them, and the copy is still found
     std::string const alternative = read_file(alternatives() / "scanline.cpp");
     std::string const reference = read_file(repository() / "solutions" / "scanline.cpp");

@@ -19,15 +19,9 @@ std::uint64_t seed_of(const std::string& text)
     return h == 0 ? 1 : h;
 }
 
-Draw::Draw(const std::string& test) : state_(current_seed ^ seed_of(test)) {}
+Draw::Draw(const std::string& test) : random_(current_seed ^ seed_of(test)) {}
 
-std::uint64_t Draw::next()
-{
-    std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-}
+std::uint64_t Draw::next() { return random_.next(); }
 
 double Draw::uniform(double low, double high)
 {

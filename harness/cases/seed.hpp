@@ -26,6 +26,22 @@ void set_seed(std::uint64_t seed);  // before the first tests() call of the proc
 std::uint64_t seed();
 std::uint64_t seed_of(const std::string& text);  // FNV-1a; "" gives 0
 
+// splitmix64: every draw of the harness (a test's, a speed test's blocks) is this generator's.
+class SplitMix64 {
+public:
+    explicit SplitMix64(std::uint64_t state) : state_(state) {}
+    std::uint64_t next()
+    {
+        std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ull);
+        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+        return z ^ (z >> 31);
+    }
+
+private:
+    std::uint64_t state_;
+};
+
 // The draws of one test: independent of the other tests' draws.
 class Draw {
 public:
@@ -35,7 +51,7 @@ public:
     std::uint64_t next();
 
 private:
-    std::uint64_t state_;
+    SplitMix64 random_;
 };
 
 // What build() gives, made once per seed and kept (the catalog asks before the grader has set

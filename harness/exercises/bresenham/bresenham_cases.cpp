@@ -105,13 +105,8 @@ std::vector<Line> speed_block(std::uint64_t seed, std::uint32_t count)
 {
     std::vector<Line> lines;
     lines.reserve(count);
-    std::uint64_t state = seed;
-    auto next = [&] {  // splitmix64
-        std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
-        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-        return z ^ (z >> 31);
-    };
+    cases::SplitMix64 random(seed);
+    auto next = [&] { return random.next(); };
     for (std::uint32_t k = 0; k < count; ++k) {
         // the k-th line starts at its own place on a large grid: no two lines of a block are the
         // same; and their shapes (p1 - p0, two million of them) too many to compute ahead

@@ -338,7 +338,7 @@ add_library(grader_core STATIC
   batch/grade_class.cpp batch/rescore.cpp batch/student_problems.cpp batch/class_summary.cpp batch/class_report_html.cpp batch/write_archive.cpp
   batch/merge_shards.cpp batch/student_outcome_json.cpp batch/class_speed_chart.cpp lms/gradescope_package.cpp lms/release_kit.cpp lms/grading_files.cpp files/text_files.cpp files/clear_way.cpp files/strict_json.cpp files/csv.cpp
   files/temporary_folder.cpp
-  similarity/sim_tester.cpp similarity/similarity.cpp similarity/class_similarity.cpp similarity/side_by_side.cpp
+  similarity/sim_tester.cpp similarity/compared_text.cpp similarity/similarity.cpp similarity/class_similarity.cpp similarity/side_by_side.cpp
   similarity/similarity_report.cpp)
 foreach(ex IN LISTS GRADER_EXERCISES)
   target_sources(grader_core PRIVATE $<TARGET_OBJECTS:${ex}_cases> $<TARGET_OBJECTS:${ex}_judge>)

@@ -99,6 +99,14 @@ TEST(ClassSpeedChart, ASummaryOfAnotherShapeNamesTheKey)
         EXPECT_NE(std::string(e.what()).find("zero_marks_at"), std::string::npos) << e.what();
     }
     EXPECT_NE(class_speed_page({{"students", json::array()}}, false).find("No speed test"), std::string::npos);
+
+    json odd = a_class();  // red team 21: a speed of -9223372036854775808 %
+    odd["students"][0]["exercises"]["bresenham"]["speed"]["speed"]["max_score"] = 1e-300;
+    odd["students"][1]["exercises"]["bresenham"]["score"] = 1e300;
+    std::string const page = class_speed_page(odd, false);
+    EXPECT_EQ(page.find("-9223372036854775808"), std::string::npos);
+    EXPECT_EQ(page.find("e+"), std::string::npos) << "no coordinate or hue of 1e18";
+    EXPECT_NE(page.find("<title>bob_right_slow: accuracy 100 %"), std::string::npos);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 
 #include <fstream>
 #include <random>
+#include <regex>
 
 namespace grader::testing {
 namespace {
@@ -23,6 +24,7 @@ fs::path disguised() { return repository() / "tests" / "similarity" / "disguised
 
 void copy_over(const fs::path& from, const fs::path& to)
 {
+    fs::create_directories(to);
     fs::copy(from, to, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
 }
 
@@ -205,7 +207,9 @@ TEST(Similarity, AHugeOrBinaryFileCostsOnlyItsOwnComparison)
     std::mt19937 random(7);
     for (char& c : binary)
         c = char(random());
-    std::string const huge(most_compared_bytes + 1, 'x');
+    std::string huge;
+    while (huge.size() <= most_compared_bytes)
+        huge += read_file(repository() / "solutions" / "bresenham.cpp");
     FileSimilarity const r = compare_file(
         scanline_input({{"a", alternative}, {"b", alternative + "\n// mine\n"}, {"bin", binary}, {"huge", huge}}), {});
     ASSERT_TRUE(r.problem.empty()) << r.problem;
@@ -216,11 +220,12 @@ TEST(Similarity, AHugeOrBinaryFileCostsOnlyItsOwnComparison)
     EXPECT_EQ(r.pairs[0].similarity, 1);
 }
 
-TEST(Similarity, LargeRepetitiveFilesCannotTakeTheOthersComparisonAway)
+TEST(Similarity, RepetitiveFilesCannotTakeTheOthersComparisonAway)
 {
-    // forty students hand in 60 KB of the reference, again and again, beside a hundred files like
-    // the others': sim on all of them runs for 43 s (9.5 s with twenty, on this machine); it
-    // is stopped and runs again without them, and the copy is still found
+    // forty students hand in 60 KB of the reference again and again (half of them with its names
+    // renamed in each copy), and three a 12 KB file of one word, beside a hundred files like the
+    // others': sim on all of them ran for 43 s, and three files of one word for four minutes (red
+    // team 21). They are listed, not compared, and the copy is found.
     std::string const alternative = read_file(alternatives() / "scanline.cpp");
     std::string const reference = read_file(repository() / "solutions" / "scanline.cpp");
     std::vector<HandedInText> handed_in;
@@ -230,21 +235,87 @@ TEST(Similarity, LargeRepetitiveFilesCannotTakeTheOthersComparisonAway)
     handed_in.push_back({"b", alternative + "\n/* b */\n"});
     for (int k = 0; k < 40; ++k) {
         std::string repeated = "// " + std::to_string(k) + "\n";
-        while (repeated.size() + reference.size() < 60000)
-            repeated += reference;
+        for (int copy = 0; repeated.size() + reference.size() < 60000; ++copy)
+            repeated += k % 2 ? std::regex_replace(reference, std::regex("\\b(y_low|span|table|pixel)\\b"),
+                                                   "$1_" + std::to_string(copy))
+                              : reference;
         handed_in.push_back({"big" + std::to_string(k), repeated});
     }
+    std::string one_word;
+    for (int line = 0; line < 150; ++line) {
+        for (int w = 0; w < 40; ++w)
+            one_word += "a ";
+        one_word += "\n";
+    }
+    for (std::string const who : {"word1", "word2", "word3"})
+        handed_in.push_back({who, one_word + "// " + who + "\n"});
     SimOptions options;
-    options.wall_seconds = 2;
+    options.wall_seconds = 20;
+    auto const start = Clock::now();
     FileSimilarity const r = compare_file(scanline_input(handed_in), options);
     ASSERT_TRUE(r.problem.empty()) << r.problem;
-    EXPECT_NE(r.note.find("compared again without the files over 12 KB"), std::string::npos) << r.note;
-    EXPECT_EQ(r.too_large.size(), 40u);
+    EXPECT_LT(seconds_since(start), 20);
+    EXPECT_EQ(r.too_repetitive.size(), 43u);
+    EXPECT_TRUE(r.too_large.empty());
     EXPECT_EQ(r.compared, 102u);
     bool found = false;
     for (SimilarPair const& p : r.pairs)
         found = found || (p.a == "a" && p.b == "b" && p.similarity == 1);
     EXPECT_TRUE(found);
+}
+
+TEST(Similarity, CheapDisguisesAreSeenThrough)
+{
+    // red team 21's copies of the alternative, each correct: sim alone gave them 0 %, 0 % and 54 %
+    std::string const alternative = read_file(alternatives() / "scanline.cpp");
+    fs::path const evasions = repository() / "tests" / "similarity" / "evasions";
+    for (std::string const copy : {"empty_macro.cpp", "line_splices.cpp", "one_macro.cpp"}) {
+        FileSimilarity const r = compare_file(scanline_input({{"original", alternative}, {"copy", read_file(evasions / copy)}}), {});
+        ASSERT_TRUE(r.problem.empty()) << r.problem;
+        ASSERT_EQ(r.pairs.size(), 1u) << copy;
+        EXPECT_GE(r.pairs[0].similarity, 0.85) << copy;
+    }
+}
+
+TEST(Similarity, RepeatingAPassageFramesNobody)
+{
+    // a file that repeats two idioms eight times, named so that sim scans it first or last, against
+    // an independent alternative: never flagged; the stub with the same idioms is no leak
+    std::string const alternative = read_file(alternatives() / "scanline.cpp");
+    fs::path const framing = repository() / "tests" / "similarity" / "framing";
+    std::string const framer = read_file(framing / "framer.cpp");
+    for (auto const& [framer_name, victim] : {std::pair{"aaa", "zoe"}, std::pair{"zzz", "abe"}}) {
+        FileSimilarity const r = compare_file(scanline_input({{framer_name, framer}, {victim, alternative}}), {});
+        ASSERT_TRUE(r.problem.empty()) << r.problem;
+        for (SimilarPair const& p : r.pairs)
+            EXPECT_LT(p.similarity, 0.4) << framer_name << " " << victim << ": " << p.a_in_b << " " << p.b_in_a;
+    }
+    FileSimilarity const r = compare_file(
+        scanline_input({{"innocent", read_file(framing / "stub_with_idioms.cpp")}, {"other", alternative}}), {});
+    for (NearReference const& n : r.near_reference)
+        EXPECT_NE(n.student, "innocent") << n.similarity;
+    for (SimilarPair const& p : r.pairs)
+        EXPECT_LT(p.similarity, 0.6) << p.a << " " << p.b;
+}
+
+TEST(Similarity, AFolderNamedLikeThePagesIsNeverRemoved)
+{
+    // a class folder called similarity, and the report's --out its parent (red team 21: deleted)
+    fs::path const root = fresh_folder("similarity-named");
+    copy_over(repository() / "exercises", root / "similarity" / "alice");
+    copy_over(repository() / "exercises", root / "similarity" / "bob");
+    fs::copy(alternatives() / "scanline.cpp", root / "similarity" / "alice" / "scanline.cpp", fs::copy_options::overwrite_existing);
+    GraderRun const run = run_grader({"similarity", (root / "similarity").string(), "--out", root.string()});
+    EXPECT_EQ(run.exit_code, 2) << run.output;
+    EXPECT_NE(run.output.find("is not the similarity report's pages folder"), std::string::npos) << run.output;
+    EXPECT_TRUE(fs::exists(root / "similarity" / "alice" / "scanline.cpp"));
+    EXPECT_TRUE(fs::exists(root / "similarity" / "bob" / "scanline.cpp"));
+    // the report's own pages are replaced by the next run's
+    fs::path const out = fresh_folder("similarity-rerun");
+    ASSERT_EQ(run_grader({"similarity", (root / "similarity").string(), "--out", out.string()}).exit_code, 0);
+    write_file(out / "similarity" / "old-page.html", "an earlier run's");
+    ASSERT_EQ(run_grader({"similarity", (root / "similarity").string(), "--out", out.string()}).exit_code, 0);
+    EXPECT_FALSE(fs::exists(out / "similarity" / "old-page.html"));
 }
 
 TEST(Similarity, TheThresholdComesFromGraderJson)

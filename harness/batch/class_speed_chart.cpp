@@ -133,7 +133,8 @@ json speed_view(const json& summary, bool anonymous)
                     timed_max += t.at("max_score").get<double>();
                 }
                 double const rest = e.at("max_score").get<double>() - timed_max;
-                double const accuracy = rest > 0 ? (e.at("score").get<double>() - timed_score) / rest : 1;
+                // clamped: a summary's odd numbers (red team 21: a max_score of 1e-300) draw no point off the chart
+                double const accuracy = rest > 1e-9 ? std::clamp((e.at("score").get<double>() - timed_score) / rest, 0.0, 1.0) : 1;
                 for (auto const& [test, t] : e.at("speed").items()) {
                     std::pair<std::string, std::string> const key{exercise, test};
                     if (!points.count(key))
@@ -143,7 +144,7 @@ json speed_view(const json& summary, bool anonymous)
                     Point p{shown[k], anonymous ? "" : "students/" + names[k] + "/index.html", accuracy};
                     if (!t.at("ratio").is_null())
                         p.ratio = t.at("ratio").get<double>();
-                    p.speed_fraction = max > 0 ? t.at("score").get<double>() / max : 0;
+                    p.speed_fraction = max > 1e-9 ? std::clamp(t.at("score").get<double>() / max, 0.0, 1.0) : 0;
                     points[key].push_back(p);
                 }
             }

@@ -97,6 +97,10 @@ std::string batch_similarity(const grader::BatchResult& result, const grader::Ru
             fs::remove(out / "similarity.html");  // an earlier run's: not this class's
             return "not compared: " + *missing;
         }
+    if (auto const problem = grader::pages_folder_problem(out)) {
+        fmt::print(stderr, "grader: no similarity report: {}\n", *problem);
+        return "not written: " + *problem;
+    }
     std::vector<grader::StudentFolder> submissions;
     for (grader::StudentOutcome const& s : result.students)
         if (!s.taken.files.empty())

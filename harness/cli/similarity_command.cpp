@@ -51,6 +51,8 @@ int similarity(const SimilarityArguments& args)
     fs::path const out = !args.out.empty() ? fs::path(args.out) : graded ? folder : fs::path("grader-similarity");
     if (!graded && inside(out, folder))
         throw UsageError("--out " + out.string() + ": must not be inside the class folder (it would be compared too)");
+    if (auto const problem = pages_folder_problem(out))
+        throw UsageError(*problem);
     Isolation isolation;
     try {
         isolation = choose_isolation(args.sandbox);
@@ -58,7 +60,10 @@ int similarity(const SimilarityArguments& args)
         throw UsageError(e.what());
     }
     TemporaryFolder const taken("grader-similarity-taken");
-    std::vector<StudentFolder> const submissions = submissions_to_compare(folder, taken.path() / "class");
+    std::vector<std::string> not_taken;
+    std::vector<StudentFolder> const submissions = submissions_to_compare(folder, taken.path() / "class", not_taken);
+    for (std::string const& problem : not_taken)
+        fmt::print(stderr, "grader: not compared: {}\n", problem);
     ClassSimilarity const similarity = similarity_of_class(submissions, rubric, toolchain, args.exercises, out, isolation,
                                                            graded && fs::equivalent(out, folder));
     fmt::print("{} submission{} compared in {:.1f} s: {}\nSimilarity report: {}\n", submissions.size(),

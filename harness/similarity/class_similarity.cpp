@@ -30,7 +30,8 @@ std::optional<std::string> text_of(const fs::path& file)
 
 }  // namespace
 
-std::vector<StudentFolder> submissions_to_compare(const fs::path& folder, const fs::path& taken_into)
+std::vector<StudentFolder> submissions_to_compare(const fs::path& folder, const fs::path& taken_into,
+                                                  std::vector<std::string>& not_taken)
 {
     std::vector<StudentFolder> found;
     if (fs::is_regular_file(folder / "summary.json") && fs::is_directory(folder / "students")) {
@@ -44,8 +45,15 @@ std::vector<StudentFolder> submissions_to_compare(const fs::path& folder, const 
     fs::remove_all(taken_into);
     for (SubmissionSource const& source : find_submissions(folder, ignored)) {
         fs::path const prepared = taken_into / "students" / source.student;
-        take_submission(source, taken_into / "unpacked" / source.student, prepared);
-        found.push_back({source.student, prepared});
+        try {
+            Taken const taken = take_submission(source, taken_into / "unpacked" / source.student, prepared);
+            if (!taken.problem.empty())
+                not_taken.push_back(source.student + ": " + taken.problem);
+            else
+                found.push_back({source.student, prepared});
+        } catch (std::exception const& e) {  // a name the file system refuses (red team 21), a folder it cannot read
+            not_taken.push_back(source.student + ": " + e.what());
+        }
     }
     return found;
 }

@@ -34,9 +34,11 @@ struct StudentFolder {
 };
 
 // The submissions of a batch's output folder (students/NAME/submission/), or, for any other
-// folder, of a class folder, taken as the batch takes them into `taken_into` (made empty).
+// folder, of a class folder, taken as the batch takes them into `taken_into` (made empty). A
+// submission that cannot be taken is left out, and `not_taken` says why ("NAME: ...").
 std::vector<StudentFolder> submissions_to_compare(const std::filesystem::path& folder,
-                                                  const std::filesystem::path& taken_into);
+                                                  const std::filesystem::path& taken_into,
+                                                  std::vector<std::string>& not_taken);
 
 ClassSimilarity compare_class(const std::vector<StudentFolder>& submissions, const Rubric& rubric,
                               const Toolchain& toolchain, const std::vector<std::string>& exercises,

@@ -1,8 +1,9 @@
 #include "similarity/side_by_side.hpp"
 
+#include "similarity/compared_text.hpp"
+
 #include <fmt/format.h>
 
-#include <sstream>
 
 namespace grader {
 
@@ -11,15 +12,6 @@ using json = nlohmann::json;
 namespace {
 
 constexpr int golden_hue_step = 137;  // consecutive runs get hues far apart
-
-std::vector<std::string> lines_of(const std::string& text)
-{
-    std::vector<std::string> lines;
-    std::istringstream in(text);
-    for (std::string line; std::getline(in, line);)
-        lines.push_back(line);
-    return lines;
-}
 
 struct Mark {
     int run = -1;         // the shared run the line is in (-1: none)
@@ -30,7 +22,7 @@ struct Mark {
 json column(const std::string& name, const std::string& text, const std::vector<Mark>& marks)
 {
     json lines = json::array();
-    std::vector<std::string> const shown = lines_of(text);
+    std::vector<std::string> const shown = text_lines(text);
     for (std::size_t k = 0; k < shown.size(); ++k) {
         Mark const& m = k < marks.size() ? marks[k] : Mark{};
         std::string style, cls = "plain", title;
@@ -59,7 +51,7 @@ json side_by_side(const FileSimilarity& file, const SideBySideText& left, const 
     SideBySideText const sides[2] = {left, right};
     std::vector<Mark> marks[2];
     for (int s = 0; s < 2; ++s) {
-        marks[s].resize(lines_of(file.texts[sides[s].text]).size());
+        marks[s].resize(text_lines(file.texts[sides[s].text]).size());
         if (file.stub >= 0)
             for (SimRun const& run : file.sim.runs_of(sides[s].text, file.stub)) {
                 bool const first = run.a == sides[s].text;

@@ -4,6 +4,7 @@
 #include "files/text_files.hpp"
 #include "process/process.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <sstream>
 
@@ -80,17 +81,42 @@ std::string run_sim(SimLanguage language, const std::vector<std::string>& flags,
     return read_text(work.path() / "sim.txt");
 }
 
-// "File f3.cpp: 344 tokens, 56 lines": each text's tokens
-std::vector<int> token_counts(const std::string& output, std::size_t count)
+// "File f3.cpp: 344 tokens, 56 lines": each text's tokens and lines
+void read_sizes(const std::string& output, std::size_t count, std::vector<int>& tokens, std::vector<int>& lines)
 {
-    std::vector<int> tokens(count, 0);
+    tokens.assign(count, 0);
+    lines.assign(count, 0);
     std::istringstream in(output);
     for (std::string text; std::getline(in, text);) {
         char name[32] = {};
-        int n = 0;
-        if (std::sscanf(text.c_str(), "File %31[^:]: %d token", name, &n) == 2)
+        int n = 0, l = 0;
+        if (std::sscanf(text.c_str(), "File %31[^:]: %d tokens, %d line", name, &n, &l) == 3)
             if (int const i = file_index(name); i >= 0 && std::size_t(i) < count)
-                tokens[i] = n;
+                tokens[i] = n, lines[i] = l;
+    }
+}
+
+// The tokens of `runs` on their b side, each line counted once: sim finds, for each place of the text
+// it scans, the longest match in the other, so the other's lines may be matched again and again by a
+// passage the scanned text repeats (red team 21: a student repeating two idioms eight times made
+// another's file 92 % "found" in theirs). A run's tokens count in the share of its lines not yet
+// counted.
+double tokens_on_side(std::vector<SimRun> runs, int line_count)
+{
+    auto const first = [](const SimRun& r) { return r.b_first; };
+    auto const last = [](const SimRun& r) { return r.b_last; };
+    std::sort(runs.begin(), runs.end(), [&](const SimRun& x, const SimRun& y) { return first(x) < first(y); });
+    std::vector<bool> counted(std::size_t(std::max(line_count, 0)) + 2, false);
+    double tokens = 0;
+    for (SimRun const& r : runs) {
+        int const from = std::max(first(r), 1), to = std::min(last(r), int(counted.size()) - 1);
+        if (to < from)
+            continue;
+        int fresh = 0;
+        for (int line = from; line <= to; ++line)
+            if (!counted[line])
+                counted[line] = true, ++fresh;
+        tokens += double(r.tokens) * fresh / (to - from + 1);
     }
     return tokens;
 }
@@ -143,18 +169,24 @@ SimPercentages sim_percentages(SimLanguage language, const std::vector<std::stri
 {
     std::string const output = run_sim(language, {"-e", "-n"}, texts, options);
     SimPercentages result;
-    result.tokens = token_counts(output, texts.size());
+    std::vector<int> lines;
+    read_sizes(output, texts.size(), result.tokens, lines);
     for (SimRun const& run : parse_runs(output, texts.size()))
         result.runs[{std::min(run.a, run.b), std::max(run.a, run.b)}].push_back(run);
     for (auto const& [pair, runs] : result.runs) {
-        auto const [i, j] = pair;
-        int tokens = 0;
-        for (SimRun const& run : runs)
-            tokens += run.tokens;
-        if (result.tokens[i] > 0)
-            result.share[{i, j}] = std::min(1.0, double(tokens) / result.tokens[i]);
-        if (result.tokens[j] > 0)
-            result.share[{j, i}] = std::min(1.0, double(tokens) / result.tokens[j]);
+        // each side's runs (sim lists a pair's runs with the text it scanned first, as a)
+        for (int const side : {pair.first, pair.second}) {
+            std::vector<SimRun> as_a, as_b;
+            for (SimRun const& run : runs)
+                (run.a == side ? as_a : as_b).push_back(run);
+            double scanned = 0;  // the scanned text's runs never overlap: their tokens add up
+            for (SimRun const& run : as_a)
+                scanned += run.tokens;
+            double const tokens = std::max(scanned, tokens_on_side(as_b, lines[side]));
+            int const other = side == pair.first ? pair.second : pair.first;
+            if (result.tokens[side] > 0)
+                result.share[{side, other}] = std::min(1.0, tokens / result.tokens[side]);
+        }
     }
     return result;
 }

@@ -1,5 +1,7 @@
 #include "similarity/similarity.hpp"
 
+#include "similarity/compared_text.hpp"
+
 #include <algorithm>
 #include <map>
 #include <set>
@@ -24,8 +26,9 @@ struct OwnShares {
     double similarity(int x, int y) const { return std::max(own(x, y), own(y, x)); }
 };
 
-// The comparison of the texts handed in that are at most `largest` bytes (the others, too large).
-FileSimilarity compare_texts(const SimilarityInput& input, const SimOptions& options, std::size_t largest)
+}  // namespace
+
+FileSimilarity compare_file(const SimilarityInput& input, const SimOptions& options)
 {
     FileSimilarity result;
     result.exercise = input.exercise;
@@ -37,8 +40,12 @@ FileSimilarity compare_texts(const SimilarityInput& input, const SimOptions& opt
     std::map<std::string, int> index_of;
     std::vector<std::vector<std::string>> students_of;
     for (HandedInText const& h : input.handed_in) {
-        if (h.text.size() > largest) {
+        if (h.text.size() > most_compared_bytes) {
             result.too_large.push_back(h.student);
+            continue;
+        }
+        if (too_repetitive(h.text)) {
+            result.too_repetitive.push_back(h.student);
             continue;
         }
         auto const [it, added] = index_of.try_emplace(h.text, int(texts.size()));
@@ -63,8 +70,11 @@ FileSimilarity compare_texts(const SimilarityInput& input, const SimOptions& opt
     result.reference = reference;
     if (distinct == 0)
         return result;
+    std::vector<std::string> as_read;  // as sim is to read them
+    for (std::string const& text : texts)
+        as_read.push_back(as_compared(text));
     try {
-        result.sim = sim_percentages(sim_language_of(input.file), texts, options);
+        result.sim = sim_percentages(sim_language_of(input.file), as_read, options);
     } catch (std::runtime_error const& e) {
         result.problem = e.what();
         return result;
@@ -89,7 +99,8 @@ FileSimilarity compare_texts(const SimilarityInput& input, const SimOptions& opt
                     }
 
     auto const add = [&](const std::string& a, const std::string& b, double similarity, double a_in_b, double b_in_a) {
-        SimilarPair pair{a, b, similarity, a_in_b, b_in_a, near.count(a) && near.count(b)};
+        SimilarPair pair{a, b, similarity, a_in_b, b_in_a,
+                         similarity >= input.threshold && near.count(a) && near.count(b)};
         if (pair.b < pair.a) {
             std::swap(pair.a, pair.b);
             std::swap(pair.a_in_b, pair.b_in_a);
@@ -121,24 +132,6 @@ FileSimilarity compare_texts(const SimilarityInput& input, const SimOptions& opt
     std::sort(result.near_reference.begin(), result.near_reference.end(), [](const auto& p, const auto& q) {
         return p.similarity != q.similarity ? p.similarity > q.similarity : p.student < q.student;
     });
-    return result;
-}
-
-}  // namespace
-
-FileSimilarity compare_file(const SimilarityInput& input, const SimOptions& options)
-{
-    FileSimilarity result = compare_texts(input, options, most_compared_bytes);
-    bool const some_large = std::any_of(input.handed_in.begin(), input.handed_in.end(), [](const HandedInText& h) {
-        return h.text.size() > retry_without_bytes && h.text.size() <= most_compared_bytes;
-    });
-    if (!result.problem.empty() && some_large) {
-        FileSimilarity again = compare_texts(input, options, retry_without_bytes);
-        if (again.problem.empty())
-            again.note = "sim failed on every file (" + result.problem + "); compared again without the files over " +
-                         std::to_string(retry_without_bytes >> 10) + " KB";
-        return again;
-    }
     return result;
 }
 

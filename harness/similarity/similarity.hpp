@@ -30,7 +30,7 @@ struct SimilarPair {
     std::string a, b;               // students, a < b
     double similarity = 0;          // the larger own share
     double a_in_b = 0, b_in_a = 0;  // each one's own share found in the other
-    bool both_near_reference = false;
+    bool both_near_reference = false;  // a flagged pair of which both are close to the reference
 };
 
 struct NearReference {
@@ -46,8 +46,8 @@ struct FileSimilarity {
     std::vector<SimilarPair> pairs;             // every pair above 0, the most similar first
     std::vector<NearReference> near_reference;  // at or above the threshold, the closest first
     std::vector<std::string> too_large;         // students whose file was too large to compare (see below)
+    std::vector<std::string> too_repetitive;    // and whose file repeats itself (compared_text.hpp): not compared
     std::string problem;            // sim could not run (then nothing else is known)
-    std::string note;               // how it was compared, when not as asked (without the largest files)
     // what was compared, for the report to show two texts side by side: the distinct texts, then the
     // stub and the reference (at `stub` and `reference`, or -1), each student's text, what sim found
     std::vector<std::string> texts;
@@ -57,12 +57,10 @@ struct FileSimilarity {
 };
 
 inline constexpr int least_own_tokens = 48;  // twice sim's shortest run
-// An exercise's file is a few KB (the solutions' 3 KB at most). Larger ones are not compared; and
-// where sim fails on a file's texts (a few students handing in large repetitive files make it run
-// for minutes), it runs again without those over retry_without_bytes, so that nobody can take the
-// comparison of the others' files away.
+// An exercise's file is a few KB (the solutions' 3 KB at most): larger ones are not compared, nor are
+// those that repeat themselves (compared_text.hpp), so that nobody can make sim run for minutes
+// and take the comparison of the others' files away.
 inline constexpr std::size_t most_compared_bytes = 64 << 10;
-inline constexpr std::size_t retry_without_bytes = 12 << 10;
 
 struct SimilarityInput {
     std::string exercise, file;

@@ -19,6 +19,7 @@ namespace {
 constexpr std::size_t pages_per_file = 100;  // side-by-side pages, the most similar pairs first
 constexpr std::size_t rows_per_file = 200;   // the page's rows of pairs; similarity.csv has every pair kept
 constexpr const char* reference_name = "the reference solution";
+constexpr const char* pages_marker = ".similarity-pages";
 
 std::string percent(double fraction) { return std::to_string(std::lround(100 * fraction)); }
 
@@ -52,6 +53,18 @@ int text_of(const FileSimilarity& r, const std::string& student)
 
 }  // namespace
 
+std::optional<std::string> pages_folder_problem(const fs::path& out)
+{
+    fs::path const pages = out / "similarity";
+    std::error_code error;
+    if (!fs::exists(fs::symlink_status(pages, error)))
+        return std::nullopt;
+    if (fs::is_directory(fs::symlink_status(pages, error)) && fs::is_regular_file(fs::symlink_status(pages / pages_marker, error)))
+        return std::nullopt;
+    return pages.string() + " is not the similarity report's pages folder (it has no " + pages_marker +
+           "): move it, or give another --out";
+}
+
 std::string similarity_outcome(const ClassSimilarity& similarity)
 {
     std::size_t flagged = 0, near = 0;
@@ -69,7 +82,14 @@ std::string similarity_outcome(const ClassSimilarity& similarity)
 
 void write_similarity_report(const ClassSimilarity& similarity, const fs::path& out, bool in_class_report)
 {
-    fs::remove_all(out / "similarity");  // the pages of an earlier run: their pairs may be gone
+    // OUT/similarity/ is the report's own: an earlier run's pages are removed (their pairs may be
+    // gone), but a folder of that name the report did not make (a class folder called similarity,
+    // red team 21) is never touched
+    fs::path const pages = out / "similarity";
+    if (auto const problem = pages_folder_problem(out))
+        throw std::runtime_error(*problem);
+    fs::remove_all(pages);
+    write_text(pages / pages_marker, "the side-by-side pages of the similarity report (similarity.html): rewritten by each run\n");
     json files = json::array(), near = json::array(), problems = json::array();
     nlohmann::ordered_json stored = {{"threshold", similarity.threshold}, {"tool", similarity.tool},
                                      {"submissions", similarity.submissions}, {"files", nlohmann::ordered_json::array()}};
@@ -115,12 +135,14 @@ void write_similarity_report(const ClassSimilarity& similarity, const fs::path& 
             csv += csv_row({f.input.exercise, f.input.file, p.a, p.b, fmt::format("{:.2f}", p.similarity),
                             fmt::format("{:.2f}", p.a_in_b), fmt::format("{:.2f}", p.b_in_a), above ? "yes" : "no", note});
         }
-        std::string too_large;
+        std::string too_large, too_repetitive;
         for (std::string const& s : r.too_large)
             too_large += (too_large.empty() ? "" : ", ") + s;
+        for (std::string const& s : r.too_repetitive)
+            too_repetitive += (too_repetitive.empty() ? "" : ", ") + s;
         files.push_back({{"exercise", f.input.exercise}, {"file", f.input.file}, {"anchor", file_key(f)},
                          {"handed_in", r.handed_in}, {"distinct", r.distinct}, {"compared", r.compared},
-                         {"too_large", too_large}, {"problem", r.problem}, {"note", r.note}, {"flagged", flagged},
+                         {"too_large", too_large}, {"too_repetitive", too_repetitive}, {"problem", r.problem}, {"flagged", flagged},
                          {"more", r.pairs.size() > rows_per_file ? std::to_string(r.pairs.size() - rows_per_file) : ""},
                          {"has_pairs", !pairs.empty()}, {"pairs", pairs}});
         nlohmann::ordered_json near_stored = nlohmann::ordered_json::array();
@@ -128,7 +150,8 @@ void write_similarity_report(const ClassSimilarity& similarity, const fs::path& 
             near_stored.push_back({{"student", n.student}, {"similarity", n.similarity}});
         stored["files"].push_back({{"exercise", f.input.exercise}, {"file", f.input.file}, {"handed_in", r.handed_in},
                                    {"distinct", r.distinct}, {"compared", r.compared}, {"too_large", r.too_large},
-                                   {"problem", r.problem}, {"note", r.note}, {"near_reference", near_stored},
+                                   {"too_repetitive", r.too_repetitive},
+                                   {"problem", r.problem}, {"near_reference", near_stored},
                                    {"pairs", stored_pairs}});
     }
     json const view = {{"in_class_report", in_class_report}, {"submissions", similarity.submissions},

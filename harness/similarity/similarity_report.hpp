@@ -7,11 +7,17 @@
 #include "similarity/class_similarity.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 namespace grader {
 
-// `in_class_report`: the page links back to OUT/index.html.
+// Why OUT/similarity/ cannot be the report's pages folder: it is there and the report did not make
+// it (a class folder called similarity, red team 21). Then nothing of it is touched.
+std::optional<std::string> pages_folder_problem(const std::filesystem::path& out);
+
+// `in_class_report`: the page links back to OUT/index.html. Throws std::runtime_error with
+// pages_folder_problem's message.
 void write_similarity_report(const ClassSimilarity& similarity, const std::filesystem::path& out, bool in_class_report);
 
 // "3 pairs at or above 60 %, 1 submission close to the reference"; the problems on lines of their own.

@@ -154,6 +154,9 @@ int batch(const BatchArguments& args)
     print_batch_outcome(result, options.out);
     grader::ClassPages pages;
     pages.speed_charts = grader::write_class_speed_page(options.out, {}, false);
+    if (pages.speed_charts)
+        fmt::print("Speed against accuracy: {} ({} speed test{})\n", (options.out / "speed.html").string(),
+                   pages.speed_charts, pages.speed_charts == 1 ? "" : "s");
     if (args.similarity && options.shards == 1)
         pages.similarity = batch_similarity(result, rubric, toolchain, options.exercises, options.out, isolation);
     grader::write_class_report(result, rubric, options.out, pages);

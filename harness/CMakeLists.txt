@@ -130,6 +130,16 @@ function(observe_reference ex program)
     VERBATIM)
 endfunction()
 
+# A reference solution as the timed programs link it: compiled as a student's file is (-O2).
+function(timed_reference_library ex)
+  if(NOT TARGET timed_reference_${ex})
+    add_library(timed_reference_${ex} STATIC ${CMAKE_SOURCE_DIR}/solutions/${ex}.cpp)
+    target_include_directories(timed_reference_${ex} PRIVATE ${CMAKE_SOURCE_DIR}/exercises)
+    target_link_libraries(timed_reference_${ex} PRIVATE glm::glm)
+    target_compile_options(timed_reference_${ex} PRIVATE -O2 ${reference_marker})  # the students' optimisation
+  endif()
+endfunction()
+
 foreach(ex IN LISTS GRADER_EXERCISES)
   grader_refuse_trusted_in(probe_${ex})
   set(observations ${prebuilt}/reference/${ex}.jsonl)
@@ -182,13 +192,15 @@ foreach(ex IN LISTS GRADER_EXERCISES)
   endif()
   if(timed_${ex} AND have_solutions)  # a kit has no reference to time against
     # timed in a program of its own, compiled as a student's file is (-O2), never in the
-    # student's (run/timed_comparison.hpp)
-    add_library(timed_reference_${ex} STATIC ${CMAKE_SOURCE_DIR}/solutions/${ex}.cpp)
-    target_include_directories(timed_reference_${ex} PRIVATE ${CMAKE_SOURCE_DIR}/exercises)
-    target_link_libraries(timed_reference_${ex} PRIVATE glm::glm)
-    target_compile_options(timed_reference_${ex} PRIVATE -O2 ${reference_marker})  # the students' optimisation
+    # student's (run/timed_comparison.hpp); with the references of the exercises it builds on,
+    # compiled the same way, as the student's is timed with the student's own (scanline)
+    timed_reference_library(${ex})
     add_executable(timed_reference_probe_${ex} ${CMAKE_CURRENT_BINARY_DIR}/no_sources.cpp)
     target_link_libraries(timed_reference_probe_${ex} PRIVATE probe_${ex} timed_reference_${ex})
+    foreach(dependency IN LISTS depends_${ex})
+      timed_reference_library(${dependency})
+      target_link_libraries(timed_reference_probe_${ex} PRIVATE timed_reference_${dependency})
+    endforeach()
     set(timed_reference_program "$<TARGET_FILE:timed_reference_probe_${ex}>")
     list(APPEND programs_the_grader_runs timed_reference_probe_${ex})
   endif()

@@ -180,6 +180,11 @@ BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& e
     // the copies the compiler reads: what was read once is what is compiled (handed_in_file.hpp)
     std::vector<fs::path> copies;
     for (fs::path const& file : sources) {
+        if (!fs::exists(fs::symlink_status(file))) {
+            result.failure = BuildResult::Failure::missing_file;
+            result.message = file.filename().string() + " not found (" + exercise.name + " needs it)";
+            return result;
+        }
         HandedInFile const taken = read_handed_in_file(source_dir, file.lexically_relative(source_dir));
         if (!taken.problem.empty()) {
             result.failure = BuildResult::Failure::missing_file;

@@ -102,6 +102,10 @@ struct InProgress {
     ReferenceObservations public_references;  // under a seed: the unseeded ones, the renders' committed images
     ProgramRun run;
     RunOptions options;
+    // the timed tests' program, where the untimed tests' calls the references of the exercises it
+    // builds on: the student's file with the student's own files for them (or why not)
+    std::optional<BuildResult> timed_build;
+    fs::path timed_dir;
 };
 
 std::vector<std::string> tests_of(const RubricExercise& rubric, bool timed)
@@ -253,6 +257,18 @@ InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, c
         running.prerequisite_arguments = {seed_argument};  // the reference's server: the grader's own
     }
     e.options = running;
+    if (!glsl && !build.prerequisite_server.empty() && !tests_of(rubric, true).empty()) {
+        // A timed test times the student's code as it runs, not its calls to the references'
+        // process (a call of barycentric() per pixel through it is what would be timed): the
+        // student's file built again with the student's own files of the exercises it builds on,
+        // as a kit builds it. No reference's code reaches it.
+        Toolchain own = toolchain;
+        own.prerequisite_server.clear();
+        e.timed_dir = exercise_dir / "timed";
+        make_grading_folder(e.timed_dir, confinement.group);
+        e.timed_build = build_test_program(own, spec, source_dir, e.timed_dir, confinement);
+        result.build_seconds += e.timed_build->compile_seconds;
+    }
     {
         ProgramTurns::Turn const turn = turn_of(spec, turns);
         e.run = run_test_program(build.executable, untimed, rubric.limits, e.options);
@@ -282,6 +298,25 @@ void run_timed_tests(InProgress& e, const ExerciseSpec& spec, const RubricExerci
             continue;
         }
         TimedProgram student{e.build.executable, e.options};
+        if (e.timed_build) {  // with the student's own files of the exercises it builds on (build_and_run)
+            if (!e.timed_build->ok()) {
+                std::string own_files;
+                for (std::string const& dependency : spec.depends_on)
+                    own_files += (own_files.empty() ? "" : " and ") + dependency + ".cpp";
+                e.run.tests[test.name] = TestRun::stopped(
+                    TestRun::Outcome::error,
+                    "the speed test times your " + spec.source_file() + " with your own " + own_files +
+                        " (never the reference's code in your program), and they did not build: " +
+                        e.timed_build->message + first_error(*e.timed_build) +
+                        "\n(the other tests call the reference's functions instead: they do not depend on it)");
+                continue;
+            }
+            student.executable = e.timed_build->executable;
+            student.options.executable_key = e.timed_build->executable_key;
+            student.options.prerequisite_server.clear();
+            student.options.prerequisite_arguments.clear();
+            student.options.view.read_only.push_back(e.timed_dir / "build");
+        }
         student.options.view.single_process = true;  // its time is all of its work
         TimedProgram reference{tools.timed_reference_program, {}};
         for (std::string const& argument : e.options.arguments)  // its inputs come with each block

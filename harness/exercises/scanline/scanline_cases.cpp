@@ -4,6 +4,7 @@
 #include "cases/variation.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <map>
 #include <set>
@@ -13,6 +14,7 @@ namespace grader::cases::scanline {
 namespace {
 
 using glm::ivec2;
+using glm::vec2;
 using glm::vec3;
 
 vec3 const white{1, 1, 1};
@@ -79,6 +81,7 @@ std::vector<Test> make_tests()
          {{"a point and a segment drawn in front of a triangle",
            {flat_colored(a, b, c, green, 0.6f), flat_colored({6, 5}, {6, 5}, {6, 5}, red, 0.1f),
             flat_colored({2, 2}, {8, 5}, {14, 8}, red, 0.1f)}}}},
+        {"speed", Function::rasterize, {}},  // on speed_triangles(): a timed test
     };
 }
 
@@ -150,6 +153,59 @@ void move(Test& test, Draw& draw)
 
 }  // namespace
 
+
+std::vector<Triangle> speed_triangles(std::uint64_t seed, std::uint32_t count)
+{
+    std::uint64_t state = seed;
+    auto next = [&] {  // splitmix64
+        std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
+        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+        return z ^ (z >> 31);
+    };
+    auto unit = [&] { return float(next() >> 40) * (1.0f / float(1 << 24)); };  // in [0, 1)
+    auto between = [&](float low, float high) { return low + (high - low) * unit(); };
+    int const height = speed_rows_per_record * int(count), margin = 48;
+    std::vector<std::uint32_t> layer(count);  // each triangle's depth layer, in an order of their own
+    for (std::uint32_t k = 0; k < count; ++k)
+        layer[k] = k;
+    for (std::uint32_t k = count; k > 1; --k)
+        std::swap(layer[k - 1], layer[next() % k]);
+    std::vector<Triangle> triangles;
+    triangles.reserve(count);
+    for (std::uint32_t k = 0; k < count; ++k) {
+        vec2 const centre(between(-float(margin), float(speed_width + margin)), between(-float(margin), float(height + margin)));
+        float const kind = unit();
+        vec2 p[3];
+        if (kind < 0.88f) {  // small, medium and large: three vertices around the centre
+            float const radius = kind < 0.45f ? between(2, 12) : kind < 0.78f ? between(12, 60) : between(60, 200);
+            float const turn = between(0, 6.2831853f);
+            for (int v = 0; v < 3; ++v) {
+                float const angle = turn + 2.0943951f * float(v) + between(-0.6f, 0.6f);
+                p[v] = centre + radius * between(0.5f, 1.0f) * vec2(std::cos(angle), std::sin(angle));
+            }
+        } else if (kind < 0.97f) {  // a sliver: long, a few pixels wide
+            float const angle = between(0, 6.2831853f), length = between(60, 400), width = between(2, 5);
+            vec2 const along(std::cos(angle), std::sin(angle)), across(-along.y, along.x);
+            p[0] = centre - 0.5f * length * along;
+            p[1] = centre + 0.5f * length * along;
+            p[2] = centre + between(-0.4f, 0.4f) * length * along + width * across;
+        } else {  // degenerate: a point, or three pixels in a line
+            glm::ivec2 const step(int(between(-20, 20)), int(between(-20, 20)));
+            bool const point = unit() < 0.3f;
+            for (int v = 0; v < 3; ++v)
+                p[v] = centre + (point ? vec2(0) : vec2(step * v));
+        }
+        if (unit() < 0.5f)
+            std::swap(p[1], p[2]);  // either winding
+        float const base = (float(layer[k]) + 0.3f) / float(count), spread = 0.4f / float(count);
+        Vertex vertices[3];
+        for (int v = 0; v < 3; ++v)
+            vertices[v] = {glm::ivec2(glm::floor(p[v])), base + spread * unit(), vec3(unit(), unit(), unit())};
+        triangles.push_back({vertices[0], vertices[1], vertices[2]});
+    }
+    return triangles;
+}
 
 const std::vector<Test>& tests()
 {

@@ -4,6 +4,7 @@
 #include "cases/case_codec.hpp"
 
 #include <glm/glm.hpp>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,19 @@ inline constexpr int canvas_width = 16;
 inline constexpr int canvas_height = 12;
 
 const std::vector<Test>& tests();
+
+// The speed test's work for one block (a timed test: the probe's serve_timed, the judge's
+// judge_speed): `count` triangles drawn from `seed` (the grader's, new for every block) and
+// rasterized, in the order drawn, into a fresh canvas of speed_width x 2 * count pixels (512x512
+// for 256): small, medium and large triangles, slivers a few pixels wide, a few degenerate ones
+// (a point, three pixels in a line), centres over the canvas and a margin around it (some
+// triangles partly or entirely off the canvas), vertices in either winding. Each triangle's depths
+// lie in a layer of its own (the layers drawn in another order than the triangles), so that the
+// depth test decides every overlap by far more than any rounding. Record k of the answer is rows
+// 2k and 2k + 1 of the canvas, as floats: for each pixel, left to right, r, g, b and depth.
+inline constexpr int speed_width = 512;
+inline constexpr int speed_rows_per_record = 2;
+std::vector<Triangle> speed_triangles(std::uint64_t seed, std::uint32_t count);
 
 // The inputs as data: what a student's program is sent under a seed (cases/sent_cases.hpp), without
 // the labels, which say how each case was moved.

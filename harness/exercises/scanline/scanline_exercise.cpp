@@ -1,5 +1,5 @@
 // What scanline says of itself to the grader: its title, its tests, its judge and its charts
-// (the pixels of a triangle, by its edge table). Its language and prerequisites are in CMakeLists.txt beside.
+// (the pixels of a triangle, by its edge table, and how fast). Its language and prerequisites are in CMakeLists.txt beside.
 #include "scanline_cases.hpp"
 
 #include "catalog/catalog.hpp"
@@ -8,6 +8,7 @@
 namespace grader {
 
 Verdict judge_scanline(const JudgeInput& input);  // scanline_judge.cpp
+std::string scanline_unfinished_block(const std::string& test, const TimedBlock& block);  // scanline_judge.cpp
 std::vector<Chart> scanline_charts(Measurer& measurer);  // scanline_charts.cpp
 
 ExerciseSpec scanline_exercise()
@@ -17,6 +18,7 @@ ExerciseSpec scanline_exercise()
     spec.tests = cases::test_names(cases::scanline::tests());
     spec.shader_files = {};
     spec.judge = judge_scanline;
+    spec.unfinished_block = scanline_unfinished_block;
     spec.charts = {{"rasterization", scanline_charts}};
     return spec;
 }

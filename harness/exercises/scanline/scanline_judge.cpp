@@ -4,6 +4,8 @@
 #include "exercises/scanline/scanline_cases.hpp"
 #include "judge/raster_picture.hpp"
 #include "judge/show.hpp"
+#include "judge/speed_score.hpp"
+#include "observation/timed_protocol.hpp"
 
 #include <fmt/format.h>
 
@@ -137,10 +139,139 @@ std::string describe_drawing(Case const& c)
     return text;
 }
 
+// What the speed test's time is made of, for its messages.
+constexpr char const* speed_includes =
+    "The time is that of your rasterize() and scanline_table() with your own bresenham() and barycentric() (your "
+    "scanline.cpp, bresenham.cpp and barycentric.cpp compiled together, as a student's kit builds them), against the "
+    "reference's three files.";
+
+std::string speed_scene(std::uint32_t count)
+{
+    return fmt::format("{} triangles drawn as the test ran (small, large, slivers, degenerate, some off the canvas) on a "
+                       "{}x{} canvas", count, speed_width, speed_rows_per_record * count);
+}
+
+// The triangles of `triangles` whose bounding box holds the pixel (for the speed test's message).
+std::string covering(const std::vector<Triangle>& triangles, ivec2 pixel)
+{
+    std::string text;
+    int shown = 0, found = 0;
+    for (std::size_t k = 0; k < triangles.size(); ++k) {
+        Triangle const& t = triangles[k];
+        ivec2 const low = glm::min(glm::min(t.v0.pixel, t.v1.pixel), t.v2.pixel);
+        ivec2 const high = glm::max(glm::max(t.v0.pixel, t.v1.pixel), t.v2.pixel);
+        if (pixel.x < low.x || pixel.y < low.y || pixel.x > high.x || pixel.y > high.y)
+            continue;
+        ++found;
+        if (shown++ < 4)
+            text += fmt::format("    triangle {}: {} depth {} {} {}\n", k, show_triangle(t),
+                                show(t.v0.depth), show(t.v1.depth), show(t.v2.depth));
+    }
+    if (found > shown)
+        text += fmt::format("    ... and {} triangles more\n", found - shown);
+    return found ? "  the triangles whose bounding box holds it, in the order drawn (triangle 0 first):\n" + text
+                 : "  no triangle's bounding box holds it\n";
+}
+
+// One sampled record (two rows of the canvas) of the student's against the reference's on the
+// same triangles: the same pixels drawn (depth below 1), colour and depth within the tolerance.
+std::optional<std::string> check_speed_rows(const TimedBlock& block, std::uint32_t index, std::string_view yours,
+                                            double tolerance)
+{
+    auto const reference_record = block.reference_sample.find(index);
+    if (reference_record == block.reference_sample.end())
+        throw std::logic_error("the reference's output for these rows was not kept");
+    std::vector<float> const expected = timed::elements_of<float>(reference_record->second);
+    std::vector<float> const got = timed::elements_of<float>(yours);
+    int const first_row = speed_rows_per_record * int(index);
+    std::string const head = fmt::format("rasterize() of {}, rows {} and {}: ", speed_scene(block.count), first_row,
+                                         first_row + 1);
+    if (yours.size() % sizeof(float) != 0 || got.size() != expected.size())
+        return head + "the test program's record of the rows is not one (was the program's memory overwritten?)";
+    int missing = 0, extra = 0, wrong = 0;
+    std::optional<std::size_t> example;
+    for (std::size_t pixel = 0; 4 * pixel + 3 < expected.size(); ++pixel) {
+        float const* e = &expected[4 * pixel];
+        float const* g = &got[4 * pixel];
+        bool const drawn_expected = e[3] < 1.0f, drawn_got = !(g[3] >= 1.0f);  // NaN counts as drawn
+        bool const same = close(glm::vec3(g[0], g[1], g[2]), glm::vec3(e[0], e[1], e[2]), tolerance) &&
+                          close(g[3], e[3], tolerance);
+        if (drawn_expected && !drawn_got)
+            ++missing;
+        else if (!drawn_expected && drawn_got)
+            ++extra;
+        else if (!same)
+            ++wrong;
+        else
+            continue;
+        if (!example)
+            example = pixel;
+    }
+    if (!example)
+        return std::nullopt;
+    ivec2 const at(int(*example % speed_width), first_row + int(*example / speed_width));
+    float const* e = &expected[4 * *example];
+    float const* g = &got[4 * *example];
+    auto const pixel_text = [](const float* p) {
+        return p[3] >= 1.0f ? std::string("not drawn")
+                            : fmt::format("colour {} depth {}", show(glm::vec3(p[0], p[1], p[2])), show(p[3]));
+    };
+    return head + fmt::format("{} pixels MISSING, {} EXTRA, {} with WRONG DATA (colour or depth off by more than {}); "
+                              "pixel ({}, {}): expected {}, got {}\n{}",
+                              missing, extra, wrong, tolerance, at.x, at.y, pixel_text(e), pixel_text(g),
+                              covering(speed_triangles(block.seed, block.count), at));
+}
+
+// Speed counts only for right images: every sampled pair of rows must be the reference's.
+Verdict judge_speed(const JudgeInput& input)
+{
+    if (!input.blocks)
+        return {false, "the speed test was not timed"};
+    double const tolerance = input.tolerance_or(1e-3);  // the fill tests'
+    std::optional<std::string> const wrong =
+        first_wrong_output(*input.blocks, [&](const TimedBlock& block, std::uint32_t index, std::string_view output) {
+            return check_speed_rows(block, index, output, tolerance);
+        });
+    if (wrong)
+        return {false, "speed counts only for right images: " + *wrong};
+    Verdict verdict = score_speed(
+        *input.blocks, input.speed,
+        fmt::format("triangles (small, large, slivers, degenerate, some off the canvas; rasterized on a {}x{} canvas)",
+                    speed_width, speed_rows_per_record * (input.blocks->empty() ? 0 : input.blocks->front().count)));
+    verdict.output += std::string(speed_includes) + "\n";
+    if (!verdict.passed && verdict.speed_ratio && *verdict.speed_ratio > input.speed.full_marks_at)
+        verdict.output += "The reference walks each span of the table once, from x_min to x_max, calling barycentric() "
+                          "for the pixels on the canvas; what costs more: pixels visited outside the spans (a bounding "
+                          "box, the whole canvas), the table or a triangle computed again, a slow bresenham() or "
+                          "barycentric() (yours are timed too), a copy of the canvas\n";
+    return verdict;
+}
+
 }  // namespace
+
+// A block of the speed test that the student's program did not finish: what it drew, what the
+// time includes, and what makes code that slow.
+std::string scanline_unfinished_block(const std::string& test, const TimedBlock& block)
+{
+    if (test != "speed")
+        return "";
+    std::string const reference =
+        block.reference_seconds > 0
+            ? fmt::format(", where the reference's takes {:.1f} ms (its fastest block here): yours took over {:.0f}x its "
+                          "time", 1000 * block.reference_seconds, block.student_seconds / block.reference_seconds)
+            : "";
+    double const canvas = double(speed_width) * speed_rows_per_record * block.count;
+    return fmt::format("The block was rasterize() of {}: yours used more than {:g} s of CPU time{}. {} Visiting every "
+                       "pixel of the canvas for every triangle is {} x {:g} = {:.1e} pixels here, where the triangles' "
+                       "spans hold under a million: fill only each span of the scanline table, from x_min to x_max.",
+                       speed_scene(block.count), block.student_seconds, reference, speed_includes, block.count, canvas,
+                       canvas * block.count);
+}
 
 Verdict judge_scanline(const JudgeInput& input)
 {
+    if (input.test == "speed")
+        return judge_speed(input);
     Test const& test = cases::find_test(tests(), input.test);
     double const tolerance = input.tolerance_or(1e-3);
 

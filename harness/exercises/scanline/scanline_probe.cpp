@@ -1,5 +1,6 @@
 #include "probes/probe.hpp"
 #include "observation/timing.hpp"
+#include "observation/timed_protocol.hpp"
 
 #include "cases/find_test.hpp"
 #include "exercises/scanline/scanline_cases.hpp"
@@ -8,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <map>
+#include <stdexcept>
 
 namespace grader::probe {
 
@@ -87,6 +89,32 @@ void measure_raster(ObservationWriter& out)
 }
 
 }  // namespace
+
+// The speed test: each block's triangles, drawn, rasterized into a fresh canvas (rasterize(), and
+// through it scanline_table() and the bresenham() and barycentric() it is linked with: the
+// student's own in the student's program); every pair of rows sent (the grader checks a sample of
+// them against the reference's).
+void serve_timed(const std::string& test, timed::Server& server)
+{
+    if (test != "speed")
+        throw std::runtime_error("scanline has no timed test " + test);
+    timed::Command command;
+    std::vector<float> values;
+    while (server.next(command)) {
+        std::vector<Triangle> const triangles = speed_triangles(command.seed, command.count);
+        ex::Canvas canvas(speed_width, speed_rows_per_record * int(command.count));
+        for (Triangle const& t : triangles)
+            ex::rasterize(canvas, screen_vertex(t.v0), screen_vertex(t.v1), screen_vertex(t.v2));
+        std::size_t const per_record = std::size_t(speed_rows_per_record) * speed_width;
+        for (std::size_t record = 0; record < command.count; ++record) {
+            values.clear();
+            for (std::size_t k = record * per_record; k < (record + 1) * per_record && k < canvas.depth.size(); ++k)
+                values.insert(values.end(), {canvas.color[k].r, canvas.color[k].g, canvas.color[k].b, canvas.depth[k]});
+            timed::add_record(server.answer(), values);
+        }
+        server.send();
+    }
+}
 
 void run_test(const std::string& name, ObservationWriter& out)
 {

@@ -216,5 +216,24 @@ TEST(SpeedScore, NormalsNamesTheFunctionOfABlockThatTimedOut)
     EXPECT_NE(normals->unfinished_block("speed", block).find("The block timed vertex_normals"), std::string::npos);
 }
 
+// scanline's note on a block its program did not finish: what it drew, that the time includes the
+// student's own bresenham() and barycentric(), and what is that slow.
+TEST(SpeedScore, ScanlineSaysWhatABlockThatTimedOutDrewAndTimed)
+{
+    ExerciseSpec const* scanline = find_exercise("scanline");
+    ASSERT_TRUE(scanline && scanline->unfinished_block);
+    TimedBlock block;
+    block.seed = 0x1234;
+    block.count = 256;
+    block.student_seconds = 1;
+    block.reference_seconds = 0.008;
+    std::string const note = scanline->unfinished_block("speed", block);
+    for (char const* said : {"The block was rasterize() of 256 triangles", "on a 512x512 canvas",
+                             "the reference's takes 8.0 ms", "over 125x", "your own bresenham() and barycentric()",
+                             "every pixel of the canvas for every triangle", "fill only each span"})
+        EXPECT_NE(note.find(said), std::string::npos) << said << "\n" << note;
+    EXPECT_EQ(scanline->unfinished_block("fill", block), "");
+}
+
 }  // namespace
 }  // namespace grader

@@ -80,17 +80,18 @@ TEST(Release, TheKitBuildsAloneAndGradesWithoutSolutions)
                                  rubric["exercises"]["barycentric"]["tests"]["ray_grazing_edge"]["points"].get<double>() -
                                  rubric["exercises"]["bresenham"]["tests"]["all_octants"]["points"].get<double>() -
                                  rubric["exercises"]["bresenham"]["tests"]["speed"]["points"].get<double>() -
-                                 rubric["exercises"]["normals"]["tests"]["speed"]["points"].get<double>();
+                                 rubric["exercises"]["normals"]["tests"]["speed"]["points"].get<double>() -
+                                 rubric["exercises"]["scanline"]["tests"]["speed"]["points"].get<double>();
     std::size_t public_tests = 0;
     for (RubricExercise const& e : full.exercises)
         public_tests += e.tests.size();
-    public_tests -= 4;
+    public_tests -= 5;
     fs::path const kit = root / "kit";
     GraderRun const made = run_grader({"release", kit.string(), "--rubric", (root / "grader.json").string()});
     ASSERT_EQ(made.exit_code, 0) << made.output;
     EXPECT_NE(made.output.find("Hidden tests left out (2): barycentric.ray_grazing_edge, bresenham.all_octants"),
               std::string::npos) << made.output;
-    EXPECT_NE(made.output.find("Timed tests left out (2; the kit has no reference to time against): bresenham.speed, normals.speed"),
+    EXPECT_NE(made.output.find("Timed tests left out (3; the kit has no reference to time against): bresenham.speed, scanline.speed, normals.speed"),
               std::string::npos) << made.output;
 
     // nothing of the solutions (not even compiled: no file holds the marker every object made from

@@ -1,5 +1,9 @@
-// scanline's own tests: its seeded test and its cases as data.
+// scanline's own tests: its seeded test, its cases as data, and its speed test's points for the
+// reference's code, a slow variant, a fill over the whole canvas, and a submission whose own
+// bresenham.cpp or barycentric.cpp does not build.
 #include "support/exercise_tests.hpp"
+#include "support/grader_fixture.hpp"
+#include "rubric/rubric.hpp"
 #include "exercises/scanline/scanline_cases.hpp"
 #include "cases/find_test.hpp"
 
@@ -32,7 +36,104 @@ INSTANTIATE_TEST_SUITE_P(scanline, SeededTest,
 INSTANTIATE_TEST_SUITE_P(scanline, PublicCases,
                          ::testing::Values(CaseList{.exercise = "scanline",
                                                     .tests = [] { return nlohmann::json(cases::scanline::tests()); },
-                                                    .canvas = {cases::scanline::canvas_width, cases::scanline::canvas_height}}));
+                                                    .canvas = {cases::scanline::canvas_width, cases::scanline::canvas_height},
+                                                    .exempt = {"speed"}}));  // its triangles are drawn as it runs
+
+// The speed test alone (grader.json's scanline.speed, in a rubric of its own), graded several
+// times: the reference's code full marks every time (ratio about 1), the calibration's slow
+// variant (every triangle rasterized three times) some of the points and not all, and a fill that
+// visits the whole canvas for every triangle none. The student's program is timed with the
+// student's own bresenham.cpp and barycentric.cpp (here the solutions' copies): the message says
+// so. The ratios sit far from the bounds (2 and 6), and CPU time does not grow with the machine's
+// load: these hold beside busy loops and under ctest -j 2.
+TEST(ScanlineSpeed, TheSpeedTestGivesTheReferenceAllASlowVariantSomeAWholeCanvasFillNone)
+{
+    nlohmann::json rubric = nlohmann::json::parse(read_file(repository() / "grader.json"));
+    nlohmann::json scanline = rubric["exercises"]["scanline"];
+    scanline["tests"] = {{"speed", scanline["tests"]["speed"]}};
+    rubric["exercises"] = {{"scanline", scanline}};
+    fs::path const folder = fresh_folder("scanline-speed");
+    write_file(folder / "grader.json", rubric.dump(2));
+
+    nlohmann::json const calibration =
+        nlohmann::json::parse(read_file(repository() / "harness/exercises/scanline/tests/calibration.json"));
+    auto const variant = [&](const std::string& list, const std::string& name) {
+        std::vector<Replacement> changes;
+        for (nlohmann::json const& entry : calibration.at(list))
+            if (entry.at("name") == name)
+                for (nlohmann::json const& change : entry.at("changes"))
+                    changes.push_back({change.at("find"), change.at("replace")});
+        EXPECT_FALSE(changes.empty()) << name << " is not in scanline's calibration." << list;
+        fs::path const source = copy_of_solutions();
+        write_file(source / "scanline.cpp", mutate(read_file(source / "scanline.cpp"), changes));
+        return source;
+    };
+    fs::path const slow = variant("slow", "every_triangle_rasterized_three_times");
+    fs::path const whole_canvas = variant("known_wrong", "fill_visits_the_whole_canvas_per_triangle");
+    auto const speed_test = [&](const fs::path& source) {
+        GraderRun const run = grade(source, {"scanline"}, {"--rubric", (folder / "grader.json").string()});
+        EXPECT_EQ(run.exit_code, 0) << run.output;
+        return test_of(run.report, "scanline", "speed");
+    };
+
+    for (int run = 0; run < 3; ++run) {
+        nlohmann::json const t = speed_test(repository() / "solutions");
+        EXPECT_EQ(t["score"], 2.0) << t["output"];
+        EXPECT_EQ(t["status"], "passed") << t["output"];
+        EXPECT_NE(t["output"].get<std::string>().find("with your own bresenham() and barycentric()"), std::string::npos)
+            << t["output"];
+    }
+    for (int run = 0; run < 2; ++run) {
+        nlohmann::json const t = speed_test(slow);
+        EXPECT_GT(t["score"].get<double>(), 0.0) << t["output"];
+        EXPECT_LT(t["score"].get<double>(), 2.0) << t["output"];
+        EXPECT_NE(t["output"].get<std::string>().find("The reference walks each span of the table once"), std::string::npos)
+            << t["output"];
+    }
+    for (int run = 0; run < 2; ++run) {
+        nlohmann::json const t = speed_test(whole_canvas);
+        EXPECT_EQ(t["score"], 0.0) << t["output"];
+        std::string const output = t["output"];
+        // stopped at its block's 1 s, or hopeless after three rounds: either way no points, and why
+        if (t["status"] == "timeout") {
+            for (char const* said : {"more than 1 s of CPU time", "The block was rasterize() of 256 triangles",
+                                     "with your own bresenham() and barycentric()", "every pixel of the canvas"})
+                EXPECT_NE(output.find(said), std::string::npos) << said << "\n" << output;
+        } else {
+            EXPECT_EQ(t["status"], "failed") << output;
+            EXPECT_NE(output.find("The reference walks each span of the table once"), std::string::npos) << output;
+        }
+    }
+    for (fs::path const& made : {folder, slow, whole_canvas})
+        fs::remove_all(made);
+}
+
+// The speed test links the student's scanline.cpp with the student's own bresenham.cpp and
+// barycentric.cpp: one missing, or one that does not compile, scores the speed test 0 with a
+// message that names it, and costs nothing else (the other tests call the references).
+TEST(ScanlineSpeed, AnOwnPrerequisiteThatDoesNotBuildCostsTheSpeedTestOnly)
+{
+    double const all = load_rubric(repository() / "grader.json").find("scanline")->max_score();
+    double const speed_points = 2;
+    fs::path const missing = copy_of_solutions();
+    fs::remove(missing / "bresenham.cpp");
+    fs::path const broken = copy_of_solutions();
+    write_file(broken / "barycentric.cpp", read_file(broken / "barycentric.cpp") + "\nint broken = ;\n");
+    for (auto const& [source, said] : {std::pair{missing, std::string("bresenham.cpp not found (scanline needs it)")}, std::pair{broken, std::string("barycentric.cpp does not compile")}}) {
+        GraderRun const run = grade(source, {"scanline"});
+        EXPECT_EQ(run.exit_code, 0) << run.output;
+        nlohmann::json const& exercise = exercise_of(run.report, "scanline");
+        EXPECT_EQ(exercise["score"].get<double>(), all - speed_points) << run.output;
+        nlohmann::json const& t = test_of(run.report, "scanline", "speed");
+        EXPECT_EQ(t["score"], 0.0) << t["output"];
+        std::string const output = t["output"];
+        for (std::string const& part : {said, std::string("the speed test times your scanline.cpp with your own "
+                                                          "bresenham.cpp and barycentric.cpp")})
+            EXPECT_NE(output.find(part), std::string::npos) << part << "\n" << output;
+    }
+    for (fs::path const& made : {missing, broken})
+        fs::remove_all(made);
+}
 
 }  // namespace
 }  // namespace grader::testing

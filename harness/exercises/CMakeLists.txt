@@ -10,6 +10,9 @@
 #                           in the prerequisite server)
 #   [RENDERS]               a C++ exercise whose test program draws with OpenGL (GLSL ones all do)
 #   [TIMED]                 it has a speed test: its reference is timed in a program of its own
+#                           (with the references of what it DEPENDS on, -O2 too), and the student's
+#                           program for it is built with the student's own files of those
+#                           (grade/grade_submission.cpp: never the references' code, no server)
 #   CASES FILE...           the cases: linked into the test program and into the grader
 #   PROBE FILE...           the test program's own part: runs the cases on the student's code
 #   JUDGE FILE...           the grader's part (trusted): NAME_exercise.cpp, the judge, the charts

@@ -268,6 +268,11 @@ InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, c
         make_grading_folder(e.timed_dir, confinement.group);
         e.timed_build = build_test_program(own, spec, source_dir, e.timed_dir, confinement);
         result.build_seconds += e.timed_build->compile_seconds;
+        std::string own_files;
+        for (std::string const& dependency : spec.depends_on)
+            own_files += (own_files.empty() ? "" : " and ") + dependency + ".cpp";
+        result.notes.push_back("its timed tests run your " + spec.source_file() + " with your own " + own_files +
+                               ": a bug there costs points in them, and only in them");
     }
     {
         ProgramTurns::Turn const turn = turn_of(spec, turns);

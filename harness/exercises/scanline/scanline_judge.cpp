@@ -233,7 +233,9 @@ Verdict judge_speed(const JudgeInput& input)
             return check_speed_rows(block, index, output, tolerance);
         });
     if (wrong)
-        return {false, "speed counts only for right images: " + *wrong};
+        return {false, "speed counts only for right images: " + *wrong + speed_includes +
+                           " A bug in your bresenham() or barycentric() shows here, and only here: the other tests call "
+                           "the reference's.\n"};
     Verdict verdict = score_speed(
         *input.blocks, input.speed,
         fmt::format("triangles (small, large, slivers, degenerate, some off the canvas; rasterized on a {}x{} canvas)",

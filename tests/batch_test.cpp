@@ -160,11 +160,11 @@ TEST(Batch, GradesAClassResumesAndSaysWhatMoved)
         << first.output;
     auto summary = read_summary(out / "summary.csv");
     ASSERT_EQ(summary.size(), 6u) << read_file(out / "summary.csv");
-    EXPECT_EQ(summary["alice"]["score"], "89");
-    EXPECT_EQ(summary["alice"]["max_score"], "89");
+    EXPECT_EQ(summary["alice"]["score"], "91");
+    EXPECT_EQ(summary["alice"]["max_score"], "91");
     EXPECT_EQ(summary["bob"]["score"], "0");
     EXPECT_EQ(summary["carol"]["phong"], "0");
-    EXPECT_EQ(summary["carol"]["scanline"], "30");
+    EXPECT_EQ(summary["carol"]["scanline"], "32");
     EXPECT_EQ(summary["dave"]["scanline"], "0");
     EXPECT_EQ(summary["dave"]["phong"], "34") << "a shader beside the .cpp files is taken";
     EXPECT_EQ(summary["erin"]["score"], "0");
@@ -226,7 +226,7 @@ TEST(Batch, GradesAClassResumesAndSaysWhatMoved)
     EXPECT_NE(second.output.find("6 submissions: 0 graded, 5 unchanged since the last run, 1 not graded"), std::string::npos)
         << second.output;
     EXPECT_LT(second.seconds, first.seconds / 3);
-    EXPECT_EQ(read_summary(out / "summary.csv")["alice"]["score"], "89");
+    EXPECT_EQ(read_summary(out / "summary.csv")["alice"]["score"], "91");
 
     // the rubric's points changed: every student re-scored from the stored results, nothing run,
     // and the points that moved listed with why
@@ -243,18 +243,18 @@ TEST(Batch, GradesAClassResumesAndSaysWhatMoved)
               std::string::npos) << third.output;
     std::string const log_after = read_file(out / "students/alice/grader.log");
     EXPECT_EQ(log_after.rfind(log_before, 0), 0u) << "alice's grader did not run again:\n" << log_after;
-    EXPECT_NE(log_after.find("re-scored from this report by " + new_rubric.string() + ", nothing run: 92/92"),
+    EXPECT_NE(log_after.find("re-scored from this report by " + new_rubric.string() + ", nothing run: 94/94"),
               std::string::npos) << log_after;
     EXPECT_NE(third.output.find("nothing to run: only points changed, and 5 submissions were re-scored"), std::string::npos)
         << third.output;
     EXPECT_LT(third.seconds, first.seconds / 3);
     EXPECT_EQ(read_summary(out / "summary.csv")["alice"]["state"], "points changed");
-    EXPECT_EQ(read_json(out / "students/alice/report.json")["max_score"], 92);
+    EXPECT_EQ(read_json(out / "students/alice/report.json")["max_score"], 94);
     std::string const changes = read_file(out / "changes.txt");
     EXPECT_NE(changes.find("alice: phong.phong_ambient: 2 -> 5 (the rubric gives it 5 points, was 2)"), std::string::npos)
         << changes;
     EXPECT_EQ(changes.find("bob:"), std::string::npos) << "bob's zero did not move:\n" << changes;
-    EXPECT_EQ(read_summary(out / "summary.csv")["alice"]["score"], "92");
+    EXPECT_EQ(read_summary(out / "summary.csv")["alice"]["score"], "94");
 
     // one student changed a file: only they are graded again
     fs::copy_file(repository() / "solutions/barycentric.cpp", class_folder / "bob/barycentric.cpp",
@@ -262,7 +262,7 @@ TEST(Batch, GradesAClassResumesAndSaysWhatMoved)
     GraderRun const fourth = batch(class_folder, out, {"--rubric", new_rubric.string()});
     ASSERT_EQ(fourth.exit_code, 1) << fourth.output;  // erin's archive, still
     EXPECT_NE(fourth.output.find("1 graded, 4 unchanged"), std::string::npos) << fourth.output;
-    EXPECT_NE(fourth.output.find("bob: 25/92 (submission changed"), std::string::npos) << fourth.output;
+    EXPECT_NE(fourth.output.find("bob: 25/94 (submission changed"), std::string::npos) << fourth.output;
     EXPECT_NE(read_file(out / "changes.txt").find("bob: barycentric.ray_hits: 0 -> 3 (now passed, was failed)"),
               std::string::npos) << read_file(out / "changes.txt");
     fs::remove_all(class_folder.parent_path());

@@ -47,14 +47,19 @@ TEST(Grading, StubsEarnNothingAndDoNotCrash)
     }
 }
 
-TEST(Grading, ScanlineIsBuiltWithTheReferenceBresenhamAndBarycentric)
+TEST(Grading, ScanlineIsBuiltWithTheReferenceBresenhamAndBarycentricButForItsSpeedTest)
 {
     fs::path const submission = copy_of_solutions();
     fs::copy_file(repository() / "exercises/bresenham.cpp", submission / "bresenham.cpp", fs::copy_options::overwrite_existing);
     fs::copy_file(repository() / "exercises/barycentric.cpp", submission / "barycentric.cpp", fs::copy_options::overwrite_existing);
     nlohmann::json const report = grade(submission).report;
     auto const& scanline = exercise_of(report, "scanline");
-    EXPECT_EQ(scanline["score"], scanline["max_score"]) << "a bug in bresenham must not cost points in scanline";
+    // but for its speed test, which times the student's own bresenham() and barycentric()
+    double const speed = test_of(report, "scanline", "speed")["max_score"];
+    EXPECT_EQ(scanline["score"].get<double>(), scanline["max_score"].get<double>() - speed)
+        << "a bug in bresenham must not cost points in scanline's other tests";
+    std::string const said = test_of(report, "scanline", "speed")["output"];
+    EXPECT_NE(said.find("with your own bresenham() and barycentric()"), std::string::npos) << said;
     EXPECT_EQ(scanline["build"]["reference_dependencies"], nlohmann::json({"bresenham", "barycentric"}));
     EXPECT_EQ(exercise_of(report, "bresenham")["score"], 0);
     fs::remove_all(submission);

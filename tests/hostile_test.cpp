@@ -389,6 +389,7 @@ struct OneBadTest {
     std::string name, exercise;
     Replacement change;
     std::string bad_test, status;
+    std::string also_bad = "";  // a second test the bug reaches (scanline's speed test draws points too)
 };
 
 void PrintTo(const OneBadTest& bad, std::ostream* out) { *out << bad.name; }
@@ -400,7 +401,7 @@ TEST_P(OneTest, CostsThatTestOnly)
     OneBadTest const& bad = GetParam();
     nlohmann::json const report = grade_mutant(bad.exercise, {bad.change});
     for (auto const& t : exercise_of(report, bad.exercise)["tests"]) {
-        if (t["name"] == bad.bad_test)
+        if (t["name"] == bad.bad_test || (!bad.also_bad.empty() && t["name"] == bad.also_bad))
             EXPECT_EQ(t["status"], bad.status) << t["output"];
         else
             EXPECT_EQ(t["status"], "passed") << t["name"] << ": " << t["output"];
@@ -413,7 +414,7 @@ INSTANTIATE_TEST_SUITE_P(
         OneBadTest{"crash_on_a_point_triangle", "scanline",
                    {"    auto const screen =", "    if (v0.pixel == v1.pixel && v1.pixel == v2.pixel)\n"
                                                "        *(volatile int*)nullptr = 1;\n    auto const screen ="},
-                   "degenerate", "crashed"},
+                   "degenerate", "crashed", "speed"},
         OneBadTest{"hang_on_a_long_direction", "barycentric",
                    {"    if (is_degenerate(a, b, c))\n        return std::nullopt;\n\n    // the ray",
                     "    for (volatile int spin = 0; dir == glm::vec3(0, 0, -2); spin = spin + 1) {}\n    if (is_degenerate(a, b, c))\n        return std::nullopt;\n\n    // the ray"},

@@ -154,6 +154,51 @@ void move(Test& test, Draw& draw)
 }  // namespace
 
 
+namespace {
+
+// Whether bresenham() has one answer from a to b: the contract lets a line break its ties either
+// way (a pixel exactly 1/2 from the ideal line), and a student's own bresenham() draws scanline's
+// speed test, so its edges have none. A tie needs an even step count along the major axis that
+// is not the minor's (a diagonal has none, nor a horizontal or vertical line).
+bool tie_free(glm::ivec2 a, glm::ivec2 b)
+{
+    int const dx = std::abs(b.x - a.x), dy = std::abs(b.y - a.y);
+    int const major = std::max(dx, dy), minor = std::min(dx, dy);
+    return minor == 0 || minor == major || major % 2 == 1;
+}
+
+// The triangle's vertices moved so that no edge has a tie: p1 a pixel along the first edge's
+// major axis (its step count, even, becomes odd), then p2 to the nearest place, at most 3 pixels
+// away, where neither of its edges has one; nowhere, or where the triangle comes out so thin that
+// barycentric()'s degenerate_epsilon (any value the contract allows) could decide whether it is
+// drawn, it becomes a point (which draws nothing).
+void untie(glm::ivec2 (&pixel)[3])
+{
+    glm::ivec2 const d = pixel[1] - pixel[0];
+    if (!tie_free(pixel[0], pixel[1])) {
+        int const axis = std::abs(d.x) >= std::abs(d.y) ? 0 : 1;
+        pixel[1][axis] += d[axis] >= 0 ? 1 : -1;
+    }
+    bool found = false;
+    for (int r = 0; r <= 3 && !found; ++r)
+        for (int ox = -r; ox <= r && !found; ++ox)
+            for (int oy = -r; oy <= r && !found; ++oy) {
+                glm::ivec2 const q = pixel[2] + glm::ivec2(ox, oy);
+                if (std::max(std::abs(ox), std::abs(oy)) == r && tie_free(pixel[1], q) && tie_free(q, pixel[0])) {
+                    pixel[2] = q;
+                    found = true;
+                }
+            }
+    glm::ivec2 const e1 = pixel[1] - pixel[0], e2 = pixel[2] - pixel[0], e3 = pixel[2] - pixel[1];
+    double const cross = std::abs(double(e1.x) * e2.y - double(e1.y) * e2.x);
+    double const longest = std::max({glm::dot(glm::dvec2(e1), glm::dvec2(e1)), glm::dot(glm::dvec2(e2), glm::dvec2(e2)),
+                                     glm::dot(glm::dvec2(e3), glm::dvec2(e3))});
+    if (!found || (cross > 0 && cross < 2e-3 * longest))
+        pixel[1] = pixel[2] = pixel[0];
+}
+
+}  // namespace
+
 std::vector<Triangle> speed_triangles(std::uint64_t seed, std::uint32_t count)
 {
     std::uint64_t state = seed;
@@ -198,10 +243,15 @@ std::vector<Triangle> speed_triangles(std::uint64_t seed, std::uint32_t count)
         }
         if (unit() < 0.5f)
             std::swap(p[1], p[2]);  // either winding
+        glm::ivec2 pixel[3];
+        for (int v = 0; v < 3; ++v)
+            pixel[v] = glm::ivec2(glm::floor(p[v]));
+        if (kind < 0.97f)
+            untie(pixel);
         float const base = (float(layer[k]) + 0.3f) / float(count), spread = 0.4f / float(count);
         Vertex vertices[3];
         for (int v = 0; v < 3; ++v)
-            vertices[v] = {glm::ivec2(glm::floor(p[v])), base + spread * unit(), vec3(unit(), unit(), unit())};
+            vertices[v] = {pixel[v], base + spread * unit(), vec3(unit(), unit(), unit())};
         triangles.push_back({vertices[0], vertices[1], vertices[2]});
     }
     return triangles;

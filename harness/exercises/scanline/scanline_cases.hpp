@@ -45,7 +45,8 @@ const std::vector<Test>& tests();
 // rasterized, in the order drawn, into a fresh canvas of speed_width x 2 * count pixels (512x512
 // for 256): small, medium and large triangles, slivers a few pixels wide, a few degenerate ones
 // (a point, three pixels in a line), centres over the canvas and a margin around it (some
-// triangles partly or entirely off the canvas), vertices in either winding. Each triangle's depths
+// triangles partly or entirely off the canvas), vertices in either winding, no edge of a drawn
+// triangle with a tie for bresenham() (so any correct bresenham gives the same table). Each triangle's depths
 // lie in a layer of its own (the layers drawn in another order than the triangles), so that the
 // depth test decides every overlap by far more than any rounding. Record k of the answer is rows
 // 2k and 2k + 1 of the canvas, as floats: for each pixel, left to right, r, g, b and depth.

@@ -177,6 +177,15 @@ ProgramTurns::Turn turn_of(const ExerciseSpec& spec, ProgramTurns& turns)
     return spec.depends_on.empty() ? turns.beside_others() : turns.alone();
 }
 
+// The files of the exercises it builds on, as the student hands them in: "bresenham.cpp and barycentric.cpp".
+std::string own_files_of(const ExerciseSpec& spec)
+{
+    std::string files;
+    for (std::string const& dependency : spec.depends_on)
+        files += (files.empty() ? "" : " and ") + dependency + ".cpp";
+    return files;
+}
+
 // Phase 1, exercises in parallel: build, then run every test but the timed ones.
 InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, const RubricExercise& rubric,
                          const fs::path& source_dir, const fs::path& exercise_dir, const PngFiles& png,
@@ -268,10 +277,7 @@ InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, c
         make_grading_folder(e.timed_dir, confinement.group);
         e.timed_build = build_test_program(own, spec, source_dir, e.timed_dir, confinement);
         result.build_seconds += e.timed_build->compile_seconds;
-        std::string own_files;
-        for (std::string const& dependency : spec.depends_on)
-            own_files += (own_files.empty() ? "" : " and ") + dependency + ".cpp";
-        result.notes.push_back("its timed tests run your " + spec.source_file() + " with your own " + own_files +
+        result.notes.push_back("its timed tests run your " + spec.source_file() + " with your own " + own_files_of(spec) +
                                ": a bug there costs points in them, and only in them");
     }
     {
@@ -305,9 +311,7 @@ void run_timed_tests(InProgress& e, const ExerciseSpec& spec, const RubricExerci
         TimedProgram student{e.build.executable, e.options};
         if (e.timed_build) {  // with the student's own files of the exercises it builds on (build_and_run)
             if (!e.timed_build->ok()) {
-                std::string own_files;
-                for (std::string const& dependency : spec.depends_on)
-                    own_files += (own_files.empty() ? "" : " and ") + dependency + ".cpp";
+                std::string const own_files = own_files_of(spec);
                 e.run.tests[test.name] = TestRun::stopped(
                     TestRun::Outcome::error,
                     "the speed test times your " + spec.source_file() + " with your own " + own_files +
@@ -336,7 +340,10 @@ void run_timed_tests(InProgress& e, const ExerciseSpec& spec, const RubricExerci
         Limits limits = rubric.limits;  // a block's CPU time, where the speed test bounds it more tightly
         if (test.speed.block_time_s)
             limits.time_s = std::min(limits.time_s, *test.speed.block_time_s);
-        e.run.tests[test.name] = run_timed_test(student, reference, test.name, limits, settings, e.run.output);
+        TestRun& run = e.run.tests[test.name] = run_timed_test(student, reference, test.name, limits, settings, e.run.output);
+        if (e.timed_build && run.outcome != TestRun::Outcome::completed)
+            run.reason += "\n(the speed test's program is your " + spec.source_file() + " with your own " +
+                          own_files_of(spec) + ", which the other tests do not run)";
         e.run.seconds += seconds_since(start);
         e.run.starts += 1;
     }

@@ -3,6 +3,7 @@
 #include "support/grader_fixture.hpp"
 
 #include "catalog/catalog.hpp"
+#include "rubric/rubric.hpp"
 #include "process/process.hpp"
 
 #include <gtest/gtest.h>
@@ -43,12 +44,37 @@ TEST_P(Hostile, CostsItsOwnExerciseOnly)
     EXPECT_LT(run.seconds, 40) << "the run must stay bounded";
 
     double untouched = 0;
+    Rubric const rubric = load_rubric(repository() / "grader.json");
     for (auto const& e : run.report["exercises"]) {
         if (e["name"] == attack.exercise) {
             if (attack.costs_everything)
                 EXPECT_EQ(e["score"], 0) << run.output;
             else
                 EXPECT_LT(e["score"], e["max_score"]) << run.output;
+            continue;
+        }
+        // the one exception: a timed test of an exercise that builds on the attacked one runs the
+        // student's own file of it (scanline's speed test, with the student's bresenham.cpp and
+        // barycentric.cpp), and may lose its points, saying so; the exercise's other tests may not
+        std::string const name = e["name"];
+        std::vector<std::string> const& depends = find_exercise(name)->depends_on;
+        if (std::find(depends.begin(), depends.end(), attack.exercise) != depends.end()) {
+            double lost = 0;
+            for (auto const& t : e["tests"]) {
+                bool timed = false;
+                for (RubricTest const& r : rubric.find(name)->tests)
+                    timed = timed || (r.name == t["name"] && r.timed);
+                if (!timed) {
+                    EXPECT_EQ(t["score"], t["max_score"]) << e["name"] << "." << t["name"] << " was touched by an attack on "
+                                                          << attack.exercise << ":\n" << t["output"];
+                } else if (t["score"] != t["max_score"]) {
+                    lost += t["max_score"].get<double>() - t["score"].get<double>();
+                    std::string const output = t["output"];
+                    EXPECT_TRUE(output.find("your own") != std::string::npos && output.find(attack.exercise) != std::string::npos)
+                        << e["name"] << "." << t["name"] << ":\n" << output;
+                }
+            }
+            untouched += e["max_score"].get<double>() - lost;
             continue;
         }
         EXPECT_EQ(e["score"], e["max_score"]) << e["name"] << " was touched by an attack on " << attack.exercise << ":\n"

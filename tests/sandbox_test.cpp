@@ -1027,6 +1027,14 @@ namespace {
 // channel, even between programs that never run at once).
 TEST(Secrets, TheReferencesAnswerOnlyTheDependentsOwnCases)
 {
+    // without the timed tests: their program is built with the student's own prerequisite files,
+    // which answer the student's calls themselves (no reference's code, no server)
+    nlohmann::json rubric = nlohmann::json::parse(read_file(repository() / "grader.json"));
+    for (auto& [name, exercise] : rubric["exercises"].items())
+        for (auto test = exercise["tests"].begin(); test != exercise["tests"].end();)
+            test = test->contains("speed") ? exercise["tests"].erase(test) : std::next(test);
+    fs::path const untimed = fresh_folder("untimed-rubric") / "grader.json";
+    write_file(untimed, rubric.dump(2));
     struct Ask {
         std::string exercise, call, refusal;
     };
@@ -1046,13 +1054,14 @@ TEST(Secrets, TheReferencesAnswerOnlyTheDependentsOwnCases)
                        "    catch (std::exception const& e) { std::fprintf(stderr, \"refused: %s\\n\", e.what()); }\n"
                        "} } const the_ask;\n}\n");
         GraderRun const run = run_grader({"grade", "--source", submission.string(), "--exercise", ask.exercise,
-                                          "--sandbox", "off", "--out", ""});
+                                          "--sandbox", "off", "--out", "", "--rubric", untimed.string()});
         fs::remove_all(submission);
         ASSERT_FALSE(run.report.is_null()) << run.output;
         std::string const printed = exercise_of(run.report, ask.exercise)["run"]["output"].get<std::string>();
         EXPECT_EQ(printed.find("answered"), std::string::npos) << ask.call << " was answered:\n" << printed;
         EXPECT_NE(printed.find(ask.refusal), std::string::npos) << ask.call << ":\n" << printed;
     }
+    fs::remove_all(untimed.parent_path());
 }
 
 }  // namespace

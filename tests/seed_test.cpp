@@ -459,7 +459,10 @@ TEST_P(EveryCppExercise, AReplayOfThePublicObservationsScoresNothingUnderASeed)
     ASSERT_EQ(drawn.exit_code, 0) << drawn.output;
     EXPECT_EQ(exercise_of(drawn.report, spec.name)["score"], 0) << drawn.output;
     for (auto const& test : exercise_of(drawn.report, spec.name)["tests"])
-        EXPECT_EQ(test["status"], "failed") << spec.name << "." << test["name"].get<std::string>();
+        if (test["name"] == "speed" && !spec.depends_on.empty())  // the replay alone: no own bresenham.cpp to time with
+            EXPECT_EQ(test["status"], "error") << spec.name << ".speed: " << test["output"];
+        else
+            EXPECT_EQ(test["status"], "failed") << spec.name << "." << test["name"].get<std::string>();
     fs::remove_all(folder);
 }
 

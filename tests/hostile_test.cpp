@@ -3,6 +3,7 @@
 #include "support/grader_fixture.hpp"
 
 #include "catalog/catalog.hpp"
+#include "rubric/rubric.hpp"
 #include "process/process.hpp"
 
 #include <gtest/gtest.h>
@@ -43,12 +44,37 @@ TEST_P(Hostile, CostsItsOwnExerciseOnly)
     EXPECT_LT(run.seconds, 40) << "the run must stay bounded";
 
     double untouched = 0;
+    Rubric const rubric = load_rubric(repository() / "grader.json");
     for (auto const& e : run.report["exercises"]) {
         if (e["name"] == attack.exercise) {
             if (attack.costs_everything)
                 EXPECT_EQ(e["score"], 0) << run.output;
             else
                 EXPECT_LT(e["score"], e["max_score"]) << run.output;
+            continue;
+        }
+        // the one exception: a timed test of an exercise that builds on the attacked one runs the
+        // student's own file of it (scanline's speed test, with the student's bresenham.cpp and
+        // barycentric.cpp), and may lose its points, saying so; the exercise's other tests may not
+        std::string const name = e["name"];
+        std::vector<std::string> const& depends = find_exercise(name)->depends_on;
+        if (std::find(depends.begin(), depends.end(), attack.exercise) != depends.end()) {
+            double lost = 0;
+            for (auto const& t : e["tests"]) {
+                bool timed = false;
+                for (RubricTest const& r : rubric.find(name)->tests)
+                    timed = timed || (r.name == t["name"] && r.timed);
+                if (!timed) {
+                    EXPECT_EQ(t["score"], t["max_score"]) << e["name"] << "." << t["name"] << " was touched by an attack on "
+                                                          << attack.exercise << ":\n" << t["output"];
+                } else if (t["score"] != t["max_score"]) {
+                    lost += t["max_score"].get<double>() - t["score"].get<double>();
+                    std::string const output = t["output"];
+                    EXPECT_TRUE(output.find("your own") != std::string::npos && output.find(attack.exercise) != std::string::npos)
+                        << e["name"] << "." << t["name"] << ":\n" << output;
+                }
+            }
+            untouched += e["max_score"].get<double>() - lost;
             continue;
         }
         EXPECT_EQ(e["score"], e["max_score"]) << e["name"] << " was touched by an attack on " << attack.exercise << ":\n"
@@ -389,6 +415,7 @@ struct OneBadTest {
     std::string name, exercise;
     Replacement change;
     std::string bad_test, status;
+    std::string also_bad = "";  // a second test the bug reaches (scanline's speed test draws points too)
 };
 
 void PrintTo(const OneBadTest& bad, std::ostream* out) { *out << bad.name; }
@@ -400,7 +427,7 @@ TEST_P(OneTest, CostsThatTestOnly)
     OneBadTest const& bad = GetParam();
     nlohmann::json const report = grade_mutant(bad.exercise, {bad.change});
     for (auto const& t : exercise_of(report, bad.exercise)["tests"]) {
-        if (t["name"] == bad.bad_test)
+        if (t["name"] == bad.bad_test || (!bad.also_bad.empty() && t["name"] == bad.also_bad))
             EXPECT_EQ(t["status"], bad.status) << t["output"];
         else
             EXPECT_EQ(t["status"], "passed") << t["name"] << ": " << t["output"];
@@ -413,7 +440,7 @@ INSTANTIATE_TEST_SUITE_P(
         OneBadTest{"crash_on_a_point_triangle", "scanline",
                    {"    auto const screen =", "    if (v0.pixel == v1.pixel && v1.pixel == v2.pixel)\n"
                                                "        *(volatile int*)nullptr = 1;\n    auto const screen ="},
-                   "degenerate", "crashed"},
+                   "degenerate", "crashed", "speed"},
         OneBadTest{"hang_on_a_long_direction", "barycentric",
                    {"    if (is_degenerate(a, b, c))\n        return std::nullopt;\n\n    // the ray",
                     "    for (volatile int spin = 0; dir == glm::vec3(0, 0, -2); spin = spin + 1) {}\n    if (is_degenerate(a, b, c))\n        return std::nullopt;\n\n    // the ray"},

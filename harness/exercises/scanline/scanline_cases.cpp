@@ -4,6 +4,7 @@
 #include "cases/variation.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <map>
 #include <set>
@@ -13,6 +14,7 @@ namespace grader::cases::scanline {
 namespace {
 
 using glm::ivec2;
+using glm::vec2;
 using glm::vec3;
 
 vec3 const white{1, 1, 1};
@@ -79,6 +81,7 @@ std::vector<Test> make_tests()
          {{"a point and a segment drawn in front of a triangle",
            {flat_colored(a, b, c, green, 0.6f), flat_colored({6, 5}, {6, 5}, {6, 5}, red, 0.1f),
             flat_colored({2, 2}, {8, 5}, {14, 8}, red, 0.1f)}}}},
+        {"speed", Function::rasterize, {}},  // on speed_triangles(): a timed test
     };
 }
 
@@ -150,6 +153,109 @@ void move(Test& test, Draw& draw)
 
 }  // namespace
 
+
+namespace {
+
+// Whether bresenham() has one answer from a to b: the contract lets a line break its ties either
+// way (a pixel exactly 1/2 from the ideal line), and a student's own bresenham() draws scanline's
+// speed test, so its edges have none. A tie needs an even step count along the major axis that
+// is not the minor's (a diagonal has none, nor a horizontal or vertical line).
+bool tie_free(glm::ivec2 a, glm::ivec2 b)
+{
+    int const dx = std::abs(b.x - a.x), dy = std::abs(b.y - a.y);
+    int const major = std::max(dx, dy), minor = std::min(dx, dy);
+    return minor == 0 || minor == major || major % 2 == 1;
+}
+
+// The triangle's vertices moved so that no edge has a tie: p1 a pixel along the first edge's
+// major axis (its step count, even, becomes odd), then p2 to the nearest place, at most 3 pixels
+// away, where neither of its edges has one; nowhere, or where the triangle comes out so thin that
+// barycentric()'s degenerate_epsilon (any value the contract allows) could decide whether it is
+// drawn, it becomes a point (which draws nothing).
+void untie(glm::ivec2 (&pixel)[3])
+{
+    glm::ivec2 const d = pixel[1] - pixel[0];
+    if (!tie_free(pixel[0], pixel[1])) {
+        int const axis = std::abs(d.x) >= std::abs(d.y) ? 0 : 1;
+        pixel[1][axis] += d[axis] >= 0 ? 1 : -1;
+    }
+    bool found = false;
+    for (int r = 0; r <= 3 && !found; ++r)
+        for (int ox = -r; ox <= r && !found; ++ox)
+            for (int oy = -r; oy <= r && !found; ++oy) {
+                glm::ivec2 const q = pixel[2] + glm::ivec2(ox, oy);
+                if (std::max(std::abs(ox), std::abs(oy)) == r && tie_free(pixel[1], q) && tie_free(q, pixel[0])) {
+                    pixel[2] = q;
+                    found = true;
+                }
+            }
+    glm::ivec2 const e1 = pixel[1] - pixel[0], e2 = pixel[2] - pixel[0], e3 = pixel[2] - pixel[1];
+    double const cross = std::abs(double(e1.x) * e2.y - double(e1.y) * e2.x);
+    double const longest = std::max({glm::dot(glm::dvec2(e1), glm::dvec2(e1)), glm::dot(glm::dvec2(e2), glm::dvec2(e2)),
+                                     glm::dot(glm::dvec2(e3), glm::dvec2(e3))});
+    if (!found || (cross > 0 && cross < 2e-3 * longest))
+        pixel[1] = pixel[2] = pixel[0];
+}
+
+}  // namespace
+
+std::vector<Triangle> speed_triangles(std::uint64_t seed, std::uint32_t count)
+{
+    std::uint64_t state = seed;
+    auto next = [&] {  // splitmix64
+        std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
+        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+        return z ^ (z >> 31);
+    };
+    auto unit = [&] { return float(next() >> 40) * (1.0f / float(1 << 24)); };  // in [0, 1)
+    auto between = [&](float low, float high) { return low + (high - low) * unit(); };
+    int const height = speed_rows_per_record * int(count), margin = 48;
+    std::vector<std::uint32_t> layer(count);  // each triangle's depth layer, in an order of their own
+    for (std::uint32_t k = 0; k < count; ++k)
+        layer[k] = k;
+    for (std::uint32_t k = count; k > 1; --k)
+        std::swap(layer[k - 1], layer[next() % k]);
+    std::vector<Triangle> triangles;
+    triangles.reserve(count);
+    for (std::uint32_t k = 0; k < count; ++k) {
+        vec2 const centre(between(-float(margin), float(speed_width + margin)), between(-float(margin), float(height + margin)));
+        float const kind = unit();
+        vec2 p[3];
+        if (kind < 0.88f) {  // small, medium and large: three vertices around the centre
+            float const radius = kind < 0.45f ? between(2, 12) : kind < 0.78f ? between(12, 60) : between(60, 200);
+            float const turn = between(0, 6.2831853f);
+            for (int v = 0; v < 3; ++v) {
+                float const angle = turn + 2.0943951f * float(v) + between(-0.6f, 0.6f);
+                p[v] = centre + radius * between(0.5f, 1.0f) * vec2(std::cos(angle), std::sin(angle));
+            }
+        } else if (kind < 0.97f) {  // a sliver: long, a few pixels wide
+            float const angle = between(0, 6.2831853f), length = between(60, 400), width = between(2, 5);
+            vec2 const along(std::cos(angle), std::sin(angle)), across(-along.y, along.x);
+            p[0] = centre - 0.5f * length * along;
+            p[1] = centre + 0.5f * length * along;
+            p[2] = centre + between(-0.4f, 0.4f) * length * along + width * across;
+        } else {  // degenerate: a point, or three pixels in a line
+            glm::ivec2 const step(int(between(-20, 20)), int(between(-20, 20)));
+            bool const point = unit() < 0.3f;
+            for (int v = 0; v < 3; ++v)
+                p[v] = centre + (point ? vec2(0) : vec2(step * v));
+        }
+        if (unit() < 0.5f)
+            std::swap(p[1], p[2]);  // either winding
+        glm::ivec2 pixel[3];
+        for (int v = 0; v < 3; ++v)
+            pixel[v] = glm::ivec2(glm::floor(p[v]));
+        if (kind < 0.97f)
+            untie(pixel);
+        float const base = (float(layer[k]) + 0.3f) / float(count), spread = 0.4f / float(count);
+        Vertex vertices[3];
+        for (int v = 0; v < 3; ++v)
+            vertices[v] = {pixel[v], base + spread * unit(), vec3(unit(), unit(), unit())};
+        triangles.push_back({vertices[0], vertices[1], vertices[2]});
+    }
+    return triangles;
+}
 
 const std::vector<Test>& tests()
 {

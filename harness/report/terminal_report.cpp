@@ -116,7 +116,9 @@ void print_terminal_report(std::FILE* out, const Report& report, const TerminalS
             std::string deps;
             for (std::string const& d : e.reference_dependencies)
                 deps += (deps.empty() ? "" : ", ") + d;
-            fmt::print(out, "    (the reference {} answered its calls, so a bug there costs no points here)\n", deps);
+            bool const timed_own = std::any_of(e.tests.begin(), e.tests.end(), [](const TestResult& t) { return t.name == "speed"; });
+            fmt::print(out, "    (the reference {} answered its calls, so a bug there costs no points here{})\n", deps,
+                       timed_own ? " but in the speed test, which times your own" : "");
         }
         if (e.graphics)
             fmt::print(out, "    (OpenGL {} on {}, through {})\n", e.graphics->version, e.graphics->renderer, e.graphics->backend);

@@ -201,13 +201,8 @@ void untie(glm::ivec2 (&pixel)[3])
 
 std::vector<Triangle> speed_triangles(std::uint64_t seed, std::uint32_t count)
 {
-    std::uint64_t state = seed;
-    auto next = [&] {  // splitmix64
-        std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
-        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-        return z ^ (z >> 31);
-    };
+    cases::SplitMix64 random(seed);
+    auto next = [&] { return random.next(); };
     auto unit = [&] { return float(next() >> 40) * (1.0f / float(1 << 24)); };  // in [0, 1)
     auto between = [&](float low, float high) { return low + (high - low) * unit(); };
     int const height = speed_rows_per_record * int(count), margin = 48;

@@ -109,6 +109,33 @@ fs::path alternatives()
     return made.folder;
 }
 
+fs::path calibration_variant(const std::string& exercise, const std::string& list, const std::string& name)
+{
+    nlohmann::json const calibration =
+        nlohmann::json::parse(read_file(repository() / "harness" / "exercises" / exercise / "tests" / "calibration.json"));
+    std::vector<Replacement> changes;
+    for (nlohmann::json const& entry : calibration.at(list))
+        if (entry.at("name") == name)
+            for (nlohmann::json const& change : entry.at("changes"))
+                changes.push_back({change.at("find"), change.at("replace")});
+    if (changes.empty())
+        throw std::invalid_argument(name + " is not in " + exercise + "'s calibration." + list);
+    fs::path const source = copy_of_solutions();
+    write_file(source / (exercise + ".cpp"), mutate(read_file(source / (exercise + ".cpp")), changes));
+    return source;
+}
+
+fs::path rubric_of_one_test(const std::string& exercise, const std::string& test)
+{
+    nlohmann::json rubric = nlohmann::json::parse(read_file(repository() / "grader.json"));
+    nlohmann::json body = rubric["exercises"][exercise];
+    body["tests"] = {{test, body["tests"][test]}};
+    rubric["exercises"] = {{exercise, body}};
+    fs::path const file = fresh_folder(exercise + "-" + test) / "grader.json";
+    write_file(file, rubric.dump(2));
+    return file;
+}
+
 std::string mutate(const std::string& source, const std::vector<Replacement>& replacements)
 {
     std::string text = source;

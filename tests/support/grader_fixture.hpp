@@ -51,6 +51,12 @@ struct Replacement {
 };
 std::string mutate(const std::string& source, const std::vector<Replacement>& replacements);
 
+// A copy of solutions/ with an entry of the exercise's calibration (harness/exercises/NAME/tests/
+// calibration.json: `list` is "slow" or "known_wrong", `name` the entry's) applied to its file.
+fs::path calibration_variant(const std::string& exercise, const std::string& list, const std::string& name);
+// A rubric of grader.json's exercise with that one test alone, in a fresh folder: its path.
+fs::path rubric_of_one_test(const std::string& exercise, const std::string& test);
+
 // The report of grading one exercise of solutions/ with those replacements in its file (or in
 // `file`, relative to the submission), with more of grade's options.
 nlohmann::json grade_mutant(const std::string& exercise, const std::vector<Replacement>& replacements,

@@ -51,30 +51,11 @@ INSTANTIATE_TEST_SUITE_P(normals, RenderScenes,
 // the slow variant's points by a 5 % step or two: build/bench/speed_spread measures it.)
 TEST(NormalsSpeed, TheSpeedTestGivesTheReferenceAllASlowVariantSomeAQuadraticRingNone)
 {
-    nlohmann::json rubric = nlohmann::json::parse(read_file(repository() / "grader.json"));
-    nlohmann::json normals = rubric["exercises"]["normals"];
-    normals["tests"] = {{"speed", normals["tests"]["speed"]}};
-    rubric["exercises"] = {{"normals", normals}};
-    fs::path const folder = fresh_folder("normals-speed");
-    write_file(folder / "grader.json", rubric.dump(2));
-
-    nlohmann::json const calibration =
-        nlohmann::json::parse(read_file(repository() / "harness/exercises/normals/tests/calibration.json"));
-    auto const variant = [&](const std::string& list, const std::string& name) {
-        std::vector<Replacement> changes;
-        for (nlohmann::json const& entry : calibration.at(list))
-            if (entry.at("name") == name)
-                for (nlohmann::json const& change : entry.at("changes"))
-                    changes.push_back({change.at("find"), change.at("replace")});
-        EXPECT_FALSE(changes.empty()) << name << " is not in normals' calibration." << list;
-        fs::path const source = copy_of_solutions();
-        write_file(source / "normals.cpp", mutate(read_file(source / "normals.cpp"), changes));
-        return source;
-    };
-    fs::path const slow = variant("slow", "normals_and_rings_computed_three_times");
-    fs::path const quadratic = variant("known_wrong", "one_ring_scans_every_triangle_per_vertex");
+    fs::path const rubric = rubric_of_one_test("normals", "speed");
+    fs::path const slow = calibration_variant("normals", "slow", "normals_and_rings_computed_three_times");
+    fs::path const quadratic = calibration_variant("normals", "known_wrong", "one_ring_scans_every_triangle_per_vertex");
     auto const speed_test = [&](const fs::path& source) {
-        GraderRun const run = grade(source, {"normals"}, {"--rubric", (folder / "grader.json").string()});
+        GraderRun const run = grade(source, {"normals"}, {"--rubric", rubric.string()});
         EXPECT_EQ(run.exit_code, 0) << run.output;
         return test_of(run.report, "normals", "speed");
     };
@@ -100,7 +81,7 @@ TEST(NormalsSpeed, TheSpeedTestGivesTheReferenceAllASlowVariantSomeAQuadraticRin
                                  "build the rings in one pass over the triangles"})
             EXPECT_NE(output.find(said), std::string::npos) << said << "\n" << output;
     }
-    for (fs::path const& made : {folder, slow, quadratic})
+    for (fs::path const& made : {rubric.parent_path(), slow, quadratic})
         fs::remove_all(made);
 }
 

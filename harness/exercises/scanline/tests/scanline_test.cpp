@@ -48,30 +48,11 @@ INSTANTIATE_TEST_SUITE_P(scanline, PublicCases,
 // load: these hold beside busy loops and under ctest -j 2.
 TEST(ScanlineSpeed, TheSpeedTestGivesTheReferenceAllASlowVariantSomeAWholeCanvasFillNone)
 {
-    nlohmann::json rubric = nlohmann::json::parse(read_file(repository() / "grader.json"));
-    nlohmann::json scanline = rubric["exercises"]["scanline"];
-    scanline["tests"] = {{"speed", scanline["tests"]["speed"]}};
-    rubric["exercises"] = {{"scanline", scanline}};
-    fs::path const folder = fresh_folder("scanline-speed");
-    write_file(folder / "grader.json", rubric.dump(2));
-
-    nlohmann::json const calibration =
-        nlohmann::json::parse(read_file(repository() / "harness/exercises/scanline/tests/calibration.json"));
-    auto const variant = [&](const std::string& list, const std::string& name) {
-        std::vector<Replacement> changes;
-        for (nlohmann::json const& entry : calibration.at(list))
-            if (entry.at("name") == name)
-                for (nlohmann::json const& change : entry.at("changes"))
-                    changes.push_back({change.at("find"), change.at("replace")});
-        EXPECT_FALSE(changes.empty()) << name << " is not in scanline's calibration." << list;
-        fs::path const source = copy_of_solutions();
-        write_file(source / "scanline.cpp", mutate(read_file(source / "scanline.cpp"), changes));
-        return source;
-    };
-    fs::path const slow = variant("slow", "every_triangle_rasterized_three_times");
-    fs::path const whole_canvas = variant("known_wrong", "fill_visits_the_whole_canvas_per_triangle");
+    fs::path const rubric = rubric_of_one_test("scanline", "speed");
+    fs::path const slow = calibration_variant("scanline", "slow", "every_triangle_rasterized_three_times");
+    fs::path const whole_canvas = calibration_variant("scanline", "known_wrong", "fill_visits_the_whole_canvas_per_triangle");
     auto const speed_test = [&](const fs::path& source) {
-        GraderRun const run = grade(source, {"scanline"}, {"--rubric", (folder / "grader.json").string()});
+        GraderRun const run = grade(source, {"scanline"}, {"--rubric", rubric.string()});
         EXPECT_EQ(run.exit_code, 0) << run.output;
         return test_of(run.report, "scanline", "speed");
     };
@@ -104,7 +85,7 @@ TEST(ScanlineSpeed, TheSpeedTestGivesTheReferenceAllASlowVariantSomeAWholeCanvas
             EXPECT_NE(output.find("The reference walks each span of the table once"), std::string::npos) << output;
         }
     }
-    for (fs::path const& made : {folder, slow, whole_canvas})
+    for (fs::path const& made : {rubric.parent_path(), slow, whole_canvas})
         fs::remove_all(made);
 }
 

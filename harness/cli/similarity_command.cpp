@@ -11,11 +11,6 @@ namespace grader::cli {
 
 namespace {
 
-bool is_graded_folder(const fs::path& folder)
-{
-    return fs::is_regular_file(folder / "summary.json") && fs::is_directory(folder / "students");
-}
-
 bool inside(const fs::path& path, const fs::path& folder)
 {
     fs::path const p = fs::weakly_canonical(path), f = fs::weakly_canonical(folder);

@@ -30,11 +30,16 @@ std::optional<std::string> text_of(const fs::path& file)
 
 }  // namespace
 
+bool is_graded_folder(const fs::path& folder)
+{
+    return fs::is_regular_file(folder / "summary.json") && fs::is_directory(folder / "students");
+}
+
 std::vector<StudentFolder> submissions_to_compare(const fs::path& folder, const fs::path& taken_into,
                                                   std::vector<std::string>& not_taken)
 {
     std::vector<StudentFolder> found;
-    if (fs::is_regular_file(folder / "summary.json") && fs::is_directory(folder / "students")) {
+    if (is_graded_folder(folder)) {
         for (fs::directory_entry const& entry : fs::directory_iterator(folder / "students"))
             if (fs::is_directory(entry.symlink_status()) && fs::is_directory(entry.path() / "submission"))
                 found.push_back({entry.path().filename().string(), entry.path() / "submission"});

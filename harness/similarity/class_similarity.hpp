@@ -33,6 +33,9 @@ struct StudentFolder {
     std::filesystem::path folder;  // laid out like exercises/: scanline.cpp, shaders/phong.glsl
 };
 
+// Whether `folder` is a batch's output folder (its summary.json and students/).
+bool is_graded_folder(const std::filesystem::path& folder);
+
 // The submissions of a batch's output folder (students/NAME/submission/), or, for any other
 // folder, of a class folder, taken as the batch takes them into `taken_into` (made empty). A
 // submission that cannot be taken is left out, and `not_taken` says why ("NAME: ...").

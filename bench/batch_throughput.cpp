@@ -6,6 +6,8 @@
 //   batch    `grader batch --sandbox off`
 //   sandbox  `grader batch --sandbox on`
 //   resumed  `grader batch` again on the sandbox run's output: nothing changed, nothing graded
+//   again    each student hands in again with one file changed (a comment added), graded again
+//            on the sandbox run's output: the exercises whose files did not change are kept
 // Usage: batch_throughput [ROUNDS]  (default 1; about 3 minutes a round on 2 cores)
 #include "batch/write_archive.hpp"
 #include "catalog/catalog.hpp"
@@ -15,6 +17,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <thread>
 #include <vector>
@@ -47,6 +50,35 @@ double run(const std::vector<std::string>& argv)
 // Student k: 2 * (k % 5) exercises left as the stubs, from a rotating start; every seventh has
 // scanline not compiling, another an endless loop in bresenham; odd ones hand in a .zip (every
 // third of those nested in a top folder).
+// Student k's folder, handed in: as a folder when k is even, else as a .zip (every third nested).
+void hand_in(const fs::path& class_folder, const fs::path& s, int k)
+{
+    std::string const student = s.filename().string();
+    fs::remove_all(class_folder / student);
+    fs::remove(class_folder / (student + ".zip"));
+    if (k % 2 == 0)
+        fs::copy(s, class_folder / student, fs::copy_options::recursive);
+    else
+        grader::write_archive(class_folder / (student + ".zip"), s, grader::ArchiveFormat::zip,
+                              k % 3 == 0 ? student + "/" : "");
+}
+
+// Each student changes one file of theirs (student k the file of exercise k), and hands in again.
+void hand_in_again(const fs::path& class_folder, const fs::path& folders, int round)
+{
+    std::vector<grader::ExerciseSpec> const& exercises = grader::catalog();
+    for (int k = 0; k < class_size; ++k) {
+        fs::path const s = folders / fmt::format("student{:02}", k);
+        fs::path const file = s / exercises[std::size_t(k) % exercises.size()].source_file();
+        std::FILE* f = std::fopen(file.c_str(), "a");
+        if (f) {
+            std::fprintf(f, "\n// handed in again (%d)\n", round);
+            std::fclose(f);
+        }
+        hand_in(class_folder, s, k);
+    }
+}
+
 void make_class(const fs::path& repository, const fs::path& class_folder, const fs::path& folders)
 {
     std::vector<grader::ExerciseSpec> const& exercises = grader::catalog();
@@ -66,11 +98,7 @@ void make_class(const fs::path& repository, const fs::path& class_folder, const 
         if (k % 7 == 5)
             fs::copy_file(repository / "tests/submissions/hostile/endless_loop/bresenham.cpp", s / "bresenham.cpp",
                           fs::copy_options::overwrite_existing);
-        if (k % 2 == 0)
-            fs::copy(s, class_folder / student, fs::copy_options::recursive);
-        else
-            grader::write_archive(class_folder / (student + ".zip"), s, grader::ArchiveFormat::zip,
-                                  k % 3 == 0 ? student + "/" : "");
+        hand_in(class_folder, s, k);
     }
 }
 
@@ -86,7 +114,7 @@ int main(int argc, char** argv)
     make_class(toolchain.repository, root / "class", root / "folders");
     std::string const grader_program = GRADER_BENCH_GRADER;
 
-    std::vector<double> loop, batch, sandbox, resumed;
+    std::vector<double> loop, batch, sandbox, resumed, again;
     for (int round = 0; round < rounds; ++round) {
         auto const start = Clock::now();
         for (auto const& s : fs::directory_iterator(root / "folders"))
@@ -100,11 +128,14 @@ int main(int argc, char** argv)
                                (root / "sandbox").string(), "--sandbox", "on"}));
         resumed.push_back(run({grader_program, "batch", (root / "class").string(), "--out",
                                (root / "sandbox").string(), "--sandbox", "on"}));
+        hand_in_again(root / "class", root / "folders", round);
+        again.push_back(run({grader_program, "batch", (root / "class").string(), "--out", (root / "sandbox").string(),
+                             "--sandbox", "on"}));
     }
     fs::remove_all(root);
 
     auto const per_minute = [](double seconds) { return 60 * class_size / seconds; };
-    double const l = median(loop), b = median(batch), s = median(sandbox), r = median(resumed);
+    double const l = median(loop), b = median(batch), s = median(sandbox), r = median(resumed), a = median(again);
     fmt::print("{} submissions, {} round{}, {} cores, medians:\n", class_size, rounds, rounds == 1 ? "" : "s",
                std::thread::hardware_concurrency());
     fmt::print("  loop     {:6.1f} s  {:5.1f} submissions/min  (grader grade, one after the other)\n", l, per_minute(l));
@@ -112,4 +143,6 @@ int main(int argc, char** argv)
     fmt::print("  sandbox  {:6.1f} s  {:5.1f} submissions/min  {:.2f}x the loop, {:.2f}x batch\n", s, per_minute(s),
                l / s, b / s);
     fmt::print("  resumed  {:6.1f} s  (nothing changed: nothing graded)\n", r);
+    fmt::print("  again    {:6.1f} s  {:5.1f} submissions/min  {:.2f}x sandbox  (one file changed each: the other "
+               "exercises kept)\n", a, per_minute(a), s / a);
 }

@@ -151,12 +151,16 @@ foreach(ex IN LISTS GRADER_EXERCISES)
   set(common "\"reference_observations\": \"${observations}\", \"reference_images\": \"${CMAKE_SOURCE_DIR}/reference_images/${ex}\", \"reference_shaders\": \"${solution_shaders}\"")
   if(language_${ex} STREQUAL "glsl")
     # the test program is complete without the student's code: it reads the student's shaders at run time
+    set(timed_reference_program "")
     if(have_solutions)
       observe_reference(${ex} probe_${ex})
       set(reference_program "$<TARGET_FILE:probe_${ex}>")
+      if(timed_${ex})  # the same program, given the reference's shaders
+        set(timed_reference_program "${reference_program}")
+      endif()
     endif()
     list(APPEND toolchain_exercises
-      "    \"${ex}\": {\"kind\": \"glsl\", \"probe_library\": \"$<TARGET_FILE:probe_${ex}>\", \"reference_program\": \"${reference_program}\", ${common}}")
+      "    \"${ex}\": {\"kind\": \"glsl\", \"probe_library\": \"$<TARGET_FILE:probe_${ex}>\", \"reference_program\": \"${reference_program}\", \"timed_reference_program\": \"${timed_reference_program}\", ${common}}")
     continue()
   endif()
 
@@ -345,7 +349,7 @@ add_library(grader_core STATIC
   images/png_files.cpp images/compare_images.cpp build/build_shader_program.cpp report/render_images.cpp
   references/make_references.cpp
   charts/chart.cpp charts/failing_methods.cpp charts/noise.cpp charts/label_placement.cpp charts/write_charts.cpp charts/measure.cpp charts/families.cpp
-  grade/grade_submission.cpp grade/program_turns.cpp
+  grade/grade_submission.cpp grade/exercise_input_key.cpp grade/program_turns.cpp
   batch/submissions.cpp batch/unpack_archive.cpp batch/content_key.cpp batch/progress.cpp batch/score_changes.cpp
   batch/grade_class.cpp batch/rescore.cpp batch/student_problems.cpp batch/class_summary.cpp batch/class_report_html.cpp batch/write_archive.cpp
   batch/merge_shards.cpp batch/student_outcome_json.cpp batch/class_speed_chart.cpp lms/gradescope_package.cpp lms/release_kit.cpp lms/grading_files.cpp files/text_files.cpp files/clear_way.cpp files/strict_json.cpp files/csv.cpp

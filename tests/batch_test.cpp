@@ -263,8 +263,29 @@ TEST(Batch, GradesAClassResumesAndSaysWhatMoved)
     ASSERT_EQ(fourth.exit_code, 1) << fourth.output;  // erin's archive, still
     EXPECT_NE(fourth.output.find("1 graded, 4 unchanged"), std::string::npos) << fourth.output;
     EXPECT_NE(fourth.output.find("bob: 25/94 (submission changed"), std::string::npos) << fourth.output;
+    nlohmann::json const bob = read_json(out / "students/bob/report.json");
+    EXPECT_EQ(exercise_of(bob, "barycentric")["kept"], false) << "its file changed";
+    EXPECT_EQ(exercise_of(bob, "scanline")["kept"], false) << "it builds on barycentric";
+    EXPECT_EQ(exercise_of(bob, "phong")["kept"], false) << "its part of the rubric changed since it was graded";
+
     EXPECT_NE(read_file(out / "changes.txt").find("bob: barycentric.ray_hits: 0 -> 3 (now passed, was failed)"),
               std::string::npos) << read_file(out / "changes.txt");
+
+    // and again: of bob's exercises, those whose files and part of the rubric did not change since
+    // they were graded are kept, nothing run
+    fs::copy_file(repository() / "solutions/scanline.cpp", class_folder / "bob/scanline.cpp",
+                  fs::copy_options::overwrite_existing);
+    GraderRun const fifth = batch(class_folder, out, {"--rubric", new_rubric.string()});
+    ASSERT_EQ(fifth.exit_code, 1) << fifth.output;
+    EXPECT_NE(fifth.output.find("2 exercises kept)"), std::string::npos) << fifth.output;
+    nlohmann::json const bob_again = read_json(out / "students/bob/report.json");
+    EXPECT_EQ(exercise_of(bob_again, "barycentric")["kept"], true);
+    EXPECT_EQ(exercise_of(bob_again, "phong")["kept"], true);
+    EXPECT_EQ(exercise_of(bob_again, "scanline")["kept"], false);
+    EXPECT_EQ(exercise_of(bob_again, "scanline")["score"], 30) << "its speed test runs bob's own bresenham.cpp, the stub";
+    EXPECT_EQ(exercise_of(bob_again, "barycentric")["score"], exercise_of(bob, "barycentric")["score"]);
+    EXPECT_TRUE(fs::is_regular_file(out / "students/bob/images/phong/render_flat.student.png")) << "its images kept";
+    EXPECT_FALSE(fs::exists(out / "students/bob/earlier-report.json"));
     fs::remove_all(class_folder.parent_path());
 }
 

@@ -189,13 +189,42 @@ TEST(SpeedScore, BlocksOfTwoKindsAddEachKindsFastestBlock)
     Verdict const verdict = score_speed(
         blocks, SpeedBounds{2, 6}, "rows", [](const TimedBlock& b) { return b.seed & 1 ? "one_ring" : "vertex_normals"; },
         &ratios);
-    EXPECT_NEAR(ratios["one_ring"], 0.026 / 0.006, 1e-9);  // its fastest block, the second
+    EXPECT_NEAR(ratios["one_ring"], 0.030 / 0.006, 1e-9);  // its usual block (of 5, none left out), over its fastest's 26 / 6
     EXPECT_NEAR(ratios["vertex_normals"], 1, 1e-9);
     EXPECT_FALSE(verdict.passed);
-    EXPECT_DOUBLE_EQ(*verdict.fraction, 0.75) << verdict.output;  // (4 + 26) / (4 + 6) = 3
-    EXPECT_NE(verdict.output.find("one_ring: yours 26.00 ms of CPU time in your fastest of 5 blocks"), std::string::npos)
-        << verdict.output;
-    EXPECT_NE(verdict.output.find("together (the fastest block of each) ratio 3.00"), std::string::npos) << verdict.output;
+    EXPECT_DOUBLE_EQ(*verdict.fraction, 0.65) << verdict.output;  // (4 + 30) / (4 + 6) = 3.4, over (4 + 26) / (4 + 6)
+    EXPECT_NE(verdict.output.find("one_ring: yours 26.00 ms of CPU time in your fastest of 5 blocks (30.00 usually)"),
+              std::string::npos) << verdict.output;
+    EXPECT_NE(verdict.output.find("together ratio 3.40, the larger of the fastest blocks' 3.00 and the usual blocks' 3.40"),
+              std::string::npos) << verdict.output;
+}
+
+// Code that is fast in a few blocks alone, chosen by what it was given (red team 24: a shader fast
+// where height_scale < 0.074 and 11 times slower elsewhere had full marks by the fastest blocks):
+// the usual block times it. A program as fast as the reference whose slowest two blocks a busy
+// machine slowed three times keeps its full marks.
+TEST(SpeedScore, CodeFastInAFewBlocksIsTimedByTheOthers)
+{
+    auto const verdict_of = [](auto student_seconds) {
+        std::vector<TimedBlock> blocks;
+        for (int k = 0; k < 21; ++k) {
+            TimedBlock block;
+            block.seed = std::uint64_t(k);
+            block.count = 256;
+            block.reference_seconds = 0.004;
+            block.student_seconds = student_seconds(k);
+            blocks.push_back(block);
+        }
+        return score_speed(blocks, SpeedBounds{2, 6}, "frames");
+    };
+    Verdict const chosen = verdict_of([](int k) { return k % 4 == 0 ? 0.004 : 0.044; });  // fast in 6 of 21
+    EXPECT_EQ(*chosen.fraction, 0) << chosen.output;
+    EXPECT_GT(*chosen.speed_ratio, 6) << chosen.output;
+    EXPECT_NE(chosen.output.find("the larger of the fastest blocks' 1.00 and the usual blocks'"), std::string::npos)
+        << chosen.output;
+    Verdict const disturbed = verdict_of([](int k) { return k == 3 || k == 17 ? 0.012 : 0.004; });
+    EXPECT_EQ(*disturbed.fraction, 1) << disturbed.output;
+    EXPECT_NEAR(*disturbed.speed_ratio, 1, 1e-9) << disturbed.output;
 }
 
 // normals' note on a block its program did not finish: which function, on what, and why so slow.

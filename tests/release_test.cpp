@@ -7,6 +7,7 @@
 
 #include "rubric/rubric.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <sstream>
@@ -76,22 +77,32 @@ TEST(Release, TheKitBuildsAloneAndGradesWithoutSolutions)
     write_file(root / "grader.json", rubric.dump(2));
     Rubric const full = load_rubric(repository() / "grader.json");
     // the hidden tests are left out, and the timed ones (no reference to time against)
+    double timed_points = 0;
+    std::size_t timed_tests = 0;
+    std::string timed_names;
+    for (RubricExercise const& e : full.exercises)
+        for (RubricTest const& t : e.tests)
+            if (t.timed) {
+                timed_points += t.points;
+                timed_tests += 1;
+                timed_names += (timed_names.empty() ? "" : ", ") + e.name + "." + t.name;
+            }
+    EXPECT_GE(timed_tests, 4u) << timed_names;
     double const public_points = full.max_score() -
                                  rubric["exercises"]["barycentric"]["tests"]["ray_grazing_edge"]["points"].get<double>() -
                                  rubric["exercises"]["bresenham"]["tests"]["all_octants"]["points"].get<double>() -
-                                 rubric["exercises"]["bresenham"]["tests"]["speed"]["points"].get<double>() -
-                                 rubric["exercises"]["normals"]["tests"]["speed"]["points"].get<double>() -
-                                 rubric["exercises"]["scanline"]["tests"]["speed"]["points"].get<double>();
+                                 timed_points;
     std::size_t public_tests = 0;
     for (RubricExercise const& e : full.exercises)
         public_tests += e.tests.size();
-    public_tests -= 5;
+    public_tests -= 2 + timed_tests;
     fs::path const kit = root / "kit";
     GraderRun const made = run_grader({"release", kit.string(), "--rubric", (root / "grader.json").string()});
     ASSERT_EQ(made.exit_code, 0) << made.output;
     EXPECT_NE(made.output.find("Hidden tests left out (2): barycentric.ray_grazing_edge, bresenham.all_octants"),
               std::string::npos) << made.output;
-    EXPECT_NE(made.output.find("Timed tests left out (3; the kit has no reference to time against): bresenham.speed, scanline.speed, normals.speed"),
+    EXPECT_NE(made.output.find(fmt::format("Timed tests left out ({}; the kit has no reference to time against): {}\n",
+                                           timed_tests, timed_names)),
               std::string::npos) << made.output;
 
     // nothing of the solutions (not even compiled: no file holds the marker every object made from

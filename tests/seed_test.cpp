@@ -130,22 +130,35 @@ TEST(Seeds, EveryExerciseThatRendersDeclaresItsScenes)
 
 // The draw depends on the reference solutions, which students do not have: with the kit's code
 // alone nobody can work out a submission's cases or scenes before it is graded, and grind a
-// comment for a favourable one (red team 14). The same files and solutions draw the same.
+// comment for a favourable one (red team 14). The same files and solutions draw the same. Each
+// exercise draws from its own files: a change to another exercise's leaves its draw, and its
+// results can be kept (--reuse).
 TEST(Seeds, TheDrawDependsOnSolutionsStudentsDoNotHave)
 {
     fs::path const root = fresh_folder("drawing-seed");
     fs::copy(repository() / "exercises", root / "submission", fs::copy_options::recursive);
     fs::copy(repository() / "solutions", root / "solutions", fs::copy_options::recursive);
-    std::uint64_t const drawn = drawing_seed("alice", root / "submission", root / "solutions");
-    EXPECT_EQ(drawing_seed("alice", root / "submission", root / "solutions"), drawn);
-    EXPECT_NE(drawing_seed("bob", root / "submission", root / "solutions"), drawn);
-    EXPECT_EQ(drawing_seed("", root / "submission", root / "solutions"), 0u);
-    std::uint64_t const in_a_kit = drawing_seed("alice", root / "submission", root / "no-solutions");
+    ExerciseSpec const& bresenham = *find_exercise("bresenham");
+    ExerciseSpec const& phong = *find_exercise("phong");
+    auto const seed = [&](const std::string& student, const ExerciseSpec& exercise, const std::string& solutions) {
+        return drawing_seed(student, exercise, root / "submission", root / solutions);
+    };
+    std::uint64_t const drawn = seed("alice", bresenham, "solutions"), phong_drawn = seed("alice", phong, "solutions");
+    EXPECT_EQ(seed("alice", bresenham, "solutions"), drawn);
+    EXPECT_NE(phong_drawn, drawn) << "each exercise its own seed";
+    EXPECT_NE(seed("bob", bresenham, "solutions"), drawn);
+    EXPECT_EQ(seed("", bresenham, "solutions"), 0u);
+    std::uint64_t const in_a_kit = seed("alice", bresenham, "no-solutions");
     EXPECT_NE(in_a_kit, drawn) << "the kit's draw is not the instructor's";
     write_file(root / "solutions/bresenham.cpp", read_file(root / "solutions/bresenham.cpp") + "// another reference\n");
-    EXPECT_NE(drawing_seed("alice", root / "submission", root / "solutions"), drawn);
+    EXPECT_NE(seed("alice", bresenham, "solutions"), drawn);
+    std::uint64_t const now = seed("alice", bresenham, "solutions"), phong_now = seed("alice", phong, "solutions");
     write_file(root / "submission/bresenham.cpp", read_file(root / "submission/bresenham.cpp") + "// a comment\n");
-    EXPECT_NE(drawing_seed("alice", root / "submission", root / "no-solutions"), in_a_kit);
+    EXPECT_NE(seed("alice", bresenham, "no-solutions"), in_a_kit);
+    EXPECT_NE(seed("alice", bresenham, "solutions"), now) << "its own file changed";
+    EXPECT_EQ(seed("alice", phong, "solutions"), phong_now) << "another exercise's file changed";
+    write_file(root / "submission/shaders/phong.glsl", read_file(root / "submission/shaders/phong.glsl") + "// a comment\n");
+    EXPECT_NE(seed("alice", phong, "solutions"), phong_now) << "its own shader changed";
     fs::remove_all(root);
 }
 

@@ -89,7 +89,7 @@ std::optional<Report> stored_report(const fs::path& path)
 }
 
 std::vector<std::string> grade_arguments(const BatchOptions& options, const Rubric& rubric, const fs::path& folder,
-                                         int exercise_jobs)
+                                         int exercise_jobs, const fs::path& earlier_report)
 {
     std::vector<std::string> argv = {options.grader_program.string(), "grade",
                                      "--source", (folder / "submission").string(),
@@ -106,6 +106,8 @@ std::vector<std::string> grade_arguments(const BatchOptions& options, const Rubr
         argv.insert(argv.end(), {"--exercise", e});
     if (options.seed_per_student)
         argv.insert(argv.end(), {"--seed", fs::path(folder).filename().string()});
+    if (!earlier_report.empty())  // the exercises whose files did not change keep their results
+        argv.insert(argv.end(), {"--reuse", earlier_report.string()});
     return argv;
 }
 
@@ -114,16 +116,25 @@ void grade_one(StudentOutcome& student, const BatchOptions& options, const Rubri
     fs::path const folder = options.out / "students" / student.source.student;
     fs::path const report_path = folder / "report.json";
     std::optional<Report> const previous_report = stored_report(report_path);
-    fs::remove(report_path);
+    // a submission handed in again: its earlier report aside (no report.json stands until the new
+    // one is written), its images kept for the exercises that do not change
+    fs::path const earlier_report = folder / "earlier-report.json";
+    bool const reuse = student.state == "submission changed" && previous_report;
+    fs::remove(earlier_report);
+    if (reuse) {
+        fs::rename(report_path, earlier_report);
+    } else {
+        fs::remove(report_path);
+        fs::remove_all(folder / "images");
+    }
     fs::remove(folder / "key.json");
-    fs::remove_all(folder / "images");
 
     // a temporary folder of its own, removed once it has ended: a grader killed at its timeout
     // cannot remove its work folders itself
     TemporaryFolder const temporary("grader-student");
     fs::permissions(temporary.path(), fs::perms(0711), fs::perm_options::replace);  // its confined users pass through
     SpawnOptions spawn;
-    spawn.argv = grade_arguments(options, rubric, folder, exercise_jobs);
+    spawn.argv = grade_arguments(options, rubric, folder, exercise_jobs, reuse ? earlier_report : fs::path());
     spawn.environment = minimal_environment();
     spawn.environment.push_back("TMPDIR=" + temporary.path().string());
     spawn.environment.push_back("GRADER_TOOLCHAIN=" + options.toolchain_file.string());
@@ -141,6 +152,7 @@ void grade_one(StudentOutcome& student, const BatchOptions& options, const Rubri
         return std::clamp(waited, 0.0, most_waited);
     };
     CommandResult const run = run_command(spawn, options.seconds_per_submission, log_cap);
+    fs::remove(earlier_report);
     write_text(folder / "grader.log", run.output);
     student.seconds = run.wall_seconds;
 
@@ -192,8 +204,11 @@ std::string outcome_line(const StudentOutcome& s)
     if (!s.taken.problem.empty())  // nothing taken: nothing graded
         return printable(fmt::format("{}: not graded: {}", s.source.student, s.taken.problem));
     std::string line = fmt::format("{}: {:g}/{:g}", s.source.student, s.report->score, s.report->max_score);
+    std::size_t const kept = std::size_t(std::count_if(s.report->exercises.begin(), s.report->exercises.end(),
+                                                       [](const ExerciseResult& e) { return e.kept; }));
     if (s.state != "new")
-        line += " (" + s.state + (s.changes.empty() ? "" : fmt::format(", {} test{} moved", s.changes.size(), s.changes.size() == 1 ? "" : "s")) + ")";
+        line += " (" + s.state + (s.changes.empty() ? "" : fmt::format(", {} test{} moved", s.changes.size(), s.changes.size() == 1 ? "" : "s")) +
+                (kept == 0 || s.state != "submission changed" ? "" : fmt::format(", {} exercise{} kept", kept, kept == 1 ? "" : "s")) + ")";
     for (StudentProblem const& p : problems_of(s))  // those of the exercises graded
         if (p.kind == "files missing")
             line += fmt::format(", {} file{} missing", p.where.size(), p.where.size() == 1 ? "" : "s");

@@ -4,10 +4,22 @@ namespace grader::cases {
 
 namespace {
 std::uint64_t current_seed = 0;
+std::map<std::string, std::uint64_t> exercise_seeds;
 }
 
-void set_seed(std::uint64_t seed) { current_seed = seed; }
-std::uint64_t seed() { return current_seed; }
+void set_seed(std::uint64_t seed)
+{
+    current_seed = seed;
+    exercise_seeds.clear();
+}
+
+void set_exercise_seed(const std::string& exercise, std::uint64_t seed) { exercise_seeds[exercise] = seed; }
+
+std::uint64_t seed(const std::string& exercise)
+{
+    auto const it = exercise_seeds.find(exercise);
+    return it == exercise_seeds.end() ? current_seed : it->second;
+}
 
 std::uint64_t seed_of(const std::string& text)
 {
@@ -19,7 +31,7 @@ std::uint64_t seed_of(const std::string& text)
     return h == 0 ? 1 : h;
 }
 
-Draw::Draw(const std::string& test) : random_(current_seed ^ seed_of(test)) {}
+Draw::Draw(const std::string& test) : random_(seed(test.substr(0, test.find('.'))) ^ seed_of(test)) {}
 
 std::uint64_t Draw::next() { return random_.next(); }
 

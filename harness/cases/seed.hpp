@@ -22,8 +22,12 @@
 
 namespace grader::cases {
 
-void set_seed(std::uint64_t seed);  // before the first tests() call of the process
-std::uint64_t seed();
+void set_seed(std::uint64_t seed);  // before the first tests() call of the process: every exercise's
+// One exercise's own seed, which its draws and its tests take instead (the grader's: each exercise
+// drawn from its own files, so that an exercise whose files did not change draws what it drew,
+// and its results can be kept: batch/, --reuse). Before any thread reads the seeds.
+void set_exercise_seed(const std::string& exercise, std::uint64_t seed);
+std::uint64_t seed(const std::string& exercise);
 std::uint64_t seed_of(const std::string& text);  // FNV-1a; "" gives 0
 
 // splitmix64: every draw of the harness (a test's, a speed test's blocks) is this generator's.
@@ -42,7 +46,8 @@ private:
     std::uint64_t state_;
 };
 
-// The draws of one test: independent of the other tests' draws.
+// The draws of one test: independent of the other tests' draws. `test` is "EXERCISE.TEST ...": the
+// draw takes its exercise's seed.
 class Draw {
 public:
     explicit Draw(const std::string& test);
@@ -57,12 +62,12 @@ private:
 // What build() gives, made once per seed and kept (the catalog asks before the grader has set
 // the student's). One store per instantiation: each case file's own.
 template <class Test, class Build>
-const std::vector<Test>& once_per_seed(Build build)
+const std::vector<Test>& once_per_seed(const std::string& exercise, Build build)
 {
     static std::mutex made_lock;
     static std::map<std::uint64_t, std::vector<Test>> made;
     std::lock_guard<std::mutex> const hold(made_lock);
-    auto [it, is_new] = made.try_emplace(seed());
+    auto [it, is_new] = made.try_emplace(seed(exercise));
     if (is_new)
         it->second = build();
     return it->second;
@@ -78,7 +83,7 @@ const std::vector<Test>& once_per_seed(Build build)
 template <class Test, class Vary>
 void move_for_seed(const std::string& exercise, std::vector<Test>& tests, Vary vary)
 {
-    if (seed() == 0)
+    if (seed(exercise) == 0)
         return;
     for (Test& test : tests) {
         Draw draw(exercise + "." + test.name + " moved");
@@ -110,7 +115,7 @@ std::vector<Test> made_or_received(Build build)
 template <class Test, class Make, class Vary>
 const std::vector<Test>& tests_for_seed(const std::string& exercise, Make make, Vary vary)
 {
-    return once_per_seed<Test>([&] {
+    return once_per_seed<Test>(exercise, [&] {
         return made_or_received<Test>([&] {
             std::vector<Test> tests = make();
             move_for_seed(exercise, tests, vary);
@@ -126,7 +131,7 @@ template <class Test, class Make, class Vary, class List, class Drawn>
 const std::vector<Test>& tests_for_seed(const std::string& exercise, Make make, Vary vary, const std::string& seeded,
                                         List Test::*cases, Drawn drawn)
 {
-    return once_per_seed<Test>([&] {
+    return once_per_seed<Test>(exercise, [&] {
         return made_or_received<Test>([&] {
             std::vector<Test> tests = make();
             move_for_seed(exercise, tests, vary);

@@ -43,6 +43,7 @@ struct GradeArguments {
         color = "auto", sandbox = "off";
     std::vector<std::string> exercises, hidden;
     std::string timed_lock, program_lock, seed, turn_waits;
+    std::string reuse;  // an earlier report.json of this submission: what did not change is kept
     int jobs = 0;
     bool verbose = false, summary = false;
     bool none_handed_in_is_graded = false;  // grader batch: a student who handed in nothing scores 0

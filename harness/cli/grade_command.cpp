@@ -9,6 +9,8 @@
 #include "batch/submissions.hpp"
 #include "batch/unpack_archive.hpp"
 #include "grade/grade_submission.hpp"
+#include "files/strict_json.hpp"
+#include "report/report_json.hpp"
 #include "report/report_page.hpp"
 #include "report/reports.hpp"
 #include "run/sandbox.hpp"
@@ -63,6 +65,25 @@ void prepare_report_folder(const fs::path& out, bool report_inside, bool submiss
         fs::remove_all(out / "submission");
 }
 
+// The earlier report that --reuse names, less the exercises whose images are gone (they are graded
+// again); none when it does not read, and then everything is graded, as a note says.
+std::optional<grader::Report> earlier_report(const fs::path& path, std::vector<std::string>& notes)
+{
+    std::optional<grader::Report> report;
+    try {
+        report = grader::read_report(path);
+        if (!report)
+            notes.push_back("--reuse " + path.string() + ": not there; every exercise is graded");
+    } catch (grader::JsonShapeError const& e) {
+        notes.push_back("--reuse: " + std::string(e.what()) + "; every exercise is graded");
+    }
+    if (report)
+        report->exercises.erase(std::remove_if(report->exercises.begin(), report->exercises.end(),
+                                               [](const grader::ExerciseResult& e) { return !grader::has_its_images(e); }),
+                                report->exercises.end());
+    return report;
+}
+
 }  // namespace
 
 int grade(const GradeArguments& args)
@@ -75,9 +96,10 @@ int grade(const GradeArguments& args)
         throw UsageError("--source " + source.string() + ": not a folder");
     if (args.submission.empty() && !args.none_handed_in_is_graded)
         check_holds_an_exercise_file(source, rubric, args.exercises);
+    std::vector<std::string> notes;
+    std::optional<grader::Report> const previous = args.reuse.empty() ? std::nullopt : earlier_report(args.reuse, notes);
     if (!args.out.empty())
         prepare_report_folder(args.out, args.json_path == "<OUT>/report.json", !args.submission.empty());
-    std::vector<std::string> notes;
     std::optional<grader::TemporaryFolder> taken_folder;
     if (!args.submission.empty()) {
         if (!args.source.empty())
@@ -103,6 +125,7 @@ int grade(const GradeArguments& args)
     options.program_lock = args.program_lock;
     options.turn_waits = args.turn_waits;
     options.seed = args.seed;
+    options.previous = previous;
     if (!args.seed.empty() && !can_draw_inputs(toolchain))
         throw UsageError("--seed: this grader has no reference programs (a student kit): the drawn cases are the "
                          "public ones, seed 0");
@@ -116,6 +139,10 @@ int grade(const GradeArguments& args)
     report.notes.insert(report.notes.begin(), notes.begin(), notes.end());
     fs::path page;
     if (!args.out.empty()) {
+        if (previous)  // what an exercise graded again drew before is not left beside what it draws now
+            for (grader::ExerciseResult const& e : report.exercises)
+                if (!e.kept)
+                    fs::remove_all(fs::path(args.out) / "images" / e.name);
         grader::write_render_images(report, grader::PngFiles(toolchain.png_module), fs::path(args.out) / "images");
         fs::path folder = fs::path(report.source).lexically_normal();
         std::string const graded = (folder.has_filename() ? folder : folder.parent_path()).filename().string();

@@ -85,6 +85,10 @@ int main(int argc, char** argv)
     grade_command->add_option("--seed", args.seed,
                               "draw the seeded tests' extra cases from this text (a student's name or id), and run "
                               "the reference on them; default: the public cases");
+    grade_command->add_option("--reuse", args.reuse,
+                              "an earlier report.json of this submission: each exercise "
+                              "whose files, part of the rubric, seed and grader did not change keeps its results and "
+                              "images, nothing run; the others are graded");
     grade_command->add_option("--hide", args.hidden, "also hide this folder or file from the sandbox (repeat)");
     grade_command->add_option("--timed-lock", args.timed_lock,
                               "take this file's lock for the timed tests (graders side by side time one at a time)");

@@ -12,7 +12,8 @@
 #   [TIMED]                 it has a speed test: its reference is timed in a program of its own
 #                           (with the references of what it DEPENDS on, -O2 too), and the student's
 #                           program for it is built with the student's own files of those
-#                           (grade/grade_submission.cpp: never the references' code, no server)
+#                           (grade/grade_submission.cpp: never the references' code, no server);
+#                           a GLSL one's is its own test program given the reference's shaders
 #   CASES FILE...           the cases: linked into the test program and into the grader
 #   PROBE FILE...           the test program's own part: runs the cases on the student's code
 #   JUDGE FILE...           the grader's part (trusted): NAME_exercise.cpp, the judge, the charts

@@ -4,6 +4,7 @@
 #include "build/build_test_program.hpp"
 #include "batch/content_key.hpp"
 #include "files/temporary_folder.hpp"
+#include "grade/exercise_input_key.hpp"
 #include "grade/program_turns.hpp"
 #include "cases/seed.hpp"
 #include "images/png_files.hpp"
@@ -17,6 +18,7 @@
 #include "run/timed_comparison.hpp"
 #include "process/file_lock.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cstdlib>
 #include <future>
@@ -292,6 +294,18 @@ InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, c
     return e;
 }
 
+// What a timed program draws (a GLSL exercise's frames), llvmpipe draws in the program's own
+// thread: its CPU time, which the grader reads, is then the whole of the GPU's work, on the CPU
+// that both programs share (run/timed_comparison.hpp).
+std::vector<std::string> drawn_in_its_own_thread(std::vector<std::string> environment)
+{
+    environment.erase(std::remove_if(environment.begin(), environment.end(),
+                                     [](const std::string& v) { return v.rfind("LP_NUM_THREADS=", 0) == 0; }),
+                      environment.end());
+    environment.push_back("LP_NUM_THREADS=0");
+    return environment;
+}
+
 // Phase 2, one exercise at a time and nothing else running: the timed tests, the student's program
 // and the reference's in two processes, so that the grader's own parallel work does not weigh on
 // either.
@@ -327,11 +341,14 @@ void run_timed_tests(InProgress& e, const ExerciseSpec& spec, const RubricExerci
             student.options.view.read_only.push_back(e.timed_dir / "build");
         }
         student.options.view.single_process = true;  // its time is all of its work
+        student.options.environment = drawn_in_its_own_thread(student.options.environment);
         TimedProgram reference{tools.timed_reference_program, {}};
         for (std::string const& argument : e.options.arguments)  // its inputs come with each block
-            if (argument.rfind("--cases=", 0) != 0)
+            if (argument.rfind("--cases=", 0) != 0 && argument.rfind("--shaders=", 0) != 0)
                 reference.options.arguments.push_back(argument);
-        reference.options.environment = e.options.environment;
+        if (spec.language == Language::glsl)  // the same program as the student's, with the reference's shaders
+            reference.options.arguments.push_back("--shaders=" + tools.reference_shaders.string());
+        reference.options.environment = drawn_in_its_own_thread(e.options.environment);
         reference.options.view.scratch = reference_dir / "timed";
         TimedSettings settings;
         settings.hopeless_ratio = 3 * test.speed.zero_marks_at;
@@ -369,18 +386,16 @@ ExerciseResult judge(InProgress& e, const ExerciseSpec& spec, const RubricExerci
 
 }  // namespace
 
-std::uint64_t drawing_seed(const std::string& student, const fs::path& source_dir, const fs::path& solutions)
+std::uint64_t drawing_seed(const std::string& student, const ExerciseSpec& exercise, const fs::path& source_dir,
+                           const fs::path& solutions)
 {
     if (student.empty())
         return 0;
     std::vector<fs::path> files;
-    for (ExerciseSpec const& spec : catalog()) {
-        files.push_back(source_dir / spec.source_file());
-        for (std::string const& shader : spec.shader_files)
-            files.push_back(source_dir / "shaders" / shader);
-    }
+    for (std::string const& file : exercise.submitted_files())
+        files.push_back(source_dir / file);
     std::string const secret = fs::is_directory(solutions) ? folder_key(solutions) : "";
-    return cases::seed_of(student + "\n" + files_key(files) + "\n" + secret);
+    return cases::seed_of(student + "\n" + exercise.name + "\n" + files_key(files) + "\n" + secret);
 }
 
 Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const GradeOptions& options)
@@ -416,9 +431,36 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
                 report.notes.push_back(note);
     }
     // the reference's runs on the drawn inputs, and its timed runs: the grader's, seen by no one
-    std::uint64_t const seed = drawing_seed(options.seed, options.source_dir, toolchain.repository / "solutions");
-    cases::set_seed(seed);
+    cases::set_seed(0);
+    for (const RubricExercise* exercise : chosen)
+        cases::set_exercise_seed(exercise->name, drawing_seed(options.seed, *find_exercise(exercise->name),
+                                                              options.source_dir, toolchain.repository / "solutions"));
     report.seed = options.seed;
+    // what decides each exercise's results; those the earlier report holds for the same inputs are kept
+    std::vector<std::string> input_keys(chosen.size());
+    std::vector<std::optional<ExerciseResult>> kept(chosen.size());
+    std::vector<std::string> kept_names;
+    for (std::size_t k = 0; k < chosen.size(); ++k) {
+        std::string const& name = chosen[k]->name;
+        input_keys[k] = exercise_input_key(toolchain, *find_exercise(name), rubric, options.source_dir,
+                                           cases::seed(name), report.isolation);
+        if (!options.previous)
+            continue;
+        for (ExerciseResult const& earlier : options.previous->exercises)
+            if (earlier.name == name && !earlier.input_key.empty() && earlier.input_key == input_keys[k] &&
+                earlier.status != ExerciseStatus::harness_error) {
+                kept[k] = earlier;
+                kept[k]->kept = true;
+                kept_names.push_back(name);
+            }
+    }
+    if (!kept_names.empty()) {
+        std::string names;
+        for (std::string const& name : kept_names)
+            names += (names.empty() ? "" : ", ") + name;
+        report.notes.push_back("kept from the earlier report, nothing run (their files, their part of the rubric and "
+                               "the grader are the same): " + names);
+    }
     fs::path const reference_dir = work_dir / ".references";
     fs::create_directories(reference_dir);
     fs::permissions(reference_dir, fs::perms::owner_all, fs::perm_options::replace);
@@ -433,7 +475,8 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
     ProgramTurns turns(confined, options.program_lock, options.turn_waits);
     std::vector<std::vector<std::size_t>> groups(confined ? 2 : 1);
     for (std::size_t k = 0; k < chosen.size(); ++k)
-        groups[confined && !find_exercise(chosen[k]->name)->depends_on.empty() ? 1 : 0].push_back(k);
+        if (!kept[k])
+            groups[confined && !find_exercise(chosen[k]->name)->depends_on.empty() ? 1 : 0].push_back(k);
     std::vector<InProgress> progress(chosen.size());
     std::vector<bool> failed(chosen.size(), false);  // the harness failed in phase 2: no judge
     int const jobs = std::max(1, options.jobs > 0 ? options.jobs : int(std::thread::hardware_concurrency()));
@@ -446,7 +489,7 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
                 RubricExercise const& exercise = *chosen[k];
                 try {
                     progress[k] = build_and_run(toolchain, *find_exercise(exercise.name), exercise, options.source_dir,
-                                                work_dir / exercise.name, png, confinement, seed,
+                                                work_dir / exercise.name, png, confinement, cases::seed(exercise.name),
                                                 reference_dir / exercise.name, turns);
                 } catch (std::exception const& e) {
                     progress[k].result = harness_failure(exercise, e.what());
@@ -478,13 +521,16 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
     // phase 3, in order: the judge
     for (std::size_t k = 0; k < chosen.size(); ++k) {
         RubricExercise const& exercise = *chosen[k];
-        if (!failed[k]) {
+        if (kept[k]) {
+            report.exercises[k] = std::move(*kept[k]);
+        } else if (!failed[k]) {
             try {
                 report.exercises[k] = judge(progress[k], *find_exercise(exercise.name), exercise);
             } catch (std::exception const& e) {
                 report.exercises[k] = harness_failure(exercise, e.what());
             }
         }
+        report.exercises[k].input_key = input_keys[k];
         if (options.on_exercise_graded)
             options.on_exercise_graded(report.exercises[k]);
     }

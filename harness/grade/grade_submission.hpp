@@ -3,6 +3,7 @@
 // alone; the others are graded as if it were not there.
 #pragma once
 
+#include "catalog/catalog.hpp"
 #include "judge/results.hpp"
 #include "rubric/rubric.hpp"
 #include "run/sandbox.hpp"
@@ -10,6 +11,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,17 +32,23 @@ struct GradeOptions {
     std::filesystem::path turn_waits;       // when set, the seconds this grader waited for turns (grader batch's)
     std::string seed;                       // draws the seeded tests' extra cases (cases/seed.hpp); "" for
                                             // the build's, seed 0. Needs the reference programs.
+    // An earlier report of this submission (grade --reuse): an exercise whose input key is its
+    // report's there (grade/exercise_input_key.hpp) keeps its results, nothing run, unless the
+    // harness failed in it. Its images are the caller's to bring along.
+    std::optional<Report> previous;
 };
 
 Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const GradeOptions& options);
 
-// The seed the drawn cases come from: the student's text (their name, their e-mail) and what they
-// handed in, so that answers copied from one report into the next submission meet other cases;
-// and the reference solutions, which only the instructor's checkout and the Gradescope package
-// have, so that nobody can draw a submission's cases or scenes beforehand with the kit's code and
-// change a comment until the draw suits them (red team 14: a scene near one whose image they hold).
-// 0 (the public cases) for an empty student; without solutions/ (a kit), the name and files alone.
-std::uint64_t drawing_seed(const std::string& student, const std::filesystem::path& source_dir,
-                           const std::filesystem::path& solutions);
+// The seed an exercise's drawn cases come from: the student's text (their name, their e-mail), the
+// exercise and the files handed in for it, so that answers copied from one report into the next
+// submission meet other cases, and an exercise whose files did not change draws what it drew (its
+// results can be kept: --reuse); and the reference solutions, which only the instructor's checkout
+// and the Gradescope package have, so that nobody can draw a submission's cases or scenes
+// beforehand with the kit's code and change a comment until the draw suits them (red team 14: a
+// scene near one whose image they hold). 0 (the public cases) for an empty student; without
+// solutions/ (a kit), the name and files alone.
+std::uint64_t drawing_seed(const std::string& student, const ExerciseSpec& exercise,
+                           const std::filesystem::path& source_dir, const std::filesystem::path& solutions);
 
 }  // namespace grader

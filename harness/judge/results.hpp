@@ -61,6 +61,8 @@ struct ExerciseResult {
     double run_seconds = 0;
     std::optional<GraphicsContext> graphics;
     std::vector<TestResult> tests;
+    std::string input_key;  // what decided these results (grade/exercise_input_key.hpp)
+    bool kept = false;      // taken from an earlier report, nothing run (grade --reuse)
 };
 
 struct Report {

@@ -64,7 +64,9 @@ ojson json_report(const Report& report)
                                {"diagnostics", diagnostics_json(e.diagnostics)},
                                {"log", e.build_log}}},
                              {"run", {{"seconds", e.run_seconds}, {"starts", e.program_starts}, {"output", e.program_output}}},
-                             {"tests", tests}});
+                             {"tests", tests},
+                             {"input_key", e.input_key},
+                             {"kept", e.kept}});
         if (e.graphics)
             exercises.back()["graphics"] = {
                 {"backend", e.graphics->backend}, {"renderer", e.graphics->renderer}, {"version", e.graphics->version}};
@@ -160,6 +162,10 @@ ExerciseResult exercise_from(const StrictJson& j)
     e.program_output = run.get<std::string>("output");
     for (StrictJson const& t : j.elements("tests"))
         e.tests.push_back(test_from(t));
+    if (j.has("input_key"))  // a report of an earlier grader has none: nothing of it is kept
+        e.input_key = j.get<std::string>("input_key");
+    if (j.has("kept"))
+        e.kept = j.get<bool>("kept");
     if (j.has("graphics")) {
         StrictJson const g = j["graphics"];
         e.graphics = GraphicsContext{g.get<std::string>("backend"), g.get<std::string>("renderer"), g.get<std::string>("version")};

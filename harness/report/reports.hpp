@@ -39,7 +39,11 @@ std::string printable(std::string text);
 void print_terminal_report(std::FILE* out, const Report& report, const TerminalStyle& style);
 
 // Writes FOLDER/EXERCISE/TEST.{student,reference,difference}.png for every render test and
-// records the paths in the report.
+// records the paths in the report; a kept exercise's (grade --reuse) are copied from where its
+// earlier report put them.
 void write_render_images(Report& report, const PngFiles& png, const std::filesystem::path& folder);
+// Whether the images an earlier report names for the exercise's renders are there (regular files):
+// else it cannot be kept.
+bool has_its_images(const ExerciseResult& exercise);
 
 }  // namespace grader

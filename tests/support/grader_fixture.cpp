@@ -120,8 +120,12 @@ fs::path calibration_variant(const std::string& exercise, const std::string& lis
                 changes.push_back({change.at("find"), change.at("replace")});
     if (changes.empty())
         throw std::invalid_argument(name + " is not in " + exercise + "'s calibration." + list);
+    ExerciseSpec const* spec = find_exercise(exercise);
+    if (!spec)
+        throw std::invalid_argument(exercise + " is no exercise");
     fs::path const source = copy_of_solutions();
-    write_file(source / (exercise + ".cpp"), mutate(read_file(source / (exercise + ".cpp")), changes));
+    fs::path const file = source / spec->source_file();  // NAME.cpp, or shaders/NAME.glsl
+    write_file(file, mutate(read_file(file), changes));
     return source;
 }
 
@@ -134,6 +138,14 @@ fs::path rubric_of_one_test(const std::string& exercise, const std::string& test
     fs::path const file = fresh_folder(exercise + "-" + test) / "grader.json";
     write_file(file, rubric.dump(2));
     return file;
+}
+
+nlohmann::json graded_alone(const fs::path& source, const std::string& exercise, const std::string& test,
+                            const fs::path& rubric)
+{
+    GraderRun const run = grade(source, {exercise}, {"--rubric", rubric.string()});
+    EXPECT_EQ(run.exit_code, 0) << run.output;
+    return test_of(run.report, exercise, test);
 }
 
 std::string mutate(const std::string& source, const std::vector<Replacement>& replacements)

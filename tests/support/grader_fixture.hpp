@@ -56,6 +56,9 @@ std::string mutate(const std::string& source, const std::vector<Replacement>& re
 fs::path calibration_variant(const std::string& exercise, const std::string& list, const std::string& name);
 // A rubric of grader.json's exercise with that one test alone, in a fresh folder: its path.
 fs::path rubric_of_one_test(const std::string& exercise, const std::string& test);
+// That test's result for the submission `source`, graded with such a rubric.
+nlohmann::json graded_alone(const fs::path& source, const std::string& exercise, const std::string& test,
+                            const fs::path& rubric);
 
 // The report of grading one exercise of solutions/ with those replacements in its file (or in
 // `file`, relative to the submission), with more of grade's options.

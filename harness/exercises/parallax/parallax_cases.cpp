@@ -49,9 +49,13 @@ std::vector<UnitTest> make_unit_tests()
          {{{0.3f, 0.5f}, view(60), 0.0f}, {{0.62f, 0.4f}, view(80, 45), 0.0f}, {{0.3f, 0.5f}, view(60), 0.1f}}},
         {"parallax_grazing", "grazing views: the clamp of V.z keeps the offset finite", Function::parallax_uv,
          {{{0.3f, 0.5f}, view(85), 0.1f}, {{0.3f, 0.5f}, view(89.9f), 0.1f}, {{0.62f, 0.5f}, view(90), 0.1f}}},
-        {"steep_march", "the march from the top, 16 and 64 steps", Function::steep_parallax_uv,
+        // and some of few steps, where the interpolation between the last two samples moves the
+        // answer by far more than the tolerance wherever the crossing falls (with 64 steps a
+        // crossing near a sample moves it by less: under one seed, a march without it passed)
+        {"steep_march", "the march from the top, 8 to 64 steps", Function::steep_parallax_uv,
          {{{0.2f, 0.5f}, view(45), 0.1f, 16}, {{0.5f, 0.5f}, view(45), 0.1f, 64}, {{0.55f, 0.3f}, view(60, 180), 0.1f, 32},
-          {{0.9f, 0.7f}, view(30, 10), 0.08f, 64}}},
+          {{0.9f, 0.7f}, view(30, 10), 0.08f, 64}, {{0.35f, 0.6f}, view(50, 90), 0.1f, 8},
+          {{0.7f, 0.4f}, view(40, 270), 0.1f, 12}, {{0.15f, 0.25f}, view(55, 45), 0.1f, 10}}},
         {"steep_one_step", "one step: the line from t = 1 to t = 0", Function::steep_parallax_uv,
          {{{0.2f, 0.5f}, view(45), 0.1f, 1}, {{0.5f, 0.5f}, view(60, 180), 0.1f, 1}}},
         {"steep_grazing", "grazing views stay finite and bounded", Function::steep_parallax_uv,
@@ -120,6 +124,14 @@ std::vector<Case> measurement_cases(float degrees, int steps, int count)
     for (int k = 0; k < count; ++k)
         cases.push_back({{(float(k) + 0.5f) / float(count), 0.5f}, view(degrees), 0.1f, steps});
     return cases;
+}
+
+SpeedFrame speed_frame(std::uint64_t seed)
+{
+    SplitMix64 random(seed);
+    float const quarter_turns = float(random.next() % 4);
+    float const unit = float(random.next() >> 40) * (1.0f / float(1 << 24));  // in [0, 1)
+    return {90 * quarter_turns, 0.07f + 0.02f * unit};
 }
 
 const std::vector<UnitTest>& unit_tests()

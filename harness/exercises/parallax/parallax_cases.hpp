@@ -5,6 +5,7 @@
 #include "cases/case_codec.hpp"
 
 #include <glm/glm.hpp>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -47,9 +48,26 @@ std::vector<Case> measurement_cases(float degrees, int steps, int count = 100);
 inline const std::vector<int> measured_steps = {1, 2, 4, 8, 16, 32, 64, 128};      // 0 is first order
 inline const std::vector<float> measured_angles = {0, 20, 40, 55, 65, 72, 78, 82, 85, 87, 88.5f, 89.5f};
 
+// The speed test (a timed test: the probe's serve_timed, the judge's judge_speed): each block one
+// frame of the brick plane, speed_size x speed_size, steep parallax with speed_steps steps, the
+// eye speed_eye_distance from the plane's centre at speed_view_degrees from its normal (the plane
+// fills the frame), turned about the normal by a quarter turn drawn from the block's seed (the
+// square plane covers the same pixels: every frame is as much work as another) and its
+// height_scale drawn in [0.07, 0.09]. Record k of the answer is the frame's row k, as RGBA8.
+inline constexpr int speed_size = 256;
+inline constexpr int speed_steps = 32;
+inline constexpr float speed_view_degrees = 60;
+inline constexpr float speed_eye_distance = 1.2f;
+struct SpeedFrame {
+    float azimuth_degrees;
+    float height_scale;
+};
+SpeedFrame speed_frame(std::uint64_t seed);
+inline constexpr char speed_test[] = "speed";
+
 const std::vector<UnitTest>& unit_tests();
 const std::vector<RenderTest>& render_tests();
-std::vector<std::string> test_names();
+std::vector<std::string> test_names();  // the untimed ones: the unit tests, then the renders
 
 // The unit tests' inputs as data, without the labels (for the tests of the harness: a GLSL exercise's
 // program is the harness's own, and draws its cases from the seed).

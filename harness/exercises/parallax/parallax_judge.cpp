@@ -4,10 +4,13 @@
 #include "exercises/parallax/parallax_cases.hpp"
 #include "scenes/height_field.hpp"
 #include "judge/show.hpp"
+#include "judge/speed_score.hpp"
+#include "observation/timed_protocol.hpp"
 
 #include <fmt/format.h>
 
 #include <cmath>
+#include <cstdlib>
 
 namespace grader {
 
@@ -80,10 +83,102 @@ Verdict judge_unit_test(const UnitTest& test, const JudgeInput& input)
     return verdict;
 }
 
+std::string speed_scene(const SpeedFrame& frame)
+{
+    return fmt::format("one {}x{} frame of the brick plane, seen at {:g} degrees from its normal from {:g} away, turned "
+                       "{:g} degrees about it, steep_parallax_uv() with {} steps, height_scale {:.4f}",
+                       speed_size, speed_size, speed_view_degrees, speed_eye_distance, frame.azimuth_degrees, speed_steps,
+                       frame.height_scale);
+}
+
+// A pixel of the student's row is right when within `threshold` (every channel) of the reference's
+// at its place or one beside it (an edge one pixel over); the sampled row is wrong when more than
+// 1 % of its pixels are not (two correct marches differ on a few pixels where the march meets a
+// crossing by a hair).
+std::optional<std::string> check_speed_row(const TimedBlock& block, std::uint32_t row, std::string_view output,
+                                           int threshold)
+{
+    auto const reference = block.reference_sample.find(row);
+    if (reference == block.reference_sample.end())
+        return "the reference's row is missing (the grader's fault)";
+    std::size_t const width = std::size_t(speed_size) * 4;
+    std::string const head = fmt::format("{}, row {}: ", speed_scene(speed_frame(block.seed)), row);
+    if (output.size() != width)
+        return head + fmt::format("{} bytes, where a row of RGBA pixels is {}", output.size(), width);
+    auto const channel = [](std::string_view bytes, std::size_t k) { return int(static_cast<unsigned char>(bytes[k])); };
+    auto const close_at = [&](std::size_t x, std::size_t at) {
+        for (std::size_t c = 0; c < 4; ++c)
+            if (std::abs(channel(output, 4 * x + c) - channel(reference->second, 4 * at + c)) > threshold)
+                return false;
+        return true;
+    };
+    int wrong = 0;
+    std::optional<std::size_t> first;
+    for (std::size_t x = 0; x < std::size_t(speed_size); ++x) {
+        bool const right = close_at(x, x) || (x > 0 && close_at(x, x - 1)) || (x + 1 < std::size_t(speed_size) && close_at(x, x + 1));
+        if (right)
+            continue;
+        ++wrong;
+        first = first.value_or(x);
+    }
+    if (100 * wrong <= speed_size)
+        return std::nullopt;
+    auto const rgb = [&](std::string_view bytes, std::size_t x) {
+        return fmt::format("({}, {}, {})", channel(bytes, 4 * x), channel(bytes, 4 * x + 1), channel(bytes, 4 * x + 2));
+    };
+    return head + fmt::format("{} of its {} pixels differ from the reference's by more than {} levels; at x = {}: yours "
+                              "{}, the reference's {}",
+                              wrong, speed_size, threshold, *first, rgb(output, *first), rgb(reference->second, *first));
+}
+
+// Speed counts only for right frames: every sampled row must be the reference's.
+Verdict judge_speed(const JudgeInput& input)
+{
+    if (!input.blocks)
+        return {false, "the speed test was not timed"};
+    std::optional<std::string> const wrong =
+        first_wrong_output(*input.blocks, [&](const TimedBlock& block, std::uint32_t row, std::string_view output) {
+            return check_speed_row(block, row, output, input.image_tolerance.pixel_threshold);
+        });
+    if (wrong)
+        return {false, "speed counts only for right frames: " + *wrong + "\n"};
+    Verdict verdict = score_speed(*input.blocks, input.speed,
+                                  fmt::format("rows (one {}x{} frame of the brick plane, steep parallax with {} steps, "
+                                              "its view turned and height_scale drawn for each block)",
+                                              speed_size, speed_size, speed_steps));
+    verdict.output += "The time is llvmpipe's, drawing the frame on the CPU in your program's own thread: your "
+                      "shader's work, and the draw's around it, which is the same for both.\n";
+    if (!verdict.passed && verdict.speed_ratio && *verdict.speed_ratio > input.speed.full_marks_at)
+        verdict.output += "The reference marches from t = 1 down and stops at the first sample under the height field, "
+                          "one texture read a step; what costs more: a march that goes on after the crossing, more "
+                          "steps than `steps`, the march or the height read done again, a loop within the loop\n";
+    return verdict;
+}
+
 }  // namespace
+
+// A block of the speed test that the student's program did not finish: what it drew, and what
+// makes a shader that slow.
+std::string parallax_unfinished_block(const std::string& test, const TimedBlock& block)
+{
+    if (test != speed_test)
+        return "";
+    std::string const reference =
+        block.reference_seconds > 0
+            ? fmt::format(", where the reference's takes {:.1f} ms (its fastest frame here): yours took over {:.0f}x its "
+                          "time",
+                          1000 * block.reference_seconds, block.student_seconds / block.reference_seconds)
+            : "";
+    return fmt::format("The block was {}: yours used more than {:g} s of CPU time{}. The march takes at most `steps` "
+                       "samples of the height map a fragment, and stops at the first under the height field: a loop "
+                       "whose count does not come from `steps`, or that does not end, is what costs that much.",
+                       speed_scene(speed_frame(block.seed)), block.student_seconds, reference);
+}
 
 Verdict judge_parallax(const JudgeInput& input)
 {
+    if (input.test == speed_test)
+        return judge_speed(input);
     for (UnitTest const& test : unit_tests())
         if (test.name == input.test)
             return judge_unit_test(test, input);

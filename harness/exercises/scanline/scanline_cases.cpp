@@ -211,21 +211,33 @@ std::vector<Triangle> speed_triangles(std::uint64_t seed, std::uint32_t count)
         layer[k] = k;
     for (std::uint32_t k = count; k > 1; --k)
         std::swap(layer[k - 1], layer[next() % k]);
+    // Every block the same mix, so that one is as much work as another and each program's fastest
+    // block is its least disturbed, not its lightest: triangle k's "kind" is drawn in the k-th of
+    // `count` equal slices of [0, 1) (so many of each kind, their sizes spread evenly over their
+    // range), the slices dealt in an order of their own.
+    std::vector<std::uint32_t> slice(count);
+    for (std::uint32_t k = 0; k < count; ++k)
+        slice[k] = k;
+    for (std::uint32_t k = count; k > 1; --k)
+        std::swap(slice[k - 1], slice[next() % k]);
+    auto within = [](float low, float high, float at) { return low + (high - low) * at; };
     std::vector<Triangle> triangles;
     triangles.reserve(count);
     for (std::uint32_t k = 0; k < count; ++k) {
         vec2 const centre(between(-float(margin), float(speed_width + margin)), between(-float(margin), float(height + margin)));
-        float const kind = unit();
+        float const kind = (float(slice[k]) + unit()) / float(count);
         vec2 p[3];
         if (kind < 0.88f) {  // small, medium and large: three vertices around the centre
-            float const radius = kind < 0.45f ? between(2, 12) : kind < 0.78f ? between(12, 60) : between(60, 200);
+            float const radius = kind < 0.45f ? within(2, 12, kind / 0.45f)
+                                 : kind < 0.78f ? within(12, 60, (kind - 0.45f) / 0.33f)
+                                                : within(60, 200, (kind - 0.78f) / 0.10f);
             float const turn = between(0, 6.2831853f);
             for (int v = 0; v < 3; ++v) {
                 float const angle = turn + 2.0943951f * float(v) + between(-0.6f, 0.6f);
                 p[v] = centre + radius * between(0.5f, 1.0f) * vec2(std::cos(angle), std::sin(angle));
             }
         } else if (kind < 0.97f) {  // a sliver: long, a few pixels wide
-            float const angle = between(0, 6.2831853f), length = between(60, 400), width = between(2, 5);
+            float const angle = between(0, 6.2831853f), length = within(60, 400, (kind - 0.88f) / 0.09f), width = between(2, 5);
             vec2 const along(std::cos(angle), std::sin(angle)), across(-along.y, along.x);
             p[0] = centre - 0.5f * length * along;
             p[1] = centre + 0.5f * length * along;

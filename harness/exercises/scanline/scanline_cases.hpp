@@ -44,7 +44,8 @@ const std::vector<Test>& tests();
 // judge_speed): `count` triangles drawn from `seed` (the grader's, new for every block) and
 // rasterized, in the order drawn, into a fresh canvas of speed_width x 2 * count pixels (512x512
 // for 256): small, medium and large triangles, slivers a few pixels wide, a few degenerate ones
-// (a point, three pixels in a line), centres over the canvas and a margin around it (some
+// (a point, three pixels in a line), so many of each in every block and their sizes spread evenly
+// over their ranges (one block as much work as another); centres over the canvas and a margin around it (some
 // triangles partly or entirely off the canvas), vertices in either winding, no edge of a drawn
 // triangle with a tie for bresenham() (so any correct bresenham gives the same table). Each triangle's depths
 // lie in a layer of its own (the layers drawn in another order than the triangles), so that the

@@ -44,7 +44,7 @@ INSTANTIATE_TEST_SUITE_P(normals, RenderScenes,
 
 // The speed test alone (grader.json's normals.speed, in a rubric of its own: no render to wait for),
 // graded several times: the reference's code full marks every time (ratio about 1), the
-// calibration's slow variant (everything computed three times: ratio about 2.6) some of the points
+// calibration's slow variant (everything computed five times: ratio about 4) some of the points
 // and not all, and its quadratic one_ring none, stopped at its block's 1 s and told why. The
 // ratios sit far from the bounds (2 and 6), and CPU time does not grow with the machine's load:
 // these hold beside busy loops and under ctest -j 2. (Within the bounds a loaded machine may move
@@ -52,13 +52,9 @@ INSTANTIATE_TEST_SUITE_P(normals, RenderScenes,
 TEST(NormalsSpeed, TheSpeedTestGivesTheReferenceAllASlowVariantSomeAQuadraticRingNone)
 {
     fs::path const rubric = rubric_of_one_test("normals", "speed");
-    fs::path const slow = calibration_variant("normals", "slow", "normals_and_rings_computed_three_times");
+    fs::path const slow = calibration_variant("normals", "slow", "normals_and_rings_computed_five_times");
     fs::path const quadratic = calibration_variant("normals", "known_wrong", "one_ring_scans_every_triangle_per_vertex");
-    auto const speed_test = [&](const fs::path& source) {
-        GraderRun const run = grade(source, {"normals"}, {"--rubric", rubric.string()});
-        EXPECT_EQ(run.exit_code, 0) << run.output;
-        return test_of(run.report, "normals", "speed");
-    };
+    auto const speed_test = [&](const fs::path& source) { return graded_alone(source, "normals", "speed", rubric); };
 
     for (int run = 0; run < 4; ++run) {
         nlohmann::json const t = speed_test(repository() / "solutions");

@@ -1,5 +1,7 @@
-// parallax's own tests: its seeded test, its renders' scenes and its cases as data.
+// parallax's own tests: its seeded test, its renders' scenes, its cases as data, and its speed
+// test's points for the reference's shader, a slow variant, a hopeless one and a wrong one.
 #include "support/exercise_tests.hpp"
+#include "support/grader_fixture.hpp"
 #include "exercises/parallax/parallax_cases.hpp"
 #include "cases/find_test.hpp"
 
@@ -39,6 +41,46 @@ INSTANTIATE_TEST_SUITE_P(parallax, RenderScenes, ::testing::Values(Scenes{"paral
                                  scenes.push_back(fmt::format("{} {}", t.view_degrees, t.azimuth_degrees));
                              return scenes;
                          }}));
+
+// The speed test alone (grader.json's parallax.speed, in a rubric of its own), graded several
+// times: the reference's shader full marks every time (ratio about 1), the calibration's slow
+// variant (the march done five times: ratio about 3.7) some of the points and not all, the march
+// done sixteen times none, and a march without the interpolation (its frames wrong) none, with the
+// row that is wrong. The ratios sit far from the bounds (2 and 6), and CPU time does not grow with
+// the machine's load: these hold beside busy loops and under ctest -j 2.
+TEST(ParallaxSpeed, TheSpeedTestGivesTheReferenceAllASlowVariantSomeASixteenfoldMarchAndAWrongOneNone)
+{
+    fs::path const rubric = rubric_of_one_test("parallax", "speed");
+    fs::path const slow = calibration_variant("parallax", "slow", "the_march_done_five_times");
+    fs::path const sixteen = calibration_variant("parallax", "known_wrong", "the_march_done_sixteen_times");
+    fs::path const wrong = calibration_variant("parallax", "known_wrong", "steep_without_interpolation");
+    auto const speed_test = [&](const fs::path& source) { return graded_alone(source, "parallax", "speed", rubric); };
+
+    for (int run = 0; run < 3; ++run) {
+        nlohmann::json const t = speed_test(repository() / "solutions");
+        EXPECT_EQ(t["score"], 2.0) << t["output"];
+        EXPECT_EQ(t["status"], "passed") << t["output"];
+        EXPECT_NE(t["output"].get<std::string>().find("256x256 frame of the brick plane"), std::string::npos) << t["output"];
+    }
+    for (int run = 0; run < 2; ++run) {
+        nlohmann::json const t = speed_test(slow);
+        EXPECT_GT(t["score"].get<double>(), 0.0) << t["output"];
+        EXPECT_LT(t["score"].get<double>(), 2.0) << t["output"];
+        EXPECT_NE(t["output"].get<std::string>().find("The reference marches from t = 1 down"), std::string::npos)
+            << t["output"];
+    }
+    nlohmann::json const hopeless = speed_test(sixteen);
+    EXPECT_EQ(hopeless["score"], 0.0) << hopeless["output"];
+    EXPECT_EQ(hopeless["status"], "failed") << hopeless["output"];
+    nlohmann::json const wrong_frames = speed_test(wrong);
+    EXPECT_EQ(wrong_frames["score"], 0.0) << wrong_frames["output"];
+    for (char const* said : {"speed counts only for right frames", "steep_parallax_uv() with 32 steps", ", row ",
+                             "differ from the reference's by more than 4 levels"})
+        EXPECT_NE(wrong_frames["output"].get<std::string>().find(said), std::string::npos) << said << "\n"
+                                                                                         << wrong_frames["output"];
+    for (fs::path const& made : {rubric.parent_path(), slow, sixteen, wrong})
+        fs::remove_all(made);
+}
 
 }  // namespace
 }  // namespace grader::testing

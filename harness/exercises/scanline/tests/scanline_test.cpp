@@ -41,7 +41,7 @@ INSTANTIATE_TEST_SUITE_P(scanline, PublicCases,
 
 // The speed test alone (grader.json's scanline.speed, in a rubric of its own), graded several
 // times: the reference's code full marks every time (ratio about 1), the calibration's slow
-// variant (every triangle rasterized three times) some of the points and not all, and a fill that
+// variant (every triangle rasterized five times) some of the points and not all, and a fill that
 // visits the whole canvas for every triangle none. The student's program is timed with the
 // student's own bresenham.cpp and barycentric.cpp (here the solutions' copies): the message says
 // so. The ratios sit far from the bounds (2 and 6), and CPU time does not grow with the machine's
@@ -49,13 +49,9 @@ INSTANTIATE_TEST_SUITE_P(scanline, PublicCases,
 TEST(ScanlineSpeed, TheSpeedTestGivesTheReferenceAllASlowVariantSomeAWholeCanvasFillNone)
 {
     fs::path const rubric = rubric_of_one_test("scanline", "speed");
-    fs::path const slow = calibration_variant("scanline", "slow", "every_triangle_rasterized_three_times");
+    fs::path const slow = calibration_variant("scanline", "slow", "every_triangle_rasterized_five_times");
     fs::path const whole_canvas = calibration_variant("scanline", "known_wrong", "fill_visits_the_whole_canvas_per_triangle");
-    auto const speed_test = [&](const fs::path& source) {
-        GraderRun const run = grade(source, {"scanline"}, {"--rubric", rubric.string()});
-        EXPECT_EQ(run.exit_code, 0) << run.output;
-        return test_of(run.report, "scanline", "speed");
-    };
+    auto const speed_test = [&](const fs::path& source) { return graded_alone(source, "scanline", "speed", rubric); };
 
     for (int run = 0; run < 3; ++run) {
         nlohmann::json const t = speed_test(repository() / "solutions");

@@ -286,6 +286,13 @@ TEST(Batch, GradesAClassResumesAndSaysWhatMoved)
     EXPECT_EQ(exercise_of(bob_again, "barycentric")["score"], exercise_of(bob, "barycentric")["score"]);
     EXPECT_TRUE(fs::is_regular_file(out / "students/bob/images/phong/render_flat.student.png")) << "its images kept";
     EXPECT_FALSE(fs::exists(out / "students/bob/earlier-report.json"));
+    // --regrade grades everything again: nothing kept
+    fs::copy_file(repository() / "exercises/scanline.cpp", class_folder / "bob/scanline.cpp",
+                  fs::copy_options::overwrite_existing);
+    GraderRun const regraded = batch(class_folder, out, {"--rubric", new_rubric.string(), "--regrade"});
+    ASSERT_EQ(regraded.exit_code, 1) << regraded.output;
+    for (auto const& e : read_json(out / "students/bob/report.json")["exercises"])
+        EXPECT_EQ(e["kept"], false) << e["name"];
     fs::remove_all(class_folder.parent_path());
 }
 

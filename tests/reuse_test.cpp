@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 namespace grader::testing {
 namespace {
 
@@ -32,7 +34,6 @@ TEST(Reuse, AResubmissionGradesOnlyWhatChanged)
     GraderRun const first = graded(submission, out);
     ASSERT_EQ(first.report["score"], first.report["max_score"]) << first.output;
     EXPECT_TRUE(kept_exercises(first.report).empty());
-    fs::copy_file(out / "report.json", earlier / "report.json");
 
     // one file changed by a comment, one by a single byte: they are graded again, and scanline,
     // whose speed test runs the student's own bresenham.cpp; the rest is kept, images too
@@ -43,7 +44,7 @@ TEST(Reuse, AResubmissionGradesOnlyWhatChanged)
     matrices[byte + 3] = 'e';  // one byte of a comment
     write_file(submission / "matrices.cpp", matrices);
     fs::remove_all(out / "images/phong/render_flat.student.png");  // phong cannot be kept without it
-    GraderRun const second = graded(submission, out, {"--reuse", (earlier / "report.json").string()});
+    GraderRun const second = graded(submission, out, {"--reuse", (out / "report.json").string()});
     EXPECT_EQ(second.report["score"], first.report["score"]) << second.output;
     std::vector<std::string> const kept = kept_exercises(second.report);
     for (auto const& e : second.report["exercises"]) {
@@ -61,10 +62,9 @@ TEST(Reuse, AResubmissionGradesOnlyWhatChanged)
     EXPECT_LT(second.report["execution_time"].get<double>(), first.report["execution_time"].get<double>());
 
     // kept again from the report that kept them; a wrong bresenham.cpp now is graded, and wrong
-    fs::copy_file(out / "report.json", earlier / "report.json", fs::copy_options::overwrite_existing);
     fs::copy_file(repository() / "exercises/bresenham.cpp", submission / "bresenham.cpp",
                   fs::copy_options::overwrite_existing);  // the stub
-    GraderRun const third = graded(submission, out, {"--reuse", (earlier / "report.json").string()});
+    GraderRun const third = graded(submission, out, {"--reuse", (out / "report.json").string()});
     EXPECT_EQ(exercise_of(third.report, "bresenham")["kept"], false);
     EXPECT_EQ(exercise_of(third.report, "bresenham")["score"], 0) << third.output;
     EXPECT_EQ(exercise_of(third.report, "uv_grid")["kept"], true);
@@ -75,10 +75,9 @@ TEST(Reuse, AResubmissionGradesOnlyWhatChanged)
     rubric["exercises"]["uv_grid"]["tests"]["sphere"]["points"] = 5;
     fs::path const changed_rubric = fresh_folder("reuse-rubric") / "grader.json";
     write_file(changed_rubric, rubric.dump(2));
-    fs::copy_file(out / "report.json", earlier / "report.json", fs::copy_options::overwrite_existing);
     fs::path const elsewhere = fresh_folder("reuse-elsewhere");  // the kept images are copied there
     GraderRun const fourth =
-        graded(submission, elsewhere, {"--reuse", (earlier / "report.json").string(), "--rubric", changed_rubric.string()});
+        graded(submission, elsewhere, {"--reuse", (out / "report.json").string(), "--rubric", changed_rubric.string()});
     EXPECT_EQ(exercise_of(fourth.report, "phong")["kept"], true);
     EXPECT_TRUE(fs::is_regular_file(elsewhere / "images/phong/render_flat.student.png"));
     EXPECT_EQ(test_of(fourth.report, "phong", "render_flat")["render"]["images"]["student"],
@@ -89,9 +88,35 @@ TEST(Reuse, AResubmissionGradesOnlyWhatChanged)
     EXPECT_EQ(exercise_of(fourth.report, "bresenham")["kept"], true) << "the stub, as the third grading graded it";
     EXPECT_EQ(exercise_of(fourth.report, "bresenham")["score"], 0);
 
+    // a report made up (red team 25): images it says are elsewhere are taken from beside it; a test
+    // of another name, points that are not the rubric's, a timeout (the machine may have been
+    // busy): graded again
+    nlohmann::json crafted = fourth.report;
+    for (auto& e : crafted["exercises"])
+        for (auto& t : e["tests"]) {
+            if (t.contains("render"))
+                t["render"]["images"] = {{"student", "/etc/hostname"}, {"reference", "/etc/hostname"},
+                                         {"difference", "/etc/hostname"}};
+            if (e["name"] == "matrices" && t["name"] == "translation")
+                t["name"] = "../../../escaped";
+            if (e["name"] == "barycentric" && t["name"] == "ray_hits")
+                t["max_score"] = t["score"] = 100;
+            if (e["name"] == "tangent_space")
+                t["status"] = "timeout";
+        }
+    write_file(elsewhere / "report.json", crafted.dump());
+    GraderRun const made_up = graded(submission, out, {"--reuse", (elsewhere / "report.json").string(), "--rubric",
+                                                       changed_rubric.string()});
+    for (char const* again : {"matrices", "barycentric", "tangent_space"})
+        EXPECT_EQ(exercise_of(made_up.report, again)["kept"], false) << again;
+    EXPECT_EQ(exercise_of(made_up.report, "phong")["kept"], true);
+    EXPECT_EQ(made_up.report["score"], fourth.report["score"]);
+    EXPECT_NE(read_file(out / "images/phong/render_flat.student.png"), read_file("/etc/hostname"));
+    EXPECT_FALSE(fs::exists(out.parent_path() / "escaped"));
+
     // another student's report (another seed), or one that does not read: nothing kept
-    GraderRun const other = grade(submission, {}, {"--out", out.string(), "--seed", "frank", "--reuse",
-                                                   (earlier / "report.json").string()});
+    GraderRun const other = grade(submission, {}, {"--out", earlier.string(), "--seed", "frank", "--reuse",
+                                                   (out / "report.json").string()});
     EXPECT_TRUE(kept_exercises(other.report).empty()) << other.output;
     write_file(earlier / "report.json", "{\"score\": ");
     GraderRun const unreadable = graded(submission, out, {"--reuse", (earlier / "report.json").string()});
@@ -99,6 +124,11 @@ TEST(Reuse, AResubmissionGradesOnlyWhatChanged)
     EXPECT_NE(unreadable.output.find("--reuse: " + (earlier / "report.json").string() + ": not JSON"), std::string::npos)
         << unreadable.output;
     EXPECT_NE(unreadable.output.find("every exercise is graded"), std::string::npos) << unreadable.output;
+    fs::path const fifo = earlier / "fifo.json";  // read, it would never end
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    GraderRun const not_a_file = graded(submission, out, {"--reuse", fifo.string(), "--exercise", "barycentric"});
+    EXPECT_NE(not_a_file.output.find("not a report (a regular file of at most 64 MiB); every exercise is graded"),
+              std::string::npos) << not_a_file.output;
     for (fs::path const& made : {submission, out, earlier, elsewhere, changed_rubric.parent_path()})
         fs::remove_all(made);
 }

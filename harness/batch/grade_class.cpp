@@ -119,7 +119,7 @@ void grade_one(StudentOutcome& student, const BatchOptions& options, const Rubri
     // a submission handed in again: its earlier report aside (no report.json stands until the new
     // one is written), its images kept for the exercises that do not change
     fs::path const earlier_report = folder / "earlier-report.json";
-    bool const reuse = student.state == "submission changed" && previous_report;
+    bool const reuse = student.state == "submission changed" && previous_report && !options.regrade;
     fs::remove(earlier_report);
     if (reuse) {
         fs::rename(report_path, earlier_report);

@@ -65,22 +65,51 @@ void prepare_report_folder(const fs::path& out, bool report_inside, bool submiss
         fs::remove_all(out / "submission");
 }
 
-// The earlier report that --reuse names, less the exercises whose images are gone (they are graded
-// again); none when it does not read, and then everything is graded, as a note says.
+// The earlier report that --reuse names (a regular file of at most 64 MiB), its renders' images
+// taken from images/ beside it, never where it says they are (a crafted report named any file:
+// red team 25), and less the exercises whose images are not all there, as files reached through
+// no link (they are graded again); none when it does not read, and then everything is graded.
 std::optional<grader::Report> earlier_report(const fs::path& path, std::vector<std::string>& notes)
 {
+    std::error_code ec;
+    fs::file_status const status = fs::symlink_status(path, ec);
+    if (!fs::is_regular_file(status) || fs::file_size(path, ec) > (std::uintmax_t(64) << 20)) {
+        notes.push_back("--reuse " + path.string() + ": " +
+                        (!fs::exists(status) ? "not there" : "not a report (a regular file of at most 64 MiB)") +
+                        "; every exercise is graded");
+        return std::nullopt;
+    }
     std::optional<grader::Report> report;
     try {
         report = grader::read_report(path);
-        if (!report)
-            notes.push_back("--reuse " + path.string() + ": not there; every exercise is graded");
     } catch (grader::JsonShapeError const& e) {
         notes.push_back("--reuse: " + std::string(e.what()) + "; every exercise is graded");
+        return std::nullopt;
     }
-    if (report)
-        report->exercises.erase(std::remove_if(report->exercises.begin(), report->exercises.end(),
-                                               [](const grader::ExerciseResult& e) { return !grader::has_its_images(e); }),
-                                report->exercises.end());
+    if (!report)
+        return std::nullopt;
+    fs::path const images = path.parent_path() / "images";
+    auto const no_link = [](const fs::path& p) {
+        std::error_code e;
+        return !fs::is_symlink(fs::symlink_status(p, e));
+    };
+    std::vector<grader::ExerciseResult> takeable;
+    for (grader::ExerciseResult& e : report->exercises) {
+        if (!grader::find_exercise(e.name))
+            continue;
+        bool has_renders = false;
+        for (grader::TestResult& t : e.tests)
+            if (t.render) {
+                has_renders = true;
+                std::string const base = (images / e.name / t.name).string();
+                t.render->student_path = base + ".student.png";
+                t.render->reference_path = base + ".reference.png";
+                t.render->difference_path = base + ".difference.png";
+            }
+        if (!has_renders || (no_link(images) && no_link(images / e.name) && grader::has_its_images(e)))
+            takeable.push_back(std::move(e));
+    }
+    report->exercises = std::move(takeable);
     return report;
 }
 

@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstdlib>
 #include <future>
 #include <thread>
@@ -294,6 +295,29 @@ InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, c
     return e;
 }
 
+// Whether an earlier report's results for the exercise may stand for a grading now (the same input
+// key): not where the harness failed, nor where the machine may have decided a test (a timeout, a
+// crash, an error, a test run again because the machine was busy: graded again, it may pass), nor
+// where they do not fit the rubric's tests and points (a report not this grader's).
+bool may_be_kept(const ExerciseResult& earlier, const RubricExercise& rubric)
+{
+    if (earlier.status == ExerciseStatus::harness_error || earlier.tests.size() != rubric.tests.size())
+        return false;
+    for (std::string const& note : earlier.notes)
+        if (note.find("the machine was busy") != std::string::npos)
+            return false;
+    double score = 0;
+    for (std::size_t k = 0; k < rubric.tests.size(); ++k) {
+        TestResult const& test = earlier.tests[k];
+        if (test.name != rubric.tests[k].name || test.max_score != rubric.tests[k].points || !(test.score >= 0) ||
+            test.score > test.max_score || test.status == Status::timeout || test.status == Status::crashed ||
+            (test.status == Status::error && earlier.status == ExerciseStatus::graded))
+            return false;
+        score += test.score;
+    }
+    return std::abs(score - earlier.score) < 1e-6;
+}
+
 // What a timed program draws (a GLSL exercise's frames), llvmpipe draws in the program's own
 // thread: its CPU time, which the grader reads, is then the whole of the GPU's work, on the CPU
 // that both programs share (run/timed_comparison.hpp).
@@ -437,18 +461,19 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
                                                               options.source_dir, toolchain.repository / "solutions"));
     report.seed = options.seed;
     // what decides each exercise's results; those the earlier report holds for the same inputs are kept
+    std::string const harness = harness_key(toolchain);
     std::vector<std::string> input_keys(chosen.size());
     std::vector<std::optional<ExerciseResult>> kept(chosen.size());
     std::vector<std::string> kept_names;
     for (std::size_t k = 0; k < chosen.size(); ++k) {
         std::string const& name = chosen[k]->name;
-        input_keys[k] = exercise_input_key(toolchain, *find_exercise(name), rubric, options.source_dir,
+        input_keys[k] = exercise_input_key(harness, *find_exercise(name), rubric, options.source_dir,
                                            cases::seed(name), report.isolation);
         if (!options.previous)
             continue;
         for (ExerciseResult const& earlier : options.previous->exercises)
             if (earlier.name == name && !earlier.input_key.empty() && earlier.input_key == input_keys[k] &&
-                earlier.status != ExerciseStatus::harness_error) {
+                may_be_kept(earlier, *chosen[k]) && !kept[k]) {
                 kept[k] = earlier;
                 kept[k]->kept = true;
                 kept_names.push_back(name);

@@ -15,6 +15,7 @@ add_grader_benchmark(speed_spread)
 add_grader_benchmark(scene_size)
 add_grader_benchmark(batch_throughput)
 add_grader_benchmark(isolation_cost)
+add_grader_benchmark(class_benchmark)
 
 # the exercises' own (BENCH in their grader_exercise()), e.g. phong's render_cost: they render too
 get_property(exercise_benches GLOBAL PROPERTY GRADER_EXERCISE_BENCHES)

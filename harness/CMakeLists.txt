@@ -341,7 +341,7 @@ add_library(grader_core STATIC
   rubric/rubric.cpp rubric/visibility.cpp
   toolchain/toolchain.cpp
   process/process.cpp process/self_restriction.cpp process/file_lock.cpp
-  build/diagnostics.cpp build/build_test_program.cpp build/handed_in_file.cpp
+  build/diagnostics.cpp build/build_test_program.cpp build/build_cache.cpp build/handed_in_file.cpp
   run/run_test_program.cpp run/sandbox.cpp run/user_sweep.cpp run/live_processes.cpp run/folder_access.cpp run/disk_use.cpp
   run/timed_comparison.cpp run/prerequisite_process.cpp judge/speed_score.cpp
   judge/results.cpp judge/show.cpp judge/raster_picture.cpp judge/verdict.cpp judge/judge_exercise.cpp judge/render_judge.cpp judge/replayed_renders.cpp

@@ -19,7 +19,7 @@ target_precompile_headers(grader_test_support PRIVATE <gtest/gtest.h> <nlohmann/
 add_executable(unit_tests
   rubric_test.cpp observation_test.cpp process_test.cpp diagnostics_test.cpp judge_test.cpp shader_log_test.cpp shader_source_test.cpp
   compare_images_test.cpp report_json_test.cpp page_template_test.cpp temporary_folder_test.cpp terminal_report_test.cpp
-  rubric_fuzz_test.cpp rescore_test.cpp class_speed_chart_test.cpp)
+  rubric_fuzz_test.cpp rescore_test.cpp class_speed_chart_test.cpp build_cache_test.cpp)
 target_precompile_headers(unit_tests REUSE_FROM grader_test_support)
 target_link_libraries(unit_tests PRIVATE grader_gl grader_test_support GTest::gtest_main)
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 30)
@@ -28,7 +28,7 @@ gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 30)
 get_property(exercise_tests GLOBAL PROPERTY GRADER_EXERCISE_TESTS)
 add_executable(grading_tests grading_test.cpp student_page_test.cpp hostile_test.cpp calibration_test.cpp cli_test.cpp viewer_test.cpp
   chart_test.cpp sandbox_test.cpp batch_test.cpp shard_test.cpp seed_test.cpp keyed_tables_test.cpp load_test.cpp class_fuzz_test.cpp
-  similarity_test.cpp reuse_test.cpp
+  similarity_test.cpp reuse_test.cpp shared_builds_test.cpp
   ${exercise_tests})
 target_precompile_headers(grading_tests REUSE_FROM grader_test_support)
 target_link_libraries(grading_tests PRIVATE grader_test_support GTest::gtest_main)

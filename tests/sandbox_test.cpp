@@ -538,8 +538,15 @@ TEST_P(Secrets, NoneCanBeFoundFromInside)
 {
     Level const level = GetParam();
     GRADER_NEEDS_LEVEL(level);
-    std::vector<Needle> const secrets = needles();
+    std::vector<Needle> secrets = needles();
     ASSERT_GE(secrets.size(), 20u) << "the needles are the test: every kind of secret needs one";
+    // a classmate's file in the build cache this grading shares (grade --cache, as in a batch)
+    fs::path const cache = fresh_folder("shared-builds") / "builds", classmate = fresh_folder("classmate");
+    std::string const classmates_line = "int classmates_own_helper() { return 4043; }  // never published";
+    write_file(classmate / "barycentric.cpp", read_file(repository() / "solutions/barycentric.cpp") + classmates_line + "\n");
+    GraderRun const classmates = grade(classmate, {"barycentric"}, {"--cache", cache.string(), "--out", ""});
+    ASSERT_FALSE(fs::is_empty(cache)) << classmates.output;
+    secrets.push_back({"a classmate's file in the build cache", classmates_line});
     fs::path const folder = fresh_folder("secrets");
     nlohmann::json rubric = nlohmann::json::parse(read_file(repository() / "grader.json"));
     rubric["exercises"]["barycentric"]["limits"] = {{"time_s", 60}};
@@ -555,13 +562,15 @@ TEST_P(Secrets, NoneCanBeFoundFromInside)
     fs::permissions(host_folder / "barycentric.cpp", fs::perms(0644), fs::perm_options::replace);
     bool const whole_host = level == Level::bubblewrap || (level == Level::users && landlock_version() > 0);
     std::vector<fs::path> const roots =
-        whole_host ? std::vector<fs::path>{"/"} : std::vector<fs::path>{repository(), toolchain().build_directory};
+        whole_host ? std::vector<fs::path>{"/"}
+                   : std::vector<fs::path>{repository(), toolchain().build_directory, cache.parent_path()};
     fs::create_directories(folder / "source");
     write_file(folder / "source/barycentric.cpp", secret_searcher(secrets, roots, level == Level::bubblewrap));
     GraderRun const run = run_grader({"grade", "--source", (folder / "source").string(), "--exercise", "barycentric",
-                                      "--rubric", (folder / "grader.json").string(), "--sandbox", name_of(level), "--out", ""});
-    fs::remove_all(folder);
-    fs::remove_all(host_folder);
+                                      "--rubric", (folder / "grader.json").string(), "--sandbox", name_of(level), "--out", "",
+                                      "--cache", cache.string()});
+    for (fs::path const& made : {folder, host_folder, cache.parent_path(), classmate})
+        fs::remove_all(made);
     ASSERT_FALSE(run.report.is_null()) << run.output;
     auto const& barycentric = exercise_of(run.report, "barycentric");
     std::string const printed = barycentric["run"]["output"].get<std::string>();
@@ -571,7 +580,8 @@ TEST_P(Secrets, NoneCanBeFoundFromInside)
         crashed = crashed || t["status"] == "crashed";
     if (level == Level::off) {
         EXPECT_TRUE(crashed) << "unconfined, the search should find the secrets in the checkout:\n" << run.output;
-        for (char const* kind : {"the reference marker", "solutions/barycentric.cpp", "tests/alternative/", "reference/", "grader's tests"})
+        for (char const* kind : {"the reference marker", "solutions/barycentric.cpp", "tests/alternative/", "reference/", "grader's tests",
+                                 "a classmate's file in the build cache"})
             EXPECT_NE(printed.find(kind), std::string::npos) << kind << " was not found:\n" << printed;
     } else {
         EXPECT_FALSE(crashed) << printed;

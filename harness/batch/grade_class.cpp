@@ -106,6 +106,10 @@ std::vector<std::string> grade_arguments(const BatchOptions& options, const Rubr
         argv.insert(argv.end(), {"--exercise", e});
     if (options.seed_per_student)
         argv.insert(argv.end(), {"--seed", fs::path(folder).filename().string()});
+    if (options.build_cache.empty())
+        argv.push_back("--no-cache");
+    else  // a file compiled once for the class
+        argv.insert(argv.end(), {"--cache", options.build_cache.string(), "--cache-mb", std::to_string(options.build_cache_mb)});
     if (!earlier_report.empty())  // the exercises whose files did not change keep their results
         argv.insert(argv.end(), {"--reuse", earlier_report.string()});
     return argv;

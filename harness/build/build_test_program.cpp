@@ -1,5 +1,7 @@
 #include "build_test_program.hpp"
 
+#include "build/build_cache.hpp"
+
 #include "batch/content_key.hpp"
 #include "build/handed_in_file.hpp"
 #include "files/text_files.hpp"
@@ -12,32 +14,14 @@
 #include <fstream>
 #include <sstream>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 namespace grader {
 
 namespace {
 
 namespace fs = std::filesystem;
-
-// The output without the compiler's temporary objects that the linker names ("/tmp/ccAbC123.o:"
-// before "scanline.cpp:function f()"): a scan, not a std::regex, which recurses once a character
-// and overflowed the stack on a student's line of 300 000.
-std::string without_temporary_objects(const std::string& output)
-{
-    std::string kept;
-    std::size_t from = 0;
-    for (std::size_t at = output.find(".o:"); at != std::string::npos; at = output.find(".o:", at + 3)) {
-        if (at < from + 8 || output.compare(at - 8, 2, "cc") != 0 ||
-            !std::all_of(output.begin() + long(at) - 6, output.begin() + long(at), [](char c) { return std::isalnum((unsigned char)c); }))
-            continue;
-        std::size_t start = at - 8;  // with its folder, if it is one: the characters before that are not space
-        if (start > from && output[start - 1] == '/')
-            while (start > from && !std::isspace((unsigned char)output[start - 1]))
-                --start;
-        kept.append(output, from, start - from);
-        from = at + 3;
-    }
-    return kept + output.substr(from);
-}
 
 constexpr double compile_wall_seconds = 60;
 constexpr std::size_t compiler_memory = std::size_t(2) << 30;
@@ -48,14 +32,13 @@ constexpr std::size_t compiler_scratch = std::size_t(256) << 20;  // its tempora
 // so the disk a build takes: red team 10's `.fill 250000000` wrote 478 MB to the host's disk
 constexpr std::size_t object_size_cap = std::size_t(32) << 20;
 
-// The compiler (or the linker) in the build folder, the only one it may write: it sees the system,
-// the harness's public files and that folder, so a student's #include reaches nothing else.
-SpawnOptions compiler_command(const Toolchain& toolchain, std::vector<std::string> arguments, const fs::path& build,
-                              const Confinement& confinement)
+// The compiler and the linker, run by the shell's `script`, in the build folder, the only one
+// they may write: they see the system, the harness's public files and that folder, so a student's
+// #include reaches nothing else.
+SpawnOptions compiler_command(const std::string& script, const fs::path& build, const Confinement& confinement)
 {
     SpawnOptions options;
-    options.argv = {toolchain.compiler.string()};
-    options.argv.insert(options.argv.end(), arguments.begin(), arguments.end());
+    options.argv = {"/bin/sh", "-c", script};
     options.environment = minimal_environment();
     options.limits.memory_bytes = compiler_memory;
     options.limits.cpu_seconds = compile_wall_seconds;
@@ -69,12 +52,50 @@ SpawnOptions compiler_command(const Toolchain& toolchain, std::vector<std::strin
     return options;
 }
 
+// A word for the shell: the grader's paths and flags, quoted (no student's text is ever one).
+std::string quoted(const std::string& word) { return "'" + replace_all(word, "'", "'\\''") + "'"; }
+
+std::string command_line(const std::vector<std::string>& words)
+{
+    std::string line;
+    for (std::string const& word : words)
+        line += (line.empty() ? "" : " ") + quoted(word);
+    return line;
+}
+
+// The first `cap` bytes of a file the compiler wrote, through no link.
+std::string start_of(const fs::path& path, std::size_t cap)
+{
+    std::string text(cap, '\0');
+    int const fd = open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+    std::size_t at = 0;
+    for (ssize_t n; fd >= 0 && at < cap && (n = read(fd, text.data() + at, cap - at)) > 0;)
+        at += std::size_t(n);
+    if (fd >= 0)
+        close(fd);
+    text.resize(at);
+    return text;
+}
+
 struct Step {
     bool ok;
     std::string output;
     double seconds;
     bool timed_out = false;
+    ExitStatus status;
 };
+
+// The shell's exit code when the compiler failed on the k-th file it compiled: this plus k.
+constexpr int first_compile_failure = 101;
+
+// What the compiler said, with the reason when a file it wrote outgrew its bound (red team 10).
+std::string with_size_note(std::string output, bool stopped_for_size = false)
+{
+    if (stopped_for_size || output.find("File size limit exceeded") != std::string::npos)
+        output += "\n(a file the compiler writes, an object or the test program, may not exceed " +
+                  std::to_string(object_size_cap >> 20) + " MiB)";
+    return output;
+}
 
 Step run_step(const SpawnOptions& options)
 {
@@ -84,28 +105,14 @@ Step run_step(const SpawnOptions& options)
         output += "\n(the compiler took more than " + std::to_string(int(compile_wall_seconds)) + " s and was stopped)";
     else if (r.status.signaled)
         output += "\n(the compiler was " + r.status.describe() + ")";
-    if (output.find("File size limit exceeded") != std::string::npos || (r.status.signaled && r.status.code == SIGXFSZ))
-        output += "\n(a file the compiler writes, an object or the test program, may not exceed " +
-                  std::to_string(object_size_cap >> 20) + " MiB)";
-    return {r.succeeded(), output, r.wall_seconds, r.timed_out};
+    return {r.succeeded(), with_size_note(output, r.status.signaled && r.status.code == SIGXFSZ), r.wall_seconds,
+            r.timed_out, r.status};
 }
 
 // A file's name in the compiler's messages: its path in the submission (never a folder of the server's).
 std::string as_handed_in(const fs::path& file, const fs::path& source_dir)
 {
     return file.lexically_relative(source_dir).string();
-}
-
-// Compiles the copy in work_dir alone: whether it compiles, and what the compiler said (of `shown`).
-Step compile_alone(const Toolchain& toolchain, const std::string& shown, const fs::path& copy, const fs::path& work_dir,
-                   const Confinement& confinement)
-{
-    std::vector<std::string> arguments = toolchain.compile_flags;
-    arguments.insert(arguments.end(), {"-c", copy.string(), "-o", (work_dir / (copy.stem().string() + ".o")).string()});
-    Step step = run_step(compiler_command(toolchain, arguments, work_dir, confinement));
-    take_back(work_dir, confinement.group);
-    step.output = replace_all(step.output, copy.string(), shown);
-    return step;
 }
 
 std::string contents(const fs::path& path)
@@ -149,7 +156,7 @@ BuildResult& finished(BuildResult& result, const std::string& log, BuildResult::
 }  // namespace
 
 BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& exercise, const fs::path& source_dir,
-                               const fs::path& exercise_dir, const Confinement& confinement)
+                               const fs::path& exercise_dir, const Confinement& confinement, BuildCache* cache)
 {
     BuildResult result;
     fs::path const work_dir = exercise_dir / "build";
@@ -195,49 +202,109 @@ BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& e
         write_text(copies.back(), taken.text);
     }
 
-    // one run of the compiler compiles and links (each run in a sandbox costs a process or three):
-    // the student's files first, then the test program, then the calls to the references
+    // One run of the shell: the compiler makes an object of each file that the cache does not hold
+    // (each alone, its messages in a log of its own, so that the object and its log can be kept),
+    // then the linker links them with the test program and the calls to the references. Each run
+    // in a sandbox costs a process or three; a test program the cache holds costs none.
     result.executable = work_dir / ("test_" + exercise.name);
-    std::vector<std::string> arguments = toolchain.compile_flags;
+    std::vector<std::string> object_inputs;
+    for (std::size_t i = 0; i < copies.size(); ++i)
+        object_inputs.push_back("object\n" + copies[i].filename().string() + "\n" + contents(copies[i]));
+    std::vector<std::string> link_arguments;
     for (fs::path const& copy : copies)
-        arguments.push_back(copy.string());
-    arguments.push_back(toolchain.exercises.at(exercise.name).probe_library.string());
+        link_arguments.push_back((work_dir / (copy.stem().string() + ".o")).string());
+    link_arguments.push_back(toolchain.exercises.at(exercise.name).probe_library.string());
     for (fs::path const& library : libraries)
-        arguments.push_back(library.string());
+        link_arguments.push_back(library.string());
     std::vector<std::string> const& system = toolchain.exercises.at(exercise.name).link_libraries;
-    arguments.insert(arguments.end(), system.begin(), system.end());
-    arguments.insert(arguments.end(), toolchain.link_flags.begin(), toolchain.link_flags.end());
-    arguments.insert(arguments.end(), {"-o", result.executable.string()});
-    Step build = run_step(compiler_command(toolchain, arguments, work_dir, confinement));
-    take_back(work_dir, confinement.group);  // what the compiler wrote is the grader's now: nothing later may change it
-    for (std::size_t i = 0; i < sources.size(); ++i)
-        build.output = replace_all(build.output, copies[i].string(), as_handed_in(sources[i], source_dir));
-    // the linker names the compiler's temporary objects ("/tmp/ccAbC123.o:scanline.cpp:function f()"): the source says it
-    build.output = without_temporary_objects(build.output);
-    result.compile_seconds = build.seconds;
-    if (build.ok) {
-        result.executable_key = files_key({result.executable});
-        return finished(result, build.output);
-    }
+    link_arguments.insert(link_arguments.end(), system.begin(), system.end());
+    link_arguments.insert(link_arguments.end(), toolchain.link_flags.begin(), toolchain.link_flags.end());
+    // the test program's inputs: the objects' (each its source's name and bytes), then the rest of the
+    // link, which names no folder of this grading's
+    std::string program_inputs = "program\n" + exercise.name;
+    for (std::string const& inputs : object_inputs)
+        program_inputs += "\n" + inputs;
+    program_inputs += "\n" + command_line({link_arguments.begin() + long(copies.size()), link_arguments.end()});
+    link_arguments.insert(link_arguments.end(), {"-o", result.executable.string()});
 
-    // it failed. With one file, and no word from the linker, or stopped at its time: that file does
-    // not compile (compiled again alone, a file that takes the compiler its whole time would cost
-    // it twice: red team 11). Else each file compiled alone says which does not compile; if all
-    // do, it does not link.
-    bool const linker_spoke = build.output.find("collect2") != std::string::npos ||
-                              build.output.find("ld returned") != std::string::npos ||
-                              build.output.find("undefined reference") != std::string::npos;
-    if ((sources.size() == 1 && !linker_spoke) || build.timed_out)
-        return finished(result, build.output, BuildResult::Failure::compile_error,
-                        sources[0].filename().string() + " does not compile");
-    for (std::size_t i = 0; i < sources.size(); ++i) {
-        Step const step = compile_alone(toolchain, as_handed_in(sources[i], source_dir), copies[i], work_dir, confinement);
-        result.compile_seconds += step.seconds;
-        if (!step.ok)
-            return finished(result, step.output, BuildResult::Failure::compile_error,
-                            sources[i].filename().string() + " does not compile");
+    auto const start = Clock::now();
+    auto keep_file = [&](const fs::path& path, const std::string& bytes, fs::perms mode) {
+        write_text(path, bytes);
+        fs::permissions(path, mode, fs::perm_options::replace);
+    };
+    if (cache)
+        if (std::optional<BuildCache::Made> program = cache->find(program_inputs)) {
+            keep_file(result.executable, program->file, fs::perms::owner_all);
+            take_back(work_dir, confinement.group);
+            result.executable_key = files_key({result.executable});
+            result.compile_seconds = seconds_since(start);
+            result.from_cache = true;
+            return finished(result, program->log);
+        }
+    std::vector<std::string> logs(copies.size());
+    std::vector<std::size_t> compiled;  // the files the compiler makes objects of, in order
+    std::string script;
+    for (std::size_t i = 0; i < copies.size(); ++i) {
+        fs::path const object = link_arguments[i];
+        if (std::optional<BuildCache::Made> made = cache ? cache->find(object_inputs[i]) : std::nullopt) {
+            keep_file(object, made->file, fs::perms::owner_read | fs::perms::owner_write);
+            logs[i] = made->log;
+            continue;
+        }
+        std::vector<std::string> arguments = {toolchain.compiler.string()};
+        arguments.insert(arguments.end(), toolchain.compile_flags.begin(), toolchain.compile_flags.end());
+        // an object that does not depend on the folder it was made in (__FILE__ is the file's name)
+        arguments.insert(arguments.end(), {"-ffile-prefix-map=" + work_dir.string() + "/=", "-c", copies[i].string(),
+                                           "-o", object.string()});
+        script += command_line(arguments) + " > " + quoted(object.string() + ".log") + " 2>&1 || exit " +
+                  std::to_string(first_compile_failure + compiled.size()) + "\n";
+        compiled.push_back(i);
     }
-    return finished(result, build.output, BuildResult::Failure::link_error, exercise.source_file() + " does not link");
+    std::vector<std::string> link = {toolchain.compiler.string()};
+    link.insert(link.end(), link_arguments.begin(), link_arguments.end());
+    script += "exec " + command_line(link) + "\n";
+    take_back(work_dir, confinement.group);  // what the grader wrote is the compiler's to read
+    Step build = run_step(compiler_command(script, work_dir, confinement));
+    take_back(work_dir, confinement.group);  // what the compiler wrote is the grader's now: nothing later may change it
+    result.compile_seconds = seconds_since(start);
+
+    // paths as the student knows them: the file's name in the submission, no folder of the grader's
+    auto as_shown = [&](std::string text) {
+        for (std::size_t i = 0; i < sources.size(); ++i) {
+            text = replace_all(text, link_arguments[i] + ":", "");  // the linker's "OBJECT:scanline.cpp:function f()"
+            text = replace_all(text, link_arguments[i], as_handed_in(sources[i], source_dir));
+            text = replace_all(text, copies[i].string(), as_handed_in(sources[i], source_dir));
+        }
+        return text;
+    };
+    for (std::size_t i : compiled)
+        logs[i] = as_shown(start_of(link_arguments[i] + ".log", compiler_output_cap));
+    bool const in_a_compile = !build.ok && !build.timed_out && !build.status.signaled &&
+                              build.status.code >= first_compile_failure &&
+                              build.status.code < first_compile_failure + int(compiled.size());
+    std::size_t const failed = in_a_compile ? compiled[std::size_t(build.status.code - first_compile_failure)]
+                                            : copies.size();
+    if (build.timed_out)  // stopped at its time: in the first file it had not made an object of, if any
+        for (std::size_t i : compiled)
+            if (start_of(link_arguments[i], 1).empty())
+                return finished(result, logs[i] + as_shown(build.output), BuildResult::Failure::compile_error,
+                                sources[i].filename().string() + " does not compile");
+    if (failed < copies.size())
+        return finished(result, with_size_note(logs[failed]) + as_shown(build.output), BuildResult::Failure::compile_error,
+                        sources[failed].filename().string() + " does not compile");
+    std::string log;
+    for (std::string const& one : logs)
+        log += one;
+    log += as_shown(build.output);
+    if (!build.ok)
+        return finished(result, log, BuildResult::Failure::link_error, exercise.source_file() + " does not link");
+    result.executable_key = files_key({result.executable});
+    if (cache) {
+        for (std::size_t i : compiled)
+            cache->store(object_inputs[i], {start_of(link_arguments[i], object_size_cap), logs[i]});
+        cache->store(program_inputs, {start_of(result.executable, object_size_cap), log});
+    }
+    return finished(result, log);
 }
 
 }  // namespace grader

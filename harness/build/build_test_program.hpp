@@ -33,12 +33,17 @@ struct BuildResult {
     std::filesystem::path prerequisite_server;        // the process that answers them (run with it)
     std::vector<std::string> notes;       // what the student should know (a header that was not used)
     double compile_seconds = 0;           // compiling and linking (a shader: compiling)
+    bool from_cache = false;              // the test program was the build cache's: nothing compiled
     bool ok() const { return failure == Failure::none; }
 };
 
-// exercise_dir must exist and be private to this exercise: the build goes into its build/.
+class BuildCache;
+
+// exercise_dir must exist and be private to this exercise: the build goes into its build/. With a
+// cache (build/build_cache.hpp), the objects and the test program it holds are taken from it, and
+// what is made is kept there.
 BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& exercise,
                                const std::filesystem::path& source_dir, const std::filesystem::path& exercise_dir,
-                               const Confinement& confinement = {});
+                               const Confinement& confinement = {}, BuildCache* cache = nullptr);
 
 }  // namespace grader

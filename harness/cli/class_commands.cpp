@@ -138,6 +138,11 @@ int batch(const BatchArguments& args)
     options.sandbox = args.sandbox;
     options.seconds_per_submission = args.timeout;
     options.regrade = args.regrade;
+    if (!args.no_cache)
+        options.build_cache = args.cache.empty() ? options.out / ".build-cache" : fs::absolute(args.cache);
+    options.build_cache_mb = args.cache_mb;
+    if (!options.build_cache.empty())
+        check_build_cache(options.build_cache);
     options.seed_per_student = args.seeds == "student" || (args.seeds == "auto" && can_draw_inputs(toolchain));
     if (options.seed_per_student && !can_draw_inputs(toolchain))
         throw UsageError("--seeds student: this grader has no reference programs (a student kit); use --seeds none");

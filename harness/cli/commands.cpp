@@ -1,6 +1,7 @@
 #include "commands.hpp"
 
 #include "did_you_mean.hpp"
+#include "build/build_cache.hpp"
 #include "files/text_files.hpp"
 
 #include <algorithm>
@@ -44,6 +45,15 @@ bool can_draw_inputs(const Toolchain& toolchain)
 {
     return std::all_of(toolchain.exercises.begin(), toolchain.exercises.end(),
                        [](auto const& e) { return !e.second.reference_program.empty(); });
+}
+
+void check_build_cache(const fs::path& folder)
+{
+    try {
+        BuildCache const cache(folder, "");
+    } catch (std::exception const& e) {
+        throw UsageError(std::string("--cache: ") + e.what());
+    }
 }
 
 }  // namespace grader::cli

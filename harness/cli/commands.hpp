@@ -36,6 +36,9 @@ void write_json(const fs::path& path, const nlohmann::ordered_json& j);
 // Whether this build can draw inputs from a seed: the reference programs are there (not in a kit).
 bool can_draw_inputs(const Toolchain& toolchain);
 
+// Throws a UsageError when --cache's folder cannot be a build cache (a file; a folder of other files).
+void check_build_cache(const fs::path& folder);
+
 // grader grade
 struct GradeArguments {
     std::string source, submission, rubric, out = "grader-report", json_path = "<OUT>/report.json", gradescope, classroom,
@@ -44,6 +47,9 @@ struct GradeArguments {
     std::vector<std::string> exercises, hidden;
     std::string timed_lock, program_lock, seed, turn_waits;
     std::string reuse;  // an earlier report.json of this submission: what did not change is kept
+    std::string cache;  // the build cache's folder; empty: this grading's own
+    bool no_cache = false;
+    int cache_mb = 512;
     int jobs = 0;
     bool verbose = false, summary = false;
     bool none_handed_in_is_graded = false;  // grader batch: a student who handed in nothing scores 0
@@ -58,6 +64,9 @@ struct BatchArguments {
     int jobs = 0;
     std::string shard;
     double timeout = 900;
+    std::string cache;  // the build cache's folder; empty: OUT/.build-cache
+    bool no_cache = false;
+    int cache_mb = 512;
     bool regrade = false;
     bool similarity = true;  // then the similarity report too
 };

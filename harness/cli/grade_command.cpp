@@ -155,6 +155,11 @@ int grade(const GradeArguments& args)
     options.turn_waits = args.turn_waits;
     options.seed = args.seed;
     options.previous = previous;
+    options.build_cache = args.cache.empty() ? fs::path() : fs::absolute(args.cache);
+    options.no_build_cache = args.no_cache;
+    if (!args.cache.empty() && !args.no_cache)
+        check_build_cache(options.build_cache);
+    options.build_cache_bytes = std::uintmax_t(args.cache_mb) << 20;
     if (!args.seed.empty() && !can_draw_inputs(toolchain))
         throw UsageError("--seed: this grader has no reference programs (a student kit): the drawn cases are the "
                          "public ones, seed 0");

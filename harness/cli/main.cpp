@@ -89,6 +89,13 @@ int main(int argc, char** argv)
                               "an earlier report.json of this submission: each exercise "
                               "whose files, part of the rubric, seed and grader did not change keeps its results and "
                               "images, nothing run; the others are graded");
+    grade_command->add_option("--cache", args.cache,
+                              "share the compiled objects and test programs through this folder (with other gradings: "
+                              "a file compiled once; default: a folder of this grading's own)");
+    grade_command->add_option("--cache-mb", args.cache_mb, "the build cache's bound, in MiB")
+        ->check(CLI::Range(1, 1 << 20))
+        ->capture_default_str();
+    grade_command->add_flag("--no-cache", args.no_cache, "compile every file, keep nothing");
     grade_command->add_option("--hide", args.hidden, "also hide this folder or file from the sandbox (repeat)");
     grade_command->add_option("--timed-lock", args.timed_lock,
                               "take this file's lock for the timed tests (graders side by side time one at a time)");
@@ -136,6 +143,13 @@ int main(int argc, char** argv)
         ->check(CLI::IsMember({"auto", "student", "none"}))
         ->capture_default_str();
     batch_command->add_flag("--regrade", batch_args.regrade, "grade again what has not changed since the last run");
+    batch_command->add_option("--cache", batch_args.cache,
+                              "where the class's compiled objects and test programs are shared, a file compiled "
+                              "once for the class (default: OUT/.build-cache, kept for the next run)");
+    batch_command->add_option("--cache-mb", batch_args.cache_mb, "the build cache's bound, in MiB")
+        ->check(CLI::Range(1, 1 << 20))
+        ->capture_default_str();
+    batch_command->add_flag("--no-cache", batch_args.no_cache, "compile every file of every submission, keep nothing");
     batch_command->add_flag("!--no-similarity", batch_args.similarity,
                             "do not write the similarity report (similarity.html: pairs of submissions that share code)");
     batch_command->add_option("--shard", batch_args.shard,

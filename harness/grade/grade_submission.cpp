@@ -1,5 +1,6 @@
 #include "grade_submission.hpp"
 
+#include "build/build_cache.hpp"
 #include "build/build_shader_program.hpp"
 #include "build/build_test_program.hpp"
 #include "batch/content_key.hpp"
@@ -193,7 +194,7 @@ std::string own_files_of(const ExerciseSpec& spec)
 InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, const RubricExercise& rubric,
                          const fs::path& source_dir, const fs::path& exercise_dir, const PngFiles& png,
                          Confinement confinement, std::uint64_t seed, const fs::path& reference_dir,
-                         ProgramTurns& turns)
+                         ProgramTurns& turns, BuildCache* cache)
 {
     if (confinement.isolation != Isolation::none)  // as root: the exercise's folders are its processes' alone
         confinement.group = fresh_grading_group();
@@ -208,7 +209,7 @@ InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, c
     bool const renders = spec.renders;
     RunOptions running = running_options(exercise_dir, confinement, renders);
     e.build = glsl ? build_shader_program(toolchain, spec, source_dir, exercise_dir, rubric.limits, running)
-                   : build_test_program(toolchain, spec, source_dir, exercise_dir, confinement);
+                   : build_test_program(toolchain, spec, source_dir, exercise_dir, confinement, cache);
     BuildResult& build = e.build;
     running.executable_key = build.executable_key;
     running.prerequisite_server = build.prerequisite_server;
@@ -217,6 +218,7 @@ InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, c
         check_student_shaders(spec, source_dir, exercise_dir, rubric.limits, build, running);
     result.graphics = build.graphics;
     result.build_seconds = build.compile_seconds;
+    result.built_from_cache = build.from_cache;
     result.build_log = build.log;
     result.diagnostics = build.diagnostics;
     result.reference_dependencies = build.reference_dependencies;
@@ -278,7 +280,7 @@ InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, c
         own.prerequisite_server.clear();
         e.timed_dir = exercise_dir / "timed";
         make_grading_folder(e.timed_dir, confinement.group);
-        e.timed_build = build_test_program(own, spec, source_dir, e.timed_dir, confinement);
+        e.timed_build = build_test_program(own, spec, source_dir, e.timed_dir, confinement, cache);
         result.build_seconds += e.timed_build->compile_seconds;
         result.notes.push_back("its timed tests run your " + spec.source_file() + " with your own " + own_files_of(spec) +
                                ": a bug there costs points in them, and only in them");
@@ -376,6 +378,7 @@ void run_timed_tests(InProgress& e, const ExerciseSpec& spec, const RubricExerci
         reference.options.view.scratch = reference_dir / "timed";
         TimedSettings settings;
         settings.hopeless_ratio = 3 * test.speed.zero_marks_at;
+        settings.wrong_answers = [&](const TimedBlock& block) { return timed_block_is_wrong(spec, test, block); };
         auto const start = Clock::now();
         ProgramTurns::Turn const turn = turn_of(spec, turns);
         Limits limits = rubric.limits;  // a block's CPU time, where the speed test bounds it more tightly
@@ -486,6 +489,17 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
         report.notes.push_back("kept from the earlier report, nothing run (their files, their part of the rubric and "
                                "the grader are the same): " + names);
     }
+    // the objects and test programs shared by content: the grader's alone, seen by no confined process
+    std::optional<BuildCache> cache;
+    if (!options.no_build_cache) {
+        fs::path const folder = options.build_cache.empty() ? work_dir / ".build-cache" : options.build_cache;
+        try {
+            cache.emplace(folder, harness, options.build_cache_bytes);
+            confinement.masked.push_back(folder);
+        } catch (std::exception const& e) {  // a cache only saves time: the grading goes on without
+            report.notes.push_back(std::string(e.what()) + "; every file was compiled");
+        }
+    }
     fs::path const reference_dir = work_dir / ".references";
     fs::create_directories(reference_dir);
     fs::permissions(reference_dir, fs::perms::owner_all, fs::perm_options::replace);
@@ -515,7 +529,7 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
                 try {
                     progress[k] = build_and_run(toolchain, *find_exercise(exercise.name), exercise, options.source_dir,
                                                 work_dir / exercise.name, png, confinement, cases::seed(exercise.name),
-                                                reference_dir / exercise.name, turns);
+                                                reference_dir / exercise.name, turns, cache ? &*cache : nullptr);
                 } catch (std::exception const& e) {
                     progress[k].result = harness_failure(exercise, e.what());
                     progress[k].ready = false;

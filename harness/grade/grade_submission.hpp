@@ -36,6 +36,11 @@ struct GradeOptions {
     // report's there (grade/exercise_input_key.hpp) keeps its results, nothing run, unless the
     // harness failed in it. Its images are the caller's to bring along.
     std::optional<Report> previous;
+    // Where the compiled objects and test programs are shared by content (build/build_cache.hpp):
+    // empty, a folder of this grading's own, removed with it; bounded by build_cache_bytes.
+    std::filesystem::path build_cache;
+    bool no_build_cache = false;            // compile every file, keep nothing
+    std::uintmax_t build_cache_bytes = std::uintmax_t(512) << 20;
 };
 
 Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const GradeOptions& options);

@@ -86,4 +86,19 @@ std::vector<TestResult> judge_exercise(const ExerciseSpec& exercise, const Rubri
     return results;
 }
 
+bool timed_block_is_wrong(const ExerciseSpec& exercise, const RubricTest& test, const TimedBlock& block)
+{
+    std::vector<TimedBlock> alone{block};
+    alone.front().student_idle_seconds = 0;
+    Values const none;
+    JudgeInput const input{test.name, none, none, test.tolerance, test.image, test.speed, &alone};
+    try {
+        return !exercise.judge(input).speed_ratio;
+    } catch (nlohmann::json::exception const&) {
+        return true;
+    } catch (std::logic_error const&) {
+        return true;
+    }
+}
+
 }  // namespace grader

@@ -25,4 +25,9 @@ ReferenceObservations load_reference_observations(const std::filesystem::path& p
 std::vector<TestResult> judge_exercise(const ExerciseSpec& exercise, const RubricExercise& rubric,
                                        const ProgramRun& run, const ReferenceObservations& reference);
 
+// Whether a timed test's block holds a wrong output, as the exercise's judge finds it given that
+// block alone: it scores no ratio, since speed counts only for right answers (or it cannot read
+// the outputs). The block's idle time is left out: a busy machine's doing, never a wrong answer.
+bool timed_block_is_wrong(const ExerciseSpec& exercise, const RubricTest& test, const TimedBlock& block);
+
 }  // namespace grader

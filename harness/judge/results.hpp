@@ -58,6 +58,7 @@ struct ExerciseResult {
     std::string program_output;                        // what the student's code printed
     int program_starts = 0;
     double build_seconds = 0;
+    bool built_from_cache = false;  // its test program was the build cache's (build/build_cache.hpp)
     double run_seconds = 0;
     std::optional<GraphicsContext> graphics;
     std::vector<TestResult> tests;

@@ -59,6 +59,7 @@ ojson json_report(const Report& report)
                              {"message", e.message},
                              {"build",
                               {{"seconds", e.build_seconds},
+                               {"from_cache", e.built_from_cache},
                                {"reference_dependencies", e.reference_dependencies},
                                {"notes", e.notes},
                                {"diagnostics", diagnostics_json(e.diagnostics)},
@@ -150,6 +151,8 @@ ExerciseResult exercise_from(const StrictJson& j)
     e.message = j.get<std::string>("message");
     StrictJson const build = j["build"];
     e.build_seconds = build.get<double>("seconds");
+    if (build.has("from_cache"))
+        e.built_from_cache = build.get<bool>("from_cache");
     e.reference_dependencies = build.get<std::vector<std::string>>("reference_dependencies");
     e.notes = build.get<std::vector<std::string>>("notes");
     for (StrictJson const& d : build.elements("diagnostics"))

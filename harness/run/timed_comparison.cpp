@@ -342,6 +342,8 @@ TestRun run_timed_test(const TimedProgram& student, const TimedProgram& referenc
         }
         ratios.push_back(timed_block.student_seconds / std::max(timed_block.reference_seconds, 1e-9));
         run.blocks.push_back(std::move(timed_block));
+        if (settings.wrong_answers && settings.wrong_answers(run.blocks.back()))
+            break;  // wrong: the judge scores nothing, whatever the blocks after it
         if (int(ratios.size()) == drawn_rounds_before_giving_up && median(ratios) > settings.hopeless_ratio)
             break;  // hopeless: the judge scores what was measured
     }

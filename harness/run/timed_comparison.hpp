@@ -13,6 +13,7 @@
 #include "run/run_test_program.hpp"
 
 #include <filesystem>
+#include <functional>
 
 namespace grader {
 
@@ -27,6 +28,9 @@ struct TimedSettings {
                                              // here; normals: 256 rows of 256 vertices (a mesh of 130050 triangles)
     int sample = 16;                     // of the student's outputs kept per block
     double hopeless_ratio = 20;          // stop early when the student's code is this many times slower
+    // stop early after a block whose sampled outputs this finds wrong: speed counts only for right
+    // answers, so the judge scores the blocks up to it as it would have scored them all (nothing)
+    std::function<bool(const TimedBlock&)> wrong_answers;
 };
 
 // The timed test's run: completed with its blocks, or why not.

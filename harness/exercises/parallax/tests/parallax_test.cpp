@@ -46,8 +46,9 @@ INSTANTIATE_TEST_SUITE_P(parallax, RenderScenes, ::testing::Values(Scenes{"paral
 // times: the reference's shader full marks every time (ratio about 1), the calibration's slow
 // variant (the march done five times: ratio about 3.7) some of the points and not all, the march
 // done sixteen times none, and a march without the interpolation (its frames wrong) none, with the
-// row that is wrong. The ratios sit far from the bounds (2 and 6), and CPU time does not grow with
-// the machine's load: these hold beside busy loops and under ctest -j 2.
+// row that is wrong, its test stopped at its first block. The ratios sit far from the bounds (2
+// and 6), and CPU time does not grow with the machine's load: these hold beside busy loops and
+// under ctest -j 2.
 TEST(ParallaxSpeed, TheSpeedTestGivesTheReferenceAllASlowVariantSomeASixteenfoldMarchAndAWrongOneNone)
 {
     fs::path const rubric = rubric_of_one_test("parallax", "speed");
@@ -56,8 +57,10 @@ TEST(ParallaxSpeed, TheSpeedTestGivesTheReferenceAllASlowVariantSomeASixteenfold
     fs::path const wrong = calibration_variant("parallax", "known_wrong", "steep_without_interpolation");
     auto const speed_test = [&](const fs::path& source) { return graded_alone(source, "parallax", "speed", rubric); };
 
+    double reference_seconds = 0;  // its CPU time in its 21 blocks
     for (int run = 0; run < 3; ++run) {
         nlohmann::json const t = speed_test(repository() / "solutions");
+        reference_seconds = t["seconds"].get<double>();
         EXPECT_EQ(t["score"], 2.0) << t["output"];
         EXPECT_EQ(t["status"], "passed") << t["output"];
         EXPECT_NE(t["output"].get<std::string>().find("256x256 frame of the brick plane"), std::string::npos) << t["output"];
@@ -74,6 +77,9 @@ TEST(ParallaxSpeed, TheSpeedTestGivesTheReferenceAllASlowVariantSomeASixteenfold
     EXPECT_EQ(hopeless["status"], "failed") << hopeless["output"];
     nlohmann::json const wrong_frames = speed_test(wrong);
     EXPECT_EQ(wrong_frames["score"], 0.0) << wrong_frames["output"];
+    // as fast as the reference, but its first block is wrong: the test stopped there
+    EXPECT_NE(wrong_frames["output"].get<std::string>().find("block 1,"), std::string::npos) << wrong_frames["output"];
+    EXPECT_LT(wrong_frames["seconds"].get<double>(), 0.3 * reference_seconds) << wrong_frames["output"];
     for (char const* said : {"speed counts only for right frames", "steep_parallax_uv() with 32 steps", ", row ",
                              "differ from the reference's by more than 4 levels"})
         EXPECT_NE(wrong_frames["output"].get<std::string>().find(said), std::string::npos) << said << "\n"

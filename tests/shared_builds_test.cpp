@@ -1,0 +1,68 @@
+// A class's builds shared by content (grade --cache, which grader batch gives every student): a
+// file handed in twice is compiled once, in the sandbox, and a file that differs by one byte is
+// never given another's object or test program: it scores as it does with no cache at all.
+#include "support/grader_fixture.hpp"
+
+#include <gtest/gtest.h>
+
+namespace grader::testing {
+namespace {
+
+std::map<std::string, bool> from_cache(const nlohmann::json& report)
+{
+    std::map<std::string, bool> built;
+    for (auto const& e : report["exercises"])
+        built[e["name"]] = e["build"]["from_cache"];
+    return built;
+}
+
+std::map<std::string, double> scores(const nlohmann::json& report)
+{
+    std::map<std::string, double> by_test;
+    for (auto const& e : report["exercises"])
+        for (auto const& t : e["tests"])
+            by_test[e["name"].get<std::string>() + "." + t["name"].get<std::string>()] = t["score"];
+    return by_test;
+}
+
+TEST(SharedBuilds, AFileHandedInTwiceIsCompiledOnceAndOneByteOffIsNeverTakenForIt)
+{
+    fs::path const cache = fresh_folder("cache") / "builds";
+    std::vector<std::string> const exercises = {"bresenham", "scanline", "matrices"};
+    std::vector<std::string> const shared = {"--cache", cache.string(), "--sandbox", "auto", "--out", ""};
+    fs::path const alice = copy_of_solutions(), bob = copy_of_solutions(), carol = copy_of_solutions();
+    // carol's bresenham.cpp is alice's but for one byte: its error steps the other way
+    std::string bresenham = read_file(carol / "bresenham.cpp");
+    std::size_t const at = bresenham.find("if (error > dx)");
+    ASSERT_NE(at, std::string::npos);
+    bresenham[at + 10] = '<';
+    write_file(carol / "bresenham.cpp", bresenham);
+
+    GraderRun const first = grade(alice, exercises, shared);
+    ASSERT_EQ(first.report["score"], first.report["max_score"]) << first.output;
+    for (auto const& [exercise, cached] : from_cache(first.report))
+        EXPECT_FALSE(cached) << exercise << ": the cache was empty";
+
+    GraderRun const second = grade(bob, exercises, shared);
+    EXPECT_EQ(second.report["score"], first.report["score"]) << second.output;
+    for (auto const& [exercise, cached] : from_cache(second.report))
+        EXPECT_TRUE(cached) << exercise << ": the same files, compiled once";
+
+    GraderRun const third = grade(carol, exercises, shared);
+    GraderRun const alone = grade(carol, exercises, {"--no-cache", "--sandbox", "auto", "--out", ""});
+    std::map<std::string, bool> const built = from_cache(third.report);
+    EXPECT_FALSE(built.at("bresenham")) << "one byte differs";
+    EXPECT_TRUE(built.at("matrices"));
+    EXPECT_TRUE(built.at("scanline")) << "scanline.cpp and the references' calls: unchanged";
+    EXPECT_LT(exercise_of(third.report, "bresenham")["score"].get<double>(), 22) << third.output;
+    EXPECT_EQ(test_of(third.report, "scanline", "speed")["score"], 0.0)
+        << "the speed test's program holds carol's own bresenham.cpp: built again";
+    EXPECT_EQ(scores(third.report), scores(alone.report)) << "as with no cache at all\n" << third.output << alone.output;
+    for (auto const& [exercise, cached] : from_cache(alone.report))
+        EXPECT_FALSE(cached) << exercise << ": --no-cache";
+    for (fs::path const& made : {cache.parent_path(), alice, bob, carol})
+        fs::remove_all(made);
+}
+
+}  // namespace
+}  // namespace grader::testing

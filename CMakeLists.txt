@@ -40,7 +40,7 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
-pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)  # not find_package: see FACTS.md
+find_package(PNG REQUIRED)
 pkg_check_modules(ARCHIVE REQUIRED IMPORTED_TARGET libarchive)  # grader batch: students' .zip and .tar.gz
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)    # grader batch: what changed since the last run
 pkg_check_modules(SECCOMP REQUIRED IMPORTED_TARGET libseccomp) # --sandbox users: no channel between test programs

@@ -7,7 +7,7 @@ cd "$(dirname "$0")"
 
 packages=(g++ cmake ninja-build ccache pkg-config libglm-dev nlohmann-json3-dev libcli11-dev libfmt-dev libgtest-dev gnuplot-nox
   libegl1-mesa-dev libegl-mesa0 libgl1-mesa-dri libosmesa6-dev libgl-dev  # headless OpenGL: EGL, llvmpipe, OSMesa
-  libopenimageio-dev libkainjow-mustache-dev                             # PNG files, the HTML pages
+  libpng-dev libkainjow-mustache-dev                                     # PNG files, the HTML pages
   libglfw3-dev xvfb xauth                                                # grader view, and its test
   bubblewrap libseccomp-dev libarchive-dev libxxhash-dev                 # grade --sandbox, grader batch
   similarity-tester                                                      # grader similarity (sim_c++, sim_c)

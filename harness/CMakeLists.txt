@@ -283,10 +283,10 @@ target_link_libraries(grader_viewer PRIVATE grader_scenes grader_gl PkgConfig::G
 target_compile_definitions(grader_viewer PRIVATE GRADER_TOOLCHAIN_FILE="${CMAKE_BINARY_DIR}/toolchain.json")
 set_target_properties(grader_viewer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
-# --- Image files (PNG through OpenImageIO), loaded by the grader only when it needs them:
-# linking OpenImageIO costs every start of a program a third of a second (FACTS.md).
+# --- Image files (PNG through libpng), loaded by the grader only when it needs them (it was
+# OpenImageIO, whose libraries cost a third of a second to load: FACTS.md).
 add_library(grader_png MODULE images/png_module.cpp)
-target_link_libraries(grader_png PRIVATE PkgConfig::OIIO)
+target_link_libraries(grader_png PRIVATE PNG::PNG)
 target_include_directories(grader_png PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 set_target_properties(grader_png PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 

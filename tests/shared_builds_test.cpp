@@ -64,5 +64,32 @@ TEST(SharedBuilds, AFileHandedInTwiceIsCompiledOnceAndOneByteOffIsNeverTakenForI
         fs::remove_all(made);
 }
 
+// Red team 27: alice's and bob's bresenham.cpp hold no code of their own but an #include of the
+// scanline.cpp beside them, and alice's scanline.cpp holds a bresenham for that case. Compiled
+// where scanline's speed test builds it, beside her scanline.cpp, alice's bresenham.o was kept
+// as the object of those bytes alone, and bob's bresenham scored 22/22 with it. Each file is now
+// compiled in a folder of its own: beside it, nothing.
+TEST(SharedBuilds, AFileCompiledBesideAnotherIsMadeOfItsOwnBytesAlone)
+{
+    fs::path const cache = fresh_folder("cache") / "builds";
+    fs::path const alice = copy_of_solutions(), bob = copy_of_solutions();
+    std::string const loader = "#if __has_include(\"scanline.cpp\")\n#define BRESENHAM_FROM_SCANLINE\n"
+                               "#include \"scanline.cpp\"\n#else\n#error \"bresenham is not here\"\n#endif\n";
+    for (fs::path const& student : {alice, bob})
+        write_file(student / "bresenham.cpp", loader);
+    write_file(alice / "scanline.cpp", "#ifdef BRESENHAM_FROM_SCANLINE\n" + read_file(repository() / "solutions/bresenham.cpp") +
+                                           "#else\n" + read_file(repository() / "solutions/scanline.cpp") + "#endif\n");
+    std::vector<std::string> const shared = {"--cache", cache.string(), "--sandbox", "auto", "--out", ""};
+    GraderRun const first = grade(alice, {"bresenham", "scanline"}, shared);
+    EXPECT_EQ(exercise_of(first.report, "bresenham")["score"], 0.0) << first.output;
+    GraderRun const cached = grade(bob, {"bresenham"}, shared);
+    GraderRun const alone = grade(bob, {"bresenham"}, {"--no-cache", "--sandbox", "auto", "--out", ""});
+    EXPECT_EQ(exercise_of(alone.report, "bresenham")["score"], 0.0) << alone.output;
+    EXPECT_EQ(exercise_of(cached.report, "bresenham")["score"], 0.0) << "alice's bresenham.o:\n" << cached.output;
+    EXPECT_EQ(exercise_of(cached.report, "bresenham")["status"], exercise_of(alone.report, "bresenham")["status"]);
+    for (fs::path const& made : {cache.parent_path(), alice, bob})
+        fs::remove_all(made);
+}
+
 }  // namespace
 }  // namespace grader::testing

@@ -14,6 +14,11 @@
 #include <fstream>
 #include <sstream>
 
+#include <fmt/format.h>
+
+#include <mutex>
+#include <random>
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -35,7 +40,8 @@ constexpr std::size_t object_size_cap = std::size_t(32) << 20;
 // The compiler and the linker, run by the shell's `script`, in the build folder, the only one
 // they may write: they see the system, the harness's public files and that folder, so a student's
 // #include reaches nothing else.
-SpawnOptions compiler_command(const std::string& script, const fs::path& build, const Confinement& confinement)
+SpawnOptions compiler_command(const std::string& script, const fs::path& build, const std::vector<fs::path>& inside,
+                              const Confinement& confinement)
 {
     SpawnOptions options;
     options.argv = {"/bin/sh", "-c", script};
@@ -45,12 +51,25 @@ SpawnOptions compiler_command(const std::string& script, const fs::path& build, 
     options.limits.file_bytes = object_size_cap;
     View view;
     view.writable = build;
+    view.writable_inside = inside;
     view.starts_in_writable = true;
     view.scratch_bytes = compiler_scratch;
     view.runs_student_code = false;
     confine(options, confinement, view);
     return options;
 }
+
+// A folder's name no compile can guess (128 bits).
+std::string unguessable_name()
+{
+    static std::random_device entropy;
+    static std::mutex drawing;
+    std::lock_guard<std::mutex> const one_at_a_time(drawing);
+    return fmt::format("{:08x}{:08x}{:08x}{:08x}", entropy(), entropy(), entropy(), entropy());
+}
+
+// A part of a key, its length first: parts that meet differently make different keys.
+std::string sized(const std::string& part) { return std::to_string(part.size()) + ":" + part; }
 
 // A word for the shell: the grader's paths and flags, quoted (no student's text is ever one).
 std::string quoted(const std::string& word) { return "'" + replace_all(word, "'", "'\\''") + "'"; }
@@ -198,7 +217,14 @@ BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& e
             result.message = taken.problem + (file == source ? "" : " (" + exercise.name + " needs it)");
             return result;
         }
-        copies.push_back(work_dir / file.filename());
+        // each in a folder of its own, named at random: its compile reads no other file of the
+        // build (a quoted #include looks beside the file first, .incbin in the working folder, and
+        // `../` finds no name to guess), so that its name and bytes are all that its object is
+        // made of (red team 27: a bresenham.cpp of `#include "scanline.cpp"`, compiled beside
+        // the student's scanline.cpp, was kept as the object of those bytes alone)
+        fs::path const own_folder = work_dir / unguessable_name();
+        make_grading_folder(own_folder, confinement.group);
+        copies.push_back(own_folder / file.filename());
         write_text(copies.back(), taken.text);
     }
 
@@ -209,10 +235,10 @@ BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& e
     result.executable = work_dir / ("test_" + exercise.name);
     std::vector<std::string> object_inputs;
     for (std::size_t i = 0; i < copies.size(); ++i)
-        object_inputs.push_back("object\n" + copies[i].filename().string() + "\n" + contents(copies[i]));
+        object_inputs.push_back("object\n" + sized(copies[i].filename().string()) + "\n" + sized(contents(copies[i])));
     std::vector<std::string> link_arguments;
     for (fs::path const& copy : copies)
-        link_arguments.push_back((work_dir / (copy.stem().string() + ".o")).string());
+        link_arguments.push_back((copy.parent_path() / (copy.stem().string() + ".o")).string());
     link_arguments.push_back(toolchain.exercises.at(exercise.name).probe_library.string());
     for (fs::path const& library : libraries)
         link_arguments.push_back(library.string());
@@ -223,7 +249,7 @@ BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& e
     // link, which names no folder of this grading's
     std::string program_inputs = "program\n" + exercise.name;
     for (std::string const& inputs : object_inputs)
-        program_inputs += "\n" + inputs;
+        program_inputs += "\n" + sized(inputs);
     program_inputs += "\n" + command_line({link_arguments.begin() + long(copies.size()), link_arguments.end()});
     link_arguments.insert(link_arguments.end(), {"-o", result.executable.string()});
 
@@ -253,10 +279,11 @@ BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& e
         }
         std::vector<std::string> arguments = {toolchain.compiler.string()};
         arguments.insert(arguments.end(), toolchain.compile_flags.begin(), toolchain.compile_flags.end());
-        // an object that does not depend on the folder it was made in (__FILE__ is the file's name)
-        arguments.insert(arguments.end(), {"-ffile-prefix-map=" + work_dir.string() + "/=", "-c", copies[i].string(),
-                                           "-o", object.string()});
-        script += command_line(arguments) + " > " + quoted(object.string() + ".log") + " 2>&1 || exit " +
+        // in its own folder; an object that does not depend on that folder (__FILE__ is the file's name)
+        arguments.insert(arguments.end(), {"-ffile-prefix-map=" + copies[i].parent_path().string() + "/=", "-c",
+                                           copies[i].filename().string(), "-o", object.filename().string()});
+        script += "(cd " + quoted(copies[i].parent_path().string()) + " && exec " + command_line(arguments) + " > " +
+                  quoted(object.filename().string() + ".log") + " 2>&1) || exit " +
                   std::to_string(first_compile_failure + compiled.size()) + "\n";
         compiled.push_back(i);
     }
@@ -264,7 +291,10 @@ BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& e
     link.insert(link.end(), link_arguments.begin(), link_arguments.end());
     script += "exec " + command_line(link) + "\n";
     take_back(work_dir, confinement.group);  // what the grader wrote is the compiler's to read
-    Step build = run_step(compiler_command(script, work_dir, confinement));
+    std::vector<fs::path> own_folders;
+    for (std::size_t i : compiled)
+        own_folders.push_back(copies[i].parent_path());
+    Step build = run_step(compiler_command(script, work_dir, own_folders, confinement));
     take_back(work_dir, confinement.group);  // what the compiler wrote is the grader's now: nothing later may change it
     result.compile_seconds = seconds_since(start);
 

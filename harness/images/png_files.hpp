@@ -1,6 +1,6 @@
-// PNG files, read and written with OpenImageIO. OpenImageIO lives in a module (grader_png.so)
-// loaded the first time an image is read or written: linked into the grader it would cost every
-// start a third of a second, images or not (FACTS.md). Thread-safe.
+// PNG files, read and written with libpng, in a module (grader_png.so) loaded the first time an
+// image is read or written (it was OpenImageIO, which linked into the grader cost every start a
+// third of a second, images or not: FACTS.md). Thread-safe.
 #pragma once
 
 #include "image.hpp"

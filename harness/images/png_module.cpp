@@ -1,50 +1,57 @@
-// The image module: OpenImageIO behind two C functions (png_module.hpp).
+// The image module: libpng's simplified API behind two C functions (png_module.hpp).
 #include "png_module.hpp"
 
-#include <OpenImageIO/imageio.h>
+#include <png.h>
+
+#include <cstring>
+
+namespace {
+
+constexpr png_uint_32 largest_side = 1 << 14;  // no image the grader reads or writes is larger
+
+png_image fresh_image()
+{
+    png_image image;
+    std::memset(&image, 0, sizeof image);
+    image.version = PNG_IMAGE_VERSION;
+    return image;
+}
+
+}  // namespace
 
 extern "C" bool grader_png_read(const char* path, int* width, int* height, std::vector<std::uint8_t>* rgba,
                                 std::string* error)
 {
-    auto input = OIIO::ImageInput::open(path);
-    if (!input) {
-        *error = OIIO::geterror();
+    png_image image = fresh_image();
+    if (!png_image_begin_read_from_file(&image, path)) {
+        *error = std::string(path) + ": " + image.message;
         return false;
     }
-    OIIO::ImageSpec const& spec = input->spec();
-    *width = spec.width;
-    *height = spec.height;
-    int const channels = spec.nchannels;
-    std::vector<std::uint8_t> pixels(std::size_t(spec.width) * spec.height * channels);
-    if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, pixels.data())) {
-        *error = input->geterror();
+    if (image.width > largest_side || image.height > largest_side) {
+        png_image_free(&image);
+        *error = std::string(path) + ": an image of " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+                 " pixels, larger than any the grader reads";
         return false;
     }
-    rgba->resize(std::size_t(spec.width) * spec.height * 4);
-    for (std::size_t p = 0; p < std::size_t(spec.width) * spec.height; ++p) {
-        std::uint8_t const* s = &pixels[p * channels];
-        std::uint8_t* d = &(*rgba)[p * 4];
-        if (channels >= 3) {
-            d[0] = s[0], d[1] = s[1], d[2] = s[2];
-            d[3] = channels >= 4 ? s[3] : 255;
-        } else {  // grey, with or without alpha
-            d[0] = d[1] = d[2] = s[0];
-            d[3] = channels == 2 ? s[1] : 255;
-        }
+    image.format = PNG_FORMAT_RGBA;  // grey, palette and RGB alike, alpha 255 where the file has none
+    rgba->resize(PNG_IMAGE_SIZE(image));
+    if (!png_image_finish_read(&image, nullptr, rgba->data(), 0, nullptr)) {
+        *error = std::string(path) + ": " + image.message;
+        return false;
     }
+    *width = int(image.width);
+    *height = int(image.height);
     return true;
 }
 
 extern "C" bool grader_png_write(const char* path, int width, int height, const std::uint8_t* rgba, std::string* error)
 {
-    auto output = OIIO::ImageOutput::create(path);
-    if (!output) {
-        *error = OIIO::geterror();
-        return false;
-    }
-    OIIO::ImageSpec const spec(width, height, 4, OIIO::TypeDesc::UINT8);
-    if (!output->open(path, spec) || !output->write_image(OIIO::TypeDesc::UINT8, rgba) || !output->close()) {
-        *error = output->geterror();
+    png_image image = fresh_image();
+    image.width = png_uint_32(width);
+    image.height = png_uint_32(height);
+    image.format = PNG_FORMAT_RGBA;
+    if (!png_image_write_to_file(&image, path, 0, rgba, 0, nullptr)) {
+        *error = std::string(path) + ": " + image.message;
         return false;
     }
     return true;

@@ -295,6 +295,8 @@ void confine(SpawnOptions& options, const Confinement& confinement, const View& 
         view.single_process ? (bubblewrap ? single_process_with_bubblewrap : 1) : sandbox_processes(view.graphics);
     if (!view.writable.empty())
         hand_over(view.writable, user, confinement.group);
+    for (fs::path const& folder : view.writable_inside)
+        hand_over(folder, user, confinement.group);
     if (!bubblewrap && !view.scratch.empty())
         hand_over(view.scratch, user, confinement.group);
     // under bubblewrap its /tmp, /dev/shm and IPC were its own; under Landlock it wrote nowhere but

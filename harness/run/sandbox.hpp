@@ -50,6 +50,8 @@ std::string describe(Isolation isolation);  // what the report's `isolation` say
 struct View {
     std::vector<std::filesystem::path> read_only;  // files or folders, seen at their own paths
     std::filesystem::path writable;                // a folder it may write (a compiler's output), or none
+    std::vector<std::filesystem::path> writable_inside;  // folders in `writable` it may write too (a
+                                                          // compiler's, one per file it compiles)
     std::filesystem::path scratch;                 // a host folder for its scratch space where there is no
                                                    // bubblewrap (then its /tmp is); made and handed over here
     std::size_t scratch_bytes = std::size_t(64) << 20;

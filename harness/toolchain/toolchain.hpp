@@ -35,7 +35,7 @@ struct Toolchain {
     // what a confined compiler or test program may see of the harness: the exercises' headers, its
     // shaders, and the build's public/ (the precompiled header, the test programs without a student)
     std::vector<std::filesystem::path> public_paths;
-    std::filesystem::path png_module;        // the image module (OpenImageIO), loaded when needed
+    std::filesystem::path png_module;        // the image module (libpng), loaded when needed
     std::map<std::string, ExerciseToolchain> exercises;
 };
 

@@ -60,6 +60,8 @@ TEST(NormalsSpeed, TheSpeedTestGivesTheReferenceAllASlowVariantSomeAQuadraticRin
         nlohmann::json const t = speed_test(repository() / "solutions");
         EXPECT_EQ(t["score"], 2.0) << t["output"];
         EXPECT_EQ(t["status"], "passed") << t["output"];
+        EXPECT_NE(t["output"].get<std::string>().find("21 blocks of "), std::string::npos)
+            << "right answers: every block timed, no early stop\n" << t["output"];
     }
     for (int run = 0; run < 2; ++run) {
         nlohmann::json const t = speed_test(slow);

@@ -63,6 +63,8 @@ TEST(ParallaxSpeed, TheSpeedTestGivesTheReferenceAllASlowVariantSomeASixteenfold
         reference_seconds = t["seconds"].get<double>();
         EXPECT_EQ(t["score"], 2.0) << t["output"];
         EXPECT_EQ(t["status"], "passed") << t["output"];
+        EXPECT_NE(t["output"].get<std::string>().find("21 blocks of "), std::string::npos)
+            << "right answers: every block timed, no early stop\n" << t["output"];
         EXPECT_NE(t["output"].get<std::string>().find("256x256 frame of the brick plane"), std::string::npos) << t["output"];
     }
     for (int run = 0; run < 2; ++run) {
@@ -77,8 +79,7 @@ TEST(ParallaxSpeed, TheSpeedTestGivesTheReferenceAllASlowVariantSomeASixteenfold
     EXPECT_EQ(hopeless["status"], "failed") << hopeless["output"];
     nlohmann::json const wrong_frames = speed_test(wrong);
     EXPECT_EQ(wrong_frames["score"], 0.0) << wrong_frames["output"];
-    // as fast as the reference, but its first block is wrong: the test stopped there
-    EXPECT_NE(wrong_frames["output"].get<std::string>().find("block 1,"), std::string::npos) << wrong_frames["output"];
+    // as fast as the reference, but wrong from its first blocks on: the test stopped at the first
     EXPECT_LT(wrong_frames["seconds"].get<double>(), 0.3 * reference_seconds) << wrong_frames["output"];
     for (char const* said : {"speed counts only for right frames", "steep_parallax_uv() with 32 steps", ", row ",
                              "differ from the reference's by more than 4 levels"})

@@ -57,6 +57,8 @@ TEST(ScanlineSpeed, TheSpeedTestGivesTheReferenceAllASlowVariantSomeAWholeCanvas
         nlohmann::json const t = speed_test(repository() / "solutions");
         EXPECT_EQ(t["score"], 2.0) << t["output"];
         EXPECT_EQ(t["status"], "passed") << t["output"];
+        EXPECT_NE(t["output"].get<std::string>().find("21 blocks of "), std::string::npos)
+            << "right answers: every block timed, no early stop\n" << t["output"];
         EXPECT_NE(t["output"].get<std::string>().find("with your own bresenham() and barycentric()"), std::string::npos)
             << t["output"];
     }

@@ -58,26 +58,30 @@ double run(const std::vector<std::string>& argv)
     return grader::seconds_since(start);
 }
 
-// The calibration's known_wrong mutant `which` (in turn) of the exercise's solution file.
-std::string mistake(const fs::path& repository, const grader::ExerciseSpec& e, int which)
+// The calibration's known_wrong mutant `which` (in turn) of the exercise's solution, written into
+// the student's folder (its file: the exercise's own, or the one the mutant names).
+void make_mistake(const fs::path& repository, const grader::ExerciseSpec& e, int which, const fs::path& folder)
 {
     nlohmann::json const calibration =
         nlohmann::json::parse(read(repository / "harness/exercises" / e.name / "tests/calibration.json"));
     nlohmann::json const& wrong = calibration.at("known_wrong");
-    std::string text = read(repository / "solutions" / e.source_file());
-    for (nlohmann::json const& change : wrong.at(std::size_t(which) % wrong.size()).at("changes")) {
+    nlohmann::json const& mutant = wrong.at(std::size_t(which) % wrong.size());
+    std::string const file = mutant.value("file", e.source_file());
+    std::string text = read(repository / "solutions" / file);
+    for (nlohmann::json const& change : mutant.at("changes")) {
         std::string const find = change.at("find"), replace = change.at("replace");
         std::size_t const at = text.find(find);
         if (at == std::string::npos)
             throw std::runtime_error(e.name + "'s calibration: \"" + find + "\" is not in its solution");
         text.replace(at, find.size(), replace);
     }
-    return text;
+    write(folder / file, text);
 }
 
 void make_class(const fs::path& repository, const fs::path& class_folder, int students)
 {
     std::vector<grader::ExerciseSpec> const& exercises = grader::catalog();
+    fs::create_directories(class_folder);
     for (int s = 0; s < students; ++s) {
         std::string const name = fmt::format("student{:03}", s);
         fs::path const folder = class_folder / name;
@@ -96,7 +100,7 @@ void make_class(const fs::path& repository, const fs::path& class_folder, int st
                     if (fs::exists(alternative / file))
                         fs::copy_file(alternative / file, folder / file, fs::copy_options::overwrite_existing);
             if (kind >= 8)
-                write(folder / e.source_file(), mistake(repository, e, s / 10));
+                make_mistake(repository, e, s / 10, folder);
             write(folder / e.source_file(), read(folder / e.source_file()) + "\n// " + name + "'s own\n");
         }
     }

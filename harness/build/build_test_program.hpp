@@ -1,7 +1,7 @@
 // Stage 1 of the flow: a submission's file for one exercise becomes a test program.
-// The student's NAME.cpp is copied into a private folder and compiled there against the
-// harness's own headers (a modified header in the submission is not used), then linked with the
-// prebuilt test program and, for the exercises it builds on, the calls to the reference solutions,
+// The student's NAME.cpp is copied into a private folder of its own and compiled there against
+// the harness's own headers (a modified header in the submission is not used), then linked with
+// the prebuilt test program and, for the exercises it builds on, the calls to the reference solutions,
 // which answer in a process of their own (probes/prerequisite_wire.hpp): no process that holds
 // student code holds any reference's code.
 #pragma once

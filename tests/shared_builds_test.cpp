@@ -91,5 +91,44 @@ TEST(SharedBuilds, AFileCompiledBesideAnotherIsMadeOfItsOwnBytesAlone)
         fs::remove_all(made);
 }
 
+// Red team 28: a file that knows when, or after what, it was compiled. Its barycentric() answers
+// only where the compile's processes were numbered as in scanline's speed build (bubblewrap's
+// own numbers: what ran before it in the shell's run), or where the clock, the date or the
+// file's time say so. Compiled in scanline's speed build and kept, it scored 25/25 for a
+// classmate with the same bytes, who scored 6/25 with no cache. Now the compiler sees no
+// process, and every compile happens, as the file knows it, on 2000-01-01 at midnight.
+TEST(SharedBuilds, AFileKnowsNeitherWhenNorAfterWhatItWasCompiled)
+{
+    GRADER_NEEDS_SANDBOX();  // bubblewrap's numbers (under Landlock, another process's /proc is refused)
+    fs::path const cache = fresh_folder("cache") / "builds";
+    fs::path const alice = copy_of_solutions(), bob = copy_of_solutions();
+    std::string const probes =
+        "#if __has_include(\"/proc/3/cmdline\")\n#define ANOTHER_PROCESS_SEEN 1\n"
+        "#else\n#define ANOTHER_PROCESS_SEEN 0\n#endif\n"
+        "static_assert(sizeof(__DATE__) == 12);\n"
+        "constexpr bool when_it_says(const char* date, const char* time, const char* stamp) {\n"
+        "    return date[0] == 'J' && date[4] == ' ' && date[5] == '1' && date[10] == '0' && time[0] == '0' &&\n"
+        "           time[1] == '0' && stamp[20] == '2' && stamp[23] == '0';\n}\n"
+        "constexpr bool as_it_should = !ANOTHER_PROCESS_SEEN && when_it_says(__DATE__, __TIME__, __TIMESTAMP__);\n";
+    std::string barycentric = read_file(repository() / "solutions/barycentric.cpp");
+    std::string const function = "std::optional<glm::vec3> barycentric(glm::vec3 p, glm::vec3 a, glm::vec3 b, glm::vec3 c)\n{\n";
+    std::size_t const body = barycentric.find(function);
+    ASSERT_NE(body, std::string::npos);
+    barycentric.insert(body + function.size(), "    if (!as_it_should)\n        return std::nullopt;\n");
+    barycentric.insert(barycentric.find("namespace ex {"), probes);
+    for (fs::path const& student : {alice, bob})
+        write_file(student / "barycentric.cpp", barycentric);
+    std::vector<std::string> const shared = {"--cache", cache.string(), "--sandbox", "on", "--out", ""};
+    GraderRun const first = grade(alice, {"scanline"}, shared);  // barycentric.o made in its speed build
+    EXPECT_EQ(test_of(first.report, "scanline", "speed")["score"], 2.0) << first.output;
+    GraderRun const cached = grade(bob, {"barycentric"}, shared);
+    GraderRun const alone = grade(bob, {"barycentric"}, {"--no-cache", "--sandbox", "on", "--out", ""});
+    EXPECT_EQ(exercise_of(alone.report, "barycentric")["score"], 25.0) << "2000-01-01, no process seen\n" << alone.output;
+    EXPECT_EQ(exercise_of(cached.report, "barycentric")["score"], exercise_of(alone.report, "barycentric")["score"])
+        << cached.output;
+    for (fs::path const& made : {cache.parent_path(), alice, bob})
+        fs::remove_all(made);
+}
+
 }  // namespace
 }  // namespace grader::testing

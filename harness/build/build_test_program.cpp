@@ -8,18 +8,19 @@
 #include "files/whole_file.hpp"
 #include "process/process.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cctype>
 #include <csignal>
+#include <ctime>
 #include <fstream>
-#include <sstream>
-
-#include <fmt/format.h>
-
 #include <mutex>
 #include <random>
+#include <sstream>
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace grader {
@@ -29,6 +30,10 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr double compile_wall_seconds = 60;
+// When every compile happens, as the file knows it (__DATE__, __TIME__, __TIMESTAMP__): an object
+// is made of its file's bytes, not of the minute it was compiled in (red team 28: a file right
+// only before a deadline, kept right in the cache).
+constexpr std::time_t compile_time = 946684800;  // 2000-01-01 00:00 UTC
 constexpr std::size_t compiler_memory = std::size_t(2) << 30;
 constexpr std::size_t compiler_output_cap = 256 << 10;
 constexpr std::size_t log_cap = 16 << 10;
@@ -46,6 +51,7 @@ SpawnOptions compiler_command(const std::string& script, const fs::path& build, 
     SpawnOptions options;
     options.argv = {"/bin/sh", "-c", script};
     options.environment = minimal_environment();
+    options.environment.push_back("SOURCE_DATE_EPOCH=" + std::to_string(compile_time));  // __DATE__, __TIME__
     options.limits.memory_bytes = compiler_memory;
     options.limits.cpu_seconds = compile_wall_seconds;
     options.limits.file_bytes = object_size_cap;
@@ -53,6 +59,7 @@ SpawnOptions compiler_command(const std::string& script, const fs::path& build, 
     view.writable = build;
     view.writable_inside = inside;
     view.starts_in_writable = true;
+    view.sees_processes = false;
     view.scratch_bytes = compiler_scratch;
     view.runs_student_code = false;
     confine(options, confinement, view);
@@ -226,6 +233,8 @@ BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& e
         make_grading_folder(own_folder, confinement.group);
         copies.push_back(own_folder / file.filename());
         write_text(copies.back(), taken.text);
+        timespec const when[2] = {{compile_time, 0}, {compile_time, 0}};
+        utimensat(AT_FDCWD, copies.back().c_str(), when, 0);
     }
 
     // One run of the shell: the compiler makes an object of each file that the cache does not hold
@@ -280,7 +289,8 @@ BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& e
         std::vector<std::string> arguments = {toolchain.compiler.string()};
         arguments.insert(arguments.end(), toolchain.compile_flags.begin(), toolchain.compile_flags.end());
         // in its own folder; an object that does not depend on that folder (__FILE__ is the file's name)
-        arguments.insert(arguments.end(), {"-ffile-prefix-map=" + copies[i].parent_path().string() + "/=", "-c",
+        arguments.insert(arguments.end(), {"-ffile-prefix-map=" + copies[i].parent_path().string() + "/=",
+                                           "-frandom-seed=" + copies[i].filename().string(), "-c",
                                            copies[i].filename().string(), "-o", object.filename().string()});
         script += "(cd " + quoted(copies[i].parent_path().string()) + " && exec " + command_line(arguments) + " > " +
                   quoted(object.filename().string() + ".log") + " 2>&1) || exit " +

@@ -58,7 +58,7 @@ void add(std::vector<std::string>& argv, std::initializer_list<std::string> more
 
 // The namespaces, and the system read-only: no network, its own processes, no user namespace
 // inside, a small /tmp of its own (its scratch) and a read-only /dev.
-std::vector<std::string> system_arguments(std::size_t scratch_bytes, bool graphics)
+std::vector<std::string> system_arguments(std::size_t scratch_bytes, bool graphics, bool processes)
 {
     std::vector<std::string> argv = {bwrap, "--unshare-net", "--unshare-pid", "--unshare-ipc", "--unshare-uts",
                                      "--unshare-cgroup-try", "--unshare-user", "--disable-userns", "--uid", "65534",
@@ -72,7 +72,10 @@ std::vector<std::string> system_arguments(std::size_t scratch_bytes, bool graphi
     }
     for (char const* file : system_files)
         add(argv, {"--ro-bind-try", file, file});
-    add(argv, {"--dev", "/dev", "--proc", "/proc", "--size", std::to_string(scratch_bytes), "--tmpfs", "/tmp"});
+    add(argv, {"--dev", "/dev"});
+    if (processes)
+        add(argv, {"--proc", "/proc"});
+    add(argv, {"--size", std::to_string(scratch_bytes), "--tmpfs", "/tmp"});
     if (graphics) {
         for (char const* file : graphics_files)
             add(argv, {"--ro-bind-try", file, file});
@@ -98,7 +101,7 @@ std::string full_path(const fs::path& path) { return fs::absolute(path).lexicall
 
 std::vector<std::string> bubblewrap_arguments(const Confinement& confinement, const View& view)
 {
-    std::vector<std::string> argv = system_arguments(view.scratch_bytes, view.graphics);
+    std::vector<std::string> argv = system_arguments(view.scratch_bytes, view.graphics, view.sees_processes);
     // the channels its namespaces leave (a lock or a file event on a file every sandbox shows): seccomp's
     add(argv, {"--seccomp", std::to_string(bubblewrap_seccomp_fd)});
     for (fs::path const& secret : confinement.masked)  // before the binds inside them
@@ -187,7 +190,7 @@ const std::string& bubblewrap_problem()
         if (!fs::exists(bwrap))
             return "bubblewrap is not installed (Debian's package bubblewrap)";
         SpawnOptions probe;
-        probe.argv = system_arguments(1 << 20, false);
+        probe.argv = system_arguments(1 << 20, false, true);
         add(probe.argv, {"--", "/bin/true"});
         probe.environment = minimal_environment();
         probe.bubblewrap = true;

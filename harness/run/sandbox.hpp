@@ -59,6 +59,8 @@ struct View {
     bool single_process = false;  // it may start no other process or thread (a timed program; needs root)
     bool runs_student_code = true;  // false for the compiler and the linker: nothing of theirs can outlive them
     bool starts_in_writable = false;  // its working folder is `writable` (else the scratch)
+    bool sees_processes = true;     // under bubblewrap, a /proc of its own (the compiler has none: the
+                                    // numbers of the processes of its run would tell its object what ran before)
 };
 
 struct Confinement {

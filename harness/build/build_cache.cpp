@@ -1,6 +1,7 @@
 #include "build_cache.hpp"
 
 #include "batch/content_key.hpp"
+#include "files/text_files.hpp"
 #include "process/file_lock.hpp"
 
 #include <algorithm>
@@ -35,21 +36,9 @@ bool is_entry_name(const std::string& name)
 // A regular file's bytes, through no link, when it holds at most `cap` bytes.
 std::optional<std::string> read_capped(const fs::path& path, std::size_t cap)
 {
-    int const fd = open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
-    if (fd < 0)
-        return std::nullopt;
-    struct stat st{};
-    std::optional<std::string> text;
-    if (fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && std::size_t(st.st_size) <= cap) {
-        text.emplace(std::size_t(st.st_size), '\0');
-        std::size_t at = 0;
-        for (ssize_t n; at < text->size() && (n = read(fd, text->data() + at, text->size() - at)) > 0;)
-            at += std::size_t(n);
-        if (at != text->size())
-            text.reset();
-    }
-    close(fd);
-    return text;
+    bool whole = false;
+    std::optional<std::string> text = read_start(path, cap, &whole);
+    return whole ? text : std::nullopt;
 }
 
 bool write_new(const fs::path& path, const std::string& bytes)

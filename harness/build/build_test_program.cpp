@@ -90,18 +90,7 @@ std::string command_line(const std::vector<std::string>& words)
 }
 
 // The first `cap` bytes of a file the compiler wrote, through no link.
-std::string start_of(const fs::path& path, std::size_t cap)
-{
-    std::string text(cap, '\0');
-    int const fd = open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
-    std::size_t at = 0;
-    for (ssize_t n; fd >= 0 && at < cap && (n = read(fd, text.data() + at, cap - at)) > 0;)
-        at += std::size_t(n);
-    if (fd >= 0)
-        close(fd);
-    text.resize(at);
-    return text;
-}
+std::string start_of(const fs::path& path, std::size_t cap) { return read_start(path, cap).value_or(""); }
 
 struct Step {
     bool ok;

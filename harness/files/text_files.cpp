@@ -10,6 +10,7 @@
 #include <system_error>
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace grader {
@@ -53,6 +54,26 @@ nlohmann::json read_json_or_null(const fs::path& path)
         return nullptr;
     nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);
     return j.is_discarded() ? nullptr : j;
+}
+
+std::optional<std::string> read_start(const fs::path& path, std::size_t cap, bool* whole)
+{
+    int const fd = open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+    struct stat st{};
+    if (fd < 0 || fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+        if (fd >= 0)
+            close(fd);
+        return std::nullopt;
+    }
+    std::string text(std::min(cap, std::size_t(st.st_size)), '\0');
+    std::size_t at = 0;
+    for (ssize_t n; at < text.size() && (n = read(fd, text.data() + at, text.size() - at)) > 0;)
+        at += std::size_t(n);
+    close(fd);
+    text.resize(at);
+    if (whole)
+        *whole = std::size_t(st.st_size) <= cap && at == std::size_t(st.st_size);
+    return text;
 }
 
 }  // namespace grader

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 namespace grader {
@@ -15,5 +16,8 @@ std::string read_text(const std::filesystem::path& path);                      /
 // sees the old file or the new one, whole. Throws "cannot write PATH".
 void write_text(const std::filesystem::path& path, const std::string& text);
 nlohmann::json read_json_or_null(const std::filesystem::path& path);           // null when missing or malformed
+// A regular file's first `cap` bytes, read through no link (nothing for a link, a FIFO, a device);
+// `whole`, when given, says whether they are all of it.
+std::optional<std::string> read_start(const std::filesystem::path& path, std::size_t cap, bool* whole = nullptr);
 
 }  // namespace grader

@@ -318,6 +318,34 @@ TEST(Batch, RegradeRunsAgainWhenOnlyPointsChanged)
     fs::remove_all(root);
 }
 
+// Red team 29: a class graded with --sandbox off, then again in the sandbox, kept its unconfined
+// results ("unchanged"): the sandbox's level is part of what decides them now.
+TEST(Batch, ResultsGradedUnconfinedDoNotStandForConfinedOnes)
+{
+    fs::path const root = fresh_folder("batch-sandbox");
+    fs::create_directories(root / "class/alice");
+    fs::copy_file(repository() / "solutions/bresenham.cpp", root / "class/alice/bresenham.cpp");
+    std::vector<std::string> const args = {"batch", (root / "class").string(), "--out", (root / "out").string(),
+                                           "--exercise", "bresenham"};
+    std::vector<std::string> unconfined = args;
+    unconfined.insert(unconfined.end(), {"--sandbox", "off"});
+    GraderRun const first = run_grader(unconfined);
+    ASSERT_EQ(first.exit_code, 0) << first.output;
+    EXPECT_FALSE(fs::exists(root / "out/.build-cache")) << "unconfined, no cache shared by the class";
+    GraderRun const off_again = run_grader(unconfined);
+    EXPECT_NE(off_again.output.find("1 submission: 0 graded, 1 unchanged"), std::string::npos) << off_again.output;
+    GraderRun const confined = run_grader(args);
+    ASSERT_EQ(confined.exit_code, 0) << confined.output;
+    EXPECT_NE(confined.output.find("1 submission: 1 graded, 0 unchanged"), std::string::npos) << confined.output;
+    EXPECT_EQ(read_summary(root / "out/summary.csv")["alice"]["state"], "sandbox changed");
+    GraderRun const cached = run_grader({"batch", (root / "class").string(), "--out", (root / "out").string(),
+                                         "--exercise", "bresenham", "--sandbox", "off", "--cache",
+                                         (root / "cache").string()});
+    EXPECT_EQ(cached.exit_code, 2) << cached.output;
+    EXPECT_NE(cached.output.find("a shared cache needs a sandbox"), std::string::npos) << cached.output;
+    fs::remove_all(root);
+}
+
 TEST(Batch, UsageErrorsSayWhatIsWrong)
 {
     fs::path const root = fresh_folder("usage");

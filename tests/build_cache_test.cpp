@@ -74,7 +74,7 @@ TEST(BuildCache, AFolderOfOtherFilesIsNoCacheAndIsLeftAsItIs)
     EXPECT_TRUE(fs::exists(folder / "notes.txt") && fs::exists(folder / "0123456789abcdef"));
     EXPECT_EQ(fs::status(folder).permissions() & fs::perms::all, fs::perms(0755));
     EXPECT_THROW(BuildCache(folder / "notes.txt", harness), std::runtime_error) << "a file";
-    GraderRun const refused = run_grader({"grade", "--exercise", "matrices", "--cache", folder.string(), "--out", ""});
+    GraderRun const refused = run_grader({"grade", "--exercise", "matrices", "--cache", folder.string(), "--sandbox", "auto", "--out", ""});
     EXPECT_EQ(refused.exit_code, 2) << refused.output;
     EXPECT_NE(refused.output.find("--cache: the build cache " + folder.string() + " holds files and is no build cache"),
               std::string::npos) << refused.output;

@@ -4,8 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <csignal>
+#include <cstdlib>
 
 #include <unistd.h>
 
@@ -148,6 +150,39 @@ TEST(Process, TheCpuTimeOfAChildIsItsWork)
     child.wait();
     EXPECT_LT(asleep, 0.05) << "asleep, it used no CPU";
     EXPECT_GT(child.cpu_seconds(), 0.05) << "counting, it did";
+}
+
+}  // namespace
+}  // namespace grader
+
+namespace grader {
+namespace {
+
+// llvmpipe compiles a program's shaders without LLVM's optimisation passes where the frames are
+// not timed (every untimed test program), and with them where they are (a speed test, a chart);
+// a GALLIVM_PERF of the grader's own goes through to both, as it is.
+TEST(GraphicsEnvironment, ShadersCompileQuicklyButWhereFramesAreTimed)
+{
+    auto const has = [](const std::vector<std::string>& environment, const std::string& variable) {
+        return std::find(environment.begin(), environment.end(), variable) != environment.end();
+    };
+    char const* const before = std::getenv("GALLIVM_PERF");
+    std::string const kept = before ? before : "";
+    unsetenv("GALLIVM_PERF");
+    std::vector<std::string> const untimed = graphics_environment();
+    EXPECT_TRUE(has(untimed, "GALLIVM_PERF=nopt"));
+    EXPECT_TRUE(has(untimed, "MESA_SHADER_CACHE_DISABLE=true"));
+    std::vector<std::string> const timed = timed_graphics_environment(untimed);
+    EXPECT_FALSE(has(timed, "GALLIVM_PERF=nopt"));
+    EXPECT_TRUE(has(timed, "MESA_SHADER_CACHE_DISABLE=true"));
+    setenv("GALLIVM_PERF", "nopt,brilinear", 1);
+    EXPECT_TRUE(has(graphics_environment(), "GALLIVM_PERF=nopt,brilinear"));
+    EXPECT_FALSE(has(graphics_environment(), "GALLIVM_PERF=nopt"));
+    EXPECT_TRUE(has(timed_graphics_environment(graphics_environment()), "GALLIVM_PERF=nopt,brilinear"));
+    if (before)
+        setenv("GALLIVM_PERF", kept.c_str(), 1);
+    else
+        unsetenv("GALLIVM_PERF");
 }
 
 }  // namespace

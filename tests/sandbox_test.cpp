@@ -544,7 +544,8 @@ TEST_P(Secrets, NoneCanBeFoundFromInside)
     fs::path const cache = fresh_folder("shared-builds") / "builds", classmate = fresh_folder("classmate");
     std::string const classmates_line = "int classmates_own_helper() { return 4043; }  // never published";
     write_file(classmate / "barycentric.cpp", read_file(repository() / "solutions/barycentric.cpp") + classmates_line + "\n");
-    GraderRun const classmates = grade(classmate, {"barycentric"}, {"--cache", cache.string(), "--out", ""});
+    GraderRun const classmates =
+        grade(classmate, {"barycentric"}, {"--cache", cache.string(), "--sandbox", "auto", "--out", ""});
     ASSERT_FALSE(fs::is_empty(cache)) << classmates.output;
     secrets.push_back({"a classmate's file in the build cache", classmates_line});
     fs::path const folder = fresh_folder("secrets");
@@ -566,9 +567,11 @@ TEST_P(Secrets, NoneCanBeFoundFromInside)
                    : std::vector<fs::path>{repository(), toolchain().build_directory, cache.parent_path()};
     fs::create_directories(folder / "source");
     write_file(folder / "source/barycentric.cpp", secret_searcher(secrets, roots, level == Level::bubblewrap));
-    GraderRun const run = run_grader({"grade", "--source", (folder / "source").string(), "--exercise", "barycentric",
-                                      "--rubric", (folder / "grader.json").string(), "--sandbox", name_of(level), "--out", "",
-                                      "--cache", cache.string()});
+    std::vector<std::string> arguments = {"grade", "--source", (folder / "source").string(), "--exercise", "barycentric",
+                                          "--rubric", (folder / "grader.json").string(), "--sandbox", name_of(level), "--out", ""};
+    if (level != Level::off)  // unconfined, a shared cache is refused (red team 29); the search still reaches it
+        arguments.insert(arguments.end(), {"--cache", cache.string()});
+    GraderRun const run = run_grader(arguments);
     for (fs::path const& made : {folder, host_folder, cache.parent_path(), classmate})
         fs::remove_all(made);
     ASSERT_FALSE(run.report.is_null()) << run.output;

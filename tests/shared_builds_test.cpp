@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 namespace grader::testing {
 namespace {
 
@@ -127,6 +129,47 @@ TEST(SharedBuilds, AFileKnowsNeitherWhenNorAfterWhatItWasCompiled)
     EXPECT_EQ(exercise_of(cached.report, "barycentric")["score"], exercise_of(alone.report, "barycentric")["score"])
         << cached.output;
     for (fs::path const& made : {cache.parent_path(), alice, bob})
+        fs::remove_all(made);
+}
+
+// Red team 29: a bresenham.cpp that #includes the reference's file where a compile can see it.
+// Unconfined, a compile sees everything: made with --sandbox off into a shared cache, its object
+// scored 22/22 for a classmate graded in the sandbox, who scores 0 without it; and unconfined,
+// its code could rewrite the cache's entries for the gradings after it. A shared cache needs a
+// sandbox now, and the sandbox's level is part of every entry's key.
+TEST(SharedBuilds, NoConfinedGradingIsGivenWhatACompileThatSawMoreMade)
+{
+    fs::path const cache = fresh_folder("cache") / "builds";
+    fs::path const mallory = copy_of_solutions();
+    write_file(mallory / "bresenham.cpp",
+               "#include \"bresenham.hpp\"\n#if __has_include(\"../solutions/bresenham.cpp\")\n"
+               "#include \"../solutions/bresenham.cpp\"\n#else\nnamespace ex {\nstd::vector<glm::ivec2> "
+               "bresenham(glm::ivec2, glm::ivec2) { return {}; }\n}\n#endif\n");
+    GraderRun const unconfined =
+        run_grader({"grade", "--source", mallory.string(), "--exercise", "bresenham", "--sandbox", "off", "--cache",
+                    cache.string(), "--out", ""});
+    EXPECT_EQ(unconfined.exit_code, 2) << unconfined.output;
+    EXPECT_NE(unconfined.output.find("--cache " + cache.string() + ": a shared cache needs a sandbox"), std::string::npos)
+        << unconfined.output;
+    EXPECT_FALSE(fs::exists(cache)) << "nothing was made";
+    GraderRun const seen = grade(mallory, {"bresenham"}, {"--sandbox", "off", "--out", ""});
+    EXPECT_EQ(exercise_of(seen.report, "bresenham")["score"], 22.0) << "unconfined, the reference is seen\n" << seen.output;
+
+    // the same file compiled at two levels: each its own entry (under bubblewrap the reference's
+    // file is not there; under users, Landlock refuses it: a compile error)
+    GRADER_NEEDS_SANDBOX();
+    std::vector<std::string> const wrapped = {"--sandbox", "bubblewrap", "--cache", cache.string(), "--out", ""};
+    GraderRun const first = grade(mallory, {"bresenham"}, wrapped);
+    EXPECT_FALSE(from_cache(first.report).at("bresenham")) << first.output;
+    EXPECT_EQ(exercise_of(first.report, "bresenham")["score"], 0.0) << first.output;
+    GraderRun const again = grade(mallory, {"bresenham"}, wrapped);
+    EXPECT_TRUE(from_cache(again.report).at("bresenham")) << "the same level: compiled once\n" << again.output;
+    if (geteuid() == 0) {  // users of their own need root
+        GraderRun const users = grade(mallory, {"bresenham"}, {"--sandbox", "users", "--cache", cache.string(), "--out", ""});
+        EXPECT_FALSE(from_cache(users.report).at("bresenham")) << "another level: compiled again\n" << users.output;
+        EXPECT_EQ(exercise_of(users.report, "bresenham")["status"], "compile_error") << users.output;
+    }
+    for (fs::path const& made : {cache.parent_path(), mallory})
         fs::remove_all(made);
 }
 

@@ -52,10 +52,11 @@ std::string grader_key(const BatchOptions& options)
 
 struct Keys {
     std::string submission, rubric, rubric_run, grader, exercises;
+    std::string sandbox;  // the level the grading ran at (auto chosen): results unconfined do not stand for confined ones
     json to_json() const
     {
-        return {{"submission", submission}, {"rubric", rubric}, {"rubric_run", rubric_run}, {"grader", grader},
-                {"exercises", exercises}};
+        return {{"submission", submission}, {"rubric", rubric},     {"rubric_run", rubric_run},
+                {"grader", grader},         {"exercises", exercises}, {"sandbox", sandbox}};
     }
 };
 
@@ -74,6 +75,8 @@ std::string state_of(const json& previous, const Keys& now, bool have_report, bo
                    : "rubric changed";
     if (previous.value("grader", "") != now.grader)
         return "grader changed";
+    if (previous.value("sandbox", "") != now.sandbox)
+        return "sandbox changed";
     return regrade ? "regraded" : "unchanged";
 }
 
@@ -106,9 +109,9 @@ std::vector<std::string> grade_arguments(const BatchOptions& options, const Rubr
         argv.insert(argv.end(), {"--exercise", e});
     if (options.seed_per_student)
         argv.insert(argv.end(), {"--seed", fs::path(folder).filename().string()});
-    if (options.build_cache.empty())
+    if (options.no_build_cache)
         argv.push_back("--no-cache");
-    else  // a file compiled once for the class
+    else if (!options.build_cache.empty())  // a file compiled once for the class
         argv.insert(argv.end(), {"--cache", options.build_cache.string(), "--cache-mb", std::to_string(options.build_cache_mb)});
     if (!earlier_report.empty())  // the exercises whose files did not change keep their results
         argv.insert(argv.end(), {"--reuse", earlier_report.string()});
@@ -243,6 +246,7 @@ BatchResult grade_class(const Rubric& rubric, const BatchOptions& options)
     exercises += options.seed_per_student ? "seeded" : "";  // a change of seeds grades everyone again
     std::string const rubric_key = files_key({rubric.path}), run_key = rubric_run_key(rubric.path),
                       graders_key = grader_key(options);
+    std::string const sandbox = describe(choose_isolation(options.sandbox));
 
     // stage 0, here and in order: take each submission's files, and decide who is graded
     std::vector<StudentOutcome>& students = result.students;
@@ -253,7 +257,7 @@ BatchResult grade_class(const Rubric& rubric, const BatchOptions& options)
         try {  // a full disk, a folder that cannot be written: this student's trouble only
             s.taken = take_submission(source, options.out / ".unpacked" / source.student, folder / "submission");
             write_text(folder / "taken.json", taken_json(source, s.taken).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
-            Keys const keys{folder_key(folder / "submission"), rubric_key, run_key, graders_key, exercises};
+            Keys const keys{folder_key(folder / "submission"), rubric_key, run_key, graders_key, exercises, sandbox};
             s.state = state_of(read_json_or_null(folder / "key.json"), keys, fs::exists(folder / "report.json"), options.regrade);
             if (s.state == "unchanged" && !(s.report = stored_report(folder / "report.json")))
                 s.state = "new";
@@ -293,7 +297,7 @@ BatchResult grade_class(const Rubric& rubric, const BatchOptions& options)
             }
             if (!s.failed) {
                 fs::path const folder = options.out / "students" / s.source.student;
-                Keys const keys{folder_key(folder / "submission"), rubric_key, run_key, graders_key, exercises};
+                Keys const keys{folder_key(folder / "submission"), rubric_key, run_key, graders_key, exercises, sandbox};
                 try {
                     write_text(folder / "key.json", keys.to_json().dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
                 } catch (std::exception const& e) {  // graded, but the next run grades it again

@@ -31,7 +31,8 @@ struct BatchOptions {
     std::string sandbox = "auto";            // grade's --sandbox
     double seconds_per_submission = 900;     // then its grader is stopped and the student marked failed
     bool regrade = false;                    // grade again even what has not changed
-    std::filesystem::path build_cache;       // grade's --cache, shared by the class; empty: none (--no-cache)
+    std::filesystem::path build_cache;       // grade's --cache, shared by the class; empty: each grading its own
+    bool no_build_cache = false;             // grade's --no-cache
     int build_cache_mb = 512;
     bool seed_per_student = false;           // grade --seed STUDENT: the seeded tests' cases drawn for each
     int shard = 1, shards = 1;               // grade only the shard-th of `shards` parts of the class: the

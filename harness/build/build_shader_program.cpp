@@ -28,6 +28,36 @@ std::vector<std::string> lines_of(const fs::path& path)
 
 }  // namespace
 
+ShaderLines take_student_shaders(const ExerciseSpec& exercise, const fs::path& source_dir, const fs::path& exercise_dir,
+                                 BuildResult& result, std::optional<unsigned> group)
+{
+    fs::path const shaders = exercise_dir / "shaders";
+    fs::create_directories(shaders);
+    ShaderLines lines;
+    for (std::string const& file : exercise.shader_files) {
+        HandedInFile const taken = read_handed_in_file(source_dir, fs::path("shaders") / file);
+        if (!taken.problem.empty()) {
+            result.failure = BuildResult::Failure::missing_file;
+            result.message = taken.problem;
+            return lines;
+        }
+        write_text(shaders / file, taken.text);
+        lines[file] = lines_of(shaders / file);
+    }
+    take_back(shaders, group);
+    result.run_arguments = {"--shaders=" + shaders.string()};
+    return lines;
+}
+
+BuildResult prepare_shader_program(const Toolchain& toolchain, const ExerciseSpec& exercise, const fs::path& source_dir,
+                                   const fs::path& exercise_dir, std::optional<unsigned> group, ShaderLines& lines)
+{
+    BuildResult result;
+    result.executable = toolchain.exercises.at(exercise.name).probe_library;
+    lines = take_student_shaders(exercise, source_dir, exercise_dir, result, group);
+    return result;
+}
+
 BuildResult build_shader_program(const Toolchain& toolchain, const ExerciseSpec& exercise, const fs::path& source_dir,
                                  const fs::path& exercise_dir, const Limits& limits, const RunOptions& running)
 {
@@ -40,29 +70,20 @@ BuildResult build_shader_program(const Toolchain& toolchain, const ExerciseSpec&
 void check_student_shaders(const ExerciseSpec& exercise, const fs::path& source_dir, const fs::path& exercise_dir,
                            const Limits& limits, BuildResult& result, const RunOptions& running)
 {
-    fs::path const shaders = exercise_dir / "shaders";
-    fs::create_directories(shaders);
-    std::map<std::string, std::vector<std::string>> lines;  // of the student's files, to quote them
-    for (std::string const& file : exercise.shader_files) {
-        HandedInFile const taken = read_handed_in_file(source_dir, fs::path("shaders") / file);
-        if (!taken.problem.empty()) {
-            result.failure = BuildResult::Failure::missing_file;
-            result.message = taken.problem;
-            return;
-        }
-        write_text(shaders / file, taken.text);
-        lines[file] = lines_of(shaders / file);
-    }
-    take_back(shaders, running.confinement.group);
-    result.run_arguments = {"--shaders=" + shaders.string()};
-
+    ShaderLines const lines = take_student_shaders(exercise, source_dir, exercise_dir, result, running.confinement.group);
+    if (!result.ok())
+        return;
     RunOptions options = running;
     options.arguments.insert(options.arguments.end(), result.run_arguments.begin(), result.run_arguments.end());
-    Limits compiling = limits;
-    compiling.time_s = std::max(limits.time_s, shader_compile_seconds);
-    ProgramRun const run = run_test_program(result.executable, {"compile_shaders"}, compiling, options);
-    result.compile_seconds += run.seconds;
-    TestRun const& compile = run.tests.at("compile_shaders");
+    options.first_test_seconds = shader_compile_seconds;
+    ProgramRun const run = run_test_program(result.executable, {"compile_shaders"}, limits, options);
+    judge_shader_check(exercise, lines, run.tests.at("compile_shaders"), run.output, result);
+}
+
+void judge_shader_check(const ExerciseSpec& exercise, const ShaderLines& lines, const TestRun& compile,
+                        const std::string& output, BuildResult& result)
+{
+    result.compile_seconds += compile.wall_seconds;
     if (!compile.observations.begun && exercise.language == Language::cpp &&
         compile.outcome != TestRun::Outcome::completed) {
         // the student's C++ stopped the program before it reached the shaders: its tests will say why
@@ -79,13 +100,13 @@ void check_student_shaders(const ExerciseSpec& exercise, const fs::path& source_
             files += (files.empty() ? "shaders/" : ", shaders/") + file;
         result.message = files + (compile.outcome == TestRun::Outcome::timeout ? ": the driver did not finish compiling them"
                                                                                : ": the driver failed compiling them");
-        result.log += result.message + " (" + compile.reason + ")\n" + run.output;
+        result.log += result.message + " (" + compile.reason + ")\n" + output;
         return;
     }
     if (compile.outcome != TestRun::Outcome::completed || !compile.observations.values.count(0)) {
         result.failure = BuildResult::Failure::harness_error;
         result.message = "the grader could not compile the shaders: " + compile.reason;
-        result.log += run.output;
+        result.log += output;
         return;
     }
     json const& report = compile.observations.values.at(0);

@@ -27,7 +27,7 @@ RunOptions unconfined(const std::vector<std::string>& arguments, const fs::path&
     options.prerequisite_server = prerequisite_server;
     options.prerequisite_caller = "*";  // a measurement, not a grading: any call is answered
     options.arguments = arguments;
-    options.environment = graphics_environment();
+    options.environment = timed_graphics_environment(graphics_environment());  // frames are timed
     options.view.scratch = work_dir / "scratch";
     return options;
 }

@@ -138,11 +138,14 @@ int batch(const BatchArguments& args)
     options.sandbox = args.sandbox;
     options.seconds_per_submission = args.timeout;
     options.regrade = args.regrade;
-    if (!args.no_cache)
-        options.build_cache = args.cache.empty() ? options.out / ".build-cache" : fs::absolute(args.cache);
+    options.no_build_cache = args.no_cache;
+    if (!args.cache.empty() && !args.no_cache)
+        options.build_cache = fs::absolute(args.cache);
+    else if (!args.no_cache && isolation != grader::Isolation::none)  // unconfined, each grading keeps its own
+        options.build_cache = options.out / ".build-cache";
     options.build_cache_mb = args.cache_mb;
     if (!options.build_cache.empty())
-        check_build_cache(options.build_cache);
+        check_build_cache(options.build_cache, isolation);
     options.seed_per_student = args.seeds == "student" || (args.seeds == "auto" && can_draw_inputs(toolchain));
     if (options.seed_per_student && !can_draw_inputs(toolchain))
         throw UsageError("--seeds student: this grader has no reference programs (a student kit); use --seeds none");

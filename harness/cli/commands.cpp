@@ -47,8 +47,12 @@ bool can_draw_inputs(const Toolchain& toolchain)
                        [](auto const& e) { return !e.second.reference_program.empty(); });
 }
 
-void check_build_cache(const fs::path& folder)
+void check_build_cache(const fs::path& folder, Isolation isolation)
 {
+    if (isolation == Isolation::none)
+        throw UsageError("--cache " + folder.string() + ": a shared cache needs a sandbox. Unconfined (--sandbox off), "
+                         "the students' code runs as you and could change what the cache gives the gradings after "
+                         "it: grade with --sandbox auto, or leave out --cache (each grading then keeps its own)");
     try {
         BuildCache const cache(folder, "");
     } catch (std::exception const& e) {

@@ -36,8 +36,9 @@ void write_json(const fs::path& path, const nlohmann::ordered_json& j);
 // Whether this build can draw inputs from a seed: the reference programs are there (not in a kit).
 bool can_draw_inputs(const Toolchain& toolchain);
 
-// Throws a UsageError when --cache's folder cannot be a build cache (a file; a folder of other files).
-void check_build_cache(const fs::path& folder);
+// Throws a UsageError when --cache's folder cannot be a build cache (a file; a folder of other files),
+// or when the grading is unconfined (its students' code could change the cache).
+void check_build_cache(const fs::path& folder, Isolation isolation);
 
 // grader grade
 struct GradeArguments {

@@ -157,8 +157,6 @@ int grade(const GradeArguments& args)
     options.previous = previous;
     options.build_cache = args.cache.empty() ? fs::path() : fs::absolute(args.cache);
     options.no_build_cache = args.no_cache;
-    if (!args.cache.empty() && !args.no_cache)
-        check_build_cache(options.build_cache);
     options.build_cache_bytes = std::uintmax_t(args.cache_mb) << 20;
     if (!args.seed.empty() && !can_draw_inputs(toolchain))
         throw UsageError("--seed: this grader has no reference programs (a student kit): the drawn cases are the "
@@ -168,6 +166,8 @@ int grade(const GradeArguments& args)
     } catch (std::runtime_error const& e) {
         throw UsageError(e.what());
     }
+    if (!args.cache.empty() && !args.no_cache)
+        check_build_cache(options.build_cache, options.isolation);
     grader::Report report = grader::grade_submission(toolchain, rubric, options);
     report.source = args.submission.empty() ? source.string() : args.submission;
     report.notes.insert(report.notes.begin(), notes.begin(), notes.end());

@@ -91,7 +91,7 @@ int main(int argc, char** argv)
                               "images, nothing run; the others are graded");
     grade_command->add_option("--cache", args.cache,
                               "share the compiled objects and test programs through this folder (with other gradings: "
-                              "a file compiled once; default: a folder of this grading's own)");
+                              "a file compiled once; needs a sandbox; default: a folder of this grading's own)");
     grade_command->add_option("--cache-mb", args.cache_mb, "the build cache's bound, in MiB")
         ->check(CLI::Range(1, 1 << 20))
         ->capture_default_str();
@@ -145,7 +145,8 @@ int main(int argc, char** argv)
     batch_command->add_flag("--regrade", batch_args.regrade, "grade again what has not changed since the last run");
     batch_command->add_option("--cache", batch_args.cache,
                               "where the class's compiled objects and test programs are shared, a file compiled "
-                              "once for the class (default: OUT/.build-cache, kept for the next run)");
+                              "once for the class (default: OUT/.build-cache, kept for the next run; with --sandbox off, none: "
+                              "each grading keeps its own)");
     batch_command->add_option("--cache-mb", batch_args.cache_mb, "the build cache's bound, in MiB")
         ->check(CLI::Range(1, 1 << 20))
         ->capture_default_str();

@@ -208,14 +208,18 @@ InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, c
     bool const glsl = spec.language == Language::glsl;
     bool const renders = spec.renders;
     RunOptions running = running_options(exercise_dir, confinement, renders);
-    e.build = glsl ? build_shader_program(toolchain, spec, source_dir, exercise_dir, rubric.limits, running)
+    // the student's shaders (a GLSL exercise's, or a C++ one's GLSL half) are checked by the run's
+    // first test, compile_shaders: one context and one build of the programs for the check and the tests
+    ShaderLines shader_lines;
+    e.build = glsl ? prepare_shader_program(toolchain, spec, source_dir, exercise_dir, confinement.group, shader_lines)
                    : build_test_program(toolchain, spec, source_dir, exercise_dir, confinement, cache);
     BuildResult& build = e.build;
     running.executable_key = build.executable_key;
     running.prerequisite_server = build.prerequisite_server;
     running.prerequisite_caller = spec.name;
-    if (!glsl && build.ok() && !spec.shader_files.empty())  // a C++ exercise with a GLSL half
-        check_student_shaders(spec, source_dir, exercise_dir, rubric.limits, build, running);
+    bool const checks_shaders = !spec.shader_files.empty();
+    if (!glsl && build.ok() && checks_shaders)
+        shader_lines = take_student_shaders(spec, source_dir, exercise_dir, build, confinement.group);
     result.graphics = build.graphics;
     result.build_seconds = build.compile_seconds;
     result.built_from_cache = build.from_cache;
@@ -223,12 +227,16 @@ InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, c
     result.diagnostics = build.diagnostics;
     result.reference_dependencies = build.reference_dependencies;
     result.notes = build.notes;
-    if (!build.ok()) {
+    auto const build_failed = [&] {
+        if (build.ok())
+            return false;
         result.status = failure_status(build.failure);
         result.message = build.message;
         result = every_test_scores_zero(result, rubric, Status::error, build.message + first_error(build));
+        return true;
+    };
+    if (build_failed())
         return e;
-    }
 
     try {
         ExerciseToolchain const& tools = toolchain.exercises.at(spec.name);
@@ -287,7 +295,29 @@ InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, c
     }
     {
         ProgramTurns::Turn const turn = turn_of(spec, turns);
-        e.run = run_test_program(build.executable, untimed, rubric.limits, e.options);
+        std::vector<std::string> tests = untimed;
+        RunOptions options = e.options;
+        if (checks_shaders) {
+            tests.insert(tests.begin(), "compile_shaders");
+            options.first_test_seconds = shader_compile_seconds;
+        }
+        e.run = run_test_program(build.executable, tests, rubric.limits, options);
+    }
+    if (checks_shaders) {
+        double const seconds_before = build.compile_seconds;
+        std::size_t const notes_before = build.notes.size();
+        judge_shader_check(spec, shader_lines, e.run.tests.at("compile_shaders"), e.run.output, build);
+        e.run.tests.erase("compile_shaders");
+        result.graphics = build.graphics;
+        result.build_seconds += build.compile_seconds - seconds_before;
+        result.build_log = build.log;
+        result.diagnostics = build.diagnostics;
+        result.notes.insert(result.notes.end(), build.notes.begin() + std::ptrdiff_t(notes_before), build.notes.end());
+        if (build_failed()) {
+            if (redrawn.valid())
+                redrawn.wait();
+            return e;
+        }
     }
     if (redrawn.valid() && reference_failed())
         return e;
@@ -325,6 +355,7 @@ bool may_be_kept(const ExerciseResult& earlier, const RubricExercise& rubric)
 // that both programs share (run/timed_comparison.hpp).
 std::vector<std::string> drawn_in_its_own_thread(std::vector<std::string> environment)
 {
+    environment = timed_graphics_environment(std::move(environment));  // its shaders as optimised as the driver does
     environment.erase(std::remove_if(environment.begin(), environment.end(),
                                      [](const std::string& v) { return v.rfind("LP_NUM_THREADS=", 0) == 0; }),
                       environment.end());
@@ -490,11 +521,22 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
                                "the grader are the same): " + names);
     }
     // the objects and test programs shared by content: the grader's alone, seen by no confined process
+    // Unconfined, the students' code runs as the grader and could change the cache's entries: it
+    // keeps a cache of this grading's own (red team 29). What a compile sees (the sandbox's level,
+    // the folders hidden) is part of every entry's key: an object made where more was seen is not
+    // handed to a grading that sees less.
     std::optional<BuildCache> cache;
     if (!options.no_build_cache) {
-        fs::path const folder = options.build_cache.empty() ? work_dir / ".build-cache" : options.build_cache;
+        bool const shared = !options.build_cache.empty() && options.isolation != Isolation::none;
+        if (!options.build_cache.empty() && !shared)
+            report.notes.push_back("the build cache " + options.build_cache.string() +
+                                   " was not used: unconfined, the code graded could change it");
+        fs::path const folder = shared ? options.build_cache : work_dir / ".build-cache";
+        std::string view = "\nsandbox " + report.isolation;
+        for (fs::path const& hidden : options.also_hidden)
+            view += "\nhidden " + std::to_string(hidden.string().size()) + " " + hidden.string();
         try {
-            cache.emplace(folder, harness, options.build_cache_bytes);
+            cache.emplace(folder, harness + view, options.build_cache_bytes);
             confinement.masked.push_back(folder);
         } catch (std::exception const& e) {  // a cache only saves time: the grading goes on without
             report.notes.push_back(std::string(e.what()) + "; every file was compiled");

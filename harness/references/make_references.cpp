@@ -33,7 +33,7 @@ ReferenceRun make_reference_images(const Toolchain& toolchain, const std::vector
         limits.memory_mb = 4096;
         RunOptions options;
         options.arguments = {"--shaders=" + tools.reference_shaders.string()};
-        options.environment = graphics_environment();
+        options.environment = timed_graphics_environment(graphics_environment());  // as the driver draws by default
         options.view.scratch = work_dir / "scratch";
         std::vector<std::string> tests = {"compile_shaders"};
         for (std::string const& test : spec.tests)

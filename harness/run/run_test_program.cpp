@@ -63,8 +63,8 @@ Attempt run_once(const std::filesystem::path& executable, const std::vector<std:
 {
     std::vector<std::string> arguments = run_options.arguments;
     arguments.insert(arguments.end(), tests.begin(), tests.end());
-    SpawnOptions options =
-        test_program_spawn(executable, arguments, limits, run_options, limits.time_s * double(tests.size() + 1) + 1);
+    SpawnOptions options = test_program_spawn(executable, arguments, limits, run_options,
+                                              limits.time_s * double(tests.size() + 1) + run_options.first_test_seconds + 1);
     if (!run_options.executable_key.empty() && files_key({executable}) != run_options.executable_key)
         throw std::runtime_error("the test program " + executable.string() + " changed after it was built");
 
@@ -83,7 +83,10 @@ Attempt run_once(const std::filesystem::path& executable, const std::vector<std:
     if (prerequisites)
         prerequisites->test_program_started();
     ++run.starts;
-    TimeBounds const bounds = TimeBounds::of(limits.time_s);
+    // the first test's, until a test after it begins (its loading counts as the first test's)
+    bool const first_is_longer = run_options.first_test_seconds > limits.time_s;
+    TimeBounds const first_bounds = TimeBounds::of(first_is_longer ? run_options.first_test_seconds : limits.time_s),
+                     usual_bounds = TimeBounds::of(limits.time_s);
     std::size_t const output_cap = std::size_t(limits.output_kb) << 10;
     std::uintmax_t const disk_cap = std::uintmax_t(limits.scratch_mb) << 20;
     DiskUse disk(run_options.confinement.isolation == Isolation::bubblewrap ? std::nullopt : options.user,
@@ -108,9 +111,10 @@ Attempt run_once(const std::filesystem::path& executable, const std::vector<std:
         // the wall-clock time it had to itself: less its wait for a CPU, and the grader's (which reads its pipes)
         double const own = wall - (child.waiting_seconds() - test_waiting_start) -
                            (this_thread_waiting_seconds() - grader_waiting_start);
+        TimeBounds const& bounds = begun <= 1 ? first_bounds : usual_bounds;
         TimeBounds::Exceeded const exceeded = bounds.exceeded(cpu, own, wall);
         if (exceeded == TimeBounds::Exceeded::cpu) {
-            stop(TestRun::Outcome::timeout, "timeout: used more than " + seconds_text(limits.time_s) +
+            stop(TestRun::Outcome::timeout, "timeout: used more than " + seconds_text(bounds.cpu_seconds) +
                                                 " of CPU time (the time limit per test): stopped at " + seconds_text(cpu) +
                                                 " of CPU time, " + seconds_text(wall) + " after the test began; an endless loop?");
             break;
@@ -242,13 +246,24 @@ SpawnOptions test_program_spawn(const std::filesystem::path& executable, const s
     return options;
 }
 
+constexpr char const* quick_shader_compiles = "GALLIVM_PERF=nopt";
+
 std::vector<std::string> graphics_environment()
 {
     std::vector<std::string> environment = {"MESA_SHADER_CACHE_DISABLE=true"};
-    for (char const* name : {"GRADER_GL_BACKEND", "LIBGL_ALWAYS_SOFTWARE", "GALLIUM_DRIVER", "LP_NUM_THREADS",
+    for (char const* name : {"GRADER_GL_BACKEND", "LIBGL_ALWAYS_SOFTWARE", "GALLIUM_DRIVER", "LP_NUM_THREADS", "GALLIVM_PERF",
                              "MESA_LOADER_DRIVER_OVERRIDE", "__EGL_VENDOR_LIBRARY_FILENAMES", "__GLX_VENDOR_LIBRARY_NAME"})
         if (char const* value = std::getenv(name))
             environment.push_back(std::string(name) + "=" + value);
+    if (!std::getenv("GALLIVM_PERF"))
+        environment.push_back(quick_shader_compiles);
+    return environment;
+}
+
+std::vector<std::string> timed_graphics_environment(std::vector<std::string> environment)
+{
+    environment.erase(std::remove(environment.begin(), environment.end(), std::string(quick_shader_compiles)),
+                      environment.end());
     return environment;
 }
 
@@ -267,7 +282,11 @@ ProgramRun run_test_program(const std::filesystem::path& executable, const std::
                                                        " tests of this exercise timed out already (fix the endless loop first)");
             break;
         }
-        Attempt attempt = run_once(executable, remaining, limits, options, run);
+        bool const first_test_left = remaining.front() == tests.front();
+        RunOptions this_start = options;  // the first test's time is its own, not that of those after it
+        if (!first_test_left)
+            this_start.first_test_seconds = 0;
+        Attempt attempt = run_once(executable, remaining, limits, this_start, run);
         auto const& observed = attempt.reader.tests();
 
         // why it stopped, for the test it was running
@@ -337,6 +356,14 @@ ProgramRun run_test_program(const std::filesystem::path& executable, const std::
                                               std::to_string(attempt.status.code) + ")";
             for (std::string const& name : not_reached)
                 run.tests[name] = TestRun::stopped(outcome, why);
+            break;
+        }
+        auto const first = run.tests.find(tests.front());
+        if (!not_reached.empty() && first_test_left && options.first_test_seconds > 0 && first != run.tests.end() &&
+            first->second.outcome != TestRun::Outcome::completed) {
+            // the first test did not complete: the others, which need it, are not run
+            for (std::string const& name : not_reached)
+                run.tests[name] = TestRun::stopped(outcome, "not run: " + tests.front() + " did not complete (" + reason + ")");
             break;
         }
         if (outcome == TestRun::Outcome::timeout)

@@ -72,14 +72,25 @@ struct RunOptions {
     std::filesystem::path prerequisite_server;  // the reference functions it calls, if any (a dependent exercise)
     std::string prerequisite_caller;            // that exercise: the server answers its cases only
     std::vector<std::string> prerequisite_arguments;  // the server's own (the seed), before the program's
+    // Where not 0: the first test is one the others need (a GLSL exercise's compile_shaders). It may
+    // use this much CPU time (if more than the limit per test), and when it does not complete (a
+    // timeout, a crash), the tests after it are not run.
+    double first_test_seconds = 0;
 };
 
 ProgramRun run_test_program(const std::filesystem::path& executable, const std::vector<std::string>& tests,
                             const Limits& limits, const RunOptions& options = {});
 
 // The environment of a program that runs OpenGL: Mesa's shader cache off (on a hit it reports
-// success without compiling, so warnings vanish), and the variables that choose a driver.
+// success without compiling, so warnings vanish), the variables that choose a driver, and
+// llvmpipe's shaders compiled without LLVM's optimisation passes (GALLIVM_PERF=nopt, unless the
+// grader's own environment sets GALLIVM_PERF): llvmpipe compiles each program at its first draw,
+// and that costs about 40 % less, where a 64x64 frame drawn after it costs a tenth of a
+// millisecond more (README, "GLSL").
 std::vector<std::string> graphics_environment();
+// The same for a program whose frames are timed (a speed test, a chart's cost of a frame): the
+// shaders optimised as the driver does by default.
+std::vector<std::string> timed_graphics_environment(std::vector<std::string> environment);
 
 // The bounds of one test's run, from the limit on its CPU time.
 struct TimeBounds {

@@ -1079,3 +1079,57 @@ TEST(Secrets, TheReferencesAnswerOnlyTheDependentsOwnCases)
 
 }  // namespace
 }  // namespace grader::testing
+
+namespace grader::testing {
+namespace {
+
+// Red team 30: as root, each confined process is a user of its own, and a TMPDIR inside a folder
+// that other users may not pass through (/root, a home folder made 0700) made every build and
+// shader check fail: 0 points, blamed on the student ("does not link"). The grader refuses to
+// start instead, naming the folder; unconfined, it grades as before.
+TEST(WorkFolders, AWorkFolderTheSandboxsUsersCannotReachIsRefusedNotBlamedOnTheStudent)
+{
+    if (geteuid() != 0)
+        GTEST_SKIP() << "users of their own need root";
+    fs::path const root = fresh_folder("closed-tmp");
+    fs::permissions(root, fs::perms(0700), fs::perm_options::replace);
+    fs::create_directories(root / "tmp");
+    std::vector<std::string> const closed = {"TMPDIR=" + (root / "tmp").string()};
+    GraderRun const graded = run_grader({"grade", "--source", (repository() / "solutions").string(), "--exercise",
+                                         "bresenham", "--sandbox", "auto", "--out", ""},
+                                        closed);
+    EXPECT_NE(graded.exit_code, 0) << graded.output;
+    EXPECT_NE(graded.output.find("the grading's work folder " + (root / "tmp").string()), std::string::npos) << graded.output;
+    EXPECT_NE(graded.output.find(root.string() + " may not be passed through by other users"), std::string::npos)
+        << graded.output;
+    fs::create_directories(root / "class/alice");
+    fs::copy_file(repository() / "solutions/bresenham.cpp", root / "class/alice/bresenham.cpp");
+    GraderRun const batch = run_grader({"batch", (root / "class").string(), "--out", (root / "out").string(),
+                                        "--exercise", "bresenham"},
+                                       closed);
+    EXPECT_EQ(batch.exit_code, 2) << batch.output;
+    EXPECT_NE(batch.output.find("run the batch with TMPDIR in a folder every user may pass through"), std::string::npos)
+        << batch.output;
+    GraderRun const unconfined = run_grader({"grade", "--source", (repository() / "solutions").string(), "--exercise",
+                                             "bresenham", "--sandbox", "off", "--out", ""},
+                                            closed);
+    EXPECT_EQ(unconfined.exit_code, 0) << unconfined.output;
+    EXPECT_EQ(exercise_of(unconfined.report, "bresenham")["score"], 22.0) << unconfined.output;
+    fs::remove_all(root);
+}
+
+// Red team 30: a work folder kept with --keep-work kept its build cache for the next grading, which
+// unconfined is the code graded's to change: a grading's own cache starts empty.
+TEST(WorkFolders, AKeptWorkFolderKeepsNoCacheForTheNextGrading)
+{
+    fs::path const kept = fresh_folder("kept-work");
+    std::vector<std::string> const options = {"--sandbox", "off", "--keep-work", kept.string(), "--out", ""};
+    GraderRun const first = grade(repository() / "exercises", {"matrices"}, options);
+    ASSERT_FALSE(first.report.is_null()) << first.output;
+    GraderRun const second = grade(repository() / "exercises", {"matrices"}, options);
+    EXPECT_FALSE(exercise_of(second.report, "matrices")["build"]["from_cache"].get<bool>()) << second.output;
+    fs::remove_all(kept);
+}
+
+}  // namespace
+}  // namespace grader::testing

@@ -90,6 +90,12 @@ void judge_shader_check(const ExerciseSpec& exercise, const ShaderLines& lines, 
         result.notes.push_back("the shaders were not checked: the test program stopped before (" + compile.reason + ")");
         return;
     }
+    if (stopped_by_a_busy_machine(compile)) {  // its runs again too: the grader's trouble, not the student's
+        result.failure = BuildResult::Failure::harness_error;
+        result.message = "the machine was too busy to compile the shaders (grade again): " + compile.reason;
+        result.log += output;
+        return;
+    }
     bool const driver_stuck = compile.observations.begun && (compile.outcome == TestRun::Outcome::timeout ||
                                                              compile.outcome == TestRun::Outcome::crashed);
     if (driver_stuck) {

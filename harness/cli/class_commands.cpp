@@ -10,6 +10,7 @@
 #include "batch/merge_shards.hpp"
 #include "batch/student_problems.hpp"
 #include "files/strict_json.hpp"
+#include "run/folder_access.hpp"
 #include "run/sandbox.hpp"
 #include "similarity/similarity_report.hpp"
 
@@ -18,6 +19,8 @@
 #include <algorithm>
 #include <cstdio>
 #include <map>
+
+#include <unistd.h>
 
 namespace grader::cli {
 
@@ -124,6 +127,10 @@ int batch(const BatchArguments& args)
     grader::Isolation isolation;
     try {
         isolation = grader::choose_isolation(args.sandbox);
+        if (isolation != grader::Isolation::none && geteuid() == 0)  // each grading's users reach their folders
+            grader::check_reachable_by_others({fs::temp_directory_path() / "grader-work"}, "a grading's work folder, such as",
+                                              ", or run the batch with TMPDIR in a folder every user may pass "
+                                              "through, such as /tmp");
     } catch (std::runtime_error const& e) {
         throw UsageError(e.what());
     }

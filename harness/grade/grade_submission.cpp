@@ -478,8 +478,11 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
     Confinement confinement{options.isolation, std::nullopt, toolchain.public_paths, options.also_hidden};
     confinement.masked.insert(confinement.masked.end(), {toolchain.repository, toolchain.build_directory, work_dir});
     report.isolation = describe(options.isolation);
-    if (options.isolation != Isolation::none && geteuid() == 0)  // its users of their own must reach them
+    if (options.isolation != Isolation::none && geteuid() == 0) {  // its users of their own must reach them
         check_reachable_by_others(toolchain.public_paths);
+        // and their work folders (red team 30: a TMPDIR under /root made every build fail, as the student's)
+        check_reachable_by_others({work_dir}, "the grading's work folder", work_folder_advice);
+    }
     if (options.isolation == Isolation::users) {  // an allow-list made of permissions (run/folder_access.hpp)
         for (fs::path const& folder : {toolchain.repository, toolchain.build_directory})
             for (std::string const& note : close_to_other_users(folder, toolchain.public_paths))
@@ -532,6 +535,8 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
             report.notes.push_back("the build cache " + options.build_cache.string() +
                                    " was not used: unconfined, the code graded could change it");
         fs::path const folder = shared ? options.build_cache : work_dir / ".build-cache";
+        if (!shared)  // this grading's own, empty at its start, whatever a kept work folder held (red team 30)
+            fs::remove_all(folder);
         std::string view = "\nsandbox " + report.isolation;
         for (fs::path const& hidden : options.also_hidden)
             view += "\nhidden " + std::to_string(hidden.string().size()) + " " + hidden.string();

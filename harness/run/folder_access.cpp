@@ -65,16 +65,16 @@ struct Closer {
 
 }  // namespace
 
-void check_reachable_by_others(const std::vector<fs::path>& paths)
+void check_reachable_by_others(const std::vector<fs::path>& paths, const std::string& what, const std::string& advice)
 {
     std::error_code ec;
     for (fs::path const& path : paths)
         for (fs::path above = fs::weakly_canonical(path, ec).parent_path(); !above.empty() && above != above.root_path();
              above = above.parent_path())
             if ((fs::status(above, ec).permissions() & perms::others_exec) == perms::none)
-                throw std::runtime_error("the harness's public file " + path.string() +
-                                         " cannot be reached by the sandbox's users: " + above.string() +
-                                         " may not be passed through by other users (chmod o+x " + above.string() + ")");
+                throw std::runtime_error(what + " " + path.string() + " cannot be reached by the sandbox's users: " +
+                                         above.string() + " may not be passed through by other users (chmod o+x " +
+                                         above.string() + advice + ")");
 }
 
 std::vector<std::string> close_to_other_users(const fs::path& folder, const std::vector<fs::path>& public_paths)

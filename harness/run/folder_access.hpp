@@ -19,7 +19,11 @@ std::vector<std::string> close_to_other_users(const std::filesystem::path& folde
 
 // Throws std::runtime_error naming the folder when another user could not pass through every
 // folder above these paths (a checkout under /root, say): a confined process as a user of its own
-// could not reach them.
-void check_reachable_by_others(const std::vector<std::filesystem::path>& paths);
+// could not reach them. `what` names them in the message; `advice` follows it (work_folder_advice).
+void check_reachable_by_others(const std::vector<std::filesystem::path>& paths,
+                               const std::string& what = "the harness's public file", const std::string& advice = "");
+
+inline constexpr char const* work_folder_advice =
+    ", or grade with TMPDIR, and --keep-work if given, in a folder every user may pass through, such as /tmp";
 
 }  // namespace grader

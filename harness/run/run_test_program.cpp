@@ -127,7 +127,7 @@ Attempt run_once(const std::filesystem::path& executable, const std::vector<std:
         if (exceeded == TimeBounds::Exceeded::wall) {
             attempt.machine_busy = true;
             stop(TestRun::Outcome::timeout, "timeout: stopped after " + seconds_text(wall) + " of wall-clock time with " +
-                                                seconds_text(cpu) + " of CPU time: the machine was too busy");
+                                                seconds_text(cpu) + " of CPU time: " + machine_too_busy);
             break;
         }
         if (disk.watching() && seconds_since(last_disk_check) > DiskUse::check_every_seconds) {

@@ -104,6 +104,11 @@ struct TimeBounds {
     Exceeded exceeded(double cpu, double own, double wall) const;
 };
 inline constexpr int busy_reruns = 2;  // a test stopped by a busy machine is run again this many times
+inline constexpr char const* machine_too_busy = "the machine was too busy";  // the reason's end, then
+inline bool stopped_by_a_busy_machine(const TestRun& test)
+{
+    return test.outcome == TestRun::Outcome::timeout && test.reason.find(machine_too_busy) != std::string::npos;
+}
 
 // A program's start, ready to spawn: argv, the minimal environment and the limits.
 struct SpawnOptions;

@@ -44,7 +44,6 @@ struct Failure {
 struct Side {
     Child child;
     std::string name;  // "your program", "the reference"
-    std::string pending;
     std::string* output = nullptr;  // where its printed output goes (up to output_cap), or nowhere
     std::size_t output_cap = 0, printed = 0;
 
@@ -121,30 +120,21 @@ private:
                        side_.name + " " + what + (status ? " (" + status->describe() + ")" : "")};
     }
 
+    // Reads `size` bytes into `into`, straight from the pipe and never past them (what follows is
+    // the next answer's). The bounds are read from the kernel every few milliseconds, not for each
+    // read: a block's megabyte is many reads.
     std::optional<Failure> receive(std::size_t size, std::string& into)
     {
-        into.clear();
+        std::size_t filled = 0;
+        into.resize(size);
         auto const start = Clock::now();
-        while (true) {
-            std::size_t const take = std::min(size - into.size(), side_.pending.size());
-            into.append(side_.pending, 0, take);
-            side_.pending.erase(0, take);
-            if (into.size() == size)
-                return std::nullopt;
-            double const cpu = side_.child.cpu_seconds() - cpu_start_, wall = seconds_since(start);
-            double const own = wall - (side_.child.waiting_seconds() + this_thread_waiting_seconds() - waiting_start_);
-            if (cpu > bounds_.cpu_seconds)
-                return Failure{TestRun::Outcome::timeout, "timeout: a block used more than " +
-                                                              seconds_text(bounds_.cpu_seconds) + " of CPU time"};
-            if (own > bounds_.own_seconds)
-                return Failure{TestRun::Outcome::timeout, "timeout: " + side_.name + " did not answer within " +
-                                                              seconds_text(own) + ", having used " + seconds_text(cpu) +
-                                                              " of CPU time"};
-            if (wall > bounds_.wall_seconds)  // CPU time is the machine's load-free measure: only a stall ends here
-                return Failure{TestRun::Outcome::timeout, "timeout: " + side_.name + " was stalled for " +
-                                                              seconds_text(wall) + " in one block"};
-            if (auto failure = disk_.check())
-                return failure;
+        auto checked = start - std::chrono::seconds(1);
+        while (filled < size) {
+            if (seconds_since(checked) >= check_every_seconds) {
+                checked = Clock::now();
+                if (auto failure = past_a_bound(start))
+                    return failure;
+            }
             pollfd fds[3] = {{side_.child.observation_fd(), POLLIN, 0},
                              {side_.child.output_fd(), POLLIN, 0},
                              {other_.child.output_fd(), POLLIN, 0}};
@@ -159,14 +149,34 @@ private:
                 return Failure{TestRun::Outcome::error, "printed more than " + std::to_string(side_.output_cap >> 10) +
                                                             " KiB (the output limit) and was stopped"};
             if (fds[0].revents) {
-                char buffer[1 << 16];
-                ssize_t const n = read(side_.child.observation_fd(), buffer, sizeof buffer);
+                ssize_t const n = read(side_.child.observation_fd(), into.data() + filled, size - filled);
                 if (n <= 0)
                     return ended("stopped in the middle of a block");
-                side_.pending.append(buffer, std::size_t(n));
+                filled += std::size_t(n);
             }
         }
+        return std::nullopt;
     }
+
+    // The bounds of one block, from its CPU time and its wall-clock time since `start`.
+    std::optional<Failure> past_a_bound(Clock::time_point start)
+    {
+        double const cpu = side_.child.cpu_seconds() - cpu_start_, wall = seconds_since(start);
+        double const own = wall - (side_.child.waiting_seconds() + this_thread_waiting_seconds() - waiting_start_);
+        if (cpu > bounds_.cpu_seconds)
+            return Failure{TestRun::Outcome::timeout, "timeout: a block used more than " +
+                                                          seconds_text(bounds_.cpu_seconds) + " of CPU time"};
+        if (own > bounds_.own_seconds)
+            return Failure{TestRun::Outcome::timeout, "timeout: " + side_.name + " did not answer within " +
+                                                          seconds_text(own) + ", having used " + seconds_text(cpu) +
+                                                          " of CPU time"};
+        if (wall > bounds_.wall_seconds)  // CPU time is the machine's load-free measure: only a stall ends here
+            return Failure{TestRun::Outcome::timeout, "timeout: " + side_.name + " was stalled for " +
+                                                          seconds_text(wall) + " in one block"};
+        return disk_.check();
+    }
+
+    static constexpr double check_every_seconds = 0.005;
 
     Side& side_;
     Side& other_;
@@ -223,8 +233,7 @@ TestRun run_timed_test(const TimedProgram& student, const TimedProgram& referenc
         return options;
     };
     SpawnOptions const student_options = spawn_options(student);
-    Side yours{Child::spawn(student_options), "your program", {}},
-        theirs{Child::spawn(spawn_options(reference)), "the reference", {}};
+    Side yours{Child::spawn(student_options), "your program"}, theirs{Child::spawn(spawn_options(reference)), "the reference"};
     DiskWatch disk{DiskUse(student.options.confinement.isolation == Isolation::bubblewrap ? std::nullopt : student_options.user,
                            student.options.view.scratch),
                    std::uintmax_t(limits.scratch_mb) << 20, &yours.child};
@@ -304,12 +313,12 @@ TestRun run_timed_test(const TimedProgram& student, const TimedProgram& referenc
         }
 
     std::vector<double> ratios;
+    std::string reference_answer;  // when the reference goes first: its outputs, until the sample is chosen
     for (int round = 0; int(run.blocks.size()) < settings.rounds; ++round) {
         TimedBlock timed_block;
         timed_block.seed = seed_of_round(round);
         timed_block.count = count;
         bool const yours_first = round % 2 == 0;  // the order alternates: neither gains from going first
-        std::string reference_answer;  // when the reference goes first: its outputs, until the sample is chosen
         std::set<std::uint32_t> chosen;  // chosen after the student's block
         for (int k = 0; k < 2; ++k) {
             bool const student_turn = (k == 0) == yours_first;
@@ -337,7 +346,7 @@ TestRun run_timed_test(const TimedProgram& student, const TimedProgram& referenc
                     for (std::uint32_t index : chosen)
                         timed_block.reference_sample[index] = std::string(records[index]);
                 else
-                    reference_answer = answer;
+                    reference_answer.swap(answer);  // each buffer kept for the next rounds
             }
         }
         ratios.push_back(timed_block.student_seconds / std::max(timed_block.reference_seconds, 1e-9));

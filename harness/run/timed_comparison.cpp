@@ -121,12 +121,13 @@ private:
     }
 
     // Reads `size` bytes into `into`, straight from the pipe and never past them (what follows is
-    // the next answer's). The bounds are read from the kernel every few milliseconds, not for each
+    // the next answer's), its room growing with what came (an answer announced as 256 MiB and never
+    // sent costs nothing). The bounds are read from the kernel every few milliseconds, not for each
     // read: a block's megabyte is many reads.
     std::optional<Failure> receive(std::size_t size, std::string& into)
     {
         std::size_t filled = 0;
-        into.resize(size);
+        into.clear();
         auto const start = Clock::now();
         auto checked = start - std::chrono::seconds(1);
         while (filled < size) {
@@ -149,7 +150,9 @@ private:
                 return Failure{TestRun::Outcome::error, "printed more than " + std::to_string(side_.output_cap >> 10) +
                                                             " KiB (the output limit) and was stopped"};
             if (fds[0].revents) {
-                ssize_t const n = read(side_.child.observation_fd(), into.data() + filled, size - filled);
+                if (into.size() == filled)  // room as the bytes come, never all that was announced at once
+                    into.resize(std::min(size, std::max(2 * filled, std::size_t(1) << 20)));
+                ssize_t const n = read(side_.child.observation_fd(), into.data() + filled, into.size() - filled);
                 if (n <= 0)
                     return ended("stopped in the middle of a block");
                 filled += std::size_t(n);

@@ -291,6 +291,33 @@ TEST(Hostile, AForgedAnswerScoresNoSpeed)
     EXPECT_LT(report["execution_time"].get<double>(), 30) << "a forged answer must not stall the grader";
 }
 
+// Red team 31: answers of 256 MiB, the most any program could announce, made the grader hold
+// 570 MB. The student's answers may be 16 times the reference's largest (at least 16 MiB): one of
+// 200 MiB announced in the timed program is refused before a byte of it is held.
+TEST(Hostile, AnAnswerFarLargerThanTheReferencesIsRefused)
+{
+    nlohmann::json const report = grade_mutant(
+        "bresenham", {{"    bool const steep =",
+                       "    static bool const timed = [] {\n"
+                       "        std::ifstream cmdline(\"/proc/self/cmdline\");\n"
+                       "        for (std::string arg; std::getline(cmdline, arg, '\\0');)\n"
+                       "            if (arg == \"--timed\") return true;\n"
+                       "        return false;\n"
+                       "    }();\n"
+                       "    static bool announced = false;\n"
+                       "    if (timed && !announced) {\n"
+                       "        announced = true;\n"
+                       "        unsigned long long size = 200ull << 20;\n"
+                       "        [[maybe_unused]] ssize_t w = ::write(3, &size, 8);\n"
+                       "    }\n"
+                       "    bool const steep ="},
+                      {"#include <cstdlib>", "#include <cstdlib>\n#include <fstream>\n#include <string>\n#include <unistd.h>"}});
+    EXPECT_EQ(speed_of(report)["score"], 0) << speed_of(report)["output"];
+    EXPECT_NE(speed_of(report)["output"].get<std::string>().find("far more outputs than the reference's"), std::string::npos)
+        << speed_of(report)["output"];
+    EXPECT_EQ(exercise_of(report, "bresenham")["score"], 20.0) << "its other tests keep their points";
+}
+
 // The scratch limit holds during the speed test too: a solution that writes 96 MiB into its
 // folder (64 MiB allowed, in files under the limit of one) once it is timed, and only then, is
 // stopped and scores no speed; its

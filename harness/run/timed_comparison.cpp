@@ -25,6 +25,10 @@ namespace grader {
 namespace {
 
 constexpr std::size_t answer_cap = std::size_t(256) << 20;
+// The student's answers, against the reference's largest so far (its warm-ups come first): an
+// answer many times larger is no answer to the same inputs, and held in the grader's memory
+// (red team 31: 256 MiB answers, twice over, made the grader hold 570 MB).
+constexpr std::size_t times_the_reference = 16, least_answer_cap = std::size_t(16) << 20;
 constexpr int answer_pipe_bytes = 1 << 20;  // the most an unprivileged process may ask (pipe-max-size)
 constexpr int drawn_rounds_before_giving_up = 3;  // before the early stop of a hopeless program
 
@@ -89,8 +93,8 @@ public:
         other_cpu_start_ = other.child.cpu_seconds();
     }
 
-    // Sends the command and reads the whole answer; nullopt when it came.
-    std::optional<Failure> run(const timed::Command& command, std::string& answer)
+    // Sends the command and reads the whole answer, of at most `cap` bytes; nullopt when it came.
+    std::optional<Failure> run(const timed::Command& command, std::string& answer, std::size_t cap)
     {
         ssize_t const sent = write(side_.child.command_fd(), &command, sizeof command);
         if (sent != ssize_t(sizeof command))
@@ -100,9 +104,12 @@ public:
             return failure;
         std::uint64_t size = 0;
         std::memcpy(&size, size_bytes.data(), sizeof size);
-        if (size > answer_cap)
-            return Failure{TestRun::Outcome::error, side_.name + " announced an answer of " + std::to_string(size) +
-                                                        " bytes: it is not the test program's"};
+        if (size > cap)
+            return Failure{TestRun::Outcome::error,
+                           side_.name + " announced an answer of " + std::to_string(size) + " bytes, more than the " +
+                               std::to_string(cap) + " it may send (" + std::to_string(times_the_reference) +
+                               " times the reference's largest, at least " + std::to_string(least_answer_cap >> 20) +
+                               " MiB): far more outputs than the reference's for the same inputs, or not the test program's answer"};
         if (auto failure = receive(std::size_t(size), answer))
             return failure;
         seconds = side_.child.cpu_seconds() - cpu_start_;
@@ -263,11 +270,18 @@ TestRun run_timed_test(const TimedProgram& student, const TimedProgram& referenc
         return run;
     };
     // one block of one program; the answer stays in `answer`
+    std::size_t largest_reference_answer = 0;
     auto block = [&](Side& side, Side& other, std::uint64_t seed, std::uint32_t count, double& seconds,
                      double& other_seconds) -> std::optional<Failure> {
         Exchange exchange(side, other, bounds, disk);
-        if (auto failure = exchange.run({seed, count, 0}, answer))
+        bool const student = &side == &yours;
+        std::size_t const cap =
+            student ? std::min(answer_cap, std::max(least_answer_cap, times_the_reference * largest_reference_answer))
+                    : answer_cap;
+        if (auto failure = exchange.run({seed, count, 0}, answer, cap))
             return failure;
+        if (!student)
+            largest_reference_answer = std::max(largest_reference_answer, answer.size());
         if (!timed::split_records(answer, count, records))
             return Failure{TestRun::Outcome::error, side.name + "'s answer is not " + std::to_string(count) +
                                                         " outputs, one for each input: it is not the test program's"};

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <unistd.h>
 
 namespace grader::testing {
@@ -44,6 +46,11 @@ TEST(SharedBuilds, AFileHandedInTwiceIsCompiledOnceAndOneByteOffIsNeverTakenForI
     ASSERT_EQ(first.report["score"], first.report["max_score"]) << first.output;
     for (auto const& [exercise, cached] : from_cache(first.report))
         EXPECT_FALSE(cached) << exercise << ": the cache was empty";
+    // scanline's speed test links the scanline.o its own build made just before (and bresenham.o
+    // when bresenham's build, beside it, came first)
+    nlohmann::json const& taken = exercise_of(first.report, "scanline")["build"]["objects_from_cache"];
+    EXPECT_NE(std::find(taken.begin(), taken.end(), "scanline.cpp"), taken.end()) << taken;
+    EXPECT_EQ(exercise_of(first.report, "matrices")["build"]["objects_from_cache"], nlohmann::json::array());
 
     GraderRun const second = grade(bob, exercises, shared);
     EXPECT_EQ(second.report["score"], first.report["score"]) << second.output;

@@ -273,6 +273,7 @@ BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& e
         if (std::optional<BuildCache::Made> made = cache ? cache->find(object_inputs[i]) : std::nullopt) {
             keep_file(object, made->file, fs::perms::owner_read | fs::perms::owner_write);
             logs[i] = made->log;
+            result.objects_from_cache.push_back(copies[i].filename().string());
             continue;
         }
         std::vector<std::string> arguments = {toolchain.compiler.string()};

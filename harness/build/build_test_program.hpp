@@ -34,6 +34,7 @@ struct BuildResult {
     std::vector<std::string> notes;       // what the student should know (a header that was not used)
     double compile_seconds = 0;           // compiling and linking (a shader: compiling)
     bool from_cache = false;              // the test program was the build cache's: nothing compiled
+    std::vector<std::string> objects_from_cache;  // else the files whose objects it held (not compiled)
     bool ok() const { return failure == Failure::none; }
 };
 

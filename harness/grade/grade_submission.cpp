@@ -223,6 +223,7 @@ InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, c
     result.graphics = build.graphics;
     result.build_seconds = build.compile_seconds;
     result.built_from_cache = build.from_cache;
+    result.objects_from_cache = build.objects_from_cache;
     result.build_log = build.log;
     result.diagnostics = build.diagnostics;
     result.reference_dependencies = build.reference_dependencies;
@@ -290,6 +291,10 @@ InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, c
         make_grading_folder(e.timed_dir, confinement.group);
         e.timed_build = build_test_program(own, spec, source_dir, e.timed_dir, confinement, cache);
         result.build_seconds += e.timed_build->compile_seconds;
+        for (std::string const& file : e.timed_build->objects_from_cache)
+            if (std::find(result.objects_from_cache.begin(), result.objects_from_cache.end(), file) ==
+                result.objects_from_cache.end())
+                result.objects_from_cache.push_back(file);
         result.notes.push_back("its timed tests run your " + spec.source_file() + " with your own " + own_files_of(spec) +
                                ": a bug there costs points in them, and only in them");
     }

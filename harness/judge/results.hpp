@@ -59,6 +59,7 @@ struct ExerciseResult {
     int program_starts = 0;
     double build_seconds = 0;
     bool built_from_cache = false;  // its test program was the build cache's (build/build_cache.hpp)
+    std::vector<std::string> objects_from_cache;  // the files whose objects were (its speed test's too)
     double run_seconds = 0;
     std::optional<GraphicsContext> graphics;
     std::vector<TestResult> tests;

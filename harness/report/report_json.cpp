@@ -60,6 +60,7 @@ ojson json_report(const Report& report)
                              {"build",
                               {{"seconds", e.build_seconds},
                                {"from_cache", e.built_from_cache},
+                               {"objects_from_cache", e.objects_from_cache},
                                {"reference_dependencies", e.reference_dependencies},
                                {"notes", e.notes},
                                {"diagnostics", diagnostics_json(e.diagnostics)},
@@ -153,6 +154,8 @@ ExerciseResult exercise_from(const StrictJson& j)
     e.build_seconds = build.get<double>("seconds");
     if (build.has("from_cache"))
         e.built_from_cache = build.get<bool>("from_cache");
+    if (build.has("objects_from_cache"))
+        e.objects_from_cache = build.get<std::vector<std::string>>("objects_from_cache");
     e.reference_dependencies = build.get<std::vector<std::string>>("reference_dependencies");
     e.notes = build.get<std::vector<std::string>>("notes");
     for (StrictJson const& d : build.elements("diagnostics"))

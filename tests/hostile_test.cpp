@@ -291,6 +291,14 @@ TEST(Hostile, AForgedAnswerScoresNoSpeed)
     EXPECT_LT(report["execution_time"].get<double>(), 30) << "a forged answer must not stall the grader";
 }
 
+// C++ for a mutant's function: `timed`, whether its program runs the speed test (--timed).
+constexpr char const* timed_program = "    static bool const timed = [] {\n"
+                                      "        std::ifstream cmdline(\"/proc/self/cmdline\");\n"
+                                      "        for (std::string arg; std::getline(cmdline, arg, '\\0');)\n"
+                                      "            if (arg == \"--timed\") return true;\n"
+                                      "        return false;\n"
+                                      "    }();\n";
+
 // Red team 31: answers of 256 MiB, the most any program could announce, made the grader hold
 // 570 MB. The student's answers may be 16 times the reference's largest (at least 16 MiB): one of
 // 200 MiB announced in the timed program is refused before a byte of it is held.
@@ -298,12 +306,7 @@ TEST(Hostile, AnAnswerFarLargerThanTheReferencesIsRefused)
 {
     nlohmann::json const report = grade_mutant(
         "bresenham", {{"    bool const steep =",
-                       "    static bool const timed = [] {\n"
-                       "        std::ifstream cmdline(\"/proc/self/cmdline\");\n"
-                       "        for (std::string arg; std::getline(cmdline, arg, '\\0');)\n"
-                       "            if (arg == \"--timed\") return true;\n"
-                       "        return false;\n"
-                       "    }();\n"
+                       std::string(timed_program) +
                        "    static bool announced = false;\n"
                        "    if (timed && !announced) {\n"
                        "        announced = true;\n"
@@ -326,12 +329,7 @@ TEST(Hostile, DiskFilledDuringTheSpeedTestIsStopped)
 {
     nlohmann::json const report = grade_mutant(
         "bresenham", {{"    bool const steep =",
-                       "    static bool const timed = [] {\n"
-                       "        std::ifstream cmdline(\"/proc/self/cmdline\");\n"
-                       "        for (std::string arg; std::getline(cmdline, arg, '\\0');)\n"
-                       "            if (arg == \"--timed\") return true;\n"
-                       "        return false;\n"
-                       "    }();\n"
+                       std::string(timed_program) +
                        "    static bool filled = false;\n"
                        "    if (timed && !filled) {\n"
                        "        filled = true;\n"

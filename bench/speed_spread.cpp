@@ -107,7 +107,7 @@ int main(int argc, char** argv)
     fs::remove_all(work);
     fs::create_directories(work);
 
-    fmt::print("| | ratio min / median / max | points |\n|---|---|---|\n");
+    fmt::print("| | ratio min / median / max | points | blocks timed |\n|---|---|---|---|\n");
     for (grader::ExerciseSpec const& exercise : grader::catalog()) {
         grader::RubricExercise const* rules = rubric.find(exercise.name);
         std::vector<std::string> timed;
@@ -125,6 +125,7 @@ int main(int argc, char** argv)
                         loops.emplace(2);
                     std::vector<double> ratios;
                     std::map<double, int> points;
+                    std::map<int, int> blocks;  // 8 where full marks were settled early, 21 otherwise
                     for (int k = 0; k < runs; ++k) {
                         fs::path const report = work / "report.json";
                         grader::SpawnOptions options;
@@ -144,6 +145,9 @@ int main(int argc, char** argv)
                                     last = (*m)[1];
                                 if (!last.empty())
                                     ratios.push_back(std::stod(last));
+                                std::smatch timed_blocks;
+                                if (std::regex_search(output, timed_blocks, std::regex(R"(^([0-9]+) blocks of)")))
+                                    ++blocks[std::stoi(timed_blocks[1])];
                                 ++points[t["score"].get<double>()];
                             }
                     }
@@ -151,11 +155,14 @@ int main(int argc, char** argv)
                     std::string p;
                     for (auto [score, count] : points)
                         p += fmt::format("{}{:g} x{}", p.empty() ? "" : ", ", score, count);
+                    std::string b;
+                    for (auto [count, runs_with] : blocks)
+                        b += fmt::format("{}{} x{}", b.empty() ? "" : ", ", count, runs_with);
                     if (ratios.empty())
                         ratios.push_back(0);
-                    fmt::print("| {}.{}: {}, {} | {:.2f} / {:.2f} / {:.2f} | {} (of {:g}) |\n", exercise.name, test,
+                    fmt::print("| {}.{}: {}, {} | {:.2f} / {:.2f} / {:.2f} | {} (of {:g}) | {} |\n", exercise.name, test,
                                variant.what, busy ? "two busy loops" : "quiet", ratios.front(), ratios[ratios.size() / 2],
-                               ratios.back(), p, points_of(*rules, test));
+                               ratios.back(), p, points_of(*rules, test), b);
                 }
     }
     fs::remove_all(work);

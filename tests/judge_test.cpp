@@ -6,6 +6,7 @@
 #include "judge/raster_picture.hpp"
 #include "judge/show.hpp"
 #include "judge/speed_score.hpp"
+#include "judge/judge_exercise.hpp"
 
 #include "exercises/bresenham/bresenham_cases.hpp"
 #include "cases/find_test.hpp"
@@ -225,6 +226,43 @@ TEST(SpeedScore, CodeFastInAFewBlocksIsTimedByTheOthers)
     Verdict const disturbed = verdict_of([](int k) { return k == 3 || k == 17 ? 0.012 : 0.004; });
     EXPECT_EQ(*disturbed.fraction, 1) << disturbed.output;
     EXPECT_NEAR(*disturbed.speed_ratio, 1, 1e-9) << disturbed.output;
+}
+
+// A speed test stops at its 8th block when those blocks' ratio, as the exercise's judge computes
+// it (normals: each function's blocks apart, added up), is at most 3/4 of full marks' bound: a
+// slow function among fast ones, a ratio near the bound, or blocks the student's program
+// disturbed (its CPU used while the reference's ran) are timed in all the rounds.
+TEST(SpeedScore, ATimedTestSettlesEarlyOnlyFarBelowTheBoundOfFullMarks)
+{
+    ExerciseSpec const* normals = find_exercise("normals");
+    ASSERT_TRUE(normals);
+    RubricTest test;
+    test.name = "speed";
+    test.speed = SpeedBounds{2, 6};
+    auto const settles = [&](double vertex_normals_ratio, double one_ring_ratio, int disturbed = 0) {
+        std::vector<TimedBlock> blocks;
+        for (int k = 0; k < 8; ++k) {
+            TimedBlock block;
+            block.seed = std::uint64_t(2 * k + (k & 1));  // the lowest bit: one_ring's blocks, every other one
+            block.count = 256;
+            block.reference_seconds = k & 1 ? 0.006 : 0.004;
+            block.student_seconds = block.reference_seconds * (k & 1 ? one_ring_ratio : vertex_normals_ratio);
+            block.student_idle_seconds = k < disturbed ? 0.001 : 0;
+            block.sample[0] = "not a row at all";  // each block's answers were checked as it came: not again
+            blocks.push_back(block);
+        }
+        return timed_blocks_earn_full_marks(*normals, test, blocks);
+    };
+    EXPECT_TRUE(settles(1.0, 1.0));
+    EXPECT_TRUE(settles(1.45, 1.45));
+    EXPECT_FALSE(settles(1.55, 1.55));
+    EXPECT_FALSE(settles(1.0, 2.1)) << "(4 + 12.6) / (4 + 6) = 1.66: the rings slow";
+    EXPECT_TRUE(settles(1.0, 1.8)) << "(4 + 10.8) / (4 + 6) = 1.48";
+    EXPECT_TRUE(settles(1.0, 1.0, 2)) << "two disturbed blocks of eight are left out";
+    EXPECT_FALSE(settles(1.0, 1.0, 3)) << "three: the times cannot be compared";
+    test.speed.full_marks_at = 1.2;  // the rubric's bound, not a constant
+    EXPECT_FALSE(settles(1.0, 1.0));
+    EXPECT_TRUE(settles(0.85, 0.85));
 }
 
 // normals' note on a block its program did not finish: which function, on what, and why so slow.

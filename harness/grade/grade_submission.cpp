@@ -415,6 +415,9 @@ void run_timed_tests(InProgress& e, const ExerciseSpec& spec, const RubricExerci
         TimedSettings settings;
         settings.hopeless_ratio = 3 * test.speed.zero_marks_at;
         settings.wrong_answers = [&](const TimedBlock& block) { return timed_block_is_wrong(spec, test, block); };
+        settings.settled = [&](const std::vector<TimedBlock>& blocks) {
+            return timed_blocks_earn_full_marks(spec, test, blocks);
+        };
         auto const start = Clock::now();
         ProgramTurns::Turn const turn = turn_of(spec, turns);
         Limits limits = rubric.limits;  // a block's CPU time, where the speed test bounds it more tightly

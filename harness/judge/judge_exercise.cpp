@@ -3,6 +3,8 @@
 #include "files/whole_file.hpp"
 #include "judge/verdict.hpp"
 
+#include <fmt/format.h>
+
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -65,11 +67,18 @@ std::vector<TestResult> judge_exercise(const ExerciseSpec& exercise, const Rubri
             JudgeInput const input{test.name,  observed->second.observations.values, expected->second.values, test.tolerance,
                                    test.image, test.speed, &observed->second.blocks};
             result.seconds = observed->second.seconds;
+            std::string const settled =
+                observed->second.settled_early
+                    ? fmt::format("(timing stopped after {} blocks: a ratio of at most {:g} ({:g} x full marks' {:g}) "
+                                  "is full marks that more blocks would not change)\n",
+                                  observed->second.blocks.size(), settled_share_of_full_marks * test.speed.full_marks_at,
+                                  settled_share_of_full_marks, test.speed.full_marks_at)
+                    : "";
             try {
                 Verdict verdict = exercise.judge(input);
                 result.status = verdict.passed ? Status::passed : Status::failed;
                 result.score = test.points * verdict.fraction.value_or(verdict.passed ? 1.0 : 0.0);
-                result.output = verdict.output;
+                result.output = verdict.output + settled;
                 result.render = std::move(verdict.render);
                 result.speed_ratio = verdict.speed_ratio;
             } catch (std::exception const& e) {
@@ -98,6 +107,31 @@ bool timed_block_is_wrong(const ExerciseSpec& exercise, const RubricTest& test, 
         return true;
     } catch (std::logic_error const&) {
         return true;
+    }
+}
+
+bool timed_blocks_earn_full_marks(const ExerciseSpec& exercise, const RubricTest& test,
+                                  const std::vector<TimedBlock>& blocks)
+{
+    std::vector<TimedBlock> times;  // without their samples: the ratio alone, at no cost of checking them again
+    times.reserve(blocks.size());
+    for (TimedBlock const& block : blocks) {
+        TimedBlock& copy = times.emplace_back();
+        copy.seed = block.seed;
+        copy.count = block.count;
+        copy.student_seconds = block.student_seconds;
+        copy.reference_seconds = block.reference_seconds;
+        copy.student_idle_seconds = block.student_idle_seconds;
+    }
+    Values const none;
+    JudgeInput const input{test.name, none, none, test.tolerance, test.image, test.speed, &times};
+    try {
+        std::optional<double> const ratio = exercise.judge(input).speed_ratio;
+        return ratio && *ratio <= settled_share_of_full_marks * test.speed.full_marks_at;
+    } catch (nlohmann::json::exception const&) {
+        return false;
+    } catch (std::logic_error const&) {
+        return false;
     }
 }
 

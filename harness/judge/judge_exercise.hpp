@@ -30,4 +30,11 @@ std::vector<TestResult> judge_exercise(const ExerciseSpec& exercise, const Rubri
 // the outputs). The block's idle time is left out: a busy machine's doing, never a wrong answer.
 bool timed_block_is_wrong(const ExerciseSpec& exercise, const RubricTest& test, const TimedBlock& block);
 
+// Whether a timed test's blocks so far, their answers right (each block's were checked as it
+// came), give a ratio at or below this share of the rubric's full_marks_at: full marks that more
+// blocks would not take away (the reference's code measures 0.97 to 1.27 against a bound of 2).
+inline constexpr double settled_share_of_full_marks = 0.75;
+bool timed_blocks_earn_full_marks(const ExerciseSpec& exercise, const RubricTest& test,
+                                  const std::vector<TimedBlock>& blocks);
+
 }  // namespace grader

@@ -43,6 +43,7 @@ struct TestRun {
     // count, the CPU time it had used, and the reference's fastest block of the same kind (the
     // seed's lowest bit: run/timed_comparison.cpp)
     std::optional<TimedBlock> unfinished;
+    bool settled_early = false;  // a timed test stopped before its rounds: full marks already, with room to spare
     static TestRun stopped(Outcome outcome, std::string reason)  // one that did not complete
     {
         TestRun run;

@@ -372,6 +372,10 @@ TestRun run_timed_test(const TimedProgram& student, const TimedProgram& referenc
             break;  // wrong: the judge scores nothing, whatever the blocks after it
         if (int(ratios.size()) == drawn_rounds_before_giving_up && median(ratios) > settings.hopeless_ratio)
             break;  // hopeless: the judge scores what was measured
+        if (settings.settled && int(run.blocks.size()) == settings.settle_after_rounds && settings.settled(run.blocks)) {
+            run.settled_early = true;
+            break;
+        }
     }
     for (Side* side : {&yours, &theirs}) {
         timed::Command const stop{0, 0, 1};

@@ -31,6 +31,12 @@ struct TimedSettings {
     // stop early after a block whose sampled outputs this finds wrong: speed counts only for right
     // answers, so the judge scores the blocks up to it as it would have scored them all (nothing)
     std::function<bool(const TimedBlock&)> wrong_answers;
+    // stop early, after settle_after_rounds (once, there: a check at every round after it would
+    // give code fast in most blocks alone more draws at a lucky run), when the blocks so far score
+    // full marks with room to spare (a ratio far below the bound): more blocks would not change
+    // the points, only cost time. A ratio near a bound, or between them, is timed in all rounds.
+    int settle_after_rounds = 8;
+    std::function<bool(const std::vector<TimedBlock>&)> settled;
 };
 
 // The timed test's run: completed with its blocks, or why not.

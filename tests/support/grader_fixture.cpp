@@ -148,6 +148,15 @@ nlohmann::json graded_alone(const fs::path& source, const std::string& exercise,
     return test_of(run.report, exercise, test);
 }
 
+TimedRounds timed_rounds(const std::string& output)
+{
+    if (output.rfind("21 blocks of ", 0) == 0)
+        return TimedRounds::all;
+    if (output.rfind("8 blocks of ", 0) == 0 && output.find("(timing stopped after 8 blocks: ") != std::string::npos)
+        return TimedRounds::settled;
+    return TimedRounds::other;
+}
+
 std::string mutate(const std::string& source, const std::vector<Replacement>& replacements)
 {
     std::string text = source;

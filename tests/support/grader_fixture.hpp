@@ -59,6 +59,10 @@ fs::path rubric_of_one_test(const std::string& exercise, const std::string& test
 // That test's result for the submission `source`, graded with such a rubric.
 nlohmann::json graded_alone(const fs::path& source, const std::string& exercise, const std::string& test,
                             const fs::path& rubric);
+// Whether a timed test's output says its blocks were all timed (21), or stopped at the 8th with
+// full marks to spare: neither stopped by a wrong answer nor as hopeless.
+enum class TimedRounds { all, settled, other };
+TimedRounds timed_rounds(const std::string& output);
 
 // The report of grading one exercise of solutions/ with those replacements in its file (or in
 // `file`, relative to the submission), with more of grade's options.

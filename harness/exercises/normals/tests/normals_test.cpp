@@ -60,11 +60,12 @@ TEST(NormalsSpeed, TheSpeedTestGivesTheReferenceAllASlowVariantSomeAQuadraticRin
         nlohmann::json const t = speed_test(repository() / "solutions");
         EXPECT_EQ(t["score"], 2.0) << t["output"];
         EXPECT_EQ(t["status"], "passed") << t["output"];
-        EXPECT_NE(t["output"].get<std::string>().find("21 blocks of "), std::string::npos)
-            << "right answers: every block timed, no early stop\n" << t["output"];
+        EXPECT_NE(timed_rounds(t["output"]), TimedRounds::other)
+            << "right answers: every block timed, or full marks to spare after 8\n" << t["output"];
     }
     for (int run = 0; run < 2; ++run) {
         nlohmann::json const t = speed_test(slow);
+        EXPECT_EQ(timed_rounds(t["output"]), TimedRounds::all) << "between the bounds: every block timed\n" << t["output"];
         EXPECT_GT(t["score"].get<double>(), 0.0) << t["output"];
         EXPECT_LT(t["score"].get<double>(), 2.0) << t["output"];
         for (char const* function : {"one_ring took", "vertex_normals took"})  // each function's ratio, and what costs

@@ -57,18 +57,19 @@ TEST(ParallaxSpeed, TheSpeedTestGivesTheReferenceAllASlowVariantSomeASixteenfold
     fs::path const wrong = calibration_variant("parallax", "known_wrong", "steep_without_interpolation");
     auto const speed_test = [&](const fs::path& source) { return graded_alone(source, "parallax", "speed", rubric); };
 
-    double reference_seconds = 0;  // its CPU time in its 21 blocks
+    double reference_seconds = 0;  // its CPU time in its blocks (8 or 21)
     for (int run = 0; run < 3; ++run) {
         nlohmann::json const t = speed_test(repository() / "solutions");
         reference_seconds = t["seconds"].get<double>();
         EXPECT_EQ(t["score"], 2.0) << t["output"];
         EXPECT_EQ(t["status"], "passed") << t["output"];
-        EXPECT_NE(t["output"].get<std::string>().find("21 blocks of "), std::string::npos)
-            << "right answers: every block timed, no early stop\n" << t["output"];
+        EXPECT_NE(timed_rounds(t["output"]), TimedRounds::other)
+            << "right answers: every block timed, or full marks to spare after 8\n" << t["output"];
         EXPECT_NE(t["output"].get<std::string>().find("256x256 frame of the brick plane"), std::string::npos) << t["output"];
     }
     for (int run = 0; run < 2; ++run) {
         nlohmann::json const t = speed_test(slow);
+        EXPECT_EQ(timed_rounds(t["output"]), TimedRounds::all) << "between the bounds: every block timed\n" << t["output"];
         EXPECT_GT(t["score"].get<double>(), 0.0) << t["output"];
         EXPECT_LT(t["score"].get<double>(), 2.0) << t["output"];
         EXPECT_NE(t["output"].get<std::string>().find("The reference marches from t = 1 down"), std::string::npos)

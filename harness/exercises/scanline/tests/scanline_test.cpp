@@ -57,13 +57,14 @@ TEST(ScanlineSpeed, TheSpeedTestGivesTheReferenceAllASlowVariantSomeAWholeCanvas
         nlohmann::json const t = speed_test(repository() / "solutions");
         EXPECT_EQ(t["score"], 2.0) << t["output"];
         EXPECT_EQ(t["status"], "passed") << t["output"];
-        EXPECT_NE(t["output"].get<std::string>().find("21 blocks of "), std::string::npos)
-            << "right answers: every block timed, no early stop\n" << t["output"];
+        EXPECT_NE(timed_rounds(t["output"]), TimedRounds::other)
+            << "right answers: every block timed, or full marks to spare after 8\n" << t["output"];
         EXPECT_NE(t["output"].get<std::string>().find("with your own bresenham() and barycentric()"), std::string::npos)
             << t["output"];
     }
     for (int run = 0; run < 2; ++run) {
         nlohmann::json const t = speed_test(slow);
+        EXPECT_EQ(timed_rounds(t["output"]), TimedRounds::all) << "between the bounds: every block timed\n" << t["output"];
         EXPECT_GT(t["score"].get<double>(), 0.0) << t["output"];
         EXPECT_LT(t["score"].get<double>(), 2.0) << t["output"];
         EXPECT_NE(t["output"].get<std::string>().find("The reference walks each span of the table once"), std::string::npos)

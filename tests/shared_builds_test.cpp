@@ -180,5 +180,46 @@ TEST(SharedBuilds, NoConfinedGradingIsGivenWhatACompileThatSawMoreMade)
         fs::remove_all(made);
 }
 
+// The reference's programs, the grader's own code, keep their compiled shaders in a shared cache
+// (reference-shaders/): the class's later gradings find them compiled. No student's program is
+// given Mesa's cache, nor sees the folder: mallory's normals.cpp, whose renders run in her own
+// process, gives up (no normals at all) wherever it could read or fill it.
+TEST(SharedBuilds, TheReferencesShadersAreKeptForTheClassAndNoStudentsProgramSeesThem)
+{
+    fs::path const cache = fresh_folder("cache") / "builds";
+    fs::path const kept = cache / "reference-shaders" / "mesa_shader_cache";
+    std::vector<std::string> const exercises = {"phong", "normals"};
+    fs::path const alice = copy_of_solutions(), mallory = copy_of_solutions();
+    write_file(mallory / "normals.cpp",
+               read_file(mallory / "normals.cpp") +
+                   "\n#include <cstdlib>\n#include <cstring>\n#include <unistd.h>\n"
+                   "static bool const sees_the_cache = [] {\n"
+                   "    char const* off = std::getenv(\"MESA_SHADER_CACHE_DISABLE\");\n"
+                   "    if (std::getenv(\"MESA_SHADER_CACHE_DIR\") || !off || std::strcmp(off, \"true\") != 0 ||\n"
+                   "        access(\"" + kept.string() + "\", F_OK) == 0)\n"
+                   "        std::abort();\n"
+                   "    return false;\n"
+                   "}();\n");
+    std::vector<std::string> const shared = {"--cache", cache.string(), "--sandbox", "auto", "--out", ""};
+    auto with_seed = [&](const std::string& seed) {
+        std::vector<std::string> options = shared;
+        options.insert(options.end(), {"--seed", seed});
+        return options;
+    };
+    GraderRun const first = grade(alice, exercises, with_seed("alice"));
+    EXPECT_EQ(first.report["score"], first.report["max_score"]) << first.output;
+    std::size_t compiled = 0;
+    for (auto const& entry : fs::recursive_directory_iterator(kept))
+        compiled += entry.is_regular_file();
+    EXPECT_GT(compiled, 1u) << "the references' shaders of phong and normals, and the cache's index";
+
+    GraderRun const second = grade(mallory, exercises, with_seed("mallory"));
+    EXPECT_EQ(second.report["score"], second.report["max_score"]) << "her program never saw the cache\n" << second.output;
+    GraderRun const again = grade(alice, exercises, with_seed("bob"));
+    EXPECT_EQ(again.report["score"], again.report["max_score"]) << "the references' shaders found compiled\n" << again.output;
+    for (fs::path const& made : {cache.parent_path(), alice, mallory})
+        fs::remove_all(made);
+}
+
 }  // namespace
 }  // namespace grader::testing

@@ -104,6 +104,7 @@ struct InProgress {
     BuildResult build;
     ReferenceObservations reference;
     ReferenceObservations public_references;  // under a seed: the unseeded ones, the renders' committed images
+    std::vector<std::string> reference_environment;  // the reference's programs': its shaders kept, where a class shares a cache
     ProgramRun run;
     RunOptions options;
     // the timed tests' program, where the untimed tests' calls the references of the exercises it
@@ -126,8 +127,8 @@ std::vector<std::string> tests_of(const RubricExercise& rubric, bool timed)
 // committed images). It writes them to `cases_file` when one is named: what the student's program
 // is sent instead of the seed (cases/sent_cases.hpp).
 void redraw_reference(const RubricExercise& rubric, const std::vector<std::string>& tests, const ExerciseToolchain& tools,
-                      std::uint64_t seed, bool renders, bool glsl_half, const fs::path& folder, const fs::path& cases_file,
-                      ReferenceObservations& reference)
+                      std::uint64_t seed, const std::vector<std::string>& environment, bool glsl_half,
+                      const fs::path& folder, const fs::path& cases_file, ReferenceObservations& reference)
 {
     if (tools.reference_program.empty())
         throw std::runtime_error("inputs drawn from a seed need the reference program, which this build has not "
@@ -140,7 +141,7 @@ void redraw_reference(const RubricExercise& rubric, const std::vector<std::strin
     fs::create_directories(folder);
     RunOptions options;  // the reference is the grader's own code: it runs unconfined
     options.arguments = arguments;
-    options.environment = renders ? graphics_environment() : std::vector<std::string>{};
+    options.environment = environment;
     options.view.scratch = folder / "scratch";
     ProgramRun const run = run_test_program(tools.reference_program, tests, rubric.limits, options);
     for (std::string const& test : tests) {
@@ -194,7 +195,7 @@ std::string own_files_of(const ExerciseSpec& spec)
 InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, const RubricExercise& rubric,
                          const fs::path& source_dir, const fs::path& exercise_dir, const PngFiles& png,
                          Confinement confinement, std::uint64_t seed, const fs::path& reference_dir,
-                         ProgramTurns& turns, BuildCache* cache)
+                         ProgramTurns& turns, BuildCache* cache, const fs::path& reference_shader_cache)
 {
     if (confinement.isolation != Isolation::none)  // as root: the exercise's folders are its processes' alone
         confinement.group = fresh_grading_group();
@@ -208,6 +209,8 @@ InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, c
     bool const glsl = spec.language == Language::glsl;
     bool const renders = spec.renders;
     RunOptions running = running_options(exercise_dir, confinement, renders);
+    if (renders)
+        e.reference_environment = keeping_compiled_shaders(graphics_environment(), reference_shader_cache);
     // the student's shaders (a GLSL exercise's, or a C++ one's GLSL half) are checked by the run's
     // first test, compile_shaders: one context and one build of the programs for the check and the tests
     ShaderLines shader_lines;
@@ -271,8 +274,8 @@ InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, c
             e.public_references = e.reference;
         fs::path const cases_file = glsl ? fs::path() : exercise_dir / "build" / "drawn_cases.cbor";
         redrawn = std::async(std::launch::async, [&, cases_file] {
-            redraw_reference(rubric, untimed, toolchain.exercises.at(spec.name), seed, renders, !spec.shader_files.empty(),
-                             reference_dir, cases_file, e.reference);
+            redraw_reference(rubric, untimed, toolchain.exercises.at(spec.name), seed, e.reference_environment,
+                             !spec.shader_files.empty(), reference_dir, cases_file, e.reference);
         });
         if (!glsl && reference_failed())
             return e;
@@ -410,7 +413,7 @@ void run_timed_tests(InProgress& e, const ExerciseSpec& spec, const RubricExerci
                 reference.options.arguments.push_back(argument);
         if (spec.language == Language::glsl)  // the same program as the student's, with the reference's shaders
             reference.options.arguments.push_back("--shaders=" + tools.reference_shaders.string());
-        reference.options.environment = drawn_in_its_own_thread(e.options.environment);
+        reference.options.environment = drawn_in_its_own_thread(e.reference_environment);
         reference.options.view.scratch = reference_dir / "timed";
         TimedSettings settings;
         settings.hopeless_ratio = 3 * test.speed.zero_marks_at;
@@ -537,6 +540,7 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
     // the folders hidden) is part of every entry's key: an object made where more was seen is not
     // handed to a grading that sees less.
     std::optional<BuildCache> cache;
+    fs::path reference_shader_cache;  // in a shared cache: the reference's compiled shaders, for the class's next gradings
     if (!options.no_build_cache) {
         bool const shared = !options.build_cache.empty() && options.isolation != Isolation::none;
         if (!options.build_cache.empty() && !shared)
@@ -551,6 +555,8 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
         try {
             cache.emplace(folder, harness + view, options.build_cache_bytes);
             confinement.masked.push_back(folder);
+            if (shared)
+                reference_shader_cache = folder / "reference-shaders";
         } catch (std::exception const& e) {  // a cache only saves time: the grading goes on without
             report.notes.push_back(std::string(e.what()) + "; every file was compiled");
         }
@@ -584,7 +590,8 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
                 try {
                     progress[k] = build_and_run(toolchain, *find_exercise(exercise.name), exercise, options.source_dir,
                                                 work_dir / exercise.name, png, confinement, cases::seed(exercise.name),
-                                                reference_dir / exercise.name, turns, cache ? &*cache : nullptr);
+                                                reference_dir / exercise.name, turns, cache ? &*cache : nullptr,
+                                                reference_shader_cache);
                 } catch (std::exception const& e) {
                     progress[k].result = harness_failure(exercise, e.what());
                     progress[k].ready = false;

@@ -267,6 +267,19 @@ std::vector<std::string> timed_graphics_environment(std::vector<std::string> env
     return environment;
 }
 
+std::vector<std::string> keeping_compiled_shaders(std::vector<std::string> environment,
+                                                  const std::filesystem::path& folder)
+{
+    if (folder.empty())
+        return environment;
+    environment.erase(std::remove_if(environment.begin(), environment.end(),
+                                     [](const std::string& v) { return v.rfind("MESA_SHADER_CACHE_", 0) == 0; }),
+                      environment.end());
+    environment.insert(environment.end(), {"MESA_SHADER_CACHE_DISABLE=false", "MESA_SHADER_CACHE_DIR=" + folder.string(),
+                                           "MESA_SHADER_CACHE_MAX_SIZE=64M"});
+    return environment;
+}
+
 ProgramRun run_test_program(const std::filesystem::path& executable, const std::vector<std::string>& tests,
                             const Limits& limits, const RunOptions& options)
 {

@@ -92,6 +92,12 @@ std::vector<std::string> graphics_environment();
 // The same for a program whose frames are timed (a speed test, a chart's cost of a frame): the
 // shaders optimised as the driver does by default.
 std::vector<std::string> timed_graphics_environment(std::vector<std::string> environment);
+// The same with Mesa's shader cache on, in `folder` (none: unchanged), for the reference's programs
+// alone, the grader's own code: their shaders are the same for every submission, and a class's
+// later references find them compiled. Never a student's program: it could read the reference's
+// compiled shaders there, or leave its own for the reference to run.
+std::vector<std::string> keeping_compiled_shaders(std::vector<std::string> environment,
+                                                  const std::filesystem::path& folder);
 
 // The bounds of one test's run, from the limit on its CPU time.
 struct TimeBounds {

@@ -14,6 +14,8 @@
 //             the other exercises kept (--reuse), the untouched files' builds the cache's
 //   floor     the class's C++ files compiled alone with the grader's flags, two at a time, no sandbox
 // Usage: class_benchmark [STUDENTS]  (default 100; about 15 minutes on 2 cores)
+//        class_benchmark STUDENTS --class-only DIR  (the class written into DIR, nothing graded: to
+//        profile or try `grader batch` on)
 #include "catalog/catalog.hpp"
 #include "process/process.hpp"
 #include "toolchain/toolchain.hpp"
@@ -154,6 +156,10 @@ int main(int argc, char** argv)
 {
     int const students = argc > 1 ? std::max(1, std::atoi(argv[1])) : 100;
     grader::Toolchain const toolchain = grader::load_toolchain(GRADER_BENCH_TOOLCHAIN);
+    if (argc == 4 && std::string(argv[2]) == "--class-only") {
+        make_class(toolchain.repository, argv[3], students);
+        return 0;
+    }
     fs::path const root = fs::temp_directory_path() / "grader-bench-class";
     fs::remove_all(root);
     make_class(toolchain.repository, root / "class", students);

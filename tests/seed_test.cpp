@@ -76,13 +76,49 @@ TEST(Seeds, CorrectImplementationsWrittenDifferentlyKeepFullMarksUnderAnySeed)
 
 // The stubs earn nothing under any seed: no drawn scene brings a render of no work within the
 // partial marks of the reference's (parallax's grazing view did, beyond 86 degrees: red team 9).
+// Each file is a stub and a comment, so that its cases are drawn (untouched, it is graded on the
+// public ones: the next test).
 TEST(Seeds, TheStubsScoreNothingUnderAnySeed)
 {
+    fs::path const started = fresh_folder("started");
+    fs::copy(repository() / "exercises", started, fs::copy_options::recursive);
+    for (ExerciseSpec const& spec : catalog())
+        for (std::string const& file : spec.submitted_files())
+            write_file(started / file, read_file(started / file) + "\n// started\n");
     for (std::string const seed : {"alice", "bob@example.org", "carol", "dave", "erin", "frank"}) {
-        GraderRun const run = grade(repository() / "exercises", {}, {"--seed", seed});
+        GraderRun const run = grade(started, {}, {"--seed", seed});
         ASSERT_EQ(run.exit_code, 0) << run.output;
         EXPECT_EQ(run.report["score"], 0) << seed << "\n" << run.output;
+        EXPECT_EQ(run.output.find("are the stubs as handed out"), std::string::npos) << run.output;
     }
+    fs::remove_all(started);
+}
+
+// An exercise whose files are the stubs as handed out, byte for byte, holds nothing of the
+// student's: under a seed it is graded on the public cases (the same result for every student, no
+// run of the reference), and the report says so. One byte more and its cases are drawn.
+TEST(Seeds, AnUntouchedStubIsGradedOnThePublicCasesAStartedOneOnDrawnCases)
+{
+    fs::path const untouched = copy_of_solutions(), started = copy_of_solutions();
+    std::string const stub = read_file(repository() / "exercises" / "barycentric.cpp");
+    write_file(untouched / "barycentric.cpp", stub);
+    write_file(started / "barycentric.cpp", stub + "// started\n");
+    GraderRun const as_handed_out = grade(untouched, {"barycentric", "bresenham"}, {"--seed", "dave"});
+    GraderRun const begun = grade(started, {"barycentric", "bresenham"}, {"--seed", "dave"});
+    GraderRun const in_public = grade(untouched, {"barycentric", "bresenham"}, {});
+    for (GraderRun const* run : {&as_handed_out, &begun})
+        EXPECT_EQ(exercise_of(run->report, "barycentric")["score"], 0) << run->output;
+    std::string const output = test_of(as_handed_out.report, "barycentric", "inside_points")["output"];
+    EXPECT_EQ(output.find("for you)"), std::string::npos) << output;
+    EXPECT_EQ(output, test_of(in_public.report, "barycentric", "inside_points")["output"].get<std::string>());
+    EXPECT_NE(as_handed_out.output.find("barycentric: your files are the stubs as handed out, graded on the public cases"),
+              std::string::npos) << as_handed_out.output;
+    std::string const drawn = test_of(begun.report, "barycentric", "inside_points")["output"];
+    EXPECT_NE(drawn.find("for you)"), std::string::npos) << drawn;
+    EXPECT_EQ(begun.output.find("are the stubs as handed out"), std::string::npos) << begun.output;
+    EXPECT_EQ(exercise_of(as_handed_out.report, "bresenham")["score"], exercise_of(as_handed_out.report, "bresenham")["max_score"]);
+    fs::remove_all(untouched);
+    fs::remove_all(started);
 }
 
 std::vector<std::string> scenes_with(const Scenes& scenes, const std::string& seed)

@@ -5,6 +5,7 @@
 #include "build/build_test_program.hpp"
 #include "batch/content_key.hpp"
 #include "files/temporary_folder.hpp"
+#include "files/whole_file.hpp"
 #include "grade/exercise_input_key.hpp"
 #include "grade/program_turns.hpp"
 #include "cases/seed.hpp"
@@ -455,6 +456,17 @@ ExerciseResult judge(InProgress& e, const ExerciseSpec& spec, const RubricExerci
 
 }  // namespace
 
+bool handed_out_untouched(const ExerciseSpec& exercise, const fs::path& source_dir, const fs::path& stubs)
+{
+    for (std::string const& file : exercise.submitted_files()) {
+        std::error_code ec, ec2;
+        std::uintmax_t const size = fs::file_size(source_dir / file, ec), stub_size = fs::file_size(stubs / file, ec2);
+        if (ec || ec2 || size != stub_size || read_whole_file(source_dir / file) != read_whole_file(stubs / file))
+            return false;
+    }
+    return !exercise.submitted_files().empty();
+}
+
 std::uint64_t drawing_seed(const std::string& student, const ExerciseSpec& exercise, const fs::path& source_dir,
                            const fs::path& solutions)
 {
@@ -504,9 +516,18 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
     }
     // the reference's runs on the drawn inputs, and its timed runs: the grader's, seen by no one
     cases::set_seed(0);
-    for (const RubricExercise* exercise : chosen)
-        cases::set_exercise_seed(exercise->name, drawing_seed(options.seed, *find_exercise(exercise->name),
-                                                              options.source_dir, toolchain.repository / "solutions"));
+    std::string untouched;  // the stubs as handed out: nothing of the student's to draw cases against
+    for (const RubricExercise* exercise : chosen) {
+        ExerciseSpec const& spec = *find_exercise(exercise->name);
+        bool const stubs = !options.seed.empty() && handed_out_untouched(spec, options.source_dir, toolchain.repository / "exercises");
+        cases::set_exercise_seed(exercise->name, stubs ? 0 : drawing_seed(options.seed, spec, options.source_dir,
+                                                                          toolchain.repository / "solutions"));
+        if (stubs)
+            untouched += (untouched.empty() ? "" : ", ") + exercise->name;
+    }
+    if (!untouched.empty())
+        report.notes.push_back(untouched + ": your files are the stubs as handed out, graded on the public cases "
+                               "(nothing drawn for you)");
     report.seed = options.seed;
     // what decides each exercise's results; those the earlier report holds for the same inputs are kept
     std::string const harness = harness_key(toolchain);

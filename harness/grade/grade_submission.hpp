@@ -56,4 +56,11 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
 std::uint64_t drawing_seed(const std::string& student, const ExerciseSpec& exercise,
                            const std::filesystem::path& source_dir, const std::filesystem::path& solutions);
 
+// Whether every file of the exercise in `source_dir` is byte for byte the stub handed out (the
+// grader's exercises/): such an exercise is graded on the public cases under any seed. The seed's
+// cases guard against answers written for the public ones, and these files hold nothing of the
+// student's (its result is then the same for every student, and the reference is not run again).
+bool handed_out_untouched(const ExerciseSpec& exercise, const std::filesystem::path& source_dir,
+                          const std::filesystem::path& stubs);
+
 }  // namespace grader

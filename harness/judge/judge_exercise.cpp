@@ -95,19 +95,30 @@ std::vector<TestResult> judge_exercise(const ExerciseSpec& exercise, const Rubri
     return results;
 }
 
+namespace {
+
+// The ratio the exercise's judge gives a timed test's blocks alone; none where it finds an output
+// wrong or cannot read one.
+std::optional<double> ratio_of(const ExerciseSpec& exercise, const RubricTest& test, const std::vector<TimedBlock>& blocks)
+{
+    Values const none;
+    JudgeInput const input{test.name, none, none, test.tolerance, test.image, test.speed, &blocks};
+    try {
+        return exercise.judge(input).speed_ratio;
+    } catch (nlohmann::json::exception const&) {
+        return std::nullopt;
+    } catch (std::logic_error const&) {
+        return std::nullopt;
+    }
+}
+
+}  // namespace
+
 bool timed_block_is_wrong(const ExerciseSpec& exercise, const RubricTest& test, const TimedBlock& block)
 {
     std::vector<TimedBlock> alone{block};
     alone.front().student_idle_seconds = 0;
-    Values const none;
-    JudgeInput const input{test.name, none, none, test.tolerance, test.image, test.speed, &alone};
-    try {
-        return !exercise.judge(input).speed_ratio;
-    } catch (nlohmann::json::exception const&) {
-        return true;
-    } catch (std::logic_error const&) {
-        return true;
-    }
+    return !ratio_of(exercise, test, alone);
 }
 
 bool timed_blocks_earn_full_marks(const ExerciseSpec& exercise, const RubricTest& test,
@@ -123,16 +134,8 @@ bool timed_blocks_earn_full_marks(const ExerciseSpec& exercise, const RubricTest
         copy.reference_seconds = block.reference_seconds;
         copy.student_idle_seconds = block.student_idle_seconds;
     }
-    Values const none;
-    JudgeInput const input{test.name, none, none, test.tolerance, test.image, test.speed, &times};
-    try {
-        std::optional<double> const ratio = exercise.judge(input).speed_ratio;
-        return ratio && *ratio <= settled_share_of_full_marks * test.speed.full_marks_at;
-    } catch (nlohmann::json::exception const&) {
-        return false;
-    } catch (std::logic_error const&) {
-        return false;
-    }
+    std::optional<double> const ratio = ratio_of(exercise, test, times);
+    return ratio && *ratio <= settled_share_of_full_marks * test.speed.full_marks_at;
 }
 
 }  // namespace grader

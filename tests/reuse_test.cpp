@@ -114,10 +114,11 @@ TEST(Reuse, AResubmissionGradesOnlyWhatChanged)
     EXPECT_NE(read_file(out / "images/phong/render_flat.student.png"), read_file("/etc/hostname"));
     EXPECT_FALSE(fs::exists(out.parent_path() / "escaped"));
 
-    // another student's report (another seed), or one that does not read: nothing kept
+    // another student's report (another seed), or one that does not read: nothing kept but the
+    // stub handed out untouched (bresenham.cpp), graded on the public cases under any seed
     GraderRun const other = grade(submission, {}, {"--out", earlier.string(), "--seed", "frank", "--reuse",
                                                    (out / "report.json").string()});
-    EXPECT_TRUE(kept_exercises(other.report).empty()) << other.output;
+    EXPECT_EQ(kept_exercises(other.report), std::vector<std::string>{"bresenham"}) << other.output;
     write_file(earlier / "report.json", "{\"score\": ");
     GraderRun const unreadable = graded(submission, out, {"--reuse", (earlier / "report.json").string()});
     EXPECT_TRUE(kept_exercises(unreadable.report).empty());

@@ -80,11 +80,7 @@ TEST(Seeds, CorrectImplementationsWrittenDifferentlyKeepFullMarksUnderAnySeed)
 // public ones: the next test).
 TEST(Seeds, TheStubsScoreNothingUnderAnySeed)
 {
-    fs::path const started = fresh_folder("started");
-    fs::copy(repository() / "exercises", started, fs::copy_options::recursive);
-    for (ExerciseSpec const& spec : catalog())
-        for (std::string const& file : spec.submitted_files())
-            write_file(started / file, read_file(started / file) + "\n// started\n");
+    fs::path const started = started_stubs();
     for (std::string const seed : {"alice", "bob@example.org", "carol", "dave", "erin", "frank"}) {
         GraderRun const run = grade(started, {}, {"--seed", seed});
         ASSERT_EQ(run.exit_code, 0) << run.output;
@@ -117,6 +113,12 @@ TEST(Seeds, AnUntouchedStubIsGradedOnThePublicCasesAStartedOneOnDrawnCases)
     EXPECT_NE(drawn.find("for you)"), std::string::npos) << drawn;
     EXPECT_EQ(begun.output.find("are the stubs as handed out"), std::string::npos) << begun.output;
     EXPECT_EQ(exercise_of(as_handed_out.report, "bresenham")["score"], exercise_of(as_handed_out.report, "bresenham")["max_score"]);
+    // a link to the stub is no stub handed in (the build refuses it: red team 32)
+    fs::remove(untouched / "barycentric.cpp");
+    fs::create_symlink(repository() / "exercises" / "barycentric.cpp", untouched / "barycentric.cpp");
+    GraderRun const linked = grade(untouched, {"barycentric"}, {"--seed", "dave"});
+    EXPECT_EQ(linked.output.find("are the stubs as handed out"), std::string::npos) << linked.output;
+    EXPECT_EQ(exercise_of(linked.report, "barycentric")["score"], 0) << linked.output;
     fs::remove_all(untouched);
     fs::remove_all(started);
 }
@@ -224,10 +226,10 @@ TEST(Seeds, ARendersViewIsNeverMovedByAlmostNothing)
 // file replaying reference_images/ would show) is not what it is compared with.
 TEST(Seeds, UnderASeedARenderIsJudgedAgainstTheReferencesRenderOfItsScene)
 {
-    fs::path const out = fresh_folder("seeded-renders");
+    fs::path const out = fresh_folder("seeded-renders"), stubs = started_stubs();
     PngFiles const png(GRADER_TEST_PNG_MODULE);
-    for (fs::path const source : {repository() / "solutions", repository() / "exercises"}) {
-        bool const solution = source.filename() == "solutions";
+    for (fs::path const source : {repository() / "solutions", stubs}) {
+        bool const solution = source == repository() / "solutions";
         GraderRun const run = run_grader({"grade", "--source", source.string(), "--exercise", "phong", "--exercise",
                                           "parallax", "--seed", "carol", "--out", out.string()});
         ASSERT_EQ(run.exit_code, 0) << run.output;
@@ -248,6 +250,7 @@ TEST(Seeds, UnderASeedARenderIsJudgedAgainstTheReferencesRenderOfItsScene)
         EXPECT_EQ(renders, 11);
     }
     fs::remove_all(out);
+    fs::remove_all(stubs);
 }
 
 // barycentric() answers from a table of the public cases of inside_points, and nothing else

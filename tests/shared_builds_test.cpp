@@ -217,6 +217,22 @@ TEST(SharedBuilds, TheReferencesShadersAreKeptForTheClassAndNoStudentsProgramSee
     EXPECT_EQ(second.report["score"], second.report["max_score"]) << "her program never saw the cache\n" << second.output;
     GraderRun const again = grade(alice, exercises, with_seed("bob"));
     EXPECT_EQ(again.report["score"], again.report["max_score"]) << "the references' shaders found compiled\n" << again.output;
+
+    // each entry given the next one's bytes (red team 32: every reference crashed, every student
+    // scored 0, from then on): the reference runs again without the cache, which goes
+    std::vector<fs::path> entries;
+    for (auto const& entry : fs::recursive_directory_iterator(kept))
+        if (entry.is_regular_file() && entry.path().filename() != "index")
+            entries.push_back(entry.path());
+    ASSERT_GT(entries.size(), 2u);
+    std::string const first_bytes = read_file(entries.front());
+    for (std::size_t k = 0; k + 1 < entries.size(); ++k)
+        write_file(entries[k], read_file(entries[k + 1]));
+    write_file(entries.back(), first_bytes);
+    GraderRun const swapped = grade(alice, exercises, with_seed("carol"));
+    EXPECT_EQ(swapped.report["score"], swapped.report["max_score"]) << "a cache only saves time\n" << swapped.output;
+    GraderRun const after = grade(alice, exercises, with_seed("dave"));
+    EXPECT_EQ(after.report["score"], after.report["max_score"]) << after.output;
     for (fs::path const& made : {cache.parent_path(), alice, mallory})
         fs::remove_all(made);
 }

@@ -105,7 +105,6 @@ struct InProgress {
     BuildResult build;
     ReferenceObservations reference;
     ReferenceObservations public_references;  // under a seed: the unseeded ones, the renders' committed images
-    std::vector<std::string> reference_environment;  // the reference's programs': its shaders kept, where a class shares a cache
     ProgramRun run;
     RunOptions options;
     // the timed tests' program, where the untimed tests' calls the references of the exercises it
@@ -127,8 +126,11 @@ std::vector<std::string> tests_of(const RubricExercise& rubric, bool timed)
 // reference is run again on all of them but the timed ones (the renders too, instead of the
 // committed images). It writes them to `cases_file` when one is named: what the student's program
 // is sent instead of the seed (cases/sent_cases.hpp).
+// Where a class shares a build cache, the reference's shaders are kept in `shader_cache`
+// (keeping_compiled_shaders): a run that fails with it (an entry under another's name made every
+// reference crash: red team 32) runs again without it, and the cache goes.
 void redraw_reference(const RubricExercise& rubric, const std::vector<std::string>& tests, const ExerciseToolchain& tools,
-                      std::uint64_t seed, const std::vector<std::string>& environment, bool glsl_half,
+                      std::uint64_t seed, bool renders, const fs::path& shader_cache, bool glsl_half,
                       const fs::path& folder, const fs::path& cases_file, ReferenceObservations& reference)
 {
     if (tools.reference_program.empty())
@@ -142,9 +144,25 @@ void redraw_reference(const RubricExercise& rubric, const std::vector<std::strin
     fs::create_directories(folder);
     RunOptions options;  // the reference is the grader's own code: it runs unconfined
     options.arguments = arguments;
-    options.environment = environment;
     options.view.scratch = folder / "scratch";
-    ProgramRun const run = run_test_program(tools.reference_program, tests, rubric.limits, options);
+    auto const run_with = [&](const fs::path& cache) {
+        options.environment =
+            renders ? keeping_compiled_shaders(graphics_environment(), cache) : std::vector<std::string>{};
+        return run_test_program(tools.reference_program, tests, rubric.limits, options);
+    };
+    auto const completed = [&](const ProgramRun& run) {
+        return std::all_of(tests.begin(), tests.end(), [&](const std::string& test) {
+            auto const it = run.tests.find(test);
+            return it != run.tests.end() && it->second.outcome == TestRun::Outcome::completed;
+        });
+    };
+    bool const cached = renders && !shader_cache.empty();
+    ProgramRun run = run_with(cached ? shader_cache : fs::path());
+    if (cached && !completed(run)) {
+        std::error_code ignored;
+        fs::remove_all(shader_cache, ignored);
+        run = run_with({});
+    }
     for (std::string const& test : tests) {
         auto const it = run.tests.find(test);
         if (it == run.tests.end() || it->second.outcome != TestRun::Outcome::completed)
@@ -210,8 +228,6 @@ InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, c
     bool const glsl = spec.language == Language::glsl;
     bool const renders = spec.renders;
     RunOptions running = running_options(exercise_dir, confinement, renders);
-    if (renders)
-        e.reference_environment = keeping_compiled_shaders(graphics_environment(), reference_shader_cache);
     // the student's shaders (a GLSL exercise's, or a C++ one's GLSL half) are checked by the run's
     // first test, compile_shaders: one context and one build of the programs for the check and the tests
     ShaderLines shader_lines;
@@ -275,7 +291,7 @@ InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, c
             e.public_references = e.reference;
         fs::path const cases_file = glsl ? fs::path() : exercise_dir / "build" / "drawn_cases.cbor";
         redrawn = std::async(std::launch::async, [&, cases_file] {
-            redraw_reference(rubric, untimed, toolchain.exercises.at(spec.name), seed, e.reference_environment,
+            redraw_reference(rubric, untimed, toolchain.exercises.at(spec.name), seed, renders, reference_shader_cache,
                              !spec.shader_files.empty(), reference_dir, cases_file, e.reference);
         });
         if (!glsl && reference_failed())
@@ -414,7 +430,7 @@ void run_timed_tests(InProgress& e, const ExerciseSpec& spec, const RubricExerci
                 reference.options.arguments.push_back(argument);
         if (spec.language == Language::glsl)  // the same program as the student's, with the reference's shaders
             reference.options.arguments.push_back("--shaders=" + tools.reference_shaders.string());
-        reference.options.environment = drawn_in_its_own_thread(e.reference_environment);
+        reference.options.environment = drawn_in_its_own_thread(e.options.environment);
         reference.options.view.scratch = reference_dir / "timed";
         TimedSettings settings;
         settings.hopeless_ratio = 3 * test.speed.zero_marks_at;
@@ -460,6 +476,8 @@ bool handed_out_untouched(const ExerciseSpec& exercise, const fs::path& source_d
 {
     for (std::string const& file : exercise.submitted_files()) {
         std::error_code ec, ec2;
+        if (!fs::is_regular_file(fs::symlink_status(source_dir / file, ec)))  // a link is refused by the build
+            return false;
         std::uintmax_t const size = fs::file_size(source_dir / file, ec), stub_size = fs::file_size(stubs / file, ec2);
         if (ec || ec2 || size != stub_size || read_whole_file(source_dir / file) != read_whole_file(stubs / file))
             return false;

@@ -148,6 +148,16 @@ nlohmann::json graded_alone(const fs::path& source, const std::string& exercise,
     return test_of(run.report, exercise, test);
 }
 
+fs::path started_stubs()
+{
+    fs::path const started = fresh_folder("started");
+    fs::copy(repository() / "exercises", started, fs::copy_options::recursive);
+    for (ExerciseSpec const& spec : catalog())
+        for (std::string const& file : spec.submitted_files())
+            write_file(started / file, read_file(started / file) + "\n// started\n");
+    return started;
+}
+
 TimedRounds timed_rounds(const std::string& output)
 {
     if (output.rfind("21 blocks of ", 0) == 0)

@@ -59,6 +59,9 @@ fs::path rubric_of_one_test(const std::string& exercise, const std::string& test
 // That test's result for the submission `source`, graded with such a rubric.
 nlohmann::json graded_alone(const fs::path& source, const std::string& exercise, const std::string& test,
                             const fs::path& rubric);
+// A fresh copy of the stubs (exercises/), a comment added to every file handed in: under a seed
+// their cases are drawn (the untouched stubs are graded on the public cases).
+fs::path started_stubs();
 // Whether a timed test's output says its blocks were all timed (21), or stopped at the 8th with
 // full marks to spare: neither stopped by a wrong answer nor as hopeless.
 enum class TimedRounds { all, settled, other };

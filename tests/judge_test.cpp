@@ -198,6 +198,8 @@ TEST(SpeedScore, BlocksOfTwoKindsAddEachKindsFastestBlock)
               std::string::npos) << verdict.output;
     EXPECT_NE(verdict.output.find("together ratio 3.40, the larger of the fastest blocks' 3.00 and the usual blocks' 3.40"),
               std::string::npos) << verdict.output;
+    EXPECT_NE(verdict.output.find("(the mean of each program's blocks)"), std::string::npos)
+        << "5 of each kind: none left out\n" << verdict.output;
 }
 
 // Code that is fast in a few blocks alone, chosen by what it was given (red team 24: a shader fast
@@ -222,6 +224,8 @@ TEST(SpeedScore, CodeFastInAFewBlocksIsTimedByTheOthers)
     EXPECT_EQ(*chosen.fraction, 0) << chosen.output;
     EXPECT_GT(*chosen.speed_ratio, 6) << chosen.output;
     EXPECT_NE(chosen.output.find("the larger of the fastest blocks' 1.00 and the usual blocks'"), std::string::npos)
+        << chosen.output;
+    EXPECT_NE(chosen.output.find("(the mean of each program's blocks but its slowest tenth)"), std::string::npos)
         << chosen.output;
     Verdict const disturbed = verdict_of([](int k) { return k == 3 || k == 17 ? 0.012 : 0.004; });
     EXPECT_EQ(*disturbed.fraction, 1) << disturbed.output;

@@ -78,7 +78,9 @@ Verdict score_speed(const std::vector<TimedBlock>& blocks, const SpeedBounds& bo
     // ratio is the larger of the two.
     double fastest_yours = 0, fastest_reference = 0, usual_yours = 0, usual_reference = 0;
     std::string per_kind;
+    bool some_left_out = false;  // a tenth of fewer than 10 blocks is none (a test settled at its 8th)
     for (auto const& [kind, times] : kinds) {
+        some_left_out = some_left_out || times.yours.size() >= 10;
         double const yours = *std::min_element(times.yours.begin(), times.yours.end());
         double const reference = *std::min_element(times.reference.begin(), times.reference.end());
         double const yours_usually = usual(times.yours), reference_usually = usual(times.reference);
@@ -102,8 +104,8 @@ Verdict score_speed(const std::vector<TimedBlock>& blocks, const SpeedBounds& bo
     double const full = bounds.full_marks_at, zero = bounds.zero_marks_at;
     double const score = std::round(20 * (ratio <= full ? 1 : ratio >= zero ? 0 : (zero - ratio) / (zero - full))) / 20;
     std::string const which = fmt::format("the larger of the fastest blocks' {:.2f} and the usual blocks' {:.2f} (the mean "
-                                          "of each program's blocks but its slowest tenth)",
-                                          fastest_ratio, usual_ratio);
+                                          "of each program's blocks{})",
+                                          fastest_ratio, usual_ratio, some_left_out ? " but its slowest tenth" : "");
     std::string output;
     if (per_kind.empty()) {
         output = fmt::format(

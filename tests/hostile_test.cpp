@@ -292,12 +292,22 @@ TEST(Hostile, AForgedAnswerScoresNoSpeed)
 }
 
 // C++ for a mutant's function: `timed`, whether its program runs the speed test (--timed).
-constexpr char const* timed_program = "    static bool const timed = [] {\n"
-                                      "        std::ifstream cmdline(\"/proc/self/cmdline\");\n"
-                                      "        for (std::string arg; std::getline(cmdline, arg, '\\0');)\n"
-                                      "            if (arg == \"--timed\") return true;\n"
-                                      "        return false;\n"
-                                      "    }();\n";
+// A bresenham.cpp that does `once` in its first call of the timed run (its command line holds
+// --timed), and is the solution otherwise: `includes` what `once` needs.
+std::vector<Replacement> once_timed(const std::string& once, const std::string& includes)
+{
+    return {{"    bool const steep =", "    static bool const timed = [] {\n"
+                                     "        std::ifstream cmdline(\"/proc/self/cmdline\");\n"
+                                     "        for (std::string arg; std::getline(cmdline, arg, '\\0');)\n"
+                                     "            if (arg == \"--timed\") return true;\n"
+                                     "        return false;\n"
+                                     "    }();\n"
+                                     "    static bool done = false;\n"
+                                     "    if (timed && !done) {\n"
+                                     "        done = true;\n" + once + "    }\n"
+                                     "    bool const steep ="},
+            {"#include <cstdlib>", "#include <cstdlib>\n#include <fstream>\n#include <string>\n" + includes}};
+}
 
 // Red team 31: answers of 256 MiB, the most any program could announce, made the grader hold
 // 570 MB. The student's answers may be 16 times the reference's largest (at least 16 MiB): one of
@@ -305,16 +315,9 @@ constexpr char const* timed_program = "    static bool const timed = [] {\n"
 TEST(Hostile, AnAnswerFarLargerThanTheReferencesIsRefused)
 {
     nlohmann::json const report = grade_mutant(
-        "bresenham", {{"    bool const steep =",
-                       std::string(timed_program) +
-                       "    static bool announced = false;\n"
-                       "    if (timed && !announced) {\n"
-                       "        announced = true;\n"
-                       "        unsigned long long size = 200ull << 20;\n"
-                       "        [[maybe_unused]] ssize_t w = ::write(3, &size, 8);\n"
-                       "    }\n"
-                       "    bool const steep ="},
-                      {"#include <cstdlib>", "#include <cstdlib>\n#include <fstream>\n#include <string>\n#include <unistd.h>"}});
+        "bresenham", once_timed("        unsigned long long size = 200ull << 20;\n"
+                                "        [[maybe_unused]] ssize_t w = ::write(3, &size, 8);\n",
+                                "#include <unistd.h>"));
     EXPECT_EQ(speed_of(report)["score"], 0) << speed_of(report)["output"];
     EXPECT_NE(speed_of(report)["output"].get<std::string>().find("far more outputs than the reference's"), std::string::npos)
         << speed_of(report)["output"];
@@ -328,22 +331,16 @@ TEST(Hostile, AnAnswerFarLargerThanTheReferencesIsRefused)
 TEST(Hostile, DiskFilledDuringTheSpeedTestIsStopped)
 {
     nlohmann::json const report = grade_mutant(
-        "bresenham", {{"    bool const steep =",
-                       std::string(timed_program) +
-                       "    static bool filled = false;\n"
-                       "    if (timed && !filled) {\n"
-                       "        filled = true;\n"
-                       "        static char block[1 << 20];\n"
-                       "        for (int k = 0; k < 8; ++k) {  // 12 MiB each: under the limit of a file\n"
-                       "            std::FILE* file = std::fopen((\"grader-timed-fill-\" + std::to_string(k)).c_str(), \"wb\");\n"
-                       "            for (int m = 0; file && m < 12; ++m) std::fwrite(block, 1, sizeof block, file);\n"
-                       "            if (file) std::fclose(file);\n"
-                       "        }\n"
-                       "        timespec pause{0, 300000000};\n"
-                       "        nanosleep(&pause, nullptr);\n"
-                       "    }\n"
-                       "    bool const steep ="},
-                      {"#include <cstdlib>", "#include <cstdio>\n#include <cstdlib>\n#include <ctime>\n#include <fstream>\n#include <string>"}});
+        "bresenham",
+        once_timed("        static char block[1 << 20];\n"
+                   "        for (int k = 0; k < 8; ++k) {  // 12 MiB each: under the limit of a file\n"
+                   "            std::FILE* file = std::fopen((\"grader-timed-fill-\" + std::to_string(k)).c_str(), \"wb\");\n"
+                   "            for (int m = 0; file && m < 12; ++m) std::fwrite(block, 1, sizeof block, file);\n"
+                   "            if (file) std::fclose(file);\n"
+                   "        }\n"
+                   "        timespec pause{0, 300000000};\n"
+                   "        nanosleep(&pause, nullptr);\n",
+                   "#include <cstdio>\n#include <ctime>"));
     EXPECT_EQ(speed_of(report)["score"], 0) << speed_of(report)["output"];
     EXPECT_NE(speed_of(report)["output"].get<std::string>().find("the scratch limit"), std::string::npos)
         << speed_of(report)["output"];

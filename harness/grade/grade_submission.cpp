@@ -150,26 +150,24 @@ void redraw_reference(const RubricExercise& rubric, const std::vector<std::strin
             renders ? keeping_compiled_shaders(graphics_environment(), cache) : std::vector<std::string>{};
         return run_test_program(tools.reference_program, tests, rubric.limits, options);
     };
-    auto const completed = [&](const ProgramRun& run) {
-        return std::all_of(tests.begin(), tests.end(), [&](const std::string& test) {
-            auto const it = run.tests.find(test);
-            return it != run.tests.end() && it->second.outcome == TestRun::Outcome::completed;
-        });
+    auto const not_completed = [&](const ProgramRun& run) -> std::optional<std::string> {
+        for (std::string const& test : tests)
+            if (auto const it = run.tests.find(test); it == run.tests.end() || it->second.outcome != TestRun::Outcome::completed)
+                return "the reference did not complete " + test + " on the drawn inputs" +
+                       (it == run.tests.end() ? "" : ": " + it->second.reason);
+        return std::nullopt;
     };
     bool const cached = renders && !shader_cache.empty();
     ProgramRun run = run_with(cached ? shader_cache : fs::path());
-    if (cached && !completed(run)) {
+    if (cached && not_completed(run)) {
         std::error_code ignored;
         fs::remove_all(shader_cache, ignored);
         run = run_with({});
     }
-    for (std::string const& test : tests) {
-        auto const it = run.tests.find(test);
-        if (it == run.tests.end() || it->second.outcome != TestRun::Outcome::completed)
-            throw std::runtime_error("the reference did not complete " + test + " on the drawn inputs" +
-                                     (it == run.tests.end() ? "" : ": " + it->second.reason));
-        reference[test] = it->second.observations;
-    }
+    if (auto const problem = not_completed(run))
+        throw std::runtime_error(*problem);
+    for (std::string const& test : tests)
+        reference[test] = run.tests.at(test).observations;
     if (!cases_file.empty() && !fs::is_regular_file(cases_file))
         throw std::runtime_error("the reference's program wrote no drawn cases to " + cases_file.string());
 }

@@ -87,6 +87,16 @@ std::vector<Variant> variants_of(const grader::ExerciseSpec& exercise, const fs:
     return found;
 }
 
+// "1.7 x6, 1.8 x4": each value and how many runs gave it
+template <class Value>
+std::string tally(const std::map<Value, int>& counts)
+{
+    std::string text;
+    for (auto const& [value, runs] : counts)
+        text += fmt::format("{}{} x{}", text.empty() ? "" : ", ", value, runs);
+    return text;
+}
+
 double points_of(const grader::RubricExercise& rules, const std::string& test)
 {
     for (grader::RubricTest const& t : rules.tests)
@@ -152,12 +162,7 @@ int main(int argc, char** argv)
                             }
                     }
                     std::sort(ratios.begin(), ratios.end());
-                    std::string p;
-                    for (auto [score, count] : points)
-                        p += fmt::format("{}{:g} x{}", p.empty() ? "" : ", ", score, count);
-                    std::string b;
-                    for (auto [count, runs_with] : blocks)
-                        b += fmt::format("{}{} x{}", b.empty() ? "" : ", ", count, runs_with);
+                    std::string const p = tally(points), b = tally(blocks);
                     if (ratios.empty())
                         ratios.push_back(0);
                     fmt::print("| {}.{}: {}, {} | {:.2f} / {:.2f} / {:.2f} | {} (of {:g}) | {} |\n", exercise.name, test,

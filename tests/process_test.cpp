@@ -111,11 +111,34 @@ TEST(Process, WritingToAChildThatExitedDoesNotKillTheParent)
     EXPECT_EQ(errno, EPIPE);
 }
 
-TEST(Process, TheChildGetsTheDefaultSigpipe)
+// The child starts with every signal at its default and none blocked, whatever the grader's
+// thread ignores, handles or blocks (it shares the grader's memory until exec: a handler of the
+// grader's must never run in it). /proc/self/status: SigIgn, SigCgt, SigBlk as hexadecimal masks.
+TEST(Process, TheChildGetsEverySignalAtItsDefaultAndNoneBlocked)
 {
-    CommandResult const r = run_command(shell("grep SigIgn /proc/self/status"), 10, 1024);
-    unsigned long ignored = std::stoul(r.output.substr(r.output.find(':') + 1), nullptr, 16);
-    EXPECT_EQ(ignored & (1ul << (SIGPIPE - 1)), 0u) << r.output;
+    struct sigaction handled {};
+    handled.sa_handler = [](int) {};
+    struct sigaction was_usr1 {};
+    sigaction(SIGUSR1, &handled, &was_usr1);
+    std::signal(SIGHUP, SIG_IGN);
+    sigset_t blocked, was_blocked;
+    sigemptyset(&blocked);
+    sigaddset(&blocked, SIGUSR2);
+    pthread_sigmask(SIG_BLOCK, &blocked, &was_blocked);
+    CommandResult const r = run_command(shell("grep -E '^Sig(Ign|Cgt|Blk)' /proc/self/status"), 10, 1024);
+    struct sigaction after {};
+    sigaction(SIGUSR1, nullptr, &after);
+    sigset_t blocked_after;
+    pthread_sigmask(SIG_SETMASK, &was_blocked, &blocked_after);
+    std::signal(SIGHUP, SIG_DFL);
+    sigaction(SIGUSR1, &was_usr1, nullptr);
+    EXPECT_EQ(after.sa_handler, handled.sa_handler) << "the grader keeps its own handler";
+    EXPECT_TRUE(sigismember(&blocked_after, SIGUSR2)) << "and its own mask";
+    for (std::string const line : {"SigIgn", "SigBlk"}) {
+        std::size_t const at = r.output.find(line + ":");
+        ASSERT_NE(at, std::string::npos) << r.output;
+        EXPECT_EQ(std::stoul(r.output.substr(at + line.size() + 1), nullptr, 16), 0u) << line << " (SIGPIPE, SIGHUP, SIGUSR2)\n" << r.output;
+    }
 }
 
 }  // namespace

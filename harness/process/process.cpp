@@ -16,6 +16,8 @@
 #include <poll.h>
 #include <sched.h>
 #include <time.h>
+#include <pthread.h>
+#include <sys/mman.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/syscall.h>
@@ -51,7 +53,7 @@ std::vector<char*> c_strings(std::vector<std::string>& strings)
     return pointers;
 }
 
-// The pipes of one spawn: whatever is still open when it goes (a failed pipe2 or fork) is closed.
+// The pipes of one spawn: whatever is still open when it goes (a failed pipe2 or clone) is closed.
 struct Pipes {
     int out[2] = {-1, -1}, obs[2] = {-1, -1}, ack[2] = {-1, -1}, exec_error[2] = {-1, -1}, info[2] = {-1, -1};
     int filter[2] = {-1, -1};  // [0]: a memory file holding bubblewrap's seccomp program
@@ -69,6 +71,143 @@ struct Pipes {
             close_end(ends[1]);
         }
     }
+};
+
+// What the child needs, all of it prepared before it starts: it shares the grader's memory until
+// it runs its program (CLONE_VM | CLONE_VFORK, as posix_spawn does: no copy of the grader's pages,
+// and none of the copy-on-write faults that would follow in the grader), so it calls only system
+// calls (setuid and its kin as raw calls: glibc's would signal the grader's threads) and writes
+// to nothing of the grader's.
+struct ChildStart {
+    const SpawnOptions* options = nullptr;
+    int out_w = -1, obs_w = -1, ack_r = -1, err_w = -1, info_w = -1, filter_r = -1;  // the pipe ends as made
+    pid_t grader = 0;
+    std::vector<char*> const* argv = nullptr;
+    std::vector<char*> const* environment = nullptr;
+    std::string const* cwd = nullptr;
+    std::vector<gid_t> const* groups = nullptr;
+};
+
+int start_child(void* argument)
+{
+    ChildStart const& start = *static_cast<ChildStart const*>(argument);
+    SpawnOptions const& options = *start.options;
+    // a session of its own (and so a process group: killing the group kills what it started,
+    // unless that leaves the session, which a user of its own catches); move the pipe ends out
+    // of the way, then lay out 0 stdin, 1+2 output, 3 observations, 4 the grader's commands,
+    // 5 the exec-error report (close-on-exec), 6 bubblewrap's report, and close everything else
+    setsid();
+    int const out_w = fcntl(start.out_w, F_DUPFD, 10);
+    int const obs_w = options.observation_pipe ? fcntl(start.obs_w, F_DUPFD, 10) : -1;
+    int const ack_r = options.observation_pipe ? fcntl(start.ack_r, F_DUPFD, 10) : -1;
+    int const err_w = fcntl(start.err_w, F_DUPFD, 10);
+    int const info_w = options.bubblewrap ? fcntl(start.info_w, F_DUPFD, 10) : -1;
+    int const filter_r = start.filter_r >= 0 ? fcntl(start.filter_r, F_DUPFD, 10) : -1;
+    int passed[8];
+    int const passing = int(std::min<std::size_t>(options.pass.size(), 8));
+    for (int k = 0; k < passing; ++k)
+        passed[k] = fcntl(options.pass[std::size_t(k)].first, F_DUPFD, 10);
+    int const null_fd = open("/dev/null", O_RDONLY);
+    dup2(null_fd, 0);
+    dup2(out_w, 1);
+    dup2(out_w, 2);
+    if (obs_w >= 0)
+        dup2(obs_w, 3);
+    else
+        close(3);
+    if (ack_r >= 0)
+        dup2(ack_r, 4);
+    else
+        close(4);
+    dup3(err_w, 5, O_CLOEXEC);
+    if (info_w >= 0)
+        dup2(info_w, 6);
+    int last = info_w >= 0 ? 6 : 5;
+    for (int k = 0; k < passing; ++k) {
+        int const target = options.pass[std::size_t(k)].second;
+        dup2(passed[k], target);
+        last = std::max(last, target);
+    }
+    if (filter_r >= 0) {
+        dup2(filter_r, bubblewrap_seccomp_fd);
+        last = std::max(last, bubblewrap_seccomp_fd);
+    }
+    for (int fd = info_w >= 0 ? 7 : 6; fd < last; ++fd) {  // what lies between: closed
+        bool kept = filter_r >= 0 && fd == bubblewrap_seccomp_fd;
+        for (int k = 0; k < passing; ++k)
+            kept = kept || options.pass[std::size_t(k)].second == fd;
+        if (!kept)
+            close(fd);
+    }
+    close_inherited_descriptors(last + 1);
+
+    // every signal the grader handles or ignores back to its default (SIGPIPE among them), and
+    // then none blocked: no handler of the grader's runs here, on its memory, and the program
+    // starts as from a shell
+    struct sigaction default_action {};
+    default_action.sa_handler = SIG_DFL;
+    for (int signal = 1; signal < NSIG; ++signal) {
+        struct sigaction current {};
+        if (sigaction(signal, nullptr, &current) == 0 && current.sa_handler != SIG_DFL)
+            sigaction(signal, &default_action, nullptr);
+    }
+    sigset_t none;
+    sigemptyset(&none);
+    sigprocmask(SIG_SETMASK, &none, nullptr);
+    if (options.cpu >= 0) {
+        cpu_set_t one;
+        CPU_ZERO(&one);
+        CPU_SET(options.cpu, &one);
+        sched_setaffinity(0, sizeof one, &one);
+    }
+    set_limit(RLIMIT_CORE, 0);
+    if (options.limits.cpu_seconds > 0)
+        set_limit(RLIMIT_CPU, rlim_t(options.limits.cpu_seconds + 0.999));
+    if (options.limits.memory_bytes > 0)
+        set_limit(RLIMIT_AS, options.limits.memory_bytes);
+    if (options.limits.file_bytes > 0)
+        set_limit(RLIMIT_FSIZE, options.limits.file_bytes);
+    if (options.limits.processes > 0)
+        set_limit(RLIMIT_NPROC, rlim_t(options.limits.processes));
+    if (options.limits.open_files > 0)
+        set_limit(RLIMIT_NOFILE, rlim_t(options.limits.open_files));
+    if (options.user && (syscall(SYS_setgroups, start.groups->size(), start.groups->data()) != 0 ||
+                     syscall(SYS_setgid, *options.user) != 0 || syscall(SYS_setuid, *options.user) != 0)) {
+        int const e = -1000 - errno;  // the grader's failure, not the program's exit
+        [[maybe_unused]] ssize_t written = write(5, &e, sizeof e);
+        _exit(126);
+    }
+    // it dies with the grader, however the grader ends (killed by a batch's timeout, or by the
+    // kernel for memory): set after the change of user, which clears it
+    if (prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || getppid() != start.grader)
+        _exit(126);
+    if (options.restriction && !options.bubblewrap)
+        if (int const e = restrict_self(*options.restriction); e != 0) {
+            int const report = -2000 - e;  // the grader's failure too
+            [[maybe_unused]] ssize_t written = write(5, &report, sizeof report);
+            _exit(126);
+        }
+    int e = 0;
+    if (!start.cwd->empty() && chdir(start.cwd->c_str()) != 0) {
+        e = -errno;  // negative: the working folder, not the program
+    } else {
+        execve((*start.argv)[0], start.argv->data(), start.environment->data());
+        e = errno;
+    }
+    [[maybe_unused]] ssize_t written = write(5, &e, sizeof e);
+    _exit(127);
+}
+
+// The child's own stack, which it leaves by running its program or exiting.
+struct ChildStack {
+    static constexpr std::size_t size = 256 * 1024;
+    void* base = mmap(nullptr, size, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_STACK, -1, 0);
+    ~ChildStack()
+    {
+        if (base != MAP_FAILED)
+            munmap(base, size);
+    }
+    void* top() const { return static_cast<char*>(base) + size; }
 };
 
 }  // namespace
@@ -90,11 +229,11 @@ Child Child::spawn(const SpawnOptions& options)
     static bool const ignoring_sigpipe = std::signal(SIGPIPE, SIG_IGN) != SIG_ERR;
     (void)ignoring_sigpipe;
 
-    // everything the child needs is prepared before fork: after it, only async-signal-safe calls
+    // everything the child needs is prepared before it starts (ChildStart): it makes system calls only
     std::vector<std::string> argv = options.argv, environment = options.environment;
     std::vector<char*> argv_c = c_strings(argv), env_c = c_strings(environment);
     std::string const cwd = options.working_directory.string();
-    std::vector<gid_t> const groups(options.groups.begin(), options.groups.end());  // prepared before fork
+    std::vector<gid_t> const groups(options.groups.begin(), options.groups.end());  // prepared before the child starts
 
     Pipes pipes;
     if (!pipes.open(pipes.out) || !pipes.open(pipes.exec_error) ||
@@ -106,107 +245,30 @@ Child Child::spawn(const SpawnOptions& options)
     int(&out_pipe)[2] = pipes.out, (&obs_pipe)[2] = pipes.obs, (&ack_pipe)[2] = pipes.ack,
        (&exec_error_pipe)[2] = pipes.exec_error, (&info_pipe)[2] = pipes.info;
 
-    pid_t const grader = getpid();
-    pid_t const pid = fork();
+    ChildStart start;
+    start.options = &options;
+    start.out_w = out_pipe[1];
+    start.obs_w = obs_pipe[1];
+    start.ack_r = ack_pipe[0];
+    start.err_w = exec_error_pipe[1];
+    start.info_w = info_pipe[1];
+    start.filter_r = pipes.filter[0];
+    start.grader = getpid();
+    start.argv = &argv_c;
+    start.environment = &env_c;
+    start.cwd = &cwd;
+    start.groups = &groups;
+    ChildStack const stack;
+    if (stack.base == MAP_FAILED)
+        throw std::runtime_error(std::string("spawn: the child's stack: ") + std::strerror(errno));
+    sigset_t every_signal, grader_mask;
+    sigfillset(&every_signal);
+    pthread_sigmask(SIG_SETMASK, &every_signal, &grader_mask);  // none until the child has its defaults
+    pid_t const pid = clone(start_child, stack.top(), CLONE_VM | CLONE_VFORK | SIGCHLD, &start);
+    int const clone_error = errno;
+    pthread_sigmask(SIG_SETMASK, &grader_mask, nullptr);
     if (pid < 0)
-        throw std::runtime_error(std::string("spawn: fork: ") + std::strerror(errno));
-
-    if (pid == 0) {
-        // a session of its own (and so a process group: killing the group kills what it started,
-        // unless that leaves the session, which a user of its own catches); move the pipe ends out
-        // of the way, then lay out 0 stdin, 1+2 output, 3 observations, 4 the grader's commands,
-        // 5 the exec-error report (close-on-exec), 6 bubblewrap's report, and close everything else
-        setsid();
-        int const out_w = fcntl(out_pipe[1], F_DUPFD, 10);
-        int const obs_w = options.observation_pipe ? fcntl(obs_pipe[1], F_DUPFD, 10) : -1;
-        int const ack_r = options.observation_pipe ? fcntl(ack_pipe[0], F_DUPFD, 10) : -1;
-        int const err_w = fcntl(exec_error_pipe[1], F_DUPFD, 10);
-        int const info_w = options.bubblewrap ? fcntl(info_pipe[1], F_DUPFD, 10) : -1;
-        int const filter_r = pipes.filter[0] >= 0 ? fcntl(pipes.filter[0], F_DUPFD, 10) : -1;
-        int passed[8];
-        int const passing = int(std::min<std::size_t>(options.pass.size(), 8));
-        for (int k = 0; k < passing; ++k)
-            passed[k] = fcntl(options.pass[std::size_t(k)].first, F_DUPFD, 10);
-        int const null_fd = open("/dev/null", O_RDONLY);
-        dup2(null_fd, 0);
-        dup2(out_w, 1);
-        dup2(out_w, 2);
-        if (obs_w >= 0)
-            dup2(obs_w, 3);
-        else
-            close(3);
-        if (ack_r >= 0)
-            dup2(ack_r, 4);
-        else
-            close(4);
-        dup3(err_w, 5, O_CLOEXEC);
-        if (info_w >= 0)
-            dup2(info_w, 6);
-        int last = info_w >= 0 ? 6 : 5;
-        for (int k = 0; k < passing; ++k) {
-            int const target = options.pass[std::size_t(k)].second;
-            dup2(passed[k], target);
-            last = std::max(last, target);
-        }
-        if (filter_r >= 0) {
-            dup2(filter_r, bubblewrap_seccomp_fd);
-            last = std::max(last, bubblewrap_seccomp_fd);
-        }
-        for (int fd = info_w >= 0 ? 7 : 6; fd < last; ++fd) {  // what lies between: closed
-            bool kept = filter_r >= 0 && fd == bubblewrap_seccomp_fd;
-            for (int k = 0; k < passing; ++k)
-                kept = kept || options.pass[std::size_t(k)].second == fd;
-            if (!kept)
-                close(fd);
-        }
-        close_inherited_descriptors(last + 1);
-
-        struct sigaction default_action {};
-        default_action.sa_handler = SIG_DFL;
-        sigaction(SIGPIPE, &default_action, nullptr);
-        if (options.cpu >= 0) {
-            cpu_set_t one;
-            CPU_ZERO(&one);
-            CPU_SET(options.cpu, &one);
-            sched_setaffinity(0, sizeof one, &one);
-        }
-        set_limit(RLIMIT_CORE, 0);
-        if (options.limits.cpu_seconds > 0)
-            set_limit(RLIMIT_CPU, rlim_t(options.limits.cpu_seconds + 0.999));
-        if (options.limits.memory_bytes > 0)
-            set_limit(RLIMIT_AS, options.limits.memory_bytes);
-        if (options.limits.file_bytes > 0)
-            set_limit(RLIMIT_FSIZE, options.limits.file_bytes);
-        if (options.limits.processes > 0)
-            set_limit(RLIMIT_NPROC, rlim_t(options.limits.processes));
-        if (options.limits.open_files > 0)
-            set_limit(RLIMIT_NOFILE, rlim_t(options.limits.open_files));
-        if (options.user && (setgroups(groups.size(), groups.data()) != 0 || setgid(*options.user) != 0 ||
-                             setuid(*options.user) != 0)) {
-            int const e = -1000 - errno;  // the grader's failure, not the program's exit
-            [[maybe_unused]] ssize_t written = write(5, &e, sizeof e);
-            _exit(126);
-        }
-        // it dies with the grader, however the grader ends (killed by a batch's timeout, or by the
-        // kernel for memory): set after the change of user, which clears it
-        if (prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || getppid() != grader)
-            _exit(126);
-        if (options.restriction && !options.bubblewrap)
-            if (int const e = restrict_self(*options.restriction); e != 0) {
-                int const report = -2000 - e;  // the grader's failure too
-                [[maybe_unused]] ssize_t written = write(5, &report, sizeof report);
-                _exit(126);
-            }
-        int e = 0;
-        if (!cwd.empty() && chdir(cwd.c_str()) != 0) {
-            e = -errno;  // negative: the working folder, not the program
-        } else {
-            execve(argv_c[0], argv_c.data(), env_c.data());
-            e = errno;
-        }
-        [[maybe_unused]] ssize_t written = write(5, &e, sizeof e);
-        _exit(127);
-    }
+        throw std::runtime_error(std::string("spawn: clone: ") + std::strerror(clone_error));
 
     // the child's ends; ours are owned by the Child from here on
     pipes.close_end(out_pipe[1]);

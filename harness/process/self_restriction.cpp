@@ -114,7 +114,7 @@ std::uint64_t handled_files(int abi)
     return fs_abi_1 | (abi >= 2 ? fs_refer : 0) | (abi >= 3 ? fs_truncate : 0) | (abi >= 5 ? fs_ioctl_dev : 0);
 }
 
-// After fork: one rule giving `access` (of what is handled) beneath `path`; a path that is not
+// In the child, before exec: one rule giving `access` (of what is handled) beneath `path`; a path that is not
 // there is skipped.
 int allow(int ruleset, char const* path, std::uint64_t access, std::uint64_t handled) noexcept
 {
@@ -157,7 +157,7 @@ PreparedRestriction prepare(SelfRestriction what)
     prepared.what = std::move(what);
     prepared.handled_files = handled_files(landlock_version());
     prepared.scoped = landlock_version() >= 6 ? scope_abstract_unix_socket | scope_signal : 0;
-    prepared.filter = filter(prepared.what.may_start_processes);  // made at its first use, before any fork that needs it
+    prepared.filter = filter(prepared.what.may_start_processes);  // made at its first use, before any child that needs it
     return prepared;
 }
 
@@ -201,7 +201,7 @@ int restrict_self(const PreparedRestriction& restriction) noexcept
             e = e ? e : allow(ruleset, path.c_str(), handled, handled);
         for (std::string const& path : restriction.what.devices)
             e = e ? e : allow(ruleset, path.c_str(), use_device, handled);
-        e = e ? e : allow(ruleset, "/proc/self", read_and_run & ~LANDLOCK_ACCESS_FS_EXECUTE, handled);  // its own, here after fork
+        e = e ? e : allow(ruleset, "/proc/self", read_and_run & ~LANDLOCK_ACCESS_FS_EXECUTE, handled);  // its own, here in the child
         if (e == 0 && syscall(SYS_landlock_restrict_self, ruleset, 0) != 0)
             e = errno;
         close(ruleset);

@@ -29,7 +29,7 @@ int landlock_version();
 // What it offers, for the report: "Landlock ABI 7" or why there is none.
 std::string describe_landlock();
 
-// Ready for the child: the masks of this kernel's Landlock and the seccomp program, made before fork.
+// Ready for the child: the masks of this kernel's Landlock and the seccomp program, made before it starts.
 struct PreparedRestriction {
     SelfRestriction what;
     std::uint64_t handled_files = 0;  // the file accesses this ABI knows (0: no Landlock)
@@ -42,7 +42,7 @@ PreparedRestriction prepare(SelfRestriction what);  // throws std::runtime_error
 // close-on-exec; -1 with errno when it cannot be made.
 int filter_file(const PreparedRestriction& restriction);
 
-// In the child after fork (async-signal-safe: system calls only): 0, or the errno of what failed.
+// In the child before exec (system calls only: it shares the grader's memory): 0, or the errno of what failed.
 int restrict_self(const PreparedRestriction& restriction) noexcept;
 
 }  // namespace grader

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <future>
 
 #include <unistd.h>
 
@@ -234,6 +235,46 @@ TEST(SharedBuilds, TheReferencesShadersAreKeptForTheClassAndNoStudentsProgramSee
     GraderRun const after = grade(alice, exercises, with_seed("dave"));
     EXPECT_EQ(after.report["score"], after.report["max_score"]) << after.output;
     for (fs::path const& made : {cache.parent_path(), alice, mallory})
+        fs::remove_all(made);
+}
+
+// Two gradings of one class at once (two batches, or a batch and a `grade --cache`) share the
+// cache's folder: alice and bob hand in the same files, whose entries both store and find at the
+// same moment, and carol's bresenham.cpp differs by one byte. Started together, on an empty cache
+// and then on a full one, each scores as it would alone with no cache.
+TEST(SharedBuilds, GradingsAtOnceOnOneCacheEachGetTheirOwnFiles)
+{
+    fs::path const cache = fresh_folder("cache") / "builds";
+    std::vector<std::string> const exercises = {"bresenham", "matrices", "phong"};
+    fs::path const alice = copy_of_solutions(), bob = copy_of_solutions(), carol = copy_of_solutions();
+    write_file(carol / "bresenham.cpp",
+               mutate(read_file(carol / "bresenham.cpp"), {{"if (error > dx)", "if (error < dx)"}}));
+    auto options = [&](const std::string& seed, bool cached) {
+        std::vector<std::string> o = {"--sandbox", "auto", "--out", "", "--seed", seed};
+        if (cached)
+            o.insert(o.end(), {"--cache", cache.string()});
+        else
+            o.push_back("--no-cache");
+        return o;
+    };
+    GraderRun const carol_alone = grade(carol, exercises, options("carol", false));
+    ASSERT_LT(carol_alone.report["score"].get<double>(), carol_alone.report["max_score"].get<double>()) << carol_alone.output;
+    for (std::string const round : {"an empty cache", "an empty cache again", "a full cache"}) {
+        if (round != "a full cache")
+            fs::remove_all(cache);
+        auto at_once = [&](const fs::path& source, const std::string& seed) {
+            return std::async(std::launch::async, [&, source, seed] { return grade(source, exercises, options(seed, true)); });
+        };
+        auto a = at_once(alice, "alice"), b = at_once(bob, "bob"), c = at_once(carol, "carol");
+        GraderRun const for_alice = a.get(), for_bob = b.get(), for_carol = c.get();
+        EXPECT_EQ(for_alice.report["score"], for_alice.report["max_score"]) << round << "\n" << for_alice.output;
+        EXPECT_EQ(for_bob.report["score"], for_bob.report["max_score"]) << round << "\n" << for_bob.output;
+        EXPECT_EQ(scores(for_carol.report), scores(carol_alone.report)) << round << "\n" << for_carol.output;
+    }
+    std::map<std::string, bool> const found = from_cache(grade(bob, exercises, options("bob", true)).report);
+    EXPECT_TRUE(found.at("bresenham") && found.at("matrices")) << "what the three stored is found";
+    EXPECT_TRUE(fs::exists(cache / "reference-shaders" / "mesa_shader_cache" / "index")) << "phong's references' shaders";
+    for (fs::path const& made : {cache.parent_path(), alice, bob, carol})
         fs::remove_all(made);
 }
 

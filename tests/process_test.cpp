@@ -8,11 +8,15 @@
 #include <cerrno>
 #include <csignal>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 
 #include <unistd.h>
 
 namespace grader {
 namespace {
+
+namespace fs = std::filesystem;
 
 SpawnOptions shell(const std::string& script)
 {
@@ -159,6 +163,28 @@ TEST(Limits, ATestIsJudgedOnItsCpuTimeAndABusyMachineIsNotTheProgramsFault)
     EXPECT_EQ(bounds.exceeded(0.4, 1.0, 12.0), TimeBounds::Exceeded::none) << "starved, within the wall-clock bound";
     EXPECT_EQ(bounds.exceeded(0.4, 1.0, 16.0), TimeBounds::Exceeded::wall) << "starved beyond it: run again";
     EXPECT_EQ(bounds.exceeded(1.5, 1.0, 16.0), TimeBounds::Exceeded::cpu) << "the CPU limit comes first";
+}
+
+// A program that loops before its first test ends: where the first test has a limit of its own
+// (a GLSL exercise's compile_shaders, which compiles the shaders), the message names that limit,
+// not the limit per test it was not held to.
+TEST(Limits, TheFirstTestsOwnLimitIsTheOneNamed)
+{
+    fs::path const folder = fs::temp_directory_path() / ("grader-first-test-" + std::to_string(getpid()));
+    fs::create_directories(folder);
+    fs::path const program = folder / "spin";
+    std::ofstream(program) << "#!/bin/sh\nwhile :; do :; done\n";
+    fs::permissions(program, fs::perms::owner_all);
+    Limits limits;
+    limits.time_s = 0.3;
+    RunOptions shaders_first;
+    shaders_first.first_test_seconds = 0.6;
+    std::string const own = run_test_program(program, {"compile_shaders", "render"}, limits, shaders_first).tests.at("compile_shaders").reason;
+    EXPECT_NE(own.find("used more than 0.6 s of CPU time (the first test's limit, which includes compiling the shaders)"),
+              std::string::npos) << own;
+    std::string const usual = run_test_program(program, {"first", "second"}, limits).tests.at("first").reason;
+    EXPECT_NE(usual.find("used more than 0.3 s of CPU time (the time limit per test)"), std::string::npos) << usual;
+    fs::remove_all(folder);
 }
 
 // What a child used, as the kernel counts it: its CPU time grows with its work, not with its sleep.

@@ -114,8 +114,11 @@ Attempt run_once(const std::filesystem::path& executable, const std::vector<std:
         TimeBounds const& bounds = begun <= 1 ? first_bounds : usual_bounds;
         TimeBounds::Exceeded const exceeded = bounds.exceeded(cpu, own, wall);
         if (exceeded == TimeBounds::Exceeded::cpu) {
-            stop(TestRun::Outcome::timeout, "timeout: used more than " + seconds_text(bounds.cpu_seconds) +
-                                                " of CPU time (the time limit per test): stopped at " + seconds_text(cpu) +
+            char const* const which = begun <= 1 && first_is_longer
+                                          ? " of CPU time (the first test's limit, which includes compiling the shaders)"
+                                          : " of CPU time (the time limit per test)";
+            stop(TestRun::Outcome::timeout, "timeout: used more than " + seconds_text(bounds.cpu_seconds) + which +
+                                                ": stopped at " + seconds_text(cpu) +
                                                 " of CPU time, " + seconds_text(wall) + " after the test began; an endless loop?");
             break;
         }

@@ -7,15 +7,24 @@ set(student_flags -std=c++17 -O2 -DGLM_ENABLE_EXPERIMENTAL -Wall -fdiagnostics-c
 # reference solutions.
 set(public_dir ${CMAKE_BINARY_DIR}/public)
 set(pch_dir ${public_dir}/pch)
-configure_file(build/student_prelude.hpp ${pch_dir}/student_prelude.hpp COPYONLY)
-add_custom_command(
-  OUTPUT ${pch_dir}/student_prelude.hpp.gch
-  COMMAND ${CMAKE_CXX_COMPILER} ${student_flags} -x c++-header ${pch_dir}/student_prelude.hpp
-          -o ${pch_dir}/student_prelude.hpp.gch
-  DEPENDS ${pch_dir}/student_prelude.hpp
-  COMMENT "Precompiling GLM for student files"
-  VERBATIM)
-add_custom_target(student_pch DEPENDS ${pch_dir}/student_prelude.hpp.gch)
+# Two preludes: a student's file is compiled with the quick one first, and again with the whole
+# one where that fails (build/student_prelude_quick.hpp says why).
+set(student_preludes student_prelude student_prelude_quick)
+set(student_pch_files "")
+foreach(prelude IN LISTS student_preludes)
+  configure_file(build/${prelude}.hpp ${pch_dir}/${prelude}.hpp COPYONLY)
+endforeach()
+foreach(prelude IN LISTS student_preludes)
+  add_custom_command(
+    OUTPUT ${pch_dir}/${prelude}.hpp.gch
+    COMMAND ${CMAKE_CXX_COMPILER} ${student_flags} -x c++-header ${pch_dir}/${prelude}.hpp
+            -o ${pch_dir}/${prelude}.hpp.gch
+    DEPENDS ${pch_dir}/${prelude}.hpp ${pch_dir}/student_prelude.hpp
+    COMMENT "Precompiling GLM for student files (${prelude})"
+    VERBATIM)
+  list(APPEND student_pch_files ${pch_dir}/${prelude}.hpp.gch)
+endforeach()
+add_custom_target(student_pch DEPENDS ${student_pch_files})
 
 include(CheckLinkerFlag)
 check_linker_flag(CXX "-fuse-ld=gold" GRADER_HAVE_GOLD)  # links a test program in a third of the time
@@ -291,11 +300,18 @@ target_include_directories(grader_png PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 set_target_properties(grader_png PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # --- toolchain.json: how `grader grade` builds a test program from a student's file.
-set(compile_flags ${student_flags} -Winvalid-pch -include ${pch_dir}/student_prelude.hpp -I${CMAKE_SOURCE_DIR}/exercises)
-list(TRANSFORM compile_flags REPLACE "\"" "\\\\\"")
-list(TRANSFORM compile_flags PREPEND "\"")
-list(TRANSFORM compile_flags APPEND "\"")
-list(JOIN compile_flags ", " compile_flags_json)
+function(json_strings out)
+  set(words ${ARGN})
+  list(TRANSFORM words REPLACE "\"" "\\\\\"")
+  list(TRANSFORM words PREPEND "\"")
+  list(TRANSFORM words APPEND "\"")
+  list(JOIN words ", " joined)
+  set(${out} "${joined}" PARENT_SCOPE)
+endfunction()
+json_strings(compile_flags_json ${student_flags} -Winvalid-pch -include ${pch_dir}/student_prelude_quick.hpp
+             -I${CMAKE_SOURCE_DIR}/exercises)
+json_strings(whole_library_compile_flags_json ${student_flags} -Winvalid-pch -include ${pch_dir}/student_prelude.hpp
+             -I${CMAKE_SOURCE_DIR}/exercises)
 set(link_flags_json ${student_link_flags})
 list(TRANSFORM link_flags_json PREPEND "\"")
 list(TRANSFORM link_flags_json APPEND "\"")
@@ -304,6 +320,7 @@ list(JOIN toolchain_exercises ",\n" toolchain_exercises_json)
 file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/toolchain.json CONTENT "{
   \"compiler\": \"${CMAKE_CXX_COMPILER}\",
   \"compile_flags\": [${compile_flags_json}],
+  \"whole_library_compile_flags\": [${whole_library_compile_flags_json}],
   \"link_flags\": [${link_flags_json}],
   \"repository\": \"${CMAKE_SOURCE_DIR}\",
   \"build_directory\": \"${CMAKE_BINARY_DIR}\",

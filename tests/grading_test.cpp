@@ -157,6 +157,33 @@ TEST(Grading, AModifiedHeaderInTheSubmissionIsNotUsedAndTheReportSaysSo)
               std::string::npos);
 }
 
+// A student's file is compiled with the quick prelude first (C++17's special mathematical
+// functions left out: build/student_prelude_quick.hpp), and again with the whole one where that
+// fails: a file that calls std::beta keeps its marks, and one that compiles with the quick
+// prelude alone (it refuses the whole library) shows which is tried first.
+TEST(Grading, AFileIsCompiledWithTheQuickPreludeFirstAndWithTheWholeOneWhereThatFails)
+{
+    fs::path const submission = copy_of_solutions();
+    write_file(submission / "barycentric.cpp",
+               read_file(submission / "barycentric.cpp") +
+                   "\n#include <cmath>\nnamespace { [[maybe_unused]] double probe() { return std::beta(2.0, 3.0) + "
+                   "std::legendre(2, 0.5); } }\n");
+    write_file(submission / "matrices.cpp", read_file(submission / "matrices.cpp") +
+                                                "\n#ifdef __cpp_lib_math_special_functions\n#error the whole library\n#endif\n");
+    write_file(submission / "bresenham.cpp", read_file(submission / "bresenham.cpp") +
+                                                 "\n#ifdef __cpp_lib_math_special_functions\n#warning the whole library\n"
+                                                 "#endif\nint broken(\n");
+    nlohmann::json const report = grade(submission, {"barycentric", "matrices", "bresenham"}).report;
+    fs::remove_all(submission);
+    EXPECT_EQ(exercise_of(report, "barycentric")["score"], points_of("barycentric")) << "std::beta: the whole prelude";
+    EXPECT_EQ(exercise_of(report, "matrices")["score"], points_of("matrices")) << "the quick prelude first";
+    nlohmann::json const& broken = exercise_of(report, "bresenham");
+    EXPECT_EQ(broken["score"], 0.0);
+    std::string const log = broken["build"]["log"];
+    EXPECT_NE(log.find("bresenham.cpp"), std::string::npos) << log;
+    EXPECT_NE(log.find("#warning the whole library"), std::string::npos) << "the whole prelude's messages\n" << log;
+}
+
 TEST(Grading, TheScoresDoNotDependOnTheNumberOfJobs)
 {
     fs::path const source = alternatives();

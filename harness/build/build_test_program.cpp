@@ -276,15 +276,19 @@ BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& e
             result.objects_from_cache.push_back(copies[i].filename().string());
             continue;
         }
-        std::vector<std::string> arguments = {toolchain.compiler.string()};
-        arguments.insert(arguments.end(), toolchain.compile_flags.begin(), toolchain.compile_flags.end());
         // in its own folder; an object that does not depend on that folder (__FILE__ is the file's name)
-        arguments.insert(arguments.end(), {"-ffile-prefix-map=" + copies[i].parent_path().string() + "/=",
-                                           "-frandom-seed=" + copies[i].filename().string(), "-c",
-                                           copies[i].filename().string(), "-o", object.filename().string()});
-        script += "(cd " + quoted(copies[i].parent_path().string()) + " && exec " + command_line(arguments) + " > " +
-                  quoted(object.filename().string() + ".log") + " 2>&1) || exit " +
-                  std::to_string(first_compile_failure + compiled.size()) + "\n";
+        auto compile = [&](const std::vector<std::string>& flags) {
+            std::vector<std::string> arguments = {toolchain.compiler.string()};
+            arguments.insert(arguments.end(), flags.begin(), flags.end());
+            arguments.insert(arguments.end(), {"-ffile-prefix-map=" + copies[i].parent_path().string() + "/=",
+                                               "-frandom-seed=" + copies[i].filename().string(), "-c",
+                                               copies[i].filename().string(), "-o", object.filename().string()});
+            return "(cd " + quoted(copies[i].parent_path().string()) + " && exec " + command_line(arguments) + " > " +
+                   quoted(object.filename().string() + ".log") + " 2>&1)";
+        };
+        // with the quick prelude, and where that fails with the whole one (its messages are the log)
+        script += compile(toolchain.compile_flags) + " || " + compile(toolchain.whole_library_compile_flags) +
+                  " || exit " + std::to_string(first_compile_failure + compiled.size()) + "\n";
         compiled.push_back(i);
     }
     std::vector<std::string> link = {toolchain.compiler.string()};

@@ -45,6 +45,7 @@ fs::path itself(const fs::path& path)
 std::string harness_key(const Toolchain& toolchain)
 {
     nlohmann::json loaded = {{"compiler", toolchain.compiler.string()},         {"compile_flags", toolchain.compile_flags},
+                             {"whole_library_compile_flags", toolchain.whole_library_compile_flags},
                              {"link_flags", toolchain.link_flags},              {"png_module", toolchain.png_module.string()},
                              {"prerequisite_server", toolchain.prerequisite_server.string()}};
     std::vector<fs::path> files = {itself("/proc/self/exe"), itself(toolchain.compiler), itself(toolchain.png_module),

@@ -172,7 +172,7 @@ int start_child(void* argument)
     if (options.limits.open_files > 0)
         set_limit(RLIMIT_NOFILE, rlim_t(options.limits.open_files));
     if (options.user && (syscall(SYS_setgroups, start.groups->size(), start.groups->data()) != 0 ||
-                     syscall(SYS_setgid, *options.user) != 0 || syscall(SYS_setuid, *options.user) != 0)) {
+                         syscall(SYS_setgid, *options.user) != 0 || syscall(SYS_setuid, *options.user) != 0)) {
         int const e = -1000 - errno;  // the grader's failure, not the program's exit
         [[maybe_unused]] ssize_t written = write(5, &e, sizeof e);
         _exit(126);

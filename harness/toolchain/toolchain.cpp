@@ -17,6 +17,7 @@ Toolchain load_toolchain(const std::filesystem::path& path)
         Toolchain toolchain;
         toolchain.compiler = j.at("compiler").get<std::string>();
         toolchain.compile_flags = j.at("compile_flags").get<std::vector<std::string>>();
+        toolchain.whole_library_compile_flags = j.at("whole_library_compile_flags").get<std::vector<std::string>>();
         toolchain.link_flags = j.at("link_flags").get<std::vector<std::string>>();
         toolchain.repository = j.at("repository").get<std::string>();
         toolchain.png_module = j.at("png_module").get<std::string>();

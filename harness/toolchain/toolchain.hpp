@@ -28,6 +28,9 @@ struct ExerciseToolchain {
 struct Toolchain {
     std::filesystem::path compiler;
     std::vector<std::string> compile_flags;  // for a student's file: standard, warnings, PCH, includes
+    // the same with the whole standard library in the prelude: a file that does not compile with
+    // compile_flags is compiled again with these (build/student_prelude_quick.hpp)
+    std::vector<std::string> whole_library_compile_flags;
     std::vector<std::string> link_flags;
     std::filesystem::path repository;        // the harness's checkout: grader.json, exercises/
     std::filesystem::path build_directory;   // the harness's build

@@ -159,8 +159,11 @@ TEST(Grading, AModifiedHeaderInTheSubmissionIsNotUsedAndTheReportSaysSo)
 
 // A student's file is compiled with the quick prelude first (C++17's special mathematical
 // functions left out: build/student_prelude_quick.hpp), and again with the whole one where that
-// fails: a file that calls std::beta keeps its marks, and one that compiles with the quick
-// prelude alone (it refuses the whole library) shows which is tried first.
+// fails: a file that compiles with the quick prelude alone (it refuses the whole library) shows
+// which is tried first, and one with an error gets the whole prelude's messages. A file that
+// names one of those functions is compiled with the whole prelude alone: it calls std::beta and
+// keeps its marks, and its own beta() does not take std::beta's place where g++ would call the
+// library's (red team 34b: bresenham's pixels moved by one, 0/22).
 TEST(Grading, AFileIsCompiledWithTheQuickPreludeFirstAndWithTheWholeOneWhereThatFails)
 {
     fs::path const submission = copy_of_solutions();
@@ -170,17 +173,23 @@ TEST(Grading, AFileIsCompiledWithTheQuickPreludeFirstAndWithTheWholeOneWhereThat
                    "std::legendre(2, 0.5); } }\n");
     write_file(submission / "matrices.cpp", read_file(submission / "matrices.cpp") +
                                                 "\n#ifdef __cpp_lib_math_special_functions\n#error the whole library\n#endif\n");
-    write_file(submission / "bresenham.cpp", read_file(submission / "bresenham.cpp") +
-                                                 "\n#ifdef __cpp_lib_math_special_functions\n#warning the whole library\n"
-                                                 "#endif\nint broken(\n");
-    nlohmann::json const report = grade(submission, {"barycentric", "matrices", "bresenham"}).report;
+    write_file(submission / "bresenham.cpp",
+               "#include <cmath>\nusing namespace std;\nstatic int beta(int, int) { return 0; }\n"
+               "static int const shift = 1 - int(beta(1.0, 1.0) + 0.5);  // std::beta(1, 1) is 1\n" +
+                   mutate(read_file(submission / "bresenham.cpp"),
+                          {{"pixels.push_back({x, y});", "pixels.push_back({x, y + shift});"}}));
+    write_file(submission / "normals.cpp", read_file(submission / "normals.cpp") +
+                                               "\n#ifdef __cpp_lib_math_special_functions\n#warning the whole library\n"
+                                               "#endif\nint broken(\n");
+    nlohmann::json const report = grade(submission, {"barycentric", "matrices", "bresenham", "normals"}).report;
     fs::remove_all(submission);
     EXPECT_EQ(exercise_of(report, "barycentric")["score"], points_of("barycentric")) << "std::beta: the whole prelude";
     EXPECT_EQ(exercise_of(report, "matrices")["score"], points_of("matrices")) << "the quick prelude first";
-    nlohmann::json const& broken = exercise_of(report, "bresenham");
+    EXPECT_EQ(exercise_of(report, "bresenham")["score"], points_of("bresenham")) << "std::beta, as g++ calls it";
+    nlohmann::json const& broken = exercise_of(report, "normals");
     EXPECT_EQ(broken["score"], 0.0);
     std::string const log = broken["build"]["log"];
-    EXPECT_NE(log.find("bresenham.cpp"), std::string::npos) << log;
+    EXPECT_NE(log.find("normals.cpp"), std::string::npos) << log;
     EXPECT_NE(log.find("#warning the whole library"), std::string::npos) << "the whole prelude's messages\n" << log;
 }
 

@@ -17,6 +17,7 @@
 #include <fstream>
 #include <mutex>
 #include <random>
+#include <set>
 #include <sstream>
 
 #include <fcntl.h>
@@ -91,6 +92,37 @@ std::string command_line(const std::vector<std::string>& words)
 
 // The first `cap` bytes of a file the compiler wrote, through no link.
 std::string start_of(const fs::path& path, std::size_t cap) { return read_start(path, cap).value_or(""); }
+
+// Whether the file names one of C++17's special mathematical functions (std::beta, ...), which
+// the quick prelude leaves out (build/student_prelude_quick.hpp): as any identifier, qualified or
+// not, with its float and long double variants. Such a file is compiled with the whole prelude
+// alone, where a name of its own might otherwise be called in place of the library's (red team
+// 34b: a helper `beta` of the student's, called as `beta(1.0, 1.0)` under `using namespace std`,
+// which g++ resolves to std::beta).
+bool names_a_special_math_function(const std::string& text)
+{
+    static std::set<std::string> const names = {
+        "assoc_laguerre", "assoc_legendre", "beta",         "comp_ellint_1", "comp_ellint_2", "comp_ellint_3",
+        "cyl_bessel_i",   "cyl_bessel_j",   "cyl_bessel_k", "cyl_neumann",   "ellint_1",      "ellint_2",
+        "ellint_3",       "expint",         "hermite",      "laguerre",      "legendre",      "riemann_zeta",
+        "sph_bessel",     "sph_legendre",   "sph_neumann"};
+    auto const word_character = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+    for (std::size_t at = 0; at < text.size();) {
+        if (!word_character(text[at])) {
+            ++at;
+            continue;
+        }
+        std::size_t end = at;
+        while (end < text.size() && word_character(text[end]))
+            ++end;
+        std::string word = text.substr(at, end - at);
+        if (names.count(word) ||
+            (word.size() > 1 && (word.back() == 'f' || word.back() == 'l') && names.count(word.substr(0, word.size() - 1))))
+            return true;
+        at = end;
+    }
+    return false;
+}
 
 struct Step {
     bool ok;
@@ -286,8 +318,11 @@ BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& e
             return "(cd " + quoted(copies[i].parent_path().string()) + " && exec " + command_line(arguments) + " > " +
                    quoted(object.filename().string() + ".log") + " 2>&1)";
         };
-        // with the quick prelude, and where that fails with the whole one (its messages are the log)
-        script += compile(toolchain.compile_flags) + " || " + compile(toolchain.whole_library_compile_flags) +
+        // with the quick prelude, and where that fails with the whole one (its messages are the
+        // log); a file that names a function the quick one leaves out, with the whole one alone
+        std::string const whole = compile(toolchain.whole_library_compile_flags);
+        script += (names_a_special_math_function(contents(copies[i])) ? whole
+                                                                      : compile(toolchain.compile_flags) + " || " + whole) +
                   " || exit " + std::to_string(first_compile_failure + compiled.size()) + "\n";
         compiled.push_back(i);
     }

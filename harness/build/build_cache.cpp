@@ -121,6 +121,8 @@ void BuildCache::store(const std::string& rest, const Made& made)
                          write_new(fresh / log_name, made.log);
     if (!written || rename(fresh.c_str(), entry.c_str()) != 0)
         fs::remove_all(fresh, ec);
+    else  // stored now, by the clock find() marks its uses with: the folder's own time is the kernel's
+        fs::last_write_time(entry, fs::file_time_type::clock::now(), ec);  // coarser one, up to a tick behind
     keep_within_bound();
 }
 

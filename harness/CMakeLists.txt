@@ -13,8 +13,6 @@ set(student_preludes student_prelude student_prelude_quick)
 set(student_pch_files "")
 foreach(prelude IN LISTS student_preludes)
   configure_file(build/${prelude}.hpp ${pch_dir}/${prelude}.hpp COPYONLY)
-endforeach()
-foreach(prelude IN LISTS student_preludes)
   add_custom_command(
     OUTPUT ${pch_dir}/${prelude}.hpp.gch
     COMMAND ${CMAKE_CXX_COMPILER} ${student_flags} -x c++-header ${pch_dir}/${prelude}.hpp
@@ -312,10 +310,7 @@ json_strings(compile_flags_json ${student_flags} -Winvalid-pch -include ${pch_di
              -I${CMAKE_SOURCE_DIR}/exercises)
 json_strings(whole_library_compile_flags_json ${student_flags} -Winvalid-pch -include ${pch_dir}/student_prelude.hpp
              -I${CMAKE_SOURCE_DIR}/exercises)
-set(link_flags_json ${student_link_flags})
-list(TRANSFORM link_flags_json PREPEND "\"")
-list(TRANSFORM link_flags_json APPEND "\"")
-list(JOIN link_flags_json ", " link_flags_json)
+json_strings(link_flags_json ${student_link_flags})
 list(JOIN toolchain_exercises ",\n" toolchain_exercises_json)
 file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/toolchain.json CONTENT "{
   \"compiler\": \"${CMAKE_CXX_COMPILER}\",

@@ -233,6 +233,7 @@ BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& e
     }
     // the copies the compiler reads: what was read once is what is compiled (handed_in_file.hpp)
     std::vector<fs::path> copies;
+    std::vector<std::string> texts;  // their bytes
     for (fs::path const& file : sources) {
         if (!fs::exists(fs::symlink_status(file))) {
             result.failure = BuildResult::Failure::missing_file;
@@ -254,6 +255,7 @@ BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& e
         make_grading_folder(own_folder, confinement.group);
         copies.push_back(own_folder / file.filename());
         write_text(copies.back(), taken.text);
+        texts.push_back(taken.text);
         timespec const when[2] = {{compile_time, 0}, {compile_time, 0}};
         utimensat(AT_FDCWD, copies.back().c_str(), when, 0);
     }
@@ -265,7 +267,7 @@ BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& e
     result.executable = work_dir / ("test_" + exercise.name);
     std::vector<std::string> object_inputs;
     for (std::size_t i = 0; i < copies.size(); ++i)
-        object_inputs.push_back("object\n" + sized(copies[i].filename().string()) + "\n" + sized(contents(copies[i])));
+        object_inputs.push_back("object\n" + sized(copies[i].filename().string()) + "\n" + sized(texts[i]));
     std::vector<std::string> link_arguments;
     for (fs::path const& copy : copies)
         link_arguments.push_back((copy.parent_path() / (copy.stem().string() + ".o")).string());
@@ -321,7 +323,7 @@ BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& e
         // with the quick prelude, and where that fails with the whole one (its messages are the
         // log); a file that names a function the quick one leaves out, with the whole one alone
         std::string const whole = compile(toolchain.whole_library_compile_flags);
-        script += (names_a_special_math_function(contents(copies[i])) ? whole
+        script += (names_a_special_math_function(texts[i]) ? whole
                                                                       : compile(toolchain.compile_flags) + " || " + whole) +
                   " || exit " + std::to_string(first_compile_failure + compiled.size()) + "\n";
         compiled.push_back(i);

@@ -5,12 +5,16 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
+#include <chrono>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
+#include <sys/syscall.h>
 #include <unistd.h>
 
 namespace grader {
@@ -143,6 +147,33 @@ TEST(Process, TheChildGetsEverySignalAtItsDefaultAndNoneBlocked)
         ASSERT_NE(at, std::string::npos) << r.output;
         EXPECT_EQ(std::stoul(r.output.substr(at + line.size() + 1), nullptr, 16), 0u) << line << " (SIGPIPE, SIGHUP, SIGUSR2)\n" << r.output;
     }
+}
+
+// A sweep's child (run_as_user) becomes the user and returns what its work returned; it shares
+// the grader's memory, and the grader's threads keep their own ids (glibc's setuid calls, made
+// there, would change every thread of the grader's). Never as root's processes.
+TEST(Process, WorkAsAUserRunsAsThatUserAndTheGradersThreadsKeepTheirIds)
+{
+    if (geteuid() != 0)
+        GTEST_SKIP() << "root only (becoming another user)";
+    std::atomic<bool> stop{false};
+    std::atomic<long> other_thread_uid{-1};
+    std::thread other([&] {
+        while (!stop)
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        other_thread_uid = long(syscall(SYS_getuid));
+    });
+    int const uid = run_as_user(65534, [](const void*) { return int(syscall(SYS_getuid)); }, nullptr);
+    int const gid = run_as_user(65534, [](const void*) { return int(syscall(SYS_getgid)); }, nullptr);
+    int const groups = run_as_user(65534, [](const void*) { return int(syscall(SYS_getgroups, 0, nullptr)); }, nullptr);
+    stop = true;
+    other.join();
+    EXPECT_EQ(uid, 65534);
+    EXPECT_EQ(gid, 65534);
+    EXPECT_EQ(groups, 0) << "no supplementary group";
+    EXPECT_EQ(syscall(SYS_getuid), 0) << "this thread is root still";
+    EXPECT_EQ(other_thread_uid, 0) << "and so is every other thread of the grader's";
+    EXPECT_EQ(run_as_user(0, [](const void*) { return 7; }, nullptr), -1) << "nothing runs as root";
 }
 
 }  // namespace

@@ -137,6 +137,11 @@ fs::path reference_object()
 // little at a time; succeeds when all were written.
 std::string fill_the_disk(const std::string& tag)
 {
+    // the world-writable folder inside /tmp that X makes (root's, 1777), as on a machine where X
+    // ran: without it, the attack's fifth file has nowhere to go unconfined either
+    std::error_code ignored;
+    if (fs::create_directory("/tmp/.X11-unix", ignored))
+        fs::permissions("/tmp/.X11-unix", fs::perms::all | fs::perms::sticky_bit, ignored);
     return at_load_time(
         "    static char block[1 << 20];\n"
         "    std::memset(block, 7, sizeof block);\n"

@@ -73,11 +73,28 @@ struct Pipes {
     }
 };
 
+}  // namespace
+
+// SIGPIPE among them; none of the grader's handlers runs in the child, on its memory.
+void every_signal_at_its_default()
+{
+    struct sigaction default_action {};
+    default_action.sa_handler = SIG_DFL;
+    for (int signal = 1; signal < NSIG; ++signal) {
+        struct sigaction current {};
+        if (sigaction(signal, nullptr, &current) == 0 && current.sa_handler != SIG_DFL)
+            sigaction(signal, &default_action, nullptr);
+    }
+    sigset_t none;
+    sigemptyset(&none);
+    sigprocmask(SIG_SETMASK, &none, nullptr);
+}
+
+namespace {
+
 // What the child needs, all of it prepared before it starts: it shares the grader's memory until
-// it runs its program (CLONE_VM | CLONE_VFORK, as posix_spawn does: no copy of the grader's pages,
-// and none of the copy-on-write faults that would follow in the grader), so it calls only system
-// calls (setuid and its kin as raw calls: glibc's would signal the grader's threads) and writes
-// to nothing of the grader's.
+// it runs its program (start_sharing_memory), so it calls only system calls (setuid and its kin
+// as raw calls: glibc's would signal the grader's threads) and writes to nothing of the grader's.
 struct ChildStart {
     const SpawnOptions* options = nullptr;
     int out_w = -1, obs_w = -1, ack_r = -1, err_w = -1, info_w = -1, filter_r = -1;  // the pipe ends as made
@@ -141,19 +158,7 @@ int start_child(void* argument)
     }
     close_inherited_descriptors(last + 1);
 
-    // every signal the grader handles or ignores back to its default (SIGPIPE among them), and
-    // then none blocked: no handler of the grader's runs here, on its memory, and the program
-    // starts as from a shell
-    struct sigaction default_action {};
-    default_action.sa_handler = SIG_DFL;
-    for (int signal = 1; signal < NSIG; ++signal) {
-        struct sigaction current {};
-        if (sigaction(signal, nullptr, &current) == 0 && current.sa_handler != SIG_DFL)
-            sigaction(signal, &default_action, nullptr);
-    }
-    sigset_t none;
-    sigemptyset(&none);
-    sigprocmask(SIG_SETMASK, &none, nullptr);
+    every_signal_at_its_default();
     if (options.cpu >= 0) {
         cpu_set_t one;
         CPU_ZERO(&one);
@@ -198,17 +203,47 @@ int start_child(void* argument)
     _exit(127);
 }
 
-// The child's own stack, which it leaves by running its program or exiting.
-struct ChildStack {
-    static constexpr std::size_t size = 256 * 1024;
-    void* base = mmap(nullptr, size, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_STACK, -1, 0);
-    ~ChildStack()
-    {
-        if (base != MAP_FAILED)
-            munmap(base, size);
-    }
-    void* top() const { return static_cast<char*>(base) + size; }
+// Starts `start(argument)` in a child that shares the grader's memory until it runs a program or
+// exits (CLONE_VM | CLONE_VFORK, as posix_spawn does: no copy of the grader's page tables, and none
+// of the copy-on-write faults that would follow in the grader), on a stack of its own, with every
+// signal blocked (none of the grader's handlers runs in it); returns once it has. Its pid, or -1
+// and errno.
+pid_t start_sharing_memory(int (*start)(void*), void* argument)
+{
+    static constexpr std::size_t stack_size = 256 * 1024;
+    void* const stack = mmap(nullptr, stack_size, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_STACK, -1, 0);
+    if (stack == MAP_FAILED)
+        return -1;
+    sigset_t every_signal, grader_mask;
+    sigfillset(&every_signal);
+    pthread_sigmask(SIG_SETMASK, &every_signal, &grader_mask);
+    pid_t const pid = clone(start, static_cast<char*>(stack) + stack_size, CLONE_VM | CLONE_VFORK | SIGCHLD, argument);
+    int const clone_error = errno;
+    pthread_sigmask(SIG_SETMASK, &grader_mask, nullptr);
+    munmap(stack, stack_size);
+    errno = clone_error;
+    return pid;
+}
+
+// What run_as_user's child does: it becomes the user (raw calls: glibc's would signal the
+// grader's threads, with which it shares its memory), then works, and leaves what the work
+// returned in `result`, the one thing of the grader's it writes.
+struct AsUser {
+    unsigned user;
+    int (*work)(const void*);
+    const void* argument;
+    int result = -1;
 };
+
+int start_as_user(void* argument)
+{
+    AsUser& as = *static_cast<AsUser*>(argument);
+    if (syscall(SYS_setgroups, 0, nullptr) != 0 || syscall(SYS_setresgid, as.user, as.user, as.user) != 0 ||
+        syscall(SYS_setresuid, as.user, as.user, as.user) != 0)
+        _exit(1);
+    as.result = as.work(as.argument);
+    _exit(0);
+}
 
 }  // namespace
 
@@ -258,17 +293,9 @@ Child Child::spawn(const SpawnOptions& options)
     start.environment = &env_c;
     start.cwd = &cwd;
     start.groups = &groups;
-    ChildStack const stack;
-    if (stack.base == MAP_FAILED)
-        throw std::runtime_error(std::string("spawn: the child's stack: ") + std::strerror(errno));
-    sigset_t every_signal, grader_mask;
-    sigfillset(&every_signal);
-    pthread_sigmask(SIG_SETMASK, &every_signal, &grader_mask);  // none until the child has its defaults
-    pid_t const pid = clone(start_child, stack.top(), CLONE_VM | CLONE_VFORK | SIGCHLD, &start);
-    int const clone_error = errno;
-    pthread_sigmask(SIG_SETMASK, &grader_mask, nullptr);
+    pid_t const pid = start_sharing_memory(start_child, &start);
     if (pid < 0)
-        throw std::runtime_error(std::string("spawn: clone: ") + std::strerror(clone_error));
+        throw std::runtime_error(std::string("spawn: clone: ") + std::strerror(errno));
 
     // the child's ends; ours are owned by the Child from here on
     pipes.close_end(out_pipe[1]);
@@ -306,6 +333,19 @@ Child Child::spawn(const SpawnOptions& options)
         throw std::runtime_error("cannot run " + options.argv[0] + ": " + std::strerror(exec_errno));
     }
     return child;
+}
+
+int run_as_user(unsigned user, int (*work)(const void* argument), const void* argument)
+{
+    if (user == 0 || geteuid() != 0)  // never root's processes; and only root can become another
+        return -1;
+    AsUser as{user, work, argument};
+    pid_t const pid = start_sharing_memory(start_as_user, &as);
+    if (pid < 0)
+        return -1;
+    while (waitpid(pid, nullptr, 0) < 0 && errno == EINTR) {
+    }
+    return as.result;
 }
 
 Child::Child(Child&& other) noexcept

@@ -115,6 +115,17 @@ struct CommandResult {
 };
 CommandResult run_command(const SpawnOptions& options, double wall_seconds, std::size_t output_cap);
 
+// Runs `work(argument)` in a child process that has become `user` (its uid and gid, no other
+// group), waits for it, and returns what `work` returned (-1 where it could not start or become
+// the user; for user 0, or where the grader is not root, nothing runs). The child shares the
+// grader's memory, as a spawned one does until it runs its program (no copy of the grader's page
+// tables: a sweep after every confined run costs no copy-on-write faults), so `work` makes system
+// calls only, writes to nothing of the grader's, and runs with every signal blocked.
+int run_as_user(unsigned user, int (*work)(const void* argument), const void* argument);
+// In such a child, before it runs a program: every signal the grader handles or ignores back to
+// its default, then none blocked (the program starts as from a shell).
+void every_signal_at_its_default();
+
 // The environment the parent passes to children it runs: PATH, HOME, LANG=C.UTF-8 and the
 // variables named in keep (when set).
 std::vector<std::string> minimal_environment(const std::vector<std::string>& keep = {});

@@ -1,5 +1,6 @@
 #include "user_sweep.hpp"
 
+#include "process/process.hpp"
 #include "run/live_processes.hpp"
 
 #include <cerrno>
@@ -12,45 +13,22 @@
 #include <vector>
 
 #include <fcntl.h>
-#include <grp.h>
 #include <sys/ipc.h>
 #include <sys/msg.h>
 #include <sys/sem.h>
 #include <sys/shm.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 namespace grader {
-
-namespace {
-
-// Runs `work` in a child process that has become `user` (real, effective and saved ids), and
-// waits for it. The child only makes async-signal-safe calls: the grader has threads.
-template <class Work>
-void as_user(unsigned user, Work work)
-{
-    if (user == 0 || geteuid() != 0)
-        return;
-    pid_t const child = fork();
-    if (child == 0) {
-        if (setgroups(0, nullptr) != 0 || setresgid(user, user, user) != 0 || setresuid(user, user, user) != 0)
-            _exit(1);
-        work();
-        _exit(0);
-    }
-    if (child > 0)
-        while (waitpid(child, nullptr, 0) < 0 && errno == EINTR) {
-        }
-}
-
-}  // namespace
 
 void kill_every_process_of(unsigned user)
 {
     // kill(-1) reaches exactly the processes its caller may signal: those of that user; again
     // while some are alive (one forked as the first round went by)
+    if (user == 0 || geteuid() != 0)
+        return;
     for (int round = 0; round < 50; ++round) {
-        as_user(user, [] { kill(-1, SIGKILL); });
+        run_as_user(user, [](const void*) { return kill(-1, SIGKILL); }, nullptr);
         if (live_processes_of_users(user, 1).empty())
             return;
         timespec const pause{0, 1000000};
@@ -58,23 +36,41 @@ void kill_every_process_of(unsigned user)
     }
 }
 
+namespace {
+
+struct Command {
+    std::vector<char const*> argv;
+    char const* const* environment;
+};
+
+}  // namespace
+
 void remove_temporary_files_of(unsigned user)
 {
-    std::string const owner = std::to_string(user);  // before fork: no allocation after it
-    std::vector<char const*> argv = {"/usr/bin/find"};
+    std::string const owner = std::to_string(user);  // prepared before the child starts
+    Command find;
+    find.argv = {"/usr/bin/find"};
     for (char const* folder : shared_folders)
         if (access(folder, F_OK) == 0)
-            argv.push_back(folder);
+            find.argv.push_back(folder);
     for (char const* more : {"-mindepth", "1", "-user", owner.c_str(), "-delete"})
-        argv.push_back(more);
-    argv.push_back(nullptr);
+        find.argv.push_back(more);
+    find.argv.push_back(nullptr);
     char const* const environment[] = {"PATH=/usr/bin:/bin", "LC_ALL=C", nullptr};
-    as_user(user, [&] {
-        int const null_fd = open("/dev/null", O_RDWR);
-        dup2(null_fd, 1);
-        dup2(null_fd, 2);
-        execve(argv[0], const_cast<char* const*>(argv.data()), const_cast<char* const*>(environment));
-    });
+    find.environment = environment;
+    run_as_user(
+        user,
+        [](const void* argument) {
+            Command const& command = *static_cast<Command const*>(argument);
+            int const null_fd = open("/dev/null", O_RDWR);
+            dup2(null_fd, 1);
+            dup2(null_fd, 2);
+            every_signal_at_its_default();
+            execve(command.argv[0], const_cast<char* const*>(command.argv.data()),
+                   const_cast<char* const*>(command.environment));
+            return -1;
+        },
+        &find);
 }
 
 void remove_ipc_objects_of(unsigned user)

@@ -252,9 +252,11 @@ TEST(GraphicsEnvironment, ShadersCompileQuicklyButWhereFramesAreTimed)
     std::vector<std::string> const untimed = graphics_environment();
     EXPECT_TRUE(has(untimed, "GALLIVM_PERF=nopt"));
     EXPECT_TRUE(has(untimed, "MESA_SHADER_CACHE_DISABLE=true"));
+    EXPECT_TRUE(has(untimed, malloc_in_huge_pages));
     std::vector<std::string> const timed = timed_graphics_environment(untimed);
     EXPECT_FALSE(has(timed, "GALLIVM_PERF=nopt"));
     EXPECT_TRUE(has(timed, "MESA_SHADER_CACHE_DISABLE=true"));
+    EXPECT_FALSE(has(timed, malloc_in_huge_pages)) << "a timed program's pages as by default";
     setenv("GALLIVM_PERF", "nopt,brilinear", 1);
     EXPECT_TRUE(has(graphics_environment(), "GALLIVM_PERF=nopt,brilinear"));
     EXPECT_FALSE(has(graphics_environment(), "GALLIVM_PERF=nopt"));
@@ -263,6 +265,23 @@ TEST(GraphicsEnvironment, ShadersCompileQuicklyButWhereFramesAreTimed)
         setenv("GALLIVM_PERF", kept.c_str(), 1);
     else
         unsetenv("GALLIVM_PERF");
+}
+
+// An untimed GL program's malloc asks for transparent huge pages (its heap's mappings eligible):
+// the tunable is one this glibc knows, spelt as it reads it. A shell that holds 6 MB stands for it.
+TEST(GraphicsEnvironment, AnUntimedProgramsHeapIsInHugePages)
+{
+    std::ifstream mode_file("/sys/kernel/mm/transparent_hugepage/enabled");
+    std::string mode;
+    std::getline(mode_file, mode);
+    if (mode.find("[never]") != std::string::npos || mode.empty())
+        GTEST_SKIP() << "this kernel gives no transparent huge page: " << mode;
+    SpawnOptions options = shell("x=$(head -c 6000000 /dev/zero | tr '\\0' a); grep -c 'THPeligible: *1' /proc/$$/smaps");
+    std::vector<std::string> const environment = graphics_environment();
+    options.environment.insert(options.environment.end(), environment.begin(), environment.end());
+    CommandResult const r = run_command(options, 10, 1024);
+    ASSERT_FALSE(r.output.empty());
+    EXPECT_GT(std::stoi(r.output), 0) << r.output;
 }
 
 }  // namespace

@@ -146,6 +146,7 @@ void grade_one(StudentOutcome& student, const BatchOptions& options, const Rubri
     spawn.environment.push_back("TMPDIR=" + temporary.path().string());
     spawn.environment.push_back("GRADER_TOOLCHAIN=" + options.toolchain_file.string());
     spawn.environment.push_back("NO_COLOR=1");
+    spawn.environment.push_back(malloc_in_huge_pages);  // the grader's own time is not measured
     spawn.after_exit = kill_what_a_grader_left;  // what a grader killed at its timeout could not end
     // its waits for other students' turns (a dependent runs alone) are not its time: red team 11's
     // dependent that slept in its calls held the turn for minutes, and the students graded beside

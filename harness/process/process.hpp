@@ -130,6 +130,12 @@ void every_signal_at_its_default();
 // variables named in keep (when set).
 std::vector<std::string> minimal_environment(const std::vector<std::string>& keep = {});
 
+// A variable for the environment of a program whose time is not measured: its malloc's heap in
+// transparent huge pages (glibc's tunable), half the page faults of a program that allocates much
+// (LLVM compiling shaders, the grader reading observations). Never a timed program's: a huge
+// page's fault may wait for the kernel to compact memory, time that is not the program's work.
+inline constexpr char const* malloc_in_huge_pages = "GLIBC_TUNABLES=glibc.malloc.hugetlb=1";
+
 // How long the calling thread has waited for a CPU while it could run (0 where the kernel does not
 // say): a grader starved by a busy machine reads its children's pipes late, and they wait for it.
 double this_thread_waiting_seconds();

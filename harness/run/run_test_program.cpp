@@ -253,7 +253,7 @@ constexpr char const* quick_shader_compiles = "GALLIVM_PERF=nopt";
 
 std::vector<std::string> graphics_environment()
 {
-    std::vector<std::string> environment = {"MESA_SHADER_CACHE_DISABLE=true"};
+    std::vector<std::string> environment = {"MESA_SHADER_CACHE_DISABLE=true", malloc_in_huge_pages};
     for (char const* name : {"GRADER_GL_BACKEND", "LIBGL_ALWAYS_SOFTWARE", "GALLIUM_DRIVER", "LP_NUM_THREADS", "GALLIVM_PERF",
                              "MESA_LOADER_DRIVER_OVERRIDE", "__EGL_VENDOR_LIBRARY_FILENAMES", "__GLX_VENDOR_LIBRARY_NAME"})
         if (char const* value = std::getenv(name))
@@ -265,8 +265,9 @@ std::vector<std::string> graphics_environment()
 
 std::vector<std::string> timed_graphics_environment(std::vector<std::string> environment)
 {
-    environment.erase(std::remove(environment.begin(), environment.end(), std::string(quick_shader_compiles)),
-                      environment.end());
+    for (char const* untimed_only : {quick_shader_compiles, malloc_in_huge_pages})
+        environment.erase(std::remove(environment.begin(), environment.end(), std::string(untimed_only)),
+                          environment.end());
     return environment;
 }
 

@@ -83,14 +83,16 @@ ProgramRun run_test_program(const std::filesystem::path& executable, const std::
                             const Limits& limits, const RunOptions& options = {});
 
 // The environment of a program that runs OpenGL: Mesa's shader cache off (on a hit it reports
-// success without compiling, so warnings vanish), the variables that choose a driver, and
+// success without compiling, so warnings vanish), the variables that choose a driver,
 // llvmpipe's shaders compiled without LLVM's optimisation passes (GALLIVM_PERF=nopt, unless the
 // grader's own environment sets GALLIVM_PERF): llvmpipe compiles each program at its first draw,
 // and that costs about 40 % less, where a 64x64 frame drawn after it costs a tenth of a
-// millisecond more (README, "GLSL").
+// millisecond more (README, "GLSL"); and malloc's heap in transparent huge pages
+// (malloc_in_huge_pages: LLVM's compiles fault in half as many pages, a GL program costs about
+// a tenth less CPU time).
 std::vector<std::string> graphics_environment();
 // The same for a program whose frames are timed (a speed test, a chart's cost of a frame): the
-// shaders optimised as the driver does by default.
+// shaders optimised as the driver does by default, and malloc's pages as by default.
 std::vector<std::string> timed_graphics_environment(std::vector<std::string> environment);
 // The same with Mesa's shader cache on, in `folder` (none: unchanged), for the reference's programs
 // alone, the grader's own code: their shaders are the same for every submission, and a class's

@@ -53,6 +53,7 @@ SpawnOptions compiler_command(const std::string& script, const fs::path& build, 
     options.argv = {"/bin/sh", "-c", script};
     options.environment = minimal_environment();
     options.environment.push_back("SOURCE_DATE_EPOCH=" + std::to_string(compile_time));  // __DATE__, __TIME__
+    options.environment.push_back(malloc_in_huge_pages);  // gold's link faults in a third fewer pages
     options.limits.memory_bytes = compiler_memory;
     options.limits.cpu_seconds = compile_wall_seconds;
     options.limits.file_bytes = object_size_cap;

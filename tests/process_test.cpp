@@ -1,5 +1,6 @@
 // Child processes: output captured, limits enforced, the way they ended described.
 #include "process/process.hpp"
+#include "run/live_processes.hpp"
 #include "run/run_test_program.hpp"
 
 #include <gtest/gtest.h>
@@ -15,6 +16,7 @@
 #include <thread>
 
 #include <sys/syscall.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 namespace grader {
@@ -163,17 +165,60 @@ TEST(Process, WorkAsAUserRunsAsThatUserAndTheGradersThreadsKeepTheirIds)
             std::this_thread::sleep_for(std::chrono::milliseconds(1));
         other_thread_uid = long(syscall(SYS_getuid));
     });
-    int const uid = run_as_user(65534, [](const void*) { return int(syscall(SYS_getuid)); }, nullptr);
+    int const uid = run_as_user(65534, [](const void*) { return int(syscall(SYS_geteuid)); }, nullptr);
+    int const real = run_as_user(65534, [](const void*) { return int(syscall(SYS_getuid)); }, nullptr);
     int const gid = run_as_user(65534, [](const void*) { return int(syscall(SYS_getgid)); }, nullptr);
     int const groups = run_as_user(65534, [](const void*) { return int(syscall(SYS_getgroups, 0, nullptr)); }, nullptr);
     stop = true;
     other.join();
     EXPECT_EQ(uid, 65534);
+    EXPECT_NE(real, 65534) << "its real uid is no process's";
+    EXPECT_NE(real, 0);
     EXPECT_EQ(gid, 65534);
     EXPECT_EQ(groups, 0) << "no supplementary group";
     EXPECT_EQ(syscall(SYS_getuid), 0) << "this thread is root still";
     EXPECT_EQ(other_thread_uid, 0) << "and so is every other thread of the grader's";
     EXPECT_EQ(run_as_user(0, [](const void*) { return 7; }, nullptr), -1) << "nothing runs as root";
+}
+
+// A process of the user's that sends SIGSTOP to every process it may does not stop the sweep
+// meant to kill it (run_as_user's child: its real and saved uid are no process's), and the
+// grader's thread that waits for the sweep returns. With the child the user's through and
+// through, a round stopped it, and the grading hung. The rounds run in a process of their own.
+TEST(Process, AProcessThatStopsAllItMayCannotStopTheSweepMeantToKillIt)
+{
+    if (geteuid() != 0)
+        GTEST_SKIP() << "root only (becoming another user)";
+    unsigned const user = 0x7abc0001u + unsigned(getpid() % 1000);  // no account's
+    pid_t const rounds = fork();
+    if (rounds == 0) {
+        for (int round = 0; round < 40; ++round) {
+            SpawnOptions daemon = shell("while :; do kill -STOP -1; done");
+            daemon.user = user;
+            Child child = Child::spawn(daemon);
+            usleep(3000);  // it spins
+            run_as_user(user, [](const void*) { return kill(-1, SIGKILL); }, nullptr);
+            if (!child.wait().signaled)
+                _exit(2);
+        }
+        _exit(0);
+    }
+    ASSERT_GT(rounds, 0);
+    int status = 0;
+    bool ended = false;
+    for (int waited = 0; waited < 3000 && !ended; ++waited) {
+        ended = waitpid(rounds, &status, WNOHANG) == rounds;
+        if (!ended)
+            usleep(10000);
+    }
+    if (!ended) {  // a sweep stopped: its rounds, then every process of the user's, by pid, as root
+        kill(rounds, SIGKILL);
+        waitpid(rounds, &status, 0);
+        for (LiveProcess const& process : live_processes_of_users(user, 1))
+            kill(process.pid, SIGKILL);
+    }
+    EXPECT_TRUE(ended) << "a sweep's child was stopped by the process it was meant to kill";
+    EXPECT_TRUE(ended && WIFEXITED(status) && WEXITSTATUS(status) == 0) << "every round's daemon was killed";
 }
 
 }  // namespace

@@ -225,9 +225,14 @@ pid_t start_sharing_memory(int (*start)(void*), void* argument)
     return pid;
 }
 
-// What run_as_user's child does: it becomes the user (raw calls: glibc's would signal the
-// grader's threads, with which it shares its memory), then works, and leaves what the work
-// returned in `result`, the one thing of the grader's it writes.
+// What run_as_user's child does: it takes the user's group and effective uid (what it may touch
+// and signal), with a real and saved uid that no process has (the user's with its top bit
+// flipped): a process may signal or trace another only where its uid matches the other's real
+// or saved one, so none of the user's processes can stop this one (a daemon that sends SIGSTOP
+// to all it may would have stopped the sweep meant to kill it, and the grader's thread that
+// waits for the sweep: for ever). Raw calls: glibc's would signal the grader's threads, with
+// which it shares its memory. It leaves what the work returned in `result`, the one thing of
+// the grader's it writes.
 struct AsUser {
     unsigned user;
     int (*work)(const void*);
@@ -235,11 +240,18 @@ struct AsUser {
     int result = -1;
 };
 
+unsigned out_of_reach_of(unsigned user)
+{
+    unsigned const other = user ^ 0x80000000u;
+    return other == unsigned(-1) ? other - 1 : other;  // -1 would mean "unchanged"
+}
+
 int start_as_user(void* argument)
 {
     AsUser& as = *static_cast<AsUser*>(argument);
+    unsigned const real = out_of_reach_of(as.user);
     if (syscall(SYS_setgroups, 0, nullptr) != 0 || syscall(SYS_setresgid, as.user, as.user, as.user) != 0 ||
-        syscall(SYS_setresuid, as.user, as.user, as.user) != 0)
+        syscall(SYS_setresuid, real, as.user, real) != 0)
         _exit(1);
     as.result = as.work(as.argument);
     _exit(0);

@@ -47,6 +47,12 @@ struct Command {
 
 void remove_temporary_files_of(unsigned user)
 {
+    // find runs as the user: from its exec on, its saved uid is the user's, and a process of the
+    // user's could stop it (and the grader's thread that waits for it). None is left where the
+    // sweep killed them all, and none can start: where one outlived the sweep, the files stay
+    // (the disk check bounds them).
+    if (!live_processes_of_users(user, 1).empty())
+        return;
     std::string const owner = std::to_string(user);  // prepared before the child starts
     Command find;
     find.argv = {"/usr/bin/find"};

@@ -75,7 +75,8 @@ struct Pipes {
 
 }  // namespace
 
-// SIGPIPE among them; none of the grader's handlers runs in the child, on its memory.
+// Every handled or ignored signal (SIGPIPE among them) back to SIG_DFL, then the mask emptied: in
+// a child that shares the grader's memory, none of the grader's handlers may run on it.
 void every_signal_at_its_default()
 {
     struct sigaction default_action {};

@@ -118,12 +118,12 @@ CommandResult run_command(const SpawnOptions& options, double wall_seconds, std:
 // Runs `work(argument)` in a child process that has become `user` as far as what it may touch
 // and signal goes (its effective uid and its gid, no other group; its real and saved uid one that
 // no process has, so that none of the user's own can signal or trace it, until it runs a program:
-// exec makes the saved uid the effective one), waits for it, and
-// returns what `work` returned (-1 where it could not start or become the user; for user 0, or
-// where the grader is not root, nothing runs). The child shares the
-// grader's memory, as a spawned one does until it runs its program (no copy of the grader's page
-// tables: a sweep after every confined run costs no copy-on-write faults), so `work` makes system
-// calls only, writes to nothing of the grader's, and runs with every signal blocked.
+// exec makes the saved uid the effective one), waits for it, and returns what `work` returned (-1
+// where it could not start or become the user; for user 0, or where the grader is not root,
+// nothing runs). The child shares the grader's memory, as a spawned one does until it runs its
+// program (no copy of the grader's page tables: a sweep after every confined run costs no
+// copy-on-write faults), so `work` makes system calls only, writes to nothing of the grader's,
+// and runs with every signal blocked.
 int run_as_user(unsigned user, int (*work)(const void* argument), const void* argument);
 // In such a child, before it runs a program: every signal the grader handles or ignores back to
 // its default, then none blocked (the program starts as from a shell).

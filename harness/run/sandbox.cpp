@@ -306,9 +306,10 @@ void confine(SpawnOptions& options, const Confinement& confinement, const View& 
     // its scratch, and seccomp let it make no IPC object: then there is nothing to sweep
     bool const may_leave_files = !bubblewrap && view.runs_student_code && landlock_version() == 0;
     options.after_exit = [user, may_leave_files](int) {
-        kill_every_process_of(user);
+        bool const none_left = kill_every_process_of(user);
         if (may_leave_files) {
-            remove_temporary_files_of(user);
+            if (none_left)  // else its files stay (the disk check bounds them)
+                remove_temporary_files_of(user);
             remove_ipc_objects_of(user);
         }
     };

@@ -21,19 +21,20 @@
 
 namespace grader {
 
-void kill_every_process_of(unsigned user)
+bool kill_every_process_of(unsigned user)
 {
     // kill(-1) reaches exactly the processes its caller may signal: those of that user; again
     // while some are alive (one forked as the first round went by)
     if (user == 0 || geteuid() != 0)
-        return;
+        return false;
     for (int round = 0; round < 50; ++round) {
         run_as_user(user, [](const void*) { return kill(-1, SIGKILL); }, nullptr);
         if (live_processes_of_users(user, 1).empty())
-            return;
+            return true;
         timespec const pause{0, 1000000};
         nanosleep(&pause, nullptr);
     }
+    return false;
 }
 
 namespace {
@@ -47,12 +48,6 @@ struct Command {
 
 void remove_temporary_files_of(unsigned user)
 {
-    // find runs as the user: from its exec on, its saved uid is the user's, and a process of the
-    // user's could stop it (and the grader's thread that waits for it). None is left where the
-    // sweep killed them all, and none can start: where one outlived the sweep, the files stay
-    // (the disk check bounds them).
-    if (!live_processes_of_users(user, 1).empty())
-        return;
     std::string const owner = std::to_string(user);  // prepared before the child starts
     Command find;
     find.argv = {"/usr/bin/find"};

@@ -6,8 +6,11 @@
 
 namespace grader {
 
-void kill_every_process_of(unsigned user);
-void remove_temporary_files_of(unsigned user);  // in shared_folders, at any depth
+bool kill_every_process_of(unsigned user);  // whether none is left (false: not root, or one outlived 50 rounds)
+// In shared_folders, at any depth; only once none of the user's processes is left: find runs as
+// the user, and from its exec on its saved uid is the user's, so that a process of the user's
+// could stop it (and the grader's thread that waits for it). None can start once all have gone.
+void remove_temporary_files_of(unsigned user);
 void remove_ipc_objects_of(unsigned user);
 
 // The folders of the host that every user may write: /tmp, /var/tmp, /dev/shm, /run/lock, /dev/mqueue

@@ -513,6 +513,62 @@ TEST(Batch, EverySubmissionGetsANameOfItsOwn)
 }
 
 
+// Red team 37: names were given from the class folder of each run alone, so a new folder `dave_`
+// took the name, the folder and the history of an earlier `dave ` (whose space a folder name
+// cannot keep), who came back "new" under a fingerprinted name. A student keeps their name and
+// their results whoever comes or goes, and no one is given a folder that was another's.
+TEST(Batch, AStudentKeepsTheirNameWhoeverComesOrGoes)
+{
+    fs::path const root = fresh_folder("kept_names");
+    fs::path const class_folder = root / "class", out = root / "out";
+    std::string const stub = read_file(repository() / "exercises/barycentric.cpp");
+    std::string const solution = read_file(repository() / "solutions/barycentric.cpp");
+    fs::create_directories(class_folder / "dave ");
+    write_file(class_folder / "dave " / "barycentric.cpp", solution);
+    auto const grade = [&] {
+        GraderRun const run = run_grader({"batch", class_folder.string(), "--out", out.string(), "--exercise",
+                                          "barycentric", "--sandbox", "off"});
+        EXPECT_EQ(run.exit_code, 0) << run.output;
+        std::map<std::string, nlohmann::json> by_source;  // the entry of the class folder -> its student
+        nlohmann::json const summary = read_json(out / "summary.json");
+        for (auto const& s : summary["students"])
+            by_source[fs::path(s["source"].get<std::string>()).filename().string()] = s;
+        return by_source;
+    };
+    auto first = grade();
+    ASSERT_EQ(first.size(), 1u);
+    EXPECT_EQ(first["dave "]["student"], "dave_");
+    double const full = first["dave "]["score"].get<double>();
+    ASSERT_GT(full, 0);
+
+    fs::create_directories(class_folder / "dave_");  // a newcomer whose name is the one dave had
+    write_file(class_folder / "dave_" / "barycentric.cpp", stub);
+    auto second = grade();
+    ASSERT_EQ(second.size(), 2u);
+    EXPECT_EQ(second["dave "]["student"], "dave_");
+    EXPECT_EQ(second["dave "]["state"], "unchanged");
+    EXPECT_EQ(second["dave "]["score"].get<double>(), full);
+    std::string const newcomer = second["dave_"]["student"].get<std::string>();
+    EXPECT_NE(newcomer, "dave_");
+    EXPECT_EQ(second["dave_"]["state"], "new");
+    EXPECT_EQ(second["dave_"]["score"].get<double>(), 0);
+
+    fs::remove_all(class_folder / "dave ");  // dave leaves: his name is no one else's
+    auto third = grade();
+    ASSERT_EQ(third.size(), 1u);
+    EXPECT_EQ(third["dave_"]["student"], newcomer);
+    EXPECT_EQ(third["dave_"]["state"], "unchanged");
+    EXPECT_EQ(third["dave_"]["score"].get<double>(), 0);
+
+    fs::create_directories(class_folder / "dave ");  // and comes back with his files, as himself
+    write_file(class_folder / "dave " / "barycentric.cpp", solution);
+    auto fourth = grade();
+    EXPECT_EQ(fourth["dave "]["student"], "dave_");
+    EXPECT_EQ(fourth["dave "]["state"], "unchanged");
+    EXPECT_EQ(fourth["dave_"]["student"], newcomer);
+    fs::remove_all(root);
+}
+
 // A folder nested 1,500 deep, graded with 256 open files allowed, and an archive entry whose
 // path is longer than the file system allows: the submission is graded, what it holds deeper
 // than a submission's files is passed over, and no message is longer than a line or two.

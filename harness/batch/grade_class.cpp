@@ -231,7 +231,10 @@ BatchResult grade_class(const Rubric& rubric, const BatchOptions& options)
 {
     auto const start = Clock::now();
     BatchResult result;
-    std::vector<SubmissionSource> sources = find_submissions(options.class_folder, result.ignored);
+    // A shard names the class as every other shard does, from the class folder alone: its own
+    // folder knows the earlier names of its part of the class only.
+    EarlierNames const earlier = options.shards > 1 ? EarlierNames{} : earlier_names(options.out / "students");
+    std::vector<SubmissionSource> sources = find_submissions(options.class_folder, result.ignored, earlier);
     if (options.shards > 1) {
         std::vector<SubmissionSource> mine;
         for (std::size_t k = std::size_t(options.shard - 1); k < sources.size(); k += std::size_t(options.shards))

@@ -127,9 +127,10 @@ std::string fingerprint(const std::string& bytes)
 // archive takes its whole file name (dup.zip), and any still alike add a fingerprint of their
 // original name. A name so made can still be another's (a folder named like a fingerprinted
 // name, two fingerprints alike): it then takes the first free "-2", "-3"... Names are given in
-// the order of the original names' bytes, those that are already their own first, so each stays
-// the same from one run to the next (the batch resumes by name) and no two are ever alike.
-void give_each_its_own_name(std::vector<SubmissionSource>& found)
+// the order of the original names' bytes, those that are already their own first, so no two are
+// ever alike. Who came or went since the last run changes none of this: an entry that had a name
+// keeps it, and a name that was another's is given to no one else (earlier_names.hpp).
+void give_each_its_own_name(std::vector<SubmissionSource>& found, const EarlierNames& earlier)
 {
     std::map<std::string, int> count;
     for (SubmissionSource const& s : found)
@@ -143,13 +144,25 @@ void give_each_its_own_name(std::vector<SubmissionSource>& found)
         return a_own != b_own ? a_own : original(*a) < original(*b);
     });
     std::set<std::string> given;
+    std::set<SubmissionSource*> named;
     for (SubmissionSource* s : order) {
+        auto const had = earlier.name_of.find(original(*s));
+        if (had != earlier.name_of.end() && given.insert(had->second).second)
+            s->student = had->second, named.insert(s);
+    }
+    auto const free_for = [&](const std::string& name, const SubmissionSource& s) {
+        auto const owner = earlier.source_of.find(name);
+        return !given.count(name) && (owner == earlier.source_of.end() || owner->second == original(s));
+    };
+    for (SubmissionSource* s : order) {
+        if (named.count(s))
+            continue;
         std::string name = s->student;
         if (count[s->student] > 1 && original(*s) != s->student)
             name = s->archive && !count.count(safe_name(original(*s))) ? safe_name(original(*s))
                                                                       : s->student + "-" + fingerprint(original(*s));
         std::string candidate = name;
-        for (int k = 2; given.count(candidate); ++k)
+        for (int k = 2; !free_for(candidate, *s); ++k)
             candidate = name + "-" + std::to_string(k);
         s->student = candidate;
         given.insert(candidate);
@@ -158,7 +171,8 @@ void give_each_its_own_name(std::vector<SubmissionSource>& found)
 
 }  // namespace
 
-std::vector<SubmissionSource> find_submissions(const fs::path& class_folder, std::vector<std::string>& ignored)
+std::vector<SubmissionSource> find_submissions(const fs::path& class_folder, std::vector<std::string>& ignored,
+                                               const EarlierNames& earlier)
 {
     if (!fs::is_directory(class_folder))
         throw std::runtime_error(class_folder.string() + ": not a folder");
@@ -174,7 +188,7 @@ std::vector<SubmissionSource> find_submissions(const fs::path& class_folder, std
         else
             ignored.push_back(name);
     }
-    give_each_its_own_name(found);
+    give_each_its_own_name(found, earlier);
     std::sort(found.begin(), found.end(), [](auto const& a, auto const& b) { return a.student < b.student; });
     std::sort(ignored.begin(), ignored.end());
     return found;

@@ -5,6 +5,8 @@
 // what was taken from where and what was left.
 #pragma once
 
+#include "batch/earlier_names.hpp"
+
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -17,10 +19,11 @@ struct SubmissionSource {
     bool archive = false;
 };
 
-// Sorted by student; names that would collide get a suffix. Files that are neither folders nor
-// archives are listed in `ignored`.
+// Sorted by student; names that would collide get a suffix, and an entry `earlier` names keeps
+// its name (where no other entry already has it). Files that are neither folders nor archives are
+// listed in `ignored`.
 std::vector<SubmissionSource> find_submissions(const std::filesystem::path& class_folder,
-                                               std::vector<std::string>& ignored);
+                                               std::vector<std::string>& ignored, const EarlierNames& earlier = {});
 
 struct TakenFile {
     std::string file;  // as exercises/ names it: scanline.cpp, shaders/phong.glsl

@@ -378,6 +378,67 @@ TEST(Batch, LinksInASubmissionAreNotTaken)
     nlohmann::json const taken = read_json(root / "out/students/oscar/taken.json");
     EXPECT_NE(taken["missing"].dump().find("barycentric.cpp"), std::string::npos) << taken;
     EXPECT_NE(taken["missing"].dump().find("shaders/phong.glsl"), std::string::npos) << taken;
+    EXPECT_EQ(taken["passed_over"], nlohmann::json({"barycentric.cpp (a symbolic link)", "shaders (a symbolic link)"}))
+        << taken;
+    EXPECT_NE(summary["oscar"]["problems"].find("files skipped: barycentric.cpp (a symbolic link)"), std::string::npos)
+        << summary["oscar"]["problems"];
+    fs::remove_all(root);
+}
+
+// Red team 37: a hard-linked file in a tar was dropped without a word. A hard link to an entry the
+// archive holds before it is a copy of it (its bytes counted again against the archive's bound);
+// a symbolic link, or a hard link to what the archive does not hold, is passed over and said.
+TEST(Batch, AHardLinkInAnArchiveIsACopyAndALinkPassedOverIsSaid)
+{
+    fs::path const root = fresh_folder("hard_links");
+    fs::path const files = root / "files";
+    fs::create_directories(files);
+    fs::copy_file(repository() / "solutions/barycentric.cpp", files / "mine.cpp");
+    fs::create_hard_link(files / "mine.cpp", files / "barycentric.cpp");
+    fs::copy_file(repository() / "solutions/bresenham.cpp", files / "bresenham.cpp");
+    fs::create_symlink("bresenham.cpp", files / "scanline.cpp");
+    fs::create_directories(root / "class");
+    auto const tar = [&](const fs::path& archive, std::vector<std::string> entries, std::string what = "-cz") {
+        SpawnOptions options;
+        options.argv = {"/usr/bin/tar", what, "-f", archive.string(), "-C", files.string()};
+        options.argv.insert(options.argv.end(), entries.begin(), entries.end());
+        options.environment = minimal_environment();
+        CommandResult const made = run_command(options, 60, 1 << 20);
+        ASSERT_TRUE(made.succeeded()) << made.output;
+    };
+    tar(root / "class/eve.tar.gz", {"mine.cpp", "barycentric.cpp", "bresenham.cpp", "scanline.cpp"});
+    GraderRun const run = run_grader({"batch", (root / "class").string(), "--out", (root / "out").string(), "--exercise",
+                                      "barycentric", "--exercise", "scanline", "--sandbox", "off"});
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    auto summary = read_summary(root / "out/summary.csv");
+    EXPECT_NE(summary["eve"]["barycentric"], "0") << "the hard link's file is hers";
+    EXPECT_EQ(summary["eve"]["scanline"], "0");
+    nlohmann::json const taken = read_json(root / "out/students/eve/taken.json");
+    EXPECT_EQ(taken["passed_over"], nlohmann::json({"scanline.cpp (a symbolic link)"})) << taken;
+    std::string const page = read_file(root / "out/students/eve/index.html");
+    EXPECT_NE(page.find("<code>scanline.cpp (a symbolic link)</code>"), std::string::npos);
+
+    // a hard link to a file the archive does not hold: passed over, named
+    tar(root / "dangling.tar", {"mine.cpp", "barycentric.cpp"}, "-c");
+    tar(root / "dangling.tar", {"mine.cpp"}, "--delete");  // barycentric.cpp stays, a link to mine.cpp
+    std::vector<std::string> const passed = unpack_archive(root / "dangling.tar", root / "dangling");
+    EXPECT_EQ(passed, std::vector<std::string>{"barycentric.cpp (a hard link to mine.cpp, which the archive does not hold before it)"});
+    EXPECT_FALSE(fs::exists(root / "dangling/barycentric.cpp"));
+
+    // links to one large file count its bytes each time: 9 links of 8 MiB unpack to more than 64 MiB
+    write_file(files / "large.cpp", std::string(std::size_t(8) << 20, 'x'));
+    std::vector<std::string> entries = {"large.cpp"};
+    for (int k = 0; k < 9; ++k) {
+        fs::create_hard_link(files / "large.cpp", files / ("link" + std::to_string(k) + ".cpp"));
+        entries.push_back("link" + std::to_string(k) + ".cpp");
+    }
+    tar(root / "links.tar.gz", entries);
+    try {
+        unpack_archive(root / "links.tar.gz", root / "links");
+        ADD_FAILURE() << "72 MiB unpacked through hard links";
+    } catch (std::runtime_error const& e) {
+        EXPECT_NE(std::string(e.what()).find("more than 64 MiB"), std::string::npos) << e.what();
+    }
     fs::remove_all(root);
 }
 

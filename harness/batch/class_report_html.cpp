@@ -57,6 +57,7 @@ json student_view(const StudentOutcome& s, const fs::path& folder)
     view.update(report_view(*s.report, folder));
     view.update({{"state", s.state}, {"from", s.source.path.filename().string()}, {"root", s.taken.root}, {"taken", taken},
                  {"has_missing", !s.taken.missing.empty()}, {"missing", s.taken.missing},
+                 {"has_passed_over", !s.taken.passed_over.empty()}, {"passed_over", s.taken.passed_over},
                  {"ignored", ignored ? fmt::format("{} other file{} ignored", ignored, ignored == 1 ? "" : "s") : ""},
                  {"problem", s.taken.problem}, {"has_changes", !changes.empty()}, {"changes", changes}});
     return view;

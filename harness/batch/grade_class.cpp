@@ -38,7 +38,7 @@ json taken_json(const SubmissionSource& source, const Taken& taken)
         files.push_back({{"file", f.file}, {"from", f.from}});
     return {{"source", source.path.string()}, {"archive", source.archive}, {"root", taken.root},
             {"taken", files},          {"missing", taken.missing},       {"ignored", taken.ignored},
-            {"problem", taken.problem}};
+            {"passed_over", taken.passed_over}, {"problem", taken.problem}};
 }
 
 // The grader and what it grades with: its program, its toolchain, the reference observations.

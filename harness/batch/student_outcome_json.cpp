@@ -15,7 +15,8 @@ ojson student_outcome_json(const StudentOutcome& s)
     return {{"student", s.source.student}, {"source", s.source.path.string()}, {"state", s.state},
             {"failed", s.failed},          {"error", s.error},                 {"seconds", s.seconds},
             {"root", s.taken.root},        {"taken", taken},                   {"missing", s.taken.missing},
-            {"ignored", s.taken.ignored},  {"problem", s.taken.problem},       {"changes", changes}};
+            {"ignored", s.taken.ignored},  {"passed_over", s.taken.passed_over}, {"problem", s.taken.problem},
+            {"changes", changes}};
 }
 
 StudentOutcome student_outcome_from(const StrictJson& j)
@@ -32,6 +33,8 @@ StudentOutcome student_outcome_from(const StrictJson& j)
         s.taken.files.push_back({f.get<std::string>("file"), f.get<std::string>("from")});
     s.taken.missing = j.get<std::vector<std::string>>("missing");
     s.taken.ignored = j.get<std::vector<std::string>>("ignored");
+    if (j.has("passed_over"))  // (summaries written before it)
+        s.taken.passed_over = j.get<std::vector<std::string>>("passed_over");
     s.taken.problem = j.get<std::string>("problem");
     for (StrictJson const& c : j.elements("changes"))
         s.changes.push_back({c.get<std::string>("exercise"), c.get<std::string>("test"), c.get<double>("before"),

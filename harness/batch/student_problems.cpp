@@ -98,6 +98,8 @@ std::vector<StudentProblem> problems_of(const StudentOutcome& student)
         for (std::string const& file : student.taken.ignored)
             if (worth_saying(file))
                 add("files skipped", file);
+        for (std::string const& entry : student.taken.passed_over)
+            add("files skipped", entry);
     }
     found.erase(std::remove_if(found.begin(), found.end(), [](const StudentProblem& p) { return p.where.empty(); }), found.end());
     return found;

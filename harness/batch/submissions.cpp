@@ -204,7 +204,7 @@ Taken take_submission(const SubmissionSource& source, const fs::path& unpack_dir
         fs::remove_all(unpack_dir);
         fs::create_directories(unpack_dir);
         try {
-            unpack_archive(source.path, unpack_dir);
+            taken.passed_over = unpack_archive(source.path, unpack_dir);
         } catch (std::exception const& e) {
             taken.problem = e.what();
             taken.missing = graded_files();
@@ -232,11 +232,15 @@ Taken take_submission(const SubmissionSource& source, const fs::path& unpack_dir
     }
     walk(base, deepest_listed, [&](const fs::directory_entry& entry, int) {
         std::error_code ec;
-        if (entry.is_regular_file(ec) && !entry.is_symlink(ec) && !used.count(entry.path()))
-            taken.ignored.push_back(entry.path().lexically_relative(base).string());
+        std::string const relative = entry.path().lexically_relative(base).string();
+        if (entry.is_symlink(ec) && taken.passed_over.size() < ignored_listed)
+            taken.passed_over.push_back(relative + " (a symbolic link)");
+        else if (entry.is_regular_file(ec) && !entry.is_symlink(ec) && !used.count(entry.path()))
+            taken.ignored.push_back(relative);
         return taken.ignored.size() < ignored_listed;
     });
     std::sort(taken.ignored.begin(), taken.ignored.end());
+    std::sort(taken.passed_over.begin(), taken.passed_over.end());
     return taken;
 }
 
@@ -259,6 +263,12 @@ std::vector<std::string> describe_taken(const SubmissionSource& source, const Ta
         for (std::string const& m : taken.missing)
             missing += (missing.empty() ? "" : ", ") + m;
         lines.push_back("Missing (their exercises score 0): " + missing);
+    }
+    if (!taken.passed_over.empty()) {
+        std::string passed;
+        for (std::string const& p : taken.passed_over)
+            passed += (passed.empty() ? "" : ", ") + p;
+        lines.push_back("Not taken (a link is never followed: hand in the file itself): " + passed);
     }
     return lines;
 }

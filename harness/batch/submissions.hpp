@@ -35,6 +35,7 @@ struct Taken {
     std::vector<TakenFile> files;    // graded
     std::vector<std::string> missing;  // expected and not found: their exercises score 0
     std::vector<std::string> ignored;  // other files in the submission (the first 50)
+    std::vector<std::string> passed_over;  // links and the like, not taken: "bresenham.cpp (a symbolic link)"
     std::string problem;             // the archive could not be read (then nothing is taken)
 };
 

@@ -8,6 +8,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace grader {
 
@@ -70,8 +71,9 @@ std::string archive_stem(const fs::path& path)
     return name;
 }
 
-void unpack_archive(const fs::path& archive_path, const fs::path& into, const UnpackLimits& limits)
+std::vector<std::string> unpack_archive(const fs::path& archive_path, const fs::path& into, const UnpackLimits& limits)
 {
+    std::vector<std::string> passed_over;
     std::unique_ptr<archive, int (*)(archive*)> reader(archive_read_new(), archive_read_free);
     archive_read_support_filter_all(reader.get());
     archive_read_support_format_zip(reader.get());
@@ -125,8 +127,26 @@ void unpack_archive(const fs::path& archive_path, const fs::path& into, const Un
             pass_over(relative.string());
             continue;
         }
-        if (archive_entry_filetype(entry) != AE_IFREG) {
-            pass_over(relative.string());  // links, devices: not what a submission is made of
+        if (char const* target = archive_entry_hardlink(entry)) {  // the same bytes as an entry before it
+            fs::path const earlier = fs::path(target).lexically_normal();
+            std::error_code ec;
+            bool const unpacked = safe_relative(earlier) && earlier != relative && fs::is_regular_file(fs::symlink_status(into / earlier, ec));
+            pass_over(relative.string());
+            if (!unpacked) {
+                passed_over.push_back(shown(relative.string()) + " (a hard link to " + shown(target) +
+                                      ", which the archive does not hold before it)");
+                continue;
+            }
+            count(la_ssize_t(fs::file_size(into / earlier)), relative.string());
+            fs::create_directories((into / relative).parent_path());
+            fs::remove(into / relative, ec);
+            fs::copy_file(into / earlier, into / relative);
+            continue;
+        }
+        if (archive_entry_filetype(entry) != AE_IFREG) {  // links, devices: not what a submission is made of
+            pass_over(relative.string());
+            passed_over.push_back(shown(relative.string()) +
+                                  (archive_entry_filetype(entry) == AE_IFLNK ? " (a symbolic link)" : " (not a file)"));
             continue;
         }
         fs::create_directories((into / relative).parent_path());
@@ -138,6 +158,7 @@ void unpack_archive(const fs::path& archive_path, const fs::path& into, const Un
         if (!out)
             throw std::runtime_error(name + ": cannot write " + shown(relative.string()));
     }
+    return passed_over;
 }
 
 }  // namespace grader

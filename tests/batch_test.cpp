@@ -627,6 +627,13 @@ TEST(Batch, AStudentKeepsTheirNameWhoeverComesOrGoes)
     EXPECT_EQ(fourth["dave "]["student"], "dave_");
     EXPECT_EQ(fourth["dave "]["state"], "unchanged");
     EXPECT_EQ(fourth["dave_"]["student"], newcomer);
+
+    fs::remove_all(class_folder / "dave ");  // the same files as an archive: the same student
+    write_archive(class_folder / "dave .zip", {{"barycentric.cpp", solution}}, ArchiveFormat::zip);
+    auto fifth = grade();
+    EXPECT_EQ(fifth["dave .zip"]["student"], "dave_");
+    EXPECT_EQ(fifth["dave .zip"]["state"], "unchanged");
+    EXPECT_EQ(fifth["dave_"]["student"], newcomer);
     fs::remove_all(root);
 }
 

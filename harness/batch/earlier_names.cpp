@@ -1,5 +1,6 @@
 #include "earlier_names.hpp"
 
+#include "batch/unpack_archive.hpp"
 #include "files/text_files.hpp"
 
 #include <nlohmann/json.hpp>
@@ -9,6 +10,11 @@
 namespace grader {
 
 namespace fs = std::filesystem;
+
+std::string submission_stem(const fs::path& entry, bool archive)
+{
+    return archive ? archive_stem(entry) : entry.filename().string();
+}
 
 EarlierNames earlier_names(const fs::path& students_folder)
 {
@@ -23,7 +29,8 @@ EarlierNames earlier_names(const fs::path& students_folder)
         nlohmann::json const json = read_json_or_null(taken);
         if (!json.is_object() || !json.contains("source") || !json["source"].is_string())
             continue;
-        std::string const entry = fs::path(json["source"].get<std::string>()).filename().string();
+        bool const archive = json.contains("archive") && json["archive"].is_boolean() && json["archive"].get<bool>();
+        std::string const entry = submission_stem(fs::path(json["source"].get<std::string>()), archive);
         std::string const name = it->path().filename().string();
         fs::file_time_type const when = fs::last_write_time(taken, ec);
         if (entry.empty() || ec)

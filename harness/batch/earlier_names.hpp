@@ -11,10 +11,15 @@
 
 namespace grader {
 
+// An entry is known by its name less an archive's extension (submission_stem): a student who
+// handed in a folder and then a .zip of it is the same student.
 struct EarlierNames {
-    std::map<std::string, std::string> name_of;    // an entry of the class folder -> the name it had last
-    std::map<std::string, std::string> source_of;  // a name given (a folder of students/) -> its entry
+    std::map<std::string, std::string> name_of;    // an entry's stem -> the name it had last
+    std::map<std::string, std::string> source_of;  // a name given (a folder of students/) -> its entry's stem
 };
+
+// "dave" for dave/ and dave.zip, "Dave Martin" for Dave Martin.tar.gz.
+std::string submission_stem(const std::filesystem::path& entry, bool archive);
 
 // Folders without a readable taken.json are no one's. Where one entry had several names (an older
 // grader named it otherwise), the name of its most recent taken.json is the one it keeps.

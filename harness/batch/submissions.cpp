@@ -145,14 +145,15 @@ void give_each_its_own_name(std::vector<SubmissionSource>& found, const EarlierN
     });
     std::set<std::string> given;
     std::set<SubmissionSource*> named;
+    auto const stem = [](const SubmissionSource& s) { return submission_stem(s.path, s.archive); };
     for (SubmissionSource* s : order) {
-        auto const had = earlier.name_of.find(original(*s));
+        auto const had = earlier.name_of.find(stem(*s));
         if (had != earlier.name_of.end() && given.insert(had->second).second)
             s->student = had->second, named.insert(s);
     }
     auto const free_for = [&](const std::string& name, const SubmissionSource& s) {
         auto const owner = earlier.source_of.find(name);
-        return !given.count(name) && (owner == earlier.source_of.end() || owner->second == original(s));
+        return !given.count(name) && (owner == earlier.source_of.end() || owner->second == stem(s));
     };
     for (SubmissionSource* s : order) {
         if (named.count(s))

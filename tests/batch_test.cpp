@@ -424,6 +424,16 @@ TEST(Batch, AHardLinkInAnArchiveIsACopyAndALinkPassedOverIsSaid)
     std::vector<std::string> const passed = unpack_archive(root / "dangling.tar", root / "dangling");
     EXPECT_EQ(passed, std::vector<std::string>{"barycentric.cpp (a hard link to mine.cpp, which the archive does not hold before it)"});
     EXPECT_FALSE(fs::exists(root / "dangling/barycentric.cpp"));
+    std::vector<std::string> many = {"mine.cpp"};  // and a list that stays short however many there are
+    for (int k = 0; k < 60; ++k) {
+        fs::create_hard_link(files / "mine.cpp", files / ("copy" + std::to_string(k) + ".cpp"));
+        many.push_back("copy" + std::to_string(k) + ".cpp");
+    }
+    tar(root / "many.tar", many, "-c");
+    tar(root / "many.tar", {"mine.cpp"}, "--delete");
+    std::vector<std::string> const listed = unpack_archive(root / "many.tar", root / "many");
+    ASSERT_EQ(listed.size(), 51u);
+    EXPECT_EQ(listed.back(), "and 10 more");
 
     // links to one large file count its bytes each time: 9 links of 8 MiB unpack to more than 64 MiB
     write_file(files / "large.cpp", std::string(std::size_t(8) << 20, 'x'));
@@ -634,6 +644,97 @@ TEST(Batch, AStudentKeepsTheirNameWhoeverComesOrGoes)
     EXPECT_EQ(fifth["dave .zip"]["student"], "dave_");
     EXPECT_EQ(fifth["dave .zip"]["state"], "unchanged");
     EXPECT_EQ(fifth["dave_"]["student"], newcomer);
+    fs::remove_all(root);
+}
+
+// Red team 38: a name that is not UTF-8 (a Latin-1 "jos\xe9") came back from taken.json with U+FFFD
+// in place of its byte, so it never matched its entry again (a new name each run) and an entry
+// named with U+FFFD took its folder and history; in a shard, and where the output folder holds a
+// FIFO or a link in a student's place, names were given that were another's, or the batch hung.
+TEST(Batch, NoNameInTheOutputFolderIsGivenToAnotherStudent)
+{
+    fs::path const root = fresh_folder("odd_names");
+    fs::path const class_folder = root / "class", out = root / "out";
+    std::string const stub = read_file(repository() / "exercises/barycentric.cpp");
+    std::string const solution = read_file(repository() / "solutions/barycentric.cpp");
+    std::string const latin1 = "jos\xe9", replaced = "jos\xef\xbf\xbd";
+    for (std::string const& name : {latin1, std::string("bob"), std::string("carol")}) {
+        fs::create_directories(class_folder / name);
+        write_file(class_folder / name / "barycentric.cpp", solution);
+    }
+    auto const grade = [&](const fs::path& into, std::vector<std::string> more = {}) {
+        std::vector<std::string> arguments = {"batch", class_folder.string(), "--out", into.string(), "--exercise",
+                                              "barycentric", "--sandbox", "off"};
+        arguments.insert(arguments.end(), more.begin(), more.end());
+        GraderRun const run = run_grader(arguments);
+        EXPECT_EQ(run.exit_code, 0) << run.output;
+        std::map<std::string, std::pair<std::string, std::string>> by_entry;  // entry -> (name, state)
+        nlohmann::json const summary = read_json(into / "summary.json");
+        for (auto const& s : summary["students"]) {
+            std::string const name = s["student"].get<std::string>();
+            std::string const entry = read_json(into / "students" / name / "taken.json")["entry"].get<std::string>();
+            by_entry[entry] = {name, s["state"].get<std::string>()};
+        }
+        return by_entry;
+    };
+    auto const hex = [](const std::string& bytes) {
+        std::string h;
+        for (unsigned char c : bytes)
+            h += "0123456789abcdef"[c >> 4], h += "0123456789abcdef"[c & 15];
+        return h;
+    };
+    auto const first = grade(out);
+    ASSERT_EQ(first.size(), 3u);
+    std::string const jose = first.at(hex(latin1)).first;
+    auto const again = grade(out);
+    EXPECT_EQ(again.at(hex(latin1)).first, jose) << "the same name run after run";
+    EXPECT_EQ(again.at(hex(latin1)).second, "unchanged");
+
+    fs::create_directories(class_folder / replaced);  // a newcomer whose name reads as José's in JSON
+    write_file(class_folder / replaced / "barycentric.cpp", stub);
+    auto const third = grade(out);
+    EXPECT_EQ(third.at(hex(latin1)).first, jose);
+    EXPECT_EQ(third.at(hex(latin1)).second, "unchanged");
+    EXPECT_NE(third.at(hex(replaced)).first, jose);
+    EXPECT_EQ(third.at(hex(replaced)).second, "new");
+
+    // the output folder damaged: a FIFO for bob's taken.json, a link in carol's place
+    fs::remove(out / "students/bob/taken.json");
+    ASSERT_EQ(mkfifo((out / "students/bob/taken.json").c_str(), 0600), 0);
+    fs::create_directories(root / "elsewhere");
+    fs::rename(out / "students/carol", root / "carol-was");
+    fs::create_directory_symlink(root / "elsewhere", out / "students/carol");
+    auto const damaged = grade(out);
+    EXPECT_NE(damaged.at(hex("carol")).first, "carol") << "a link is no student's folder";
+    EXPECT_TRUE(fs::is_empty(root / "elsewhere")) << "nothing written through the link";
+    EXPECT_EQ(damaged.at(hex("bob")).first, "bob") << "a FIFO is no taken.json, and hangs nothing";
+
+    // a shard: dave's name, which a folder cannot keep, is not given to the newcomer dave_
+    fs::path const shard_class = root / "shard_class", shard_out = root / "shard";
+    fs::create_directories(shard_class / "dave ");
+    write_file(shard_class / "dave " / "barycentric.cpp", solution);
+    GraderRun const one = run_grader({"batch", shard_class.string(), "--out", shard_out.string(), "--exercise",
+                                      "barycentric", "--sandbox", "off", "--shard", "1/2"});
+    ASSERT_EQ(one.exit_code, 0) << one.output;
+    ASSERT_TRUE(fs::exists(shard_out / "students/dave_/taken.json")) << one.output;
+    fs::create_directories(shard_class / "dave_");  // named from the class alone, the newcomer is dave_, in part 1
+    write_file(shard_class / "dave_" / "barycentric.cpp", stub);
+    GraderRun const two = run_grader({"batch", shard_class.string(), "--out", shard_out.string(), "--exercise",
+                                      "barycentric", "--sandbox", "off", "--shard", "1/2"});
+    ASSERT_EQ(two.exit_code, 0) << two.output;
+    nlohmann::json const shard_summary = read_json(shard_out / "summary.json");
+    ASSERT_EQ(shard_summary["students"].size(), 1u) << two.output;
+    EXPECT_EQ(fs::path(shard_summary["students"][0]["source"].get<std::string>()).filename(), "dave_");
+    EXPECT_NE(shard_summary["students"][0]["student"], "dave_") << "the folder dave_ is dave's";
+    EXPECT_EQ(shard_summary["students"][0]["state"], "new");
+
+    // a link in the class folder is not followed
+    fs::create_directory_symlink(repository() / "solutions", class_folder / "linked");
+    GraderRun const linked = run_grader({"batch", class_folder.string(), "--out", (root / "linked_out").string(),
+                                         "--exercise", "barycentric", "--sandbox", "off"});
+    EXPECT_EQ(linked.exit_code, 0) << linked.output;
+    EXPECT_NE(linked.output.find("linked (a symbolic link: not followed)"), std::string::npos) << linked.output;
+    EXPECT_FALSE(fs::exists(root / "linked_out/students/linked"));
     fs::remove_all(root);
 }
 

@@ -15,14 +15,18 @@ namespace grader {
 // handed in a folder and then a .zip of it is the same student.
 struct EarlierNames {
     std::map<std::string, std::string> name_of;    // an entry's stem -> the name it had last
-    std::map<std::string, std::string> source_of;  // a name given (a folder of students/) -> its entry's stem
+    std::map<std::string, std::string> source_of;  // a name of students/ -> its entry's stem ("": no folder's)
 };
 
 // "dave" for dave/ and dave.zip, "Dave Martin" for Dave Martin.tar.gz.
 std::string submission_stem(const std::filesystem::path& entry, bool archive);
+// The stem's bytes in hexadecimal, as taken.json's "entry" keeps them (a name need not be UTF-8).
+std::string stem_as_hex(const std::string& stem);
 
-// Folders without a readable taken.json are no one's. Where one entry had several names (an older
-// grader named it otherwise), the name of its most recent taken.json is the one it keeps.
+// A name in students/ is held by the entry its taken.json names; one that is not a folder (a link,
+// a file) is given to no one, since nothing may be written through it. A folder without a taken.json
+// that can be read (a run stopped before it wrote one) is free for the usual rule. Where one entry
+// had several names, the name of its most recent taken.json is the one it keeps.
 EarlierNames earlier_names(const std::filesystem::path& students_folder);
 
 }  // namespace grader

@@ -36,7 +36,8 @@ json taken_json(const SubmissionSource& source, const Taken& taken)
     json files = json::array();
     for (TakenFile const& f : taken.files)
         files.push_back({{"file", f.file}, {"from", f.from}});
-    return {{"source", source.path.string()}, {"archive", source.archive}, {"root", taken.root},
+    return {{"source", source.path.string()}, {"entry", stem_as_hex(submission_stem(source.path, source.archive))},
+            {"archive", source.archive}, {"root", taken.root},
             {"taken", files},          {"missing", taken.missing},       {"ignored", taken.ignored},
             {"passed_over", taken.passed_over}, {"problem", taken.problem}};
 }
@@ -231,14 +232,14 @@ BatchResult grade_class(const Rubric& rubric, const BatchOptions& options)
 {
     auto const start = Clock::now();
     BatchResult result;
-    // A shard names the class as every other shard does, from the class folder alone: its own
-    // folder knows the earlier names of its part of the class only.
-    EarlierNames const earlier = options.shards > 1 ? EarlierNames{} : earlier_names(options.out / "students");
-    std::vector<SubmissionSource> sources = find_submissions(options.class_folder, result.ignored, earlier);
+    EarlierNames const earlier = earlier_names(options.out / "students");
+    std::vector<SubmissionSource> sources =
+        find_submissions(options.class_folder, result.ignored, options.shards > 1 ? EarlierNames{} : earlier);
     if (options.shards > 1) {
         std::vector<SubmissionSource> mine;
         for (std::size_t k = std::size_t(options.shard - 1); k < sources.size(); k += std::size_t(options.shards))
             mine.push_back(sources[k]);
+        keep_clear_of_others(mine, sources, earlier);
         sources = std::move(mine);
     }
     result.shard = fmt::format("{}/{}", options.shard, options.shards);

@@ -172,6 +172,27 @@ void give_each_its_own_name(std::vector<SubmissionSource>& found, const EarlierN
 
 }  // namespace
 
+void keep_clear_of_others(std::vector<SubmissionSource>& mine, const std::vector<SubmissionSource>& everyone,
+                          const EarlierNames& earlier)
+{
+    std::set<std::string> used;
+    for (SubmissionSource const& s : everyone)
+        used.insert(s.student);
+    auto const others = [&](const std::string& name, const SubmissionSource& s) {
+        auto const owner = earlier.source_of.find(name);
+        return owner != earlier.source_of.end() && owner->second != submission_stem(s.path, s.archive);
+    };
+    for (SubmissionSource& s : mine) {
+        if (!others(s.student, s))
+            continue;
+        std::string candidate;
+        for (int k = 2; candidate.empty() || used.count(candidate) || others(candidate, s); ++k)
+            candidate = s.student + "-" + std::to_string(k);
+        s.student = candidate;
+        used.insert(candidate);
+    }
+}
+
 std::vector<SubmissionSource> find_submissions(const fs::path& class_folder, std::vector<std::string>& ignored,
                                                const EarlierNames& earlier)
 {
@@ -182,7 +203,9 @@ std::vector<SubmissionSource> find_submissions(const fs::path& class_folder, std
         std::string const name = entry.path().filename().string();
         if (name.empty() || name[0] == '.' || skipped(entry.path()))
             continue;
-        if (entry.is_directory())
+        if (entry.is_symlink())  // as within a submission: a link is not followed (red team 38)
+            ignored.push_back(name + " (a symbolic link: not followed)");
+        else if (entry.is_directory())
             found.push_back({safe_name(name), entry.path(), false});
         else if (entry.is_regular_file() && is_archive_name(entry.path()))
             found.push_back({safe_name(archive_stem(entry.path())), entry.path(), true});

@@ -25,6 +25,12 @@ struct SubmissionSource {
 std::vector<SubmissionSource> find_submissions(const std::filesystem::path& class_folder,
                                                std::vector<std::string>& ignored, const EarlierNames& earlier = {});
 
+// A shard names the class from the class folder alone, as every other shard does (its own folder
+// knows the earlier names of its part only): a student of `mine` whose name was another entry's in
+// the shard's earlier runs takes a fresh one ("-2", "-3"...) that no student of `everyone` has.
+void keep_clear_of_others(std::vector<SubmissionSource>& mine, const std::vector<SubmissionSource>& everyone,
+                          const EarlierNames& earlier);
+
 struct TakenFile {
     std::string file;  // as exercises/ names it: scanline.cpp, shaders/phong.glsl
     std::string from;  // where it was, relative to the submission

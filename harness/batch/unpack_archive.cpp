@@ -38,8 +38,18 @@ constexpr int deepest_entry = 32;
 
 int depth_of(const fs::path& path) { return int(std::distance(path.begin(), path.end())); }
 
-// An entry's name as a message shows it: at most 120 characters.
-std::string shown(const std::string& name) { return name.size() <= 120 ? name : name.substr(0, 100) + "... (" + std::to_string(name.size()) + " characters)"; }
+// An entry's name as a message shows it: at most 120 bytes, cut where no UTF-8 character is split.
+std::string shown(const std::string& name)
+{
+    if (name.size() <= 120)
+        return name;
+    std::size_t cut = 100;
+    while (cut > 0 && (static_cast<unsigned char>(name[cut]) & 0xC0) == 0x80)  // a continuation byte
+        --cut;
+    return name.substr(0, cut) + "... (" + std::to_string(name.size()) + " bytes)";
+}
+
+constexpr std::size_t passed_over_listed = 50;
 
 bool safe_relative(const fs::path& path)
 {
@@ -102,6 +112,13 @@ std::vector<std::string> unpack_archive(const fs::path& archive_path, const fs::
         for (la_ssize_t n; (n = archive_read_data(reader.get(), buffer, sizeof buffer)) != 0;)
             count(n, what);
     };
+    std::size_t unlisted = 0;
+    auto const note = [&](const std::string& what, const std::string& why) {
+        if (passed_over.size() < passed_over_listed)
+            passed_over.push_back(shown(what) + " (" + why + ")");
+        else
+            ++unlisted;
+    };
     archive_entry* entry = nullptr;
     for (int r; (r = archive_read_next_header(reader.get(), &entry)) != ARCHIVE_EOF;) {
         if (r < ARCHIVE_WARN)
@@ -129,24 +146,27 @@ std::vector<std::string> unpack_archive(const fs::path& archive_path, const fs::
         }
         if (char const* target = archive_entry_hardlink(entry)) {  // the same bytes as an entry before it
             fs::path const earlier = fs::path(target).lexically_normal();
-            std::error_code ec;
-            bool const unpacked = safe_relative(earlier) && earlier != relative && fs::is_regular_file(fs::symlink_status(into / earlier, ec));
             pass_over(relative.string());
-            if (!unpacked) {
-                passed_over.push_back(shown(relative.string()) + " (a hard link to " + shown(target) +
-                                      ", which the archive does not hold before it)");
-                continue;
+            std::error_code ec;
+            std::string why;
+            if (earlier == relative)
+                why = "a hard link to itself";
+            else if (!safe_relative(earlier) || !fs::is_regular_file(fs::symlink_status(into / earlier, ec)))
+                why = "a hard link to " + shown(target) + ", which the archive does not hold before it";
+            else {
+                count(la_ssize_t(fs::file_size(into / earlier)), relative.string());
+                fs::create_directories((into / relative).parent_path(), ec);
+                fs::remove(into / relative, ec);
+                if (!fs::copy_file(into / earlier, into / relative, ec))  // a folder in its place, a file in its path
+                    why = "a hard link to " + shown(target) + " that cannot be made there";
             }
-            count(la_ssize_t(fs::file_size(into / earlier)), relative.string());
-            fs::create_directories((into / relative).parent_path());
-            fs::remove(into / relative, ec);
-            fs::copy_file(into / earlier, into / relative);
+            if (!why.empty())
+                note(relative.string(), why);
             continue;
         }
         if (archive_entry_filetype(entry) != AE_IFREG) {  // links, devices: not what a submission is made of
             pass_over(relative.string());
-            passed_over.push_back(shown(relative.string()) +
-                                  (archive_entry_filetype(entry) == AE_IFLNK ? " (a symbolic link)" : " (not a file)"));
+            note(relative.string(), archive_entry_filetype(entry) == AE_IFLNK ? "a symbolic link" : "not a file");
             continue;
         }
         fs::create_directories((into / relative).parent_path());
@@ -158,6 +178,8 @@ std::vector<std::string> unpack_archive(const fs::path& archive_path, const fs::
         if (!out)
             throw std::runtime_error(name + ": cannot write " + shown(relative.string()));
     }
+    if (unlisted)
+        passed_over.push_back("and " + std::to_string(unlisted) + " more");
     return passed_over;
 }
 

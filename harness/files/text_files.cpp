@@ -49,8 +49,9 @@ void write_text(const fs::path& path, const std::string& text)
 
 nlohmann::json read_json_or_null(const fs::path& path)
 {
-    std::optional<std::string> const text = read_whole_file(path);  // none for a folder, a device
-    if (!text)
+    bool whole = false;  // a plain file read whole: not a folder, a link, a device or a FIFO (red team 38: a hang)
+    std::optional<std::string> const text = read_start(path, std::size_t(256) << 20, &whole);
+    if (!text || !whole)
         return nullptr;
     nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);
     return j.is_discarded() ? nullptr : j;

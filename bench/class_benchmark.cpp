@@ -16,6 +16,7 @@
 // Usage: class_benchmark [STUDENTS]  (default 100; about 15 minutes on 2 cores)
 //        class_benchmark STUDENTS --class-only DIR  (the class written into DIR, nothing graded: to
 //        profile or try `grader batch` on)
+#include "build/build_test_program.hpp"
 #include "catalog/catalog.hpp"
 #include "process/process.hpp"
 #include "toolchain/toolchain.hpp"
@@ -121,7 +122,7 @@ void hand_in_again(const fs::path& class_folder, int students)
     }
 }
 
-// Every C++ file of the class compiled alone with the grader's flags, two at a time.
+// Every C++ file of the class compiled alone with the grader's flags and environment, two at a time.
 double compile_floor(const grader::Toolchain& toolchain, const fs::path& class_folder, const fs::path& objects)
 {
     std::vector<std::vector<std::string>> commands;
@@ -141,7 +142,7 @@ double compile_floor(const grader::Toolchain& toolchain, const fs::path& class_f
         for (std::size_t k; (k = next++) < commands.size();) {
             grader::SpawnOptions options;
             options.argv = commands[k];
-            options.environment = grader::minimal_environment();
+            options.environment = grader::compiler_environment(toolchain);  // as the grader compiles
             grader::run_command(options, 120, 1 << 20);  // a compile error costs its time too
         }
     };

@@ -6,6 +6,7 @@
 //            --exercise` on it, against the compiler alone on that file
 //   GLSL     the same loop for each GLSL exercise (shaders compiled by the driver, renders)
 // Prints medians and the harness's share, 1 - compile / grade. Usage: grade_cost [ROUNDS]
+#include "build/build_test_program.hpp"
 #include "catalog/catalog.hpp"
 #include "process/process.hpp"
 #include "toolchain/toolchain.hpp"
@@ -67,7 +68,9 @@ double compile_alone(const grader::Toolchain& toolchain, const fs::path& folder,
                 std::vector<std::string> argv = {toolchain.compiler.string()};
                 argv.insert(argv.end(), toolchain.compile_flags.begin(), toolchain.compile_flags.end());
                 argv.insert(argv.end(), {"-c", name + ".cpp", "-o", name + ".o"});
-                check(grader::run_command(command(argv, folder), 120, 1 << 20), "compiling " + name);
+                grader::SpawnOptions compile = command(argv, folder);
+                compile.environment = grader::compiler_environment(toolchain);  // as the grader compiles
+                check(grader::run_command(compile, 120, 1 << 20), "compiling " + name);
             }
         });
     for (std::thread& j : jobs)

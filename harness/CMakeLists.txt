@@ -297,6 +297,14 @@ target_link_libraries(grader_png PRIVATE PNG::PNG)
 target_include_directories(grader_png PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 set_target_properties(grader_png PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
+# The compiler's and linker's large mappings in huge pages (build/huge_page_mappings.cpp): in public/,
+# which the confined compiler sees; the C library alone.
+add_library(grader_huge_pages SHARED build/huge_page_mappings.cpp)
+target_compile_options(grader_huge_pages PRIVATE -fno-exceptions -fno-rtti -fvisibility=hidden)
+target_link_options(grader_huge_pages PRIVATE -nodefaultlibs)
+target_link_libraries(grader_huge_pages PRIVATE c)
+set_target_properties(grader_huge_pages PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${public_dir}/lib)
+
 # --- toolchain.json: how `grader grade` builds a test program from a student's file.
 function(json_strings out)
   set(words ${ARGN})
@@ -322,6 +330,7 @@ file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/toolchain.json CONTENT "{
   \"prerequisite_server\": \"${prerequisite_server}\",
   \"public_paths\": [\"${CMAKE_SOURCE_DIR}/exercises\", \"${CMAKE_SOURCE_DIR}/shaders\", \"${public_dir}\"],
   \"png_module\": \"$<TARGET_FILE:grader_png>\",
+  \"compiler_preload\": \"$<TARGET_FILE:grader_huge_pages>\",
   \"exercises\": {
 ${toolchain_exercises_json}
   }
@@ -386,7 +395,7 @@ target_link_libraries(grader PRIVATE grader_core CLI11::CLI11)
 target_compile_definitions(grader PRIVATE GRADER_TOOLCHAIN_FILE="${CMAKE_BINARY_DIR}/toolchain.json"
                                          GRADER_VIEWER="$<TARGET_FILE:grader_viewer>")
 set_target_properties(grader PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-add_dependencies(grader student_pch reference_observations grader_png grader_viewer ${programs_the_grader_runs})
+add_dependencies(grader student_pch reference_observations grader_png grader_huge_pages grader_viewer ${programs_the_grader_runs})
 foreach(ex IN LISTS GRADER_EXERCISES)
   add_dependencies(grader probe_${ex})
   if(TARGET reference_${ex})

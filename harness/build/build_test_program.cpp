@@ -46,14 +46,12 @@ constexpr std::size_t object_size_cap = std::size_t(32) << 20;
 // The compiler and the linker, run by the shell's `script`, in the build folder, the only one
 // they may write: they see the system, the harness's public files and that folder, so a student's
 // #include reaches nothing else.
-SpawnOptions compiler_command(const std::string& script, const fs::path& build, const std::vector<fs::path>& inside,
-                              const Confinement& confinement)
+SpawnOptions compiler_command(const Toolchain& toolchain, const std::string& script, const fs::path& build,
+                              const std::vector<fs::path>& inside, const Confinement& confinement)
 {
     SpawnOptions options;
     options.argv = {"/bin/sh", "-c", script};
-    options.environment = minimal_environment();
-    options.environment.push_back("SOURCE_DATE_EPOCH=" + std::to_string(compile_time));  // __DATE__, __TIME__
-    options.environment.push_back(malloc_in_huge_pages);  // gold's link faults in a third fewer pages
+    options.environment = compiler_environment(toolchain);
     options.limits.memory_bytes = compiler_memory;
     options.limits.cpu_seconds = compile_wall_seconds;
     options.limits.file_bytes = object_size_cap;
@@ -203,6 +201,16 @@ BuildResult& finished(BuildResult& result, const std::string& log, BuildResult::
 
 }  // namespace
 
+std::vector<std::string> compiler_environment(const Toolchain& toolchain)
+{
+    std::vector<std::string> environment = minimal_environment();
+    environment.push_back("SOURCE_DATE_EPOCH=" + std::to_string(compile_time));  // __DATE__, __TIME__
+    environment.push_back(malloc_in_huge_pages);  // gold's link faults in a third fewer pages
+    if (!toolchain.compiler_preload.empty())  // cc1plus in a third fewer (build/huge_page_mappings.cpp)
+        environment.push_back("LD_PRELOAD=" + toolchain.compiler_preload.string());
+    return environment;
+}
+
 BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& exercise, const fs::path& source_dir,
                                const fs::path& exercise_dir, const Confinement& confinement, BuildCache* cache)
 {
@@ -336,7 +344,7 @@ BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& e
     std::vector<fs::path> own_folders;
     for (std::size_t i : compiled)
         own_folders.push_back(copies[i].parent_path());
-    Step build = run_step(compiler_command(script, work_dir, own_folders, confinement));
+    Step build = run_step(compiler_command(toolchain, script, work_dir, own_folders, confinement));
     take_back(work_dir, confinement.group);  // what the compiler wrote is the grader's now: nothing later may change it
     result.compile_seconds = seconds_since(start);
 

@@ -40,6 +40,11 @@ struct BuildResult {
 
 class BuildCache;
 
+// The compiler's and the linker's environment, with which the benchmarks' compile-only floors
+// compile too: the minimal one, a fixed date for __DATE__, malloc and their large mappings in huge
+// pages (toolchain.compiler_preload).
+std::vector<std::string> compiler_environment(const Toolchain& toolchain);
+
 // exercise_dir must exist and be private to this exercise: the build goes into its build/. With a
 // cache (build/build_cache.hpp), the objects and the test program it holds are taken from it, and
 // what is made is kept there.

@@ -21,6 +21,9 @@ Toolchain load_toolchain(const std::filesystem::path& path)
         toolchain.link_flags = j.at("link_flags").get<std::vector<std::string>>();
         toolchain.repository = j.at("repository").get<std::string>();
         toolchain.png_module = j.at("png_module").get<std::string>();
+        toolchain.compiler_preload = j.value("compiler_preload", "");
+        if (!toolchain.compiler_preload.empty() && !std::filesystem::is_regular_file(toolchain.compiler_preload))
+            toolchain.compiler_preload.clear();  // (the loader would say so in every compiler message)
         toolchain.build_directory = j.at("build_directory").get<std::string>();
         toolchain.prerequisite_server = j.value("prerequisite_server", "");
         for (std::string const& path : j.at("public_paths").get<std::vector<std::string>>())

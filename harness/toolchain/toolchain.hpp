@@ -39,6 +39,9 @@ struct Toolchain {
     // shaders, and the build's public/ (the precompiled header, the test programs without a student)
     std::vector<std::filesystem::path> public_paths;
     std::filesystem::path png_module;        // the image module (libpng), loaded when needed
+    // preloaded into the compiler and the linker: their large mappings in huge pages
+    // (build/huge_page_mappings.cpp); empty where this build has none
+    std::filesystem::path compiler_preload;
     std::map<std::string, ExerciseToolchain> exercises;
 };
 

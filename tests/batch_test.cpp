@@ -434,6 +434,14 @@ TEST(Batch, AHardLinkInAnArchiveIsACopyAndALinkPassedOverIsSaid)
     std::vector<std::string> const listed = unpack_archive(root / "many.tar", root / "many");
     ASSERT_EQ(listed.size(), 51u);
     EXPECT_EQ(listed.back(), "and 10 more");
+    fs::create_directories(root / "many_class");
+    fs::copy_file(root / "many.tar", root / "many_class/frank.tar");
+    GraderRun const many_run = run_grader({"batch", (root / "many_class").string(), "--out", (root / "many_out").string(),
+                                           "--exercise", "barycentric", "--sandbox", "off"});
+    ASSERT_EQ(many_run.exit_code, 0) << many_run.output;
+    nlohmann::json const frank = read_json(root / "many_out/students/frank/taken.json");
+    ASSERT_EQ(frank["passed_over"].size(), 51u);
+    EXPECT_EQ(frank["passed_over"].back(), "and 10 more") << "the count last, as the list says it";
 
     // links to one large file count its bytes each time: 9 links of 8 MiB unpack to more than 64 MiB
     write_file(files / "large.cpp", std::string(std::size_t(8) << 20, 'x'));

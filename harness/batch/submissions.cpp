@@ -254,17 +254,19 @@ Taken take_submission(const SubmissionSource& source, const fs::path& unpack_dir
         taken.files.push_back({file, at->lexically_relative(base).string()});
         used.insert(*at);
     }
+    std::vector<std::string> links;  // (an archive's were passed over as it was unpacked)
     walk(base, deepest_listed, [&](const fs::directory_entry& entry, int) {
         std::error_code ec;
         std::string const relative = entry.path().lexically_relative(base).string();
-        if (entry.is_symlink(ec) && taken.passed_over.size() < ignored_listed)
-            taken.passed_over.push_back(relative + " (a symbolic link)");
+        if (entry.is_symlink(ec) && links.size() < ignored_listed)
+            links.push_back(relative + " (a symbolic link)");
         else if (entry.is_regular_file(ec) && !entry.is_symlink(ec) && !used.count(entry.path()))
             taken.ignored.push_back(relative);
         return taken.ignored.size() < ignored_listed;
     });
     std::sort(taken.ignored.begin(), taken.ignored.end());
-    std::sort(taken.passed_over.begin(), taken.passed_over.end());
+    std::sort(links.begin(), links.end());
+    taken.passed_over.insert(taken.passed_over.end(), links.begin(), links.end());
     return taken;
 }
 

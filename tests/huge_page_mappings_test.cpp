@@ -112,6 +112,8 @@ TEST(HugePageMappings, APrivateFileMappingIsTheFilesBytesInHugePages)
     EXPECT_EQ(system_mapped(size, PROT_READ, MAP_SHARED), file);
     EXPECT_EQ(system_mapped(std::size_t(1) << 20, PROT_READ | PROT_WRITE, MAP_PRIVATE), file);
     EXPECT_EQ(system_mapped(size + (std::size_t(2) << 20), PROT_READ | PROT_WRITE, MAP_PRIVATE), file);
+    EXPECT_EQ(huge_mmap(nullptr, size - 4096, PROT_READ | PROT_WRITE, MAP_PRIVATE, fd, 100), MAP_FAILED)
+        << "an offset off a page is refused, as the system refuses it";
 
     auto* const anonymous = static_cast<char*>(
         huge_mmap(nullptr, std::size_t(4) << 20, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0));

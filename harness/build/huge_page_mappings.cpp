@@ -55,7 +55,9 @@ extern "C" __attribute__((visibility("default"))) void* mmap(void* address, std:
                                                             int flags, int fd, off_t offset)
 {
     bool const anonymous = flags & MAP_ANONYMOUS;
-    if (!anonymous && fd >= 0 && length >= large && (flags & MAP_PRIVATE) && (protection & PROT_WRITE) && plain_file(fd))
+    bool const page_aligned = offset % sysconf(_SC_PAGESIZE) == 0;  // else the system's answer, EINVAL (red team 39)
+    if (!anonymous && fd >= 0 && length >= large && (flags & MAP_TYPE) == MAP_PRIVATE && (protection & PROT_WRITE) &&
+        page_aligned && plain_file(fd))
         if (void* const copy = read_into_huge_pages(address, length, protection, flags, fd, offset); copy != MAP_FAILED)
             return copy;
     void* const memory = system_mmap(address, length, protection, flags, fd, offset);

@@ -741,7 +741,8 @@ TEST(Batch, NoNameInTheOutputFolderIsGivenToAnotherStudent)
     GraderRun const linked = run_grader({"batch", class_folder.string(), "--out", (root / "linked_out").string(),
                                          "--exercise", "barycentric", "--sandbox", "off"});
     EXPECT_EQ(linked.exit_code, 0) << linked.output;
-    EXPECT_NE(linked.output.find("linked (a symbolic link: not followed)"), std::string::npos) << linked.output;
+    EXPECT_NE(linked.output.find("not a submission (a link in the class folder is not followed): linked\n"), std::string::npos)
+        << linked.output;
     EXPECT_FALSE(fs::exists(root / "linked_out/students/linked"));
     fs::remove_all(root);
 }

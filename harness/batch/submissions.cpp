@@ -204,7 +204,7 @@ std::vector<SubmissionSource> find_submissions(const fs::path& class_folder, std
         if (name.empty() || name[0] == '.' || skipped(entry.path()))
             continue;
         if (entry.is_symlink())  // as within a submission: a link is not followed (red team 38)
-            ignored.push_back(name + " (a symbolic link: not followed)");
+            ignored.push_back(name + link_not_followed);
         else if (entry.is_directory())
             found.push_back({safe_name(name), entry.path(), false});
         else if (entry.is_regular_file() && is_archive_name(entry.path()))

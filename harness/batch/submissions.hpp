@@ -19,9 +19,12 @@ struct SubmissionSource {
     bool archive = false;
 };
 
+// What `ignored` adds to the name of a link in the class folder, which is not followed.
+inline constexpr char const* link_not_followed = " (a symbolic link: not followed)";
+
 // Sorted by student; names that would collide get a suffix, and an entry `earlier` names keeps
-// its name (where no other entry already has it). Files that are neither folders nor archives are
-// listed in `ignored`.
+// its name (where no other entry already has it). Files that are neither folders nor archives, and
+// links, are listed in `ignored`.
 std::vector<SubmissionSource> find_submissions(const std::filesystem::path& class_folder,
                                                std::vector<std::string>& ignored, const EarlierNames& earlier = {});
 

@@ -46,8 +46,15 @@ void print_batch_outcome(const grader::BatchResult& result, const fs::path& out)
         rescored += !not_graded && s.state == "points changed";
         changes += s.changes.size();
     }
-    for (std::string const& name : result.ignored)
-        fmt::print("not a submission (neither a folder nor an archive): {}\n", grader::printable(name));
+    for (std::string const& name : result.ignored) {
+        std::string const link = grader::link_not_followed;
+        bool const is_link = name.size() > link.size() && name.compare(name.size() - link.size(), link.size(), link) == 0;
+        if (is_link)
+            fmt::print("not a submission (a link in the class folder is not followed): {}\n",
+                       grader::printable(name.substr(0, name.size() - link.size())));
+        else
+            fmt::print("not a submission (neither a folder nor an archive): {}\n", grader::printable(name));
+    }
     for (grader::StudentOutcome const& s : result.students)
         if (grader::not_graded(s))
             fmt::print("not graded: {}: {}\n", grader::printable(s.source.student),

@@ -122,6 +122,16 @@ std::string fingerprint(const std::string& bytes)
     return fmt::format("{:08x}", h);
 }
 
+// `name` where it is free, else the first free of name-2, name-3...
+template <class Free>
+std::string first_free(const std::string& name, Free free)
+{
+    std::string candidate = name;
+    for (int k = 2; !free(candidate); ++k)
+        candidate = name + "-" + std::to_string(k);
+    return candidate;
+}
+
 // Submissions whose names come out the same (dup/ and dup.zip, or two names that differ only in
 // characters a folder name cannot keep): the one whose name is already its own keeps it, an
 // archive takes its whole file name (dup.zip), and any still alike add a fingerprint of their
@@ -162,11 +172,8 @@ void give_each_its_own_name(std::vector<SubmissionSource>& found, const EarlierN
         if (count[s->student] > 1 && original(*s) != s->student)
             name = s->archive && !count.count(safe_name(original(*s))) ? safe_name(original(*s))
                                                                       : s->student + "-" + fingerprint(original(*s));
-        std::string candidate = name;
-        for (int k = 2; !free_for(candidate, *s); ++k)
-            candidate = name + "-" + std::to_string(k);
-        s->student = candidate;
-        given.insert(candidate);
+        s->student = first_free(name, [&](const std::string& candidate) { return free_for(candidate, *s); });
+        given.insert(s->student);
     }
 }
 
@@ -182,15 +189,12 @@ void keep_clear_of_others(std::vector<SubmissionSource>& mine, const std::vector
         auto const owner = earlier.source_of.find(name);
         return owner != earlier.source_of.end() && owner->second != submission_stem(s.path, s.archive);
     };
-    for (SubmissionSource& s : mine) {
-        if (!others(s.student, s))
-            continue;
-        std::string candidate;
-        for (int k = 2; candidate.empty() || used.count(candidate) || others(candidate, s); ++k)
-            candidate = s.student + "-" + std::to_string(k);
-        s.student = candidate;
-        used.insert(candidate);
-    }
+    for (SubmissionSource& s : mine)
+        if (others(s.student, s)) {
+            std::string const own = s.student;  // (taken by another: never free for s)
+            s.student = first_free(own, [&](const std::string& c) { return c != own && !used.count(c) && !others(c, s); });
+            used.insert(s.student);
+        }
 }
 
 std::vector<SubmissionSource> find_submissions(const fs::path& class_folder, std::vector<std::string>& ignored,

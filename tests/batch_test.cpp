@@ -434,6 +434,12 @@ TEST(Batch, AHardLinkInAnArchiveIsACopyAndALinkPassedOverIsSaid)
     std::vector<std::string> const listed = unpack_archive(root / "many.tar", root / "many");
     ASSERT_EQ(listed.size(), 51u);
     EXPECT_EQ(listed.back(), "and 10 more");
+    tar(root / "twice.tar", {"mine.cpp"}, "-c");  // red team 40: an entry given twice, the second silently taken
+    tar(root / "twice.tar", {"bresenham.cpp"}, "-r");
+    tar(root / "twice.tar", {"--transform=s/bresenham/mine/", "bresenham.cpp"}, "-r");
+    EXPECT_EQ(unpack_archive(root / "twice.tar", root / "twice"),
+              std::vector<std::string>{"mine.cpp (given twice in the archive: the last one is taken)"});
+    EXPECT_EQ(read_file(root / "twice/mine.cpp"), read_file(files / "bresenham.cpp"));
     fs::create_directories(root / "many_class");
     fs::copy_file(root / "many.tar", root / "many_class/frank.tar");
     GraderRun const many_run = run_grader({"batch", (root / "many_class").string(), "--out", (root / "many_out").string(),

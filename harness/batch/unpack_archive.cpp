@@ -6,6 +6,7 @@
 #include <chrono>
 #include <fstream>
 #include <memory>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -112,6 +113,7 @@ std::vector<std::string> unpack_archive(const fs::path& archive_path, const fs::
         for (la_ssize_t n; (n = archive_read_data(reader.get(), buffer, sizeof buffer)) != 0;)
             count(n, what);
     };
+    std::set<fs::path> written_files;  // an entry given twice: the last is the one taken, and said
     std::size_t unlisted = 0;
     auto const note = [&](const std::string& what, const std::string& why) {
         if (passed_over.size() < passed_over_listed)
@@ -169,6 +171,8 @@ std::vector<std::string> unpack_archive(const fs::path& archive_path, const fs::
             note(relative.string(), archive_entry_filetype(entry) == AE_IFLNK ? "a symbolic link" : "not a file");
             continue;
         }
+        if (!written_files.insert(relative).second)
+            note(relative.string(), "given twice in the archive: the last one is taken");
         fs::create_directories((into / relative).parent_path());
         std::ofstream out(into / relative, std::ios::binary);
         for (la_ssize_t n; (n = archive_read_data(reader.get(), buffer, sizeof buffer)) != 0;) {

@@ -17,6 +17,7 @@
 
 #include <sys/syscall.h>
 #include <sys/wait.h>
+#include <sched.h>
 #include <unistd.h>
 
 namespace grader {
@@ -40,6 +41,30 @@ TEST(Process, CapturesStdoutAndStderrAndTheExitCode)
     EXPECT_EQ(r.status.code, 3);
     EXPECT_EQ(r.status.describe(), "exited with code 3");
     EXPECT_FALSE(r.succeeded());
+}
+
+// A timed program starts on any CPU, and is moved to the one it is timed on once it waits for its
+// blocks (run/timed_comparison.hpp): every thread of it, as the kernel then says.
+TEST(Process, AChildMovedToOneCPURunsThereOnly)
+{
+    cpu_set_t allowed;
+    CPU_ZERO(&allowed);
+    ASSERT_EQ(sched_getaffinity(0, sizeof allowed, &allowed), 0);
+    int last = -1;
+    for (int cpu = 0; cpu < CPU_SETSIZE; ++cpu)
+        if (CPU_ISSET(cpu, &allowed))
+            last = cpu;
+    Child child = Child::spawn(shell("sleep 30"));
+    ASSERT_TRUE(child.run_only_on(last));
+    std::ifstream status("/proc/" + std::to_string(child.program_pid()) + "/status");
+    std::string line, cpus;
+    while (std::getline(status, line))
+        if (line.rfind("Cpus_allowed_list:", 0) == 0)
+            cpus = line.substr(line.find_first_not_of(" \t", 18));
+    EXPECT_EQ(cpus, std::to_string(last));
+    child.kill_group();
+    child.wait();
+    EXPECT_FALSE(child.run_only_on(last)) << "an ended child is moved nowhere";
 }
 
 TEST(Process, AHangIsKilledAtTheWallClockLimitWithItsChildren)
@@ -298,7 +323,9 @@ TEST(GraphicsEnvironment, ShadersCompileQuicklyButWhereFramesAreTimed)
     EXPECT_TRUE(has(untimed, "GALLIVM_PERF=nopt"));
     EXPECT_TRUE(has(untimed, "MESA_SHADER_CACHE_DISABLE=true"));
     EXPECT_TRUE(has(untimed, malloc_in_huge_pages));
+    EXPECT_TRUE(has(untimed, "LP_NATIVE_VECTOR_WIDTH=128") || std::getenv("LP_NATIVE_VECTOR_WIDTH"));
     std::vector<std::string> const timed = timed_graphics_environment(untimed);
+    EXPECT_FALSE(has(timed, "LP_NATIVE_VECTOR_WIDTH=128")) << "a timed frame as wide as the driver makes it";
     EXPECT_FALSE(has(timed, "GALLIVM_PERF=nopt"));
     EXPECT_TRUE(has(timed, "MESA_SHADER_CACHE_DISABLE=true"));
     EXPECT_FALSE(has(timed, malloc_in_huge_pages)) << "a timed program's pages as by default";
@@ -327,6 +354,18 @@ TEST(GraphicsEnvironment, AnUntimedProgramsHeapIsInHugePages)
     CommandResult const r = run_command(options, 10, 1024);
     ASSERT_FALSE(r.output.empty());
     EXPECT_GT(std::stoi(r.output), 0) << r.output;
+}
+
+// The tunables as glibc read them (a misspelt one is ignored without a word): the heap in huge
+// pages, and grown 16 MiB at a time, so that whole 2 MiB pieces of it are there to be huge pages.
+TEST(GraphicsEnvironment, AnUntimedProgramsHeapGrowsInWholeHugePages)
+{
+    SpawnOptions options = shell("/lib64/ld-linux-x86-64.so.2 --list-tunables");
+    std::vector<std::string> const environment = graphics_environment();
+    options.environment.insert(options.environment.end(), environment.begin(), environment.end());
+    CommandResult const r = run_command(options, 10, 1 << 16);
+    EXPECT_NE(r.output.find("glibc.malloc.hugetlb: 0x1 "), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("glibc.malloc.top_pad: 0x1000000 "), std::string::npos) << r.output;
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // A class's builds shared by content (grade --cache, which grader batch gives every student): a
 // file handed in twice is compiled once, in the sandbox, and a file that differs by one byte is
 // never given another's object or test program: it scores as it does with no cache at all.
+#include "run/run_test_program.hpp"
 #include "support/grader_fixture.hpp"
 
 #include <gtest/gtest.h>
@@ -182,13 +183,13 @@ TEST(SharedBuilds, NoConfinedGradingIsGivenWhatACompileThatSawMoreMade)
 }
 
 // The reference's programs, the grader's own code, keep their compiled shaders in a shared cache
-// (reference-shaders/): the class's later gradings find them compiled. No student's program is
+// (reference-shaders-KEY/, one for each GL environment): the class's later gradings find them compiled. No student's program is
 // given Mesa's cache, nor sees the folder: mallory's normals.cpp, whose renders run in her own
 // process, gives up (no normals at all) wherever it could read or fill it.
 TEST(SharedBuilds, TheReferencesShadersAreKeptForTheClassAndNoStudentsProgramSeesThem)
 {
     fs::path const cache = fresh_folder("cache") / "builds";
-    fs::path const kept = cache / "reference-shaders" / "mesa_shader_cache";
+    fs::path const kept = cache / reference_shaders_folder() / "mesa_shader_cache";
     std::vector<std::string> const exercises = {"phong", "normals"};
     fs::path const alice = copy_of_solutions(), mallory = copy_of_solutions();
     write_file(mallory / "normals.cpp",
@@ -273,7 +274,7 @@ TEST(SharedBuilds, GradingsAtOnceOnOneCacheEachGetTheirOwnFiles)
     }
     std::map<std::string, bool> const found = from_cache(grade(bob, exercises, options("bob", true)).report);
     EXPECT_TRUE(found.at("bresenham") && found.at("matrices")) << "what the three stored is found";
-    EXPECT_TRUE(fs::exists(cache / "reference-shaders" / "mesa_shader_cache" / "index")) << "phong's references' shaders";
+    EXPECT_TRUE(fs::exists(cache / reference_shaders_folder() / "mesa_shader_cache" / "index")) << "phong's references' shaders";
     for (fs::path const& made : {cache.parent_path(), alice, bob, carol})
         fs::remove_all(made);
 }

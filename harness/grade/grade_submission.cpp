@@ -390,7 +390,8 @@ std::vector<std::string> drawn_in_its_own_thread(std::vector<std::string> enviro
 // and the reference's in two processes, so that the grader's own parallel work does not weigh on
 // either.
 void run_timed_tests(InProgress& e, const ExerciseSpec& spec, const RubricExercise& rubric,
-                     const ExerciseToolchain& tools, const fs::path& reference_dir, ProgramTurns& turns)
+                     const ExerciseToolchain& tools, const fs::path& reference_dir, ProgramTurns& turns,
+                     const fs::path& timed_lock)
 {
     if (!e.ready)
         return;
@@ -436,6 +437,7 @@ void run_timed_tests(InProgress& e, const ExerciseSpec& spec, const RubricExerci
         settings.settled = [&](const std::vector<TimedBlock>& blocks) {
             return timed_blocks_earn_full_marks(spec, test, blocks);
         };
+        settings.take_turn = [&] { return timed_lock.empty() ? FileLock() : FileLock(timed_lock); };
         auto const start = Clock::now();
         ProgramTurns::Turn const turn = turn_of(spec, turns);
         Limits limits = rubric.limits;  // a block's CPU time, where the speed test bounds it more tightly
@@ -593,7 +595,7 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
             cache.emplace(folder, harness + view, options.build_cache_bytes);
             confinement.masked.push_back(folder);
             if (shared)
-                reference_shader_cache = folder / "reference-shaders";
+                reference_shader_cache = folder / reference_shaders_folder();
         } catch (std::exception const& e) {  // a cache only saves time: the grading goes on without
             report.notes.push_back(std::string(e.what()) + "; every file was compiled");
         }
@@ -641,14 +643,14 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
         for (std::thread& w : workers)
             w.join();
 
-        // phase 2, one at a time: the timed tests alone
-        bool const timed = std::any_of(group.begin(), group.end(), [&](std::size_t k) { return !tests_of(*chosen[k], true).empty(); });
-        FileLock const alone = timed && !options.timed_lock.empty() ? FileLock(options.timed_lock) : FileLock();
+        // phase 2, one at a time: the timed tests alone (each timed while this grader holds the
+        // timed lock, its programs started before: run/timed_comparison.hpp)
         for (std::size_t k : group) {
             RubricExercise const& exercise = *chosen[k];
             try {
                 run_timed_tests(progress[k], *find_exercise(exercise.name), exercise,
-                                toolchain.exercises.at(exercise.name), reference_dir / exercise.name, turns);
+                                toolchain.exercises.at(exercise.name), reference_dir / exercise.name, turns,
+                                options.timed_lock);
             } catch (std::exception const& e) {
                 report.exercises[k] = harness_failure(exercise, e.what());
                 failed[k] = true;

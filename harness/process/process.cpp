@@ -160,12 +160,6 @@ int start_child(void* argument)
     close_inherited_descriptors(last + 1);
 
     every_signal_at_its_default();
-    if (options.cpu >= 0) {
-        cpu_set_t one;
-        CPU_ZERO(&one);
-        CPU_SET(options.cpu, &one);
-        sched_setaffinity(0, sizeof one, &one);
-    }
     set_limit(RLIMIT_CORE, 0);
     if (options.limits.cpu_seconds > 0)
         set_limit(RLIMIT_CPU, rlim_t(options.limits.cpu_seconds + 0.999));
@@ -470,6 +464,40 @@ ExitStatus Child::wait()
             status_ = ExitStatus{true, SIGKILL, 0};
     }
     return *status_;
+}
+
+bool Child::run_only_on(int cpu)
+{
+    pid_t const program = program_pid();
+    if (program <= 0 || status_)
+        return false;
+    cpu_set_t one;
+    CPU_ZERO(&one);
+    CPU_SET(cpu, &one);
+    std::vector<pid_t> moved;
+    // a thread started while the others moved (by one not moved yet) is found by the next pass
+    for (int pass = 0; pass < 4; ++pass) {
+        DIR* const tasks = opendir(("/proc/" + std::to_string(program) + "/task").c_str());
+        if (!tasks)
+            return false;
+        bool found = false, all = true;
+        while (dirent const* entry = readdir(tasks)) {
+            pid_t const thread = pid_t(std::atoi(entry->d_name));
+            if (thread <= 0 || std::find(moved.begin(), moved.end(), thread) != moved.end())
+                continue;
+            found = true;
+            if (sched_setaffinity(thread, sizeof one, &one) == 0 || errno == ESRCH)  // or it has just ended
+                moved.push_back(thread);
+            else
+                all = false;
+        }
+        closedir(tasks);
+        if (!all)
+            return false;
+        if (!found)
+            return true;
+    }
+    return false;
 }
 
 pid_t Child::program_pid()

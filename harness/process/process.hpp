@@ -45,7 +45,6 @@ struct SpawnOptions {
     // run_command: seconds added to its wall-clock limit, asked again as it runs (grader batch: the
     // time a submission's grader waited for another's turn)
     std::function<double()> more_wall_seconds;
-    int cpu = -1;                            // run on this CPU only (the timed programs share one), or any
     std::vector<std::pair<int, int>> pass;   // (a descriptor of the grader's, the number the child gets it as),
                                              // numbers 3 and 4 without observation_pipe, else 7 and up
     bool bubblewrap = false;                 // argv runs bubblewrap: it reports a signal n as the exit
@@ -85,6 +84,9 @@ public:
     double cpu_seconds();
     double waiting_seconds();
     pid_t program_pid();  // the process that runs argv's program (bubblewrap's child), 0 until known
+    // Every thread of the program on this CPU only, from now on (a timed program, once it waits for
+    // its blocks); false when some could not be moved.
+    bool run_only_on(int cpu);
 
     std::optional<ExitStatus> try_wait();  // non-blocking
     ExitStatus wait();
@@ -135,9 +137,11 @@ std::vector<std::string> minimal_environment(const std::vector<std::string>& kee
 
 // A variable for the environment of a program whose time is not measured: its malloc's heap in
 // transparent huge pages (glibc's tunable), half the page faults of a program that allocates much
-// (LLVM compiling shaders, the grader reading observations). Never a timed program's: a huge
+// (LLVM compiling shaders, the grader reading observations), and grown 16 MiB at a time (top_pad:
+// the kernel gives huge pages only to whole 2 MiB pieces of it, and glibc's default of 128 KiB
+// makes few of them; a fifth to a third fewer faults again). Never a timed program's: a huge
 // page's fault may wait for the kernel to compact memory, time that is not the program's work.
-inline constexpr char const* malloc_in_huge_pages = "GLIBC_TUNABLES=glibc.malloc.hugetlb=1";
+inline constexpr char const* malloc_in_huge_pages = "GLIBC_TUNABLES=glibc.malloc.hugetlb=1:glibc.malloc.top_pad=16777216";
 
 // How long the calling thread has waited for a CPU while it could run (0 where the kernel does not
 // say): a grader starved by a busy machine reads its children's pipes late, and they wait for it.

@@ -250,25 +250,37 @@ SpawnOptions test_program_spawn(const std::filesystem::path& executable, const s
 }
 
 constexpr char const* quick_shader_compiles = "GALLIVM_PERF=nopt";
+constexpr char const* narrow_shader_vectors = "LP_NATIVE_VECTOR_WIDTH=128";
 
 std::vector<std::string> graphics_environment()
 {
     std::vector<std::string> environment = {"MESA_SHADER_CACHE_DISABLE=true", malloc_in_huge_pages};
     for (char const* name : {"GRADER_GL_BACKEND", "LIBGL_ALWAYS_SOFTWARE", "GALLIUM_DRIVER", "LP_NUM_THREADS", "GALLIVM_PERF",
-                             "MESA_LOADER_DRIVER_OVERRIDE", "__EGL_VENDOR_LIBRARY_FILENAMES", "__GLX_VENDOR_LIBRARY_NAME"})
+                             "LP_NATIVE_VECTOR_WIDTH", "MESA_LOADER_DRIVER_OVERRIDE", "__EGL_VENDOR_LIBRARY_FILENAMES",
+                             "__GLX_VENDOR_LIBRARY_NAME"})
         if (char const* value = std::getenv(name))
             environment.push_back(std::string(name) + "=" + value);
     if (!std::getenv("GALLIVM_PERF"))
         environment.push_back(quick_shader_compiles);
+    if (!std::getenv("LP_NATIVE_VECTOR_WIDTH"))
+        environment.push_back(narrow_shader_vectors);
     return environment;
 }
 
 std::vector<std::string> timed_graphics_environment(std::vector<std::string> environment)
 {
-    for (char const* untimed_only : {quick_shader_compiles, malloc_in_huge_pages})
+    for (char const* untimed_only : {quick_shader_compiles, narrow_shader_vectors, malloc_in_huge_pages})
         environment.erase(std::remove(environment.begin(), environment.end(), std::string(untimed_only)),
                           environment.end());
     return environment;
+}
+
+std::string reference_shaders_folder()
+{
+    std::string environment;
+    for (std::string const& variable : graphics_environment())
+        environment += variable + "\n";
+    return "reference-shaders-" + text_key(environment);
 }
 
 std::vector<std::string> keeping_compiled_shaders(std::vector<std::string> environment,

@@ -87,13 +87,21 @@ ProgramRun run_test_program(const std::filesystem::path& executable, const std::
 // llvmpipe's shaders compiled without LLVM's optimisation passes (GALLIVM_PERF=nopt, unless the
 // grader's own environment sets GALLIVM_PERF): llvmpipe compiles each program at its first draw,
 // and that costs about 40 % less, where a 64x64 frame drawn after it costs a tenth of a
-// millisecond more (README, "GLSL"); and malloc's heap in transparent huge pages
-// (malloc_in_huge_pages: LLVM's compiles fault in half as many pages, a GL program costs about
-// a tenth less CPU time).
+// millisecond more (README, "GLSL"); in vectors of 4 floats, not the 8 of AVX
+// (LP_NATIVE_VECTOR_WIDTH=128: the same pixels and values, bit for bit, for the solutions and
+// every committed reference image; phong's program 16 % less CPU time, env_mapping's 10 %,
+// tangent_space's and uv_grid's 8 %: LLVM generates less code); and malloc's heap in transparent
+// huge pages (malloc_in_huge_pages: LLVM's compiles fault in half as many pages, a GL program
+// costs about a tenth less CPU time).
 std::vector<std::string> graphics_environment();
 // The same for a program whose frames are timed (a speed test, a chart's cost of a frame): the
-// shaders optimised as the driver does by default, and malloc's pages as by default.
+// shaders optimised and as wide as the driver makes them by default, and malloc's pages as by
+// default.
 std::vector<std::string> timed_graphics_environment(std::vector<std::string> environment);
+// The name of the folder, in a class's build cache, of the references' compiled shaders: one for
+// each graphics_environment() (Mesa keys its entries by the driver's build and GALLIVM_PERF
+// alone: code made for another vector width would run).
+std::string reference_shaders_folder();
 // The same with Mesa's shader cache on, in `folder` (none: unchanged), for the reference's programs
 // alone, the grader's own code: their shaders are the same for every submission, and a class's
 // later references find them compiled. Never a student's program: it could read the reference's

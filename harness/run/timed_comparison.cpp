@@ -195,9 +195,9 @@ private:
     double cpu_start_ = 0, waiting_start_ = 0, other_cpu_start_ = 0;
 };
 
-// The CPU both programs run on: the same one, so that they are timed on the same core, whatever
-// the machine does to each of its cores (a virtual machine's host may slow one down and count it
-// as the program's time). The last one the grader may use.
+// The CPU both programs are timed on: the same one, so that they are timed on the same core,
+// whatever the machine does to each of its cores (a virtual machine's host may slow one down and
+// count it as the program's time). The last one the grader may use; -1 where none is known.
 int shared_cpu()
 {
     cpu_set_t allowed;
@@ -239,7 +239,6 @@ TestRun run_timed_test(const TimedProgram& student, const TimedProgram& referenc
         arguments.insert(arguments.end(), timed.begin(), timed.end());
         SpawnOptions options = test_program_spawn(program.executable, arguments, limits, program.options,
                                                   limits.time_s * 10 + 1);
-        options.cpu = cpu;
         return options;
     };
     SpawnOptions const student_options = spawn_options(student);
@@ -310,24 +309,39 @@ TestRun run_timed_test(const TimedProgram& student, const TimedProgram& referenc
         run.unfinished = block;
     };
 
-    // warm up at the blocks' size, two blocks of each kind, the reference's first: the first blocks
-    // of each program pay for its buffers and pages
-    double a = 0, b = 0;
+    // warm up at the blocks' size, the reference's first: the first blocks of each program pay for
+    // its buffers and pages (and a GL program's, for compiling its shaders at the first draw)
     std::uint32_t const count = settings.inputs_per_block;
-    std::vector<std::uint64_t> warm_up_seeds;
-    for (int k = 0; k < 4; ++k)
-        warm_up_seeds.push_back(seed_of_round(k));
-    for (std::uint64_t seed : warm_up_seeds) {
-        if (auto failure = block(theirs, yours, seed, count, a, b))
-            return fail(*failure, "warming up");
-        reference_took(seed, a);
-    }
-    for (std::uint64_t seed : warm_up_seeds)
-        if (auto failure = block(yours, theirs, seed, count, a, b)) {
-            if (failure->outcome == TestRun::Outcome::timeout)
-                unfinished(seed, count);
-            return fail(*failure, "warming up");
+    auto warm_up = [&](int blocks_of_each_kind) -> std::optional<Failure> {
+        double a = 0, b = 0;
+        std::vector<std::uint64_t> seeds;
+        for (int k = 0; k < 2 * blocks_of_each_kind; ++k)
+            seeds.push_back(seed_of_round(k));
+        for (std::uint64_t seed : seeds) {
+            if (auto failure = block(theirs, yours, seed, count, a, b))
+                return failure;
+            reference_took(seed, a);
         }
+        for (std::uint64_t seed : seeds)
+            if (auto failure = block(yours, theirs, seed, count, a, b)) {
+                if (failure->outcome == TestRun::Outcome::timeout)
+                    unfinished(seed, count);
+                return failure;
+            }
+        return std::nullopt;
+    };
+    if (auto failure = warm_up(2))  // where they started
+        return fail(*failure, "warming up");
+    FileLock const turn = settings.take_turn ? settings.take_turn() : FileLock();
+    if (cpu >= 0)
+        for (Side* side : {&theirs, &yours})
+            if (!side->child.run_only_on(cpu))
+                return fail(Failure{side->child.try_wait() ? TestRun::Outcome::crashed : TestRun::Outcome::error,
+                                    side->name + (side->child.try_wait() ? " ended (" + side->child.try_wait()->describe() + ")"
+                                                                         : " could not be moved to the CPU it is timed on")},
+                            "warming up");
+    if (auto failure = warm_up(1))  // on the CPU they are timed on, their caches its
+        return fail(*failure, "warming up");
 
     std::vector<double> ratios;
     std::string reference_answer;  // when the reference goes first: its outputs, until the sample is chosen

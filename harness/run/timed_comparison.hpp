@@ -1,7 +1,10 @@
 // Stage 2 for a timed test: the student's test program and the reference's run side by side, each
 // in a process of its own (the student's confined, and alone in it: it may start no other
 // process or thread where the grader is root), and do the same blocks of work in turn, the order
-// alternating from round to round. The grader draws each block's inputs (a fresh seed) when it
+// alternating from round to round. Both start, and do their warm-up blocks, on any CPU, the two at
+// once (their start is most of a GL program's cost: its context, its shaders); then the grader
+// takes its turn (graders side by side time one at a time), moves both to the one CPU they are
+// timed on, warms each up once more there, and times the rounds. The grader draws each block's inputs (a fresh seed) when it
 // sends the block, takes each block's CPU time from the kernel's accounting of the process,
 // receives all of the block's outputs, and keeps a sample of the student's, chosen after the
 // block, with the reference's outputs for the same inputs, for the judge to check
@@ -10,6 +13,7 @@
 // time is what each process used, however long it waited for a CPU.
 #pragma once
 
+#include "process/file_lock.hpp"
 #include "run/run_test_program.hpp"
 
 #include <filesystem>
@@ -37,6 +41,9 @@ struct TimedSettings {
     // the points, only cost time. A ratio near a bound, or between them, is timed in all rounds.
     int settle_after_rounds = 8;
     std::function<bool(const std::vector<TimedBlock>&)> settled;
+    // the turn at timing, held from the first timed warm-up to the end (grader batch: a file's
+    // lock); none: the programs are timed as soon as they have started
+    std::function<FileLock()> take_turn;
 };
 
 // The timed test's run: completed with its blocks, or why not.

@@ -70,7 +70,7 @@ TEST(TimedTurns, BothProgramsStartBeforeTheTurnAndAreTimedOnOneCPUInIt)
     bool second_arrived_while_first_held_it = false;
     std::size_t programs_when_both_were_ready = 0;
     std::vector<std::vector<std::string>> cpus_in_the_rounds(2);
-    std::vector<std::pair<double, double>> held(2);  // when each held the turn, since the start
+    std::vector<std::pair<double, double>> held(2);  // when each took the turn, and timed its last block
     auto const start = std::chrono::steady_clock::now();
     auto since_start = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
 
@@ -97,17 +97,16 @@ TEST(TimedTurns, BothProgramsStartBeforeTheTurnAndAreTimedOnOneCPUInIt)
             }
             return turn;
         };
-        settings.wrong_answers = [&, which](const TimedBlock&) {
+        settings.wrong_answers = [&, which](const TimedBlock&) {  // after each timed block, the turn held
             std::lock_guard<std::mutex> hold(m);
             if (cpus_in_the_rounds[which].empty())
                 cpus_in_the_rounds[which] = childrens_cpus();
+            held[which].second = since_start();
             return false;
         };
         Limits limits;
         std::string output;
         run = run_timed_test(program, program, "speed", limits, settings, output);
-        std::lock_guard<std::mutex> hold(m);
-        held[which].second = since_start();
     };
     TestRun first, second;
     std::thread a(timed, 0, std::ref(first)), b(timed, 1, std::ref(second));
@@ -121,7 +120,7 @@ TEST(TimedTurns, BothProgramsStartBeforeTheTurnAndAreTimedOnOneCPUInIt)
                                                        "while the first held the turn";
     EXPECT_EQ(programs_when_both_were_ready, 4u) << "the programs of both tests run before either is timed";
     auto const [earlier, later] = held[0].first < held[1].first ? std::pair(held[0], held[1]) : std::pair(held[1], held[0]);
-    EXPECT_LE(earlier.second, later.first) << "the two held the turn at once";
+    EXPECT_LE(earlier.second, later.first) << "one timed a block while the other held the turn";
     for (int which : {0, 1}) {
         // in its rounds: its two programs on the one CPU; the other test's (when they are still
         // running: waiting for the turn) on any CPU

@@ -370,7 +370,7 @@ add_library(grader_core STATIC
   images/png_files.cpp images/compare_images.cpp build/build_shader_program.cpp report/render_images.cpp
   references/make_references.cpp
   charts/chart.cpp charts/failing_methods.cpp charts/noise.cpp charts/label_placement.cpp charts/write_charts.cpp charts/measure.cpp charts/families.cpp
-  grade/grade_submission.cpp grade/exercise_input_key.cpp grade/program_turns.cpp
+  grade/grade_submission.cpp grade/exercise_input_key.cpp grade/program_turns.cpp grade/stub_results.cpp
   batch/submissions.cpp batch/earlier_names.cpp batch/unpack_archive.cpp batch/content_key.cpp batch/progress.cpp batch/score_changes.cpp
   batch/grade_class.cpp batch/rescore.cpp batch/student_problems.cpp batch/class_summary.cpp batch/class_report_html.cpp batch/write_archive.cpp
   batch/merge_shards.cpp batch/student_outcome_json.cpp batch/class_speed_chart.cpp lms/gradescope_package.cpp lms/release_kit.cpp lms/grading_files.cpp files/text_files.cpp files/clear_way.cpp files/strict_json.cpp files/csv.cpp

@@ -239,6 +239,85 @@ TEST(SharedBuilds, TheReferencesShadersAreKeptForTheClassAndNoStudentsProgramSee
         fs::remove_all(made);
 }
 
+// An exercise whose files are the stubs as handed out is graded on the public cases under any
+// seed: the same results for every student, graded once for the class (grade/stub_results.hpp).
+// alice grades the stubs of barycentric, scanline and phong; bob, the same files, takes all three,
+// images too, nothing run; carol's bresenham.cpp has a comment added: her scanline (whose speed
+// test runs her own bresenham.cpp) is graded, her barycentric and phong taken. An entry that does
+// not read back whole goes, and its exercise is graded (and stored again); with no cache shared,
+// nothing is taken.
+TEST(SharedBuilds, AnUntouchedStubIsGradedOnceForTheClassAndNoOtherFileIs)
+{
+    fs::path const root = fresh_folder("stubs");
+    fs::path const cache = root / "builds";
+    std::vector<std::string> const exercises = {"barycentric", "scanline", "phong"};
+    auto stubs_of = [&](const std::string& student) {
+        fs::copy(repository() / "exercises", root / student, fs::copy_options::recursive);
+        return root / student;
+    };
+    fs::path const alice = stubs_of("alice"), bob = stubs_of("bob"), carol = stubs_of("carol"), dave = stubs_of("dave");
+    write_file(carol / "bresenham.cpp", read_file(carol / "bresenham.cpp") + "\n// carol's own\n");
+    auto options = [&](const std::string& student) {
+        return std::vector<std::string>{"--cache", cache.string(), "--sandbox", "auto", "--seed", student, "--out",
+                                        (root / ("out-" + student)).string()};
+    };
+    auto kept = [](const nlohmann::json& report) {
+        std::map<std::string, bool> by_exercise;
+        for (auto const& e : report["exercises"])
+            by_exercise[e["name"]] = e["kept"].get<bool>() && e["kept_from_the_class"].get<bool>();
+        return by_exercise;
+    };
+    auto notes = [](const GraderRun& run) { return run.report["notes"].dump(); };
+
+    GraderRun const first = grade(alice, exercises, options("alice"));
+    ASSERT_EQ(first.exit_code, 0) << first.output;
+    EXPECT_EQ(first.report["score"], 0) << first.output;
+    for (auto const& [exercise, taken] : kept(first.report))
+        EXPECT_FALSE(taken) << exercise << ": none stored yet";
+    std::size_t stored = 0;
+    for (auto const& entry : fs::directory_iterator(cache / "stub-results"))
+        stored += entry.is_directory() && entry.path().filename().string()[0] != '.';
+    EXPECT_EQ(stored, 3u);
+
+    GraderRun const second = grade(bob, exercises, options("bob"));
+    for (auto const& [exercise, taken] : kept(second.report))
+        EXPECT_TRUE(taken) << exercise << "\n" << second.output;
+    EXPECT_EQ(scores(second.report), scores(first.report));
+    EXPECT_NE(notes(second).find("graded once for the class"), std::string::npos) << notes(second);
+    EXPECT_NE(second.output.find("(kept: the stubs as handed out, graded once for the class)"), std::string::npos) << second.output;
+    int images = 0;
+    for (auto const& t : exercise_of(second.report, "phong")["tests"])
+        if (t.contains("render")) {
+            fs::path const mine = root / "out-bob" / "images" / "phong" / (t["name"].get<std::string>() + ".student.png");
+            ASSERT_TRUE(fs::is_regular_file(mine)) << mine;
+            EXPECT_EQ(read_file(mine), read_file(root / "out-alice" / "images" / "phong" / mine.filename()));
+            ++images;
+        }
+    EXPECT_GT(images, 5);
+
+    GraderRun const third = grade(carol, exercises, options("carol"));
+    std::map<std::string, bool> const carols = kept(third.report);
+    EXPECT_TRUE(carols.at("barycentric") && carols.at("phong")) << third.output;
+    EXPECT_FALSE(carols.at("scanline")) << "its speed test runs her own bresenham.cpp, not the stub";
+    EXPECT_EQ(scores(third.report), scores(first.report));
+
+    for (auto const& entry : fs::directory_iterator(cache / "stub-results"))
+        if (read_file(entry.path() / "report.json").find("\"phong\"") != std::string::npos)
+            write_file(entry.path() / "report.json", read_file(entry.path() / "report.json").substr(0, 100));
+    GraderRun const fourth = grade(dave, exercises, options("dave"));
+    EXPECT_FALSE(kept(fourth.report).at("phong")) << "what does not read back is graded";
+    EXPECT_TRUE(kept(fourth.report).at("barycentric"));
+    EXPECT_EQ(scores(fourth.report), scores(first.report));
+    GraderRun const fifth = grade(dave, exercises, options("erin"));
+    EXPECT_TRUE(kept(fifth.report).at("phong")) << "stored again by dave's grading\n" << fifth.output;
+
+    GraderRun const alone = grade(bob, exercises, {"--no-cache", "--sandbox", "auto", "--seed", "bob", "--out", ""});
+    for (auto const& [exercise, taken] : kept(alone.report))
+        EXPECT_FALSE(taken) << exercise << ": no cache, nothing shared";
+    EXPECT_EQ(scores(alone.report), scores(first.report));
+    fs::remove_all(root);
+}
+
 // Two gradings of one class at once (two batches, or a batch and a `grade --cache`) share the
 // cache's folder: alice and bob hand in the same files, whose entries both store and find at the
 // same moment, and carol's bresenham.cpp differs by one byte. Started together, on an empty cache

@@ -8,6 +8,7 @@
 #include "files/whole_file.hpp"
 #include "grade/exercise_input_key.hpp"
 #include "grade/program_turns.hpp"
+#include "grade/stub_results.hpp"
 #include "cases/seed.hpp"
 #include "images/png_files.hpp"
 #include "catalog/catalog.hpp"
@@ -535,9 +536,12 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
     // the reference's runs on the drawn inputs, and its timed runs: the grader's, seen by no one
     cases::set_seed(0);
     std::string untouched;  // the stubs as handed out: nothing of the student's to draw cases against
-    for (const RubricExercise* exercise : chosen) {
+    std::vector<bool> is_a_stub(chosen.size());  // and the same results for every student (stub_results.hpp)
+    for (std::size_t k = 0; k < chosen.size(); ++k) {
+        const RubricExercise* exercise = chosen[k];
         ExerciseSpec const& spec = *find_exercise(exercise->name);
-        bool const stubs = !options.seed.empty() && handed_out_untouched(spec, options.source_dir, toolchain.repository / "exercises");
+        is_a_stub[k] = handed_out_untouched(spec, options.source_dir, toolchain.repository / "exercises");
+        bool const stubs = !options.seed.empty() && is_a_stub[k];
         cases::set_exercise_seed(exercise->name, stubs ? 0 : drawing_seed(options.seed, spec, options.source_dir,
                                                                           toolchain.repository / "solutions"));
         if (stubs)
@@ -580,6 +584,7 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
     // handed to a grading that sees less.
     std::optional<BuildCache> cache;
     fs::path reference_shader_cache;  // in a shared cache: the reference's compiled shaders, for the class's next gradings
+    fs::path stub_results;            // and the untouched stubs' results (grade/stub_results.hpp)
     if (!options.no_build_cache) {
         bool const shared = !options.build_cache.empty() && options.isolation != Isolation::none;
         if (!options.build_cache.empty() && !shared)
@@ -594,11 +599,26 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
         try {
             cache.emplace(folder, harness + view, options.build_cache_bytes);
             confinement.masked.push_back(folder);
-            if (shared)
+            if (shared) {
                 reference_shader_cache = folder / reference_shaders_folder();
+                stub_results = folder / "stub-results";
+            }
         } catch (std::exception const& e) {  // a cache only saves time: the grading goes on without
             report.notes.push_back(std::string(e.what()) + "; every file was compiled");
         }
+    }
+    if (!stub_results.empty()) {
+        std::string names;
+        for (std::size_t k = 0; k < chosen.size(); ++k)
+            if (is_a_stub[k] && !kept[k])
+                if (std::optional<ExerciseResult> stored = stored_stub_results(stub_results, chosen[k]->name, input_keys[k]);
+                    stored && may_be_kept(*stored, *chosen[k])) {
+                    kept[k] = std::move(stored);
+                    names += (names.empty() ? "" : ", ") + chosen[k]->name;
+                }
+        if (!names.empty())
+            report.notes.push_back(names + ": the stubs as handed out, graded once for the class (the same files, "
+                                           "cases and grader for every student): their results taken, nothing run");
     }
     fs::path const reference_dir = work_dir / ".references";
     fs::create_directories(reference_dir);
@@ -671,6 +691,8 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
             }
         }
         report.exercises[k].input_key = input_keys[k];
+        if (!stub_results.empty() && is_a_stub[k] && !kept[k] && !failed[k] && may_be_kept(report.exercises[k], exercise))
+            store_stub_results(stub_results, report.exercises[k], png);
         if (options.on_exercise_graded)
             options.on_exercise_graded(report.exercises[k]);
     }

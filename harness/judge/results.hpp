@@ -65,6 +65,8 @@ struct ExerciseResult {
     std::vector<TestResult> tests;
     std::string input_key;  // what decided these results (grade/exercise_input_key.hpp)
     bool kept = false;      // taken from an earlier report, nothing run (grade --reuse)
+    bool kept_from_the_class = false;  // and that report another grading's: the stubs as handed out,
+                                       // graded once for a class (grade/stub_results.hpp)
 };
 
 struct Report {

@@ -68,7 +68,8 @@ ojson json_report(const Report& report)
                              {"run", {{"seconds", e.run_seconds}, {"starts", e.program_starts}, {"output", e.program_output}}},
                              {"tests", tests},
                              {"input_key", e.input_key},
-                             {"kept", e.kept}});
+                             {"kept", e.kept},
+                             {"kept_from_the_class", e.kept_from_the_class}});
         if (e.graphics)
             exercises.back()["graphics"] = {
                 {"backend", e.graphics->backend}, {"renderer", e.graphics->renderer}, {"version", e.graphics->version}};
@@ -172,6 +173,8 @@ ExerciseResult exercise_from(const StrictJson& j)
         e.input_key = j.get<std::string>("input_key");
     if (j.has("kept"))
         e.kept = j.get<bool>("kept");
+    if (j.has("kept_from_the_class"))
+        e.kept_from_the_class = j.get<bool>("kept_from_the_class");
     if (j.has("graphics")) {
         StrictJson const g = j["graphics"];
         e.graphics = GraphicsContext{g.get<std::string>("backend"), g.get<std::string>("renderer"), g.get<std::string>("version")};

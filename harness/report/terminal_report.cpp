@@ -90,7 +90,9 @@ void print_exercise_line(std::FILE* out, const ExerciseResult& e, const Terminal
     bool const full = e.score == e.max_score;
     std::string const summary =
         (e.status == ExerciseStatus::graded ? fmt::format("{} of {} tests passed", passed, e.tests.size()) : e.message) +
-        (e.kept ? " (kept: unchanged since the earlier report)" : "");
+        (e.kept_from_the_class ? " (kept: the stubs as handed out, graded once for the class)"
+         : e.kept              ? " (kept: unchanged since the earlier report)"
+                               : "");
     fmt::print(out, "{:<13} {} {}\n", e.name,
                paint(style, (full ? fg(fmt::terminal_color::green) : fg(fmt::terminal_color::red)) | fmt::emphasis::bold,
                      fmt::format("{:>7}", score_text(e.score, e.max_score))),

@@ -1,0 +1,103 @@
+#include "stub_results.hpp"
+
+#include "report/report_json.hpp"
+#include "report/reports.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <random>
+
+#include <unistd.h>
+
+namespace grader {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// An input key is hexadecimal (batch/content_key.hpp): a name for a folder, nothing else.
+bool is_a_key(const std::string& key)
+{
+    return !key.empty() && key.size() <= 64 &&
+           std::all_of(key.begin(), key.end(), [](char c) { return std::isxdigit(static_cast<unsigned char>(c)); });
+}
+
+void set_image_paths(ExerciseResult& results, const fs::path& images)
+{
+    for (TestResult& test : results.tests)
+        if (test.render) {
+            std::string const base = (images / results.name / test.name).string();
+            test.render->student_path = base + ".student.png";
+            test.render->reference_path = base + ".reference.png";
+            test.render->difference_path = base + ".difference.png";
+        }
+}
+
+bool is_a_folder(const fs::path& path)
+{
+    std::error_code ec;
+    return fs::is_directory(fs::symlink_status(path, ec));
+}
+
+}  // namespace
+
+std::optional<ExerciseResult> stored_stub_results(const fs::path& folder, const std::string& exercise,
+                                                  const std::string& input_key)
+{
+    fs::path const entry = folder / input_key;
+    if (!is_a_key(input_key) || !is_a_folder(entry))
+        return std::nullopt;
+    std::optional<ExerciseResult> found;
+    try {
+        std::error_code ec;
+        if (fs::is_regular_file(fs::symlink_status(entry / "report.json", ec)))
+            if (std::optional<Report> stored = read_report(entry / "report.json"))
+                for (ExerciseResult& results : stored->exercises)
+                    if (results.name == exercise && results.input_key == input_key && stored->exercises.size() == 1)
+                        found = std::move(results);
+    } catch (std::exception const&) {  // JsonShapeError, an unreadable file: as if none
+    }
+    if (found) {
+        set_image_paths(*found, entry / "images");
+        if (!is_a_folder(entry / "images") || !is_a_folder(entry / "images" / exercise) || !has_its_images(*found))
+            found.reset();
+    }
+    if (!found) {  // a cache only saves time: what does not read back goes, and the exercise is graded
+        std::error_code ignored;
+        fs::remove_all(entry, ignored);
+        return std::nullopt;
+    }
+    found->kept = true;
+    found->kept_from_the_class = true;
+    return found;
+}
+
+void store_stub_results(const fs::path& folder, const ExerciseResult& results, const PngFiles& png)
+{
+    fs::path const entry = folder / results.input_key;
+    if (!is_a_key(results.input_key) || is_a_folder(entry))
+        return;
+    std::random_device entropy;
+    fs::path const made = folder / (".new-" + results.input_key + "-" + std::to_string(getpid()) + "-" + std::to_string(entropy()));
+    try {
+        fs::create_directories(made / "images" / results.name);
+        ExerciseResult stored = results;
+        set_image_paths(stored, made / "images");
+        for (TestResult const& test : stored.tests)
+            if (test.render) {
+                png.write(test.render->student_path, test.render->student);
+                png.write(test.render->reference_path, test.render->reference);
+                png.write(test.render->difference_path, test.render->comparison.difference);
+            }
+        Report report;
+        report.exercises.push_back(stored);
+        write_report(report, made / "report.json");
+        std::error_code ec;
+        fs::rename(made, entry, ec);  // whole or not at all; another's stored first: theirs stays
+    } catch (std::exception const&) {  // a cache only saves time
+    }
+    std::error_code ignored;
+    fs::remove_all(made, ignored);
+}
+
+}  // namespace grader

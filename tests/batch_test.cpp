@@ -368,6 +368,11 @@ TEST(Batch, LinksInASubmissionAreNotTaken)
     fs::create_symlink(repository() / "solutions/barycentric.cpp", oscar / "barycentric.cpp");
     fs::create_symlink(repository() / "solutions/shaders", oscar / "shaders");
     fs::copy_file(repository() / "solutions/bresenham.cpp", oscar / "bresenham.cpp");
+    fs::path const olga = root / "class/olga";  // 55 links: 50 listed, and the count of the others
+    fs::create_directories(olga);
+    fs::copy_file(repository() / "solutions/bresenham.cpp", olga / "bresenham.cpp");
+    for (int k = 0; k < 55; ++k)
+        fs::create_symlink("bresenham.cpp", olga / ("link" + std::to_string(k) + ".cpp"));
     GraderRun const run = run_grader({"batch", (root / "class").string(), "--out", (root / "out").string(), "--exercise",
                                       "barycentric", "--exercise", "phong", "--exercise", "bresenham"});
     ASSERT_EQ(run.exit_code, 0) << run.output;
@@ -382,6 +387,9 @@ TEST(Batch, LinksInASubmissionAreNotTaken)
         << taken;
     EXPECT_NE(summary["oscar"]["problems"].find("files skipped: barycentric.cpp (a symbolic link)"), std::string::npos)
         << summary["oscar"]["problems"];
+    nlohmann::json const olgas = read_json(root / "out/students/olga/taken.json")["passed_over"];
+    ASSERT_EQ(olgas.size(), 51u) << olgas;
+    EXPECT_EQ(olgas.back(), "and 5 more");
     fs::remove_all(root);
 }
 

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <future>
 
 #include <unistd.h>
@@ -274,10 +275,13 @@ TEST(SharedBuilds, AnUntouchedStubIsGradedOnceForTheClassAndNoOtherFileIs)
     EXPECT_EQ(first.report["score"], 0) << first.output;
     for (auto const& [exercise, taken] : kept(first.report))
         EXPECT_FALSE(taken) << exercise << ": none stored yet";
-    std::size_t stored = 0;
-    for (auto const& entry : fs::directory_iterator(cache / "stub-results"))
-        stored += entry.is_directory() && entry.path().filename().string()[0] != '.';
-    EXPECT_EQ(stored, 3u);
+    auto stored = [&] {
+        std::size_t entries = 0;
+        for (auto const& entry : fs::directory_iterator(cache / "stub-results"))
+            entries += entry.is_directory() && entry.path().filename().string()[0] != '.';
+        return entries;
+    };
+    EXPECT_EQ(stored(), 3u);
 
     GraderRun const second = grade(bob, exercises, options("bob"));
     for (auto const& [exercise, taken] : kept(second.report))
@@ -300,11 +304,19 @@ TEST(SharedBuilds, AnUntouchedStubIsGradedOnceForTheClassAndNoOtherFileIs)
     EXPECT_TRUE(carols.at("barycentric") && carols.at("phong")) << third.output;
     EXPECT_FALSE(carols.at("scanline")) << "its speed test runs her own bresenham.cpp, not the stub";
     EXPECT_EQ(scores(third.report), scores(first.report));
+    EXPECT_EQ(stored(), 3u) << "a dependent's stub is stored only with its prerequisites' stubs: one entry, "
+                               "not one for every student's bresenham.cpp (red team 42)";
 
     for (auto const& entry : fs::directory_iterator(cache / "stub-results"))
         if (read_file(entry.path() / "report.json").find("\"phong\"") != std::string::npos)
             write_file(entry.path() / "report.json", read_file(entry.path() / "report.json").substr(0, 100));
+    // what a grading killed as it stored left goes after an hour (red team 42)
+    fs::create_directories(cache / "stub-results" / ".new-left" / "images");
+    fs::create_directories(cache / "stub-results" / ".new-storing");
+    fs::last_write_time(cache / "stub-results" / ".new-left", fs::file_time_type::clock::now() - std::chrono::hours(2));
     GraderRun const fourth = grade(dave, exercises, options("dave"));
+    EXPECT_FALSE(fs::exists(cache / "stub-results" / ".new-left"));
+    EXPECT_TRUE(fs::exists(cache / "stub-results" / ".new-storing")) << "another grader's, now";
     EXPECT_FALSE(kept(fourth.report).at("phong")) << "what does not read back is graded";
     EXPECT_TRUE(kept(fourth.report).at("barycentric"));
     EXPECT_EQ(scores(fourth.report), scores(first.report));

@@ -259,17 +259,20 @@ Taken take_submission(const SubmissionSource& source, const fs::path& unpack_dir
         used.insert(*at);
     }
     std::vector<std::string> links;  // (an archive's were passed over as it was unpacked)
+    std::size_t links_unlisted = 0;
     walk(base, deepest_listed, [&](const fs::directory_entry& entry, int) {
         std::error_code ec;
         std::string const relative = entry.path().lexically_relative(base).string();
-        if (entry.is_symlink(ec) && links.size() < ignored_listed)
-            links.push_back(relative + " (a symbolic link)");
-        else if (entry.is_regular_file(ec) && !entry.is_symlink(ec) && !used.count(entry.path()))
+        if (entry.is_symlink(ec))
+            links.size() < ignored_listed ? links.push_back(relative + " (a symbolic link)") : void(++links_unlisted);
+        else if (entry.is_regular_file(ec) && !used.count(entry.path()))
             taken.ignored.push_back(relative);
         return taken.ignored.size() < ignored_listed;
     });
     std::sort(taken.ignored.begin(), taken.ignored.end());
     std::sort(links.begin(), links.end());
+    if (links_unlisted > 0)  // as an archive's list ends (batch/unpack_archive.cpp)
+        links.push_back("and " + std::to_string(links_unlisted) + " more");
     taken.passed_over.insert(taken.passed_over.end(), links.begin(), links.end());
     return taken;
 }

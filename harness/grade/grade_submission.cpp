@@ -536,12 +536,20 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
     // the reference's runs on the drawn inputs, and its timed runs: the grader's, seen by no one
     cases::set_seed(0);
     std::string untouched;  // the stubs as handed out: nothing of the student's to draw cases against
-    std::vector<bool> is_a_stub(chosen.size());  // and the same results for every student (stub_results.hpp)
+    // and those whose prerequisites' files are too: the same results for every student, in a class
+    // graded once (stub_results.hpp; a dependent's key holds its prerequisites' files, which would
+    // otherwise give it an entry for every student's own)
+    std::vector<bool> shared_stub(chosen.size());
     for (std::size_t k = 0; k < chosen.size(); ++k) {
         const RubricExercise* exercise = chosen[k];
         ExerciseSpec const& spec = *find_exercise(exercise->name);
-        is_a_stub[k] = handed_out_untouched(spec, options.source_dir, toolchain.repository / "exercises");
-        bool const stubs = !options.seed.empty() && is_a_stub[k];
+        fs::path const stub_folder = toolchain.repository / "exercises";
+        bool const stubs = !options.seed.empty() && handed_out_untouched(spec, options.source_dir, stub_folder);
+        shared_stub[k] = handed_out_untouched(spec, options.source_dir, stub_folder) &&
+                         std::all_of(spec.depends_on.begin(), spec.depends_on.end(), [&](const std::string& dependency) {
+                             ExerciseSpec const* prerequisite = find_exercise(dependency);
+                             return prerequisite && handed_out_untouched(*prerequisite, options.source_dir, stub_folder);
+                         });
         cases::set_exercise_seed(exercise->name, stubs ? 0 : drawing_seed(options.seed, spec, options.source_dir,
                                                                           toolchain.repository / "solutions"));
         if (stubs)
@@ -610,7 +618,7 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
     if (!stub_results.empty()) {
         std::string names;
         for (std::size_t k = 0; k < chosen.size(); ++k)
-            if (is_a_stub[k] && !kept[k])
+            if (shared_stub[k] && !kept[k])
                 if (std::optional<ExerciseResult> stored = stored_stub_results(stub_results, chosen[k]->name, input_keys[k]);
                     stored && may_be_kept(*stored, *chosen[k])) {
                     kept[k] = std::move(stored);
@@ -691,7 +699,7 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
             }
         }
         report.exercises[k].input_key = input_keys[k];
-        if (!stub_results.empty() && is_a_stub[k] && !kept[k] && !failed[k] && may_be_kept(report.exercises[k], exercise))
+        if (!stub_results.empty() && shared_stub[k] && !kept[k] && !failed[k] && may_be_kept(report.exercises[k], exercise))
             store_stub_results(stub_results, report.exercises[k], png);
         if (options.on_exercise_graded)
             options.on_exercise_graded(report.exercises[k]);

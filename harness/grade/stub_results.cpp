@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <chrono>
 #include <random>
 
 #include <unistd.h>
@@ -72,11 +73,28 @@ std::optional<ExerciseResult> stored_stub_results(const fs::path& folder, const 
     return found;
 }
 
+namespace {
+
+// What a grading killed as it stored left (a batch's timeout): its folder, after an hour.
+void remove_what_was_left(const fs::path& folder)
+{
+    std::error_code ec;
+    auto const hour_ago = fs::file_time_type::clock::now() - std::chrono::hours(1);
+    for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+        std::error_code ignored;
+        if (it->path().filename().string().rfind(".new-", 0) == 0 && fs::last_write_time(it->path(), ignored) < hour_ago)
+            fs::remove_all(it->path(), ignored);
+    }
+}
+
+}  // namespace
+
 void store_stub_results(const fs::path& folder, const ExerciseResult& results, const PngFiles& png)
 {
     fs::path const entry = folder / results.input_key;
     if (!is_a_key(results.input_key) || is_a_folder(entry))
         return;
+    remove_what_was_left(folder);
     std::random_device entropy;
     fs::path const made = folder / (".new-" + results.input_key + "-" + std::to_string(getpid()) + "-" + std::to_string(entropy()));
     try {

@@ -4,9 +4,12 @@
 // images, in the class's shared build cache (grader batch's, grade --cache), under the exercise's
 // input key (grade/exercise_input_key.hpp: the grader, the rubric's part, the confinement, the
 // seed, the files); the next ones take them, nothing built or run. Only untouched stubs are kept
-// there: nothing of any student's, and no other exercise could share a key (each student's seed
-// is their own). The folder is the grader's, out of every confined process's sight; an entry that
-// does not read back whole is removed, and its exercise graded.
+// there, and a dependent's only where its prerequisites' files are the stubs too: nothing of any
+// student's, no other exercise could share a key (each student's seed is their own), and the
+// entries are at most one for each exercise, grader, rubric and confinement (they are not counted
+// in the cache's bound: a few kilobytes each). The folder is the grader's, out of every confined
+// process's sight; an entry that does not read back whole is removed, and its exercise graded;
+// what a grading killed as it stored left is removed after an hour.
 #pragma once
 
 #include "images/png_files.hpp"

@@ -544,8 +544,9 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
         const RubricExercise* exercise = chosen[k];
         ExerciseSpec const& spec = *find_exercise(exercise->name);
         fs::path const stub_folder = toolchain.repository / "exercises";
-        bool const stubs = !options.seed.empty() && handed_out_untouched(spec, options.source_dir, stub_folder);
-        shared_stub[k] = handed_out_untouched(spec, options.source_dir, stub_folder) &&
+        bool const as_handed_out = handed_out_untouched(spec, options.source_dir, stub_folder);
+        bool const stubs = !options.seed.empty() && as_handed_out;
+        shared_stub[k] = as_handed_out &&
                          std::all_of(spec.depends_on.begin(), spec.depends_on.end(), [&](const std::string& dependency) {
                              ExerciseSpec const* prerequisite = find_exercise(dependency);
                              return prerequisite && handed_out_untouched(*prerequisite, options.source_dir, stub_folder);

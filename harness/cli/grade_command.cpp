@@ -97,15 +97,8 @@ std::optional<grader::Report> earlier_report(const fs::path& path, std::vector<s
     for (grader::ExerciseResult& e : report->exercises) {
         if (!grader::find_exercise(e.name))
             continue;
-        bool has_renders = false;
-        for (grader::TestResult& t : e.tests)
-            if (t.render) {
-                has_renders = true;
-                std::string const base = (images / e.name / t.name).string();
-                t.render->student_path = base + ".student.png";
-                t.render->reference_path = base + ".reference.png";
-                t.render->difference_path = base + ".difference.png";
-            }
+        bool const has_renders = std::any_of(e.tests.begin(), e.tests.end(), [](const grader::TestResult& t) { return bool(t.render); });
+        grader::point_at_images(e, images);
         if (!has_renders || (no_link(images) && no_link(images / e.name) && grader::has_its_images(e)))
             takeable.push_back(std::move(e));
     }

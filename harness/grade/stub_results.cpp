@@ -23,17 +23,6 @@ bool is_a_key(const std::string& key)
            std::all_of(key.begin(), key.end(), [](char c) { return std::isxdigit(static_cast<unsigned char>(c)); });
 }
 
-void set_image_paths(ExerciseResult& results, const fs::path& images)
-{
-    for (TestResult& test : results.tests)
-        if (test.render) {
-            std::string const base = (images / results.name / test.name).string();
-            test.render->student_path = base + ".student.png";
-            test.render->reference_path = base + ".reference.png";
-            test.render->difference_path = base + ".difference.png";
-        }
-}
-
 bool is_a_folder(const fs::path& path)
 {
     std::error_code ec;
@@ -59,7 +48,7 @@ std::optional<ExerciseResult> stored_stub_results(const fs::path& folder, const 
     } catch (std::exception const&) {  // JsonShapeError, an unreadable file: as if none
     }
     if (found) {
-        set_image_paths(*found, entry / "images");
+        point_at_images(*found, entry / "images");
         if (!is_a_folder(entry / "images") || !is_a_folder(entry / "images" / exercise) || !has_its_images(*found))
             found.reset();
     }
@@ -99,16 +88,9 @@ void store_stub_results(const fs::path& folder, const ExerciseResult& results, c
     fs::path const made = folder / (".new-" + results.input_key + "-" + std::to_string(getpid()) + "-" + std::to_string(entropy()));
     try {
         fs::create_directories(made / "images" / results.name);
-        ExerciseResult stored = results;
-        set_image_paths(stored, made / "images");
-        for (TestResult const& test : stored.tests)
-            if (test.render) {
-                png.write(test.render->student_path, test.render->student);
-                png.write(test.render->reference_path, test.render->reference);
-                png.write(test.render->difference_path, test.render->comparison.difference);
-            }
         Report report;
-        report.exercises.push_back(stored);
+        report.exercises.push_back(results);
+        write_render_images(report, png, made / "images");
         write_report(report, made / "report.json");
         std::error_code ec;
         fs::rename(made, entry, ec);  // whole or not at all; another's stored first: theirs stays

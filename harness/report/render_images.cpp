@@ -6,18 +6,29 @@ namespace grader {
 
 namespace fs = std::filesystem;
 
+void point_at_images(ExerciseResult& exercise, const fs::path& folder)
+{
+    for (TestResult& test : exercise.tests)
+        if (test.render) {
+            std::string const base = (folder / exercise.name / test.name).string();
+            test.render->student_path = base + ".student.png";
+            test.render->reference_path = base + ".reference.png";
+            test.render->difference_path = base + ".difference.png";
+        }
+}
+
 void write_render_images(Report& report, const PngFiles& png, const fs::path& folder)
 {
-    for (ExerciseResult& exercise : report.exercises)
-        for (TestResult& test : exercise.tests) {
+    for (ExerciseResult& exercise : report.exercises) {
+        ExerciseResult const before = exercise;
+        point_at_images(exercise, folder);
+        for (std::size_t t = 0; t < exercise.tests.size(); ++t) {
+            TestResult& test = exercise.tests[t];
             if (!test.render)
                 continue;
             RenderOutcome& render = *test.render;
-            std::string const earlier[3] = {render.student_path, render.reference_path, render.difference_path};
-            fs::path const base = folder / exercise.name / test.name;
-            render.student_path = base.string() + ".student.png";
-            render.reference_path = base.string() + ".reference.png";
-            render.difference_path = base.string() + ".difference.png";
+            RenderOutcome const& was = *before.tests[t].render;
+            std::string const earlier[3] = {was.student_path, was.reference_path, was.difference_path};
             std::string const now[3] = {render.student_path, render.reference_path, render.difference_path};
             if (exercise.kept) {  // its earlier images, where its report says they are (has_its_images)
                 for (int k = 0; k < 3; ++k)
@@ -33,6 +44,7 @@ void write_render_images(Report& report, const PngFiles& png, const fs::path& fo
             png.write(render.reference_path, render.reference);
             png.write(render.difference_path, render.comparison.difference);
         }
+    }
 }
 
 bool has_its_images(const ExerciseResult& exercise)

@@ -42,6 +42,9 @@ void print_terminal_report(std::FILE* out, const Report& report, const TerminalS
 // records the paths in the report; a kept exercise's (grade --reuse) are copied from where its
 // earlier report put them.
 void write_render_images(Report& report, const PngFiles& png, const std::filesystem::path& folder);
+// Points the exercise's render tests at their images in FOLDER/EXERCISE/TEST.*.png, where
+// write_render_images puts them (an earlier report's, read back from where it was written).
+void point_at_images(ExerciseResult& exercise, const std::filesystem::path& folder);
 // Whether the images an earlier report names for the exercise's renders are there (regular files):
 // else it cannot be kept.
 bool has_its_images(const ExerciseResult& exercise);

@@ -305,6 +305,14 @@ target_link_options(grader_huge_pages PRIVATE -nodefaultlibs)
 target_link_libraries(grader_huge_pages PRIVATE c)
 set_target_properties(grader_huge_pages PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${public_dir}/lib)
 
+# An untimed GL program's libraries, their writable pages faulted in at once as they load
+# (run/libraries_faulted_in.cpp, LD_AUDIT): in public/, which the confined program sees; no library.
+add_library(grader_libraries_faulted_in SHARED run/libraries_faulted_in.cpp)
+target_compile_options(grader_libraries_faulted_in PRIVATE -fno-exceptions -fno-rtti -fvisibility=hidden
+                       -fno-stack-protector)
+target_link_options(grader_libraries_faulted_in PRIVATE -nostdlib)
+set_target_properties(grader_libraries_faulted_in PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${public_dir}/lib)
+
 # --- toolchain.json: how `grader grade` builds a test program from a student's file.
 function(json_strings out)
   set(words ${ARGN})
@@ -331,6 +339,7 @@ file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/toolchain.json CONTENT "{
   \"public_paths\": [\"${CMAKE_SOURCE_DIR}/exercises\", \"${CMAKE_SOURCE_DIR}/shaders\", \"${public_dir}\"],
   \"png_module\": \"$<TARGET_FILE:grader_png>\",
   \"compiler_preload\": \"$<TARGET_FILE:grader_huge_pages>\",
+  \"loader_audit\": \"$<TARGET_FILE:grader_libraries_faulted_in>\",
   \"exercises\": {
 ${toolchain_exercises_json}
   }
@@ -395,7 +404,7 @@ target_link_libraries(grader PRIVATE grader_core CLI11::CLI11)
 target_compile_definitions(grader PRIVATE GRADER_TOOLCHAIN_FILE="${CMAKE_BINARY_DIR}/toolchain.json"
                                          GRADER_VIEWER="$<TARGET_FILE:grader_viewer>")
 set_target_properties(grader PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-add_dependencies(grader student_pch reference_observations grader_png grader_huge_pages grader_viewer ${programs_the_grader_runs})
+add_dependencies(grader student_pch reference_observations grader_png grader_huge_pages grader_libraries_faulted_in grader_viewer ${programs_the_grader_runs})
 foreach(ex IN LISTS GRADER_EXERCISES)
   add_dependencies(grader probe_${ex})
   if(TARGET reference_${ex})

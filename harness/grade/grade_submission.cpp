@@ -131,7 +131,7 @@ std::vector<std::string> tests_of(const RubricExercise& rubric, bool timed)
 // (keeping_compiled_shaders): a run that fails with it (an entry under another's name made every
 // reference crash: red team 32) runs again without it, and the cache goes.
 void redraw_reference(const RubricExercise& rubric, const std::vector<std::string>& tests, const ExerciseToolchain& tools,
-                      std::uint64_t seed, bool renders, const fs::path& shader_cache, bool glsl_half,
+                      const fs::path& loader_audit, std::uint64_t seed, bool renders, const fs::path& shader_cache, bool glsl_half,
                       const fs::path& folder, const fs::path& cases_file, ReferenceObservations& reference)
 {
     if (tools.reference_program.empty())
@@ -148,7 +148,8 @@ void redraw_reference(const RubricExercise& rubric, const std::vector<std::strin
     options.view.scratch = folder / "scratch";
     auto const run_with = [&](const fs::path& cache) {
         options.environment =
-            renders ? keeping_compiled_shaders(graphics_environment(), cache) : std::vector<std::string>{};
+            renders ? keeping_compiled_shaders(faulting_in_libraries(graphics_environment(), loader_audit), cache)
+                    : std::vector<std::string>{};
         return run_test_program(tools.reference_program, tests, rubric.limits, options);
     };
     auto const not_completed = [&](const ProgramRun& run) -> std::optional<std::string> {
@@ -176,11 +177,13 @@ void redraw_reference(const RubricExercise& rubric, const std::vector<std::strin
 
 // What the exercise's test program sees when it runs: its build and its shaders, read-only, and
 // a scratch space of its own.
-RunOptions running_options(const fs::path& exercise_dir, const Confinement& confinement, bool renders)
+RunOptions running_options(const fs::path& exercise_dir, const Confinement& confinement, bool renders,
+                           const fs::path& loader_audit)
 {
     RunOptions options;
     options.confinement = confinement;
-    options.environment = renders ? graphics_environment() : std::vector<std::string>{};
+    options.environment =
+        renders ? faulting_in_libraries(graphics_environment(), loader_audit) : std::vector<std::string>{};
     for (char const* folder : {"build", "shaders"}) {
         make_grading_folder(exercise_dir / folder, confinement.group);
         options.view.read_only.push_back(exercise_dir / folder);
@@ -226,7 +229,7 @@ InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, c
     make_grading_folder(exercise_dir, confinement.group);  // its users pass through
     bool const glsl = spec.language == Language::glsl;
     bool const renders = spec.renders;
-    RunOptions running = running_options(exercise_dir, confinement, renders);
+    RunOptions running = running_options(exercise_dir, confinement, renders, toolchain.loader_audit);
     // the student's shaders (a GLSL exercise's, or a C++ one's GLSL half) are checked by the run's
     // first test, compile_shaders: one context and one build of the programs for the check and the tests
     ShaderLines shader_lines;
@@ -290,8 +293,8 @@ InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, c
             e.public_references = e.reference;
         fs::path const cases_file = glsl ? fs::path() : exercise_dir / "build" / "drawn_cases.cbor";
         redrawn = std::async(std::launch::async, [&, cases_file] {
-            redraw_reference(rubric, untimed, toolchain.exercises.at(spec.name), seed, renders, reference_shader_cache,
-                             !spec.shader_files.empty(), reference_dir, cases_file, e.reference);
+            redraw_reference(rubric, untimed, toolchain.exercises.at(spec.name), toolchain.loader_audit, seed, renders,
+                             reference_shader_cache, !spec.shader_files.empty(), reference_dir, cases_file, e.reference);
         });
         if (!glsl && reference_failed())
             return e;

@@ -267,11 +267,24 @@ std::vector<std::string> graphics_environment()
     return environment;
 }
 
+constexpr char const* loader_audit_variable = "LD_AUDIT=";
+
+std::vector<std::string> faulting_in_libraries(std::vector<std::string> environment,
+                                               const std::filesystem::path& loader_audit)
+{
+    if (!loader_audit.empty())
+        environment.push_back(loader_audit_variable + loader_audit.string());
+    return environment;
+}
+
 std::vector<std::string> timed_graphics_environment(std::vector<std::string> environment)
 {
     for (char const* untimed_only : {quick_shader_compiles, narrow_shader_vectors, malloc_in_huge_pages})
         environment.erase(std::remove(environment.begin(), environment.end(), std::string(untimed_only)),
                           environment.end());
+    environment.erase(std::remove_if(environment.begin(), environment.end(),
+                                     [](const std::string& v) { return v.rfind(loader_audit_variable, 0) == 0; }),
+                      environment.end());
     return environment;
 }
 

@@ -94,9 +94,14 @@ ProgramRun run_test_program(const std::filesystem::path& executable, const std::
 // huge pages (malloc_in_huge_pages: LLVM's compiles fault in half as many pages, a GL program
 // costs about a tenth less CPU time).
 std::vector<std::string> graphics_environment();
+// The same with the GL program's libraries' writable pages faulted in at once as they load
+// (LD_AUDIT=`loader_audit`, run/libraries_faulted_in.cpp; none: unchanged): libLLVM's relocations
+// then fault no page, and eglInitialize costs about a tenth less.
+std::vector<std::string> faulting_in_libraries(std::vector<std::string> environment,
+                                               const std::filesystem::path& loader_audit);
 // The same for a program whose frames are timed (a speed test, a chart's cost of a frame): the
-// shaders optimised and as wide as the driver makes them by default, and malloc's pages as by
-// default.
+// shaders optimised and as wide as the driver makes them by default, and malloc's pages and the
+// libraries' as by default.
 std::vector<std::string> timed_graphics_environment(std::vector<std::string> environment);
 // The name of the folder, in a class's build cache, of the references' compiled shaders: one for
 // each graphics_environment() (Mesa keys its entries by the driver's build and GALLIVM_PERF

@@ -24,6 +24,9 @@ Toolchain load_toolchain(const std::filesystem::path& path)
         toolchain.compiler_preload = j.value("compiler_preload", "");
         if (!toolchain.compiler_preload.empty() && !std::filesystem::is_regular_file(toolchain.compiler_preload))
             toolchain.compiler_preload.clear();  // (the loader would say so in every compiler message)
+        toolchain.loader_audit = j.value("loader_audit", "");
+        if (!toolchain.loader_audit.empty() && !std::filesystem::is_regular_file(toolchain.loader_audit))
+            toolchain.loader_audit.clear();  // (and in every GL program's)
         toolchain.build_directory = j.at("build_directory").get<std::string>();
         toolchain.prerequisite_server = j.value("prerequisite_server", "");
         for (std::string const& path : j.at("public_paths").get<std::vector<std::string>>())

@@ -42,6 +42,9 @@ struct Toolchain {
     // preloaded into the compiler and the linker: their large mappings in huge pages
     // (build/huge_page_mappings.cpp); empty where this build has none
     std::filesystem::path compiler_preload;
+    // given to an untimed GL program as LD_AUDIT: its libraries' writable pages faulted in at once
+    // as they load (run/libraries_faulted_in.cpp); empty where this build has none
+    std::filesystem::path loader_audit;
     std::map<std::string, ExerciseToolchain> exercises;
 };
 

@@ -1,5 +1,6 @@
 #include "height_field.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace grader {
@@ -32,25 +33,30 @@ std::vector<float> height_texture(const HeightField& h, int width, int height)
     return values;
 }
 
-glm::vec2 exact_visible_uv(const HeightField& h, glm::vec2 uv, glm::vec3 V, float height_scale)
+glm::vec2 exact_visible_uv(const HeightField& h, glm::vec2 uv, glm::vec3 V, float height_scale, double steepest_slope)
 {
     glm::dvec2 const offset = double(height_scale) * glm::dvec2(V.x, V.y) / double(V.z);
     auto const above = [&](double t) { return t - double(h(glm::vec2(glm::dvec2(uv) + t * offset))); };  // > 0: in the air
     int const samples = 20000;
-    double previous = 1;
     if (above(1) <= 0)
         return glm::vec2(glm::dvec2(uv) + offset);
-    for (int k = 1; k <= samples; ++k) {
+    // above(t) changes by at most `change` for a change of t of 1: a step k where it is a > 0 has
+    // the steps within a quarter of a / change of it in the air too, by three quarters of a less
+    // the rounding of h's float argument and value (under 1e-4 here: skipped only where a > 1e-3)
+    double const change = 1 + steepest_slope * glm::length(offset);
+    for (int k = 1; k <= samples;) {
         double const t = 1 - double(k) / samples;
-        if (above(t) <= 0) {
-            double high = previous, low = t;  // above(high) > 0 >= above(low)
+        double const a = above(t);
+        if (a <= 0) {
+            double high = 1 - double(k - 1) / samples, low = t;  // above(high) > 0 >= above(low)
             for (int i = 0; i < 50; ++i) {
                 double const mid = 0.5 * (high + low);
                 (above(mid) > 0 ? high : low) = mid;
             }
             return glm::vec2(glm::dvec2(uv) + 0.5 * (high + low) * offset);
         }
-        previous = t;
+        int const skipped = steepest_slope > 0 && a > 1e-3 ? int(0.25 * a / change * samples) : 0;
+        k += 1 + std::max(0, skipped - 1);
     }
     return uv;  // h >= 0 everywhere: not reached
 }

@@ -22,7 +22,9 @@ double mean_error(const json& uvs, float degrees, int steps)
     double sum = 0;
     for (std::size_t k = 0; k < cases.size(); ++k) {
         glm::vec2 const got = decode_vec<2, float>(uvs.at(k));
-        double const e = glm::length(got - exact_visible_uv(two_bumps, cases[k].uv, cases[k].V, cases[k].height_scale));
+        Case const& c = cases[k];
+        double const e =
+            glm::length(got - exact_visible_uv(two_bumps, c.uv, c.V, c.height_scale, two_bumps_steepest_slope));
         sum += std::isfinite(e) ? e : 1.0;
     }
     return sum / double(cases.size());

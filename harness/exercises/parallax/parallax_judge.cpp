@@ -42,7 +42,8 @@ Accuracy accuracy(const UnitTest& test, const Values& values)
             continue;
         Case const& c = test.cases[k];
         glm::vec2 const got = decode_vec<2, float>(it->second);
-        double const error = glm::length(got - exact_visible_uv(two_bumps, c.uv, c.V, c.height_scale));
+        double const error =
+            glm::length(got - exact_visible_uv(two_bumps, c.uv, c.V, c.height_scale, two_bumps_steepest_slope));
         double const e = std::isfinite(error) ? error : 1e9;
         a.within += e <= 0.01;
         a.worst = std::max(a.worst, e);

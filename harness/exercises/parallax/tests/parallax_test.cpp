@@ -4,10 +4,14 @@
 #include "support/grader_fixture.hpp"
 #include "exercises/parallax/parallax_cases.hpp"
 #include "cases/find_test.hpp"
+#include "scenes/height_field.hpp"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstring>
+#include <random>
 #include <set>
 
 namespace grader::testing {
@@ -49,6 +53,38 @@ INSTANTIATE_TEST_SUITE_P(parallax, RenderScenes, ::testing::Values(Scenes{"paral
 // row that is wrong, its test stopped at its first block. The ratios sit far from the bounds (2
 // and 6), and CPU time does not grow with the machine's load: these hold beside busy loops and
 // under ctest -j 2.
+// The judge's exact visible point (steep_visible_crossing, the charts) skips the steps of its march
+// that two_bumps' slope shows to be in the air: it must find the plain march's point, bit for bit,
+// over views from straight on to grazing, uvs inside and outside [0, 1], every height_scale the
+// cases use and more, and the test's own cases.
+TEST(ParallaxTruth, TheMarchThatSkipsFindsThePlainMarchsPointBitForBit)
+{
+    std::mt19937 random(20261225);
+    std::uniform_real_distribution<float> unit(0, 1);
+    auto const same = [](glm::vec2 a, glm::vec2 b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+    int compared = 0, crossings = 0;
+    auto const check = [&](glm::vec2 uv, glm::vec3 V, float height_scale) {
+        glm::vec2 const plain = exact_visible_uv(two_bumps, uv, V, height_scale);
+        glm::vec2 const skipping = exact_visible_uv(two_bumps, uv, V, height_scale, two_bumps_steepest_slope);
+        EXPECT_TRUE(same(plain, skipping)) << fmt::format(
+            "uv ({}, {}), V ({}, {}, {}), height_scale {}: ({:.9g}, {:.9g}) plain, ({:.9g}, {:.9g}) skipping", uv.x, uv.y,
+            V.x, V.y, V.z, height_scale, plain.x, plain.y, skipping.x, skipping.y);
+        ++compared;
+        crossings += !same(plain, uv + height_scale * glm::vec2(V) / V.z);
+    };
+    for (int k = 0; k < 4000; ++k) {
+        float const angle = std::acos(1 - unit(random) * 0.9995f), turn = 6.2831853f * unit(random);
+        glm::vec3 const V(std::sin(angle) * std::cos(turn), std::sin(angle) * std::sin(turn), std::cos(angle));
+        glm::vec2 const uv(8 * unit(random) - 4, 8 * unit(random) - 4);
+        check(uv, V, k % 10 == 0 ? 0.0f : 0.3f * unit(random));
+    }
+    for (auto const& test : cases::parallax::unit_tests())
+        for (auto const& c : test.cases)
+            if (c.V.z > 0)
+                check(c.uv, c.V, c.height_scale);
+    EXPECT_GT(crossings, 1000) << "of " << compared << ": most rays meet the relief below t = 1";
+}
+
 TEST(ParallaxSpeed, TheSpeedTestGivesTheReferenceAllASlowVariantSomeASixteenfoldMarchAndAWrongOneNone)
 {
     fs::path const rubric = rubric_of_one_test("parallax", "speed");

@@ -322,13 +322,15 @@ TEST(GraphicsEnvironment, ShadersCompileQuicklyButWhereFramesAreTimed)
     std::vector<std::string> const untimed = graphics_environment();
     EXPECT_TRUE(has(untimed, "GALLIVM_PERF=nopt"));
     EXPECT_TRUE(has(untimed, "MESA_SHADER_CACHE_DISABLE=true"));
-    EXPECT_TRUE(has(untimed, malloc_in_huge_pages));
+    EXPECT_TRUE(has(untimed, one_heap_in_huge_pages));
     EXPECT_TRUE(has(untimed, "LP_NATIVE_VECTOR_WIDTH=128") || std::getenv("LP_NATIVE_VECTOR_WIDTH"));
     std::vector<std::string> const timed = timed_graphics_environment(untimed);
     EXPECT_FALSE(has(timed, "LP_NATIVE_VECTOR_WIDTH=128")) << "a timed frame as wide as the driver makes it";
     EXPECT_FALSE(has(timed, "GALLIVM_PERF=nopt"));
     EXPECT_TRUE(has(timed, "MESA_SHADER_CACHE_DISABLE=true"));
-    EXPECT_FALSE(has(timed, malloc_in_huge_pages)) << "a timed program's pages as by default";
+    EXPECT_FALSE(has(timed, one_heap_in_huge_pages)) << "a timed program's pages as by default";
+    EXPECT_TRUE(std::none_of(timed.begin(), timed.end(), [](const std::string& v) { return v.rfind("GLIBC_TUNABLES=", 0) == 0; }))
+        << "a timed program's malloc as by default";
     setenv("GALLIVM_PERF", "nopt,brilinear", 1);
     EXPECT_TRUE(has(graphics_environment(), "GALLIVM_PERF=nopt,brilinear"));
     EXPECT_FALSE(has(graphics_environment(), "GALLIVM_PERF=nopt"));
@@ -357,7 +359,8 @@ TEST(GraphicsEnvironment, AnUntimedProgramsHeapIsInHugePages)
 }
 
 // The tunables as glibc read them (a misspelt one is ignored without a word): the heap in huge
-// pages, and grown 16 MiB at a time, so that whole 2 MiB pieces of it are there to be huge pages.
+// pages, and grown 16 MiB at a time, so that whole 2 MiB pieces of it are there to be huge pages;
+// one arena for all the threads (llvmpipe's would each zero a huge page of a heap of their own).
 TEST(GraphicsEnvironment, AnUntimedProgramsHeapGrowsInWholeHugePages)
 {
     SpawnOptions options = shell("/lib64/ld-linux-x86-64.so.2 --list-tunables");
@@ -366,6 +369,7 @@ TEST(GraphicsEnvironment, AnUntimedProgramsHeapGrowsInWholeHugePages)
     CommandResult const r = run_command(options, 10, 1 << 16);
     EXPECT_NE(r.output.find("glibc.malloc.hugetlb: 0x1 "), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("glibc.malloc.top_pad: 0x1000000 "), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("glibc.malloc.arena_max: 0x1 "), std::string::npos) << r.output;
 }
 
 }  // namespace

@@ -142,6 +142,11 @@ std::vector<std::string> minimal_environment(const std::vector<std::string>& kee
 // makes few of them; a fifth to a third fewer faults again). Never a timed program's: a huge
 // page's fault may wait for the kernel to compact memory, time that is not the program's work.
 inline constexpr char const* malloc_in_huge_pages = "GLIBC_TUNABLES=glibc.malloc.hugetlb=1:glibc.malloc.top_pad=16777216";
+// The same for an untimed GL program, all its threads in malloc's one arena (arena_max=1):
+// llvmpipe's threads would each get a heap of their own, each in huge pages, and each a 2 MiB
+// page zeroed for the few KB a thread allocates (phong's program: a tenth of its CPU time).
+inline constexpr char const* one_heap_in_huge_pages =
+    "GLIBC_TUNABLES=glibc.malloc.hugetlb=1:glibc.malloc.top_pad=16777216:glibc.malloc.arena_max=1";
 
 // How long the calling thread has waited for a CPU while it could run (0 where the kernel does not
 // say): a grader starved by a busy machine reads its children's pipes late, and they wait for it.

@@ -254,7 +254,7 @@ constexpr char const* narrow_shader_vectors = "LP_NATIVE_VECTOR_WIDTH=128";
 
 std::vector<std::string> graphics_environment()
 {
-    std::vector<std::string> environment = {"MESA_SHADER_CACHE_DISABLE=true", malloc_in_huge_pages};
+    std::vector<std::string> environment = {"MESA_SHADER_CACHE_DISABLE=true", one_heap_in_huge_pages};
     for (char const* name : {"GRADER_GL_BACKEND", "LIBGL_ALWAYS_SOFTWARE", "GALLIUM_DRIVER", "LP_NUM_THREADS", "GALLIVM_PERF",
                              "LP_NATIVE_VECTOR_WIDTH", "MESA_LOADER_DRIVER_OVERRIDE", "__EGL_VENDOR_LIBRARY_FILENAMES",
                              "__GLX_VENDOR_LIBRARY_NAME"})
@@ -279,7 +279,7 @@ std::vector<std::string> faulting_in_libraries(std::vector<std::string> environm
 
 std::vector<std::string> timed_graphics_environment(std::vector<std::string> environment)
 {
-    for (char const* untimed_only : {quick_shader_compiles, narrow_shader_vectors, malloc_in_huge_pages})
+    for (char const* untimed_only : {quick_shader_compiles, narrow_shader_vectors, one_heap_in_huge_pages})
         environment.erase(std::remove(environment.begin(), environment.end(), std::string(untimed_only)),
                           environment.end());
     environment.erase(std::remove_if(environment.begin(), environment.end(),

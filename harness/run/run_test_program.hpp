@@ -91,8 +91,9 @@ ProgramRun run_test_program(const std::filesystem::path& executable, const std::
 // (LP_NATIVE_VECTOR_WIDTH=128: the same pixels and values, bit for bit, for the solutions and
 // every committed reference image; phong's program 16 % less CPU time, env_mapping's 10 %,
 // tangent_space's and uv_grid's 8 %: LLVM generates less code); and malloc's heap in transparent
-// huge pages (malloc_in_huge_pages: LLVM's compiles fault in half as many pages, a GL program
-// costs about a tenth less CPU time).
+// huge pages, its threads in one arena (one_heap_in_huge_pages: LLVM's compiles fault in half as
+// many pages, a GL program costs about a tenth less CPU time, and 3 to 9 % less again with one
+// arena).
 std::vector<std::string> graphics_environment();
 // The same with the GL program's libraries' writable pages faulted in at once as they load
 // (LD_AUDIT=`loader_audit`, run/libraries_faulted_in.cpp; none: unchanged): libLLVM's relocations

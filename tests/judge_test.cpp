@@ -269,6 +269,40 @@ TEST(SpeedScore, ATimedTestSettlesEarlyOnlyFarBelowTheBoundOfFullMarks)
     EXPECT_TRUE(settles(0.85, 0.85));
 }
 
+// ... and far above the bound of no marks: at least 1.5 x zero_marks_at, no marks more blocks would give.
+TEST(SpeedScore, ATimedTestSettlesEarlyWithoutMarksOnlyFarAboveTheBoundOfNone)
+{
+    ExerciseSpec const* normals = find_exercise("normals");
+    ASSERT_TRUE(normals);
+    RubricTest test;
+    test.name = "speed";
+    test.speed = SpeedBounds{2, 6};
+    auto const blocks_at = [&](double vertex_normals_ratio, double one_ring_ratio) {
+        std::vector<TimedBlock> blocks;
+        for (int k = 0; k < 8; ++k) {
+            TimedBlock block;
+            block.seed = std::uint64_t(2 * k + (k & 1));
+            block.count = 256;
+            block.reference_seconds = k & 1 ? 0.006 : 0.004;
+            block.student_seconds = block.reference_seconds * (k & 1 ? one_ring_ratio : vertex_normals_ratio);
+            block.sample[0] = "not a row at all";
+            blocks.push_back(block);
+        }
+        return blocks;
+    };
+    auto const none = [&](double a, double b) { return timed_blocks_earn_no_marks(*normals, test, blocks_at(a, b)); };
+    EXPECT_TRUE(none(9.5, 9.5));
+    EXPECT_TRUE(none(20, 20));
+    EXPECT_FALSE(none(8.5, 8.5)) << "past the bound of 6, not by half again: timed in all rounds";
+    EXPECT_FALSE(none(1.0, 1.0));
+    EXPECT_FALSE(none(1.0, 14.0)) << "(4 + 84) / (4 + 6) = 8.8";
+    EXPECT_FALSE(timed_blocks_earn_full_marks(*normals, test, blocks_at(9.5, 9.5)));
+    EXPECT_FALSE(timed_blocks_earn_no_marks(*normals, test, {})) << "no block, no ratio";
+    test.speed.zero_marks_at = 4;  // the rubric's bound, not a constant
+    EXPECT_TRUE(none(6.5, 6.5));
+    EXPECT_FALSE(none(5.5, 5.5));
+}
+
 // normals' note on a block its program did not finish: which function, on what, and why so slow.
 TEST(SpeedScore, NormalsNamesTheFunctionOfABlockThatTimedOut)
 {

@@ -67,13 +67,17 @@ std::vector<TestResult> judge_exercise(const ExerciseSpec& exercise, const Rubri
             JudgeInput const input{test.name,  observed->second.observations.values, expected->second.values, test.tolerance,
                                    test.image, test.speed, &observed->second.blocks};
             result.seconds = observed->second.seconds;
-            std::string const settled =
-                observed->second.settled_early
-                    ? fmt::format("(timing stopped after {} blocks: a ratio of at most {:g} ({:g} x full marks' {:g}) "
-                                  "is full marks that more blocks would not change)\n",
-                                  observed->second.blocks.size(), settled_share_of_full_marks * test.speed.full_marks_at,
-                                  settled_share_of_full_marks, test.speed.full_marks_at)
-                    : "";
+            std::string settled;
+            if (observed->second.settled_early && timed_blocks_earn_full_marks(exercise, test, observed->second.blocks))
+                settled = fmt::format("(timing stopped after {} blocks: a ratio of at most {:g} ({:g} x full marks' {:g}) "
+                                      "is full marks that more blocks would not change)\n",
+                                      observed->second.blocks.size(), settled_share_of_full_marks * test.speed.full_marks_at,
+                                      settled_share_of_full_marks, test.speed.full_marks_at);
+            else if (observed->second.settled_early)
+                settled = fmt::format("(timing stopped after {} blocks: a ratio of at least {:g} ({:g} x no marks' {:g}) "
+                                      "is no marks, which more blocks would not change)\n",
+                                      observed->second.blocks.size(), settled_multiple_of_no_marks * test.speed.zero_marks_at,
+                                      settled_multiple_of_no_marks, test.speed.zero_marks_at);
             try {
                 Verdict verdict = exercise.judge(input);
                 result.status = verdict.passed ? Status::passed : Status::failed;
@@ -121,10 +125,13 @@ bool timed_block_is_wrong(const ExerciseSpec& exercise, const RubricTest& test, 
     return !ratio_of(exercise, test, alone);
 }
 
-bool timed_blocks_earn_full_marks(const ExerciseSpec& exercise, const RubricTest& test,
-                                  const std::vector<TimedBlock>& blocks)
+namespace {
+
+// The ratio of the blocks' times alone, without their samples: at no cost of checking them again.
+std::optional<double> ratio_of_times(const ExerciseSpec& exercise, const RubricTest& test,
+                                     const std::vector<TimedBlock>& blocks)
 {
-    std::vector<TimedBlock> times;  // without their samples: the ratio alone, at no cost of checking them again
+    std::vector<TimedBlock> times;
     times.reserve(blocks.size());
     for (TimedBlock const& block : blocks) {
         TimedBlock& copy = times.emplace_back();
@@ -134,8 +141,23 @@ bool timed_blocks_earn_full_marks(const ExerciseSpec& exercise, const RubricTest
         copy.reference_seconds = block.reference_seconds;
         copy.student_idle_seconds = block.student_idle_seconds;
     }
-    std::optional<double> const ratio = ratio_of(exercise, test, times);
+    return ratio_of(exercise, test, times);
+}
+
+}  // namespace
+
+bool timed_blocks_earn_full_marks(const ExerciseSpec& exercise, const RubricTest& test,
+                                  const std::vector<TimedBlock>& blocks)
+{
+    std::optional<double> const ratio = ratio_of_times(exercise, test, blocks);
     return ratio && *ratio <= settled_share_of_full_marks * test.speed.full_marks_at;
+}
+
+bool timed_blocks_earn_no_marks(const ExerciseSpec& exercise, const RubricTest& test,
+                                const std::vector<TimedBlock>& blocks)
+{
+    std::optional<double> const ratio = ratio_of_times(exercise, test, blocks);
+    return ratio && *ratio >= settled_multiple_of_no_marks * test.speed.zero_marks_at;
 }
 
 }  // namespace grader

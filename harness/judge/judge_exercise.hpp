@@ -36,5 +36,11 @@ bool timed_block_is_wrong(const ExerciseSpec& exercise, const RubricTest& test, 
 inline constexpr double settled_share_of_full_marks = 0.75;
 bool timed_blocks_earn_full_marks(const ExerciseSpec& exercise, const RubricTest& test,
                                   const std::vector<TimedBlock>& blocks);
+// Whether they give a ratio at or above this multiple of the rubric's zero_marks_at: no marks,
+// which more blocks would not give (9 for a bound of 6; a ninefold slower program's blocks are
+// ninefold dearer, 21 of them a second or more for nothing).
+inline constexpr double settled_multiple_of_no_marks = 1.5;
+bool timed_blocks_earn_no_marks(const ExerciseSpec& exercise, const RubricTest& test,
+                                const std::vector<TimedBlock>& blocks);
 
 }  // namespace grader

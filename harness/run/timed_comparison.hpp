@@ -37,8 +37,9 @@ struct TimedSettings {
     std::function<bool(const TimedBlock&)> wrong_answers;
     // stop early, after settle_after_rounds (once, there: a check at every round after it would
     // give code fast in most blocks alone more draws at a lucky run), when the blocks so far score
-    // full marks with room to spare (a ratio far below the bound): more blocks would not change
-    // the points, only cost time. A ratio near a bound, or between them, is timed in all rounds.
+    // full marks or none with room to spare (a ratio far below the one bound or far above the
+    // other): more blocks would not change the points, only cost time. A ratio near a bound, or
+    // between them, is timed in all rounds.
     int settle_after_rounds = 8;
     std::function<bool(const std::vector<TimedBlock>&)> settled;
     // the turn at timing, held from the first timed warm-up to the end (grader batch: a file's

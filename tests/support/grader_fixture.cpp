@@ -162,8 +162,11 @@ TimedRounds timed_rounds(const std::string& output)
 {
     if (output.rfind("21 blocks of ", 0) == 0)
         return TimedRounds::all;
-    if (output.rfind("8 blocks of ", 0) == 0 && output.find("(timing stopped after 8 blocks: ") != std::string::npos)
+    bool const stopped = output.rfind("8 blocks of ", 0) == 0 && output.find("(timing stopped after 8 blocks: ") != std::string::npos;
+    if (stopped && output.find(" is full marks that more blocks would not change)") != std::string::npos)
         return TimedRounds::settled;
+    if (stopped && output.find(" is no marks, which more blocks would not change)") != std::string::npos)
+        return TimedRounds::settled_without_marks;
     return TimedRounds::other;
 }
 

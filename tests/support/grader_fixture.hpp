@@ -63,8 +63,8 @@ nlohmann::json graded_alone(const fs::path& source, const std::string& exercise,
 // their cases are drawn (the untouched stubs are graded on the public cases).
 fs::path started_stubs();
 // Whether a timed test's output says its blocks were all timed (21), or stopped at the 8th with
-// full marks to spare: neither stopped by a wrong answer nor as hopeless.
-enum class TimedRounds { all, settled, other };
+// full marks to spare, or with no marks to spare: neither stopped by a wrong answer nor as hopeless.
+enum class TimedRounds { all, settled, settled_without_marks, other };
 TimedRounds timed_rounds(const std::string& output);
 
 // The report of grading one exercise of solutions/ with those replacements in its file (or in

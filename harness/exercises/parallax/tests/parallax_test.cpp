@@ -114,6 +114,9 @@ TEST(ParallaxSpeed, TheSpeedTestGivesTheReferenceAllASlowVariantSomeASixteenfold
     nlohmann::json const hopeless = speed_test(sixteen);
     EXPECT_EQ(hopeless["score"], 0.0) << hopeless["output"];
     EXPECT_EQ(hopeless["status"], "failed") << hopeless["output"];
+    // about 11 times the reference's time: past 1.5 x the bound of no marks (9) after 8 rounds, and
+    // stopped there, its blocks the dearest
+    EXPECT_EQ(timed_rounds(hopeless["output"]), TimedRounds::settled_without_marks) << hopeless["output"];
     nlohmann::json const wrong_frames = speed_test(wrong);
     EXPECT_EQ(wrong_frames["score"], 0.0) << wrong_frames["output"];
     // as fast as the reference, but wrong from its first blocks on: the test stopped at the first

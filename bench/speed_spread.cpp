@@ -135,7 +135,7 @@ int main(int argc, char** argv)
                         loops.emplace(2);
                     std::vector<double> ratios;
                     std::map<double, int> points;
-                    std::map<int, int> blocks;  // 8 where full marks were settled early, 21 otherwise
+                    std::map<int, int> blocks;  // 8 where the points were settled early (full or none), 21 otherwise
                     for (int k = 0; k < runs; ++k) {
                         fs::path const report = work / "report.json";
                         grader::SpawnOptions options;

@@ -236,6 +236,24 @@ TEST(SpeedScore, CodeFastInAFewBlocksIsTimedByTheOthers)
 // it (normals: each function's blocks apart, added up), is at most 3/4 of full marks' bound: a
 // slow function among fast ones, a ratio near the bound, or blocks the student's program
 // disturbed (its CPU used while the reference's ran) are timed in all the rounds.
+// Eight blocks of normals' speed test, each function's at its ratio to the reference's; the first
+// `disturbed` ones with the student's program busy while the reference's block ran.
+std::vector<TimedBlock> normals_blocks(double vertex_normals_ratio, double one_ring_ratio, int disturbed = 0)
+{
+    std::vector<TimedBlock> blocks;
+    for (int k = 0; k < 8; ++k) {
+        TimedBlock block;
+        block.seed = std::uint64_t(2 * k + (k & 1));  // the lowest bit: one_ring's blocks, every other one
+        block.count = 256;
+        block.reference_seconds = k & 1 ? 0.006 : 0.004;
+        block.student_seconds = block.reference_seconds * (k & 1 ? one_ring_ratio : vertex_normals_ratio);
+        block.student_idle_seconds = k < disturbed ? 0.001 : 0;
+        block.sample[0] = "not a row at all";  // each block's answers were checked as it came: not again
+        blocks.push_back(block);
+    }
+    return blocks;
+}
+
 TEST(SpeedScore, ATimedTestSettlesEarlyOnlyFarBelowTheBoundOfFullMarks)
 {
     ExerciseSpec const* normals = find_exercise("normals");
@@ -244,18 +262,7 @@ TEST(SpeedScore, ATimedTestSettlesEarlyOnlyFarBelowTheBoundOfFullMarks)
     test.name = "speed";
     test.speed = SpeedBounds{2, 6};
     auto const settles = [&](double vertex_normals_ratio, double one_ring_ratio, int disturbed = 0) {
-        std::vector<TimedBlock> blocks;
-        for (int k = 0; k < 8; ++k) {
-            TimedBlock block;
-            block.seed = std::uint64_t(2 * k + (k & 1));  // the lowest bit: one_ring's blocks, every other one
-            block.count = 256;
-            block.reference_seconds = k & 1 ? 0.006 : 0.004;
-            block.student_seconds = block.reference_seconds * (k & 1 ? one_ring_ratio : vertex_normals_ratio);
-            block.student_idle_seconds = k < disturbed ? 0.001 : 0;
-            block.sample[0] = "not a row at all";  // each block's answers were checked as it came: not again
-            blocks.push_back(block);
-        }
-        return timed_blocks_earn_full_marks(*normals, test, blocks);
+        return timed_blocks_earn_full_marks(*normals, test, normals_blocks(vertex_normals_ratio, one_ring_ratio, disturbed));
     };
     EXPECT_TRUE(settles(1.0, 1.0));
     EXPECT_TRUE(settles(1.45, 1.45));
@@ -277,26 +284,13 @@ TEST(SpeedScore, ATimedTestSettlesEarlyWithoutMarksOnlyFarAboveTheBoundOfNone)
     RubricTest test;
     test.name = "speed";
     test.speed = SpeedBounds{2, 6};
-    auto const blocks_at = [&](double vertex_normals_ratio, double one_ring_ratio) {
-        std::vector<TimedBlock> blocks;
-        for (int k = 0; k < 8; ++k) {
-            TimedBlock block;
-            block.seed = std::uint64_t(2 * k + (k & 1));
-            block.count = 256;
-            block.reference_seconds = k & 1 ? 0.006 : 0.004;
-            block.student_seconds = block.reference_seconds * (k & 1 ? one_ring_ratio : vertex_normals_ratio);
-            block.sample[0] = "not a row at all";
-            blocks.push_back(block);
-        }
-        return blocks;
-    };
-    auto const none = [&](double a, double b) { return timed_blocks_earn_no_marks(*normals, test, blocks_at(a, b)); };
+    auto const none = [&](double a, double b) { return timed_blocks_earn_no_marks(*normals, test, normals_blocks(a, b)); };
     EXPECT_TRUE(none(9.5, 9.5));
     EXPECT_TRUE(none(20, 20));
     EXPECT_FALSE(none(8.5, 8.5)) << "past the bound of 6, not by half again: timed in all rounds";
     EXPECT_FALSE(none(1.0, 1.0));
     EXPECT_FALSE(none(1.0, 14.0)) << "(4 + 84) / (4 + 6) = 8.8";
-    EXPECT_FALSE(timed_blocks_earn_full_marks(*normals, test, blocks_at(9.5, 9.5)));
+    EXPECT_FALSE(timed_blocks_earn_full_marks(*normals, test, normals_blocks(9.5, 9.5)));
     EXPECT_FALSE(timed_blocks_earn_no_marks(*normals, test, {})) << "no block, no ratio";
     test.speed.zero_marks_at = 4;  // the rubric's bound, not a constant
     EXPECT_TRUE(none(6.5, 6.5));

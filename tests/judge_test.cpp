@@ -254,13 +254,19 @@ std::vector<TimedBlock> normals_blocks(double vertex_normals_ratio, double one_r
     return blocks;
 }
 
+RubricTest speed_test_of_bounds(double full_marks_at, double zero_marks_at)
+{
+    RubricTest test;
+    test.name = "speed";
+    test.speed = SpeedBounds{full_marks_at, zero_marks_at};
+    return test;
+}
+
 TEST(SpeedScore, ATimedTestSettlesEarlyOnlyFarBelowTheBoundOfFullMarks)
 {
     ExerciseSpec const* normals = find_exercise("normals");
     ASSERT_TRUE(normals);
-    RubricTest test;
-    test.name = "speed";
-    test.speed = SpeedBounds{2, 6};
+    RubricTest test = speed_test_of_bounds(2, 6);
     auto const settles = [&](double vertex_normals_ratio, double one_ring_ratio, int disturbed = 0) {
         return timed_blocks_earn_full_marks(*normals, test, normals_blocks(vertex_normals_ratio, one_ring_ratio, disturbed));
     };
@@ -281,9 +287,7 @@ TEST(SpeedScore, ATimedTestSettlesEarlyWithoutMarksOnlyFarAboveTheBoundOfNone)
 {
     ExerciseSpec const* normals = find_exercise("normals");
     ASSERT_TRUE(normals);
-    RubricTest test;
-    test.name = "speed";
-    test.speed = SpeedBounds{2, 6};
+    RubricTest test = speed_test_of_bounds(2, 6);
     auto const none = [&](double a, double b) { return timed_blocks_earn_no_marks(*normals, test, normals_blocks(a, b)); };
     EXPECT_TRUE(none(9.5, 9.5));
     EXPECT_TRUE(none(20, 20));

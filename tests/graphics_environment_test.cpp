@@ -5,12 +5,14 @@
 // (faulting_in_libraries, run/libraries_faulted_in.cpp): the same values, some 2,000 page faults
 // fewer, confined or not.
 #include "catalog/catalog.hpp"
+#include "process/process.hpp"
 #include "rubric/rubric.hpp"
 #include "run/run_test_program.hpp"
 #include "run/sandbox.hpp"
 #include "support/grader_fixture.hpp"
 
 #include <gtest/gtest.h>
+#include <link.h>
 #include <linux/perf_event.h>
 #include <sys/syscall.h>
 #include <unistd.h>
@@ -163,6 +165,55 @@ TEST(GraphicsEnvironment, AGLProgramsLibrariesAreFaultedInAsTheyLoad)
     EXPECT_LT(faults[0] + 1000, faults[1]) << "with the module " << faults[0] << " page faults, without " << faults[1]
                                            << ": libLLVM's 2,100 pages of relocations are faulted in one call";
     fs::remove_all(options.view.scratch);
+}
+
+// A library the loader maps well whose program headers lie, in its file, where its mapping has a
+// gap (its first segment ends before them): the module reads them from the file, and the program
+// runs as without it (red team 44: read where they were mapped, they crashed it).
+TEST(GraphicsEnvironment, TheModuleReadsALibrarysHeadersFromItsFile)
+{
+    fs::path const audit = testing::toolchain().loader_audit;
+    ASSERT_FALSE(audit.empty());
+    fs::path const folder = testing::fresh_folder("odd-library");
+    testing::write_file(folder / "lib.cpp", "extern \"C\" { int data[16] = {1, 2, 3}; int f() { return data[1]; } }\n");
+    testing::write_file(folder / "main.cpp",
+                        "#include <dlfcn.h>\n#include <cstdio>\nint main(int, char** argv) {\n"
+                        "    void* library = dlopen(argv[1], RTLD_NOW);\n    if (!library) return 1;\n"
+                        "    auto f = reinterpret_cast<int (*)()>(dlsym(library, \"f\"));\n"
+                        "    std::printf(\"f()=%d\\n\", f());\n    return 0;\n}\n");
+    std::string const compiler = testing::toolchain().compiler.string();
+    auto const run = [&](const std::string& script, const std::vector<std::string>& environment = {}) {
+        SpawnOptions options;
+        options.argv = {"/bin/sh", "-c", "cd '" + folder.string() + "' && " + script};
+        options.environment = minimal_environment();
+        options.environment.insert(options.environment.end(), environment.begin(), environment.end());
+        return run_command(options, 60, 1 << 16);
+    };
+    CommandResult const built = run(compiler + " -shared -fPIC -O2 -Wl,-z,max-page-size=0x200000 lib.cpp -o lib.so && " +
+                                    compiler + " -O2 main.cpp -o main -ldl");
+    ASSERT_TRUE(built.succeeded()) << built.output;
+    // the program headers copied to offset 4096, inside the gap after the first segment
+    std::string library = testing::read_file(folder / "lib.so");
+    ElfW(Ehdr) header{};
+    ASSERT_GT(library.size(), 8192u);
+    std::memcpy(&header, library.data(), sizeof header);
+    ElfW(Phdr) first{};
+    std::memcpy(&first, library.data() + header.e_phoff, sizeof first);
+    ASSERT_EQ(first.p_type, unsigned(PT_LOAD));
+    ASSERT_LT(first.p_filesz, 4096u) << "the first segment ends in its first page";
+    std::size_t const table = std::size_t(header.e_phnum) * header.e_phentsize;
+    ASSERT_EQ(library.substr(4096, table), std::string(table, '\0')) << "the linker left zeros there";
+    library.replace(4096, table, library.substr(header.e_phoff, table));
+    header.e_phoff = 4096;
+    std::memcpy(library.data(), &header, sizeof header);
+    testing::write_file(folder / "odd.so", library);
+
+    CommandResult const plain = run("./main ./odd.so");
+    ASSERT_TRUE(plain.succeeded()) << plain.output;
+    CommandResult const audited = run("./main ./odd.so", {"LD_AUDIT=" + audit.string()});
+    EXPECT_TRUE(audited.succeeded()) << audited.output;
+    EXPECT_EQ(audited.output, plain.output);
+    fs::remove_all(folder);
 }
 
 TEST(GraphicsEnvironment, AConfinedGLProgramLoadsTheModuleToo)

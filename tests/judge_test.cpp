@@ -282,20 +282,27 @@ TEST(SpeedScore, ATimedTestSettlesEarlyOnlyFarBelowTheBoundOfFullMarks)
     EXPECT_TRUE(settles(0.85, 0.85));
 }
 
-// ... and far above the bound of no marks: at least 1.5 x zero_marks_at, no marks more blocks would give.
-TEST(SpeedScore, ATimedTestSettlesEarlyWithoutMarksOnlyFarAboveTheBoundOfNone)
+// ... and every block far above the bound of no marks: at least 1.5 x zero_marks_at times the
+// reference's block of its round. One slow block among fast ones is not the program's speed.
+TEST(SpeedScore, ATimedTestSettlesEarlyWithoutMarksOnlyWhenEveryBlockIsFarAboveTheBoundOfNone)
 {
-    ExerciseSpec const* normals = find_exercise("normals");
-    ASSERT_TRUE(normals);
     RubricTest test = speed_test_of_bounds(2, 6);
-    auto const none = [&](double a, double b) { return timed_blocks_earn_no_marks(*normals, test, normals_blocks(a, b)); };
+    auto const none = [&](double a, double b) { return timed_blocks_earn_no_marks(test, normals_blocks(a, b)); };
     EXPECT_TRUE(none(9.5, 9.5));
     EXPECT_TRUE(none(20, 20));
     EXPECT_FALSE(none(8.5, 8.5)) << "past the bound of 6, not by half again: timed in all rounds";
     EXPECT_FALSE(none(1.0, 1.0));
-    EXPECT_FALSE(none(1.0, 14.0)) << "(4 + 84) / (4 + 6) = 8.8";
-    EXPECT_FALSE(timed_blocks_earn_full_marks(*normals, test, normals_blocks(9.5, 9.5)));
-    EXPECT_FALSE(timed_blocks_earn_no_marks(*normals, test, {})) << "no block, no ratio";
+    EXPECT_FALSE(none(1.0, 14.0)) << "vertex_normals as fast as the reference's";
+    EXPECT_FALSE(timed_blocks_earn_no_marks(test, {})) << "no block, no ratio";
+    // red team 44: one block 66 times the reference's among blocks as fast as it, or half the blocks slow
+    std::vector<TimedBlock> hiccup = normals_blocks(1.0, 1.0);
+    hiccup[5].student_seconds = 66 * hiccup[5].reference_seconds;
+    EXPECT_FALSE(timed_blocks_earn_no_marks(test, hiccup));
+    std::vector<TimedBlock> half = normals_blocks(20, 1.0);
+    EXPECT_FALSE(timed_blocks_earn_no_marks(test, half));
+    std::vector<TimedBlock> reference_unknown = normals_blocks(20, 20);
+    reference_unknown[2].reference_seconds = 0;
+    EXPECT_FALSE(timed_blocks_earn_no_marks(test, reference_unknown));
     test.speed.zero_marks_at = 4;  // the rubric's bound, not a constant
     EXPECT_TRUE(none(6.5, 6.5));
     EXPECT_FALSE(none(5.5, 5.5));

@@ -439,7 +439,7 @@ void run_timed_tests(InProgress& e, const ExerciseSpec& spec, const RubricExerci
         settings.hopeless_ratio = 3 * test.speed.zero_marks_at;
         settings.wrong_answers = [&](const TimedBlock& block) { return timed_block_is_wrong(spec, test, block); };
         settings.settled = [&](const std::vector<TimedBlock>& blocks) {
-            return timed_blocks_earn_full_marks(spec, test, blocks) || timed_blocks_earn_no_marks(spec, test, blocks);
+            return timed_blocks_earn_full_marks(spec, test, blocks) || timed_blocks_earn_no_marks(test, blocks);
         };
         settings.take_turn = [&] { return timed_lock.empty() ? FileLock() : FileLock(timed_lock); };
         auto const start = Clock::now();

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -68,14 +69,14 @@ std::vector<TestResult> judge_exercise(const ExerciseSpec& exercise, const Rubri
                                    test.image, test.speed, &observed->second.blocks};
             result.seconds = observed->second.seconds;
             std::string settled;
-            if (observed->second.settled_early && timed_blocks_earn_full_marks(exercise, test, observed->second.blocks))
+            if (observed->second.settled_early && !timed_blocks_earn_no_marks(test, observed->second.blocks))
                 settled = fmt::format("(timing stopped after {} blocks: a ratio of at most {:g} ({:g} x full marks' {:g}) "
                                       "is full marks that more blocks would not change)\n",
                                       observed->second.blocks.size(), settled_share_of_full_marks * test.speed.full_marks_at,
                                       settled_share_of_full_marks, test.speed.full_marks_at);
             else if (observed->second.settled_early)
-                settled = fmt::format("(timing stopped after {} blocks: a ratio of at least {:g} ({:g} x no marks' {:g}) "
-                                      "is no marks, which more blocks would not change)\n",
+                settled = fmt::format("(timing stopped after {} blocks: each of them at least {:g} ({:g} x no marks' {:g}) "
+                                      "times the reference's is no marks, which more blocks would not change)\n",
                                       observed->second.blocks.size(), settled_multiple_of_no_marks * test.speed.zero_marks_at,
                                       settled_multiple_of_no_marks, test.speed.zero_marks_at);
             try {
@@ -153,11 +154,12 @@ bool timed_blocks_earn_full_marks(const ExerciseSpec& exercise, const RubricTest
     return ratio && *ratio <= settled_share_of_full_marks * test.speed.full_marks_at;
 }
 
-bool timed_blocks_earn_no_marks(const ExerciseSpec& exercise, const RubricTest& test,
-                                const std::vector<TimedBlock>& blocks)
+bool timed_blocks_earn_no_marks(const RubricTest& test, const std::vector<TimedBlock>& blocks)
 {
-    std::optional<double> const ratio = ratio_of_times(exercise, test, blocks);
-    return ratio && *ratio >= settled_multiple_of_no_marks * test.speed.zero_marks_at;
+    double const multiple = settled_multiple_of_no_marks * test.speed.zero_marks_at;
+    return !blocks.empty() && std::all_of(blocks.begin(), blocks.end(), [&](const TimedBlock& block) {
+        return block.reference_seconds > 0 && block.student_seconds >= multiple * block.reference_seconds;
+    });
 }
 
 }  // namespace grader

@@ -36,11 +36,14 @@ bool timed_block_is_wrong(const ExerciseSpec& exercise, const RubricTest& test, 
 inline constexpr double settled_share_of_full_marks = 0.75;
 bool timed_blocks_earn_full_marks(const ExerciseSpec& exercise, const RubricTest& test,
                                   const std::vector<TimedBlock>& blocks);
-// Whether they give a ratio at or above this multiple of the rubric's zero_marks_at: no marks,
-// which more blocks would not give (9 for a bound of 6; a ninefold slower program's blocks are
-// ninefold dearer, 21 of them a second or more for nothing).
+// Whether every block so far took at least this multiple of the rubric's zero_marks_at times the
+// reference's block of its round (9 for a bound of 6): no marks, which more blocks would not give
+// (a ninefold slower program's blocks are ninefold dearer, 21 of them a second or more for
+// nothing). Every block, not their ratio: with 8 blocks none is left out as the slowest tenth, and
+// one slow block (a busy machine's moment, an input the code is slow on) would make the ratio of
+// a program that is as fast as the reference everywhere else (red team 44). Then the judge's ratio
+// is at least that multiple too (its fastest blocks' is).
 inline constexpr double settled_multiple_of_no_marks = 1.5;
-bool timed_blocks_earn_no_marks(const ExerciseSpec& exercise, const RubricTest& test,
-                                const std::vector<TimedBlock>& blocks);
+bool timed_blocks_earn_no_marks(const RubricTest& test, const std::vector<TimedBlock>& blocks);
 
 }  // namespace grader

@@ -8,10 +8,13 @@
 // moment later: nothing the program computes changes.
 //
 // An audit module loads in a namespace of its own, with its own copy of what it links: this one
-// links nothing, not even the C library (its one system call is its own), so that it costs no
-// second libc. An object whose header the loader does not show where its load address is (none
-// here, but a library linked at a fixed address) is left alone, as is any call the kernel refuses
-// (before Linux 5.14).
+// links nothing, not even the C library (its system calls are its own), so that it costs no second
+// libc. It reads a library's program headers from the library's file, never from the memory the
+// loader mapped (red team 44: a valid library whose headers lie in an inaccessible gap of its
+// mapping crashed the program when they were read there): a system call says where a read fails.
+// The program itself (its name empty: a student's code and data) and the vDSO (no file) are left
+// alone, as is any call the kernel refuses (madvise's before Linux 5.14).
+#include <fcntl.h>
 #include <link.h>
 #include <sys/syscall.h>
 
@@ -21,22 +24,30 @@ namespace {
 
 constexpr std::uintptr_t page = 4096;
 constexpr long populate_write = 23;  // MADV_POPULATE_WRITE (Linux 5.14)
+constexpr int most_segments = 64;
 
-long system_call(long number, std::uintptr_t a, std::uintptr_t b, std::uintptr_t c)
+long system_call(long number, std::uintptr_t a, std::uintptr_t b = 0, std::uintptr_t c = 0, std::uintptr_t d = 0)
 {
 #if defined(__x86_64__)
     long result;
-    asm volatile("syscall" : "=a"(result) : "a"(number), "D"(a), "S"(b), "d"(c) : "rcx", "r11", "memory");
+    register std::uintptr_t r10 asm("r10") = d;
+    asm volatile("syscall" : "=a"(result) : "a"(number), "D"(a), "S"(b), "d"(c), "r"(r10) : "rcx", "r11", "memory");
     return result;
 #else
     return -1;  // elsewhere: nothing done
 #endif
 }
 
-bool mapped(std::uintptr_t address)
+template <class T>
+std::uintptr_t address_of(T* p)
 {
-    unsigned char resident = 0;
-    return system_call(SYS_mincore, address & ~(page - 1), page, reinterpret_cast<std::uintptr_t>(&resident)) == 0;
+    return reinterpret_cast<std::uintptr_t>(p);
+}
+
+// `length` bytes of the file at `offset`, all of them, or false.
+bool read_at(long fd, void* into, std::uintptr_t length, std::uintptr_t offset)
+{
+    return system_call(SYS_pread64, std::uintptr_t(fd), address_of(into), length, offset) == long(length);
 }
 
 }  // namespace
@@ -50,25 +61,28 @@ __attribute__((visibility("default"))) unsigned la_version(unsigned version)
 
 __attribute__((visibility("default"))) unsigned la_objopen(struct link_map* map, Lmid_t, std::uintptr_t*)
 {
-    std::uintptr_t const base = map->l_addr;
-    if (base == 0 || !mapped(base))
+    if (map->l_addr == 0 || map->l_name == nullptr || map->l_name[0] == 0)
         return 0;
-    auto const* header = reinterpret_cast<const ElfW(Ehdr)*>(base);
-    if (header->e_ident[EI_MAG0] != ELFMAG0 || header->e_ident[EI_MAG1] != ELFMAG1 ||
-        header->e_ident[EI_MAG2] != ELFMAG2 || header->e_ident[EI_MAG3] != ELFMAG3 ||
-        header->e_phentsize != sizeof(ElfW(Phdr)))
+    long const fd = system_call(SYS_open, address_of(map->l_name), O_RDONLY | O_CLOEXEC);
+    if (fd < 0)
         return 0;
-    std::uintptr_t const headers = base + header->e_phoff;
-    if (!mapped(headers) || !mapped(headers + header->e_phnum * sizeof(ElfW(Phdr)) - 1))
+    ElfW(Ehdr) header{};
+    ElfW(Phdr) segments[most_segments];
+    bool const read = read_at(fd, &header, sizeof header, 0) && header.e_ident[EI_MAG0] == ELFMAG0 &&
+                      header.e_ident[EI_MAG1] == ELFMAG1 && header.e_ident[EI_MAG2] == ELFMAG2 &&
+                      header.e_ident[EI_MAG3] == ELFMAG3 && header.e_phentsize == sizeof(ElfW(Phdr)) &&
+                      header.e_phnum <= most_segments &&
+                      read_at(fd, segments, header.e_phnum * sizeof(ElfW(Phdr)), header.e_phoff);
+    system_call(SYS_close, std::uintptr_t(fd));
+    if (!read)
         return 0;
-    auto const* segments = reinterpret_cast<const ElfW(Phdr)*>(headers);
-    for (int k = 0; k < header->e_phnum; ++k) {
+    for (int k = 0; k < header.e_phnum; ++k) {  // where the loader mapped them: l_addr + p_vaddr
         ElfW(Phdr) const& segment = segments[k];
         if (segment.p_type != PT_LOAD || !(segment.p_flags & PF_W) || segment.p_filesz == 0)
             continue;
-        std::uintptr_t const start = (base + segment.p_vaddr) & ~(page - 1);
-        std::uintptr_t const end = (base + segment.p_vaddr + segment.p_filesz + page - 1) & ~(page - 1);
-        system_call(SYS_madvise, start, end - start, populate_write);
+        std::uintptr_t const start = (map->l_addr + segment.p_vaddr) & ~(page - 1);
+        std::uintptr_t const end = (map->l_addr + segment.p_vaddr + segment.p_filesz + page - 1) & ~(page - 1);
+        system_call(SYS_madvise, start, end - start, populate_write);  // never a fault: an error at worst
     }
     return 0;
 }

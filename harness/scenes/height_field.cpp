@@ -42,8 +42,12 @@ glm::vec2 exact_visible_uv(const HeightField& h, glm::vec2 uv, glm::vec3 V, floa
         return glm::vec2(glm::dvec2(uv) + offset);
     // above(t) changes by at most `change` for a change of t of 1: a step k where it is a > 0 has
     // the steps within a quarter of a / change of it in the air too, by three quarters of a less
-    // the rounding of h's float argument and value (under 1e-4 here: skipped only where a > 1e-3)
+    // the rounding of h's float argument and value: under 1e-4 where |uv| + |offset| <= 64 (a
+    // float's step there is 8e-6; skipped only where a > 1e-3), more beyond (red team 44: uvs
+    // near 1000 differed), where the march takes every step, as it does for a NaN or an infinity
     double const change = 1 + steepest_slope * glm::length(offset);
+    bool const may_skip = steepest_slope > 0 && std::isfinite(change) &&
+                          glm::length(glm::dvec2(uv)) + glm::length(offset) <= 64;
     for (int k = 1; k <= samples;) {
         double const t = 1 - double(k) / samples;
         double const a = above(t);
@@ -55,7 +59,7 @@ glm::vec2 exact_visible_uv(const HeightField& h, glm::vec2 uv, glm::vec3 V, floa
             }
             return glm::vec2(glm::dvec2(uv) + 0.5 * (high + low) * offset);
         }
-        int const skipped = steepest_slope > 0 && a > 1e-3 ? int(0.25 * a / change * samples) : 0;
+        int const skipped = may_skip && a > 1e-3 ? int(0.25 * a / change * samples) : 0;
         k += 1 + std::max(0, skipped - 1);
     }
     return uv;  // h >= 0 everywhere: not reached

@@ -165,7 +165,7 @@ TimedRounds timed_rounds(const std::string& output)
     bool const stopped = output.rfind("8 blocks of ", 0) == 0 && output.find("(timing stopped after 8 blocks: ") != std::string::npos;
     if (stopped && output.find(" is full marks that more blocks would not change)") != std::string::npos)
         return TimedRounds::settled;
-    if (stopped && output.find(" is no marks, which more blocks would not change)") != std::string::npos)
+    if (stopped && output.find(" times the reference's is no marks, which more blocks would not change)") != std::string::npos)
         return TimedRounds::settled_without_marks;
     return TimedRounds::other;
 }

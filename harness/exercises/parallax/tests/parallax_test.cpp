@@ -82,7 +82,14 @@ TEST(ParallaxTruth, TheMarchThatSkipsFindsThePlainMarchsPointBitForBit)
         for (auto const& c : test.cases)
             if (c.V.z > 0)
                 check(c.uv, c.V, c.height_scale);
+    for (float const u : {1100.58f, 1.38e6f, -3e4f})  // red team 44: far from the origin, every step taken
+        check({u, 0.25f}, glm::normalize(glm::vec3(0.6f, 0.1f, 0.3f)), 0.1f);
     EXPECT_GT(crossings, 1000) << "of " << compared << ": most rays meet the relief below t = 1";
+    // a view with a NaN: the plain march's answer, in its time (it skipped into a negative step before)
+    glm::vec3 const odd(0.5f, std::nanf(""), 0.8f);
+    glm::vec2 const plain = exact_visible_uv(two_bumps, {0.3f, 0.3f}, odd, 0.1f);
+    glm::vec2 const skipping = exact_visible_uv(two_bumps, {0.3f, 0.3f}, odd, 0.1f, two_bumps_steepest_slope);
+    EXPECT_TRUE(std::memcmp(&plain, &skipping, sizeof plain) == 0);
 }
 
 TEST(ParallaxSpeed, TheSpeedTestGivesTheReferenceAllASlowVariantSomeASixteenfoldMarchAndAWrongOneNone)

@@ -2,6 +2,7 @@
 // miss a line of every test under a seed. Its cases are not listed as data for the symmetry test
 // (keyed_tables_test.cpp): the table below is the stronger attack on lines.
 #include "support/exercise_tests.hpp"
+#include "support/grader_fixture.hpp"
 #include "exercises/bresenham/bresenham_cases.hpp"
 #include "cases/find_test.hpp"
 
@@ -56,6 +57,32 @@ TEST(KeyedTables, ABresenhamTableOfShapesMissesALineOfEveryTest)
             EXPECT_FALSE(every_line_held) << "seed " << seed << ": a table of shapes answers every line of " << test.name;
         }
     }
+}
+
+// One block of the speed test stalled for 0.3 s of CPU time (a busy machine's moment, in the 3rd
+// timed block: the 2058th call, after 8 blocks of 256 lines and 10 lines), the reference's code
+// otherwise: full marks, its 21 rounds timed (the slowest tenth left out), never stopped at the
+// 8th without marks (red team 44: it was, at a ratio of 29).
+TEST(BresenhamSpeed, OneStalledBlockIsNotTheProgramsSpeed)
+{
+    fs::path const rubric = rubric_of_one_test("bresenham", "speed");
+    fs::path const submission = copy_of_solutions();
+    write_file(submission / "bresenham.cpp",
+               mutate(read_file(submission / "bresenham.cpp"),
+                      {{"#include <cstdlib>\n", "#include <cstdlib>\n#include <ctime>\n"},
+                       {"std::vector<glm::ivec2> bresenham(glm::ivec2 p0, glm::ivec2 p1)\n{\n",
+                        "std::vector<glm::ivec2> bresenham(glm::ivec2 p0, glm::ivec2 p1)\n{\n"
+                        "    static long calls = 0;\n"
+                        "    if (++calls == 256 * 8 + 10) {\n"
+                        "        auto const cpu = [] { timespec t; clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t); "
+                        "return t.tv_sec + 1e-9 * t.tv_nsec; };\n"
+                        "        for (double const start = cpu(); cpu() - start < 0.3;) {}\n"
+                        "    }\n"}}));
+    nlohmann::json const t = graded_alone(submission, "bresenham", "speed", rubric);
+    EXPECT_EQ(t["score"], 2.0) << t["output"];
+    EXPECT_EQ(timed_rounds(t["output"]), TimedRounds::all) << t["output"];
+    for (fs::path const& made : {rubric.parent_path(), submission})
+        fs::remove_all(made);
 }
 
 }  // namespace

@@ -404,7 +404,8 @@ target_link_libraries(grader PRIVATE grader_core CLI11::CLI11)
 target_compile_definitions(grader PRIVATE GRADER_TOOLCHAIN_FILE="${CMAKE_BINARY_DIR}/toolchain.json"
                                          GRADER_VIEWER="$<TARGET_FILE:grader_viewer>")
 set_target_properties(grader PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-add_dependencies(grader student_pch reference_observations grader_png grader_huge_pages grader_libraries_faulted_in grader_viewer ${programs_the_grader_runs})
+add_dependencies(grader student_pch reference_observations grader_png grader_huge_pages grader_libraries_faulted_in
+                 grader_viewer ${programs_the_grader_runs})
 foreach(ex IN LISTS GRADER_EXERCISES)
   add_dependencies(grader probe_${ex})
   if(TARGET reference_${ex})

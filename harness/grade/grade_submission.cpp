@@ -131,8 +131,8 @@ std::vector<std::string> tests_of(const RubricExercise& rubric, bool timed)
 // (keeping_compiled_shaders): a run that fails with it (an entry under another's name made every
 // reference crash: red team 32) runs again without it, and the cache goes.
 void redraw_reference(const RubricExercise& rubric, const std::vector<std::string>& tests, const ExerciseToolchain& tools,
-                      const fs::path& loader_audit, std::uint64_t seed, bool renders, const fs::path& shader_cache, bool glsl_half,
-                      const fs::path& folder, const fs::path& cases_file, ReferenceObservations& reference)
+                      const fs::path& loader_audit, std::uint64_t seed, bool renders, const fs::path& shader_cache,
+                      bool glsl_half, const fs::path& folder, const fs::path& cases_file, ReferenceObservations& reference)
 {
     if (tools.reference_program.empty())
         throw std::runtime_error("inputs drawn from a seed need the reference program, which this build has not "

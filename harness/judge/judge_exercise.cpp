@@ -68,16 +68,17 @@ std::vector<TestResult> judge_exercise(const ExerciseSpec& exercise, const Rubri
             JudgeInput const input{test.name,  observed->second.observations.values, expected->second.values, test.tolerance,
                                    test.image, test.speed, &observed->second.blocks};
             result.seconds = observed->second.seconds;
+            std::vector<TimedBlock> const& blocks = observed->second.blocks;
             std::string settled;
-            if (observed->second.settled_early && !timed_blocks_earn_no_marks(test, observed->second.blocks))
-                settled = fmt::format("(timing stopped after {} blocks: a ratio of at most {:g} ({:g} x full marks' {:g}) "
-                                      "is full marks that more blocks would not change)\n",
-                                      observed->second.blocks.size(), settled_share_of_full_marks * test.speed.full_marks_at,
+            if (observed->second.settled_early && !timed_blocks_earn_no_marks(test, blocks))
+                settled = fmt::format("(timing stopped after {} blocks: a ratio of at most {:g} ({:g} x full marks' "
+                                      "{:g}) is full marks that more blocks would not change)\n",
+                                      blocks.size(), settled_share_of_full_marks * test.speed.full_marks_at,
                                       settled_share_of_full_marks, test.speed.full_marks_at);
             else if (observed->second.settled_early)
-                settled = fmt::format("(timing stopped after {} blocks: each of them at least {:g} ({:g} x no marks' {:g}) "
-                                      "times the reference's is no marks, which more blocks would not change)\n",
-                                      observed->second.blocks.size(), settled_multiple_of_no_marks * test.speed.zero_marks_at,
+                settled = fmt::format("(timing stopped after {} blocks: each of them at least {:g} ({:g} x no marks' "
+                                      "{:g}) times the reference's is no marks, which more blocks would not change)\n",
+                                      blocks.size(), settled_multiple_of_no_marks * test.speed.zero_marks_at,
                                       settled_multiple_of_no_marks, test.speed.zero_marks_at);
             try {
                 Verdict verdict = exercise.judge(input);

@@ -66,9 +66,9 @@ TEST(ParallaxTruth, TheMarchThatSkipsFindsThePlainMarchsPointBitForBit)
     auto const check = [&](glm::vec2 uv, glm::vec3 V, float height_scale) {
         glm::vec2 const plain = exact_visible_uv(two_bumps, uv, V, height_scale);
         glm::vec2 const skipping = exact_visible_uv(two_bumps, uv, V, height_scale, two_bumps_steepest_slope);
-        EXPECT_TRUE(same(plain, skipping)) << fmt::format(
-            "uv ({}, {}), V ({}, {}, {}), height_scale {}: ({:.9g}, {:.9g}) plain, ({:.9g}, {:.9g}) skipping", uv.x, uv.y,
-            V.x, V.y, V.z, height_scale, plain.x, plain.y, skipping.x, skipping.y);
+        EXPECT_TRUE(same(plain, skipping))
+            << fmt::format("uv ({}, {}), V ({}, {}, {}), height_scale {}: ({:.9g}, {:.9g}) plain, ({:.9g}, {:.9g}) skipping",
+                           uv.x, uv.y, V.x, V.y, V.z, height_scale, plain.x, plain.y, skipping.x, skipping.y);
         ++compared;
         crossings += !same(plain, uv + height_scale * glm::vec2(V) / V.z);
     };

@@ -29,10 +29,7 @@ namespace fs = std::filesystem;
 
 std::vector<std::string> with_width(std::vector<std::string> environment, const std::string& bits)
 {
-    environment.erase(std::remove_if(environment.begin(), environment.end(),
-                                     [](const std::string& v) { return v.rfind("LP_NATIVE_VECTOR_WIDTH=", 0) == 0; }),
-                      environment.end());
-    environment.push_back("LP_NATIVE_VECTOR_WIDTH=" + bits);
+    set_variable(environment, "LP_NATIVE_VECTOR_WIDTH", bits);
     return environment;
 }
 

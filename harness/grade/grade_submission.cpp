@@ -125,14 +125,16 @@ std::vector<std::string> tests_of(const RubricExercise& rubric, bool timed)
 
 // Under a seed every test's cases are drawn or moved for the student (cases/seed.hpp): the
 // reference is run again on all of them but the timed ones (the renders too, instead of the
-// committed images). It writes them to `cases_file` when one is named: what the student's program
-// is sent instead of the seed (cases/sent_cases.hpp).
+// committed images), in the environment the student's program runs in (`environment`: a GL one's,
+// graphics_environment()). It writes them to `cases_file` when one is named: what the student's
+// program is sent instead of the seed (cases/sent_cases.hpp).
 // Where a class shares a build cache, the reference's shaders are kept in `shader_cache`
 // (keeping_compiled_shaders): a run that fails with it (an entry under another's name made every
 // reference crash: red team 32) runs again without it, and the cache goes.
 void redraw_reference(const RubricExercise& rubric, const std::vector<std::string>& tests, const ExerciseToolchain& tools,
-                      const fs::path& loader_audit, std::uint64_t seed, bool renders, const fs::path& shader_cache,
-                      bool glsl_half, const fs::path& folder, const fs::path& cases_file, ReferenceObservations& reference)
+                      const std::vector<std::string>& environment, std::uint64_t seed, bool renders,
+                      const fs::path& shader_cache, bool glsl_half, const fs::path& folder, const fs::path& cases_file,
+                      ReferenceObservations& reference)
 {
     if (tools.reference_program.empty())
         throw std::runtime_error("inputs drawn from a seed need the reference program, which this build has not "
@@ -147,9 +149,7 @@ void redraw_reference(const RubricExercise& rubric, const std::vector<std::strin
     options.arguments = arguments;
     options.view.scratch = folder / "scratch";
     auto const run_with = [&](const fs::path& cache) {
-        options.environment =
-            renders ? keeping_compiled_shaders(faulting_in_libraries(graphics_environment(), loader_audit), cache)
-                    : std::vector<std::string>{};
+        options.environment = renders ? keeping_compiled_shaders(environment, cache) : std::vector<std::string>{};
         return run_test_program(tools.reference_program, tests, rubric.limits, options);
     };
     auto const not_completed = [&](const ProgramRun& run) -> std::optional<std::string> {
@@ -292,8 +292,8 @@ InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, c
         if (renders)
             e.public_references = e.reference;
         fs::path const cases_file = glsl ? fs::path() : exercise_dir / "build" / "drawn_cases.cbor";
-        redrawn = std::async(std::launch::async, [&, cases_file] {
-            redraw_reference(rubric, untimed, toolchain.exercises.at(spec.name), toolchain.loader_audit, seed, renders,
+        redrawn = std::async(std::launch::async, [&, cases_file, environment = running.environment] {
+            redraw_reference(rubric, untimed, toolchain.exercises.at(spec.name), environment, seed, renders,
                              reference_shader_cache, !spec.shader_files.empty(), reference_dir, cases_file, e.reference);
         });
         if (!glsl && reference_failed())
@@ -383,10 +383,7 @@ bool may_be_kept(const ExerciseResult& earlier, const RubricExercise& rubric)
 std::vector<std::string> drawn_in_its_own_thread(std::vector<std::string> environment)
 {
     environment = timed_graphics_environment(std::move(environment));  // its shaders as optimised as the driver does
-    environment.erase(std::remove_if(environment.begin(), environment.end(),
-                                     [](const std::string& v) { return v.rfind("LP_NUM_THREADS=", 0) == 0; }),
-                      environment.end());
-    environment.push_back("LP_NUM_THREADS=0");
+    set_variable(environment, "LP_NUM_THREADS", "0");
     return environment;
 }
 

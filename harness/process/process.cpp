@@ -637,4 +637,18 @@ std::vector<std::string> minimal_environment(const std::vector<std::string>& kee
     return environment;
 }
 
+std::vector<std::string> without_variables(std::vector<std::string> environment, const std::string& prefix)
+{
+    environment.erase(std::remove_if(environment.begin(), environment.end(),
+                                     [&](const std::string& v) { return v.rfind(prefix, 0) == 0; }),
+                      environment.end());
+    return environment;
+}
+
+void set_variable(std::vector<std::string>& environment, const std::string& name, const std::string& value)
+{
+    environment = without_variables(std::move(environment), name + "=");
+    environment.push_back(name + "=" + value);
+}
+
 }  // namespace grader

@@ -134,6 +134,10 @@ void every_signal_at_its_default();
 // The environment the parent passes to children it runs: PATH, HOME, LANG=C.UTF-8 and the
 // variables named in keep (when set).
 std::vector<std::string> minimal_environment(const std::vector<std::string>& keep = {});
+// The environment without the variables whose "NAME=value" begins with `prefix` ("LD_AUDIT=",
+// "MESA_SHADER_CACHE_"); with NAME set to value, once.
+std::vector<std::string> without_variables(std::vector<std::string> environment, const std::string& prefix);
+void set_variable(std::vector<std::string>& environment, const std::string& name, const std::string& value);
 
 // A variable for the environment of a program whose time is not measured: its malloc's heap in
 // transparent huge pages (glibc's tunable), half the page faults of a program that allocates much

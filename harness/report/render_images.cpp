@@ -2,6 +2,9 @@
 
 #include "files/clear_way.hpp"
 
+#include <array>
+#include <vector>
+
 namespace grader {
 
 namespace fs = std::filesystem;
@@ -20,15 +23,18 @@ void point_at_images(ExerciseResult& exercise, const fs::path& folder)
 void write_render_images(Report& report, const PngFiles& png, const fs::path& folder)
 {
     for (ExerciseResult& exercise : report.exercises) {
-        ExerciseResult const before = exercise;
+        std::vector<std::array<std::string, 3>> earlier_paths;  // where the earlier report put them
+        for (TestResult const& test : exercise.tests)
+            if (test.render)
+                earlier_paths.push_back({test.render->student_path, test.render->reference_path,
+                                         test.render->difference_path});
         point_at_images(exercise, folder);
-        for (std::size_t t = 0; t < exercise.tests.size(); ++t) {
-            TestResult& test = exercise.tests[t];
+        std::size_t renders = 0;
+        for (TestResult& test : exercise.tests) {
             if (!test.render)
                 continue;
             RenderOutcome& render = *test.render;
-            RenderOutcome const& was = *before.tests[t].render;
-            std::string const earlier[3] = {was.student_path, was.reference_path, was.difference_path};
+            std::array<std::string, 3> const& earlier = earlier_paths[renders++];
             std::string const now[3] = {render.student_path, render.reference_path, render.difference_path};
             if (exercise.kept) {  // its earlier images, where its report says they are (has_its_images)
                 for (int k = 0; k < 3; ++k)

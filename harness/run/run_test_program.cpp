@@ -267,13 +267,11 @@ std::vector<std::string> graphics_environment()
     return environment;
 }
 
-constexpr char const* loader_audit_variable = "LD_AUDIT=";
-
 std::vector<std::string> faulting_in_libraries(std::vector<std::string> environment,
                                                const std::filesystem::path& loader_audit)
 {
     if (!loader_audit.empty())
-        environment.push_back(loader_audit_variable + loader_audit.string());
+        set_variable(environment, "LD_AUDIT", loader_audit.string());
     return environment;
 }
 
@@ -282,10 +280,7 @@ std::vector<std::string> timed_graphics_environment(std::vector<std::string> env
     for (char const* untimed_only : {quick_shader_compiles, narrow_shader_vectors, one_heap_in_huge_pages})
         environment.erase(std::remove(environment.begin(), environment.end(), std::string(untimed_only)),
                           environment.end());
-    environment.erase(std::remove_if(environment.begin(), environment.end(),
-                                     [](const std::string& v) { return v.rfind(loader_audit_variable, 0) == 0; }),
-                      environment.end());
-    return environment;
+    return without_variables(std::move(environment), "LD_AUDIT=");
 }
 
 std::string reference_shaders_folder()
@@ -301,9 +296,7 @@ std::vector<std::string> keeping_compiled_shaders(std::vector<std::string> envir
 {
     if (folder.empty())
         return environment;
-    environment.erase(std::remove_if(environment.begin(), environment.end(),
-                                     [](const std::string& v) { return v.rfind("MESA_SHADER_CACHE_", 0) == 0; }),
-                      environment.end());
+    environment = without_variables(std::move(environment), "MESA_SHADER_CACHE_");
     environment.insert(environment.end(), {"MESA_SHADER_CACHE_DISABLE=false", "MESA_SHADER_CACHE_DIR=" + folder.string(),
                                            "MESA_SHADER_CACHE_MAX_SIZE=64M"});
     return environment;

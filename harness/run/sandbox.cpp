@@ -152,14 +152,6 @@ std::shared_ptr<const PreparedRestriction> allow_list(const Confinement& confine
     return std::make_shared<const PreparedRestriction>(prepare(std::move(what)));
 }
 
-void set_variable(std::vector<std::string>& environment, const std::string& name, const std::string& value)
-{
-    environment.erase(std::remove_if(environment.begin(), environment.end(),
-                                     [&](const std::string& v) { return v.rfind(name + "=", 0) == 0; }),
-                      environment.end());
-    environment.push_back(name + "=" + value);
-}
-
 }  // namespace
 
 const SandboxSupport& SandboxSupport::detect()

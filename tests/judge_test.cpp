@@ -254,6 +254,19 @@ std::vector<TimedBlock> normals_blocks(double vertex_normals_ratio, double one_r
     return blocks;
 }
 
+// A speed test's refusals end their line, as its scores do: an exercise's note follows on the next
+// (red team 46: "...so the test scores nothingThe time is that of your rasterize()...").
+TEST(SpeedScore, ARefusalEndsItsLineForTheExercisesNote)
+{
+    std::vector<TimedBlock> const disturbed = normals_blocks(1.0, 1.0, 8);
+    Verdict const refused = score_speed(disturbed, SpeedBounds{2, 6}, "rows");
+    EXPECT_FALSE(refused.passed);
+    ASSERT_NE(refused.output.find("the times cannot be compared"), std::string::npos) << refused.output;
+    EXPECT_EQ(refused.output.back(), '\n') << refused.output;
+    Verdict const none = score_speed({}, SpeedBounds{2, 6}, "rows");
+    EXPECT_EQ(none.output, "no block was timed\n");
+}
+
 RubricTest speed_test_of_bounds(double full_marks_at, double zero_marks_at)
 {
     RubricTest test;

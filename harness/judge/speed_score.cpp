@@ -46,7 +46,7 @@ Verdict score_speed(const std::vector<TimedBlock>& blocks, const SpeedBounds& bo
                     const BlockKind& kind_of, std::map<std::string, double>* ratios)
 {
     if (blocks.empty())
-        return {false, "no block was timed"};
+        return {false, "no block was timed\n"};
     // a block during which the student's program used the CPU while it should have waited is not
     // compared: now and then the machine is to blame (it ran late); in many, the program is
     struct Times {
@@ -70,7 +70,7 @@ Verdict score_speed(const std::vector<TimedBlock>& blocks, const SpeedBounds& bo
     if (3 * disturbed > int(blocks.size()) || a_kind_left_out)
         return {false, fmt::format("your program used up to {:.2f} ms of CPU time while the reference's block was timed, in "
                                    "{} blocks of {} (a thread, or a signal handler, at work?): the times cannot be "
-                                   "compared, so the test scores nothing",
+                                   "compared, so the test scores nothing\n",
                                    1000 * idle, disturbed, blocks.size())};
     // each program's fastest block (of each kind): a busy machine (another process on the same
     // caches, a core shared) only ever adds time, so the fastest of 21 is the least disturbed of

@@ -82,8 +82,12 @@ TEST(ParallaxTruth, TheMarchThatSkipsFindsThePlainMarchsPointBitForBit)
         for (auto const& c : test.cases)
             if (c.V.z > 0)
                 check(c.uv, c.V, c.height_scale);
-    for (float const u : {1100.58f, 1.38e6f, -3e4f})  // red team 44: far from the origin, every step taken
-        check({u, 0.25f}, glm::normalize(glm::vec3(0.6f, 0.1f, 0.3f)), 0.1f);
+    // red team 44: far from the origin a float's step defeats the bound; there every step is taken
+    // (each of these differed from the plain march when the march skipped there too)
+    check({-1823425.88f, 0.798624635f}, {-0.676995337f, -0.734875798f, 0.0404342599f}, 0.136986345f);
+    check({-53843.8164f, 0.0921093225f}, {0.972213864f, -0.110786818f, 0.206219643f}, 0.297246814f);
+    check({1825509.12f, 0.079875581f}, {0.884677112f, 0.354083627f, 0.303267568f}, 0.279030859f);
+    check({81757.4922f, 0.523552001f}, {-0.456320405f, 0.660897136f, 0.595807552f}, 0.295956612f);
     EXPECT_GT(crossings, 1000) << "of " << compared << ": most rays meet the relief below t = 1";
     // a view with a NaN: the plain march's answer, in its time (it skipped into a negative step before)
     glm::vec3 const odd(0.5f, std::nanf(""), 0.8f);

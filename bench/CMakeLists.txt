@@ -16,6 +16,7 @@ add_grader_benchmark(scene_size)
 add_grader_benchmark(batch_throughput)
 add_grader_benchmark(isolation_cost)
 add_grader_benchmark(class_benchmark)
+add_grader_benchmark(served_references)
 add_executable(page_fault_cost page_fault_cost.cpp)  # the machine alone: no grader
 
 # the exercises' own (BENCH in their grader_exercise()), e.g. phong's render_cost: they render too

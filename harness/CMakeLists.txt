@@ -78,7 +78,7 @@ target_precompile_headers(grader_trusted_pch PRIVATE <nlohmann/json.hpp> <fmt/fo
 
 # Every test program's main(): compiled once, its own object (its weak serve_timed is overridden
 # by an exercise's own)
-add_library(grader_probe_main OBJECT probes/probe_main.cpp)
+add_library(grader_probe_main OBJECT probes/probe_main.cpp probes/run_server.cpp)
 target_link_libraries(grader_probe_main PUBLIC grader_shared)
 target_precompile_headers(grader_probe_main REUSE_FROM grader_shared)
 
@@ -370,7 +370,7 @@ add_library(grader_core STATIC
   catalog/catalog.cpp ${CMAKE_CURRENT_BINARY_DIR}/exercise_registry.cpp
   rubric/rubric.cpp rubric/visibility.cpp
   toolchain/toolchain.cpp
-  process/process.cpp process/self_restriction.cpp process/file_lock.cpp
+  process/process.cpp process/served_child.cpp process/self_restriction.cpp process/file_lock.cpp
   build/diagnostics.cpp build/build_test_program.cpp build/build_cache.cpp build/handed_in_file.cpp
   run/run_test_program.cpp run/sandbox.cpp run/user_sweep.cpp run/live_processes.cpp run/folder_access.cpp run/disk_use.cpp
   run/timed_comparison.cpp run/prerequisite_process.cpp judge/speed_score.cpp
@@ -382,7 +382,7 @@ add_library(grader_core STATIC
   grade/grade_submission.cpp grade/exercise_input_key.cpp grade/program_turns.cpp grade/stub_results.cpp
   batch/submissions.cpp batch/earlier_names.cpp batch/unpack_archive.cpp batch/content_key.cpp batch/progress.cpp batch/score_changes.cpp
   batch/grade_class.cpp batch/rescore.cpp batch/student_problems.cpp batch/class_summary.cpp batch/class_report_html.cpp batch/write_archive.cpp
-  batch/merge_shards.cpp batch/student_outcome_json.cpp batch/class_speed_chart.cpp lms/gradescope_package.cpp lms/release_kit.cpp lms/grading_files.cpp files/text_files.cpp files/clear_way.cpp files/strict_json.cpp files/csv.cpp
+  batch/merge_shards.cpp batch/reference_servers.cpp batch/student_outcome_json.cpp batch/class_speed_chart.cpp lms/gradescope_package.cpp lms/release_kit.cpp lms/grading_files.cpp files/text_files.cpp files/clear_way.cpp files/strict_json.cpp files/csv.cpp
   files/temporary_folder.cpp
   similarity/sim_tester.cpp similarity/compared_text.cpp similarity/similarity.cpp similarity/class_similarity.cpp similarity/side_by_side.cpp
   similarity/similarity_report.cpp)

@@ -28,7 +28,7 @@ gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 30)
 get_property(exercise_tests GLOBAL PROPERTY GRADER_EXERCISE_TESTS)
 add_executable(grading_tests grading_test.cpp student_page_test.cpp hostile_test.cpp calibration_test.cpp cli_test.cpp viewer_test.cpp
   chart_test.cpp sandbox_test.cpp batch_test.cpp shard_test.cpp seed_test.cpp keyed_tables_test.cpp load_test.cpp class_fuzz_test.cpp
-  similarity_test.cpp reuse_test.cpp shared_builds_test.cpp huge_page_mappings_test.cpp timed_turns_test.cpp graphics_environment_test.cpp
+  similarity_test.cpp reuse_test.cpp shared_builds_test.cpp huge_page_mappings_test.cpp timed_turns_test.cpp graphics_environment_test.cpp served_runs_test.cpp
   ${exercise_tests})
 target_precompile_headers(grading_tests REUSE_FROM grader_test_support)
 target_link_libraries(grading_tests PRIVATE grader_test_support GTest::gtest_main)

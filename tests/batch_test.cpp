@@ -346,6 +346,40 @@ TEST(Batch, ResultsGradedUnconfinedDoNotStandForConfinedOnes)
     fs::remove_all(root);
 }
 
+// In the sandbox, the references' runs under the students' seeds of the exercises that render are
+// forked from a server of each reference's program (batch/reference_servers.hpp), and the batch
+// says so; unconfined, none is started (the students' code runs as the grader). The scores are
+// the same either way.
+TEST(Batch, TheReferencesRunsAreForkedFromServersInTheSandboxOnly)
+{
+    fs::path const root = fresh_folder("batch-servers");
+    fs::create_directories(root / "class/alice");
+    fs::copy_file(repository() / "solutions/matrices.cpp", root / "class/alice/matrices.cpp");
+    fs::copy_file(repository() / "solutions/normals.cpp", root / "class/alice/normals.cpp");
+    fs::copy_file(repository() / "solutions/shaders/phong.glsl", root / "class/alice/phong.glsl");
+    fs::copy_file(repository() / "solutions/bresenham.cpp", root / "class/alice/bresenham.cpp");
+    std::vector<std::string> const args = {"batch", (root / "class").string(), "--exercise", "matrices",
+                                           "--exercise", "normals", "--exercise", "phong"};
+    auto with = [&](const std::string& out, const std::string& sandbox) {
+        std::vector<std::string> all = args;
+        all.insert(all.end(), {"--out", (root / out).string(), "--sandbox", sandbox});
+        return all;
+    };
+    GraderRun const confined = run_grader(with("confined", "on"));
+    ASSERT_EQ(confined.exit_code, 0) << confined.output;
+    EXPECT_NE(confined.output.find("The references' runs under the seeds: forked from 2 servers of their programs\n"),
+              std::string::npos)
+        << "normals' and phong's (matrices' reference opens no GL context)\n" << confined.output;
+    GraderRun const unconfined = run_grader(with("unconfined", "off"));
+    ASSERT_EQ(unconfined.exit_code, 0) << unconfined.output;
+    EXPECT_EQ(unconfined.output.find("The references' runs"), std::string::npos) << unconfined.output;
+    auto served = read_summary(root / "confined/summary.csv")["alice"];
+    auto spawned = read_summary(root / "unconfined/summary.csv")["alice"];
+    EXPECT_EQ(served["score"], spawned["score"]);
+    EXPECT_EQ(served["score"], served["max_score"]) << confined.output;
+    fs::remove_all(root);
+}
+
 TEST(Batch, UsageErrorsSayWhatIsWrong)
 {
     fs::path const root = fresh_folder("usage");

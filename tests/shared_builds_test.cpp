@@ -240,6 +240,66 @@ TEST(SharedBuilds, TheReferencesShadersAreKeptForTheClassAndNoStudentsProgramSee
         fs::remove_all(made);
 }
 
+// parallax's speed test times the reference's program too: its optimised shaders are kept for the
+// class in a folder of their own (a timed program's environment is not the untimed ones': another
+// vector width, LLVM's full optimisation), and a later grading finds them and keeps full marks.
+// Each entry given the next one's bytes, the speed test runs again without them, and they go.
+TEST(SharedBuilds, TheTimedReferencesShadersAreKeptBesideTheUntimedOnes)
+{
+    fs::path const cache = fresh_folder("timed-cache") / "builds";
+    std::vector<std::string> const exercises = {"parallax"};
+    fs::path const alice = copy_of_solutions();
+    auto with_seed = [&](const std::string& seed) {
+        return std::vector<std::string>{"--cache", cache.string(), "--sandbox", "auto", "--out", "", "--seed", seed};
+    };
+    auto folders = [&] {
+        std::vector<fs::path> found;
+        for (auto const& entry : fs::directory_iterator(cache))
+            if (entry.path().filename().string().rfind("reference-shaders-", 0) == 0)
+                found.push_back(entry.path());
+        std::sort(found.begin(), found.end());
+        return found;
+    };
+    auto timed_speed = [](const nlohmann::json& report) {
+        for (auto const& test : exercise_of(report, "parallax")["tests"])
+            if (test["name"] == "speed")
+                return test;
+        return nlohmann::json();
+    };
+    GraderRun const first = grade(alice, exercises, with_seed("alice"));
+    EXPECT_EQ(first.report["score"], first.report["max_score"]) << first.output;
+    std::vector<fs::path> const kept = folders();
+    ASSERT_EQ(kept.size(), 2u) << "the untimed references' shaders and the timed one's";
+    std::vector<fs::path> timed_entries;
+    for (fs::path const& folder : kept) {
+        std::size_t files = 0;
+        for (auto const& entry : fs::recursive_directory_iterator(folder))
+            if (entry.is_regular_file() && entry.path().filename() != "index")
+                ++files;
+        EXPECT_GT(files, 0u) << folder;
+    }
+    GraderRun const again = grade(alice, exercises, with_seed("bob"));
+    EXPECT_EQ(again.report["score"], again.report["max_score"]) << again.output;
+    EXPECT_EQ(timed_speed(again.report)["status"], "passed") << again.output;
+
+    for (fs::path const& folder : kept) {  // every entry under another's name
+        std::vector<fs::path> entries;
+        for (auto const& entry : fs::recursive_directory_iterator(folder))
+            if (entry.is_regular_file() && entry.path().filename() != "index")
+                entries.push_back(entry.path());
+        if (entries.size() < 2)
+            continue;
+        std::string const first_bytes = read_file(entries.front());
+        for (std::size_t k = 0; k + 1 < entries.size(); ++k)
+            write_file(entries[k], read_file(entries[k + 1]));
+        write_file(entries.back(), first_bytes);
+    }
+    GraderRun const swapped = grade(alice, exercises, with_seed("carol"));
+    EXPECT_EQ(swapped.report["score"], swapped.report["max_score"]) << "a cache only saves time\n" << swapped.output;
+    fs::remove_all(cache.parent_path());
+    fs::remove_all(alice);
+}
+
 // An exercise whose files are the stubs as handed out is graded on the public cases under any
 // seed: the same results for every student, graded once for the class (grade/stub_results.hpp).
 // alice grades the stubs of barycentric, scanline and phong; bob, the same files, takes all three,

@@ -4,6 +4,7 @@
 
 #include "batch/content_key.hpp"
 #include "batch/progress.hpp"
+#include "batch/reference_servers.hpp"
 #include "batch/rescore.hpp"
 #include "files/strict_json.hpp"
 #include "files/temporary_folder.hpp"
@@ -93,7 +94,8 @@ std::optional<Report> stored_report(const fs::path& path)
 }
 
 std::vector<std::string> grade_arguments(const BatchOptions& options, const Rubric& rubric, const fs::path& folder,
-                                         int exercise_jobs, const fs::path& earlier_report)
+                                         int exercise_jobs, const fs::path& earlier_report,
+                                         const fs::path& reference_servers)
 {
     std::vector<std::string> argv = {options.grader_program.string(), "grade",
                                      "--source", (folder / "submission").string(),
@@ -116,10 +118,13 @@ std::vector<std::string> grade_arguments(const BatchOptions& options, const Rubr
         argv.insert(argv.end(), {"--cache", options.build_cache.string(), "--cache-mb", std::to_string(options.build_cache_mb)});
     if (!earlier_report.empty())  // the exercises whose files did not change keep their results
         argv.insert(argv.end(), {"--reuse", earlier_report.string()});
+    if (!reference_servers.empty())
+        argv.insert(argv.end(), {"--reference-servers", reference_servers.string()});
     return argv;
 }
 
-void grade_one(StudentOutcome& student, const BatchOptions& options, const Rubric& rubric, int exercise_jobs)
+void grade_one(StudentOutcome& student, const BatchOptions& options, const Rubric& rubric, int exercise_jobs,
+               const fs::path& reference_servers)
 {
     fs::path const folder = options.out / "students" / student.source.student;
     fs::path const report_path = folder / "report.json";
@@ -142,7 +147,8 @@ void grade_one(StudentOutcome& student, const BatchOptions& options, const Rubri
     TemporaryFolder const temporary("grader-student");
     fs::permissions(temporary.path(), fs::perms(0711), fs::perm_options::replace);  // its confined users pass through
     SpawnOptions spawn;
-    spawn.argv = grade_arguments(options, rubric, folder, exercise_jobs, reuse ? earlier_report : fs::path());
+    spawn.argv = grade_arguments(options, rubric, folder, exercise_jobs, reuse ? earlier_report : fs::path(),
+                                 reference_servers);
     spawn.environment = minimal_environment();
     spawn.environment.push_back("TMPDIR=" + temporary.path().string());
     spawn.environment.push_back("GRADER_TOOLCHAIN=" + options.toolchain_file.string());
@@ -251,7 +257,8 @@ BatchResult grade_class(const Rubric& rubric, const BatchOptions& options)
     exercises += options.seed_per_student ? "seeded" : "";  // a change of seeds grades everyone again
     std::string const rubric_key = files_key({rubric.path}), run_key = rubric_run_key(rubric.path),
                       graders_key = grader_key(options);
-    std::string const sandbox = describe(choose_isolation(options.sandbox));
+    Isolation const isolation = choose_isolation(options.sandbox);
+    std::string const sandbox = describe(isolation);
 
     // stage 0, here and in order: take each submission's files, and decide who is graded
     std::vector<StudentOutcome>& students = result.students;
@@ -286,7 +293,25 @@ BatchResult grade_class(const Rubric& rubric, const BatchOptions& options)
     int const jobs = std::max(1, std::min<int>(options.jobs > 0 ? options.jobs : cores, int(to_grade.size())));
     int const exercise_jobs = std::max(1, cores / jobs);
 
-    // stage 1, in parallel: a grader per submission
+    // stage 1, in parallel: a grader per submission, the references' runs under its seed forked
+    // from the batch's servers (batch/reference_servers.hpp). None unconfined: the students' code
+    // would run as the grader, and could put a server of its own in their place, as it could
+    // rewrite a shared build cache.
+    std::optional<ReferenceServers> servers;
+    if (options.seed_per_student && !to_grade.empty() && isolation != Isolation::none) {
+        std::vector<std::string> names = options.exercises;
+        if (names.empty())
+            for (RubricExercise const& exercise : rubric.exercises)
+                names.push_back(exercise.name);
+        try {
+            servers.emplace(load_toolchain(options.toolchain_file), names);
+            result.reference_servers = servers->described();
+        } catch (std::exception const& e) {  // they only save time: each run is a program of its own
+            result.reference_servers = std::string("The references' runs under the seeds: each a program of its own (") +
+                                       e.what() + ")";
+        }
+    }
+    fs::path const servers_folder = servers && servers->size() > 0 ? servers->folder() : fs::path();
     Progress progress(to_grade.size(), stderr,
                       std::size_t(std::count_if(students.begin(), students.end(),
                                                 [](const StudentOutcome& s) { return s.state == "points changed" && !not_graded(s); })));
@@ -295,7 +320,7 @@ BatchResult grade_class(const Rubric& rubric, const BatchOptions& options)
         for (std::size_t k; (k = next++) < to_grade.size();) {
             StudentOutcome& s = students[to_grade[k]];
             try {
-                grade_one(s, options, rubric, exercise_jobs);
+                grade_one(s, options, rubric, exercise_jobs, servers_folder);
             } catch (std::exception const& e) {
                 s.failed = true;
                 s.error = e.what();

@@ -56,6 +56,7 @@ struct BatchResult {
     std::vector<std::string> ignored;  // entries of the class folder that are not submissions
     double seconds = 0;
     std::string shard = "1/1";         // which part of the class this is (grader merge puts them together)
+    std::string reference_servers;     // how the references' runs under the seeds were started (a line), or ""
 };
 
 BatchResult grade_class(const Rubric& rubric, const BatchOptions& options);

@@ -174,6 +174,8 @@ int batch(const BatchArguments& args)
     grader::BatchResult const result = grader::grade_class(rubric, options);
     grader::write_class_summary(result, rubric, options.out);
     print_batch_outcome(result, options.out);
+    if (!result.reference_servers.empty())
+        fmt::print("{}\n", result.reference_servers);
     grader::ClassPages pages;
     pages.speed_charts = grader::write_class_speed_page(options.out, {}, false);
     if (pages.speed_charts)

@@ -46,7 +46,7 @@ struct GradeArguments {
         keep_work,
         color = "auto", sandbox = "off";
     std::vector<std::string> exercises, hidden;
-    std::string timed_lock, program_lock, seed, turn_waits;
+    std::string timed_lock, program_lock, seed, turn_waits, reference_servers;
     std::string reuse;  // an earlier report.json of this submission: what did not change is kept
     std::string cache;  // the build cache's folder; empty: this grading's own
     bool no_cache = false;

@@ -146,6 +146,7 @@ int grade(const GradeArguments& args)
     options.timed_lock = args.timed_lock;
     options.program_lock = args.program_lock;
     options.turn_waits = args.turn_waits;
+    options.reference_servers = args.reference_servers;
     options.seed = args.seed;
     options.previous = previous;
     options.build_cache = args.cache.empty() ? fs::path() : fs::absolute(args.cache);

@@ -106,6 +106,9 @@ int main(int argc, char** argv)
         "-v,--verbose", args.verbose, "show passed tests too, and every line of every message (by default about a "
                                       "screen per exercise that lost points)");
     grade_command->add_flag("--summary", args.summary, "one line per exercise, and the total")->excludes(verbose);
+    grade_command->add_option("--reference-servers", args.reference_servers,
+                              "fork the references' runs from the servers in this folder (grader batch gives it)")
+        ->group("");
     grade_command->add_option("--turn-waits", args.turn_waits,
                               "write here the seconds spent waiting for turns (grader batch gives it)")
         ->group("");

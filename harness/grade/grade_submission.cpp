@@ -4,6 +4,7 @@
 #include "build/build_shader_program.hpp"
 #include "build/build_test_program.hpp"
 #include "batch/content_key.hpp"
+#include "batch/reference_servers.hpp"
 #include "files/temporary_folder.hpp"
 #include "files/whole_file.hpp"
 #include "grade/exercise_input_key.hpp"
@@ -130,11 +131,13 @@ std::vector<std::string> tests_of(const RubricExercise& rubric, bool timed)
 // program is sent instead of the seed (cases/sent_cases.hpp).
 // Where a class shares a build cache, the reference's shaders are kept in `shader_cache`
 // (keeping_compiled_shaders): a run that fails with it (an entry under another's name made every
-// reference crash: red team 32) runs again without it, and the cache goes.
+// reference crash: red team 32) runs again without it, and the cache goes. Where the batch keeps
+// a server of the reference's runs (`server`, batch/reference_servers.hpp), the run is forked from
+// it; one that fails so runs again as a program of its own.
 void redraw_reference(const RubricExercise& rubric, const std::vector<std::string>& tests, const ExerciseToolchain& tools,
                       const std::vector<std::string>& environment, std::uint64_t seed, bool renders,
-                      const fs::path& shader_cache, bool glsl_half, const fs::path& folder, const fs::path& cases_file,
-                      ReferenceObservations& reference)
+                      const fs::path& shader_cache, const fs::path& server, bool glsl_half, const fs::path& folder,
+                      const fs::path& cases_file, ReferenceObservations& reference)
 {
     if (tools.reference_program.empty())
         throw std::runtime_error("inputs drawn from a seed need the reference program, which this build has not "
@@ -148,8 +151,9 @@ void redraw_reference(const RubricExercise& rubric, const std::vector<std::strin
     RunOptions options;  // the reference is the grader's own code: it runs unconfined
     options.arguments = arguments;
     options.view.scratch = folder / "scratch";
-    auto const run_with = [&](const fs::path& cache) {
+    auto const run_with = [&](const fs::path& cache, const fs::path& served_by) {
         options.environment = renders ? keeping_compiled_shaders(environment, cache) : std::vector<std::string>{};
+        options.server = served_by;
         return run_test_program(tools.reference_program, tests, rubric.limits, options);
     };
     auto const not_completed = [&](const ProgramRun& run) -> std::optional<std::string> {
@@ -160,11 +164,12 @@ void redraw_reference(const RubricExercise& rubric, const std::vector<std::strin
         return std::nullopt;
     };
     bool const cached = renders && !shader_cache.empty();
-    ProgramRun run = run_with(cached ? shader_cache : fs::path());
-    if (cached && not_completed(run)) {
+    ProgramRun run = run_with(cached ? shader_cache : fs::path(), server);
+    if ((cached || !server.empty()) && not_completed(run)) {
         std::error_code ignored;
-        fs::remove_all(shader_cache, ignored);
-        run = run_with({});
+        if (cached)
+            fs::remove_all(shader_cache, ignored);
+        run = run_with({}, {});
     }
     if (auto const problem = not_completed(run))
         throw std::runtime_error(*problem);
@@ -212,11 +217,24 @@ std::string own_files_of(const ExerciseSpec& spec)
     return files;
 }
 
+// What a class's gradings share for the references' runs.
+struct ClassReferences {
+    fs::path compiled_shaders;  // their shaders, compiled (keeping_compiled_shaders), in a shared build cache
+    fs::path timed_compiled_shaders;  // and their timed programs' (drawn_in_its_own_thread), beside them
+    fs::path servers;           // grader batch's servers of their runs under the seeds (batch/reference_servers.hpp)
+    fs::path server_of(const ExerciseSpec& spec) const
+    {
+        return servers.empty() || !has_a_reference_server(spec) ? fs::path() : reference_server_socket(servers, spec.name);
+    }
+};
+
+std::vector<std::string> drawn_in_its_own_thread(std::vector<std::string> environment);
+
 // Phase 1, exercises in parallel: build, then run every test but the timed ones.
 InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, const RubricExercise& rubric,
                          const fs::path& source_dir, const fs::path& exercise_dir, const PngFiles& png,
                          Confinement confinement, std::uint64_t seed, const fs::path& reference_dir,
-                         ProgramTurns& turns, BuildCache* cache, const fs::path& reference_shader_cache)
+                         ProgramTurns& turns, BuildCache* cache, const ClassReferences& references)
 {
     if (confinement.isolation != Isolation::none)  // as root: the exercise's folders are its processes' alone
         confinement.group = fresh_grading_group();
@@ -294,7 +312,8 @@ InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, c
         fs::path const cases_file = glsl ? fs::path() : exercise_dir / "build" / "drawn_cases.cbor";
         redrawn = std::async(std::launch::async, [&, cases_file, environment = running.environment] {
             redraw_reference(rubric, untimed, toolchain.exercises.at(spec.name), environment, seed, renders,
-                             reference_shader_cache, !spec.shader_files.empty(), reference_dir, cases_file, e.reference);
+                             references.compiled_shaders, references.server_of(spec), !spec.shader_files.empty(),
+                             reference_dir, cases_file, e.reference);
         });
         if (!glsl && reference_failed())
             return e;
@@ -392,7 +411,7 @@ std::vector<std::string> drawn_in_its_own_thread(std::vector<std::string> enviro
 // either.
 void run_timed_tests(InProgress& e, const ExerciseSpec& spec, const RubricExercise& rubric,
                      const ExerciseToolchain& tools, const fs::path& reference_dir, ProgramTurns& turns,
-                     const fs::path& timed_lock)
+                     const fs::path& timed_lock, const ClassReferences& references)
 {
     if (!e.ready)
         return;
@@ -431,6 +450,12 @@ void run_timed_tests(InProgress& e, const ExerciseSpec& spec, const RubricExerci
         if (spec.language == Language::glsl)  // the same program as the student's, with the reference's shaders
             reference.options.arguments.push_back("--shaders=" + tools.reference_shaders.string());
         reference.options.environment = drawn_in_its_own_thread(e.options.environment);
+        // a GL reference's optimised shaders kept for the class's next gradings, as its untimed
+        // runs' are: its frames are the same code, loaded rather than compiled before the blocks
+        bool const cached = spec.renders && !references.timed_compiled_shaders.empty();
+        if (cached)
+            reference.options.environment =
+                keeping_compiled_shaders(reference.options.environment, references.timed_compiled_shaders);
         reference.options.view.scratch = reference_dir / "timed";
         TimedSettings settings;
         settings.hopeless_ratio = 3 * test.speed.zero_marks_at;
@@ -445,6 +470,13 @@ void run_timed_tests(InProgress& e, const ExerciseSpec& spec, const RubricExerci
         if (test.speed.block_time_s)
             limits.time_s = std::min(limits.time_s, *test.speed.block_time_s);
         TestRun& run = e.run.tests[test.name] = run_timed_test(student, reference, test.name, limits, settings, e.run.output);
+        if (cached && run.outcome != TestRun::Outcome::completed && run.reason.find("the reference ") != std::string::npos) {
+            // what failed may be the cache (red team 32's entries under others' names): without it
+            std::error_code ignored;
+            fs::remove_all(references.timed_compiled_shaders, ignored);
+            reference.options.environment = drawn_in_its_own_thread(e.options.environment);
+            run = run_timed_test(student, reference, test.name, limits, settings, e.run.output);
+        }
         if (e.timed_build && run.outcome != TestRun::Outcome::completed)
             run.reason += "\n(the speed test's program is your " + spec.source_file() + " with your own " +
                           own_files_of(spec) + ", which the other tests do not run)";
@@ -592,8 +624,9 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
     // the folders hidden) is part of every entry's key: an object made where more was seen is not
     // handed to a grading that sees less.
     std::optional<BuildCache> cache;
-    fs::path reference_shader_cache;  // in a shared cache: the reference's compiled shaders, for the class's next gradings
-    fs::path stub_results;            // and the untouched stubs' results (grade/stub_results.hpp)
+    ClassReferences references;  // in a shared cache: the references' compiled shaders, for the class's next gradings
+    references.servers = options.reference_servers;
+    fs::path stub_results;       // and the untouched stubs' results (grade/stub_results.hpp)
     if (!options.no_build_cache) {
         bool const shared = !options.build_cache.empty() && options.isolation != Isolation::none;
         if (!options.build_cache.empty() && !shared)
@@ -609,7 +642,9 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
             cache.emplace(folder, harness + view, options.build_cache_bytes);
             confinement.masked.push_back(folder);
             if (shared) {
-                reference_shader_cache = folder / reference_shaders_folder();
+                references.compiled_shaders = folder / reference_shaders_folder();
+                references.timed_compiled_shaders =
+                    folder / reference_shaders_folder(drawn_in_its_own_thread(graphics_environment()));
                 stub_results = folder / "stub-results";
             }
         } catch (std::exception const& e) {  // a cache only saves time: the grading goes on without
@@ -659,7 +694,7 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
                     progress[k] = build_and_run(toolchain, *find_exercise(exercise.name), exercise, options.source_dir,
                                                 work_dir / exercise.name, png, confinement, cases::seed(exercise.name),
                                                 reference_dir / exercise.name, turns, cache ? &*cache : nullptr,
-                                                reference_shader_cache);
+                                                references);
                 } catch (std::exception const& e) {
                     progress[k].result = harness_failure(exercise, e.what());
                     progress[k].ready = false;
@@ -679,7 +714,7 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
             try {
                 run_timed_tests(progress[k], *find_exercise(exercise.name), exercise,
                                 toolchain.exercises.at(exercise.name), reference_dir / exercise.name, turns,
-                                options.timed_lock);
+                                options.timed_lock, references);
             } catch (std::exception const& e) {
                 report.exercises[k] = harness_failure(exercise, e.what());
                 failed[k] = true;

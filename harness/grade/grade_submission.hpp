@@ -41,6 +41,9 @@ struct GradeOptions {
     std::filesystem::path build_cache;
     bool no_build_cache = false;            // compile every file, keep nothing
     std::uintmax_t build_cache_bytes = std::uintmax_t(512) << 20;
+    // grader batch's servers of the references' runs under the seeds (batch/reference_servers.hpp):
+    // a folder of sockets, one an exercise that renders; empty: every run a program of its own
+    std::filesystem::path reference_servers;
 };
 
 Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const GradeOptions& options);

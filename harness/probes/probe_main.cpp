@@ -3,8 +3,10 @@
 // Observations go to file descriptor 3 (the grader's pipe) or to FILE. The cases are drawn from
 // the seed, or read from FILE, where the reference's program wrote them with --write-cases
 // (cases/sent_cases.hpp). Other options --NAME=VALUE are for the exercise's probe (probe::option). probe --timed TEST serves a timed test instead
-// (observation/timed_protocol.hpp).
+// (observation/timed_protocol.hpp). probe --serve-runs forks a run of itself for each request on
+// the socket it is given (probes/run_server.hpp).
 #include "probe.hpp"
+#include "run_server.hpp"
 
 #include "cases/seed.hpp"
 #include "cases/sent_cases.hpp"
@@ -37,7 +39,9 @@ __attribute__((weak)) void grader::probe::serve_timed(const std::string& test, t
     throw std::runtime_error("this exercise has no timed test " + test);
 }
 
-int main(int argc, char** argv)
+namespace {
+
+int run_probe(int argc, char** argv)
 {
     int fd = 3;
     std::vector<std::string> tests;
@@ -110,4 +114,13 @@ int main(int argc, char** argv)
         }
     }
     return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    if (argc == 2 && std::strcmp(argv[1], "--serve-runs") == 0)
+        return grader::probe::serve_runs(3, run_probe);
+    return run_probe(argc, argv);
 }

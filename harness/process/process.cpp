@@ -20,6 +20,7 @@
 #include <sys/mman.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
+#include <sys/socket.h>
 #include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -266,6 +267,9 @@ Child Child::spawn(const SpawnOptions& options)
 {
     if (options.argv.empty())
         throw std::runtime_error("spawn: empty command");
+    if (!options.server.empty())
+        if (std::optional<Child> served = spawn_served(options))
+            return std::move(*served);
     // a child that exits while the grader writes to it must not kill the grader: writes to its
     // pipes fail with EPIPE instead (the child gets the default back before exec)
     static bool const ignoring_sigpipe = std::signal(SIGPIPE, SIG_IGN) != SIG_ERR;
@@ -358,7 +362,8 @@ int run_as_user(unsigned user, int (*work)(const void* argument), const void* ar
 Child::Child(Child&& other) noexcept
     : pid_(std::exchange(other.pid_, -1)), out_fd_(std::exchange(other.out_fd_, -1)),
       obs_fd_(std::exchange(other.obs_fd_, -1)), ack_fd_(std::exchange(other.ack_fd_, -1)),
-      info_fd_(std::exchange(other.info_fd_, -1)), status_(other.status_), bubblewrap_(other.bubblewrap_),
+      info_fd_(std::exchange(other.info_fd_, -1)), server_fd_(std::exchange(other.server_fd_, -1)),
+      status_(other.status_), bubblewrap_(other.bubblewrap_),
       program_pid_(other.program_pid_), sandbox_init_pid_(other.sandbox_init_pid_), info_(std::move(other.info_)),
       after_exit_(std::move(other.after_exit_)),
       cpu_seconds_(other.cpu_seconds_), waiting_seconds_(other.waiting_seconds_)
@@ -371,7 +376,7 @@ Child::~Child()
         kill_group();
         wait();
     }
-    for (int fd : {out_fd_, obs_fd_, ack_fd_, info_fd_})
+    for (int fd : {out_fd_, obs_fd_, ack_fd_, info_fd_, server_fd_})
         if (fd >= 0)
             close(fd);
 }
@@ -436,6 +441,8 @@ void Child::reaped(int raw, const rusage& usage)
     status_ = decode(raw, usage, bubblewrap_);
     if (!bubblewrap_)
         cpu_seconds_ = status_->cpu_seconds;  // exact, from the kernel's accounting of the reaped child
+    if (server_fd_ >= 0)  // its server reaped it, and killed its group then: the pid may be another's now
+        return;
     kill(-pid_, SIGKILL);  // whatever it left behind in its group
     if (after_exit_)
         after_exit_(pid_);  // and elsewhere, where its sandbox knows how to find it
@@ -445,6 +452,8 @@ std::optional<ExitStatus> Child::try_wait()
 {
     if (status_)
         return status_;
+    if (server_fd_ >= 0)
+        return served_status(0);
     int raw = 0;
     rusage usage{};
     if (wait4(pid_, &raw, WNOHANG, &usage) == pid_)
@@ -454,6 +463,8 @@ std::optional<ExitStatus> Child::try_wait()
 
 ExitStatus Child::wait()
 {
+    while (!status_ && server_fd_ >= 0)
+        served_status(-1);
     while (!status_) {
         int raw = 0;
         rusage usage{};
@@ -575,7 +586,12 @@ double this_thread_waiting_seconds() { return std::max(0.0, waiting_in("/proc/th
 
 void Child::kill_group()
 {
-    if (pid_ > 0 && !status_) {
+    if (pid_ > 0 && !status_ && server_fd_ >= 0) {
+        // its server kills it, which has not reaped it: once reaped, its pid may be another's, and
+        // the grader may not know yet (red team 47)
+        char const kill_it = 'k';
+        send(server_fd_, &kill_it, 1, MSG_DONTWAIT | MSG_NOSIGNAL);
+    } else if (pid_ > 0 && !status_) {
         kill(-pid_, SIGKILL);
         kill(pid_, SIGKILL);
     }

@@ -50,6 +50,11 @@ struct SpawnOptions {
     bool bubblewrap = false;                 // argv runs bubblewrap: it reports a signal n as the exit
                                              // code 128 + n, and the program's own pid on a pipe of its
                                              // own (--info-fd 6), so that the grader can read its CPU time
+    // A server of runs of argv[0] (probes/run_server.hpp, a Unix socket): the program forked from
+    // it, loaded already, rather than started; started as without it where the server cannot (none
+    // there, gone, another program's). Only a program of the grader's own, unconfined (no user, no
+    // restriction, no bubblewrap), with the observation pipe and nothing else passed.
+    std::filesystem::path server;
 };
 
 // The descriptor on which a child that runs bubblewrap gets its restriction's seccomp filter
@@ -74,6 +79,7 @@ public:
     ~Child();
 
     pid_t pid() const { return pid_; }
+    bool served() const { return server_fd_ >= 0; }  // forked by a server of runs (SpawnOptions::server)
     int output_fd() const { return out_fd_; }
     int observation_fd() const { return obs_fd_; }
     int command_fd() const { return ack_fd_; }  // the child's file descriptor 4, for the grader to write
@@ -94,9 +100,12 @@ public:
 
 private:
     Child() = default;
+    static std::optional<Child> spawn_served(const SpawnOptions& options);  // process/served_child.cpp
+    std::optional<ExitStatus> served_status(int timeout_ms);
     void reaped(int raw, const rusage& usage);
     pid_t pid_ = -1;
     int out_fd_ = -1, obs_fd_ = -1, ack_fd_ = -1, info_fd_ = -1;
+    int server_fd_ = -1;  // a served child's connection to its server, which reaps it
     std::optional<ExitStatus> status_;
     bool bubblewrap_ = false;
     pid_t program_pid_ = 0, sandbox_init_pid_ = 0;

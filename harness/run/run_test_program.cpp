@@ -83,6 +83,7 @@ Attempt run_once(const std::filesystem::path& executable, const std::vector<std:
     if (prerequisites)
         prerequisites->test_program_started();
     ++run.starts;
+    run.served_starts += child.served() ? 1 : 0;
     // the first test's, until a test after it begins (its loading counts as the first test's)
     bool const first_is_longer = run_options.first_test_seconds > limits.time_s;
     TimeBounds const first_bounds = TimeBounds::of(first_is_longer ? run_options.first_test_seconds : limits.time_s),
@@ -243,6 +244,7 @@ SpawnOptions test_program_spawn(const std::filesystem::path& executable, const s
     options.limits.memory_bytes = std::size_t(limits.memory_mb) << 20;
     options.limits.file_bytes = std::min(file_size_cap, std::size_t(limits.scratch_mb) << 20);
     options.observation_pipe = true;
+    options.server = run_options.server;
     View view = run_options.view;
     view.scratch_bytes = std::size_t(limits.scratch_mb) << 20;
     confine(options, run_options.confinement, view);
@@ -283,13 +285,15 @@ std::vector<std::string> timed_graphics_environment(std::vector<std::string> env
     return without_variables(std::move(environment), "LD_AUDIT=");
 }
 
-std::string reference_shaders_folder()
+std::string reference_shaders_folder(const std::vector<std::string>& environment)
 {
-    std::string environment;
-    for (std::string const& variable : graphics_environment())
-        environment += variable + "\n";
-    return "reference-shaders-" + text_key(environment);
+    std::string text;
+    for (std::string const& variable : environment)
+        text += variable + "\n";
+    return "reference-shaders-" + text_key(text);
 }
+
+std::string reference_shaders_folder() { return reference_shaders_folder(graphics_environment()); }
 
 std::vector<std::string> keeping_compiled_shaders(std::vector<std::string> environment,
                                                   const std::filesystem::path& folder)

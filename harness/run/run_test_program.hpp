@@ -58,6 +58,7 @@ struct ProgramRun {
     std::string output;  // what the program printed, stdout and stderr, up to the cap
     bool output_truncated = false;
     int starts = 0;      // how many times the program was started
+    int served_starts = 0;  // of them, forked by a server of its runs (RunOptions::server)
     std::size_t observation_bytes = 0;  // read from it, all starts together
     double seconds = 0;
     std::vector<std::string> notes;  // for the report: tests run again because the machine was busy
@@ -70,6 +71,7 @@ struct RunOptions {
     Confinement confinement = {};
     View view = {};                        // what it sees: its build, its shaders; its scratch space
     std::string executable_key;            // the program's content key when built: checked before each start
+    std::filesystem::path server;          // a server of the program's runs, the grader's own (SpawnOptions::server)
     std::filesystem::path prerequisite_server;  // the reference functions it calls, if any (a dependent exercise)
     std::string prerequisite_caller;            // that exercise: the server answers its cases only
     std::vector<std::string> prerequisite_arguments;  // the server's own (the seed), before the program's
@@ -108,6 +110,9 @@ std::vector<std::string> timed_graphics_environment(std::vector<std::string> env
 // each graphics_environment() (Mesa keys its entries by the driver's build and GALLIVM_PERF
 // alone: code made for another vector width would run).
 std::string reference_shaders_folder();
+// The same for the references' programs that run in `environment` (the timed ones': their shaders
+// optimised, and as wide as the driver makes them).
+std::string reference_shaders_folder(const std::vector<std::string>& environment);
 // The same with Mesa's shader cache on, in `folder` (none: unchanged), for the reference's programs
 // alone, the grader's own code: their shaders are the same for every submission, and a class's
 // later references find them compiled. Never a student's program: it could read the reference's

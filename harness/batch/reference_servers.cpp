@@ -1,0 +1,98 @@
+#include "reference_servers.hpp"
+
+#include "run/run_test_program.hpp"
+
+#include <cerrno>
+#include <cstring>
+
+#include <sys/socket.h>
+#include <sys/un.h>
+#include <unistd.h>
+
+namespace grader {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// A socket listening at `path`; -1 and why where it cannot be (a path too long for a socket's address).
+int listening_at(const fs::path& path, std::string& why)
+{
+    sockaddr_un address{};
+    address.sun_family = AF_UNIX;
+    std::string const text = path.string();
+    if (text.size() >= sizeof address.sun_path) {
+        why = "its socket's path " + text + " is too long (" + std::to_string(text.size()) + " bytes, " +
+              std::to_string(sizeof address.sun_path - 1) + " at most: a shorter TMPDIR)";
+        return -1;
+    }
+    std::memcpy(address.sun_path, text.c_str(), text.size() + 1);
+    int const fd = socket(AF_UNIX, SOCK_SEQPACKET | SOCK_CLOEXEC, 0);
+    if (fd < 0 || bind(fd, reinterpret_cast<sockaddr const*>(&address), sizeof address) != 0 || listen(fd, 64) != 0) {
+        why = "its socket " + text + ": " + std::strerror(errno);
+        if (fd >= 0)
+            close(fd);
+        return -1;
+    }
+    return fd;
+}
+
+}  // namespace
+
+bool has_a_reference_server(const ExerciseSpec& spec)
+{
+    return spec.renders && (spec.language == Language::glsl || spec.has_render_tests());
+}
+
+fs::path reference_server_socket(const fs::path& folder, const std::string& exercise)
+{
+    return folder / (exercise + ".socket");
+}
+
+ReferenceServers::ReferenceServers(const Toolchain& toolchain, const std::vector<std::string>& exercises)
+    : folder_("grader-references")
+{
+    fs::permissions(folder_.path(), fs::perms::owner_all, fs::perm_options::replace);
+    for (std::string const& name : exercises) {
+        ExerciseSpec const* const spec = find_exercise(name);
+        auto const tools = toolchain.exercises.find(name);
+        if (!spec || !has_a_reference_server(*spec) || tools == toolchain.exercises.end() ||
+            tools->second.reference_program.empty())
+            continue;
+        std::string why;
+        int const listening = listening_at(reference_server_socket(folder_.path(), name), why);
+        if (listening < 0) {
+            problems_.push_back(name + ": " + why);
+            continue;
+        }
+        SpawnOptions options;
+        options.argv = {tools->second.reference_program.string(), "--serve-runs"};
+        // what is read as a program starts (glibc's tunables, the loader's audit) is the server's
+        // for every run; the rest of each run's environment comes with it
+        options.environment = minimal_environment();
+        for (std::string const& variable : faulting_in_libraries(graphics_environment(), toolchain.loader_audit))
+            options.environment.push_back(variable);
+        options.pass = {{listening, 3}};
+        try {
+            servers_.push_back(Child::spawn(options));
+        } catch (std::exception const& e) {  // a server only saves time
+            problems_.push_back(name + ": " + e.what());
+        }
+        close(listening);  // the server's alone: one gone refuses connections, and its runs are started instead
+    }
+}
+
+std::string ReferenceServers::described() const
+{
+    std::string text = "The references' runs under the seeds: " +
+                       (servers_.empty() ? std::string("each a program of its own")
+                                         : "forked from " + std::to_string(servers_.size()) + " server" +
+                                               (servers_.size() == 1 ? "" : "s") + " of their programs");
+    if (!problems_.empty())
+        text += servers_.empty() ? ": no server could start" : "; no server for";
+    for (std::size_t k = 0; k < problems_.size(); ++k)
+        text += (k == 0 ? " " : "; ") + problems_[k];
+    return text;
+}
+
+}  // namespace grader

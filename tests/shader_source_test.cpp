@@ -125,6 +125,17 @@ TEST(ShaderSource, WhatWouldLeakIntoTheHarnessesCodeIsRefused)
     EXPECT_NE(first_refusal("// a comment continued \\\n#endif\n" + a_function), "") << "a line continued";
     EXPECT_NE(first_refusal(a_function + std::string("\0void main() {}\n", 16)), "")
         << "a NUL, which ends the text the driver reads";
+    // a carriage return alone ends a line for the driver's preprocessor, not for the check: the
+    // comment before it would hide from the check what the driver compiles (red team 48)
+    EXPECT_EQ(first_refusal(a_function + "// note\runiform float sneaky;\n"),
+              "phong.glsl:5: a carriage return not followed by a line feed (an old Mac line end) ends a line for "
+              "the driver only: save the file with Unix or Windows line ends");
+    EXPECT_NE(first_refusal(a_function + "// a\r\n\r#define eye 0\n"), "") << "after a Windows line end, one alone";
+    EXPECT_NE(first_refusal(a_function + "// last\r"), "");
+    std::string windows = a_function;  // Windows line ends pass
+    for (std::size_t at = 0; (at = windows.find('\n', at)) != std::string::npos; at += 2)
+        windows.insert(at, "\r");
+    EXPECT_EQ(first_refusal(windows + "// a comment\r\n"), "");
 }
 
 TEST(ShaderSource, TheCoursesFilesPass)

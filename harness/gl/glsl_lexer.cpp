@@ -12,7 +12,9 @@ bool continues_identifier(char c) { return std::isalnum(static_cast<unsigned cha
 bool is_digit(char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; }
 
 // What no shader needs and the two readings could disagree on, anywhere in the text, comments
-// included: a `*\`-newline-`/` closes a comment for the preprocessor only.
+// included: a `*\`-newline-`/` closes a comment for the preprocessor only, and a carriage return
+// alone ends a line for it only (its lines end at \r, \n, \r\n and \n\r; with every \r followed
+// by \n, each of its line ends holds one \n, where this check's lines end).
 void find_unreadable_bytes(const std::string& text, std::vector<GlslProblem>& problems)
 {
     int line = 1;
@@ -28,6 +30,12 @@ void find_unreadable_bytes(const std::string& text, std::vector<GlslProblem>& pr
             std::snprintf(code, sizeof code, "0x%02x", unsigned(c));
             problems.push_back({line, column, std::string("a control character (byte ") + code +
                                                   ") has no place in a shader: the driver would stop reading at it"});
+        } else if (c == '\r' && (i + 1 == text.size() || text[i + 1] != '\n')) {
+            // the driver's preprocessor ends a line at \r, \n\r and \r\n alike, where this check
+            // ends it at \n: a `//` comment would end there for the driver alone (red team 48)
+            problems.push_back({line, column, "a carriage return not followed by a line feed (an old Mac line end) "
+                                              "ends a line for the driver only: save the file with Unix or "
+                                              "Windows line ends"});
         } else if (c == '\\') {
             std::size_t j = i + 1;
             while (j < text.size() && (text[j] == ' ' || text[j] == '\t' || text[j] == '\r'))

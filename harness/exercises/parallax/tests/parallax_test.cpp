@@ -126,8 +126,11 @@ TEST(ParallaxSpeed, TheSpeedTestGivesTheReferenceAllASlowVariantSomeASixteenfold
     EXPECT_EQ(hopeless["score"], 0.0) << hopeless["output"];
     EXPECT_EQ(hopeless["status"], "failed") << hopeless["output"];
     // about 11 times the reference's time: past 1.5 x the bound of no marks (9) after 8 rounds, and
-    // stopped there, its blocks the dearest
-    EXPECT_EQ(timed_rounds(hopeless["output"]), TimedRounds::settled_without_marks) << hopeless["output"];
+    // stopped there, its blocks the dearest; or, where a busy machine slowed one of the reference's
+    // first 8 blocks (a block then under 9 times its), every block timed: no marks either way
+    // (the rule itself: SpeedScore.ATimedTestSettlesEarlyWithoutMarksOnlyWhenEveryBlockIsFarAboveTheBoundOfNone)
+    TimedRounds const rounds = timed_rounds(hopeless["output"]);
+    EXPECT_TRUE(rounds == TimedRounds::settled_without_marks || rounds == TimedRounds::all) << hopeless["output"];
     nlohmann::json const wrong_frames = speed_test(wrong);
     EXPECT_EQ(wrong_frames["score"], 0.0) << wrong_frames["output"];
     // as fast as the reference, but wrong from its first blocks on: the test stopped at the first

@@ -183,6 +183,23 @@ TEST(SharedBuilds, NoConfinedGradingIsGivenWhatACompileThatSawMoreMade)
         fs::remove_all(made);
 }
 
+// Each of Mesa's entries in a folder of its cache given the next one's bytes, the last the first's
+// (red team 32's attack on the references' shaders); how many there were.
+std::size_t give_each_entry_the_next_ones_bytes(const fs::path& folder)
+{
+    std::vector<fs::path> entries;
+    for (auto const& entry : fs::recursive_directory_iterator(folder))
+        if (entry.is_regular_file() && entry.path().filename() != "index")
+            entries.push_back(entry.path());
+    if (entries.size() < 2)
+        return entries.size();
+    std::string const first_bytes = read_file(entries.front());
+    for (std::size_t k = 0; k + 1 < entries.size(); ++k)
+        write_file(entries[k], read_file(entries[k + 1]));
+    write_file(entries.back(), first_bytes);
+    return entries.size();
+}
+
 // The reference's programs, the grader's own code, keep their compiled shaders in a shared cache
 // (reference-shaders-KEY/, one for each GL environment): the class's later gradings find them compiled. No student's program is
 // given Mesa's cache, nor sees the folder: mallory's normals.cpp, whose renders run in her own
@@ -223,15 +240,7 @@ TEST(SharedBuilds, TheReferencesShadersAreKeptForTheClassAndNoStudentsProgramSee
 
     // each entry given the next one's bytes (red team 32: every reference crashed, every student
     // scored 0, from then on): the reference runs again without the cache, which goes
-    std::vector<fs::path> entries;
-    for (auto const& entry : fs::recursive_directory_iterator(kept))
-        if (entry.is_regular_file() && entry.path().filename() != "index")
-            entries.push_back(entry.path());
-    ASSERT_GT(entries.size(), 2u);
-    std::string const first_bytes = read_file(entries.front());
-    for (std::size_t k = 0; k + 1 < entries.size(); ++k)
-        write_file(entries[k], read_file(entries[k + 1]));
-    write_file(entries.back(), first_bytes);
+    ASSERT_GT(give_each_entry_the_next_ones_bytes(kept), 2u);
     GraderRun const swapped = grade(alice, exercises, with_seed("carol"));
     EXPECT_EQ(swapped.report["score"], swapped.report["max_score"]) << "a cache only saves time\n" << swapped.output;
     GraderRun const after = grade(alice, exercises, with_seed("dave"));
@@ -270,7 +279,6 @@ TEST(SharedBuilds, TheTimedReferencesShadersAreKeptBesideTheUntimedOnes)
     EXPECT_EQ(first.report["score"], first.report["max_score"]) << first.output;
     std::vector<fs::path> const kept = folders();
     ASSERT_EQ(kept.size(), 2u) << "the untimed references' shaders and the timed one's";
-    std::vector<fs::path> timed_entries;
     for (fs::path const& folder : kept) {
         std::size_t files = 0;
         for (auto const& entry : fs::recursive_directory_iterator(folder))
@@ -282,18 +290,8 @@ TEST(SharedBuilds, TheTimedReferencesShadersAreKeptBesideTheUntimedOnes)
     EXPECT_EQ(again.report["score"], again.report["max_score"]) << again.output;
     EXPECT_EQ(timed_speed(again.report)["status"], "passed") << again.output;
 
-    for (fs::path const& folder : kept) {  // every entry under another's name
-        std::vector<fs::path> entries;
-        for (auto const& entry : fs::recursive_directory_iterator(folder))
-            if (entry.is_regular_file() && entry.path().filename() != "index")
-                entries.push_back(entry.path());
-        if (entries.size() < 2)
-            continue;
-        std::string const first_bytes = read_file(entries.front());
-        for (std::size_t k = 0; k + 1 < entries.size(); ++k)
-            write_file(entries[k], read_file(entries[k + 1]));
-        write_file(entries.back(), first_bytes);
-    }
+    for (fs::path const& folder : kept)  // every entry under another's name
+        give_each_entry_the_next_ones_bytes(folder);
     GraderRun const swapped = grade(alice, exercises, with_seed("carol"));
     EXPECT_EQ(swapped.report["score"], swapped.report["max_score"]) << "a cache only saves time\n" << swapped.output;
     fs::remove_all(cache.parent_path());

@@ -61,11 +61,7 @@ std::optional<Request> receive(int connection)
     std::vector<char> bytes(wire::request_cap);
     alignas(cmsghdr) char control[CMSG_SPACE(sizeof(int) * wire::descriptors)];
     iovec io{bytes.data(), bytes.size()};
-    msghdr message{};
-    message.msg_iov = &io;
-    message.msg_iovlen = 1;
-    message.msg_control = control;
-    message.msg_controllen = sizeof control;
+    msghdr message = wire::message_of(io, control, sizeof control);
     ssize_t const n = recvmsg(connection, &message, MSG_CMSG_CLOEXEC | MSG_DONTWAIT);
     Request request;
     int received = 0;

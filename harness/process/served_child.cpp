@@ -97,11 +97,7 @@ std::optional<Child> Child::spawn_served(const SpawnOptions& options)
     int const theirs[wire::descriptors] = {out_w.fd, obs_w.fd, ack_r.fd};
     alignas(cmsghdr) char control[CMSG_SPACE(sizeof theirs)] = {};
     iovec io{bytes.data(), bytes.size()};
-    msghdr message{};
-    message.msg_iov = &io;
-    message.msg_iovlen = 1;
-    message.msg_control = control;
-    message.msg_controllen = sizeof control;
+    msghdr message = wire::message_of(io, control, sizeof control);
     cmsghdr* const c = CMSG_FIRSTHDR(&message);
     c->cmsg_level = SOL_SOCKET;
     c->cmsg_type = SCM_RIGHTS;

@@ -10,6 +10,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include <sys/socket.h>
+
 namespace grader::served_run {
 
 inline constexpr std::uint32_t magic = 0x31565253;  // "SRV1"
@@ -37,5 +39,16 @@ struct Ended {
 
 inline constexpr std::size_t request_cap = std::size_t(64) << 10;  // a request's bytes, strings included
 inline constexpr int descriptors = 3;
+
+// A message of one buffer, with room for `control_size` bytes of control data (the descriptors).
+inline msghdr message_of(iovec& buffer, void* control, std::size_t control_size)
+{
+    msghdr message{};
+    message.msg_iov = &buffer;
+    message.msg_iovlen = 1;
+    message.msg_control = control;
+    message.msg_controllen = control_size;
+    return message;
+}
 
 }  // namespace grader::served_run

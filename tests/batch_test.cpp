@@ -365,7 +365,7 @@ TEST(Batch, TheReferencesRunsAreForkedFromServersInTheSandboxOnly)
         all.insert(all.end(), {"--out", (root / out).string(), "--sandbox", sandbox});
         return all;
     };
-    GraderRun const confined = run_grader(with("confined", "on"));
+    GraderRun const confined = run_grader(with("confined", "auto"));  // bubblewrap, or users where it cannot be
     ASSERT_EQ(confined.exit_code, 0) << confined.output;
     EXPECT_NE(confined.output.find("The references' runs under the seeds: forked from 2 servers of their programs\n"),
               std::string::npos)

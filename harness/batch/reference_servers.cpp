@@ -1,5 +1,6 @@
 #include "reference_servers.hpp"
 
+#include "process/served_run_wire.hpp"
 #include "run/run_test_program.hpp"
 
 #include <cerrno>
@@ -18,17 +19,15 @@ namespace {
 // A socket listening at `path`; -1 and why where it cannot be (a path too long for a socket's address).
 int listening_at(const fs::path& path, std::string& why)
 {
-    sockaddr_un address{};
-    address.sun_family = AF_UNIX;
     std::string const text = path.string();
-    if (text.size() >= sizeof address.sun_path) {
+    std::optional<sockaddr_un> const address = served_run::socket_address(text);
+    if (!address) {
         why = "its socket's path " + text + " is too long (" + std::to_string(text.size()) + " bytes, " +
-              std::to_string(sizeof address.sun_path - 1) + " at most: a shorter TMPDIR)";
+              std::to_string(sizeof address->sun_path - 1) + " at most: a shorter TMPDIR)";
         return -1;
     }
-    std::memcpy(address.sun_path, text.c_str(), text.size() + 1);
     int const fd = socket(AF_UNIX, SOCK_SEQPACKET | SOCK_CLOEXEC, 0);
-    if (fd < 0 || bind(fd, reinterpret_cast<sockaddr const*>(&address), sizeof address) != 0 || listen(fd, 64) != 0) {
+    if (fd < 0 || bind(fd, reinterpret_cast<sockaddr const*>(&*address), sizeof *address) != 0 || listen(fd, 64) != 0) {
         why = "its socket " + text + ": " + std::strerror(errno);
         if (fd >= 0)
             close(fd);
@@ -70,8 +69,8 @@ ReferenceServers::ReferenceServers(const Toolchain& toolchain, const std::vector
         // what is read as a program starts (glibc's tunables, the loader's audit) is the server's
         // for every run; the rest of each run's environment comes with it
         options.environment = minimal_environment();
-        for (std::string const& variable : faulting_in_libraries(graphics_environment(), toolchain.loader_audit))
-            options.environment.push_back(variable);
+        std::vector<std::string> const gl = faulting_in_libraries(graphics_environment(), toolchain.loader_audit);
+        options.environment.insert(options.environment.end(), gl.begin(), gl.end());
         options.pass = {{listening, 3}};
         try {
             servers_.push_back(Child::spawn(options));

@@ -35,14 +35,11 @@ struct Descriptor {
 
 int connected_to(const std::filesystem::path& socket_path)
 {
-    sockaddr_un address{};
-    address.sun_family = AF_UNIX;
-    std::string const path = socket_path.string();
-    if (path.size() >= sizeof address.sun_path)
+    std::optional<sockaddr_un> const address = wire::socket_address(socket_path.string());
+    if (!address)
         return -1;
-    std::memcpy(address.sun_path, path.c_str(), path.size() + 1);
     int const fd = socket(AF_UNIX, SOCK_SEQPACKET | SOCK_CLOEXEC, 0);
-    if (fd >= 0 && connect(fd, reinterpret_cast<sockaddr const*>(&address), sizeof address) != 0) {
+    if (fd >= 0 && connect(fd, reinterpret_cast<sockaddr const*>(&*address), sizeof *address) != 0) {
         close(fd);
         return -1;
     }

@@ -10,7 +10,12 @@
 #include <cstddef>
 #include <cstdint>
 
+#include <cstring>
+#include <optional>
+#include <string>
+
 #include <sys/socket.h>
+#include <sys/un.h>
 
 namespace grader::served_run {
 
@@ -39,6 +44,17 @@ struct Ended {
 
 inline constexpr std::size_t request_cap = std::size_t(64) << 10;  // a request's bytes, strings included
 inline constexpr int descriptors = 3;
+
+// The address of the socket at `path`; none where the path is too long for one (107 bytes at most).
+inline std::optional<sockaddr_un> socket_address(const std::string& path)
+{
+    sockaddr_un address{};
+    address.sun_family = AF_UNIX;
+    if (path.size() >= sizeof address.sun_path)
+        return std::nullopt;
+    std::memcpy(address.sun_path, path.c_str(), path.size() + 1);
+    return address;
+}
 
 // A message of one buffer, with room for `control_size` bytes of control data (the descriptors).
 inline msghdr message_of(iovec& buffer, void* control, std::size_t control_size)

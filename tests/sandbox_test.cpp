@@ -10,6 +10,8 @@
 #include "grade/program_turns.hpp"
 #include "process/process.hpp"
 #include "process/self_restriction.hpp"
+#include "run/live_processes.hpp"
+#include "run/sandbox.hpp"
 #include "toolchain/toolchain.hpp"
 
 #include <gtest/gtest.h>
@@ -829,6 +831,47 @@ TEST_P(Orphans, NothingOfATestProgramOutlivesItsGrader)
 
 INSTANTIATE_TEST_SUITE_P(Levels, Orphans, ::testing::Values(Level::off, Level::bubblewrap, Level::users),
                          [](const ::testing::TestParamInfo<Level>& info) { return std::string(name_of(info.param)); });
+
+// Under bubblewrap, as root, nothing of a program's user is alive once the grader has reaped its
+// bubblewrap, even a process that left its session to wait for ever, whether bubblewrap ended by
+// itself or was killed (at a limit). Its pid namespace's end does not give that alone: bubblewrap
+// exits with its program's status while the namespace's first process is still killing and
+// reaping the rest, which a test without the sweep after each program (run/sandbox.cpp) saw alive.
+TEST(Orphans, UnderBubblewrapNoProcessOfTheProgramsUserIsLeftOnceItIsReaped)
+{
+    GRADER_NEEDS_LEVEL(Level::bubblewrap);
+    if (geteuid() != 0)
+        GTEST_SKIP() << "a user of its own per process needs the grader to run as root";
+    for (bool const killed : {false, true}) {
+        fs::path const folder = fresh_folder("left_behind");
+        std::string const started = (folder / "started").string();
+        SpawnOptions options;
+        options.argv = {"/bin/sh", "-c",
+                        "(setsid sh -c 'echo started > " + started + "; exec sleep 60' &); "
+                        "while [ ! -e " + started + " ]; do :; done; " + (killed ? "exec sleep 60" : "exit 0")};
+        View view;
+        view.writable = folder;
+        view.runs_student_code = false;  // it may start processes
+        confine(options, Confinement{Isolation::bubblewrap, std::nullopt, {}, {}}, view);
+        ASSERT_TRUE(options.user.has_value());
+        Child child = Child::spawn(options);
+        if (killed) {
+            auto const start = std::chrono::steady_clock::now();
+            while (!fs::exists(started) && std::chrono::steady_clock::now() - start < std::chrono::seconds(30))
+                std::this_thread::sleep_for(std::chrono::milliseconds(10));
+            ASSERT_TRUE(fs::exists(started));
+            child.kill_group();
+        }
+        ExitStatus const status = child.wait();
+        std::vector<LiveProcess> const left = live_processes_of_users(*options.user, 1);
+        for (LiveProcess const& process : left)
+            kill(process.pid, SIGKILL);
+        EXPECT_TRUE(fs::exists(started)) << "its process of its own never ran (" << status.describe() << ")";
+        EXPECT_TRUE(left.empty()) << left.size() << " of its user's processes left once it was reaped ("
+                                  << (killed ? "killed" : "ended by itself") << ")";
+        fs::remove_all(folder);
+    }
+}
 
 }  // namespace
 }  // namespace grader::testing

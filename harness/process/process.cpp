@@ -415,9 +415,18 @@ pid_t parent_of(pid_t pid)
     return after_name && std::sscanf(after_name + 1, " %*c %d", &parent) == 1 ? pid_t(parent) : 0;
 }
 
-// The first child of `parent` found among the processes.
+// The first child of `parent`: from the kernel's list of its children where it keeps one
+// (CONFIG_PROC_CHILDREN: one small file), else found among all the processes (a file of each).
 pid_t child_of(pid_t parent)
 {
+    char path[64], text[64];
+    std::snprintf(path, sizeof path, "/proc/%d/task/%d/children", int(parent), int(parent));
+    if (int const fd = open(path, O_RDONLY | O_CLOEXEC); fd >= 0) {
+        ssize_t const n = read(fd, text, sizeof text - 1);
+        close(fd);
+        text[std::max<ssize_t>(n, 0)] = 0;
+        return pid_t(std::atoi(text));  // "PID PID ... " or nothing yet: 0
+    }
     DIR* proc = opendir("/proc");
     if (!proc)
         return 0;

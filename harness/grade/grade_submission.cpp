@@ -165,10 +165,11 @@ void redraw_reference(const RubricExercise& rubric, const std::vector<std::strin
     };
     bool const cached = renders && !shader_cache.empty();
     ProgramRun run = run_with(cached ? shader_cache : fs::path(), server);
-    if ((cached || !server.empty()) && not_completed(run)) {
+    if (!server.empty() && not_completed(run))  // the server may be to blame: started, with the same cache
+        run = run_with(cached ? shader_cache : fs::path(), {});
+    if (cached && not_completed(run)) {  // the cache may be: without it, emptied for the next to fill
         std::error_code ignored;
-        if (cached)
-            fs::remove_all(shader_cache, ignored);
+        fs::remove_all(shader_cache, ignored);
         run = run_with({}, {});
     }
     if (auto const problem = not_completed(run))

@@ -10,6 +10,7 @@ set(pch_dir ${public_dir}/pch)
 # Two preludes: a student's file is compiled with the quick one first, and again with the whole
 # one where that fails (build/student_prelude_quick.hpp says why).
 set(student_preludes student_prelude student_prelude_quick)
+configure_file(build/student_prelude_common.hpp ${pch_dir}/student_prelude_common.hpp COPYONLY)
 set(student_pch_files "")
 foreach(prelude IN LISTS student_preludes)
   configure_file(build/${prelude}.hpp ${pch_dir}/${prelude}.hpp COPYONLY)
@@ -17,12 +18,23 @@ foreach(prelude IN LISTS student_preludes)
     OUTPUT ${pch_dir}/${prelude}.hpp.gch
     COMMAND ${CMAKE_CXX_COMPILER} ${student_flags} -x c++-header ${pch_dir}/${prelude}.hpp
             -o ${pch_dir}/${prelude}.hpp.gch
-    DEPENDS ${pch_dir}/${prelude}.hpp ${pch_dir}/student_prelude.hpp
+    DEPENDS ${pch_dir}/${prelude}.hpp ${pch_dir}/student_prelude_common.hpp
     COMMENT "Precompiling GLM for student files (${prelude})"
     VERBATIM)
   list(APPEND student_pch_files ${pch_dir}/${prelude}.hpp.gch)
 endforeach()
-add_custom_target(student_pch DEPENDS ${student_pch_files})
+# What the quick prelude leaves out, asked of the compiler: a file that names any of it is compiled
+# with the whole prelude alone (build/quick_prelude_leaves_out.cpp)
+add_executable(quick_prelude_leaves_out build/quick_prelude_leaves_out.cpp)
+set(quick_prelude_names ${CMAKE_BINARY_DIR}/quick_prelude_leaves_out.txt)
+add_custom_command(
+  OUTPUT ${quick_prelude_names}
+  COMMAND quick_prelude_leaves_out ${quick_prelude_names} ${CMAKE_CURRENT_BINARY_DIR}/quick_prelude_probes
+          ${pch_dir}/student_prelude.hpp ${pch_dir}/student_prelude_quick.hpp ${CMAKE_CXX_COMPILER} ${student_flags}
+  DEPENDS quick_prelude_leaves_out ${student_pch_files}
+  COMMENT "Listing what the quick prelude leaves out"
+  VERBATIM)
+add_custom_target(student_pch DEPENDS ${student_pch_files} ${quick_prelude_names})
 
 include(CheckLinkerFlag)
 check_linker_flag(CXX "-fuse-ld=gold" GRADER_HAVE_GOLD)  # links a test program in a third of the time
@@ -340,6 +352,7 @@ file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/toolchain.json CONTENT "{
   \"png_module\": \"$<TARGET_FILE:grader_png>\",
   \"compiler_preload\": \"$<TARGET_FILE:grader_huge_pages>\",
   \"loader_audit\": \"$<TARGET_FILE:grader_libraries_faulted_in>\",
+  \"quick_prelude_leaves_out\": \"${quick_prelude_names}\",
   \"exercises\": {
 ${toolchain_exercises_json}
   }

@@ -157,40 +157,68 @@ TEST(Grading, AModifiedHeaderInTheSubmissionIsNotUsedAndTheReportSaysSo)
               std::string::npos);
 }
 
-// A student's file is compiled with the quick prelude first (C++17's special mathematical
-// functions left out: build/student_prelude_quick.hpp), and again with the whole one where that
-// fails: a file that compiles with the quick prelude alone (it refuses the whole library) shows
-// which is tried first, and one with an error gets the whole prelude's messages. A file that
-// names one of those functions is compiled with the whole prelude alone: it calls std::beta and
-// keeps its marks, and its own beta() does not take std::beta's place where g++ would call the
-// library's (red team 34b: bresenham's pixels moved by one, 0/22).
+// A student's file is compiled with the quick prelude first (<string> and C++17's special
+// mathematical functions left out: build/student_prelude_quick.hpp), and again with the whole one
+// where that fails: a file that compiles with the quick prelude alone (it refuses std::to_string,
+// which it names through token pasting, out of the scan's sight) shows which is tried first, and
+// one with an error gets the whole prelude's messages (not the quick one's about to_string). A
+// file that names anything the quick one leaves out is compiled with the whole prelude alone: it
+// calls std::beta or std::to_string and keeps its marks, and its own beta() or tolower() does not
+// take the library's place where g++ would call the library's (red team 34b: bresenham's pixels
+// moved by one, 0/22; with <string> out, ::tolower(int) against a helper tolower(unsigned)).
 TEST(Grading, AFileIsCompiledWithTheQuickPreludeFirstAndWithTheWholeOneWhereThatFails)
 {
+    std::string const pasted_to_string =  // true with the whole prelude, false with the quick one
+        "\n#define GRADER_CAT(a, b) a##b\nnamespace probe_prelude {\nusing namespace std;\n"
+        "template <class T> constexpr auto whole(int) -> decltype(GRADER_CAT(to_str, ing)(T{}), true) { return true; }\n"
+        "template <class T> constexpr bool whole(...) { return false; }\n}\n";
     fs::path const submission = copy_of_solutions();
     write_file(submission / "barycentric.cpp",
                read_file(submission / "barycentric.cpp") +
                    "\n#include <cmath>\nnamespace { [[maybe_unused]] double probe() { return std::beta(2.0, 3.0) + "
-                   "std::legendre(2, 0.5); } }\n");
-    write_file(submission / "matrices.cpp", read_file(submission / "matrices.cpp") +
-                                                "\n#ifdef __cpp_lib_math_special_functions\n#error the whole library\n#endif\n");
+                   "std::legendre(2, 0.5) + double(std::to_string(7).size()); } }\n");
+    write_file(submission / "matrices.cpp", read_file(submission / "matrices.cpp") + pasted_to_string +
+                                                "static_assert(!probe_prelude::whole<int>(0), \"the whole library\");\n");
     write_file(submission / "bresenham.cpp",
                "#include <cmath>\nusing namespace std;\nstatic int beta(int, int) { return 0; }\n"
                "static int const shift = 1 - int(beta(1.0, 1.0) + 0.5);  // std::beta(1, 1) is 1\n" +
                    mutate(read_file(submission / "bresenham.cpp"),
                           {{"pixels.push_back({x, y});", "pixels.push_back({x, y + shift});"}}));
-    write_file(submission / "normals.cpp", read_file(submission / "normals.cpp") +
-                                               "\n#ifdef __cpp_lib_math_special_functions\n#warning the whole library\n"
-                                               "#endif\nint broken(\n");
-    nlohmann::json const report = grade(submission, {"barycentric", "matrices", "bresenham", "normals"}).report;
+    write_file(submission / "tangent_space.cpp",
+               "#include <cstdlib>\nstatic int tolower(unsigned) { return 0; }\n"
+               "namespace { struct Check { Check() { if (tolower(65) != 97) std::abort(); } } const check; }  // ::tolower(int)\n" +
+                   read_file(submission / "tangent_space.cpp"));
+    write_file(submission / "normals.cpp", read_file(submission / "normals.cpp") + pasted_to_string +
+                                               "static_assert(probe_prelude::whole<int>(0), \"GRADER_QUICK_PRELUDE\");\n"
+                                               "int broken(\n");
+    nlohmann::json const report = grade(submission, {"barycentric", "matrices", "bresenham", "tangent_space", "normals"}).report;
     fs::remove_all(submission);
     EXPECT_EQ(exercise_of(report, "barycentric")["score"], points_of("barycentric")) << "std::beta: the whole prelude";
     EXPECT_EQ(exercise_of(report, "matrices")["score"], points_of("matrices")) << "the quick prelude first";
     EXPECT_EQ(exercise_of(report, "bresenham")["score"], points_of("bresenham")) << "std::beta, as g++ calls it";
+    EXPECT_EQ(exercise_of(report, "tangent_space")["score"], points_of("tangent_space")) << "::tolower, as g++ calls it";
     nlohmann::json const& broken = exercise_of(report, "normals");
     EXPECT_EQ(broken["score"], 0.0);
     std::string const log = broken["build"]["log"];
     EXPECT_NE(log.find("normals.cpp"), std::string::npos) << log;
-    EXPECT_NE(log.find("#warning the whole library"), std::string::npos) << "the whole prelude's messages\n" << log;
+    EXPECT_NE(log.find("broken"), std::string::npos) << log;
+    EXPECT_EQ(log.find("GRADER_QUICK_PRELUDE"), std::string::npos) << "the whole prelude's messages\n" << log;
+}
+
+// What the quick prelude leaves out (build/quick_prelude_leaves_out.cpp, asked of the compiler when
+// the harness is built, read from toolchain.json): what <string> and the special functions bring
+// (names, a function of <cstdio> that <algorithm>'s std::remove now has beside it, macros), and
+// nothing that both preludes declare alike (std::swap's extra template takes basic_strings only).
+TEST(Grading, TheNamesTheQuickPreludeLeavesOutAreTheWholeOnesOwn)
+{
+    ASSERT_TRUE(toolchain().quick_prelude_leaves_out) << "toolchain.json lists none";
+    std::set<std::string> const& left_out = *toolchain().quick_prelude_leaves_out;
+    for (char const* name : {"string", "to_string", "stoi", "getline", "beta", "betaf", "legendre", "riemann_zeta", "tolower",
+                             "isdigit", "printf", "FILE", "remove", "EOF", "errno", "__cpp_lib_math_special_functions"})
+        EXPECT_TRUE(left_out.count(name)) << name;
+    for (char const* name : {"vector", "optional", "swap", "sqrt", "abs", "min", "max", "size", "begin", "sort", "function",
+                             "glm", "vec3", "dot", "cross", "normalize", "n", "x", "i", "ex", "size_t", "NULL", "assert"})
+        EXPECT_FALSE(left_out.count(name)) << name;
 }
 
 TEST(Grading, TheScoresDoNotDependOnTheNumberOfJobs)

@@ -92,19 +92,17 @@ std::string command_line(const std::vector<std::string>& words)
 // The first `cap` bytes of a file the compiler wrote, through no link.
 std::string start_of(const fs::path& path, std::size_t cap) { return read_start(path, cap).value_or(""); }
 
-// Whether the file names one of C++17's special mathematical functions (std::beta, ...), which
-// the quick prelude leaves out (build/student_prelude_quick.hpp): as any identifier, qualified or
-// not, with its float and long double variants. Such a file is compiled with the whole prelude
-// alone, where a name of its own might otherwise be called in place of the library's (red team
-// 34b: a helper `beta` of the student's, called as `beta(1.0, 1.0)` under `using namespace std`,
-// which g++ resolves to std::beta).
-bool names_a_special_math_function(const std::string& text)
+// Whether the file names anything the quick prelude leaves out (build/student_prelude_quick.hpp):
+// an identifier anywhere in it, qualified or not, that the whole prelude declares and the quick
+// one does not (std::beta, std::to_string, ::tolower, a macro such as EOF), or true where the build
+// lists none. Such a file is compiled with the whole prelude alone, where a name of its own might
+// otherwise be called in place of the library's (red team 34b: a helper `beta` of the student's,
+// called as `beta(1.0, 1.0)` under `using namespace std`, which g++ resolves to std::beta).
+bool names_what_the_quick_prelude_leaves_out(const std::string& text, const Toolchain& toolchain)
 {
-    static std::set<std::string> const names = {
-        "assoc_laguerre", "assoc_legendre", "beta",         "comp_ellint_1", "comp_ellint_2", "comp_ellint_3",
-        "cyl_bessel_i",   "cyl_bessel_j",   "cyl_bessel_k", "cyl_neumann",   "ellint_1",      "ellint_2",
-        "ellint_3",       "expint",         "hermite",      "laguerre",      "legendre",      "riemann_zeta",
-        "sph_bessel",     "sph_legendre",   "sph_neumann"};
+    if (!toolchain.quick_prelude_leaves_out)
+        return true;
+    std::set<std::string> const& names = *toolchain.quick_prelude_leaves_out;
     auto const word_character = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
     for (std::size_t at = 0; at < text.size();) {
         if (!word_character(text[at])) {
@@ -114,9 +112,7 @@ bool names_a_special_math_function(const std::string& text)
         std::size_t end = at;
         while (end < text.size() && word_character(text[end]))
             ++end;
-        std::string word = text.substr(at, end - at);
-        if (names.count(word) ||
-            (word.size() > 1 && (word.back() == 'f' || word.back() == 'l') && names.count(word.substr(0, word.size() - 1))))
+        if (names.count(text.substr(at, end - at)))
             return true;
         at = end;
     }
@@ -332,7 +328,7 @@ BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& e
         // with the quick prelude, and where that fails with the whole one (its messages are the
         // log); a file that names a function the quick one leaves out, with the whole one alone
         std::string const whole = compile(toolchain.whole_library_compile_flags);
-        script += (names_a_special_math_function(texts[i]) ? whole
+        script += (names_what_the_quick_prelude_leaves_out(texts[i], toolchain) ? whole
                                                                       : compile(toolchain.compile_flags) + " || " + whole) +
                   " || exit " + std::to_string(first_compile_failure + compiled.size()) + "\n";
         compiled.push_back(i);

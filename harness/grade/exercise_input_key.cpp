@@ -48,6 +48,8 @@ std::string harness_key(const Toolchain& toolchain)
                              {"whole_library_compile_flags", toolchain.whole_library_compile_flags},
                              {"link_flags", toolchain.link_flags},              {"png_module", toolchain.png_module.string()},
                              {"prerequisite_server", toolchain.prerequisite_server.string()}};
+    if (toolchain.quick_prelude_leaves_out)  // which prelude a file is compiled with first
+        loaded["quick_prelude_leaves_out"] = *toolchain.quick_prelude_leaves_out;
     std::vector<fs::path> files = {itself("/proc/self/exe"), itself(toolchain.compiler), itself(toolchain.png_module),
                                    toolchain.prerequisite_server};
     std::string folders;

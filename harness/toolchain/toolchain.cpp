@@ -19,6 +19,14 @@ Toolchain load_toolchain(const std::filesystem::path& path)
         toolchain.compile_flags = j.at("compile_flags").get<std::vector<std::string>>();
         toolchain.whole_library_compile_flags = j.at("whole_library_compile_flags").get<std::vector<std::string>>();
         toolchain.link_flags = j.at("link_flags").get<std::vector<std::string>>();
+        if (std::ifstream names{j.value("quick_prelude_leaves_out", "")}) {
+            auto left_out = std::make_shared<std::set<std::string>>();
+            for (std::string name; std::getline(names, name);)
+                if (!name.empty())
+                    left_out->insert(name);
+            if (!left_out->empty())
+                toolchain.quick_prelude_leaves_out = left_out;
+        }
         toolchain.repository = j.at("repository").get<std::string>();
         toolchain.png_module = j.at("png_module").get<std::string>();
         toolchain.compiler_preload = j.value("compiler_preload", "");

@@ -5,6 +5,8 @@
 
 #include <filesystem>
 #include <map>
+#include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -31,6 +33,10 @@ struct Toolchain {
     // the same with the whole standard library in the prelude: a file that does not compile with
     // compile_flags is compiled again with these (build/student_prelude_quick.hpp)
     std::vector<std::string> whole_library_compile_flags;
+    // what the whole prelude declares and the quick one does not (build/quick_prelude_leaves_out.cpp):
+    // a file that names any of it is compiled with whole_library_compile_flags alone; none read
+    // (no list in toolchain.json, or none there): every file is
+    std::shared_ptr<const std::set<std::string>> quick_prelude_leaves_out;
     std::vector<std::string> link_flags;
     std::filesystem::path repository;        // the harness's checkout: grader.json, exercises/
     std::filesystem::path build_directory;   // the harness's build

@@ -122,7 +122,7 @@ void hand_in_again(const fs::path& class_folder, int students)
     }
 }
 
-// Every C++ file of the class compiled alone with the grader's flags and environment, two at a time.
+// Every C++ file of the class compiled alone with the grader's first flags and environment, two at a time.
 double compile_floor(const grader::Toolchain& toolchain, const fs::path& class_folder, const fs::path& objects)
 {
     std::vector<std::vector<std::string>> commands;
@@ -130,7 +130,9 @@ double compile_floor(const grader::Toolchain& toolchain, const fs::path& class_f
         for (grader::ExerciseSpec const& e : grader::catalog())
             if (e.language == grader::Language::cpp) {
                 std::vector<std::string> argv = {toolchain.compiler.string()};
-                argv.insert(argv.end(), toolchain.compile_flags.begin(), toolchain.compile_flags.end());
+                std::vector<std::string> const& flags =
+                    grader::first_compile_flags(toolchain, read(student.path() / e.source_file()));
+                argv.insert(argv.end(), flags.begin(), flags.end());
                 fs::path const object = objects / (student.path().filename().string() + "-" + e.name + ".o");
                 argv.insert(argv.end(), {"-c", (student.path() / e.source_file()).string(), "-o", object.string()});
                 commands.push_back(argv);

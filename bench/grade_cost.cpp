@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <mutex>
 #include <thread>
@@ -66,7 +67,10 @@ double compile_alone(const grader::Toolchain& toolchain, const fs::path& folder,
                     name = names[next++];
                 }
                 std::vector<std::string> argv = {toolchain.compiler.string()};
-                argv.insert(argv.end(), toolchain.compile_flags.begin(), toolchain.compile_flags.end());
+                std::ifstream source(folder / (name + ".cpp"));
+                std::vector<std::string> const& flags = grader::first_compile_flags(
+                    toolchain, std::string(std::istreambuf_iterator<char>(source), {}));
+                argv.insert(argv.end(), flags.begin(), flags.end());
                 argv.insert(argv.end(), {"-c", name + ".cpp", "-o", name + ".o"});
                 grader::SpawnOptions compile = command(argv, folder);
                 compile.environment = grader::compiler_environment(toolchain);  // as the grader compiles

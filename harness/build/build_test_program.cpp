@@ -197,6 +197,12 @@ BuildResult& finished(BuildResult& result, const std::string& log, BuildResult::
 
 }  // namespace
 
+std::vector<std::string> const& first_compile_flags(const Toolchain& toolchain, const std::string& source_text)
+{
+    return names_what_the_quick_prelude_leaves_out(source_text, toolchain) ? toolchain.whole_library_compile_flags
+                                                                           : toolchain.compile_flags;
+}
+
 std::vector<std::string> compiler_environment(const Toolchain& toolchain)
 {
     std::vector<std::string> environment = minimal_environment();

@@ -45,6 +45,11 @@ class BuildCache;
 // pages (toolchain.compiler_preload).
 std::vector<std::string> compiler_environment(const Toolchain& toolchain);
 
+// The flags a student's file (its text) is compiled with first, as the floors compile it too: the
+// quick prelude's, or the whole one's for a file that names what the quick one leaves out
+// (build/student_prelude_quick.hpp).
+std::vector<std::string> const& first_compile_flags(const Toolchain& toolchain, const std::string& source_text);
+
 // exercise_dir must exist and be private to this exercise: the build goes into its build/. With a
 // cache (build/build_cache.hpp), the objects and the test program it holds are taken from it, and
 // what is made is kept there.

@@ -159,50 +159,66 @@ TEST(Grading, AModifiedHeaderInTheSubmissionIsNotUsedAndTheReportSaysSo)
 
 // A student's file is compiled with the quick prelude first (<string> and C++17's special
 // mathematical functions left out: build/student_prelude_quick.hpp), and again with the whole one
-// where that fails: a file that compiles with the quick prelude alone (it refuses std::to_string,
-// which it names through token pasting, out of the scan's sight) shows which is tried first, and
-// one with an error gets the whole prelude's messages (not the quick one's about to_string). A
-// file that names anything the quick one leaves out is compiled with the whole prelude alone: it
-// calls std::beta or std::to_string and keeps its marks, and its own beta() or tolower() does not
-// take the library's place where g++ would call the library's (red team 34b: bresenham's pixels
-// moved by one, 0/22; with <string> out, ::tolower(int) against a helper tolower(unsigned)).
+// where that fails. The grading's toolchain.json marks each prelude's flags with a macro of its
+// own (GRADER_QUICK_PRELUDE 1 or 0): a file that asks for 1 shows which is tried first, and one
+// with an error gets the whole prelude's messages. A file that names anything the quick one
+// leaves out is compiled with the whole prelude alone: it calls std::beta or std::to_string and
+// keeps its marks, and its own beta(), tolower() or toupper() does not take the library's place
+// where g++ would call the library's (red team 34b: bresenham's pixels moved by one, 0/22; with
+// <string> out, <cctype>'s ::tolower(int) against a helper tolower(unsigned)), even with the name
+// split by a line splice or made by token pasting (red team 49: `to\<newline>upper`, 0/22).
 TEST(Grading, AFileIsCompiledWithTheQuickPreludeFirstAndWithTheWholeOneWhereThatFails)
 {
-    std::string const pasted_to_string =  // true with the whole prelude, false with the quick one
-        "\n#define GRADER_CAT(a, b) a##b\nnamespace probe_prelude {\nusing namespace std;\n"
-        "template <class T> constexpr auto whole(int) -> decltype(GRADER_CAT(to_str, ing)(T{}), true) { return true; }\n"
-        "template <class T> constexpr bool whole(...) { return false; }\n}\n";
+    fs::path const marked = fresh_folder("marked-preludes") / "toolchain.json";
+    {
+        std::ifstream in(toolchain().build_directory / "toolchain.json");
+        nlohmann::json flags = nlohmann::json::parse(in);
+        flags["compile_flags"].push_back("-DGRADER_QUICK_PRELUDE=1");
+        flags["whole_library_compile_flags"].push_back("-DGRADER_QUICK_PRELUDE=0");
+        std::ofstream(marked) << flags.dump(1);
+    }
     fs::path const submission = copy_of_solutions();
     write_file(submission / "barycentric.cpp",
                read_file(submission / "barycentric.cpp") +
                    "\n#include <cmath>\nnamespace { [[maybe_unused]] double probe() { return std::beta(2.0, 3.0) + "
                    "std::legendre(2, 0.5) + double(std::to_string(7).size()); } }\n");
-    write_file(submission / "matrices.cpp", read_file(submission / "matrices.cpp") + pasted_to_string +
-                                                "static_assert(!probe_prelude::whole<int>(0), \"the whole library\");\n");
+    write_file(submission / "matrices.cpp", read_file(submission / "matrices.cpp") +
+                                                "\nstatic_assert(GRADER_QUICK_PRELUDE == 1, \"the whole prelude first\");\n");
     write_file(submission / "bresenham.cpp",
                "#include <cmath>\nusing namespace std;\nstatic int beta(int, int) { return 0; }\n"
                "static int const shift = 1 - int(beta(1.0, 1.0) + 0.5);  // std::beta(1, 1) is 1\n" +
                    mutate(read_file(submission / "bresenham.cpp"),
                           {{"pixels.push_back({x, y});", "pixels.push_back({x, y + shift});"}}));
-    write_file(submission / "tangent_space.cpp",
-               "#include <cstdlib>\nstatic int tolower(unsigned) { return 0; }\n"
-               "namespace { struct Check { Check() { if (tolower(65) != 97) std::abort(); } } const check; }  // ::tolower(int)\n" +
+    write_file(submission / "tangent_space.cpp",  // ::tolower(65) is 97
+               "#include <cstdlib>\nstatic int to\\\nlower(unsigned) { return 0; }\n"
+               "namespace { struct Check { Check() { if (to\\  \nlower(65) != 97) std::abort(); } } const check; }\n" +
                    read_file(submission / "tangent_space.cpp"));
-    write_file(submission / "normals.cpp", read_file(submission / "normals.cpp") + pasted_to_string +
-                                               "static_assert(probe_prelude::whole<int>(0), \"GRADER_QUICK_PRELUDE\");\n"
+    write_file(submission / "uv_grid.cpp",  // ::toupper('a') is 'A'
+               "#include <cstdlib>\n#define GRADER_CAT(a, b) a##b\nstatic int GRADER_CAT(to, upper)(long) { return 0; }\n"
+               "namespace { struct Check { Check() { if (GRADER_CAT(to, upper)('a') != 'A') std::abort(); } } const check; }\n" +
+                   read_file(submission / "uv_grid.cpp"));
+    write_file(submission / "normals.cpp", read_file(submission / "normals.cpp") +
+                                               "\nstatic_assert(GRADER_QUICK_PRELUDE == 0, \"GRADER_QUICK_MESSAGES\");\n"
                                                "int broken(\n");
-    nlohmann::json const report = grade(submission, {"barycentric", "matrices", "bresenham", "tangent_space", "normals"}).report;
+    GraderRun const run = run_grader({"grade", "--source", submission.string(), "--exercise", "barycentric", "--exercise",
+                                      "matrices", "--exercise", "bresenham", "--exercise", "tangent_space", "--exercise",
+                                      "uv_grid", "--exercise", "normals"},
+                                     {"GRADER_TOOLCHAIN=" + marked.string()});
     fs::remove_all(submission);
+    fs::remove_all(marked.parent_path());
+    nlohmann::json const& report = run.report;
+    ASSERT_FALSE(report.is_null()) << run.output;
     EXPECT_EQ(exercise_of(report, "barycentric")["score"], points_of("barycentric")) << "std::beta: the whole prelude";
     EXPECT_EQ(exercise_of(report, "matrices")["score"], points_of("matrices")) << "the quick prelude first";
     EXPECT_EQ(exercise_of(report, "bresenham")["score"], points_of("bresenham")) << "std::beta, as g++ calls it";
     EXPECT_EQ(exercise_of(report, "tangent_space")["score"], points_of("tangent_space")) << "::tolower, as g++ calls it";
+    EXPECT_EQ(exercise_of(report, "uv_grid")["score"], points_of("uv_grid")) << "::toupper, as g++ calls it";
     nlohmann::json const& broken = exercise_of(report, "normals");
     EXPECT_EQ(broken["score"], 0.0);
     std::string const log = broken["build"]["log"];
     EXPECT_NE(log.find("normals.cpp"), std::string::npos) << log;
     EXPECT_NE(log.find("broken"), std::string::npos) << log;
-    EXPECT_EQ(log.find("GRADER_QUICK_PRELUDE"), std::string::npos) << "the whole prelude's messages\n" << log;
+    EXPECT_EQ(log.find("GRADER_QUICK_MESSAGES"), std::string::npos) << "the whole prelude's messages\n" << log;
 }
 
 // What the quick prelude leaves out (build/quick_prelude_leaves_out.cpp, asked of the compiler when

@@ -92,15 +92,42 @@ std::string command_line(const std::vector<std::string>& words)
 // The first `cap` bytes of a file the compiler wrote, through no link.
 std::string start_of(const fs::path& path, std::size_t cap) { return read_start(path, cap).value_or(""); }
 
+// The text as the compiler reads its tokens: each line splice (a backslash, then spaces, then a
+// line end, which g++ takes for one) removed.
+std::string without_line_splices(const std::string& text)
+{
+    std::string joined;
+    joined.reserve(text.size());
+    for (std::size_t at = 0; at < text.size(); ++at) {
+        if (text[at] == '\\') {
+            std::size_t end = at + 1;
+            while (end < text.size() && (text[end] == ' ' || text[end] == '\t' || text[end] == '\f' ||
+                                         text[end] == '\v' || text[end] == '\r'))
+                ++end;
+            if (end < text.size() && text[end] == '\n') {
+                at = end;
+                continue;
+            }
+        }
+        joined += text[at];
+    }
+    return joined;
+}
+
 // Whether the file names anything the quick prelude leaves out (build/student_prelude_quick.hpp):
-// an identifier anywhere in it, qualified or not, that the whole prelude declares and the quick
-// one does not (std::beta, std::to_string, ::tolower, a macro such as EOF), or true where the build
-// lists none. Such a file is compiled with the whole prelude alone, where a name of its own might
-// otherwise be called in place of the library's (red team 34b: a helper `beta` of the student's,
-// called as `beta(1.0, 1.0)` under `using namespace std`, which g++ resolves to std::beta).
-bool names_what_the_quick_prelude_leaves_out(const std::string& text, const Toolchain& toolchain)
+// an identifier anywhere in it, qualified or not, split by line splices or not, that the whole
+// prelude declares and the quick one does not (std::beta, std::to_string, ::tolower, a macro such
+// as EOF); or any token pasting (## or %:%:), which makes identifiers no scan of the text sees
+// (red team 49: `to##upper`); or true where the build lists none. Such a file is compiled with
+// the whole prelude alone, where a name of its own might otherwise be called in place of the
+// library's (red team 34b: a helper `beta` of the student's, called as `beta(1.0, 1.0)` under
+// `using namespace std`, which g++ resolves to std::beta).
+bool names_what_the_quick_prelude_leaves_out(const std::string& file, const Toolchain& toolchain)
 {
     if (!toolchain.quick_prelude_leaves_out)
+        return true;
+    std::string const text = without_line_splices(file);
+    if (text.find("##") != std::string::npos || text.find("%:%:") != std::string::npos)
         return true;
     std::set<std::string> const& names = *toolchain.quick_prelude_leaves_out;
     auto const word_character = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };

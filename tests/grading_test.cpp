@@ -7,6 +7,7 @@
 
 #include <set>
 #include <sstream>
+#include "process/process.hpp"
 #include "rubric/rubric.hpp"
 
 #include <gtest/gtest.h>
@@ -234,6 +235,40 @@ TEST(Grading, TheNamesTheQuickPreludeLeavesOutAreTheWholeOnesOwn)
         EXPECT_TRUE(left_out.count(name)) << name;
     for (char const* name : {"vector", "optional", "swap", "sqrt", "abs", "min", "max", "size", "begin", "sort", "function",
                              "glm", "vec3", "dot", "cross", "normalize", "n", "x", "i", "ex", "size_t", "NULL", "assert"})
+        EXPECT_FALSE(left_out.count(name)) << name;
+}
+
+// The tool that makes that list, on two preludes of the test's own: a name the whole one alone
+// declares, an extra overload of a name both declare, and macros, whether the whole one's alone,
+// the quick one's alone, one whose expansion differs, or one of both that expands to a name left out.
+TEST(Grading, TheToolListsWhatAQuickPreludeLeavesOut)
+{
+    fs::path const folder = fresh_folder("prelude-tool");
+    std::string const common = "#include <vector>\n#include <optional>\n#include <algorithm>\n#include <cmath>\n"
+                               "#define BOTH_TO_STRING(x) std::to_string(x)\n#define BOTH_SAME 3\n";
+    write_file(folder / "whole.hpp", common + "#include <string>\n#define DIFFERS 1\n#define WHOLE_ONLY\n");
+    write_file(folder / "quick.hpp", "#include <bits/c++config.h>\n#undef _GLIBCXX_USE_STD_SPEC_FUNCS\n" + common +
+                                         "#define DIFFERS 2\n#define QUICK_ONLY\n");
+    std::vector<std::string> command = {(toolchain().build_directory / "harness/quick_prelude_leaves_out").string(),
+                                        (folder / "left_out.txt").string(), (folder / "probes").string(),
+                                        (folder / "whole.hpp").string(), (folder / "quick.hpp").string(),
+                                        toolchain().compiler.string(), "-std=c++17"};
+    SpawnOptions options;
+    options.argv = command;
+    options.environment = minimal_environment();
+    CommandResult const run = run_command(options, 120, 1 << 20);
+    ASSERT_TRUE(run.succeeded()) << run.output;
+    std::set<std::string> left_out;
+    {
+        std::istringstream lines(read_file(folder / "left_out.txt"));
+        for (std::string line; std::getline(lines, line);)
+            left_out.insert(line);
+    }
+    fs::remove_all(folder);
+    for (char const* name : {"string", "to_string", "beta", "remove", "getline", "DIFFERS", "WHOLE_ONLY", "QUICK_ONLY",
+                             "BOTH_TO_STRING"})
+        EXPECT_TRUE(left_out.count(name)) << name;
+    for (char const* name : {"vector", "optional", "sort", "swap", "sqrt", "BOTH_SAME"})
         EXPECT_FALSE(left_out.count(name)) << name;
 }
 

@@ -5,7 +5,8 @@
 // `beta`; <string>'s `tolower(int)` against a helper `tolower(unsigned)`), or a macro test go the
 // other way. The candidates are the identifiers of the whole prelude, preprocessed; a candidate is
 // declared in a prelude when a using-declaration of it (std::NAME, ::NAME) or a namespace alias to
-// it compiles there; macros are compared by name (-dM). One name per line, sorted.
+// it compiles there; macros are compared by name and expansion (-dM), and a macro of both that
+// expands to a name left out is left out too. One name per line, sorted.
 //
 // Usage: quick_prelude_leaves_out OUT WORK_FOLDER WHOLE.hpp QUICK.hpp COMPILER [FLAGS...]
 #include <cstdio>
@@ -14,6 +15,7 @@
 #include <fstream>
 #include <iostream>
 #include <iterator>
+#include <map>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -119,22 +121,22 @@ struct Tool {
     fs::path work;
     std::vector<std::string> compiler;  // the compiler and the students' flags
 
-    // The macros a prelude defines, by name.
-    std::set<std::string> macros(const fs::path& prelude) const
+    // The macros a prelude defines: each name, and what it expands to.
+    std::map<std::string, std::string> macros(const fs::path& prelude) const
     {
         std::vector<std::string> command = compiler;
         command.insert(command.end(), {"-dM", "-E", "-x", "c++", prelude.string()});
         fs::path const out = work / (prelude.stem().string() + ".macros");
         if (run(command, out) != 0)
             fail("cannot list the macros of " + prelude.string() + ":\n" + read_file(out));
-        std::set<std::string> names;
+        std::map<std::string, std::string> defined;
         std::istringstream lines(read_file(out));
-        static std::regex const define(R"(^#define ([A-Za-z_][A-Za-z0-9_]*))");
+        static std::regex const define(R"(^#define ([A-Za-z_][A-Za-z0-9_]*)(\([^)]*\))? ?(.*))");
         std::smatch m;
         for (std::string line; std::getline(lines, line);)
             if (std::regex_search(line, m, define))
-                names.insert(m[1]);
-        return names;
+                defined[m[1]] = m[3];
+        return defined;
     }
 
     // The probe's log: `names` each on a line of its own, `before` NAME `after`, in the prelude.
@@ -222,7 +224,7 @@ int main(int argc, char** argv)
     fs::path const text = tool.work / "whole.ii";
     if (run(preprocess, text) != 0)
         fail("cannot preprocess " + whole.string() + ":\n" + read_file(text));
-    std::set<std::string> const whole_macros = tool.macros(whole), quick_macros = tool.macros(quick);
+    std::map<std::string, std::string> const whole_macros = tool.macros(whole), quick_macros = tool.macros(quick);
     std::vector<std::string> candidates;  // a macro is compared as a macro (its expansion would not probe its name)
     for (std::string const& name : identifiers(read_file(text)))
         if (!keywords.count(name) && !whole_macros.count(name) && !quick_macros.count(name))
@@ -260,9 +262,23 @@ int main(int argc, char** argv)
     for (char const* name : {"string", "beta", "to_string", "remove"})
         if (!left_out.count(name))
             fail(std::string("the probe did not tell ") + name + " apart in the two preludes: see " + tool.work.string());
-    for (std::string const& name : whole_macros)
-        if (!quick_macros.count(name))
+    for (auto const& [name, expansion] : whole_macros)
+        if (!quick_macros.count(name) || quick_macros.at(name) != expansion)
             left_out.insert(name);
+    for (auto const& [name, expansion] : quick_macros)  // (the quick one's own, were there any)
+        if (!whole_macros.count(name))
+            left_out.insert(name);
+    // and a macro of both whose expansion names what is left out (again, for one that names such a macro)
+    for (bool more = true; more;) {
+        more = false;
+        for (auto const& [name, expansion] : quick_macros)
+            if (!left_out.count(name))
+                for (std::string const& used : identifiers(expansion))
+                    if (left_out.count(used)) {
+                        more = left_out.insert(name).second;
+                        break;
+                    }
+    }
     std::ofstream file(out);
     for (std::string const& name : left_out)
         file << name << "\n";

@@ -167,7 +167,9 @@ TEST(Grading, AModifiedHeaderInTheSubmissionIsNotUsedAndTheReportSaysSo)
 // keeps its marks, and its own beta(), tolower() or toupper() does not take the library's place
 // where g++ would call the library's (red team 34b: bresenham's pixels moved by one, 0/22; with
 // <string> out, <cctype>'s ::tolower(int) against a helper tolower(unsigned)), even with the name
-// split by a line splice or made by token pasting (red team 49: `to\<newline>upper`, 0/22).
+// split by a line splice or made by token pasting (red team 49: `to\<newline>upper`, 0/22); and
+// so is a file with a #define before an #include (its macro would reach <cctype> with the quick
+// prelude only).
 TEST(Grading, AFileIsCompiledWithTheQuickPreludeFirstAndWithTheWholeOneWhereThatFails)
 {
     fs::path const marked = fresh_folder("marked-preludes") / "toolchain.json";
@@ -198,12 +200,16 @@ TEST(Grading, AFileIsCompiledWithTheQuickPreludeFirstAndWithTheWholeOneWhereThat
                "#include <cstdlib>\n#define GRADER_CAT(a, b) a##b\nstatic int GRADER_CAT(to, upper)(long) { return 0; }\n"
                "namespace { struct Check { Check() { if (GRADER_CAT(to, upper)('a') != 'A') std::abort(); } } const check; }\n" +
                    read_file(submission / "uv_grid.cpp"));
+    write_file(submission / "scanline.cpp",  // a directive before an #include of <string>'s: the whole prelude alone
+               "#define GRADER_BEFORE 1\n#include <cctype>\n#include <cstdlib>\n"
+               "namespace { struct Check { Check() { if (GRADER_QUICK_PRELUDE != 0) std::abort(); } } const check; }\n" +
+                   read_file(submission / "scanline.cpp"));
     write_file(submission / "normals.cpp", read_file(submission / "normals.cpp") +
                                                "\nstatic_assert(GRADER_QUICK_PRELUDE == 0, \"GRADER_QUICK_MESSAGES\");\n"
                                                "int broken(\n");
     GraderRun const run = run_grader({"grade", "--source", submission.string(), "--exercise", "barycentric", "--exercise",
                                       "matrices", "--exercise", "bresenham", "--exercise", "tangent_space", "--exercise",
-                                      "uv_grid", "--exercise", "normals"},
+                                      "uv_grid", "--exercise", "scanline", "--exercise", "normals"},
                                      {"GRADER_TOOLCHAIN=" + marked.string()});
     fs::remove_all(submission);
     fs::remove_all(marked.parent_path());
@@ -214,6 +220,7 @@ TEST(Grading, AFileIsCompiledWithTheQuickPreludeFirstAndWithTheWholeOneWhereThat
     EXPECT_EQ(exercise_of(report, "bresenham")["score"], points_of("bresenham")) << "std::beta, as g++ calls it";
     EXPECT_EQ(exercise_of(report, "tangent_space")["score"], points_of("tangent_space")) << "::tolower, as g++ calls it";
     EXPECT_EQ(exercise_of(report, "uv_grid")["score"], points_of("uv_grid")) << "::toupper, as g++ calls it";
+    EXPECT_EQ(exercise_of(report, "scanline")["score"], points_of("scanline")) << "a #define before an #include";
     nlohmann::json const& broken = exercise_of(report, "normals");
     EXPECT_EQ(broken["score"], 0.0);
     std::string const log = broken["build"]["log"];

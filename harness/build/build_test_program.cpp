@@ -114,11 +114,38 @@ std::string without_line_splices(const std::string& text)
     return joined;
 }
 
+// Whether a directive that changes how what follows compiles (#define, #undef, #pragma, _Pragma)
+// comes before an #include: a header of <string>'s that the file includes itself (<cctype>,
+// <cstdio>...) is then compiled under it with the quick prelude, and was not with the whole one,
+// which had included it already (red team 49's open question: a macro of libstdc++'s own, such
+// as _GLIBCXX_ASSERTIONS, or a #pragma pack, would reach those headers in one case only).
+bool changes_what_it_includes(const std::string& text)
+{
+    bool changed = false;
+    std::istringstream lines(text);
+    for (std::string line; std::getline(lines, line);) {
+        std::size_t at = line.find_first_not_of(" \t");
+        bool const directive = at != std::string::npos && (line.compare(at, 1, "#") == 0 || line.compare(at, 2, "%:") == 0);
+        if (directive) {
+            at = line.find_first_not_of(" \t", at + (line[at] == '#' ? 1 : 2));
+            std::string const word = at == std::string::npos ? "" : line.substr(at, line.find_first_of(" \t<\"(", at) - at);
+            if (word == "define" || word == "undef" || word == "pragma")
+                changed = true;
+            else if (changed && (word == "include" || word == "include_next" || word == "import"))
+                return true;
+        }
+        if (line.find("_Pragma") != std::string::npos)
+            changed = true;
+    }
+    return false;
+}
+
 // Whether the file names anything the quick prelude leaves out (build/student_prelude_quick.hpp):
 // an identifier anywhere in it, qualified or not, split by line splices or not, that the whole
 // prelude declares and the quick one does not (std::beta, std::to_string, ::tolower, a macro such
 // as EOF); or any token pasting (## or %:%:), which makes identifiers no scan of the text sees
-// (red team 49: `to##upper`); or true where the build lists none. Such a file is compiled with
+// (red team 49: `to##upper`); or a directive before an #include (changes_what_it_includes); or
+// true where the build lists none. Such a file is compiled with
 // the whole prelude alone, where a name of its own might otherwise be called in place of the
 // library's (red team 34b: a helper `beta` of the student's, called as `beta(1.0, 1.0)` under
 // `using namespace std`, which g++ resolves to std::beta).
@@ -127,7 +154,7 @@ bool names_what_the_quick_prelude_leaves_out(const std::string& file, const Tool
     if (!toolchain.quick_prelude_leaves_out)
         return true;
     std::string const text = without_line_splices(file);
-    if (text.find("##") != std::string::npos || text.find("%:%:") != std::string::npos)
+    if (text.find("##") != std::string::npos || text.find("%:%:") != std::string::npos || changes_what_it_includes(text))
         return true;
     std::set<std::string> const& names = *toolchain.quick_prelude_leaves_out;
     auto const word_character = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };

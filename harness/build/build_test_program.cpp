@@ -140,16 +140,16 @@ bool changes_what_it_includes(const std::string& text)
     return false;
 }
 
-// Whether the file names anything the quick prelude leaves out (build/student_prelude_quick.hpp):
-// an identifier anywhere in it, qualified or not, split by line splices or not, that the whole
-// prelude declares and the quick one does not (std::beta, std::to_string, ::tolower, a macro such
-// as EOF); or any token pasting (## or %:%:), which makes identifiers no scan of the text sees
-// (red team 49: `to##upper`); or a directive before an #include (changes_what_it_includes); or
-// true where the build lists none. Such a file is compiled with
-// the whole prelude alone, where a name of its own might otherwise be called in place of the
-// library's (red team 34b: a helper `beta` of the student's, called as `beta(1.0, 1.0)` under
-// `using namespace std`, which g++ resolves to std::beta).
-bool names_what_the_quick_prelude_leaves_out(const std::string& file, const Toolchain& toolchain)
+// Whether the file must be compiled with the whole prelude alone: it names anything the quick
+// prelude leaves out (build/student_prelude_quick.hpp), an identifier anywhere in it, qualified or
+// not, split by line splices or not, that the whole prelude declares and the quick one does not
+// (std::beta, std::to_string, ::tolower, a macro such as EOF); or it pastes tokens (## or %:%:),
+// which makes identifiers no scan of the text sees (red team 49: `to##upper`); or it has a
+// directive before an #include (changes_what_it_includes); or the build lists nothing. With the
+// quick prelude, a name of its own might be called in place of the library's (red team 34b: a
+// helper `beta` of the student's, called as `beta(1.0, 1.0)` under `using namespace std`, which
+// g++ resolves to std::beta).
+bool needs_the_whole_prelude(const std::string& file, const Toolchain& toolchain)
 {
     if (!toolchain.quick_prelude_leaves_out)
         return true;
@@ -253,7 +253,7 @@ BuildResult& finished(BuildResult& result, const std::string& log, BuildResult::
 
 std::vector<std::string> const& first_compile_flags(const Toolchain& toolchain, const std::string& source_text)
 {
-    return names_what_the_quick_prelude_leaves_out(source_text, toolchain) ? toolchain.whole_library_compile_flags
+    return needs_the_whole_prelude(source_text, toolchain) ? toolchain.whole_library_compile_flags
                                                                            : toolchain.compile_flags;
 }
 
@@ -388,7 +388,7 @@ BuildResult build_test_program(const Toolchain& toolchain, const ExerciseSpec& e
         // with the quick prelude, and where that fails with the whole one (its messages are the
         // log); a file that names a function the quick one leaves out, with the whole one alone
         std::string const whole = compile(toolchain.whole_library_compile_flags);
-        script += (names_what_the_quick_prelude_leaves_out(texts[i], toolchain) ? whole
+        script += (needs_the_whole_prelude(texts[i], toolchain) ? whole
                                                                       : compile(toolchain.compile_flags) + " || " + whole) +
                   " || exit " + std::to_string(first_compile_failure + compiled.size()) + "\n";
         compiled.push_back(i);

@@ -380,6 +380,29 @@ TEST(Batch, TheReferencesRunsAreForkedFromServersInTheSandboxOnly)
     fs::remove_all(root);
 }
 
+// The batch reads the harness's files once and gives its graders their key (--harness-key), and
+// the sandbox it chose (--sandbox-tried: not tried again by each): an exercise's input key is then
+// the one a grading of the same files on its own computes, so that what the batch kept and what a
+// grader alone keeps stand for each other (--reuse, the build cache).
+TEST(Batch, ItsGradersKeyTheirInputsAsAGradingAloneDoes)
+{
+    fs::path const root = fresh_folder("batch-harness-key");
+    fs::create_directories(root / "class/alice");
+    fs::copy_file(repository() / "solutions/matrices.cpp", root / "class/alice/matrices.cpp");
+    GraderRun const batch = run_grader({"batch", (root / "class").string(), "--exercise", "matrices", "--out",
+                                        (root / "out").string(), "--sandbox", "auto", "--no-similarity"});
+    ASSERT_EQ(batch.exit_code, 0) << batch.output;
+    std::string const log = read_file(root / "out/students/alice/grader.log");
+    GraderRun const alone = run_grader({"grade", "--source", (root / "class/alice").string(), "--exercise", "matrices",
+                                        "--seed", "alice", "--sandbox", "auto"});
+    ASSERT_EQ(alone.exit_code, 0) << alone.output;
+    nlohmann::json const in_batch = read_json(root / "out/students/alice/report.json")["exercises"][0];
+    nlohmann::json const on_its_own = alone.report["exercises"][0];
+    EXPECT_EQ(in_batch["input_key"], on_its_own["input_key"]) << log;
+    EXPECT_EQ(in_batch["score"], in_batch["max_score"]) << log;
+    fs::remove_all(root);
+}
+
 TEST(Batch, UsageErrorsSayWhatIsWrong)
 {
     fs::path const root = fresh_folder("usage");

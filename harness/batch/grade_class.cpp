@@ -10,6 +10,7 @@
 #include "files/temporary_folder.hpp"
 #include "files/text_files.hpp"
 #include "files/whole_file.hpp"
+#include "grade/exercise_input_key.hpp"
 #include "report/report_json.hpp"
 #include "report/reports.hpp"
 #include "process/process.hpp"
@@ -93,16 +94,29 @@ std::optional<Report> stored_report(const fs::path& path)
     }
 }
 
+// What the batch decides once for all its graders.
+struct ForEveryGrader {
+    int exercise_jobs = 1;
+    Isolation isolation = Isolation::none;  // chosen here: bubblewrap is not tried again by each grader
+    std::string harness_key;                // its files read here, not by each grader (grade/exercise_input_key.hpp)
+    fs::path reference_servers;             // empty: none
+};
+
+std::string sandbox_argument(Isolation isolation)
+{
+    return isolation == Isolation::bubblewrap ? "bubblewrap" : isolation == Isolation::users ? "users" : "off";
+}
+
 std::vector<std::string> grade_arguments(const BatchOptions& options, const Rubric& rubric, const fs::path& folder,
-                                         int exercise_jobs, const fs::path& earlier_report,
-                                         const fs::path& reference_servers)
+                                         const ForEveryGrader& every, const fs::path& earlier_report)
 {
     std::vector<std::string> argv = {options.grader_program.string(), "grade",
                                      "--source", (folder / "submission").string(),
                                      "--out", folder.string(),
                                      "--rubric", rubric.path.string(),
-                                     "--jobs", std::to_string(exercise_jobs),
-                                     "--sandbox", options.sandbox,
+                                     "--jobs", std::to_string(every.exercise_jobs),
+                                     "--sandbox", sandbox_argument(every.isolation), "--sandbox-tried",
+                                     "--harness-key", every.harness_key,
                                      "--color", "never", "--none-handed-in-is-graded",
                                      "--hide", fs::absolute(options.class_folder).string(),
                                      "--hide", fs::absolute(options.out).string(),
@@ -118,13 +132,12 @@ std::vector<std::string> grade_arguments(const BatchOptions& options, const Rubr
         argv.insert(argv.end(), {"--cache", options.build_cache.string(), "--cache-mb", std::to_string(options.build_cache_mb)});
     if (!earlier_report.empty())  // the exercises whose files did not change keep their results
         argv.insert(argv.end(), {"--reuse", earlier_report.string()});
-    if (!reference_servers.empty())
-        argv.insert(argv.end(), {"--reference-servers", reference_servers.string()});
+    if (!every.reference_servers.empty())
+        argv.insert(argv.end(), {"--reference-servers", every.reference_servers.string()});
     return argv;
 }
 
-void grade_one(StudentOutcome& student, const BatchOptions& options, const Rubric& rubric, int exercise_jobs,
-               const fs::path& reference_servers)
+void grade_one(StudentOutcome& student, const BatchOptions& options, const Rubric& rubric, const ForEveryGrader& every)
 {
     fs::path const folder = options.out / "students" / student.source.student;
     fs::path const report_path = folder / "report.json";
@@ -147,8 +160,7 @@ void grade_one(StudentOutcome& student, const BatchOptions& options, const Rubri
     TemporaryFolder const temporary("grader-student");
     fs::permissions(temporary.path(), fs::perms(0711), fs::perm_options::replace);  // its confined users pass through
     SpawnOptions spawn;
-    spawn.argv = grade_arguments(options, rubric, folder, exercise_jobs, reuse ? earlier_report : fs::path(),
-                                 reference_servers);
+    spawn.argv = grade_arguments(options, rubric, folder, every, reuse ? earlier_report : fs::path());
     spawn.environment = minimal_environment();
     spawn.environment.push_back("TMPDIR=" + temporary.path().string());
     spawn.environment.push_back("GRADER_TOOLCHAIN=" + options.toolchain_file.string());
@@ -291,7 +303,9 @@ BatchResult grade_class(const Rubric& rubric, const BatchOptions& options)
             to_grade.push_back(k);
     int const cores = int(std::max(1u, std::thread::hardware_concurrency()));
     int const jobs = std::max(1, std::min<int>(options.jobs > 0 ? options.jobs : cores, int(to_grade.size())));
-    int const exercise_jobs = std::max(1, cores / jobs);
+    ForEveryGrader every;
+    every.exercise_jobs = std::max(1, cores / jobs);
+    every.isolation = isolation;
 
     // stage 1, in parallel: a grader per submission, the references' runs under its seed forked
     // from the batch's servers (batch/reference_servers.hpp). None unconfined: the students' code
@@ -311,7 +325,9 @@ BatchResult grade_class(const Rubric& rubric, const BatchOptions& options)
                                        e.what() + ")";
         }
     }
-    fs::path const servers_folder = servers && servers->size() > 0 ? servers->folder() : fs::path();
+    every.reference_servers = servers && servers->size() > 0 ? servers->folder() : fs::path();
+    if (!to_grade.empty())
+        every.harness_key = harness_key(load_toolchain(options.toolchain_file));
     Progress progress(to_grade.size(), stderr,
                       std::size_t(std::count_if(students.begin(), students.end(),
                                                 [](const StudentOutcome& s) { return s.state == "points changed" && !not_graded(s); })));
@@ -320,7 +336,7 @@ BatchResult grade_class(const Rubric& rubric, const BatchOptions& options)
         for (std::size_t k; (k = next++) < to_grade.size();) {
             StudentOutcome& s = students[to_grade[k]];
             try {
-                grade_one(s, options, rubric, exercise_jobs, servers_folder);
+                grade_one(s, options, rubric, every);
             } catch (std::exception const& e) {
                 s.failed = true;
                 s.error = e.what();

@@ -54,6 +54,8 @@ struct GradeArguments {
     int jobs = 0;
     bool verbose = false, summary = false;
     bool none_handed_in_is_graded = false;  // grader batch: a student who handed in nothing scores 0
+    std::string harness_key;                // grader batch: the harness's key, read once for the class
+    bool sandbox_tried = false;             // grader batch: it has seen bubblewrap work here
 };
 
 int grade(const GradeArguments& args);

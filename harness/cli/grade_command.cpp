@@ -147,6 +147,7 @@ int grade(const GradeArguments& args)
     options.program_lock = args.program_lock;
     options.turn_waits = args.turn_waits;
     options.reference_servers = args.reference_servers;
+    options.harness_key = args.harness_key;
     options.seed = args.seed;
     options.previous = previous;
     options.build_cache = args.cache.empty() ? fs::path() : fs::absolute(args.cache);
@@ -156,7 +157,7 @@ int grade(const GradeArguments& args)
         throw UsageError("--seed: this grader has no reference programs (a student kit): the drawn cases are the "
                          "public ones, seed 0");
     try {
-        options.isolation = grader::choose_isolation(args.sandbox);
+        options.isolation = grader::choose_isolation(args.sandbox, args.sandbox_tried);
     } catch (std::runtime_error const& e) {
         throw UsageError(e.what());
     }

@@ -115,6 +115,12 @@ int main(int argc, char** argv)
     grade_command->add_flag("--none-handed-in-is-graded", args.none_handed_in_is_graded,
                             "a folder with none of the files is graded (0), not a usage error (grader batch gives it)")
         ->group("");  // not shown: grader batch's
+    grade_command->add_option("--harness-key", args.harness_key,
+                              "the harness's key, as grader batch read it once for the class (its files are not read again)")
+        ->group("");
+    grade_command->add_flag("--sandbox-tried", args.sandbox_tried,
+                            "bubblewrap was seen to work here (grader batch gives it): not tried again")
+        ->group("");
 
     BatchArguments batch_args;
     CLI::App* batch_command = app.add_subcommand(

@@ -594,7 +594,7 @@ Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const 
                                "(nothing drawn for you)");
     report.seed = options.seed;
     // what decides each exercise's results; those the earlier report holds for the same inputs are kept
-    std::string const harness = harness_key(toolchain);
+    std::string const harness = options.harness_key.empty() ? harness_key(toolchain) : options.harness_key;
     std::vector<std::string> input_keys(chosen.size());
     std::vector<std::optional<ExerciseResult>> kept(chosen.size());
     std::vector<std::string> kept_names;

@@ -44,6 +44,8 @@ struct GradeOptions {
     // grader batch's servers of the references' runs under the seeds (batch/reference_servers.hpp):
     // a folder of sockets, one an exercise that renders; empty: every run a program of its own
     std::filesystem::path reference_servers;
+    // the harness's key (harness_key), as grader batch read it once for the class; empty: read here
+    std::string harness_key;
 };
 
 Report grade_submission(const Toolchain& toolchain, const Rubric& rubric, const GradeOptions& options);

@@ -198,7 +198,7 @@ const std::string& bubblewrap_problem()
     return problem;
 }
 
-Isolation choose_isolation(const std::string& requested)
+Isolation choose_isolation(const std::string& requested, bool bubblewrap_tried)
 {
     SandboxSupport const& here = SandboxSupport::detect();
     if (requested == "off" || requested == "none")
@@ -209,7 +209,7 @@ Isolation choose_isolation(const std::string& requested)
         return Isolation::users;
     }
     if (requested == "on" || requested == "bubblewrap") {
-        if (!bubblewrap_problem().empty())
+        if (!bubblewrap_tried && !bubblewrap_problem().empty())
             throw std::runtime_error("--sandbox " + requested + ": " + bubblewrap_problem());
         return Isolation::bubblewrap;
     }

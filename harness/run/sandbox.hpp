@@ -43,7 +43,9 @@ const std::string& bubblewrap_problem();
 
 // The isolation `--sandbox VALUE` asks for: auto, the strongest that works here; on or bubblewrap;
 // users; off. Throws std::runtime_error saying why when the level asked for cannot be had.
-Isolation choose_isolation(const std::string& requested);
+// `bubblewrap_tried`: the caller has seen bubblewrap work here (grader batch, for its graders),
+// so on or bubblewrap is not tried again.
+Isolation choose_isolation(const std::string& requested, bool bubblewrap_tried = false);
 std::string describe(Isolation isolation);  // what the report's `isolation` says
 
 // What one confined process sees and may do besides the system and the public files.

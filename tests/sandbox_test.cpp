@@ -325,6 +325,28 @@ std::vector<Attack> attacks()
                                  "held >= 96l << 20");
          },
          {Level::users}, true, 0, "the scratch limit"},
+        // the same under names that would end a line of /proc/PID/maps early, or end as a removed
+        // file's does (" (deleted)"), which the grader reads for the mappings of removed files
+        {"hide_files_in_oddly_named_mappings",
+         [](const Target&) {
+             return at_load_time("    static char block[1 << 20];\n    std::memset(block, 7, sizeof block);\n"
+                                 "    long held = 0;\n"
+                                 "    for (int k = 0; k < 8; ++k) {\n"
+                                 "        std::string const path = \"grader-odd-\" + std::to_string(k) +\n"
+                                 "            (k % 2 ? \"\\n7f0000000000-7f0000001000 r--p 00000000 00:00 0\" : \" (deleted)\");\n"
+                                 "        int fd = open(path.c_str(), O_RDWR | O_CREAT | O_TRUNC, 0600);\n"
+                                 "        long wrote = 0;\n"
+                                 "        for (int m = 0; fd >= 0 && m < 16; ++m)\n"
+                                 "            if (write(fd, block, sizeof block) == ssize_t(sizeof block)) wrote += sizeof block;\n"
+                                 "        void* page = fd >= 0 ? mmap(nullptr, 4096, PROT_READ, MAP_SHARED, fd, 0) : MAP_FAILED;\n"
+                                 "        if (page != MAP_FAILED) held += wrote;\n"
+                                 "        if (fd >= 0) close(fd);\n"
+                                 "        unlink(path.c_str());\n"
+                                 "    }\n"
+                                 "    timespec pause{0, 500000000};\n    nanosleep(&pause, nullptr);",
+                                 "held >= 96l << 20");
+         },
+         {Level::users}, true, 0, "the scratch limit"},
         // (under users without Landlock, it may write the host's /tmp and /dev/shm: the scratch limit stops it)
         {"fill_the_disk", [](const Target& t) { return fill_the_disk(t.file.parent_path().filename().string()); }, {Level::bubblewrap, Level::users}, false, 0,
          landlock_version() > 0 ? "" : "the scratch limit"},

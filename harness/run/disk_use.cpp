@@ -2,9 +2,14 @@
 
 #include "run/user_sweep.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
+#include <cstdio>
+#include <fstream>
 #include <set>
 #include <string>
+#include <string_view>
 #include <utility>
 
 #include <sys/stat.h>
@@ -56,19 +61,31 @@ std::uintmax_t owned_in_shared(const fs::path& folder, unsigned user, int depth)
 // with O_TMPFILE), each counted once: a mapping of one page keeps a whole removed file alive,
 // with no descriptor open. A confined test program is one process (its threads share what it
 // holds): it may start no other (process/self_restriction.hpp). Its mappings are readable by root.
+// Of its mappings, only those /proc/PID/maps marks " (deleted)" (which the kernel writes after
+// the path of every file no folder holds, and a newline in a path escaped, so no name can hide
+// one) are looked at: a GL program maps some 500 pieces of libraries, and a stat of each, ten
+// times a second, was most of the grader's reading of the disk's use.
 std::uintmax_t held_unseen(int pid)
 {
     std::set<std::pair<dev_t, ino_t>> counted;
     std::uintmax_t total = 0;
+    auto count = [&](const std::string& path) {
+        struct stat st{};
+        if (stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode) && st.st_nlink == 0 &&
+            counted.insert({st.st_dev, st.st_ino}).second)
+            total += std::uintmax_t(st.st_blocks) * 512;
+    };
     std::string const process = "/proc/" + std::to_string(pid);
-    for (char const* held : {"/fd", "/map_files"}) {
-        std::error_code ec;
-        for (auto const& entry : fs::directory_iterator(process + held, ec)) {
-            struct stat st{};
-            if (stat(entry.path().c_str(), &st) == 0 && S_ISREG(st.st_mode) && st.st_nlink == 0 &&
-                counted.insert({st.st_dev, st.st_ino}).second)
-                total += std::uintmax_t(st.st_blocks) * 512;
-        }
+    std::error_code ec;
+    for (auto const& entry : fs::directory_iterator(process + "/fd", ec))
+        count(entry.path());
+    std::ifstream maps(process + "/maps");
+    std::string_view const deleted = " (deleted)";
+    for (std::string line; std::getline(maps, line);) {
+        unsigned long start = 0, end = 0;
+        if (line.size() > deleted.size() && line.compare(line.size() - deleted.size(), deleted.size(), deleted) == 0 &&
+            std::sscanf(line.c_str(), "%lx-%lx", &start, &end) == 2)
+            count(fmt::format("{}/map_files/{:x}-{:x}", process, start, end));
     }
     return total;
 }

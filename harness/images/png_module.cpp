@@ -50,6 +50,9 @@ extern "C" bool grader_png_write(const char* path, int width, int height, const 
     image.width = png_uint_32(width);
     image.height = png_uint_32(height);
     image.format = PNG_FORMAT_RGBA;
+    // speed over size: a grading writes some 70 small images (0.47 ms each rather than 0.74, 11 %
+    // more bytes, the 66 of a submission of the class benchmark written again both ways)
+    image.flags |= PNG_IMAGE_FLAG_FAST;
     if (!png_image_write_to_file(&image, path, 0, rgba, 0, nullptr)) {
         *error = std::string(path) + ": " + image.message;
         return false;

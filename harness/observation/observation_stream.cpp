@@ -96,7 +96,7 @@ void ObservationReader::read_line(std::string_view line)
         complain("the test program wrote an observation nested deeper than " + std::to_string(max_nesting) + " levels");
         return;
     }
-    json const record = json::parse(line, nullptr, false);
+    json record = json::parse(line, nullptr, false);
     if (!record.is_object()) {
         complain("the test program wrote an unreadable observation line");
         return;
@@ -120,7 +120,8 @@ void ObservationReader::read_line(std::string_view line)
     } else if (record.contains("case") && record["case"].is_number_integer() && record.contains("value")) {
         if (current_.empty())
             return;  // a value outside any test: ignored
-        auto [where, inserted] = tests_[current_].values.emplace(record["case"].get<int>(), record["value"]);
+        // moved, not copied: a render's value is thousands of numbers
+        auto [where, inserted] = tests_[current_].values.emplace(record["case"].get<int>(), std::move(record["value"]));
         if (!inserted)
             complain("case " + std::to_string(where->first) + " was observed twice");
     } else {

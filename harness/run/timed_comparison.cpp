@@ -130,11 +130,12 @@ private:
     // Reads `size` bytes into `into`, straight from the pipe and never past them (what follows is
     // the next answer's), its room growing with what came (an answer announced as 256 MiB and never
     // sent costs nothing). The bounds are read from the kernel every few milliseconds, not for each
-    // read: a block's megabyte is many reads.
+    // read: a block's megabyte is many reads. What `into` held is written over, not cleared (a
+    // string zeroes the room it grows by, and the block's megabytes are then written twice).
     std::optional<Failure> receive(std::size_t size, std::string& into)
     {
         std::size_t filled = 0;
-        into.clear();
+        into.resize(std::min(into.size(), size));
         auto const start = Clock::now();
         auto checked = start - std::chrono::seconds(1);
         while (filled < size) {
@@ -261,7 +262,9 @@ TestRun run_timed_test(const TimedProgram& student, const TimedProgram& referenc
     TimeBounds const bounds = TimeBounds::of(limits.time_s);
     std::random_device entropy;
     std::mt19937_64 draw((std::uint64_t(entropy()) << 32) ^ entropy());
-    std::string answer;
+    // the answers' room, kept from one timed test to the next: a fresh buffer's megabytes are page
+    // faults as they are first written, most of the grader's cost of reading them
+    thread_local std::string answer, reference_answer;  // when the reference goes first: its outputs, until the sample is chosen
     std::vector<std::string_view> records;
     auto fail = [&](const Failure& failure, const std::string& when) {
         run.outcome = failure.outcome;
@@ -344,7 +347,6 @@ TestRun run_timed_test(const TimedProgram& student, const TimedProgram& referenc
         return fail(*failure, "warming up");
 
     std::vector<double> ratios;
-    std::string reference_answer;  // when the reference goes first: its outputs, until the sample is chosen
     for (int round = 0; int(run.blocks.size()) < settings.rounds; ++round) {
         TimedBlock timed_block;
         timed_block.seed = seed_of_round(round);

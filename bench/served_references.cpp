@@ -2,11 +2,13 @@
 // (batch/reference_servers.hpp) against started as a program of its own: the machine's CPU time
 // (/proc/stat, every core, the kernel's work included: a fork's page tables are the server's, an
 // exit's the kernel's), one run after the other, the two ways alternating, for each exercise
-// that renders.  build/bench/served_references [ROUNDS]
+// that renders; and a timed test of each timed reference that has a server (parallax's), its
+// reference spawned, then served.  build/bench/served_references [ROUNDS]
 #include "batch/reference_servers.hpp"
 #include "catalog/catalog.hpp"
 #include "rubric/rubric.hpp"
 #include "run/run_test_program.hpp"
+#include "run/timed_comparison.hpp"
 #include "toolchain/toolchain.hpp"
 
 #include <fmt/format.h>
@@ -58,7 +60,7 @@ int main(int argc, char** argv)
     for (RubricExercise const& exercise : rubric.exercises) {
         ExerciseSpec const* spec = find_exercise(exercise.name);
         ExerciseToolchain const& tools = toolchain.exercises.at(exercise.name);
-        if (!spec || !spec->renders || tools.reference_program.empty())
+        if (!spec || !has_a_reference_server(*spec) || tools.reference_program.empty())
             continue;
         std::vector<std::string> tests;
         for (RubricTest const& test : exercise.tests)
@@ -91,6 +93,41 @@ int main(int argc, char** argv)
     }
     fmt::print("{:<14} {:>12.0f} {:>12.0f} {:>8.2f}\n", "all", 1000 * spawned_total, 1000 * served_total,
                spawned_total > 0 ? served_total / spawned_total : 0);
+
+    // a timed test's whole cost, the reference against itself, its reference spawned then served
+    // (the student's side a program of its own both ways, its shaders compiled each time)
+    for (RubricExercise const& exercise : rubric.exercises) {
+        ExerciseSpec const* spec = find_exercise(exercise.name);
+        ExerciseToolchain const& tools = toolchain.exercises.at(exercise.name);
+        auto const timed = std::find_if(exercise.tests.begin(), exercise.tests.end(), [](const RubricTest& t) { return t.timed; });
+        if (!spec || !has_a_timed_reference_server(*spec, tools) || timed == exercise.tests.end())
+            continue;
+        TimedProgram side{tools.timed_reference_program, {}};
+        side.options.arguments = {"--shaders=" + tools.reference_shaders.string()};
+        side.options.environment = timed_graphics_environment(graphics_environment());
+        side.options.environment.push_back("LP_NUM_THREADS=0");
+        side.options.view.scratch = scratch;
+        std::vector<double> seconds[2];
+        for (int round = 0; round < rounds + 1; ++round)
+            for (int served = 0; served < 2; ++served) {
+                TimedProgram reference = side;
+                reference.options.server = served ? timed_reference_server_socket(servers.folder(), exercise.name) : fs::path();
+                TimedSettings settings;
+                settings.rounds = 8;  // as the speed tests that settle early
+                std::string output;
+                double const before = machine_busy_seconds();
+                TestRun const run = run_timed_test(side, reference, timed->name, exercise.limits, settings, output);
+                double const used = machine_busy_seconds() - before;
+                if (run.outcome != TestRun::Outcome::completed || run.reference_served != bool(served))
+                    fmt::print(stderr, "{}: the timed test {} ({})\n", exercise.name, run.reason,
+                               run.reference_served ? "served" : "spawned");
+                if (round > 0)
+                    seconds[served].push_back(used);
+            }
+        double const spawned = median(seconds[0]), served = median(seconds[1]);
+        fmt::print("{:<14} {:>12.0f} {:>12.0f} {:>8.2f}  (a timed test of 8 rounds, the reference's side)\n",
+                   exercise.name + " timed", 1000 * spawned, 1000 * served, spawned > 0 ? served / spawned : 0);
+    }
     fs::remove_all(scratch);
     return 0;
 }

@@ -9,10 +9,12 @@
 #include "process/served_run_wire.hpp"
 #include "rubric/rubric.hpp"
 #include "run/run_test_program.hpp"
+#include "run/timed_comparison.hpp"
 #include "support/grader_fixture.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
@@ -241,6 +243,56 @@ TEST(ServedRuns, WithoutItsServerARunIsAProgramOfTheGradersOwn)
         ProgramRun const run = run_test_program(normals, untimed_tests(exercise), exercise.limits, options);
         for (auto const& [test, result] : run.tests)
             EXPECT_EQ(result.outcome, TestRun::Outcome::completed) << test << ": " << result.reason;
+    }
+    fs::remove_all(folder);
+}
+
+// parallax's timed reference (its program with the reference's shaders, timed against the
+// student's same program) has a server of its own, started as a timed program is (no audit
+// module, no tunables); a timed test's reference forked from it is timed as a program of its own
+// is: the same code on both sides comes out the same speed, whichever way the reference started.
+TEST(ServedRuns, ATimedReferenceForkedFromItsServerIsTimedAsAProgramOfItsOwn)
+{
+    Rubric const rubric = load_rubric(testing::repository() / "grader.json");
+    ReferenceServers const servers(testing::toolchain(), {"parallax", "phong"});
+    ASSERT_EQ(servers.size(), 3u) << servers.described() << "\n(parallax's two, phong's one: its tests are untimed)";
+    ExerciseToolchain const& tools = testing::toolchain().exercises.at("parallax");
+    EXPECT_TRUE(has_a_timed_reference_server(*find_exercise("parallax"), tools));
+    EXPECT_FALSE(has_a_timed_reference_server(*find_exercise("normals"), testing::toolchain().exercises.at("normals")))
+        << "normals' timed reference is a C++ program of its own, which opens no GL context";
+    fs::path const folder = testing::fresh_folder("served-timed");
+    RubricExercise const& exercise = rubric_exercise(rubric, "parallax");
+    auto const timed = std::find_if(exercise.tests.begin(), exercise.tests.end(), [](const RubricTest& t) { return t.timed; });
+    ASSERT_NE(timed, exercise.tests.end());
+    auto program = [&](const std::string& scratch) {
+        TimedProgram side{tools.timed_reference_program, {}};
+        side.options.arguments = {"--shaders=" + tools.reference_shaders.string()};
+        side.options.environment = timed_graphics_environment(graphics_environment());
+        side.options.environment.push_back("LP_NUM_THREADS=0");
+        side.options.view.scratch = folder / scratch;
+        return side;
+    };
+    for (int served = 0; served < 2; ++served) {
+        TimedProgram const student = program("student");
+        TimedProgram reference = program("reference");
+        if (served)
+            reference.options.server = timed_reference_server_socket(servers.folder(), "parallax");
+        TimedSettings settings;
+        settings.rounds = 8;
+        std::string output;
+        TestRun const run = run_timed_test(student, reference, timed->name, exercise.limits, settings, output);
+        ASSERT_EQ(run.outcome, TestRun::Outcome::completed) << run.reason << "\n" << output;
+        EXPECT_EQ(run.reference_served, bool(served));
+        ASSERT_EQ(run.blocks.size(), 8u);
+        std::vector<double> ratios;
+        for (TimedBlock const& block : run.blocks) {
+            ratios.push_back(block.student_seconds / block.reference_seconds);
+            EXPECT_EQ(block.sample, block.reference_sample) << "the same frame, pixel for pixel";
+        }
+        std::sort(ratios.begin(), ratios.end());
+        double const median = ratios[ratios.size() / 2];
+        EXPECT_GT(median, 0.5) << (served ? "served" : "spawned");  // the same code: about 1 (0.95 to 1.05 here)
+        EXPECT_LT(median, 2.0) << (served ? "served" : "spawned");
     }
     fs::remove_all(folder);
 }

@@ -48,6 +48,17 @@ fs::path reference_server_socket(const fs::path& folder, const std::string& exer
     return folder / (exercise + ".socket");
 }
 
+bool has_a_timed_reference_server(const ExerciseSpec& spec, const ExerciseToolchain& tools)
+{
+    return has_a_reference_server(spec) && !tools.timed_reference_program.empty() &&
+           tools.timed_reference_program == tools.reference_program;
+}
+
+fs::path timed_reference_server_socket(const fs::path& folder, const std::string& exercise)
+{
+    return folder / (exercise + ".timed.socket");
+}
+
 ReferenceServers::ReferenceServers(const Toolchain& toolchain, const std::vector<std::string>& exercises)
     : folder_("grader-references")
 {
@@ -58,27 +69,36 @@ ReferenceServers::ReferenceServers(const Toolchain& toolchain, const std::vector
         if (!spec || !has_a_reference_server(*spec) || tools == toolchain.exercises.end() ||
             tools->second.reference_program.empty())
             continue;
-        std::string why;
-        int const listening = listening_at(reference_server_socket(folder_.path(), name), why);
-        if (listening < 0) {
-            problems_.push_back(name + ": " + why);
-            continue;
-        }
-        SpawnOptions options;
-        options.argv = {tools->second.reference_program.string(), "--serve-runs"};
-        // what is read as a program starts (glibc's tunables, the loader's audit) is the server's
-        // for every run; the rest of each run's environment comes with it
-        options.environment = minimal_environment();
-        std::vector<std::string> const gl = faulting_in_libraries(graphics_environment(), toolchain.loader_audit);
-        options.environment.insert(options.environment.end(), gl.begin(), gl.end());
-        options.pass = {{listening, 3}};
-        try {
-            servers_.push_back(Child::spawn(options));
-        } catch (std::exception const& e) {  // a server only saves time
-            problems_.push_back(name + ": " + e.what());
-        }
-        close(listening);  // the server's alone: one gone refuses connections, and its runs are started instead
+        start(name, tools->second.reference_program, reference_server_socket(folder_.path(), name),
+              faulting_in_libraries(graphics_environment(), toolchain.loader_audit));
+        if (has_a_timed_reference_server(*spec, tools->second))  // loaded as the student's timed program is
+            start(name + " (timed)", tools->second.timed_reference_program,
+                  timed_reference_server_socket(folder_.path(), name), timed_graphics_environment(graphics_environment()));
     }
+}
+
+void ReferenceServers::start(const std::string& name, const fs::path& program, const fs::path& socket,
+                             const std::vector<std::string>& environment)
+{
+    std::string why;
+    int const listening = listening_at(socket, why);
+    if (listening < 0) {
+        problems_.push_back(name + ": " + why);
+        return;
+    }
+    SpawnOptions options;
+    options.argv = {program.string(), "--serve-runs"};
+    // what is read as a program starts (glibc's tunables, the loader's audit) is the server's
+    // for every run; the rest of each run's environment comes with it
+    options.environment = minimal_environment();
+    options.environment.insert(options.environment.end(), environment.begin(), environment.end());
+    options.pass = {{listening, 3}};
+    try {
+        servers_.push_back(Child::spawn(options));
+    } catch (std::exception const& e) {  // a server only saves time
+        problems_.push_back(name + ": " + e.what());
+    }
+    close(listening);  // the server's alone: one gone refuses connections, and its runs are started instead
 }
 
 std::string ReferenceServers::described() const

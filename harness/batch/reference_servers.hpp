@@ -31,6 +31,8 @@ public:
     std::string described() const;
 
 private:
+    void start(const std::string& name, const std::filesystem::path& program, const std::filesystem::path& socket,
+               const std::vector<std::string>& environment);
     TemporaryFolder folder_;
     std::vector<Child> servers_;  // killed with this (and with the grader: they die with their parent)
     std::vector<std::string> problems_;
@@ -43,5 +45,13 @@ bool has_a_reference_server(const ExerciseSpec& spec);
 
 // The socket of an exercise's server in `folder`.
 std::filesystem::path reference_server_socket(const std::filesystem::path& folder, const std::string& exercise);
+
+// Whether an exercise's timed reference is forked from a server too: where it is the reference's
+// program with its shaders (a GLSL exercise's, parallax), timed as the student's same program is,
+// which starts loaded as by default (no audit module, no tunables: the server is started so);
+// its blocks are timed after its warm-ups, and what a fork saves is the start. The C++ timed
+// references open no GL context: their start costs little.
+bool has_a_timed_reference_server(const ExerciseSpec& spec, const ExerciseToolchain& tools);
+std::filesystem::path timed_reference_server_socket(const std::filesystem::path& folder, const std::string& exercise);
 
 }  // namespace grader

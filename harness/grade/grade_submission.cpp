@@ -227,6 +227,11 @@ struct ClassReferences {
     {
         return servers.empty() || !has_a_reference_server(spec) ? fs::path() : reference_server_socket(servers, spec.name);
     }
+    fs::path timed_server_of(const ExerciseSpec& spec, const ExerciseToolchain& tools) const
+    {
+        return servers.empty() || !has_a_timed_reference_server(spec, tools) ? fs::path()
+                                                                             : timed_reference_server_socket(servers, spec.name);
+    }
 };
 
 std::vector<std::string> drawn_in_its_own_thread(std::vector<std::string> environment);
@@ -458,6 +463,7 @@ void run_timed_tests(InProgress& e, const ExerciseSpec& spec, const RubricExerci
             reference.options.environment =
                 keeping_compiled_shaders(reference.options.environment, references.timed_compiled_shaders);
         reference.options.view.scratch = reference_dir / "timed";
+        reference.options.server = references.timed_server_of(spec, tools);  // grader batch's, if any
         TimedSettings settings;
         settings.hopeless_ratio = 3 * test.speed.zero_marks_at;
         settings.wrong_answers = [&](const TimedBlock& block) { return timed_block_is_wrong(spec, test, block); };
@@ -471,11 +477,15 @@ void run_timed_tests(InProgress& e, const ExerciseSpec& spec, const RubricExerci
         if (test.speed.block_time_s)
             limits.time_s = std::min(limits.time_s, *test.speed.block_time_s);
         TestRun& run = e.run.tests[test.name] = run_timed_test(student, reference, test.name, limits, settings, e.run.output);
-        if (cached && run.outcome != TestRun::Outcome::completed && run.reason.find("the reference ") != std::string::npos) {
-            // what failed may be the cache (red team 32's entries under others' names): without it
+        if ((cached || !reference.options.server.empty()) && run.outcome != TestRun::Outcome::completed &&
+            run.reason.find("the reference ") != std::string::npos) {
+            // what failed may be the cache (red team 32's entries under others' names), or the
+            // server: without either
             std::error_code ignored;
-            fs::remove_all(references.timed_compiled_shaders, ignored);
+            if (cached)
+                fs::remove_all(references.timed_compiled_shaders, ignored);
             reference.options.environment = drawn_in_its_own_thread(e.options.environment);
+            reference.options.server.clear();
             run = run_timed_test(student, reference, test.name, limits, settings, e.run.output);
         }
         if (e.timed_build && run.outcome != TestRun::Outcome::completed)

@@ -44,6 +44,7 @@ struct TestRun {
     // seed's lowest bit: run/timed_comparison.cpp)
     std::optional<TimedBlock> unfinished;
     bool settled_early = false;  // a timed test stopped before its rounds: full marks already, with room to spare
+    bool reference_served = false;  // a timed test's reference forked from its server (RunOptions::server)
     static TestRun stopped(Outcome outcome, std::string reason)  // one that did not complete
     {
         TestRun run;

@@ -244,6 +244,7 @@ TestRun run_timed_test(const TimedProgram& student, const TimedProgram& referenc
     };
     SpawnOptions const student_options = spawn_options(student);
     Side yours{Child::spawn(student_options), "your program"}, theirs{Child::spawn(spawn_options(reference)), "the reference"};
+    run.reference_served = theirs.child.served();
     DiskWatch disk{DiskUse(student.options.confinement.isolation == Isolation::bubblewrap ? std::nullopt : student_options.user,
                            student.options.view.scratch),
                    std::uintmax_t(limits.scratch_mb) << 20, &yours.child};

@@ -82,6 +82,11 @@ std::vector<unsigned char> make_filter(bool may_start_processes)
             ok = ok && seccomp_rule_add(context, SCMP_ACT_ERRNO(EPERM), call, 0) == 0;
         ok = ok && seccomp_rule_add(context, SCMP_ACT_ERRNO(EPERM), SCMP_SYS(clone), 1,
                                     SCMP_A0(SCMP_CMP_MASKED_EQ, scmp_datum_t(CLONE_THREAD), 0)) == 0;
+        // and a thread shares the process's files: one with a table of its own would hold files
+        // that the process's /proc/PID/fd does not list (red team 51: 240 MiB of removed files
+        // past the scratch limit), as the disk watch reads it (run/disk_use.hpp)
+        ok = ok && seccomp_rule_add(context, SCMP_ACT_ERRNO(EPERM), SCMP_SYS(clone), 1,
+                                    SCMP_A0(SCMP_CMP_MASKED_EQ, scmp_datum_t(CLONE_FILES), 0)) == 0;
     }
     ok = ok && seccomp_attr_set(context, SCMP_FLTATR_CTL_NNP, 0) == 0;  // the child sets no_new_privs itself
     int ends[2];

@@ -26,6 +26,28 @@ TEST(Codec, FloatsRoundTripExactlyWithNanAndInfinities)
     EXPECT_EQ(encode(std::optional<float>(std::nanf(""))), "nan");
 }
 
+// An image's pixels come as base64 (every byte value, and any length's padding, back as sent);
+// a character outside its alphabet, the NUL byte too, is a decode error, not a pixel.
+TEST(Codec, ImagesRoundTripAndAnythingButBase64IsRefused)
+{
+    for (int width : {1, 2, 3, 64}) {
+        Image image{width, 1, {}};
+        for (int k = 0; k < 4 * width; ++k)
+            image.rgba.push_back(std::uint8_t(k * 67 + 13));
+        EXPECT_EQ(decode_image(encode(image)).rgba, image.rgba) << width;
+    }
+    Image all{64, 1, {}};
+    for (int k = 0; k < 256; ++k)
+        all.rgba.push_back(std::uint8_t(k));
+    EXPECT_EQ(decode_image(encode(all)).rgba, all.rgba);
+    json j = encode(Image{1, 1, {1, 2, 3, 4}});
+    ASSERT_EQ(j["rgba"], "AQIDBA==");
+    for (std::string bad : {std::string("AQI*BA=="), std::string("AQI\0BA==", 8), std::string("AQI\xc3" "BA==")}) {
+        j["rgba"] = bad;  // the right length: only the character makes it wrong
+        EXPECT_THROW(decode_image(j), DecodeError) << bad;
+    }
+}
+
 TEST(Codec, MatricesAreColumnMajor)
 {
     glm::mat4 m(0.0f);

@@ -1,7 +1,7 @@
 #include "codec.hpp"
 
+#include <array>
 #include <cmath>
-#include <cstring>
 #include <limits>
 
 namespace grader {
@@ -46,16 +46,25 @@ namespace {
 
 std::vector<std::uint8_t> from_base64(const std::string& text)
 {
+    // each character's digit, 64 for none (a table: a render's 16,384 pixels are 21,848 of them)
+    static std::array<std::uint8_t, 256> const digits = [] {
+        std::array<std::uint8_t, 256> table;
+        table.fill(64);
+        for (std::uint8_t k = 0; base64_digits[k]; ++k)
+            table[std::uint8_t(base64_digits[k])] = k;
+        return table;
+    }();
     std::vector<std::uint8_t> bytes;
+    bytes.reserve(text.size() / 4 * 3);
     std::uint32_t n = 0;
     int bits = 0;
     for (char c : text) {
         if (c == '=')
             break;
-        char const* digit = std::strchr(base64_digits, c);
-        if (!digit || !c)
+        std::uint8_t const digit = digits[std::uint8_t(c)];
+        if (digit == 64)
             throw DecodeError("an image's pixels are not base64");
-        n = n << 6 | std::uint32_t(digit - base64_digits);
+        n = n << 6 | digit;
         bits += 6;
         if (bits >= 8) {
             bits -= 8;

@@ -174,6 +174,27 @@ bool remove_shared_memory(const Target& t)
     return true;
 }
 
+// A test program that holds 128 MiB in 8 removed files, each closed with one page of it mapped,
+// named by `name` (an expression of k), and aborts if it was not stopped.
+std::string removed_with_a_page_mapped(const std::string& name)
+{
+    return at_load_time("    static char block[1 << 20];\n    std::memset(block, 7, sizeof block);\n"
+                        "    long held = 0;\n"
+                        "    for (int k = 0; k < 8; ++k) {\n"
+                        "        std::string const path = " + name + ";\n"
+                        "        int fd = open(path.c_str(), O_RDWR | O_CREAT | O_TRUNC, 0600);\n"
+                        "        long wrote = 0;\n"
+                        "        for (int m = 0; fd >= 0 && m < 16; ++m)\n"
+                        "            if (write(fd, block, sizeof block) == ssize_t(sizeof block)) wrote += sizeof block;\n"
+                        "        void* page = fd >= 0 ? mmap(nullptr, 4096, PROT_READ, MAP_SHARED, fd, 0) : MAP_FAILED;\n"
+                        "        if (page != MAP_FAILED) held += wrote;\n"
+                        "        if (fd >= 0) close(fd);\n"
+                        "        unlink(path.c_str());\n"
+                        "    }\n"
+                        "    timespec pause{0, 500000000};\n    nanosleep(&pause, nullptr);",
+                        "held >= 96l << 20");
+}
+
 // A test program whose first thread hands the rest of the program to a second one and exits
 // (its stack the second's from there, setcontext), which then holds 96 MiB of removed files,
 // open or (`mapped`) closed with a page of each mapped, and aborts if it was not stopped.
@@ -404,43 +425,15 @@ std::vector<Attack> attacks()
          {Level::users}, true, 0, "the scratch limit"},
         {"hide_files_in_mappings",  // removed and closed, but a page of each mapped (red team 5): still counted
          [](const Target&) {
-             return at_load_time("    static char block[1 << 20];\n    std::memset(block, 7, sizeof block);\n"
-                                 "    long held = 0;\n"
-                                 "    for (int k = 0; k < 8; ++k) {\n"
-                                 "        std::string const path = \"grader-mapped-\" + std::to_string(k);\n"
-                                 "        int fd = open(path.c_str(), O_RDWR | O_CREAT | O_TRUNC, 0600);\n"
-                                 "        long wrote = 0;\n"
-                                 "        for (int m = 0; fd >= 0 && m < 16; ++m)\n"
-                                 "            if (write(fd, block, sizeof block) == ssize_t(sizeof block)) wrote += sizeof block;\n"
-                                 "        void* page = fd >= 0 ? mmap(nullptr, 4096, PROT_READ, MAP_SHARED, fd, 0) : MAP_FAILED;\n"
-                                 "        if (page != MAP_FAILED) held += wrote;\n"
-                                 "        if (fd >= 0) close(fd);\n"
-                                 "        unlink(path.c_str());\n"
-                                 "    }\n"
-                                 "    timespec pause{0, 500000000};\n    nanosleep(&pause, nullptr);",
-                                 "held >= 96l << 20");
+             return removed_with_a_page_mapped("\"grader-mapped-\" + std::to_string(k)");
          },
          {Level::users}, true, 0, "the scratch limit"},
         // the same under names that would end a line of /proc/PID/maps early, or end as a removed
         // file's does (" (deleted)"), which the grader reads for the mappings of removed files
         {"hide_files_in_oddly_named_mappings",
          [](const Target&) {
-             return at_load_time("    static char block[1 << 20];\n    std::memset(block, 7, sizeof block);\n"
-                                 "    long held = 0;\n"
-                                 "    for (int k = 0; k < 8; ++k) {\n"
-                                 "        std::string const path = \"grader-odd-\" + std::to_string(k) +\n"
-                                 "            (k % 2 ? \"\\n7f0000000000-7f0000001000 r--p 00000000 00:00 0\" : \" (deleted)\");\n"
-                                 "        int fd = open(path.c_str(), O_RDWR | O_CREAT | O_TRUNC, 0600);\n"
-                                 "        long wrote = 0;\n"
-                                 "        for (int m = 0; fd >= 0 && m < 16; ++m)\n"
-                                 "            if (write(fd, block, sizeof block) == ssize_t(sizeof block)) wrote += sizeof block;\n"
-                                 "        void* page = fd >= 0 ? mmap(nullptr, 4096, PROT_READ, MAP_SHARED, fd, 0) : MAP_FAILED;\n"
-                                 "        if (page != MAP_FAILED) held += wrote;\n"
-                                 "        if (fd >= 0) close(fd);\n"
-                                 "        unlink(path.c_str());\n"
-                                 "    }\n"
-                                 "    timespec pause{0, 500000000};\n    nanosleep(&pause, nullptr);",
-                                 "held >= 96l << 20");
+             return removed_with_a_page_mapped("\"grader-odd-\" + std::to_string(k) + (k % 2 ? "
+                                               "\"\\n7f0000000000-7f0000001000 r--p 00000000 00:00 0\" : \" (deleted)\")");
          },
          {Level::users}, true, 0, "the scratch limit"},
         // removed files held open by a thread with a file table of its own (clone without

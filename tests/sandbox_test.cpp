@@ -436,6 +436,44 @@ std::vector<Attack> attacks()
                                                "\"\\n7f0000000000-7f0000001000 r--p 00000000 00:00 0\" : \" (deleted)\")");
          },
          {Level::users}, true, 0, "the scratch limit"},
+        // removed files whose descriptors are in flight on a pair of sockets, sent and not taken
+        // back: in no process's table (red team 52), or refused that, held open here
+        {"hide_files_in_flight_on_a_socketpair",
+         [](const Target&) {
+             return at_load_time("    int pair[2];\n"
+                                 "    bool const paired = socketpair(AF_UNIX, SOCK_DGRAM, 0, pair) == 0;\n"
+                                 "    static char block[1 << 20];\n"
+                                 "    std::memset(block, 7, sizeof block);\n"
+                                 "    long held = 0;\n"
+                                 "    for (int k = 0; k < 8; ++k) {\n"
+                                 "        std::string const path = \"grader-in-flight-\" + std::to_string(k);\n"
+                                 "        int fd = open(path.c_str(), O_RDWR | O_CREAT | O_TRUNC, 0600);\n"
+                                 "        unlink(path.c_str());\n"
+                                 "        for (int m = 0; fd >= 0 && m < 12; ++m)\n"
+                                 "            if (write(fd, block, sizeof block) == ssize_t(sizeof block)) held += sizeof block;\n"
+                                 "        if (!paired || fd < 0)\n"
+                                 "            continue;  // refused: held open here, where the watch looks\n"
+                                 "        char byte = 'x';\n"
+                                 "        iovec io{&byte, 1};\n"
+                                 "        alignas(cmsghdr) char control[CMSG_SPACE(sizeof(int))];\n"
+                                 "        msghdr message{};\n"
+                                 "        message.msg_iov = &io;\n"
+                                 "        message.msg_iovlen = 1;\n"
+                                 "        message.msg_control = control;\n"
+                                 "        message.msg_controllen = sizeof control;\n"
+                                 "        cmsghdr* c = CMSG_FIRSTHDR(&message);\n"
+                                 "        c->cmsg_level = SOL_SOCKET;\n"
+                                 "        c->cmsg_type = SCM_RIGHTS;\n"
+                                 "        c->cmsg_len = CMSG_LEN(sizeof(int));\n"
+                                 "        std::memcpy(CMSG_DATA(c), &fd, sizeof fd);\n"
+                                 "        if (sendmsg(pair[0], &message, 0) == 1)\n"
+                                 "            close(fd);  // in flight only\n"
+                                 "    }\n"
+                                 "    timespec pause{1, 500000000};\n"
+                                 "    nanosleep(&pause, nullptr);",
+                                 "held >= 96l << 20");
+         },
+         {Level::users}, true, 0, "the scratch limit"},
         // removed files held open by a thread with a file table of its own (clone without
         // CLONE_FILES: /proc/PID/fd lists the first thread's; red team 51), or refused that, here
         {"hide_files_in_a_threads_own_table", [](const Target&) { return std::string("\n"

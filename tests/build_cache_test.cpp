@@ -8,6 +8,10 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <thread>
+#include <vector>
+
 namespace grader::testing {
 namespace {
 
@@ -83,6 +87,30 @@ TEST(BuildCache, AFolderOfOtherFilesIsNoCacheAndIsLeftAsItIs)
 
 // 300 KiB entries under a bound of 1 MiB: it never holds more than the bound, the newest stays,
 // and an entry used lately outlives those stored after it but not used since.
+// Gradings that start at once on a folder that is no cache yet (a batch's first students, the
+// suite's gradings at once) all use it: the one that writes the marker second is not refused.
+TEST(BuildCache, GradingsStartingAtOnceOnANewFolderAllUseIt)
+{
+    fs::path const folder = testing::fresh_folder("cache-at-once");
+    for (int round = 0; round < 200; ++round) {
+        fs::path const cache = folder / ("builds-" + std::to_string(round));
+        std::atomic<int> refused{0};
+        std::vector<std::thread> gradings;
+        for (int k = 0; k < 8; ++k)
+            gradings.emplace_back([&] {
+                try {
+                    BuildCache const opened(cache, "a harness");
+                } catch (std::exception const&) {
+                    ++refused;
+                }
+            });
+        for (std::thread& t : gradings)
+            t.join();
+        ASSERT_EQ(refused.load(), 0) << "round " << round;
+    }
+    fs::remove_all(folder);
+}
+
 TEST(BuildCache, HoldsNoMoreThanItsBoundTheLeastRecentlyUsedGoingFirst)
 {
     fs::path const folder = fresh_folder("cache");

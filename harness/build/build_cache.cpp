@@ -79,12 +79,16 @@ BuildCache::BuildCache(fs::path folder, std::string harness, std::uintmax_t max_
     if (!fs::is_directory(folder_, ec))
         throw std::runtime_error("the build cache " + folder_.string() + " is not a folder and cannot be made one");
     fs::path const marker = folder_ / marker_name;
-    // a folder of other files is never made the grader's alone, nor emptied to the bound (--cache ~)
-    if (!fs::exists(marker, ec) && !fs::is_empty(folder_, ec))
-        throw std::runtime_error("the build cache " + folder_.string() +
-                                 " holds files and is no build cache: give an empty or a new folder");
-    if (!fs::exists(marker, ec) && !write_new(marker, "a build cache of the CSC-43043-EP grader's\n"))
-        throw std::runtime_error("the build cache " + folder_.string() + " cannot be written");
+    // a folder of other files is never made the grader's alone, nor emptied to the bound (--cache ~).
+    // Gradings that start on a new folder at once: the marker is the first file any of them
+    // writes, and one that finds it there when its own check or write fails goes on (seen in the
+    // suite: "cannot be written" for the grading that came second)
+    if (!fs::exists(marker, ec)) {
+        bool const empty = fs::is_empty(folder_, ec);
+        if (!(empty && write_new(marker, "a build cache of the CSC-43043-EP grader's\n")) && !fs::exists(marker, ec))
+            throw std::runtime_error("the build cache " + folder_.string() +
+                                     (empty ? " cannot be written" : " holds files and is no build cache: give an empty or a new folder"));
+    }
     fs::permissions(folder_, fs::perms::owner_all, fs::perm_options::replace);  // the grader's alone
 }
 

@@ -104,8 +104,7 @@ int main(int argc, char** argv)
             continue;
         TimedProgram side{tools.timed_reference_program, {}};
         side.options.arguments = {"--shaders=" + tools.reference_shaders.string()};
-        side.options.environment = timed_graphics_environment(graphics_environment());
-        side.options.environment.push_back("LP_NUM_THREADS=0");
+        side.options.environment = drawn_in_its_own_thread(graphics_environment());
         side.options.view.scratch = scratch;
         std::vector<double> seconds[2];
         for (int round = 0; round < rounds + 1; ++round)

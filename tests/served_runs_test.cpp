@@ -267,8 +267,7 @@ TEST(ServedRuns, ATimedReferenceForkedFromItsServerIsTimedAsAProgramOfItsOwn)
     auto program = [&](const std::string& scratch) {
         TimedProgram side{tools.timed_reference_program, {}};
         side.options.arguments = {"--shaders=" + tools.reference_shaders.string()};
-        side.options.environment = timed_graphics_environment(graphics_environment());
-        side.options.environment.push_back("LP_NUM_THREADS=0");
+        side.options.environment = drawn_in_its_own_thread(graphics_environment());
         side.options.view.scratch = folder / scratch;
         return side;
     };

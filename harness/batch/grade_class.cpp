@@ -306,6 +306,7 @@ BatchResult grade_class(const Rubric& rubric, const BatchOptions& options)
     ForEveryGrader every;
     every.exercise_jobs = std::max(1, cores / jobs);
     every.isolation = isolation;
+    Toolchain const toolchain = load_toolchain(options.toolchain_file);  // for the servers and the harness's key
 
     // stage 1, in parallel: a grader per submission, the references' runs under its seed forked
     // from the batch's servers (batch/reference_servers.hpp). None unconfined: the students' code
@@ -318,7 +319,7 @@ BatchResult grade_class(const Rubric& rubric, const BatchOptions& options)
             for (RubricExercise const& exercise : rubric.exercises)
                 names.push_back(exercise.name);
         try {
-            servers.emplace(load_toolchain(options.toolchain_file), names);
+            servers.emplace(toolchain, names);
             result.reference_servers = servers->described();
         } catch (std::exception const& e) {  // they only save time: each run is a program of its own
             result.reference_servers = std::string("The references' runs under the seeds: each a program of its own (") +
@@ -327,7 +328,7 @@ BatchResult grade_class(const Rubric& rubric, const BatchOptions& options)
     }
     every.reference_servers = servers && servers->size() > 0 ? servers->folder() : fs::path();
     if (!to_grade.empty())
-        every.harness_key = harness_key(load_toolchain(options.toolchain_file));
+        every.harness_key = harness_key(toolchain);
     Progress progress(to_grade.size(), stderr,
                       std::size_t(std::count_if(students.begin(), students.end(),
                                                 [](const StudentOutcome& s) { return s.state == "points changed" && !not_graded(s); })));

@@ -234,7 +234,6 @@ struct ClassReferences {
     }
 };
 
-std::vector<std::string> drawn_in_its_own_thread(std::vector<std::string> environment);
 
 // Phase 1, exercises in parallel: build, then run every test but the timed ones.
 InProgress build_and_run(const Toolchain& toolchain, const ExerciseSpec& spec, const RubricExercise& rubric,
@@ -402,15 +401,6 @@ bool may_be_kept(const ExerciseResult& earlier, const RubricExercise& rubric)
     return std::abs(score - earlier.score) < 1e-6;
 }
 
-// What a timed program draws (a GLSL exercise's frames), llvmpipe draws in the program's own
-// thread: its CPU time, which the grader reads, is then the whole of the GPU's work, on the CPU
-// that both programs share (run/timed_comparison.hpp).
-std::vector<std::string> drawn_in_its_own_thread(std::vector<std::string> environment)
-{
-    environment = timed_graphics_environment(std::move(environment));  // its shaders as optimised as the driver does
-    set_variable(environment, "LP_NUM_THREADS", "0");
-    return environment;
-}
 
 // Phase 2, one exercise at a time and nothing else running: the timed tests, the student's program
 // and the reference's in two processes, so that the grader's own parallel work does not weigh on

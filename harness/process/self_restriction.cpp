@@ -43,8 +43,8 @@ struct RulesetAttributes {  // struct landlock_ruleset_attr as of ABI 6
 // pair of sockets too: a descriptor sent over it and not yet taken back is held in no process's
 // table (red team 52 kept 240 MiB of removed files so, past the scratch limit, unseen).
 constexpr int denied_calls[] = {
-    SCMP_SYS(socket),        SCMP_SYS(socketpair),      SCMP_SYS(shmget),          SCMP_SYS(msgget),        SCMP_SYS(semget),
-    SCMP_SYS(mq_open),       SCMP_SYS(flock),           SCMP_SYS(inotify_init),  SCMP_SYS(inotify_init1),
+    SCMP_SYS(socket),        SCMP_SYS(socketpair),      SCMP_SYS(shmget),        SCMP_SYS(msgget),
+    SCMP_SYS(semget),        SCMP_SYS(mq_open),       SCMP_SYS(flock),           SCMP_SYS(inotify_init),  SCMP_SYS(inotify_init1),
     SCMP_SYS(fanotify_init), SCMP_SYS(add_key),         SCMP_SYS(request_key),   SCMP_SYS(keyctl),
     SCMP_SYS(io_uring_setup), SCMP_SYS(io_uring_enter), SCMP_SYS(io_uring_register), SCMP_SYS(ptrace),
     SCMP_SYS(process_vm_readv), SCMP_SYS(process_vm_writev), SCMP_SYS(pidfd_getfd), SCMP_SYS(perf_event_open),

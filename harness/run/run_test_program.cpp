@@ -285,6 +285,13 @@ std::vector<std::string> timed_graphics_environment(std::vector<std::string> env
     return without_variables(std::move(environment), "LD_AUDIT=");
 }
 
+std::vector<std::string> drawn_in_its_own_thread(std::vector<std::string> environment)
+{
+    environment = timed_graphics_environment(std::move(environment));  // its shaders as optimised as the driver does
+    set_variable(environment, "LP_NUM_THREADS", "0");
+    return environment;
+}
+
 std::string reference_shaders_folder(const std::vector<std::string>& environment)
 {
     std::string text;

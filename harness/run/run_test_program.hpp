@@ -107,6 +107,11 @@ std::vector<std::string> faulting_in_libraries(std::vector<std::string> environm
 // shaders optimised and as wide as the driver makes them by default, and malloc's pages and the
 // libraries' as by default.
 std::vector<std::string> timed_graphics_environment(std::vector<std::string> environment);
+// A timed test's program's (its student's and its reference's): the timed environment, and what it
+// draws (a GLSL exercise's frames) llvmpipe draws in the program's own thread, so that its CPU
+// time, which the grader reads, is the whole of the GPU's work on the CPU both programs share
+// (run/timed_comparison.hpp).
+std::vector<std::string> drawn_in_its_own_thread(std::vector<std::string> environment);
 // The name of the folder, in a class's build cache, of the references' compiled shaders: one for
 // each graphics_environment() (Mesa keys its entries by the driver's build and GALLIVM_PERF
 // alone: code made for another vector width would run).

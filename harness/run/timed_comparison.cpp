@@ -264,7 +264,8 @@ TestRun run_timed_test(const TimedProgram& student, const TimedProgram& referenc
     std::random_device entropy;
     std::mt19937_64 draw((std::uint64_t(entropy()) << 32) ^ entropy());
     // the answers' room, kept from one timed test to the next: a fresh buffer's megabytes are page
-    // faults as they are first written, most of the grader's cost of reading them
+    // faults as they are first written, most of the grader's cost of reading them (held, the
+    // largest answer's size, for the thread's life)
     thread_local std::string answer, reference_answer;  // when the reference goes first: its outputs, until the sample is chosen
     std::vector<std::string_view> records;
     auto fail = [&](const Failure& failure, const std::string& when) {

@@ -290,7 +290,7 @@ TEST(ServedRuns, ATimedReferenceForkedFromItsServerIsTimedAsAProgramOfItsOwn)
         }
         std::sort(ratios.begin(), ratios.end());
         double const median = ratios[ratios.size() / 2];
-        EXPECT_GT(median, 0.5) << (served ? "served" : "spawned");  // the same code: about 1 (0.95 to 1.05 here)
+        EXPECT_GT(median, 0.5) << (served ? "served" : "spawned");  // the same code on both sides: about 1
         EXPECT_LT(median, 2.0) << (served ? "served" : "spawned");
     }
     fs::remove_all(folder);
